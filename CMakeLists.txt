@@ -1,0 +1,68 @@
+cmake_minimum_required(VERSION 3.16)
+project(pamtk VERSION 0.1.0 LANGUAGES C CXX)
+
+# Build pitfalls measured on Debian 12 (DESIGN.md): GNUInstallDirs before the module system,
+# shared libraries, CTest at top level.
+include(GNUInstallDirs)
+include(CTest)
+set(BUILD_SHARED_LIBS ON)
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(PAMTK_WRAP_PYTHON "Build the pamtk Python package" ON)
+option(PAMTK_BUILD_PARAVIEW_PLUGIN "Build the ParaView plugin (a second compile against ParaView's VTK)" ON)
+option(PAMTK_BUILD_BENCHMARKS "Build the benchmarks (Google Benchmark)" ON)
+option(PAMTK_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+set(PAMTK_PARAVIEW_PREFIX "${CMAKE_CURRENT_SOURCE_DIR}/.deps/paraview-prefix" CACHE PATH
+  "Prefix with a complete ParaView 5.11 development install (scripts/paraview-prefix.sh makes it)")
+
+add_compile_options(-Wall -Wextra)
+if(PAMTK_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Debian python3, the one with VTK 9.1")
+set(pamtk_vtk_python_components)
+if(PAMTK_WRAP_PYTHON)
+  find_package(Python3 3.11 REQUIRED COMPONENTS Interpreter Development.Module)
+  set(pamtk_vtk_python_components Python WrappingPythonCore)
+endif()
+find_package(VTK 9.1 REQUIRED COMPONENTS ${pamtk_vtk_python_components}
+  CommonCore CommonDataModel CommonExecutionModel CommonMisc
+  IOXML IOLegacy FiltersCore FiltersSources
+  RenderingCore RenderingOpenGL2 RenderingFreeType RenderingAnnotation InteractionStyle IOImage)
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+
+vtk_module_scan(
+  MODULE_FILES "${CMAKE_CURRENT_SOURCE_DIR}/Filters/vtk.module"
+  REQUEST_MODULES pamtk::Filters
+  PROVIDES_MODULES pamtk_modules
+  ENABLE_TESTS OFF)
+vtk_module_build(
+  MODULES ${pamtk_modules}
+  INSTALL_EXPORT pamtk
+  HEADERS_DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/pamtk"
+  CMAKE_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/pamtk"
+  VERSION "${PROJECT_VERSION}")
+
+if(PAMTK_WRAP_PYTHON)
+  add_subdirectory(Wrapping/Python)
+endif()
+if(PAMTK_BUILD_PARAVIEW_PLUGIN)
+  add_subdirectory(Wrapping/ParaView)
+endif()
+if(BUILD_TESTING)
+  add_subdirectory(Testing)
+endif()
+add_subdirectory(Examples)
+if(PAMTK_BUILD_BENCHMARKS)
+  add_subdirectory(Benchmarks)
+endif()

@@ -1,0 +1,33 @@
+# The pamtk::Filters module, declared by the top-level vtk.module (Filters/vtk.module links to
+# it: vtk_module_build adds the folder of a module file as a subdirectory, so the module file is
+# scanned here, beside the sources, as vtk-dicom does).
+#
+# Each area lists its VTK adapters (CLASSES) and its plain C++ core (Core/, no VTK types).
+set(pamtk_graph_classes
+  Graph/vtkCenterlineGraphBuilder
+  Graph/vtkCenterlineGraphMesher)
+set(pamtk_graph_core_sources
+  Graph/Core/Geometry.cxx
+  Graph/Core/TubeIndex.cxx
+  Graph/Core/CenterlineGraph.cxx
+  Graph/Core/GraphMesher.cxx)
+set(pamtk_graph_core_headers
+  Graph/Core/Geometry.h
+  Graph/Core/TubeIndex.h
+  Graph/Core/CenterlineGraph.h
+  Graph/Core/GraphMesher.h)
+
+vtk_module_add_module(pamtk::Filters
+  CLASSES ${pamtk_graph_classes}
+  SOURCES ${pamtk_graph_core_sources}
+  PRIVATE_HEADERS ${pamtk_graph_core_headers})
+vtk_module_include(pamtk::Filters
+  PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Graph>"
+  PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/Graph/Core")
+vtk_module_set_properties(pamtk::Filters CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
+
+# The core as a plain C++ library as well, for unit tests without VTK (and the sanitizers).
+add_library(pamtkGraphCore STATIC ${pamtk_graph_core_sources})
+target_include_directories(pamtkGraphCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/Graph/Core")
+set_target_properties(pamtkGraphCore PROPERTIES
+  CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON POSITION_INDEPENDENT_CODE ON)

@@ -1,0 +1,238 @@
+#include "vtkCenterlineGraphMesher.h"
+
+#include "GraphMesher.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkDoubleArray.h"
+#include "vtkIdList.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkIntArray.h"
+#include "vtkMath.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <map>
+#include <queue>
+#include <stdexcept>
+#include <vector>
+
+vtkStandardNewMacro(vtkCenterlineGraphMesher);
+
+vtkCenterlineGraphMesher::vtkCenterlineGraphMesher()
+{
+  this->SetRadiusArrayName("MaximumInscribedSphereRadius");
+}
+
+vtkCenterlineGraphMesher::~vtkCenterlineGraphMesher()
+{
+  this->SetRadiusArrayName(nullptr);
+}
+
+namespace
+{
+/// Shortest distance along the mesh from any of the sources (Dijkstra).
+std::vector<double> DistanceFromSources(vtkPolyData* mesh, const std::vector<vtkIdType>& sources)
+{
+  const vtkIdType n = mesh->GetNumberOfPoints();
+  std::vector<std::vector<std::pair<vtkIdType, double>>> neighbours(n);
+  vtkCellArray* lines = mesh->GetLines();
+  vtkNew<vtkIdList> ids;
+  lines->InitTraversal();
+  while (lines->GetNextCell(ids))
+  {
+    for (vtkIdType i = 1; i < ids->GetNumberOfIds(); ++i)
+    {
+      double a[3], b[3];
+      mesh->GetPoint(ids->GetId(i - 1), a);
+      mesh->GetPoint(ids->GetId(i), b);
+      const double d = std::sqrt(vtkMath::Distance2BetweenPoints(a, b));
+      neighbours[ids->GetId(i - 1)].emplace_back(ids->GetId(i), d);
+      neighbours[ids->GetId(i)].emplace_back(ids->GetId(i - 1), d);
+    }
+  }
+  std::vector<double> distance(n, std::numeric_limits<double>::infinity());
+  using Item = std::pair<double, vtkIdType>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
+  for (vtkIdType s : sources)
+  {
+    distance[s] = 0.0;
+    queue.emplace(0.0, s);
+  }
+  while (!queue.empty())
+  {
+    const auto [d, p] = queue.top();
+    queue.pop();
+    if (d > distance[p])
+      continue;
+    for (const auto& [q, w] : neighbours[p])
+    {
+      if (d + w < distance[q])
+      {
+        distance[q] = d + w;
+        queue.emplace(distance[q], q);
+      }
+    }
+  }
+  for (double& d : distance) // points of components without a source
+    if (!std::isfinite(d))
+      d = -1.0;
+  return distance;
+}
+}
+
+int vtkCenterlineGraphMesher::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  if (!input || input->GetNumberOfLines() == 0)
+  {
+    vtkErrorMacro("The input graph has no edges: connect the graph output (port 0) of "
+                  "vtkCenterlineGraphBuilder.");
+    return 0;
+  }
+  vtkDataArray* radius =
+    this->RadiusArrayName ? input->GetPointData()->GetArray(this->RadiusArrayName) : nullptr;
+  if (!radius || radius->GetNumberOfComponents() != 1)
+  {
+    vtkErrorMacro("The input graph has no one-component point array '"
+      << (this->RadiusArrayName ? this->RadiusArrayName : "(null)")
+      << "' of radii: set RadiusArrayName to the graph's radius array.");
+    return 0;
+  }
+
+  // Read the edges; the end points of the cells are the graph nodes.
+  struct Edge
+  {
+    std::vector<pamtk::Vec3> Points;
+    std::vector<double> Radii;
+    vtkIdType Start, End;
+  };
+  std::vector<Edge> edges;
+  std::map<vtkIdType, vtkIdType> nodeOfPoint; // input point id -> output point id
+  vtkCellArray* lines = input->GetLines();
+  vtkNew<vtkIdList> ids;
+  lines->InitTraversal();
+  while (lines->GetNextCell(ids))
+  {
+    const vtkIdType cell = static_cast<vtkIdType>(edges.size());
+    if (ids->GetNumberOfIds() < 2)
+    {
+      vtkErrorMacro("Edge " << cell << " has " << ids->GetNumberOfIds()
+                            << " point(s): every graph edge needs at least 2.");
+      return 0;
+    }
+    Edge edge;
+    for (vtkIdType i = 0; i < ids->GetNumberOfIds(); ++i)
+    {
+      pamtk::Vec3 a;
+      input->GetPoint(ids->GetId(i), a.data());
+      const double r = radius->GetTuple1(ids->GetId(i));
+      if (!std::isfinite(a[0] + a[1] + a[2]) || !std::isfinite(r))
+      {
+        vtkErrorMacro("Edge " << cell << " has a non-finite point or radius (point id "
+                              << ids->GetId(i) << "): clean the graph first.");
+        return 0;
+      }
+      edge.Points.push_back(a);
+      edge.Radii.push_back(r);
+    }
+    edge.Start = ids->GetId(0);
+    edge.End = ids->GetId(ids->GetNumberOfIds() - 1);
+    nodeOfPoint.emplace(edge.Start, 0);
+    nodeOfPoint.emplace(edge.End, 0);
+    edges.push_back(std::move(edge));
+  }
+
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  vtkNew<vtkDoubleArray> outRadius;
+  outRadius->SetName(this->RadiusArrayName);
+  vtkNew<vtkIntArray> nodeIds;
+  nodeIds->SetName("NodeId");
+  for (auto& [pointId, node] : nodeOfPoint)
+  {
+    node = points->InsertNextPoint(input->GetPoint(pointId));
+    outRadius->InsertNextValue(radius->GetTuple1(pointId));
+    nodeIds->InsertNextValue(static_cast<int>(node));
+  }
+
+  vtkNew<vtkCellArray> outLines;
+  vtkNew<vtkDoubleArray> spacing;
+  spacing->SetName("NodeSpacing");
+  vtkNew<vtkIntArray> segments;
+  segments->SetName("NumberOfSegments");
+  std::map<vtkIdType, int> degree;
+  try
+  {
+    for (std::size_t e = 0; e < edges.size(); ++e)
+    {
+      const Edge& edge = edges[e];
+      const pamtk::ResampledEdge mesh = pamtk::ResampleEdge(
+        edge.Points, edge.Radii, this->MaximumSpacing, this->MinimumNodesPerEdge);
+      const vtkIdType n = static_cast<vtkIdType>(mesh.Points.size());
+      outLines->InsertNextCell(n);
+      outLines->InsertCellPoint(nodeOfPoint[edge.Start]);
+      for (vtkIdType i = 1; i + 1 < n; ++i)
+      {
+        outLines->InsertCellPoint(points->InsertNextPoint(mesh.Points[i].data()));
+        outRadius->InsertNextValue(mesh.Radii[i]);
+        nodeIds->InsertNextValue(-1);
+      }
+      outLines->InsertCellPoint(nodeOfPoint[edge.End]);
+      spacing->InsertNextValue(mesh.Spacing);
+      segments->InsertNextValue(static_cast<int>(n - 1));
+      ++degree[edge.Start];
+      ++degree[edge.End];
+      this->UpdateProgress(0.8 * double(e + 1) / double(edges.size()));
+    }
+  }
+  catch (const std::exception& error)
+  {
+    vtkErrorMacro("Cannot mesh the graph: " << error.what());
+    return 0;
+  }
+
+  output->SetPoints(points);
+  output->SetLines(outLines);
+  output->GetCellData()->ShallowCopy(input->GetCellData());
+  output->GetCellData()->AddArray(spacing);
+  output->GetCellData()->AddArray(segments);
+  output->GetPointData()->AddArray(outRadius);
+  output->GetPointData()->AddArray(nodeIds);
+  output->GetPointData()->SetActiveScalars(this->RadiusArrayName);
+
+  std::vector<vtkIdType> inlets;
+  for (const Edge& edge : edges)
+  {
+    if (degree[edge.Start] == 1)
+      inlets.push_back(nodeOfPoint[edge.Start]);
+  }
+  if (inlets.empty())
+    inlets.push_back(0);
+  const std::vector<double> distance = DistanceFromSources(output, inlets);
+  vtkNew<vtkDoubleArray> abscissa;
+  abscissa->SetName("Abscissa");
+  abscissa->SetNumberOfTuples(static_cast<vtkIdType>(distance.size()));
+  for (std::size_t i = 0; i < distance.size(); ++i)
+    abscissa->SetValue(static_cast<vtkIdType>(i), distance[i]);
+  output->GetPointData()->AddArray(abscissa);
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+void vtkCenterlineGraphMesher::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "MaximumSpacing: " << this->MaximumSpacing << "\n";
+  os << indent << "MinimumNodesPerEdge: " << this->MinimumNodesPerEdge << "\n";
+  os << indent << "RadiusArrayName: " << (this->RadiusArrayName ? this->RadiusArrayName : "(none)") << "\n";
+}

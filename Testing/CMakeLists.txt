@@ -1,0 +1,40 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+set(PAMTK_TEST_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/Data")
+set(PAMTK_TEST_OUTPUT_DIR "${CMAKE_CURRENT_BINARY_DIR}/Temporary")
+file(MAKE_DIRECTORY "${PAMTK_TEST_OUTPUT_DIR}")
+
+# Synthetic centerlines with a known graph (also used by Benchmarks/).
+add_library(pamtkTestingSupport STATIC Cxx/SyntheticCenterlines.cxx)
+target_include_directories(pamtkTestingSupport PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/Cxx")
+target_link_libraries(pamtkTestingSupport PUBLIC pamtkGraphCore)
+
+# Core unit tests: plain C++, no VTK (these also run under PAMTK_SANITIZE).
+add_executable(pamtkCoreTests Cxx/TestCenterlineGraphCore.cxx Cxx/TestGraphMesherCore.cxx)
+target_link_libraries(pamtkCoreTests PRIVATE pamtkTestingSupport GTest::gtest_main)
+gtest_discover_tests(pamtkCoreTests PROPERTIES LABELS core)
+
+# The VTK adapters on real data.
+add_executable(pamtkFilterTests Cxx/TestCenterlineGraphFilters.cxx)
+target_link_libraries(pamtkFilterTests PRIVATE pamtk::Filters pamtkTestingSupport
+  VTK::IOXML VTK::CommonCore GTest::gtest_main)
+target_compile_definitions(pamtkFilterTests PRIVATE
+  PAMTK_TEST_DATA_DIR="${PAMTK_TEST_DATA_DIR}" PAMTK_TEST_OUTPUT_DIR="${PAMTK_TEST_OUTPUT_DIR}")
+gtest_discover_tests(pamtkFilterTests PROPERTIES LABELS vtk)
+
+set(PAMTK_PYTHONPATH "${CMAKE_BINARY_DIR}/${PAMTK_PYTHON_SITE}")
+if(PAMTK_WRAP_PYTHON)
+  add_test(NAME python.pytest
+    COMMAND "${PAMTK_PYTHON_EXECUTABLE}" -m pytest -q -p no:cacheprovider "${CMAKE_CURRENT_SOURCE_DIR}/Python")
+  set_tests_properties(python.pytest PROPERTIES LABELS python
+    ENVIRONMENT "PYTHONPATH=${PAMTK_PYTHONPATH};PAMTK_TEST_DATA_DIR=${PAMTK_TEST_DATA_DIR};PAMTK_TEST_OUTPUT_DIR=${PAMTK_TEST_OUTPUT_DIR}")
+endif()
+
+if(PAMTK_BUILD_PARAVIEW_PLUGIN)
+  add_test(NAME paraview.pvbatch
+    COMMAND "${PAMTK_PVBATCH}" --force-offscreen-rendering "${CMAKE_CURRENT_SOURCE_DIR}/ParaView/test_plugin.py"
+      "${PAMTK_PARAVIEW_PLUGIN_FILE}" "${PAMTK_TEST_DATA_DIR}")
+  set_tests_properties(paraview.pvbatch PROPERTIES LABELS paraview
+    ENVIRONMENT "PYTHONPATH=${PAMTK_PARAVIEW_PYTHONPATH}")
+endif()
