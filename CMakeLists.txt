@@ -13,6 +13,22 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
+# Second pass: the ParaView plugin, compiled against ParaView's own VTK (Wrapping/ParaView).
+if(PAMTK_PARAVIEW_PLUGIN_PASS)
+  add_compile_options(-Wall -Wextra)
+  find_package(ParaView 5.11 REQUIRED COMPONENTS RemotingCore RemotingServerManager VTKExtensionsCore)
+  paraview_plugin_scan(
+    PLUGIN_FILES "${CMAKE_CURRENT_SOURCE_DIR}/Wrapping/ParaView/paraview.plugin"
+    PROVIDES_PLUGINS pamtk_plugins
+    ENABLE_BY_DEFAULT ON)
+  paraview_plugin_build(
+    PLUGINS ${pamtk_plugins}
+    RUNTIME_DESTINATION "${CMAKE_INSTALL_BINDIR}"
+    LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+    LIBRARY_SUBDIRECTORY "paraview-5.11/plugins")
+  return()
+endif()
+
 option(PAMTK_WRAP_PYTHON "Build the pamtk Python package" ON)
 option(PAMTK_BUILD_PARAVIEW_PLUGIN "Build the ParaView plugin (a second compile against ParaView's VTK)" ON)
 option(PAMTK_BUILD_BENCHMARKS "Build the benchmarks (Google Benchmark)" ON)

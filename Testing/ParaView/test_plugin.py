@@ -1,0 +1,53 @@
+"""pvbatch test of the pamtk ParaView plugin: load it, apply every pamtk filter to real VMTK
+centerlines and check the outputs.
+
+Usage: pvbatch test_plugin.py PLUGIN.so DATA_DIR
+"""
+import os
+import sys
+
+from paraview import servermanager
+from paraview import simple
+
+
+def check(condition, message):
+    if not condition:
+        print("FAILED: " + message)
+        sys.exit(1)
+
+
+plugin, data = sys.argv[1], sys.argv[2]
+check(os.path.exists(plugin), "no plugin at " + plugin)
+simple.LoadPlugin(plugin, remote=False, ns=globals())
+
+reader = simple.XMLPolyDataReader(FileName=[os.path.join(data, "aorta-centerline.vtp")])
+graph = CenterlineGraphBuilder(  # noqa: F821 (defined by LoadPlugin)
+    Input=reader)
+check(graph.RadiusArrayName == "MaximumInscribedSphereRadius",
+      "RadiusArrayName default: %s" % graph.RadiusArrayName)
+graph.MinimumBranchLengthFactor = 3.0
+graph.UpdatePipeline()
+
+edges = servermanager.Fetch(graph, idx=0)
+nodes = servermanager.Fetch(graph, idx=1)
+tracts = servermanager.Fetch(graph, idx=2)
+check(edges.GetNumberOfCells() == 3, "carotid graph has %d edges, expected 3" % edges.GetNumberOfCells())
+check(nodes.GetNumberOfPoints() == 4, "carotid graph has %d nodes, expected 4" % nodes.GetNumberOfPoints())
+types = sorted(int(nodes.GetPointData().GetArray("NodeType").GetValue(i)) for i in range(4))
+check(types == [0, 1, 1, 2], "node types %s, expected one inlet, two outlets, one junction" % types)
+for name in ("EdgeId", "StartNodeId", "EndNodeId", "Length", "MeanRadius"):
+    check(edges.GetCellData().GetArray(name) is not None, "graph cell array %s missing" % name)
+for name in ("CenterlineIds", "TractIds", "GroupIds", "Blanking"):
+    check(tracts.GetCellData().GetArray(name) is not None, "tract cell array %s missing" % name)
+
+mesher = CenterlineGraphMesher(  # noqa: F821
+    Input=graph)
+mesher.MaximumSpacing = 2.0
+mesher.UpdatePipeline()
+mesh = servermanager.Fetch(mesher)
+spacing = mesh.GetCellData().GetArray("NodeSpacing")
+check(mesh.GetNumberOfCells() == 3, "mesh has %d edges" % mesh.GetNumberOfCells())
+check(all(spacing.GetValue(e) <= 2.0 for e in range(3)), "a node spacing exceeds MaximumSpacing")
+check(mesh.GetPointData().GetArray("Abscissa") is not None, "Abscissa missing")
+print("pvbatch: pamtk plugin loaded; CenterlineGraphBuilder and CenterlineGraphMesher applied: "
+      "%d edges, %d mesh points" % (edges.GetNumberOfCells(), mesh.GetNumberOfPoints()))
