@@ -13,7 +13,7 @@ vtk_module_wrap_python(
   INSTALL_HEADERS OFF
   BUILD_STATIC OFF)
 
-set(pamtk_python_files __init__.py __main__.py cli.py graphs.py render.py)
+set(pamtk_python_files __init__.py __main__.py cli.py graphs.py render.py data/carotid_centerlines.vtp data/README.md)
 set(pamtk_python_outputs)
 foreach(f IN LISTS pamtk_python_files)
   set(out "${CMAKE_BINARY_DIR}/${PAMTK_PYTHON_SITE}/pamtk/${f}")
@@ -21,7 +21,8 @@ foreach(f IN LISTS pamtk_python_files)
     COMMAND ${CMAKE_COMMAND} -E copy_if_different "${CMAKE_CURRENT_SOURCE_DIR}/pamtk/${f}" "${out}"
     DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/pamtk/${f}")
   list(APPEND pamtk_python_outputs "${out}")
-  install(FILES "pamtk/${f}" DESTINATION "${PAMTK_PYTHON_SITE}/pamtk")
+  get_filename_component(subdir "${f}" DIRECTORY)
+  install(FILES "pamtk/${f}" DESTINATION "${PAMTK_PYTHON_SITE}/pamtk/${subdir}")
 endforeach()
 add_custom_target(pamtk_python_package ALL DEPENDS ${pamtk_python_outputs})
 

@@ -1,1 +1,62 @@
+"""The pamtk command line.
 
+  pamtk demo [--output DIR]                     the main job on the embedded default data
+  pamtk graph CENTERLINES.vtp [--output DIR]    VMTK centerlines -> graph, 1D mesh, picture
+"""
+import argparse
+import json
+import os
+import sys
+
+from . import graphs, render
+
+
+def run_graph(centerlines_path, output, radius_array, factor, spacing, quiet=False):
+    centerlines = graphs.read_polydata(centerlines_path)
+    result = graphs.build_graph(centerlines, radius_array=radius_array, branch_length_factor=factor,
+                                maximum_spacing=spacing)
+    os.makedirs(output, exist_ok=True)
+    files = {name: graphs.write_polydata(data, os.path.join(output, name + ".vtp"))
+             for name, data in result.items()}
+    files["picture"] = render.plot_graph(result["graph"], result["nodes"], os.path.join(output, "graph.png"),
+                                         radius_array=radius_array,
+                                         title="Vascular graph of %s" % os.path.basename(centerlines_path))
+    summary = {"input": os.path.abspath(centerlines_path), "edges": graphs.edge_table(result["graph"]),
+               "nodes": graphs.node_table(result["nodes"]),
+               "mesh_points": result["mesh"].GetNumberOfPoints(), "files": files}
+    with open(os.path.join(output, "graph.json"), "w") as f:
+        json.dump(summary, f, indent=1)
+    if not quiet:
+        print("vascular graph of %s: %d nodes, %d edges" % (centerlines_path, len(summary["nodes"]),
+                                                            len(summary["edges"])))
+        for e in summary["edges"]:
+            print("  edge %d: node %d -> %d, length %.2f mm, mean radius %.2f mm" % (
+                e["EdgeId"], e["StartNodeId"], e["EndNodeId"], e["Length"], e["MeanRadius"]))
+        print("  1D mesh: %d points (spacing <= %g mm)" % (summary["mesh_points"], spacing))
+        print("  wrote " + ", ".join(sorted(os.path.basename(p) for p in files.values())) + " in " + output)
+    return summary
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(prog="pamtk", description="Personalized Anatomical Modeling Toolkit")
+    sub = parser.add_subparsers(dest="command", required=True)
+    demo = sub.add_parser("demo", help="run the main job on the embedded default data")
+    demo.add_argument("--output", default="pamtk-demo", help="output folder (default: pamtk-demo)")
+    graph = sub.add_parser("graph", help="VMTK centerlines -> vascular graph and 1D mesh")
+    graph.add_argument("centerlines", help="VMTK centerlines (.vtp)")
+    graph.add_argument("--output", default="pamtk-graph")
+    graph.add_argument("--radius-array", default="MaximumInscribedSphereRadius")
+    graph.add_argument("--branch-length-factor", type=float, default=3.0)
+    graph.add_argument("--spacing", type=float, default=1.0, help="1D mesh spacing [mm]")
+    args = parser.parse_args(argv)
+    try:
+        if args.command == "demo":
+            print("pamtk demo: vascular chain (VMTK centerlines -> graph -> 1D mesh)")
+            run_graph(graphs.DEFAULT_CENTERLINES, os.path.join(args.output, "vascular"),
+                      "MaximumInscribedSphereRadius", 3.0, 1.0)
+        else:
+            run_graph(args.centerlines, args.output, args.radius_array, args.branch_length_factor, args.spacing)
+    except (OSError, ValueError, RuntimeError) as error:
+        print("pamtk: error: %s" % error, file=sys.stderr)
+        return 1
+    return 0
