@@ -1,0 +1,3 @@
+find_package(benchmark REQUIRED)
+add_executable(pamtkBenchmarkCenterlineGraph BenchmarkCenterlineGraph.cxx)
+target_link_libraries(pamtkBenchmarkCenterlineGraph PRIVATE pamtkTestingSupport benchmark::benchmark)

@@ -1,0 +1,29 @@
+# Examples are built and run by ctest (label "examples"), so they cannot rot.
+add_executable(CenterlineGraphExample Cxx/CenterlineGraph.cxx)
+target_link_libraries(CenterlineGraphExample PRIVATE pamtk::Filters VTK::IOXML)
+
+if(BUILD_TESTING)
+  set(example_out "${CMAKE_BINARY_DIR}/Testing/Temporary/examples")
+  file(MAKE_DIRECTORY "${example_out}")
+  set(carotid "${CMAKE_SOURCE_DIR}/Testing/Data/aorta-centerline.vtp")
+  add_test(NAME example.cxx.CenterlineGraph
+    COMMAND CenterlineGraphExample "${carotid}" "${example_out}/cxx")
+  set_tests_properties(example.cxx.CenterlineGraph PROPERTIES LABELS examples
+    PASS_REGULAR_EXPRESSION "1D mesh: [0-9]+ nodes")
+  if(PAMTK_WRAP_PYTHON)
+    add_test(NAME example.python.vascular_graph
+      COMMAND "${PAMTK_PYTHON_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/vascular_graph.py"
+        "${CMAKE_SOURCE_DIR}/Testing/Data/aneurisk_C0015mod_profiles_centerlines.vtp" "${example_out}/python")
+    set_tests_properties(example.python.vascular_graph PROPERTIES LABELS examples
+      ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${PAMTK_PYTHON_SITE}")
+  endif()
+  if(PAMTK_BUILD_PARAVIEW_PLUGIN)
+    # Debian's ParaView renders through GLX: a virtual X server for the screenshot.
+    find_program(PAMTK_XVFB_RUN xvfb-run REQUIRED)
+    add_test(NAME example.paraview.centerline_graph
+      COMMAND "${PAMTK_XVFB_RUN}" -a "${PAMTK_PVBATCH}" --force-offscreen-rendering "${CMAKE_CURRENT_SOURCE_DIR}/ParaView/centerline_graph.py"
+        "${PAMTK_PARAVIEW_PLUGIN_FILE}" "${carotid}" "${example_out}/paraview")
+    set_tests_properties(example.paraview.centerline_graph PROPERTIES LABELS "examples;paraview"
+      ENVIRONMENT "PYTHONPATH=${PAMTK_PARAVIEW_PYTHONPATH}")
+  endif()
+endif()

@@ -77,14 +77,24 @@ SyntheticTree MakeSyntheticTree(const SyntheticTreeOptions& o)
     };
   grow({}, { 0.0, 0.0, 0.0 }, { 0.0, 0.0, 1.0 }, { 1.0, 0.0, 0.0 }, o.RootLength, o.RootRadius, 0);
 
-  // Sample each path on its own: a random phase, a spacing proportional to the radius, noise.
+  if (o.MaximumCenterlines > 0 && int(paths.size()) > o.MaximumCenterlines)
+  {
+    paths.resize(o.MaximumCenterlines);
+    tree.Outlets = o.MaximumCenterlines;
+  }
+  // Sample each path on its own: a random phase, a spacing proportional to the radius (or
+  // uniform for a fixed point count), noise.
   for (const std::vector<Segment>& path : paths)
   {
     Centerline line;
     double phase = uniform(random);
+    double pathLength = 0.0;
+    for (const Segment& s : path)
+      pathLength += Distance(s.Start, s.End);
     for (const Segment& s : path)
     {
-      const double h = o.SpacingOverRadius * s.Radius;
+      const double h = o.PointsPerCenterline > 1 ? pathLength / (o.PointsPerCenterline - 1)
+                                                 : o.SpacingOverRadius * s.Radius;
       const double length = Distance(s.Start, s.End);
       for (double x = phase * h; x < length; x += h)
       {
@@ -98,6 +108,11 @@ SyntheticTree MakeSyntheticTree(const SyntheticTreeOptions& o)
     }
     line.Points.push_back(path.back().End);
     line.Radii.push_back(path.back().Radius);
+    if (o.PointsPerCenterline > 1)
+    {
+      line.Points.resize(std::min<std::size_t>(line.Points.size(), o.PointsPerCenterline));
+      line.Radii.resize(line.Points.size());
+    }
     tree.Centerlines.push_back(std::move(line));
   }
   return tree;

@@ -29,6 +29,8 @@ struct SyntheticTreeOptions
   double HalfAngleDegrees = 35.0; // between each daughter and the parent's axis
   double SpacingOverRadius = 0.3; // point spacing along a centerline / local radius
   double NoiseOverRadius = 0.03;  // standard deviation of the lateral noise / local radius
+  int PointsPerCenterline = 0;    // > 0: exactly this many points per centerline, uniform
+  int MaximumCenterlines = 0;     // > 0: keep only the first paths (for benchmarks)
   unsigned Seed = 1;
 };
 
