@@ -23,7 +23,7 @@ if(BUILD_TESTING)
     add_test(NAME example.paraview.centerline_graph
       COMMAND "${PAMTK_XVFB_RUN}" -a "${PAMTK_PVBATCH}" --force-offscreen-rendering "${CMAKE_CURRENT_SOURCE_DIR}/ParaView/centerline_graph.py"
         "${PAMTK_PARAVIEW_PLUGIN_FILE}" "${carotid}" "${example_out}/paraview")
-    set_tests_properties(example.paraview.centerline_graph PROPERTIES LABELS "examples;paraview"
+    set_tests_properties(example.paraview.centerline_graph PROPERTIES LABELS "examples;paraview" RUN_SERIAL ON
       ENVIRONMENT "PYTHONPATH=${PAMTK_PARAVIEW_PYTHONPATH}")
   endif()
 endif()

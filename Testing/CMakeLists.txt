@@ -38,3 +38,16 @@ if(PAMTK_BUILD_PARAVIEW_PLUGIN)
   set_tests_properties(paraview.pvbatch PROPERTIES LABELS paraview
     ENVIRONMENT "PYTHONPATH=${PAMTK_PARAVIEW_PYTHONPATH}")
 endif()
+
+# Formatting: the sources follow .clang-format (VTK's style).
+find_program(PAMTK_CLANG_FORMAT NAMES clang-format clang-format-14)
+if(PAMTK_CLANG_FORMAT)
+  file(GLOB_RECURSE pamtk_formatted_sources CONFIGURE_DEPENDS
+    "${CMAKE_SOURCE_DIR}/Filters/*.h" "${CMAKE_SOURCE_DIR}/Filters/*.cxx"
+    "${CMAKE_SOURCE_DIR}/Testing/Cxx/*.h" "${CMAKE_SOURCE_DIR}/Testing/Cxx/*.cxx"
+    "${CMAKE_SOURCE_DIR}/Examples/*.cxx" "${CMAKE_SOURCE_DIR}/Benchmarks/*.cxx")
+  add_test(NAME format.clang-format
+    COMMAND "${PAMTK_CLANG_FORMAT}" --dry-run -Werror ${pamtk_formatted_sources}
+    WORKING_DIRECTORY "${CMAKE_SOURCE_DIR}")
+  set_tests_properties(format.clang-format PROPERTIES LABELS format)
+endif()

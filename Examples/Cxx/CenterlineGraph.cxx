@@ -34,7 +34,8 @@ int main(int argc, char* argv[])
     return 1;
   }
   const std::string prefix = argv[2];
-  auto write = [](vtkPolyData* data, const std::string& path) {
+  auto write = [](vtkPolyData* data, const std::string& path)
+  {
     vtkNew<vtkXMLPolyDataWriter> writer;
     writer->SetInputData(data);
     writer->SetFileName(path.c_str());
@@ -51,10 +52,9 @@ int main(int argc, char* argv[])
   for (vtkIdType e = 0; e < graph->GetNumberOfCells(); ++e)
   {
     std::cout << "edge " << e << ": " << graph->GetCellData()->GetArray("StartNodeId")->GetTuple1(e)
-              << " -> " << graph->GetCellData()->GetArray("EndNodeId")->GetTuple1(e)
-              << ", length " << graph->GetCellData()->GetArray("Length")->GetTuple1(e)
-              << " mm, mean radius " << graph->GetCellData()->GetArray("MeanRadius")->GetTuple1(e)
-              << " mm\n";
+              << " -> " << graph->GetCellData()->GetArray("EndNodeId")->GetTuple1(e) << ", length "
+              << graph->GetCellData()->GetArray("Length")->GetTuple1(e) << " mm, mean radius "
+              << graph->GetCellData()->GetArray("MeanRadius")->GetTuple1(e) << " mm\n";
   }
   std::cout << "1D mesh: " << mesher->GetOutput()->GetNumberOfPoints() << " nodes\n";
   return 0;

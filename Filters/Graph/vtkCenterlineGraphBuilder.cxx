@@ -105,7 +105,8 @@ void WriteGraph(const pamtk::VascularGraph& graph, const char* radiusName, vtkPo
   }
   auto components = NewIntArray("NumberOfComponents", 1);
   components->SetValue(0, graph.NumberOfComponents);
-  auto ignored = NewIntArray("IgnoredCenterlines", static_cast<vtkIdType>(graph.IgnoredCenterlines.size()));
+  auto ignored =
+    NewIntArray("IgnoredCenterlines", static_cast<vtkIdType>(graph.IgnoredCenterlines.size()));
   for (std::size_t i = 0; i < graph.IgnoredCenterlines.size(); ++i)
     ignored->SetValue(static_cast<vtkIdType>(i), graph.IgnoredCenterlines[i]);
   output->GetFieldData()->AddArray(components);
@@ -173,8 +174,8 @@ int vtkCenterlineGraphBuilder::RequestData(
       available += std::string(i ? ", " : "") + (name ? name : "(unnamed)");
     }
     vtkErrorMacro("The input has no one-component point array '"
-      << this->RadiusArrayName << "' of radii (point arrays: "
-      << (available.empty() ? "none" : available)
+      << this->RadiusArrayName
+      << "' of radii (point arrays: " << (available.empty() ? "none" : available)
       << "). Set RadiusArrayName to the maximum inscribed sphere radius array.");
     return 0;
   }
@@ -257,8 +258,9 @@ int vtkCenterlineGraphBuilder::RequestData(
   }
   tractsOutput->SetPoints(tractPoints);
   tractsOutput->SetLines(tractLines);
-  for (vtkDataArray* a : { static_cast<vtkDataArray*>(centerlineIds), static_cast<vtkDataArray*>(tractIds),
-         static_cast<vtkDataArray*>(groupIds), static_cast<vtkDataArray*>(blanking) })
+  for (vtkDataArray* a :
+    { static_cast<vtkDataArray*>(centerlineIds), static_cast<vtkDataArray*>(tractIds),
+      static_cast<vtkDataArray*>(groupIds), static_cast<vtkDataArray*>(blanking) })
   {
     tractsOutput->GetCellData()->AddArray(a);
   }
@@ -269,12 +271,20 @@ int vtkCenterlineGraphBuilder::RequestData(
 void vtkCenterlineGraphBuilder::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "RadiusArrayName: " << (this->RadiusArrayName ? this->RadiusArrayName : "(none)") << "\n";
+  os << indent << "RadiusArrayName: " << (this->RadiusArrayName ? this->RadiusArrayName : "(none)")
+     << "\n";
   os << indent << "RootCenterlineId: " << this->RootCenterlineId << "\n";
   os << indent << "MinimumBranchLengthFactor: " << this->MinimumBranchLengthFactor << "\n";
   os << indent << "PreserveOpenings: " << this->PreserveOpenings << "\n";
-  os << indent << "CenterlineIdsArrayName: " << (this->CenterlineIdsArrayName ? this->CenterlineIdsArrayName : "(none)") << "\n";
-  os << indent << "TractIdsArrayName: " << (this->TractIdsArrayName ? this->TractIdsArrayName : "(none)") << "\n";
-  os << indent << "GroupIdsArrayName: " << (this->GroupIdsArrayName ? this->GroupIdsArrayName : "(none)") << "\n";
-  os << indent << "BlankingArrayName: " << (this->BlankingArrayName ? this->BlankingArrayName : "(none)") << "\n";
+  os << indent << "CenterlineIdsArrayName: "
+     << (this->CenterlineIdsArrayName ? this->CenterlineIdsArrayName : "(none)") << "\n";
+  os << indent
+     << "TractIdsArrayName: " << (this->TractIdsArrayName ? this->TractIdsArrayName : "(none)")
+     << "\n";
+  os << indent
+     << "GroupIdsArrayName: " << (this->GroupIdsArrayName ? this->GroupIdsArrayName : "(none)")
+     << "\n";
+  os << indent
+     << "BlankingArrayName: " << (this->BlankingArrayName ? this->BlankingArrayName : "(none)")
+     << "\n";
 }

@@ -24,9 +24,9 @@
  * nodes of the branch, the parent's radius at a junction), an edge shorter than Delta between
  * two junctions is replaced by one node at the mean of its points, a stub shorter than Delta
  * (an edge to an inlet or outlet) is removed (see PreserveOpenings), and a node left with two
- * edges is removed by joining them; this repeats until nothing changes. A short excursion of a centerline out of a
- * tube and back (shorter than Delta) is treated as inside, and a passage through another tube
- * shorter than Delta as outside, so noise does not create loops.
+ * edges is removed by joining them; this repeats until nothing changes. A short excursion of a
+ * centerline out of a tube and back (shorter than Delta) is treated as inside, and a passage
+ * through another tube shorter than Delta as outside, so noise does not create loops.
  *
  * Output port 0, the graph (DESIGN.md contract): one polyline cell per edge along the merged
  * centerline geometry, oriented from inlet to outlet as the centerline that created it; node k

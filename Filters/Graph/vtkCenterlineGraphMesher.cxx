@@ -234,5 +234,6 @@ void vtkCenterlineGraphMesher::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "MaximumSpacing: " << this->MaximumSpacing << "\n";
   os << indent << "MinimumNodesPerEdge: " << this->MinimumNodesPerEdge << "\n";
-  os << indent << "RadiusArrayName: " << (this->RadiusArrayName ? this->RadiusArrayName : "(none)") << "\n";
+  os << indent << "RadiusArrayName: " << (this->RadiusArrayName ? this->RadiusArrayName : "(none)")
+     << "\n";
 }

@@ -12,7 +12,10 @@ Vec3 Cross(const Vec3& a, const Vec3& b)
 {
   return { a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0] };
 }
-Vec3 Normalized(const Vec3& a) { return (1.0 / Norm(a)) * a; }
+Vec3 Normalized(const Vec3& a)
+{
+  return (1.0 / Norm(a)) * a;
+}
 
 struct Segment
 {
@@ -36,7 +39,8 @@ Centerline MakeStraightLine(const Vec3& a, const Vec3& b, double r, double spaci
 void AppendLine(Centerline& head, const Centerline& tail)
 {
   std::size_t first = 0;
-  if (!head.Points.empty() && !tail.Points.empty() && Distance(head.Points.back(), tail.Points[0]) < 1e-12)
+  if (!head.Points.empty() && !tail.Points.empty() &&
+    Distance(head.Points.back(), tail.Points[0]) < 1e-12)
     first = 1;
   head.Points.insert(head.Points.end(), tail.Points.begin() + first, tail.Points.end());
   head.Radii.insert(head.Radii.end(), tail.Radii.begin() + first, tail.Radii.end());
@@ -54,27 +58,28 @@ SyntheticTree MakeSyntheticTree(const SyntheticTreeOptions& o)
   std::vector<std::vector<Segment>> paths;
   std::function<void(std::vector<Segment>, Vec3, Vec3, Vec3, double, double, int)> grow =
     [&](std::vector<Segment> path, Vec3 start, Vec3 direction, Vec3 normal, double length,
-      double radius, int level) {
-      const Vec3 end = start + length * direction;
-      path.push_back({ start, end, radius });
-      tree.TotalLength += length;
-      if (level == o.Levels)
-      {
-        paths.push_back(path);
-        ++tree.Outlets;
-        return;
-      }
-      tree.Bifurcations.push_back(end);
-      tree.BifurcationRadius.push_back(radius);
-      // Daughters at +-angle in the plane (direction, normal); the next plane is turned 90
-      // degrees about the daughter's axis so the tree fills space.
-      for (double side : { -1.0, 1.0 })
-      {
-        const Vec3 d = Normalized(std::cos(angle) * direction + (side * std::sin(angle)) * normal);
-        const Vec3 n = Normalized(Cross(d, normal));
-        grow(path, end, d, n, length * o.LengthRatio, radius * o.RadiusRatio, level + 1);
-      }
-    };
+      double radius, int level)
+  {
+    const Vec3 end = start + length * direction;
+    path.push_back({ start, end, radius });
+    tree.TotalLength += length;
+    if (level == o.Levels)
+    {
+      paths.push_back(path);
+      ++tree.Outlets;
+      return;
+    }
+    tree.Bifurcations.push_back(end);
+    tree.BifurcationRadius.push_back(radius);
+    // Daughters at +-angle in the plane (direction, normal); the next plane is turned 90
+    // degrees about the daughter's axis so the tree fills space.
+    for (double side : { -1.0, 1.0 })
+    {
+      const Vec3 d = Normalized(std::cos(angle) * direction + (side * std::sin(angle)) * normal);
+      const Vec3 n = Normalized(Cross(d, normal));
+      grow(path, end, d, n, length * o.LengthRatio, radius * o.RadiusRatio, level + 1);
+    }
+  };
   grow({}, { 0.0, 0.0, 0.0 }, { 0.0, 0.0, 1.0 }, { 1.0, 0.0, 0.0 }, o.RootLength, o.RootRadius, 0);
 
   if (o.MaximumCenterlines > 0 && int(paths.size()) > o.MaximumCenterlines)

@@ -75,7 +75,8 @@ TEST(TubeIndex, PaperCriterionInterpolatesTheRadiusAlongTheSegment)
 
 TEST(CenterlineGraph, SingleCenterlineIsOneEdge)
 {
-  const VascularGraph g = BuildCenterlineGraph({ MakeStraightLine({ 0, 0, 0 }, { 50, 0, 0 }, 2, 0.5) }, {});
+  const VascularGraph g =
+    BuildCenterlineGraph({ MakeStraightLine({ 0, 0, 0 }, { 50, 0, 0 }, 2, 0.5) }, {});
   ASSERT_EQ(g.Nodes.size(), 2u);
   ASSERT_EQ(g.Edges.size(), 1u);
   EXPECT_NEAR(g.Edges[0].Length(), 50.0, 1e-9);
@@ -201,9 +202,10 @@ TEST(CenterlineGraph, TwoInletsJoining)
 
 TEST(CenterlineGraph, DisconnectedCenterlinesGiveSeparateComponents)
 {
-  const VascularGraph g = BuildCenterlineGraph({ MakeStraightLine({ 0, 0, 0 }, { 50, 0, 0 }, 2, 0.5),
-                                                 MakeStraightLine({ 0, 30, 0 }, { 50, 30, 0 }, 2, 0.5) },
-    {});
+  const VascularGraph g =
+    BuildCenterlineGraph({ MakeStraightLine({ 0, 0, 0 }, { 50, 0, 0 }, 2, 0.5),
+                           MakeStraightLine({ 0, 30, 0 }, { 50, 30, 0 }, 2, 0.5) },
+      {});
   EXPECT_EQ(g.NumberOfComponents, 2);
   EXPECT_EQ(g.Edges.size(), 2u);
   EXPECT_EQ(g.Nodes.size(), 4u);
@@ -221,8 +223,9 @@ std::vector<Centerline> TwoSideBranches(double x1, double x2, double branchLengt
   {
     Centerline c = MakeStraightLine({ 0, 0, 0 }, { x, 0, 0 }, r, h);
     const double c60 = 0.5, s60 = std::sqrt(3.0) / 2.0;
-    AppendLine(c, MakeStraightLine({ x, 0, 0 },
-                    { x + branchLength * c60, side * branchLength * s60, 0 }, 1.2, h));
+    AppendLine(c,
+      MakeStraightLine(
+        { x, 0, 0 }, { x + branchLength * c60, side * branchLength * s60, 0 }, 1.2, h));
     lines.push_back(c);
   }
   return lines;
@@ -332,7 +335,8 @@ TEST(CenterlineGraph, RepeatedPointsAndDegenerateLines)
 
 TEST(CenterlineGraph, BadInputIsRejectedWithAMessage)
 {
-  auto message = [](const std::vector<Centerline>& lines, CenterlineGraphOptions o = {}) {
+  auto message = [](const std::vector<Centerline>& lines, CenterlineGraphOptions o = {})
+  {
     try
     {
       BuildCenterlineGraph(lines, o);
@@ -356,9 +360,11 @@ TEST(CenterlineGraph, BadInputIsRejectedWithAMessage)
   Centerline mismatched = MakeStraightLine({ 0, 0, 0 }, { 10, 0, 0 }, 1.0, 1.0);
   mismatched.Radii.pop_back();
   EXPECT_NE(message({ mismatched }).find("number of points"), std::string::npos);
-  EXPECT_NE(message({ Centerline{ { { 0, 0, 0 } }, { 1.0 } } }).find("two distinct"), std::string::npos);
+  EXPECT_NE(
+    message({ Centerline{ { { 0, 0, 0 } }, { 1.0 } } }).find("two distinct"), std::string::npos);
   CenterlineGraphOptions badRoot;
   badRoot.RootCenterlineId = 5;
-  EXPECT_NE(message({ MakeStraightLine({ 0, 0, 0 }, { 10, 0, 0 }, 1.0, 1.0) }, badRoot).find("RootCenterlineId"),
+  EXPECT_NE(message({ MakeStraightLine({ 0, 0, 0 }, { 10, 0, 0 }, 1.0, 1.0) }, badRoot)
+              .find("RootCenterlineId"),
     std::string::npos);
 }

@@ -131,7 +131,8 @@ TEST_P(RealBifurcations, MatchesVmtkMergedCenterlinesAndBifurcationOrigin)
   const double parentRadius =
     g.Edges->GetCellData()->GetArray("MeanRadius")->GetTuple1(0); // edge 0 is the inlet edge
   EXPECT_LE(Distance(junction, origin), 1.5 * parentRadius)
-    << "junction " << Distance(junction, origin) << " from the origin, parent radius " << parentRadius;
+    << "junction " << Distance(junction, origin) << " from the origin, parent radius "
+    << parentRadius;
 
   // Each edge's length within max(5%, 1 radius) of the VMTK merged line with the same far end.
   vtkSmartPointer<vtkPolyData> merged = Read(name + "_merged.vtp");
@@ -139,7 +140,8 @@ TEST_P(RealBifurcations, MatchesVmtkMergedCenterlinesAndBifurcationOrigin)
   for (vtkIdType e = 0; e < 3; ++e)
   {
     const std::vector<vtkIdType> ids = CellPoints(g.Edges, e);
-    const bool startsAtInlet = g.Nodes->GetPointData()->GetArray("NodeType")->GetTuple1(ids.front()) == 0;
+    const bool startsAtInlet =
+      g.Nodes->GetPointData()->GetArray("NodeType")->GetTuple1(ids.front()) == 0;
     double farEnd[3];
     g.Edges->GetPoint(startsAtInlet ? ids.front() : ids.back(), farEnd);
     double best = 1e300, bestLength = 0.0;
@@ -168,8 +170,8 @@ TEST_P(RealBifurcations, MatchesVmtkMergedCenterlinesAndBifurcationOrigin)
 }
 
 INSTANTIATE_TEST_SUITE_P(Vmtk, RealBifurcations,
-  ::testing::Values("carotid_closed_idlist", "carotid_openends_profiles", "aneurisk_C0015mod_profiles",
-    "svdemo_aorta_profiles"));
+  ::testing::Values("carotid_closed_idlist", "carotid_openends_profiles",
+    "aneurisk_C0015mod_profiles", "svdemo_aorta_profiles"));
 
 TEST(CenterlineGraphBuilder, VmtkTestDataCarotid)
 {
@@ -263,7 +265,8 @@ TEST(CenterlineGraphBuilder, BadInputFailsCleanly)
   EXPECT_FALSE(Runs(Line({ { 0, 0, 0, 1 }, { 1, 0, 0, -2 } })));
   EXPECT_FALSE(Runs(Line({ { 0, 0, 0, 1 }, { std::nan(""), 0, 0, 1 } })));
   EXPECT_FALSE(Runs(Line({ { 0, 0, 0, 1 } }))) << "a single point is no vessel";
-  EXPECT_TRUE(Runs(Line({ { 0, 0, 0, 1 }, { 0, 0, 0, 1 }, { 1, 0, 0, 1 } }))) << "repeated points are dropped";
+  EXPECT_TRUE(Runs(Line({ { 0, 0, 0, 1 }, { 0, 0, 0, 1 }, { 1, 0, 0, 1 } })))
+    << "repeated points are dropped";
 }
 
 TEST(CenterlineGraphMesher, SpacingCountsAndSharedNodes)
@@ -291,8 +294,9 @@ TEST(CenterlineGraphMesher, SpacingCountsAndSharedNodes)
     EXPECT_LE(spacing->GetTuple1(e), 2.0);
     EXPECT_NEAR(spacing->GetTuple1(e), length->GetTuple1(e) / n, 1e-9);
     for (std::size_t i = 1; i < ids.size(); ++i)
-      EXPECT_NEAR(PointDistance(mesh, ids[i - 1], ids[i]),
-        spacing->GetTuple1(e), 0.05 * spacing->GetTuple1(e)) << "chords of a curved edge";
+      EXPECT_NEAR(PointDistance(mesh, ids[i - 1], ids[i]), spacing->GetTuple1(e),
+        0.05 * spacing->GetTuple1(e))
+        << "chords of a curved edge";
     // The graph's node point ids are kept.
     EXPECT_EQ(ids.front(), CellPoints(graph, e).front());
     EXPECT_EQ(ids.back(), CellPoints(graph, e).back());

@@ -7,9 +7,9 @@ using namespace pamtk;
 
 TEST(GraphMesher, NumberOfSegmentsIsTheSmallestMeetingBothBounds)
 {
-  EXPECT_EQ(NumberOfSegments(10.0, 1.0, 3), 10);  // L / h exactly: no extra segment
+  EXPECT_EQ(NumberOfSegments(10.0, 1.0, 3), 10); // L / h exactly: no extra segment
   EXPECT_EQ(NumberOfSegments(10.01, 1.0, 3), 11);
-  EXPECT_EQ(NumberOfSegments(1.0, 5.0, 3), 2);    // MinimumNodesPerEdge = 3 -> 2 segments
+  EXPECT_EQ(NumberOfSegments(1.0, 5.0, 3), 2); // MinimumNodesPerEdge = 3 -> 2 segments
   EXPECT_EQ(NumberOfSegments(1.0, 5.0, 2), 1);
   EXPECT_EQ(NumberOfSegments(0.3, 0.1, 7), 6);
   EXPECT_THROW(NumberOfSegments(1.0, 0.0, 3), std::invalid_argument);
@@ -19,7 +19,8 @@ TEST(GraphMesher, NumberOfSegmentsIsTheSmallestMeetingBothBounds)
 TEST(GraphMesher, UniformSpacingAlongABentPolyline)
 {
   // An L of legs 3 and 4: length 7, h <= 0.5 -> 14 segments of 0.5.
-  const ResampledEdge e = ResampleEdge({ { 0, 0, 0 }, { 3, 0, 0 }, { 3, 4, 0 } }, { 1, 1, 1 }, 0.5, 3);
+  const ResampledEdge e =
+    ResampleEdge({ { 0, 0, 0 }, { 3, 0, 0 }, { 3, 4, 0 } }, { 1, 1, 1 }, 0.5, 3);
   ASSERT_EQ(e.Points.size(), 15u);
   EXPECT_DOUBLE_EQ(e.Length, 7.0);
   EXPECT_DOUBLE_EQ(e.Spacing, 0.5);

@@ -114,8 +114,8 @@ std::vector<CleanLine> CleanCenterlines(const std::vector<Centerline>& lines)
     const Centerline& line = lines[l];
     if (line.Points.size() != line.Radii.size())
     {
-      throw std::invalid_argument("centerline " + std::to_string(l) +
-        " has a different number of points and radii");
+      throw std::invalid_argument(
+        "centerline " + std::to_string(l) + " has a different number of points and radii");
     }
     for (std::size_t i = 0; i < line.Points.size(); ++i)
     {
@@ -282,7 +282,8 @@ bool GraphBuilder::AddCenterline(int line)
     bool Inside;
     int First, Last;
   };
-  auto makeRuns = [&]() {
+  auto makeRuns = [&]()
+  {
     std::vector<Run> runs;
     for (int i = 0; i < n; ++i)
     {
@@ -386,7 +387,8 @@ void GraphBuilder::SplitChainsAtBranchingPoints()
   {
     const Chain& chain = this->Chains[c];
     const double last = double(chain.P.size() - 1);
-    auto freeEnd = [&](std::size_t i, NodeType type) {
+    auto freeEnd = [&](std::size_t i, NodeType type)
+    {
       WorkNode node;
       node.X = chain.P[i];
       node.R = chain.R[i];
@@ -394,8 +396,8 @@ void GraphBuilder::SplitChainsAtBranchingPoints()
       candidates.push_back(node);
       return int(candidates.size()) - 1;
     };
-    breaks[c].push_back({ 0.0,
-      chain.StartAnchor >= 0 ? chain.StartAnchor : freeEnd(0, NodeType::Inlet) });
+    breaks[c].push_back(
+      { 0.0, chain.StartAnchor >= 0 ? chain.StartAnchor : freeEnd(0, NodeType::Inlet) });
     breaks[c].push_back({ last,
       chain.EndAnchor >= 0 ? chain.EndAnchor : freeEnd(chain.P.size() - 1, NodeType::Outlet) });
   }
@@ -506,7 +508,8 @@ bool GraphBuilder::RemoveOneShortEdgePass()
   }
   // A tip within Delta of another inlet or outlet is the same opening of the model reached by
   // two centerlines; any other tip is a distinct opening.
-  auto duplicatesAnOpening = [&](int tip, double delta) {
+  auto duplicatesAnOpening = [&](int tip, double delta)
+  {
     for (int other : terminals)
     {
       if (other != tip && this->Nodes[other].Alive &&
@@ -599,7 +602,8 @@ bool GraphBuilder::JoinEdgesAtDegreeTwoNodes()
       continue;
     const int e1 = incident[n][0], e2 = incident[n][1];
     WorkEdge first = this->Edges[e1], second = this->Edges[e2];
-    auto reverse = [](WorkEdge& e) {
+    auto reverse = [](WorkEdge& e)
+    {
       std::reverse(e.P.begin(), e.P.end());
       std::reverse(e.R.begin(), e.R.end());
       std::swap(e.A, e.B);
@@ -798,9 +802,11 @@ VascularGraph GraphBuilder::Build(int rootId)
 VascularGraph BuildCenterlineGraph(
   const std::vector<Centerline>& centerlines, const CenterlineGraphOptions& options)
 {
-  if (!(options.MinimumBranchLengthFactor >= 0.0) || !std::isfinite(options.MinimumBranchLengthFactor))
+  if (!(options.MinimumBranchLengthFactor >= 0.0) ||
+    !std::isfinite(options.MinimumBranchLengthFactor))
   {
-    throw std::invalid_argument("MinimumBranchLengthFactor must be finite and >= 0 (paper: 2 to 4)");
+    throw std::invalid_argument(
+      "MinimumBranchLengthFactor must be finite and >= 0 (paper: 2 to 4)");
   }
   const std::vector<CleanLine> lines = CleanCenterlines(centerlines);
   if (options.RootCenterlineId >= int(lines.size()))

@@ -28,7 +28,8 @@ std::int64_t TubeIndex::Key(long ix, long iy, long iz) const
   return ((ix + offset) & mask) | (((iy + offset) & mask) << 21) | (((iz + offset) & mask) << 42);
 }
 
-void TubeIndex::AddPolyline(int id, const std::vector<Vec3>& points, const std::vector<double>& radii)
+void TubeIndex::AddPolyline(
+  int id, const std::vector<Vec3>& points, const std::vector<double>& radii)
 {
   for (std::size_t k = 0; k + 1 < points.size(); ++k)
   {
