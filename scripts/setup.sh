@@ -25,7 +25,8 @@ if [ ${#missing[@]} -gt 0 ]; then
   sudo_cmd=""
   [ "$(id -u)" -eq 0 ] || sudo_cmd=sudo
   $sudo_cmd apt-get update -q
-  DEBIAN_FRONTEND=noninteractive $sudo_cmd apt-get install -y -q "${missing[@]}"
+  # paraview recommends python3-paraview, which would replace python3-vtk9: refuse it ("-").
+  DEBIAN_FRONTEND=noninteractive $sudo_cmd apt-get install -y -q "${missing[@]}" python3-paraview-
 fi
 
 # The VTK 9.1 install must survive: check it explicitly.
