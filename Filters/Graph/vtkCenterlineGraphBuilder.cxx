@@ -207,6 +207,7 @@ int vtkCenterlineGraphBuilder::RequestData(
   options.RootCenterlineId = this->RootCenterlineId;
   options.MinimumBranchLengthFactor = this->MinimumBranchLengthFactor;
   options.PreserveOpenings = this->PreserveOpenings;
+  options.BlankJunctions = this->BlankJunctions;
   pamtk::VascularGraph graph;
   try
   {
@@ -253,8 +254,11 @@ int vtkCenterlineGraphBuilder::RequestData(
     }
     centerlineIds->SetValue(t, tract.CenterlineId);
     tractIds->SetValue(t, tract.TractId);
-    groupIds->SetValue(t, tract.EdgeId);
-    blanking->SetValue(t, 0);
+    // Blanked groups are numbered after the edges: EdgeCount + junction node id.
+    const bool blanked = tract.JunctionId >= 0;
+    groupIds->SetValue(
+      t, blanked ? static_cast<int>(graph.Edges.size()) + tract.JunctionId : tract.EdgeId);
+    blanking->SetValue(t, blanked ? 1 : 0);
   }
   tractsOutput->SetPoints(tractPoints);
   tractsOutput->SetLines(tractLines);
@@ -276,6 +280,7 @@ void vtkCenterlineGraphBuilder::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "RootCenterlineId: " << this->RootCenterlineId << "\n";
   os << indent << "MinimumBranchLengthFactor: " << this->MinimumBranchLengthFactor << "\n";
   os << indent << "PreserveOpenings: " << this->PreserveOpenings << "\n";
+  os << indent << "BlankJunctions: " << this->BlankJunctions << "\n";
   os << indent << "CenterlineIdsArrayName: "
      << (this->CenterlineIdsArrayName ? this->CenterlineIdsArrayName : "(none)") << "\n";
   os << indent

@@ -36,9 +36,13 @@
  * Output port 1, the nodes: one vertex per node, point data `NodeId`, `Degree`, `NodeType`
  * (0 inlet, 1 outlet, 2 junction) and radius.
  * Output port 2, the tracts: the input centerlines split where they pass from one edge to the
- * next, with VMTK branch-extractor cell arrays `CenterlineIds`, `TractIds`, `GroupIds`
- * (= EdgeId of the graph) and `Blanking` (always 0: a tract lies on one edge), and the input
- * point data; neighbouring tracts share their boundary point, as in vmtkbranchextractor.
+ * next, with VMTK branch-extractor cell arrays `CenterlineIds`, `TractIds`, `GroupIds` and
+ * `Blanking`, and the input point data; neighbouring tracts share their boundary point, as in
+ * vmtkbranchextractor. A tract on an edge has Blanking 0 and GroupIds = EdgeId; with
+ * BlankJunctions (default) the points within a junction's sphere (the node's radius) form a
+ * blanked tract (Blanking 1) with GroupIds = number of edges + junction node id, shared by all
+ * centerlines through that junction: the carotid gives VMTK's pattern CenterlineIds
+ * [0,0,0,1,1,1], TractIds [0,1,2,0,1,2], Blanking [0,1,0,0,1,0].
  * Field data on output 0: `NumberOfComponents`, `IgnoredCenterlines`.
  *
  * Bad input (no lines, no or misnamed radius array, NaN coordinates, non-positive or NaN
@@ -106,6 +110,16 @@ public:
   ///@}
 
   ///@{
+  /**
+   * On (default): tracts inside a junction's sphere are blanked, as vmtkbranchextractor does.
+   * Off: one tract per edge, none blanked.
+   */
+  vtkSetMacro(BlankJunctions, bool);
+  vtkGetMacro(BlankJunctions, bool);
+  vtkBooleanMacro(BlankJunctions, bool);
+  ///@}
+
+  ///@{
   /** Names of the VMTK branch-extractor arrays written on output port 2. */
   vtkSetStringMacro(CenterlineIdsArrayName);
   vtkGetStringMacro(CenterlineIdsArrayName);
@@ -132,6 +146,7 @@ protected:
   int RootCenterlineId = -1;
   double MinimumBranchLengthFactor = 3.0;
   bool PreserveOpenings = true;
+  bool BlankJunctions = true;
   char* CenterlineIdsArrayName = nullptr;
   char* TractIdsArrayName = nullptr;
   char* GroupIdsArrayName = nullptr;

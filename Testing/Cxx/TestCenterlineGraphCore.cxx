@@ -141,7 +141,11 @@ TEST_P(SyntheticTrees, TopologyNodesAndLengthMatchTheTruth)
   for (const CenterlineTract& t : g.Tracts)
   {
     EXPECT_EQ(t.FirstPoint, nextPoint[t.CenterlineId] == 0 ? 0 : nextPoint[t.CenterlineId]);
-    EXPECT_GE(t.EdgeId, 0);
+    EXPECT_NE(t.EdgeId >= 0, t.JunctionId >= 0) << "a tract is on an edge or blanked at a junction";
+    if (t.JunctionId >= 0)
+    {
+      EXPECT_EQ(g.Nodes[t.JunctionId].Type, NodeType::Junction);
+    }
     nextPoint[t.CenterlineId] = t.LastPoint;
   }
   for (std::size_t l = 0; l < tree.Centerlines.size(); ++l)

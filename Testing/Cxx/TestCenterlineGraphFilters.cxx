@@ -187,23 +187,35 @@ TEST(CenterlineGraphBuilder, VmtkTestDataCarotid)
   const double parentRadius = g.Edges->GetCellData()->GetArray("MeanRadius")->GetTuple1(0);
   EXPECT_LE(Distance(junction, origin), 1.5 * parentRadius);
 
-  // Tracts (output 2): VMTK branch-extractor arrays; every centerline in order.
+  // Tracts (output 2) against vmtkbranchextractor's on the same centerlines: the same arrays,
+  // the same pattern (group ids up to their numbering), tract boundaries within one radius.
   vtkPolyData* tracts = g.Tracts;
-  ASSERT_GE(tracts->GetNumberOfCells(), 4);
-  for (const char* name : { "CenterlineIds", "TractIds", "GroupIds", "Blanking" })
-    ASSERT_NE(tracts->GetCellData()->GetArray(name), nullptr) << name;
+  vtkSmartPointer<vtkPolyData> vmtk = Read("aorta-centerline-branches.vtp");
+  ASSERT_EQ(tracts->GetNumberOfCells(), vmtk->GetNumberOfCells());
   ASSERT_NE(tracts->GetPointData()->GetArray("MaximumInscribedSphereRadius"), nullptr);
-  vtkDataArray* cids = tracts->GetCellData()->GetArray("CenterlineIds");
-  vtkDataArray* gids = tracts->GetCellData()->GetArray("GroupIds");
-  std::map<int, std::vector<int>> groupsOfLine;
+  std::map<int, int> ourNumbering, vmtkNumbering; // group id -> order of first appearance
   for (vtkIdType t = 0; t < tracts->GetNumberOfCells(); ++t)
-    groupsOfLine[int(cids->GetTuple1(t))].push_back(int(gids->GetTuple1(t)));
-  ASSERT_EQ(groupsOfLine.size(), 2u);
-  // Both lines start on the common edge and end on different daughters: [0, a] and [0, b].
-  EXPECT_EQ(groupsOfLine[0].front(), groupsOfLine[1].front());
-  EXPECT_NE(groupsOfLine[0].back(), groupsOfLine[1].back());
-  EXPECT_EQ(groupsOfLine[0].size(), 2u);
-  EXPECT_EQ(groupsOfLine[1].size(), 2u);
+  {
+    for (const char* name : { "CenterlineIds", "TractIds", "Blanking" })
+    {
+      ASSERT_NE(tracts->GetCellData()->GetArray(name), nullptr) << name;
+      EXPECT_EQ(tracts->GetCellData()->GetArray(name)->GetTuple1(t),
+        vmtk->GetCellData()->GetArray(name)->GetTuple1(t))
+        << name << " of tract " << t;
+    }
+    const int ours = int(tracts->GetCellData()->GetArray("GroupIds")->GetTuple1(t));
+    const int theirs = int(vmtk->GetCellData()->GetArray("GroupIds")->GetTuple1(t));
+    ourNumbering.emplace(ours, int(ourNumbering.size()));
+    vmtkNumbering.emplace(theirs, int(vmtkNumbering.size()));
+    EXPECT_EQ(ourNumbering[ours], vmtkNumbering[theirs]) << "group pattern at tract " << t;
+    const std::vector<vtkIdType> a = CellPoints(tracts, t), b = CellPoints(vmtk, t);
+    double x[3], y[3];
+    tracts->GetPoint(a.back(), x);
+    vmtk->GetPoint(b.back(), y);
+    const double r =
+      vmtk->GetPointData()->GetArray("MaximumInscribedSphereRadius")->GetTuple1(b.back());
+    EXPECT_LE(Distance(x, y), r) << "end of tract " << t;
+  }
 }
 
 TEST(CenterlineGraphBuilder, RadiusArrayNameIsSettable)

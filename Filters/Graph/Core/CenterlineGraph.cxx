@@ -13,7 +13,8 @@
 //     Delta between two junctions becomes one node at the mean of its points, a stub shorter
 //     than Delta disappears (with PreserveOpenings, only when its tip duplicates another
 //     inlet or outlet), and nodes left with two edges are removed by joining the edges.
-//  5. ExtractTracts: every input point is mapped to the edge it lies on.
+//  5. ExtractTracts: every input point is mapped to the edge it lies on, or to the junction
+//     whose sphere holds it (VMTK's blanked bifurcation tracts).
 #include "CenterlineGraph.h"
 
 #include "TubeIndex.h"
@@ -154,6 +155,7 @@ public:
     : Lines(lines)
     , Factor(options.MinimumBranchLengthFactor)
     , PreserveOpenings(options.PreserveOpenings)
+    , BlankJunctions(options.BlankJunctions)
     , Index(TypicalCellSize(lines))
     , Locations(lines.size())
   {
@@ -183,6 +185,7 @@ private:
   const std::vector<CleanLine>& Lines;
   double Factor;
   bool PreserveOpenings;
+  bool BlankJunctions;
   TubeIndex Index;
   std::vector<Chain> Chains;
   std::vector<ChainPoint> Anchors;
@@ -735,16 +738,31 @@ void GraphBuilder::ExtractTracts(VascularGraph& graph, const std::vector<int>& f
       if (label[i] < 0)
         label[i] = label[i + 1];
     }
+    // Blanking (VMTK's convention): the points within the sphere of a junction (its radius)
+    // form a tract of their own, marked by the junction's node id.
+    std::vector<int> junction(n, -1);
+    for (int i = 0; this->BlankJunctions && i < n; ++i)
+    {
+      const GraphEdge& edge = graph.Edges[label[i]];
+      for (int node : { edge.StartNode, edge.EndNode })
+      {
+        const GraphNode& J = graph.Nodes[node];
+        if (J.Type == NodeType::Junction && Distance(line.P[i], J.Position) < J.Radius)
+          junction[i] = node;
+      }
+    }
+    auto key = [&](int i) { return junction[i] >= 0 ? -2 - junction[i] : label[i]; };
     int first = 0;
     int tract = 0;
     for (int i = 1; i <= n; ++i)
     {
-      if (i == n || label[i] != label[first])
+      if (i == n || key(i) != key(first))
       {
         CenterlineTract t;
         t.CenterlineId = int(l);
         t.TractId = tract++;
-        t.EdgeId = label[first];
+        t.EdgeId = junction[first] >= 0 ? -1 : label[first];
+        t.JunctionId = junction[first];
         t.FirstPoint = line.Original[first];
         t.LastPoint = line.Original[std::min(i, n - 1)];
         graph.Tracts.push_back(t);

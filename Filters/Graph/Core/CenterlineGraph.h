@@ -45,14 +45,16 @@ struct GraphEdge
   double MeanRadius() const { return LengthWeightedMean(this->Points, this->Radii); }
 };
 
-/// A run of consecutive points of one input centerline lying on one graph edge (VMTK's
-/// "tract"). Point indices refer to the input centerline as given (before repeated points were
-/// dropped); FirstPoint..LastPoint inclusive; neighbouring tracts share their boundary point.
+/// A run of consecutive points of one input centerline lying on one graph edge, or inside the
+/// sphere of one junction (VMTK's "tract", blanked at bifurcations). Point indices refer to
+/// the input centerline as given (before repeated points were dropped); FirstPoint..LastPoint
+/// inclusive; neighbouring tracts share their boundary point.
 struct CenterlineTract
 {
   int CenterlineId = -1;
   int TractId = -1;
-  int EdgeId = -1;
+  int EdgeId = -1;     // the edge, or -1 for a blanked tract
+  int JunctionId = -1; // the junction node of a blanked tract, else -1
   int FirstPoint = 0;
   int LastPoint = 0;
 };
@@ -80,6 +82,9 @@ struct CenterlineGraphOptions
   /// when its tip lies within Delta of another inlet or outlet (one opening reached twice);
   /// false applies the rule to every stub.
   bool PreserveOpenings = true;
+  /// Tracts: the points of a centerline within a junction's sphere (radius of the node) form a
+  /// blanked tract of their own, as vmtkbranchextractor does; false: one tract per edge.
+  bool BlankJunctions = true;
 };
 
 /// Builds the graph. Throws std::invalid_argument with a message that names the problem (and
