@@ -49,6 +49,11 @@
         <BooleanDomain name="bool"/>
         <Documentation>Keep short stubs that end at a distinct inlet or outlet; off removes every stub shorter than Delta.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="BlankJunctions" command="SetBlankJunctions"
+                         number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Tracts output: blank the points within each junction's sphere, as vmtkbranchextractor does.</Documentation>
+      </IntVectorProperty>
       <OutputPort name="Graph" index="0"/>
       <OutputPort name="Nodes" index="1"/>
       <OutputPort name="Tracts" index="2"/>
