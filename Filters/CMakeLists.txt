@@ -17,6 +17,14 @@ set(pamtk_graph_core_headers
   Graph/Core/CenterlineGraph.h
   Graph/Core/GraphMesher.h)
 
+set(pamtk_hemodynamics_core_sources
+  Hemodynamics/Core/NetworkModel.cxx
+  Hemodynamics/Core/NetworkSolver.cxx)
+set(pamtk_hemodynamics_core_headers
+  Hemodynamics/Core/WallLaw.h
+  Hemodynamics/Core/NetworkModel.h
+  Hemodynamics/Core/NetworkSolver.h)
+
 vtk_module_add_module(pamtk::Filters
   CLASSES ${pamtk_graph_classes}
   SOURCES ${pamtk_graph_core_sources}
@@ -25,6 +33,11 @@ vtk_module_include(pamtk::Filters
   PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Graph>"
   PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/Graph/Core")
 vtk_module_set_properties(pamtk::Filters CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
+
+add_library(pamtkHemodynamicsCore STATIC ${pamtk_hemodynamics_core_sources})
+target_include_directories(pamtkHemodynamicsCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/Hemodynamics/Core")
+set_target_properties(pamtkHemodynamicsCore PROPERTIES
+  CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON POSITION_INDEPENDENT_CODE ON)
 
 # The core as a plain C++ library as well, for unit tests without VTK (and the sanitizers).
 add_library(pamtkGraphCore STATIC ${pamtk_graph_core_sources})

@@ -15,6 +15,10 @@ add_executable(pamtkCoreTests Cxx/TestCenterlineGraphCore.cxx Cxx/TestGraphMeshe
 target_link_libraries(pamtkCoreTests PRIVATE pamtkTestingSupport GTest::gtest_main)
 gtest_discover_tests(pamtkCoreTests PROPERTIES LABELS core)
 
+add_executable(pamtkHemodynamicsCoreTests Cxx/TestNetworkHemodynamicsCore.cxx)
+target_link_libraries(pamtkHemodynamicsCoreTests PRIVATE pamtkHemodynamicsCore GTest::gtest_main)
+gtest_discover_tests(pamtkHemodynamicsCoreTests PROPERTIES LABELS core)
+
 # The VTK adapters on real data.
 add_executable(pamtkFilterTests Cxx/TestCenterlineGraphFilters.cxx)
 target_link_libraries(pamtkFilterTests PRIVATE pamtk::Filters pamtkTestingSupport

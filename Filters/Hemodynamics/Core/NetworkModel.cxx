@@ -1,0 +1,100 @@
+#include "NetworkModel.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace pamtk::hemo
+{
+double PeriodicTable::operator()(double t) const
+{
+  if (this->Values.size() == 1)
+    return this->Values[0];
+  const double t0 = this->Times.front();
+  const double period = this->Period > 0.0 ? this->Period : this->Times.back() - t0;
+  double x = std::fmod(t - t0, period);
+  if (x < 0.0)
+    x += period;
+  x += t0;
+  if (x >= this->Times.back()) // between the last sample and the first of the next period
+  {
+    const double span = t0 + period - this->Times.back();
+    const double w = span > 0.0 ? (x - this->Times.back()) / span : 0.0;
+    return this->Values.back() * (1.0 - w) + this->Values.front() * w;
+  }
+  const auto hi = std::upper_bound(this->Times.begin(), this->Times.end(), x);
+  const std::size_t j = std::size_t(hi - this->Times.begin());
+  const double w = (x - this->Times[j - 1]) / (this->Times[j] - this->Times[j - 1]);
+  return this->Values[j - 1] * (1.0 - w) + this->Values[j] * w;
+}
+
+void PeriodicTable::Validate(const std::string& what) const
+{
+  if (this->Values.empty() || this->Times.size() != this->Values.size())
+    throw std::invalid_argument(what + ": the table needs one time per value and at least one value");
+  for (std::size_t i = 0; i < this->Times.size(); ++i)
+  {
+    if (!std::isfinite(this->Times[i]) || !std::isfinite(this->Values[i]))
+      throw std::invalid_argument(what + ": the table has a non-finite entry at row " + std::to_string(i));
+    if (i > 0 && !(this->Times[i] > this->Times[i - 1]))
+      throw std::invalid_argument(what + ": the table's times must increase (row " + std::to_string(i) + ")");
+  }
+  if (this->Values.size() > 1 && !(this->Period > 0.0) && !(this->Times.back() > this->Times.front()))
+    throw std::invalid_argument(what + ": the table has no period");
+}
+
+void Network::Validate() const
+{
+  if (this->Vessels.empty())
+    throw std::invalid_argument("the network has no vessels");
+  if (!(this->Rho > 0.0) || !(this->FrictionLaw.Nu >= 0.0))
+    throw std::invalid_argument("blood density must be > 0 and viscosity >= 0");
+  std::vector<int> degree(this->Nodes.size(), 0);
+  for (std::size_t k = 0; k < this->Vessels.size(); ++k)
+  {
+    const Vessel& v = this->Vessels[k];
+    const std::string name = "vessel " + std::to_string(k) + (v.Name.empty() ? "" : " (" + v.Name + ")");
+    if (v.StartNode < 0 || v.EndNode < 0 || v.StartNode >= int(this->Nodes.size()) ||
+      v.EndNode >= int(this->Nodes.size()))
+      throw std::invalid_argument(name + ": its start or end node is not a node of the network");
+    if (!(v.Length > 0.0) || !std::isfinite(v.Length))
+      throw std::invalid_argument(name + ": length must be positive (L = " + std::to_string(v.Length) + " m)");
+    if (v.Cells < 2)
+      throw std::invalid_argument(name + ": at least 2 cells are needed");
+    if (!(v.Wall.S0 > 0.0) || !std::isfinite(v.Wall.S0))
+      throw std::invalid_argument(name + ": reference area S0 must be positive");
+    if (v.Wall.Type == WallLawType::ExpLn && !(v.Wall.C0 > 0.0))
+      throw std::invalid_argument(name + ": wave speed c must be positive (c = " + std::to_string(v.Wall.C0) + " m/s)");
+    if (v.Wall.Type == WallLawType::Beta && !(v.Wall.BetaPa > 0.0))
+      throw std::invalid_argument(name + ": beta must be positive");
+    if (!(v.StartResistance >= 0.0) || !(v.EndResistance >= 0.0))
+      throw std::invalid_argument(name + ": junction resistances must be >= 0");
+    ++degree[v.StartNode];
+    ++degree[v.EndNode];
+  }
+  bool inlet = false;
+  for (std::size_t n = 0; n < this->Nodes.size(); ++n)
+  {
+    const NodeCondition& c = this->Nodes[n];
+    const std::string name = "node " + std::to_string(n);
+    if (degree[n] == 0)
+      throw std::invalid_argument(name + " joins no vessel");
+    if (degree[n] == 1 && c.Kind == NodeKind::Junction)
+      throw std::invalid_argument(name + " is the end of one vessel only: give it an inlet or outlet condition");
+    if (degree[n] > 1 && c.Kind != NodeKind::Junction)
+      throw std::invalid_argument(name + " joins " + std::to_string(degree[n]) +
+        " vessels: a boundary condition needs a free vessel end");
+    if (c.Kind == NodeKind::InletFlow || c.Kind == NodeKind::InletPressure)
+    {
+      inlet = true;
+      c.Table.Validate(name + " (inlet)");
+    }
+    if (c.Kind == NodeKind::OutletResistance && !(c.R1 >= 0.0))
+      throw std::invalid_argument(name + ": outlet resistance must be >= 0");
+    if (c.Kind == NodeKind::OutletWindkessel && (!(c.R1 >= 0.0) || !(c.R2 > 0.0) || !(c.C > 0.0)))
+      throw std::invalid_argument(name + ": Windkessel needs R1 >= 0, R2 > 0 and C > 0");
+  }
+  if (!inlet)
+    throw std::invalid_argument("the network has no inlet: give one node an inlet flow or pressure");
+}
+}

@@ -1,0 +1,69 @@
+// The 1D network model of Sect. 9.2 of the paper (eqs 9.6-9.12): vessels, junctions and
+// boundary conditions, in SI units. Plain C++, no VTK.
+#ifndef pamtk_NetworkModel_h
+#define pamtk_NetworkModel_h
+
+#include "WallLaw.h"
+
+#include <string>
+#include <vector>
+
+namespace pamtk::hemo
+{
+/// A periodic function given by samples (t_i, v_i), interpolated linearly and repeated with
+/// Period (the last sample's time if Period <= 0). A single sample is a constant.
+struct PeriodicTable
+{
+  std::vector<double> Times;
+  std::vector<double> Values;
+  double Period = 0.0;
+  double operator()(double t) const;
+  /// Throws std::invalid_argument if empty, unsorted or not finite.
+  void Validate(const std::string& what) const;
+};
+
+struct Vessel
+{
+  std::string Name;
+  int StartNode = -1;
+  int EndNode = -1;
+  double Length = 0.0; // [m]
+  int Cells = 10;      // node spacing h = Length / Cells
+  WallLaw Wall;
+  /// R_k^l of (9.9) at the vessel's start (x = 0) and end (x = L) [Pa s / m^3].
+  double StartResistance = 0.0;
+  double EndResistance = 0.0;
+};
+
+enum class NodeKind
+{
+  Junction,           // (9.9, 9.10): two or more vessels
+  InletFlow,          // Q(t) into the network [m^3/s]
+  InletPressure,      // p(t) [Pa]
+  OutletResistance,   // p - Pv = R Q
+  OutletWindkessel    // three-element Windkessel: R1, then C parallel to R2 to Pv
+};
+
+struct NodeCondition
+{
+  NodeKind Kind = NodeKind::Junction;
+  PeriodicTable Table; // Q(t) or p(t) of an inlet
+  double R1 = 0.0;     // resistance [Pa s / m^3] (OutletResistance: R)
+  double R2 = 0.0;
+  double C = 0.0;      // compliance [m^3 / Pa]
+  double VenousPressure = 0.0;
+};
+
+struct Network
+{
+  std::vector<Vessel> Vessels;
+  std::vector<NodeCondition> Nodes;
+  Friction FrictionLaw;
+  double Rho = 1050.0;
+  /// Throws std::invalid_argument naming the vessel or node for L <= 0, non-positive areas or
+  /// wave speeds, bad node ids, a boundary condition on a junction or the reverse, no inlet.
+  void Validate() const;
+};
+}
+
+#endif

@@ -1,0 +1,346 @@
+#include "NetworkSolver.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+namespace pamtk::hemo
+{
+NetworkSolver::NetworkSolver(Network network, SolverOptions options, double initialPressure)
+  : Net(std::move(network))
+  , Options(options)
+{
+  this->Net.Validate();
+  this->NodeConnections.resize(this->Net.Nodes.size());
+  this->States.resize(this->Net.Vessels.size());
+  for (std::size_t k = 0; k < this->Net.Vessels.size(); ++k)
+  {
+    Vessel& v = this->Net.Vessels[k];
+    v.Wall.Rho = this->Net.Rho;
+    this->NodeConnections[v.StartNode].push_back({ int(k), true });
+    this->NodeConnections[v.EndNode].push_back({ int(k), false });
+    this->States[k].S.assign(v.Cells + 1, v.Wall.Area(initialPressure));
+    this->States[k].U.assign(v.Cells + 1, 0.0);
+  }
+  this->Pc.assign(this->Net.Nodes.size(), 0.0);
+  for (std::size_t n = 0; n < this->Net.Nodes.size(); ++n)
+    if (this->Net.Nodes[n].Kind == NodeKind::OutletWindkessel)
+      this->Pc[n] = initialPressure;
+}
+
+std::string NetworkSolver::Where(int vessel) const
+{
+  std::ostringstream s;
+  s << "vessel " << vessel;
+  if (!this->Net.Vessels[vessel].Name.empty())
+    s << " (" << this->Net.Vessels[vessel].Name << ")";
+  s << " at t = " << this->T << " s";
+  return s.str();
+}
+
+double NetworkSolver::Pressure(int vessel, int node) const
+{
+  return this->Net.Vessels[vessel].Wall.Pressure(this->States[vessel].S[node]);
+}
+
+double NetworkSolver::Flow(int vessel, int node) const
+{
+  return this->States[vessel].S[node] * this->States[vessel].U[node];
+}
+
+double NetworkSolver::StableTimeStep() const
+{
+  double dt = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < this->Net.Vessels.size(); ++k)
+  {
+    const Vessel& v = this->Net.Vessels[k];
+    const double h = v.Length / v.Cells;
+    const VesselState& s = this->States[k];
+    for (std::size_t i = 0; i < s.S.size(); ++i)
+      dt = std::min(dt, h / (std::abs(s.U[i]) + v.Wall.WaveSpeed(s.S[i])));
+  }
+  return this->Options.Courant * dt;
+}
+
+void NetworkSolver::UpdateInterior(int k, double dt, VesselState& next) const
+{
+  const Vessel& v = this->Net.Vessels[k];
+  const VesselState& s = this->States[k];
+  const int n = v.Cells;
+  const double h = v.Length / n, rho = this->Net.Rho, S0 = v.Wall.S0;
+  const Friction& friction = this->Net.FrictionLaw;
+  auto fluxS = [](double S, double u) { return S * u; };
+  auto fluxU = [&](double S, double u) { return 0.5 * u * u + v.Wall.Pressure(S) / rho; };
+
+  // Lax-Wendroff (Richtmyer) half step at j + 1/2, and Rusanov's interface fluxes.
+  std::vector<double> hS(n), hU(n), rS(n), rU(n);
+  for (int j = 0; j < n; ++j)
+  {
+    const double S1 = s.S[j], S2 = s.S[j + 1], u1 = s.U[j], u2 = s.U[j + 1];
+    const double F1 = fluxS(S1, u1), F2 = fluxS(S2, u2);
+    const double G1 = fluxU(S1, u1), G2 = fluxU(S2, u2);
+    hS[j] = 0.5 * (S1 + S2) - 0.5 * dt / h * (F2 - F1);
+    hU[j] = 0.5 * (u1 + u2) - 0.5 * dt / h * (G2 - G1) +
+      0.25 * dt * (friction(S1, u1, S0) + friction(S2, u2, S0));
+    const double a = std::max(std::abs(u1) + v.Wall.WaveSpeed(S1), std::abs(u2) + v.Wall.WaveSpeed(S2));
+    rS[j] = 0.5 * (F1 + F2) - 0.5 * a * (S2 - S1);
+    rU[j] = 0.5 * (G1 + G2) - 0.5 * a * (u2 - u1);
+  }
+  // The bounds of a monotone update at node i: the range of q_{i-1}, q_i, q_{i+1}. Where the
+  // solution is smooth (second differences of one sign and within a factor 2 over i-1..i+1: a
+  // resolved peak, not the ringing behind a front) the range is widened to the extremum of the
+  // parabola through the three values when it lies between x_{i-1} and x_{i+1}, since a smooth
+  // peak between nodes may move onto node i: smooth extrema keep second order.
+  auto secondDifference = [n](const std::vector<double>& q, int i) {
+    i = std::clamp(i, 1, n - 1);
+    return q[i + 1] - 2.0 * q[i] + q[i - 1];
+  };
+  auto acceptable = [&](const std::vector<double>& q, int i, double x) {
+    double lo = std::min({ q[i - 1], q[i], q[i + 1] }), hi = std::max({ q[i - 1], q[i], q[i + 1] });
+    if (x >= lo && x <= hi)
+      return true;
+    const double a = secondDifference(q, i - 1), d2 = secondDifference(q, i), b = secondDifference(q, i + 1);
+    const double smallest = std::min({ std::abs(a), std::abs(d2), std::abs(b) });
+    const double largest = std::max({ std::abs(a), std::abs(d2), std::abs(b) });
+    const bool smooth = a * d2 > 0.0 && b * d2 > 0.0 && largest <= 2.0 * smallest;
+    const double d1 = 0.5 * (q[i + 1] - q[i - 1]);
+    if (!smooth || std::abs(d1) > std::abs(d2))
+      return false;
+    const double vertex = q[i] - 0.5 * d1 * d1 / d2;
+    return x >= std::min(lo, vertex) && x <= std::max(hi, vertex);
+  };
+  for (int i = 1; i < n; ++i)
+  {
+    if (!(hS[i] > 0.0) || !(hS[i - 1] > 0.0))
+      throw SimulationError("the area became non-positive in " + this->Where(k) +
+        ": the time step is unstable or the inflow too large for the vessel");
+    const double highS = s.S[i] - dt / h * (fluxS(hS[i], hU[i]) - fluxS(hS[i - 1], hU[i - 1]));
+    const double highU = s.U[i] - dt / h * (fluxU(hS[i], hU[i]) - fluxU(hS[i - 1], hU[i - 1])) +
+      0.5 * dt * (friction(hS[i], hU[i], S0) + friction(hS[i - 1], hU[i - 1], S0));
+    // First order where the second-order update would create a new extremum.
+    if (acceptable(s.S, i, highS) && acceptable(s.U, i, highU))
+    {
+      next.S[i] = highS;
+      next.U[i] = highU;
+    }
+    else
+    {
+      next.S[i] = s.S[i] - dt / h * (rS[i] - rS[i - 1]);
+      next.U[i] = s.U[i] - dt / h * (rU[i] - rU[i - 1]) + dt * friction(s.S[i], s.U[i], S0);
+    }
+  }
+}
+
+NetworkSolver::EndRelation NetworkSolver::Compatibility(int k, bool atStart, double dt) const
+{
+  const Vessel& v = this->Net.Vessels[k];
+  const VesselState& s = this->States[k];
+  const double h = v.Length / v.Cells;
+  const int end = atStart ? 0 : v.Cells, inner = atStart ? 1 : v.Cells - 1;
+  // The outgoing characteristic: u - c at x = 0, u + c at x = L; its foot at time t.
+  const double c = v.Wall.WaveSpeed(s.S[end]);
+  const double speed = atStart ? s.U[end] - c : s.U[end] + c;
+  const double w = std::clamp(std::abs(speed) * dt / h, 0.0, 1.0);
+  const double S = s.S[end] + w * (s.S[inner] - s.S[end]);
+  const double u = s.U[end] + w * (s.U[inner] - s.U[end]);
+  const double cf = v.Wall.WaveSpeed(S), f = this->Net.FrictionLaw(S, u, v.Wall.S0);
+  // du -+ (c / S) dS = f dt along the characteristic.
+  return { S, u + f * dt, atStart ? cf / S : -cf / S };
+}
+
+void NetworkSolver::SolveBoundary(
+  int node, const EndRelation& rel, double dt, std::vector<VesselState>& next)
+{
+  const NodeCondition& bc = this->Net.Nodes[node];
+  const Connection& end = this->NodeConnections[node][0];
+  const Vessel& v = this->Net.Vessels[end.Vessel];
+  const int i = end.AtStart ? 0 : v.Cells;
+  const double sigma = end.AtStart ? -1.0 : 1.0; // flow out of the vessel = sigma S u
+  const double t = this->T + dt;
+  double S = this->States[end.Vessel].S[i];
+
+  auto newton = [&](auto residual) {
+    for (int it = 0; it < this->Options.NewtonIterations; ++it)
+    {
+      double r, dr;
+      residual(S, r, dr);
+      if (!(dr != 0.0) || !std::isfinite(r))
+        break;
+      double step = r / dr;
+      while (S - step <= 0.0)
+        step *= 0.5;
+      S -= step;
+      if (std::abs(step) <= 1e-14 * S)
+        return;
+    }
+    std::ostringstream m;
+    m << "Newton failed at the boundary node " << node << " of " << this->Where(end.Vessel);
+    throw SimulationError(m.str());
+  };
+  switch (bc.Kind)
+  {
+    case NodeKind::InletFlow:
+    {
+      const double Q = bc.Table(t); // into the vessel: -sigma S (A + B S) = Q
+      newton([&](double x, double& r, double& dr) {
+        r = sigma * x * rel.Velocity(x) + Q;
+        dr = sigma * rel.FlowSlope(x);
+      });
+      break;
+    }
+    case NodeKind::InletPressure:
+      S = v.Wall.Area(bc.Table(t));
+      break;
+    case NodeKind::OutletResistance:
+    case NodeKind::OutletWindkessel:
+    {
+      const double downstream =
+        bc.Kind == NodeKind::OutletResistance ? bc.VenousPressure : this->Pc[node];
+      newton([&](double x, double& r, double& dr) {
+        r = v.Wall.Pressure(x) - downstream - bc.R1 * sigma * x * rel.Velocity(x);
+        dr = v.Wall.Slope(x) - bc.R1 * sigma * rel.FlowSlope(x);
+      });
+      break;
+    }
+    case NodeKind::Junction:
+      break;
+  }
+  next[end.Vessel].S[i] = S;
+  next[end.Vessel].U[i] = rel.Velocity(S);
+}
+
+void NetworkSolver::SolveJunction(
+  int node, const std::vector<EndRelation>& rel, std::vector<VesselState>& next)
+{
+  const std::vector<Connection>& ends = this->NodeConnections[node];
+  const std::size_t m = ends.size();
+  std::vector<double> S(m), eps(m), R(m), J(m), g(m), r(m);
+  double p = 0.0;
+  for (std::size_t k = 0; k < m; ++k)
+  {
+    const Vessel& v = this->Net.Vessels[ends[k].Vessel];
+    const int i = ends[k].AtStart ? 0 : v.Cells;
+    S[k] = this->States[ends[k].Vessel].S[i];
+    eps[k] = ends[k].AtStart ? -1.0 : 1.0; // (9.9, 9.10): +1 incoming (x = L), -1 outgoing
+    R[k] = ends[k].AtStart ? v.StartResistance : v.EndResistance;
+    p += v.Wall.Pressure(S[k]) / double(m);
+  }
+  bool converged = false;
+  int polish = 1; // one more Newton step after convergence: (9.10) then holds to round-off
+  for (int it = 0; it < this->Options.NewtonIterations && polish >= 0; ++it)
+  {
+    // r_k = p_k(S_k) - p - eps_k R_k S_k u_k (9.9); r_m = sum eps_k S_k u_k (9.10)
+    double rm = 0.0, qmax = 0.0, sumGJ = 0.0, sumGRJ = 0.0;
+    for (std::size_t k = 0; k < m; ++k)
+    {
+      const Vessel& v = this->Net.Vessels[ends[k].Vessel];
+      const double u = rel[k].Velocity(S[k]);
+      r[k] = v.Wall.Pressure(S[k]) - p - eps[k] * R[k] * S[k] * u;
+      const double dq = rel[k].FlowSlope(S[k]);
+      J[k] = v.Wall.Slope(S[k]) - eps[k] * R[k] * dq;
+      g[k] = eps[k] * dq;
+      rm += eps[k] * S[k] * u;
+      qmax = std::max(qmax, std::abs(S[k] * u));
+      sumGJ += g[k] / J[k];
+      sumGRJ += g[k] * r[k] / J[k];
+    }
+    if (!(sumGJ != 0.0) || !std::isfinite(sumGJ))
+      break;
+    // The arrow-shaped Newton system J_k dS_k - dp = -r_k, sum g_k dS_k = -r_m, by elimination.
+    const double dp = (-rm + sumGRJ) / sumGJ;
+    double worst = 0.0;
+    for (std::size_t k = 0; k < m; ++k)
+    {
+      double dS = (dp - r[k]) / J[k];
+      while (S[k] + dS <= 0.0)
+        dS *= 0.5;
+      S[k] += dS;
+      worst = std::max(worst, std::abs(dS) / S[k]);
+    }
+    p += dp;
+    converged = worst <= this->Options.NewtonTolerance;
+    polish -= converged ? 1 : 0;
+  }
+  if (!converged)
+  {
+    std::ostringstream s;
+    s << "Newton failed at junction node " << node << " at t = " << this->T
+      << " s: check the vessels' parameters and the time step";
+    throw SimulationError(s.str());
+  }
+  // The imbalance relative to the largest flow, or to 1e-6 of the characteristic flux S c when
+  // the flows are smaller: the characteristic relation u = U + (c / S)(S - Sf) turns the
+  // round-off of S (1e-16 S) into eps S c of flow, a floor no solver of it can pass.
+  double balance = 0.0, scale = 0.0;
+  for (std::size_t k = 0; k < m; ++k)
+  {
+    const Vessel& v = this->Net.Vessels[ends[k].Vessel];
+    const int i = ends[k].AtStart ? 0 : v.Cells;
+    next[ends[k].Vessel].S[i] = S[k];
+    next[ends[k].Vessel].U[i] = rel[k].Velocity(S[k]);
+    const double Q = S[k] * next[ends[k].Vessel].U[i];
+    balance += eps[k] * Q;
+    scale = std::max({ scale, std::abs(Q), 1e-6 * S[k] * v.Wall.WaveSpeed(S[k]) });
+  }
+  this->JunctionImbalance = std::max(this->JunctionImbalance, std::abs(balance) / scale);
+}
+
+double NetworkSolver::Step(double maxDt)
+{
+  const double dt = std::min(maxDt, this->StableTimeStep());
+  if (!(dt > 0.0) || !std::isfinite(dt))
+  {
+    throw SimulationError("no stable time step at t = " + std::to_string(this->T) + " s");
+  }
+  std::vector<VesselState> next = this->States;
+  for (std::size_t k = 0; k < this->Net.Vessels.size(); ++k)
+    this->UpdateInterior(int(k), dt, next[k]);
+
+  // Windkessels: C dPc/dt = Q - (Pc - Pv) / R2 with the outflow at time t.
+  for (std::size_t n = 0; n < this->Net.Nodes.size(); ++n)
+  {
+    const NodeCondition& bc = this->Net.Nodes[n];
+    if (bc.Kind != NodeKind::OutletWindkessel)
+      continue;
+    const Connection& end = this->NodeConnections[n][0];
+    const Vessel& v = this->Net.Vessels[end.Vessel];
+    const int i = end.AtStart ? 0 : v.Cells;
+    const double Q = (end.AtStart ? -1.0 : 1.0) * this->Flow(end.Vessel, i);
+    this->Pc[n] += dt / bc.C * (Q - (this->Pc[n] - bc.VenousPressure) / bc.R2);
+  }
+
+  this->JunctionImbalance = 0.0;
+  for (std::size_t n = 0; n < this->Net.Nodes.size(); ++n)
+  {
+    std::vector<EndRelation> relations;
+    for (const Connection& c : this->NodeConnections[n])
+      relations.push_back(this->Compatibility(c.Vessel, c.AtStart, dt));
+    if (this->Net.Nodes[n].Kind == NodeKind::Junction)
+      this->SolveJunction(int(n), relations, next);
+    else
+      this->SolveBoundary(int(n), relations[0], dt, next);
+  }
+  for (std::size_t k = 0; k < next.size(); ++k)
+  {
+    for (std::size_t i = 0; i < next[k].S.size(); ++i)
+    {
+      if (!(next[k].S[i] > 0.0) || !std::isfinite(next[k].S[i]) || !std::isfinite(next[k].U[i]))
+      {
+        std::ostringstream s;
+        s << "non-positive or NaN area at node " << i << " of " << this->Where(int(k));
+        throw SimulationError(s.str());
+      }
+    }
+  }
+  this->States.swap(next);
+  this->T += dt;
+  return dt;
+}
+
+void NetworkSolver::AdvanceTo(double t)
+{
+  while (this->T < t - 1e-14 * std::max(1.0, std::abs(t)))
+    this->Step(t - this->T);
+}
+}

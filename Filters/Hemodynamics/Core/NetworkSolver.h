@@ -1,0 +1,102 @@
+// Explicit solver of the 1D network model (Sect. 9.2 of the paper).
+//
+// Per vessel, on nodes x_i = i h, the system (9.6, 9.7) in the conservation form
+//   d/dt (S, u) + d/dx (S u, u^2/2 + p(S)/rho) = (0, f_fr(S, u))
+// is advanced by a hybrid scheme: the second-order two-step Lax-Wendroff (Richtmyer) update
+// where it is smooth, and the first-order monotone Rusanov update at nodes where the
+// second-order one would create a new extremum. At vessel ends the compatibility condition
+// along the outgoing characteristic (du +- c/S dS = f dt along dx/dt = u +- c, taken at the
+// foot of the characteristic: the grid-characteristic method) gives u = a + b S; junctions solve
+// (9.9, 9.10) with these relations by Newton, inlets and outlets their boundary condition.
+// dt = CFL min h / (|u| + c(S)), recomputed every step.
+#ifndef pamtk_NetworkSolver_h
+#define pamtk_NetworkSolver_h
+
+#include "NetworkModel.h"
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace pamtk::hemo
+{
+/// A failure of the simulation (negative area, Newton failure, unstable step), with the vessel
+/// or junction and the time in its message.
+class SimulationError : public std::runtime_error
+{
+public:
+  using std::runtime_error::runtime_error;
+};
+
+struct VesselState
+{
+  std::vector<double> S; // area at the nodes [m^2]
+  std::vector<double> U; // velocity [m/s]
+};
+
+struct SolverOptions
+{
+  double Courant = 0.9;
+  double NewtonTolerance = 1e-12; // relative residual
+  int NewtonIterations = 50;
+};
+
+class NetworkSolver
+{
+public:
+  /// Validates the network (throws std::invalid_argument) and starts from rest: S = S0
+  /// (or the area at the initial pressure), u = 0.
+  NetworkSolver(Network network, SolverOptions options = {}, double initialPressure = 0.0);
+
+  /// One explicit step of at most maxDt (and at most the CFL step); returns the step taken.
+  double Step(double maxDt);
+  /// Advances to time t exactly (the last step is shortened).
+  void AdvanceTo(double t);
+
+  double Time() const { return this->T; }
+  const Network& Model() const { return this->Net; }
+  const std::vector<VesselState>& State() const { return this->States; }
+  double Pressure(int vessel, int node) const;
+  double Flow(int vessel, int node) const;
+  /// The largest stable step now: CFL min h / (|u| + c).
+  double StableTimeStep() const;
+  /// Largest |sum eps S u| over the junctions after the last step, relative to the largest
+  /// flow there (or to 1e-6 S c when the flows are smaller: the round-off floor of the
+  /// characteristic relations is 1e-16 S c).
+  double WorstJunctionImbalance() const { return this->JunctionImbalance; }
+  /// Windkessel capacitor pressure of a node (0 for other nodes).
+  double CapacitorPressure(int node) const { return this->Pc[node]; }
+
+private:
+  /// u = U + B (S - Sf) at a vessel end, from the outgoing characteristic (Sf: the area at its
+  /// foot). Written about the foot, not as u = A + B S, so that u (and the junction's mass
+  /// balance) keeps full precision when u << c.
+  struct EndRelation
+  {
+    double Sf, U, B;
+    double Velocity(double S) const { return this->U + this->B * (S - this->Sf); }
+    /// d(S u)/dS
+    double FlowSlope(double S) const { return this->Velocity(S) + this->B * S; }
+  };
+  struct Connection // a vessel end at a node
+  {
+    int Vessel;
+    bool AtStart; // x = 0 (outgoing, eps = -1) or x = L (incoming, eps = +1)
+  };
+  EndRelation Compatibility(int vessel, bool atStart, double dt) const;
+  void UpdateInterior(int vessel, double dt, VesselState& next) const;
+  void SolveJunction(int node, const std::vector<EndRelation>& relations, std::vector<VesselState>& next);
+  void SolveBoundary(int node, const EndRelation& relation, double dt, std::vector<VesselState>& next);
+  std::string Where(int vessel) const;
+
+  Network Net;
+  SolverOptions Options;
+  double T = 0.0;
+  std::vector<VesselState> States;
+  std::vector<std::vector<Connection>> NodeConnections;
+  std::vector<double> Pc; // Windkessel capacitor pressures
+  double JunctionImbalance = 0.0;
+};
+}
+
+#endif

@@ -1,0 +1,85 @@
+// Tube laws and friction of the 1D vessel model (Sect. 9.2 of the paper): plain C++, SI units.
+#ifndef pamtk_WallLaw_h
+#define pamtk_WallLaw_h
+
+#include <cmath>
+
+namespace pamtk::hemo
+{
+enum class WallLawType
+{
+  /// The paper's (9.11, 9.12): p - p* = rho c_k^2 f(S~), f = exp(S~ - 1) - 1 for S~ > 1 and
+  /// ln S~ for S~ <= 1, S~ = S / S0; c_k is the pulse wave velocity of the unstressed vessel.
+  ExpLn,
+  /// Boileau / openBF / Nektar: p = p_ext + beta (sqrt(S / S0) - 1).
+  Beta
+};
+
+/// The pressure-area relation of one vessel.
+struct WallLaw
+{
+  WallLawType Type = WallLawType::ExpLn;
+  double S0 = 1.0;     // reference area [m^2] (for Beta: at zero transmural pressure)
+  double P0 = 0.0;     // p* (ExpLn) or p_ext (Beta) [Pa]
+  double C0 = 5.0;     // c_k [m/s] (ExpLn)
+  double BetaPa = 0.0; // beta [Pa] (Beta)
+  double Rho = 1050.0; // blood density [kg/m^3]
+
+  double Pressure(double S) const
+  {
+    const double s = S / this->S0;
+    if (this->Type == WallLawType::Beta)
+      return this->P0 + this->BetaPa * (std::sqrt(s) - 1.0);
+    const double rc2 = this->Rho * this->C0 * this->C0;
+    return this->P0 + rc2 * (s > 1.0 ? std::expm1(s - 1.0) : std::log(s));
+  }
+  /// dp/dS
+  double Slope(double S) const
+  {
+    const double s = S / this->S0;
+    if (this->Type == WallLawType::Beta)
+      return this->BetaPa / (2.0 * this->S0 * std::sqrt(s));
+    const double rc2 = this->Rho * this->C0 * this->C0;
+    return rc2 / this->S0 * (s > 1.0 ? std::exp(s - 1.0) : 1.0 / s);
+  }
+  /// Wave speed c(S) = sqrt(S / rho dp/dS).
+  double WaveSpeed(double S) const { return std::sqrt(S * this->Slope(S) / this->Rho); }
+  /// The area at pressure p (the inverse of Pressure).
+  double Area(double p) const
+  {
+    if (this->Type == WallLawType::Beta)
+    {
+      const double r = 1.0 + (p - this->P0) / this->BetaPa;
+      return this->S0 * r * r;
+    }
+    const double x = (p - this->P0) / (this->Rho * this->C0 * this->C0);
+    return this->S0 * (x > 0.0 ? 1.0 + std::log1p(x) : std::exp(x));
+  }
+};
+
+enum class FrictionType
+{
+  /// The paper's (9.8): f = -(4 pi nu u / (S S~)) (S~ + 1/S~); Poiseuille's -8 pi nu u / S at S~ = 1.
+  Paper,
+  /// A velocity profile of order gamma: f = -2 (gamma + 2) pi nu u / S (gamma = 2: Poiseuille).
+  Profile
+};
+
+struct Friction
+{
+  FrictionType Type = FrictionType::Paper;
+  double Nu = 0.004 / 1050.0; // kinematic viscosity [m^2/s]
+  double Gamma = 2.0;
+
+  /// The momentum source f_fr(S, u) of (9.7) [m/s^2].
+  double operator()(double S, double u, double S0) const
+  {
+    if (this->Type == FrictionType::Profile)
+      return -2.0 * (this->Gamma + 2.0) * M_PI * this->Nu * u / S;
+    const double s = S / S0;
+    return -(4.0 * M_PI * this->Nu * u / (S * s)) * (s + 1.0 / s);
+  }
+};
+}
+
+#endif
