@@ -17,13 +17,18 @@ set(pamtk_graph_core_headers
   Graph/Core/CenterlineGraph.h
   Graph/Core/GraphMesher.h)
 
+find_package(yaml-cpp REQUIRED) # openBF models
 set(pamtk_hemodynamics_core_sources
   Hemodynamics/Core/NetworkModel.cxx
-  Hemodynamics/Core/NetworkSolver.cxx)
+  Hemodynamics/Core/NetworkSolver.cxx
+  Hemodynamics/Core/PeriodicSimulation.cxx
+  Hemodynamics/Core/OpenBFModel.cxx)
 set(pamtk_hemodynamics_core_headers
   Hemodynamics/Core/WallLaw.h
   Hemodynamics/Core/NetworkModel.h
-  Hemodynamics/Core/NetworkSolver.h)
+  Hemodynamics/Core/NetworkSolver.h
+  Hemodynamics/Core/PeriodicSimulation.h
+  Hemodynamics/Core/OpenBFModel.h)
 
 vtk_module_add_module(pamtk::Filters
   CLASSES ${pamtk_graph_classes}
@@ -36,6 +41,7 @@ vtk_module_set_properties(pamtk::Filters CXX_STANDARD 17 CXX_STANDARD_REQUIRED O
 
 add_library(pamtkHemodynamicsCore STATIC ${pamtk_hemodynamics_core_sources})
 target_include_directories(pamtkHemodynamicsCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/Hemodynamics/Core")
+target_link_libraries(pamtkHemodynamicsCore PRIVATE yaml-cpp)
 set_target_properties(pamtkHemodynamicsCore PROPERTIES
   CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON POSITION_INDEPENDENT_CODE ON)
 

@@ -18,6 +18,10 @@ gtest_discover_tests(pamtkCoreTests PROPERTIES LABELS core)
 add_executable(pamtkHemodynamicsCoreTests Cxx/TestNetworkHemodynamicsCore.cxx)
 target_link_libraries(pamtkHemodynamicsCoreTests PRIVATE pamtkHemodynamicsCore GTest::gtest_main)
 gtest_discover_tests(pamtkHemodynamicsCoreTests PROPERTIES LABELS core)
+add_executable(pamtkOpenBFBenchmarkTests Cxx/TestOpenBFBenchmarks.cxx)
+target_link_libraries(pamtkOpenBFBenchmarkTests PRIVATE pamtkHemodynamicsCore GTest::gtest_main)
+target_compile_definitions(pamtkOpenBFBenchmarkTests PRIVATE PAMTK_TEST_DATA_DIR="${PAMTK_TEST_DATA_DIR}")
+gtest_discover_tests(pamtkOpenBFBenchmarkTests PROPERTIES LABELS core)
 
 # The VTK adapters on real data.
 add_executable(pamtkFilterTests Cxx/TestCenterlineGraphFilters.cxx)

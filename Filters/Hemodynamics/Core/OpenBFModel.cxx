@@ -1,0 +1,142 @@
+#include "OpenBFModel.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+
+namespace pamtk::hemo
+{
+double OpenBFWallThickness(double R0)
+{
+  return R0 * (0.2802 * std::exp(-505.3 * R0) + 0.1324 * std::exp(-11.14 * R0));
+}
+
+namespace
+{
+PeriodicTable ReadInletFile(const std::string& path)
+{
+  std::ifstream file(path);
+  if (!file)
+    throw std::invalid_argument("cannot read the inlet file " + path);
+  PeriodicTable table;
+  double t, q;
+  while (file >> t >> q)
+  {
+    table.Times.push_back(t);
+    table.Values.push_back(q);
+  }
+  if (table.Times.size() < 2)
+    throw std::invalid_argument(path + ": an inlet file needs two columns t, Q and at least 2 rows");
+  table.Period = table.Times.back() - table.Times.front();
+  // openBF's file holds one period from t = 0 to t = T with Q(T) = Q(0): drop the repeated end.
+  table.Times.pop_back();
+  table.Values.pop_back();
+  return table;
+}
+}
+
+OpenBFModel ReadOpenBFModel(const std::string& path, double cellSize)
+{
+  YAML::Node root;
+  try
+  {
+    root = YAML::LoadFile(path);
+  }
+  catch (const YAML::Exception& e)
+  {
+    throw std::invalid_argument("cannot read the openBF model " + path + ": " + e.what());
+  }
+  const std::string folder = path.substr(0, path.find_last_of('/') + 1);
+  auto need = [&](const YAML::Node& node, const char* key, const std::string& where) {
+    if (!node[key])
+      throw std::invalid_argument(path + ": " + where + " has no `" + key + "`");
+    return node[key];
+  };
+  OpenBFModel model;
+  Network& net = model.Net;
+  net.Rho = need(need(root, "blood", "the model"), "rho", "blood").as<double>();
+  const double mu = need(root["blood"], "mu", "blood").as<double>();
+  net.FrictionLaw.Type = FrictionType::Profile;
+  net.FrictionLaw.Nu = mu / net.Rho;
+
+  const YAML::Node vessels = need(root, "network", "the model");
+  std::map<int, int> nodeIndex; // openBF node id -> ours
+  auto node = [&](int id) {
+    auto it = nodeIndex.find(id);
+    if (it != nodeIndex.end())
+      return it->second;
+    const int index = int(net.Nodes.size());
+    nodeIndex[id] = index;
+    net.Nodes.emplace_back();
+    return index;
+  };
+  double gamma = -1.0;
+  std::string inletFile = root["inlet_file"] ? root["inlet_file"].as<std::string>() : "";
+  int inletNode = -1;
+  for (std::size_t k = 0; k < vessels.size(); ++k)
+  {
+    const YAML::Node y = vessels[k];
+    const std::string label = y["label"] ? y["label"].as<std::string>() : "vessel " + std::to_string(k);
+    Vessel v;
+    v.Name = label;
+    v.StartNode = node(need(y, "sn", label).as<int>());
+    v.EndNode = node(need(y, "tn", label).as<int>());
+    v.Length = need(y, "L", label).as<double>();
+    double R0;
+    if (y["R0"])
+      R0 = y["R0"].as<double>();
+    else
+    {
+      const double Rp = need(y, "Rp", label).as<double>(), Rd = need(y, "Rd", label).as<double>();
+      if (std::abs(Rp - Rd) > 1e-12 * Rp)
+        throw std::invalid_argument(path + ": " + label + " is tapered (Rp != Rd), not supported yet");
+      R0 = Rp;
+    }
+    const double E = need(y, "E", label).as<double>();
+    const double h0 = y["h0"] ? y["h0"].as<double>() : OpenBFWallThickness(R0);
+    v.Wall.Type = WallLawType::Beta;
+    v.Wall.S0 = M_PI * R0 * R0;
+    v.Wall.BetaPa = std::sqrt(M_PI / v.Wall.S0) * h0 * E / (1.0 - 0.25);
+    v.Wall.P0 = y["Pext"] ? y["Pext"].as<double>() : 0.0;
+    v.Cells = y["M"] ? y["M"].as<int>() : std::max(5, int(std::ceil(v.Length / cellSize)));
+    const double g = y["gamma_profile"] ? y["gamma_profile"].as<double>() : 9.0;
+    if (gamma >= 0.0 && g != gamma)
+      throw std::invalid_argument(path + ": " + label + " has another gamma_profile than the other vessels (one per model is supported)");
+    gamma = g;
+    if (y["Rt"])
+      throw std::invalid_argument(path + ": " + label + " ends in a reflection coefficient (Rt), not supported yet");
+    if (y["R1"] || y["R2"] || y["Cc"])
+    {
+      NodeCondition& out = net.Nodes[v.EndNode];
+      out.Kind = NodeKind::OutletWindkessel;
+      out.R1 = y["R1"] ? y["R1"].as<double>() : 0.0;
+      out.R2 = need(y, "R2", label).as<double>();
+      out.C = need(y, "Cc", label).as<double>();
+      out.VenousPressure = y["Pout"] ? y["Pout"].as<double>() : 0.0;
+    }
+    if (y["inlet"])
+    {
+      inletNode = v.StartNode;
+      if (y["inlet file"])
+        inletFile = y["inlet file"].as<std::string>();
+    }
+    model.Labels.push_back(label);
+    net.Vessels.push_back(v);
+  }
+  net.FrictionLaw.Gamma = gamma < 0.0 ? 9.0 : gamma;
+  if (inletNode < 0)
+    inletNode = net.Vessels.front().StartNode;
+  if (inletFile.empty())
+    throw std::invalid_argument(path + ": no inlet file");
+  NodeCondition& in = net.Nodes[inletNode];
+  in.Kind = NodeKind::InletFlow;
+  in.Table = ReadInletFile(inletFile[0] == '/' ? inletFile : folder + inletFile);
+  model.Period = in.Table.Period;
+  net.Validate();
+  return model;
+}
+}

@@ -1,0 +1,33 @@
+// A reader of openBF's YAML network models (INSIGNEO/openBF; the inputs of the Boileau et al.
+// 2015 benchmark), with openBF's conventions: beta law p = Pext + beta (sqrt(A/A0) - 1),
+// beta = sqrt(pi / A0) h0 E / (1 - 0.25), A0 at zero transmural pressure, h0 from R0 when
+// absent, friction 2 (gamma + 2) pi nu u / A, three-element Windkessel outlets (R1, R2, Cc),
+// the inlet flow from `inlet_file` (t [s], Q [m^3/s], one period). Plain C++ (yaml-cpp).
+#ifndef pamtk_OpenBFModel_h
+#define pamtk_OpenBFModel_h
+
+#include "NetworkModel.h"
+
+#include <string>
+#include <vector>
+
+namespace pamtk::hemo
+{
+struct OpenBFModel
+{
+  Network Net;
+  double Period = 0.0;             // of the inlet flow [s]
+  std::vector<std::string> Labels; // per vessel
+};
+
+/// Reads an openBF model. cellSize [m] sets each vessel's node spacing (at least 5 cells)
+/// unless the vessel gives `M`. Throws std::invalid_argument naming the file and vessel for a
+/// missing key, a tapered vessel (Rp != Rd: not supported yet) or an outlet with a reflection
+/// coefficient (Rt: not supported yet).
+OpenBFModel ReadOpenBFModel(const std::string& path, double cellSize = 1e-3);
+
+/// openBF's wall thickness when a vessel gives none: h0 = R0 (0.2802 e^{-505.3 R0} + 0.1324 e^{-11.14 R0}).
+double OpenBFWallThickness(double R0);
+}
+
+#endif

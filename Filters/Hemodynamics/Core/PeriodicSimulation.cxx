@@ -1,0 +1,112 @@
+#include "PeriodicSimulation.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace pamtk::hemo
+{
+namespace
+{
+/// Net flow into the network at its inlets and out at its outlets, now.
+void BoundaryFlows(const NetworkSolver& solver, double& in, double& out)
+{
+  const Network& net = solver.Model();
+  in = out = 0.0;
+  for (std::size_t k = 0; k < net.Vessels.size(); ++k)
+  {
+    const Vessel& v = net.Vessels[k];
+    for (bool atStart : { true, false })
+    {
+      const NodeKind kind = net.Nodes[atStart ? v.StartNode : v.EndNode].Kind;
+      if (kind == NodeKind::Junction)
+        continue;
+      const double Q = solver.Flow(int(k), atStart ? 0 : v.Cells);
+      const double outward = atStart ? -Q : Q; // out of the vessel through this end
+      if (kind == NodeKind::InletFlow || kind == NodeKind::InletPressure)
+        in -= outward;
+      else
+        out += outward;
+    }
+  }
+}
+}
+
+double NetworkVolume(const NetworkSolver& solver)
+{
+  double volume = 0.0;
+  for (std::size_t k = 0; k < solver.Model().Vessels.size(); ++k)
+  {
+    const Vessel& v = solver.Model().Vessels[k];
+    const std::vector<double>& S = solver.State()[k].S;
+    const double h = v.Length / v.Cells;
+    for (int i = 0; i < v.Cells; ++i)
+      volume += 0.5 * h * (S[i] + S[i + 1]);
+  }
+  return volume;
+}
+
+CycleResult RunCycles(NetworkSolver& solver, const CycleOptions& o)
+{
+  if (!(o.Period > 0.0) || o.SamplesPerCycle < 2 || o.MaximumCycles < 1)
+    throw std::invalid_argument("RunCycles: Period > 0, SamplesPerCycle >= 2, MaximumCycles >= 1");
+  const std::size_t vessels = solver.Model().Vessels.size();
+  CycleResult result;
+  std::vector<std::vector<double>> previous; // mid-point pressure per vessel per sample
+  for (int cycle = 0; cycle < o.MaximumCycles && !result.Converged; ++cycle)
+  {
+    const double start = solver.Time();
+    std::vector<std::vector<double>> pressure(vessels);
+    result.Times.clear();
+    result.Snapshots.clear();
+    result.InflowVolume = result.OutflowVolume = 0.0;
+    result.WorstJunctionImbalance = 0.0;
+    const double volumeAtStart = NetworkVolume(solver);
+    double in0, out0;
+    BoundaryFlows(solver, in0, out0);
+    for (int s = 1; s <= o.SamplesPerCycle; ++s)
+    {
+      const double target = start + o.Period * s / o.SamplesPerCycle;
+      while (solver.Time() < target - 1e-12 * o.Period)
+      {
+        const double dt = solver.Step(target - solver.Time());
+        ++result.Steps;
+        double in1, out1;
+        BoundaryFlows(solver, in1, out1);
+        result.InflowVolume += 0.5 * dt * (in0 + in1);
+        result.OutflowVolume += 0.5 * dt * (out0 + out1);
+        in0 = in1;
+        out0 = out1;
+        result.WorstJunctionImbalance =
+          std::max(result.WorstJunctionImbalance, solver.WorstJunctionImbalance());
+      }
+      result.Times.push_back(solver.Time());
+      result.Snapshots.push_back(solver.State());
+      for (std::size_t k = 0; k < vessels; ++k)
+        pressure[k].push_back(solver.Pressure(int(k), solver.Model().Vessels[k].Cells / 2));
+    }
+    result.StoredVolumeChange = NetworkVolume(solver) - volumeAtStart;
+    result.Cycles = cycle + 1;
+    if (!previous.empty())
+    {
+      result.Norm = 0.0;
+      for (std::size_t k = 0; k < vessels; ++k)
+      {
+        const auto [lo, hi] = std::minmax_element(pressure[k].begin(), pressure[k].end());
+        const double pulse = std::max(*hi - *lo, 1e-12 * std::abs(*hi));
+        double change = 0.0;
+        for (std::size_t s = 0; s < pressure[k].size(); ++s)
+          change = std::max(change, std::abs(pressure[k][s] - previous[k][s]));
+        if (change / pulse >= result.Norm)
+        {
+          result.Norm = change / pulse;
+          result.WorstVessel = int(k);
+        }
+      }
+      result.Converged = result.Norm < o.Tolerance;
+    }
+    previous = std::move(pressure);
+  }
+  return result;
+}
+}

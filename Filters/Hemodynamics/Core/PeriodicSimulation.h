@@ -1,0 +1,47 @@
+// Cardiac cycles until the cycle-to-cycle change of pressure is below a tolerance, with the
+// last cycle recorded: plain C++.
+#ifndef pamtk_PeriodicSimulation_h
+#define pamtk_PeriodicSimulation_h
+
+#include "NetworkSolver.h"
+
+#include <vector>
+
+namespace pamtk::hemo
+{
+struct CycleOptions
+{
+  double Period = 1.0;     // [s]
+  int MaximumCycles = 30;
+  /// Converged when, for every vessel, the largest change of its mid-point pressure between two
+  /// consecutive cycles is below Tolerance x its pulse pressure (max - min over the cycle).
+  double Tolerance = 1e-3;
+  int SamplesPerCycle = 100;
+};
+
+struct CycleResult
+{
+  int Cycles = 0;
+  bool Converged = false;
+  double Norm = 0.0;     // the last cycle-to-cycle change (relative, see Tolerance)
+  int WorstVessel = -1;  // where it is largest
+  double WorstJunctionImbalance = 0.0; // over the last cycle (see NetworkSolver)
+  /// The last cycle: sample times (absolute) and the states at them.
+  std::vector<double> Times;
+  std::vector<std::vector<VesselState>> Snapshots;
+  /// Over the last cycle: volume in at the inlets, out at the outlets, and the change of the
+  /// volume held by the vessels [m^3] (trapezoidal rule on every time step).
+  double InflowVolume = 0.0;
+  double OutflowVolume = 0.0;
+  double StoredVolumeChange = 0.0;
+  long Steps = 0;        // time steps taken in all
+};
+
+/// Runs the solver from its current time, whole cycles, until converged or MaximumCycles.
+CycleResult RunCycles(NetworkSolver& solver, const CycleOptions& options);
+
+/// The volume held by the vessels now (trapezoidal rule along each vessel) [m^3].
+double NetworkVolume(const NetworkSolver& solver);
+}
+
+#endif
