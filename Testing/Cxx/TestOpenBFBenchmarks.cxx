@@ -101,7 +101,7 @@ void RunBenchmark(const std::string& name)
   NetworkSolver solver(model.Net, {}, 0.0);
   CycleOptions options;
   options.Period = model.Period;
-  options.Tolerance = 1e-4;
+  options.Tolerance = 1e-6; // a converged cycle: the stored volume returns to 4e-7 of the inflow
   options.MaximumCycles = 40;
   const CycleResult run = RunCycles(solver, options);
   std::printf("openBF %s: %d cycles (change %.2e), %ld steps\n", name.c_str(), run.Cycles, run.Norm, run.Steps);

@@ -67,6 +67,8 @@ void Network::Validate() const
       throw std::invalid_argument(name + ": wave speed c must be positive (c = " + std::to_string(v.Wall.C0) + " m/s)");
     if (v.Wall.Type == WallLawType::Beta && !(v.Wall.BetaPa > 0.0))
       throw std::invalid_argument(name + ": beta must be positive");
+    if (!(v.FrictionFactor >= 0.0) || !std::isfinite(v.FrictionFactor))
+      throw std::invalid_argument(name + ": the friction factor must be >= 0");
     if (!(v.StartResistance >= 0.0) || !(v.EndResistance >= 0.0))
       throw std::invalid_argument(name + ": junction resistances must be >= 0");
     ++degree[v.StartNode];

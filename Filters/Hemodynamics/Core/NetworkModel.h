@@ -33,6 +33,8 @@ struct Vessel
   /// R_k^l of (9.9) at the vessel's start (x = 0) and end (x = L) [Pa s / m^3].
   double StartResistance = 0.0;
   double EndResistance = 0.0;
+  /// Multiplies the friction f_fr: a stenosis's resistance factor (the paper: x3).
+  double FrictionFactor = 1.0;
 };
 
 enum class NodeKind

@@ -69,7 +69,8 @@ void NetworkSolver::UpdateInterior(int k, double dt, VesselState& next) const
   const VesselState& s = this->States[k];
   const int n = v.Cells;
   const double h = v.Length / n, rho = this->Net.Rho, S0 = v.Wall.S0;
-  const Friction& friction = this->Net.FrictionLaw;
+  const Friction& law = this->Net.FrictionLaw;
+  auto friction = [&](double S, double u, double S0) { return v.FrictionFactor * law(S, u, S0); };
   auto fluxS = [](double S, double u) { return S * u; };
   auto fluxU = [&](double S, double u) { return 0.5 * u * u + v.Wall.Pressure(S) / rho; };
 
@@ -144,7 +145,7 @@ NetworkSolver::EndRelation NetworkSolver::Compatibility(int k, bool atStart, dou
   const double w = std::clamp(std::abs(speed) * dt / h, 0.0, 1.0);
   const double S = s.S[end] + w * (s.S[inner] - s.S[end]);
   const double u = s.U[end] + w * (s.U[inner] - s.U[end]);
-  const double cf = v.Wall.WaveSpeed(S), f = this->Net.FrictionLaw(S, u, v.Wall.S0);
+  const double cf = v.Wall.WaveSpeed(S), f = v.FrictionFactor * this->Net.FrictionLaw(S, u, v.Wall.S0);
   // du -+ (c / S) dS = f dt along the characteristic.
   return { S, u + f * dt, atStart ? cf / S : -cf / S };
 }
