@@ -30,13 +30,18 @@ set(pamtk_hemodynamics_core_headers
   Hemodynamics/Core/PeriodicSimulation.h
   Hemodynamics/Core/OpenBFModel.h)
 
+set(pamtk_hemodynamics_classes
+  Hemodynamics/vtkNetworkHemodynamics)
+
 vtk_module_add_module(pamtk::Filters
-  CLASSES ${pamtk_graph_classes}
-  SOURCES ${pamtk_graph_core_sources}
-  PRIVATE_HEADERS ${pamtk_graph_core_headers})
+  CLASSES ${pamtk_graph_classes} ${pamtk_hemodynamics_classes}
+  SOURCES ${pamtk_graph_core_sources} ${pamtk_hemodynamics_core_sources}
+  PRIVATE_HEADERS ${pamtk_graph_core_headers} ${pamtk_hemodynamics_core_headers})
+vtk_module_link(pamtk::Filters PRIVATE yaml-cpp)
 vtk_module_include(pamtk::Filters
   PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Graph>"
-  PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/Graph/Core")
+    "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Hemodynamics>"
+  PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/Graph/Core" "${CMAKE_CURRENT_SOURCE_DIR}/Hemodynamics/Core")
 vtk_module_set_properties(pamtk::Filters CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
 
 add_library(pamtkHemodynamicsCore STATIC ${pamtk_hemodynamics_core_sources})

@@ -24,7 +24,7 @@ target_compile_definitions(pamtkOpenBFBenchmarkTests PRIVATE PAMTK_TEST_DATA_DIR
 gtest_discover_tests(pamtkOpenBFBenchmarkTests PROPERTIES LABELS core)
 
 # The VTK adapters on real data.
-add_executable(pamtkFilterTests Cxx/TestCenterlineGraphFilters.cxx)
+add_executable(pamtkFilterTests Cxx/TestCenterlineGraphFilters.cxx Cxx/TestNetworkHemodynamicsFilter.cxx)
 target_link_libraries(pamtkFilterTests PRIVATE pamtk::Filters pamtkTestingSupport
   VTK::IOXML VTK::CommonCore GTest::gtest_main)
 target_compile_definitions(pamtkFilterTests PRIVATE

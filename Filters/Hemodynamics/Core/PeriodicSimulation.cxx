@@ -93,7 +93,8 @@ CycleResult RunCycles(NetworkSolver& solver, const CycleOptions& o)
       for (std::size_t k = 0; k < vessels; ++k)
       {
         const auto [lo, hi] = std::minmax_element(pressure[k].begin(), pressure[k].end());
-        const double pulse = std::max(*hi - *lo, 1e-12 * std::abs(*hi));
+        // The pulse pressure; for a (nearly) steady flow 1% of the pressure instead.
+        const double pulse = std::max(*hi - *lo, 1e-2 * std::max(std::abs(*hi), std::abs(*lo)));
         double change = 0.0;
         for (std::size_t s = 0; s < pressure[k].size(); ++s)
           change = std::max(change, std::abs(pressure[k][s] - previous[k][s]));

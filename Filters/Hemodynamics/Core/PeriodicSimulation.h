@@ -14,7 +14,8 @@ struct CycleOptions
   double Period = 1.0;     // [s]
   int MaximumCycles = 30;
   /// Converged when, for every vessel, the largest change of its mid-point pressure between two
-  /// consecutive cycles is below Tolerance x its pulse pressure (max - min over the cycle).
+  /// consecutive cycles is below Tolerance x its pulse pressure (max - min over the cycle; 1% of
+  /// the pressure when the flow is nearly steady and the pulse smaller).
   double Tolerance = 1e-3;
   int SamplesPerCycle = 100;
 };

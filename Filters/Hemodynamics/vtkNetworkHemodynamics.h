@@ -1,0 +1,210 @@
+/**
+ * @class   vtkNetworkHemodynamics
+ * @brief   1D blood flow on a vascular graph (Sect. 9.2 of the paper, eqs 9.6-9.12)
+ *
+ * Input 0: a vascular graph or its 1D mesh (vtkCenterlineGraphBuilder port 0 or
+ * vtkCenterlineGraphMesher): one polyline per vessel, oriented in the flow direction, graph
+ * nodes shared point ids. Geometry in input units, converted with LengthUnit (default 1e-3 m
+ * per unit); everything inside and every output array is SI.
+ * Input 1 (optional): a vtkTable of the inlet flow over one cardiac cycle, columns
+ * InletTimeArrayName [s] and InletFlowArrayName [m^3/s]; without it a constant InletFlow.
+ *
+ * Model, per vessel k: mass dS/dt + d(S u)/dx = 0 (9.6); momentum du/dt + d(u^2/2 + p/rho)/dx =
+ * f_fr (9.7); friction the paper's f_fr = -(4 pi nu u / (S S~))(S~ + 1/S~) (9.8) or the velocity
+ * profile law -2 (gamma + 2) pi nu u / S; wall law the paper's p - p* = rho c_k^2 f(S~) (9.11,
+ * 9.12) or the beta law p = p_ext + beta (sqrt(S~) - 1). Junctions: (9.9) p_k - p_node =
+ * eps_k R_k S_k u_k and (9.10) sum eps_k S_k u_k = 0 with the compatibility condition of each
+ * vessel's outgoing characteristic, solved by Newton. Time stepping: the explicit hybrid scheme
+ * of pamtk::hemo::NetworkSolver (second-order Lax-Wendroff where smooth, first-order monotone
+ * where it would create a new extremum), dt from the CFL condition.
+ *
+ * Vessel parameters from the input's cell data, each optional:
+ * - `Length` [input units] (else the polyline's arc length);
+ * - `ReferenceRadius` [input units], else `MeanRadius` (vtkCenterlineGraphBuilder's): S0;
+ * - `WaveSpeed` [m/s]: c_k (else DefaultWaveSpeed); for the beta law `Beta` [Pa] (else from
+ *   c_k: beta = 2 rho c_k^2, so that both laws share c at S~ = 1);
+ * - `StenosisDiameterFactor` (S0 x factor^2) and `StenosisResistanceFactor` (f_fr x factor):
+ *   the paper's stenosis is 0.4 and 3;
+ * - `StartResistance`, `EndResistance` [Pa s/m^3]: R_k^l of (9.9) at each end (default 0).
+ * Inlets are the nodes of degree 1 where a vessel starts, outlets where one ends. Outlets: a
+ * resistance to VenousPressure (OutletResistance) or a three-element Windkessel (R1, C, R2),
+ * per OutletModel; point arrays `OutletResistance`, `WindkesselR1`, `WindkesselR2`,
+ * `WindkesselC` on the node points override the defaults per outlet.
+ *
+ * The simulation runs cardiac cycles (CardiacPeriod, or the inlet table's period) until the
+ * largest cycle-to-cycle change of a vessel's mid-point pressure is below
+ * ConvergenceTolerance x its pulse pressure, at most MaximumCycles; not converging is an error
+ * that names the worst vessel and the change reached.
+ *
+ * Output 0: the input geometry with point data `Pressure` [Pa], `Velocity` [m/s], `Area` [m^2],
+ * `Flow` [m^3/s] at one of NumberOfTimeSteps times of the last cycle (temporal pipeline:
+ * TIME_STEPS are the times within the cycle, 0 <= t < T). Values along each vessel are
+ * interpolated in arc length from its uniform computational nodes (CellSize); at a shared node
+ * point the values are those of the lowest-numbered vessel ending or starting there. Field data:
+ * per vessel `PeakVelocity`, `MeanVelocity`, `PeakFlow`, `MeanFlow`, `PeakPressure`,
+ * `MeanPressure` at the vessel's mid-point; `CyclesRun`, `ConvergenceNorm`,
+ * `WorstConvergenceVessel`, `InflowVolume`, `OutflowVolume` over the last cycle; `Units`.
+ * Output 1: a vtkTable of the last cycle at the vessels' mid-points: `Time`, then
+ * `Pressure_<k>`, `Velocity_<k>`, `Flow_<k>` per vessel k.
+ *
+ * Bad input (no lines, non-positive or NaN radius or length, c <= 0, no inlet, a bad inlet
+ * table) and failures (negative area, Newton failure at a junction, no convergence) give an
+ * error naming the vessel or node and the time, and RequestData returns 0.
+ *
+ * @sa vtkCenterlineGraphBuilder vtkCenterlineGraphMesher
+ */
+#ifndef vtkNetworkHemodynamics_h
+#define vtkNetworkHemodynamics_h
+
+#include "pamtkFiltersModule.h"
+#include "vtkPolyDataAlgorithm.h"
+
+#include <memory>
+
+class PAMTKFILTERS_EXPORT vtkNetworkHemodynamics : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkNetworkHemodynamics* New();
+  vtkTypeMacro(vtkNetworkHemodynamics, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum WallLaws
+  {
+    EXP_LN = 0, ///< the paper's (9.11, 9.12)
+    BETA = 1    ///< p = p_ext + beta (sqrt(S/S0) - 1)
+  };
+  enum FrictionModels
+  {
+    PAPER_FRICTION = 0,  ///< (9.8)
+    PROFILE_FRICTION = 1 ///< -2 (gamma + 2) pi nu u / S
+  };
+  enum OutletModels
+  {
+    RESISTANCE = 0,
+    WINDKESSEL = 1
+  };
+
+  ///@{
+  /** Metres per input unit. Default 1e-3 (input in mm). */
+  vtkSetClampMacro(LengthUnit, double, 1e-12, 1e12);
+  vtkGetMacro(LengthUnit, double);
+  ///@}
+
+  ///@{
+  /** Blood density [kg/m^3] (default 1050) and dynamic viscosity [Pa s] (default 0.004). */
+  vtkSetClampMacro(Density, double, 1e-6, 1e6);
+  vtkGetMacro(Density, double);
+  vtkSetClampMacro(Viscosity, double, 0.0, 1e3);
+  vtkGetMacro(Viscosity, double);
+  ///@}
+
+  ///@{
+  /** Wall law (EXP_LN default, or BETA), its reference pressure p* / p_ext [Pa] (default 0). */
+  vtkSetClampMacro(WallLaw, int, EXP_LN, BETA);
+  vtkGetMacro(WallLaw, int);
+  vtkSetMacro(ReferencePressure, double);
+  vtkGetMacro(ReferencePressure, double);
+  ///@}
+
+  ///@{
+  /** c_k [m/s] where the input has no `WaveSpeed` cell array. Default 8. */
+  vtkSetClampMacro(DefaultWaveSpeed, double, 1e-6, 1e6);
+  vtkGetMacro(DefaultWaveSpeed, double);
+  ///@}
+
+  ///@{
+  /** Friction law (PAPER_FRICTION default) and the velocity profile gamma (default 2). */
+  vtkSetClampMacro(FrictionModel, int, PAPER_FRICTION, PROFILE_FRICTION);
+  vtkGetMacro(FrictionModel, int);
+  vtkSetClampMacro(VelocityProfileGamma, double, 0.0, 1e3);
+  vtkGetMacro(VelocityProfileGamma, double);
+  ///@}
+
+  ///@{
+  /** Inlet flow [m^3/s] without an inlet table (default 5e-6), and the table's column names. */
+  vtkSetMacro(InletFlow, double);
+  vtkGetMacro(InletFlow, double);
+  vtkSetStringMacro(InletTimeArrayName);
+  vtkGetStringMacro(InletTimeArrayName);
+  vtkSetStringMacro(InletFlowArrayName);
+  vtkGetStringMacro(InletFlowArrayName);
+  ///@}
+
+  ///@{
+  /** Outlets: RESISTANCE (default) or WINDKESSEL; their default values [SI]. */
+  vtkSetClampMacro(OutletModel, int, RESISTANCE, WINDKESSEL);
+  vtkGetMacro(OutletModel, int);
+  vtkSetClampMacro(OutletResistance, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(OutletResistance, double);
+  vtkSetClampMacro(WindkesselR1, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(WindkesselR1, double);
+  vtkSetClampMacro(WindkesselR2, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(WindkesselR2, double);
+  vtkSetClampMacro(WindkesselC, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(WindkesselC, double);
+  vtkSetMacro(VenousPressure, double);
+  vtkGetMacro(VenousPressure, double);
+  ///@}
+
+  ///@{
+  /** Node spacing of the computation along each vessel [input units]. Default 1 (mm). */
+  vtkSetClampMacro(CellSize, double, 1e-12, VTK_DOUBLE_MAX);
+  vtkGetMacro(CellSize, double);
+  vtkSetClampMacro(Courant, double, 0.05, 1.0);
+  vtkGetMacro(Courant, double);
+  ///@}
+
+  ///@{
+  /** Cardiac period [s] without an inlet table (default 1), cycles and convergence. */
+  vtkSetClampMacro(CardiacPeriod, double, 1e-6, 1e6);
+  vtkGetMacro(CardiacPeriod, double);
+  vtkSetClampMacro(MaximumCycles, int, 1, 100000);
+  vtkGetMacro(MaximumCycles, int);
+  vtkSetClampMacro(ConvergenceTolerance, double, 0.0, 1.0);
+  vtkGetMacro(ConvergenceTolerance, double);
+  vtkSetClampMacro(NumberOfTimeSteps, int, 2, 100000);
+  vtkGetMacro(NumberOfTimeSteps, int);
+  ///@}
+
+protected:
+  vtkNetworkHemodynamics();
+  ~vtkNetworkHemodynamics() override;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int FillOutputPortInformation(int port, vtkInformation* info) override;
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  double LengthUnit = 1e-3;
+  double Density = 1050.0;
+  double Viscosity = 0.004;
+  int WallLaw = EXP_LN;
+  double ReferencePressure = 0.0;
+  double DefaultWaveSpeed = 8.0;
+  int FrictionModel = PAPER_FRICTION;
+  double VelocityProfileGamma = 2.0;
+  double InletFlow = 5e-6;
+  char* InletTimeArrayName = nullptr;
+  char* InletFlowArrayName = nullptr;
+  int OutletModel = RESISTANCE;
+  double OutletResistance = 1e9;
+  double WindkesselR1 = 1e8;
+  double WindkesselR2 = 1e9;
+  double WindkesselC = 1e-10;
+  double VenousPressure = 0.0;
+  double CellSize = 1.0;
+  double Courant = 0.9;
+  double CardiacPeriod = 1.0;
+  int MaximumCycles = 30;
+  double ConvergenceTolerance = 1e-3;
+  int NumberOfTimeSteps = 50;
+
+private:
+  vtkNetworkHemodynamics(const vtkNetworkHemodynamics&) = delete;
+  void operator=(const vtkNetworkHemodynamics&) = delete;
+  struct Simulation;
+  std::unique_ptr<Simulation> Result; // the last run, reused for other time steps
+  vtkMTimeType ResultTime = 0;
+};
+
+#endif

@@ -1,0 +1,134 @@
+// vtkNetworkHemodynamics in a VTK pipeline: a steady known answer, the temporal output, errors.
+#include "vtkCenterlineGraphBuilder.h"
+#include "vtkCenterlineGraphMesher.h"
+#include "vtkNetworkHemodynamics.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkDoubleArray.h"
+#include "vtkExecutive.h"
+#include "vtkFieldData.h"
+#include "vtkInformation.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkTable.h"
+#include "vtkXMLPolyDataReader.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+namespace
+{
+/// A straight vessel along x, length L and radius r [mm], as a 1-cell graph.
+vtkSmartPointer<vtkPolyData> StraightVessel(double L, double r, int points = 11)
+{
+  auto data = vtkSmartPointer<vtkPolyData>::New();
+  vtkNew<vtkPoints> p;
+  vtkNew<vtkCellArray> lines;
+  lines->InsertNextCell(points);
+  for (int i = 0; i < points; ++i)
+    lines->InsertCellPoint(p->InsertNextPoint(L * i / (points - 1), 0, 0));
+  vtkNew<vtkDoubleArray> radius;
+  radius->SetName("MeanRadius");
+  radius->InsertNextValue(r);
+  data->SetPoints(p);
+  data->SetLines(lines);
+  data->GetCellData()->AddArray(radius);
+  return data;
+}
+}
+
+TEST(NetworkHemodynamicsFilter, SteadyPoiseuilleDropPlusOutletResistance)
+{
+  // L = 100 mm, r = 3 mm, Q = 5 mL/s, R = 1e8 Pa s/m^3, stiff wall: p_in = (R + 8 pi mu L / S0^2) Q.
+  vtkNew<vtkNetworkHemodynamics> flow;
+  flow->SetInputData(StraightVessel(100.0, 3.0));
+  flow->SetDefaultWaveSpeed(50.0);
+  flow->SetInletFlow(5e-6);
+  flow->SetOutletResistance(1e8);
+  flow->SetCardiacPeriod(0.25);
+  flow->SetConvergenceTolerance(1e-6);
+  flow->SetMaximumCycles(40);
+  ASSERT_EQ(flow->GetExecutive()->Update(), 1);
+  vtkPolyData* out = flow->GetOutput();
+  const double S0 = M_PI * 9e-6, mu = 0.004, L = 0.1, Q = 5e-6;
+  const double expected = (1e8 + 8.0 * M_PI * mu * L / (S0 * S0)) * Q;
+  vtkDataArray* p = out->GetPointData()->GetArray("Pressure");
+  ASSERT_NE(p, nullptr);
+  EXPECT_NEAR(p->GetTuple1(0), expected, 0.005 * expected);
+  EXPECT_NEAR(p->GetTuple1(10), 1e8 * Q, 0.005 * 1e8 * Q);
+  EXPECT_NEAR(out->GetPointData()->GetArray("Flow")->GetTuple1(5), Q, 1e-4 * Q);
+  EXPECT_NEAR(out->GetFieldData()->GetArray("MeanVelocity")->GetTuple1(0), Q / S0, 1e-3 * Q / S0);
+  vtkTable* table = vtkTable::SafeDownCast(flow->GetOutputDataObject(1));
+  ASSERT_NE(table, nullptr);
+  EXPECT_EQ(table->GetNumberOfRows(), 50);
+  EXPECT_NE(table->GetColumnByName("Pressure_0"), nullptr);
+}
+
+TEST(NetworkHemodynamicsFilter, TemporalOutputOnTheCarotidGraph)
+{
+  vtkNew<vtkXMLPolyDataReader> reader;
+  reader->SetFileName(PAMTK_TEST_DATA_DIR "/aorta-centerline.vtp");
+  vtkNew<vtkCenterlineGraphBuilder> graph;
+  graph->SetInputConnection(reader->GetOutputPort());
+  vtkNew<vtkCenterlineGraphMesher> mesh;
+  mesh->SetInputConnection(graph->GetOutputPort(0));
+  vtkNew<vtkNetworkHemodynamics> flow;
+  flow->SetInputConnection(mesh->GetOutputPort());
+  flow->SetOutletModel(vtkNetworkHemodynamics::WINDKESSEL);
+  flow->SetWindkesselR1(2e7);
+  flow->SetWindkesselR2(2e8);
+  flow->SetWindkesselC(1e-9);
+  flow->SetInletFlow(6e-6);
+  flow->SetNumberOfTimeSteps(20);
+  flow->UpdateInformation();
+  vtkInformation* info = flow->GetOutputInformation(0);
+  ASSERT_EQ(info->Length(vtkStreamingDemandDrivenPipeline::TIME_STEPS()), 20);
+  flow->UpdateTimeStep(0.5);
+  vtkPolyData* out = flow->GetOutput();
+  ASSERT_EQ(out->GetNumberOfPoints(), mesh->GetOutput()->GetNumberOfPoints());
+  EXPECT_NEAR(out->GetInformation()->Get(vtkDataObject::DATA_TIME_STEP()), 0.5, 1e-12);
+  // Mean flow: the common carotid carries what the two daughters carry (mass, 0.1%).
+  vtkDataArray* mean = out->GetFieldData()->GetArray("MeanFlow");
+  ASSERT_EQ(mean->GetNumberOfTuples(), 3);
+  EXPECT_NEAR(mean->GetTuple1(0), 6e-6, 1e-3 * 6e-6);
+  EXPECT_NEAR(mean->GetTuple1(1) + mean->GetTuple1(2), mean->GetTuple1(0), 1e-3 * mean->GetTuple1(0));
+  const double in = out->GetFieldData()->GetArray("InflowVolume")->GetTuple1(0);
+  const double outV = out->GetFieldData()->GetArray("OutflowVolume")->GetTuple1(0);
+  EXPECT_NEAR(in, outV, 1e-3 * in);
+}
+
+TEST(NetworkHemodynamicsFilter, BadInputFailsCleanly)
+{
+  auto fails = [](vtkPolyData* input) {
+    vtkNew<vtkNetworkHemodynamics> flow;
+    flow->SetInputData(input);
+    vtkObject::GlobalWarningDisplayOff();
+    const int ok = flow->GetExecutive()->Update();
+    vtkObject::GlobalWarningDisplayOn();
+    return ok == 0;
+  };
+  vtkNew<vtkPolyData> empty;
+  EXPECT_TRUE(fails(empty));
+  auto noRadius = StraightVessel(100, 3);
+  noRadius->GetCellData()->RemoveArray("MeanRadius");
+  EXPECT_TRUE(fails(noRadius));
+  auto negative = StraightVessel(100, 3);
+  negative->GetCellData()->GetArray("MeanRadius")->SetTuple1(0, -1.0);
+  EXPECT_TRUE(fails(negative));
+  auto nan = StraightVessel(100, 3);
+  nan->GetCellData()->GetArray("MeanRadius")->SetTuple1(0, std::nan(""));
+  EXPECT_TRUE(fails(nan));
+  auto badSpeed = StraightVessel(100, 3);
+  vtkNew<vtkDoubleArray> c;
+  c->SetName("WaveSpeed");
+  c->InsertNextValue(-2.0);
+  badSpeed->GetCellData()->AddArray(c);
+  EXPECT_TRUE(fails(badSpeed));
+}
