@@ -49,5 +49,22 @@ spacing = mesh.GetCellData().GetArray("NodeSpacing")
 check(mesh.GetNumberOfCells() == 3, "mesh has %d edges" % mesh.GetNumberOfCells())
 check(all(spacing.GetValue(e) <= 2.0 for e in range(3)), "a node spacing exceeds MaximumSpacing")
 check(mesh.GetPointData().GetArray("Abscissa") is not None, "Abscissa missing")
-print("pvbatch: pamtk plugin loaded; CenterlineGraphBuilder and CenterlineGraphMesher applied: "
-      "%d edges, %d mesh points" % (edges.GetNumberOfCells(), mesh.GetNumberOfPoints()))
+flow = NetworkHemodynamics(Input=mesher)  # noqa: F821
+flow.OutletModel = 1
+flow.WindkesselR1, flow.WindkesselR2, flow.WindkesselC = 2e7, 2e8, 1e-9
+flow.InletFlow = 6e-6
+flow.NumberOfTimeSteps = 20
+flow.UpdatePipelineInformation()
+check(len(flow.TimestepValues) == 20, "NetworkHemodynamics has %d time steps" % len(flow.TimestepValues))
+flow.UpdatePipeline(flow.TimestepValues[5])
+result = servermanager.Fetch(flow, idx=0)
+for name in ("Pressure", "Velocity", "Area", "Flow"):
+    check(result.GetPointData().GetArray(name) is not None, "hemodynamics point array %s missing" % name)
+mean = result.GetFieldData().GetArray("MeanFlow")
+check(abs(mean.GetValue(0) - 6e-6) < 6e-9, "mean inlet flow %g, expected 6e-6" % mean.GetValue(0))
+check(abs(mean.GetValue(1) + mean.GetValue(2) - mean.GetValue(0)) < 6e-9, "mean flows do not balance")
+probes = servermanager.Fetch(flow, idx=1)
+check(probes.GetNumberOfRows() == 20, "probe table has %d rows" % probes.GetNumberOfRows())
+print("pvbatch: pamtk plugin loaded; CenterlineGraphBuilder, CenterlineGraphMesher and NetworkHemodynamics "
+      "applied: %d edges, %d mesh points, mean flows %.3g = %.3g + %.3g m^3/s"
+      % (edges.GetNumberOfCells(), mesh.GetNumberOfPoints(), mean.GetValue(0), mean.GetValue(1), mean.GetValue(2)))

@@ -10,6 +10,7 @@ if(PAMTK_PARAVIEW_PLUGIN_PASS)
     SERVER_MANAGER_XML
       CenterlineGraphBuilder.xml
       CenterlineGraphMesher.xml
+      NetworkHemodynamics.xml
     XML_DOCUMENTATION OFF)
   return()
 endif()

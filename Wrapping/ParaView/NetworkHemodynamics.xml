@@ -1,0 +1,116 @@
+<ServerManagerConfiguration>
+  <ProxyGroup name="filters">
+    <SourceProxy name="NetworkHemodynamics" class="vtkNetworkHemodynamics" label="Network Hemodynamics">
+      <Documentation
+        short_help="1D blood flow on a vascular graph or 1D mesh."
+        long_help="Solves the paper's 1D model (mass, momentum with friction, exp/ln or beta wall law) on every vessel, with Newton-solved junctions, a flow inlet and resistance or Windkessel outlets, over cardiac cycles until periodic.">
+        Input: a vascular graph or 1D mesh (one polyline per vessel, cell data MeanRadius or
+        ReferenceRadius; optional WaveSpeed, StenosisDiameterFactor, StenosisResistanceFactor,
+        StartResistance, EndResistance). Optional second input: a table of the inlet flow (Time,
+        Flow). Output: the geometry with Pressure, Velocity, Area and Flow at the times of the
+        last cycle (a temporal output), per-vessel peak and mean values in field data, and a
+        table of the last cycle at each vessel's mid-point. All outputs in SI units.
+      </Documentation>
+      <InputProperty name="Input" port_index="0" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>The vascular graph or its 1D mesh.</Documentation>
+      </InputProperty>
+      <InputProperty name="InletTable" port_index="1" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkTable"/>
+        </DataTypeDomain>
+        <Hints>
+          <Optional/>
+        </Hints>
+        <Documentation>Optional inlet flow over one cycle: columns Time [s] and Flow [m^3/s].</Documentation>
+      </InputProperty>
+      <DoubleVectorProperty name="LengthUnit" command="SetLengthUnit" number_of_elements="1" default_values="0.001">
+        <Documentation>Metres per input unit (0.001: input in mm).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Density" command="SetDensity" number_of_elements="1" default_values="1050">
+        <Documentation>Blood density [kg/m^3].</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Viscosity" command="SetViscosity" number_of_elements="1" default_values="0.004">
+        <Documentation>Blood dynamic viscosity [Pa s].</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="WallLaw" command="SetWallLaw" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="exp/ln (paper)"/>
+          <Entry value="1" text="beta (Boileau, openBF)"/>
+        </EnumerationDomain>
+        <Documentation>Pressure-area law of the vessel wall.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="DefaultWaveSpeed" command="SetDefaultWaveSpeed" number_of_elements="1" default_values="8">
+        <Documentation>Pulse wave velocity c_k [m/s] where the input has no WaveSpeed cell array.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="FrictionModel" command="SetFrictionModel" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="paper (9.8)"/>
+          <Entry value="1" text="velocity profile (gamma)"/>
+        </EnumerationDomain>
+        <Documentation>Friction law.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="VelocityProfileGamma" command="SetVelocityProfileGamma" number_of_elements="1" default_values="2">
+        <Documentation>Velocity profile order gamma (2: Poiseuille) of the profile friction law.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="InletFlow" command="SetInletFlow" number_of_elements="1" default_values="5e-6">
+        <Documentation>Constant inlet flow [m^3/s] when no inlet table is given.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="OutletModel" command="SetOutletModel" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="resistance"/>
+          <Entry value="1" text="Windkessel (R1, C, R2)"/>
+        </EnumerationDomain>
+        <Documentation>Outlet boundary condition.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="OutletResistance" command="SetOutletResistance" number_of_elements="1" default_values="1e9">
+        <Documentation>Outlet resistance [Pa s/m^3].</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="WindkesselR1" command="SetWindkesselR1" number_of_elements="1" default_values="1e8">
+        <Documentation>Windkessel proximal resistance [Pa s/m^3].</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="WindkesselR2" command="SetWindkesselR2" number_of_elements="1" default_values="1e9">
+        <Documentation>Windkessel distal resistance [Pa s/m^3].</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="WindkesselC" command="SetWindkesselC" number_of_elements="1" default_values="1e-10">
+        <Documentation>Windkessel compliance [m^3/Pa].</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="VenousPressure" command="SetVenousPressure" number_of_elements="1" default_values="0">
+        <Documentation>Pressure downstream of the outlets [Pa].</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="CellSize" command="SetCellSize" number_of_elements="1" default_values="1">
+        <Documentation>Computational node spacing along each vessel [input units].</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="CardiacPeriod" command="SetCardiacPeriod" number_of_elements="1" default_values="1">
+        <Documentation>Period of the inlet flow [s].</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="MaximumCycles" command="SetMaximumCycles" number_of_elements="1" default_values="30">
+        <Documentation>Most cardiac cycles to run before giving up on periodicity.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="ConvergenceTolerance" command="SetConvergenceTolerance" number_of_elements="1" default_values="0.001">
+        <Documentation>Largest cycle-to-cycle pressure change, relative to the pulse pressure.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="NumberOfTimeSteps" command="SetNumberOfTimeSteps" number_of_elements="1" default_values="50">
+        <Documentation>Output times in the last cycle.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="TimestepValues" information_only="1" repeatable="1">
+        <TimeStepsInformationHelper/>
+      </DoubleVectorProperty>
+      <OutputPort name="Flow" index="0"/>
+      <OutputPort name="Probes" index="1"/>
+      <Hints>
+        <ShowInMenu category="pamtk"/>
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
+</ServerManagerConfiguration>
