@@ -114,6 +114,7 @@ int vtkCenterlineGraphMesher::RequestData(
   {
     std::vector<pamtk::Vec3> Points;
     std::vector<double> Radii;
+    std::vector<vtkIdType> Ids;
     vtkIdType Start, End;
   };
   std::vector<Edge> edges;
@@ -144,6 +145,7 @@ int vtkCenterlineGraphMesher::RequestData(
       }
       edge.Points.push_back(a);
       edge.Radii.push_back(r);
+      edge.Ids.push_back(ids->GetId(i));
     }
     edge.Start = ids->GetId(0);
     edge.End = ids->GetId(ids->GetNumberOfIds() - 1);
@@ -152,16 +154,18 @@ int vtkCenterlineGraphMesher::RequestData(
     edges.push_back(std::move(edge));
   }
 
+  // All input point data (radius included) is carried over: copied at the graph nodes,
+  // interpolated linearly in arc length between the input points elsewhere.
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
-  vtkNew<vtkDoubleArray> outRadius;
-  outRadius->SetName(this->RadiusArrayName);
+  vtkPointData* outPD = output->GetPointData();
+  outPD->InterpolateAllocate(input->GetPointData());
   vtkNew<vtkIntArray> nodeIds;
   nodeIds->SetName("NodeId");
   for (auto& [pointId, node] : nodeOfPoint)
   {
     node = points->InsertNextPoint(input->GetPoint(pointId));
-    outRadius->InsertNextValue(radius->GetTuple1(pointId));
+    outPD->CopyData(input->GetPointData(), pointId, node);
     nodeIds->InsertNextValue(static_cast<int>(node));
   }
 
@@ -183,8 +187,10 @@ int vtkCenterlineGraphMesher::RequestData(
       outLines->InsertCellPoint(nodeOfPoint[edge.Start]);
       for (vtkIdType i = 1; i + 1 < n; ++i)
       {
-        outLines->InsertCellPoint(points->InsertNextPoint(mesh.Points[i].data()));
-        outRadius->InsertNextValue(mesh.Radii[i]);
+        const vtkIdType id = points->InsertNextPoint(mesh.Points[i].data());
+        const int k = mesh.Segments[i];
+        outPD->InterpolateEdge(input->GetPointData(), id, edge.Ids[k], edge.Ids[k + 1], mesh.Weights[i]);
+        outLines->InsertCellPoint(id);
         nodeIds->InsertNextValue(-1);
       }
       outLines->InsertCellPoint(nodeOfPoint[edge.End]);
@@ -206,7 +212,6 @@ int vtkCenterlineGraphMesher::RequestData(
   output->GetCellData()->ShallowCopy(input->GetCellData());
   output->GetCellData()->AddArray(spacing);
   output->GetCellData()->AddArray(segments);
-  output->GetPointData()->AddArray(outRadius);
   output->GetPointData()->AddArray(nodeIds);
   output->GetPointData()->SetActiveScalars(this->RadiusArrayName);
 

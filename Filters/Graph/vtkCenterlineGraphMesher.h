@@ -11,8 +11,9 @@
  * end point, in increasing input point id) is output point k. Geometry stays in input units.
  *
  * Output: vtkPolyData, one polyline per edge, in the input's cell order and orientation.
- * Point data: the radius (interpolated linearly in arc length along the edge, so a linearly
- * tapered edge is reproduced exactly), `Abscissa` (distance along the mesh from the nearest
+ * Point data: every input point array, the radius among them, copied at the graph nodes and
+ * interpolated linearly in arc length along the edge elsewhere (so a linearly tapered edge is
+ * reproduced exactly), `Abscissa` (distance along the mesh from the nearest
  * inlet: a node of degree 1 where an edge starts; from point 0 if there is none; -1 in a
  * component with no inlet) and `NodeId`
  * (graph node id, -1 between nodes). Cell data: all input cell data (`EdgeId`, `Length`,

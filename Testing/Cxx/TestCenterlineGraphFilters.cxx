@@ -339,6 +339,26 @@ TEST(CenterlineGraphMesher, TaperedEdgeAndAbscissa)
   }
 }
 
+TEST(CenterlineGraphMesher, CarriesInputPointDataAlong)
+{
+  // A point array other than the radius (e.g. outlet resistances on the nodes, or a pressure)
+  // is copied at the nodes and interpolated linearly in between.
+  auto edge = Line({ { 0, 0, 0, 3 }, { 4, 0, 0, 2.2 }, { 10, 0, 0, 1 } });
+  vtkNew<vtkDoubleArray> value;
+  value->SetName("Value");
+  for (double v : { 5.0, 13.0, 25.0 }) // 5 + 2 x
+    value->InsertNextValue(v);
+  edge->GetPointData()->AddArray(value);
+  vtkNew<vtkCenterlineGraphMesher> mesher;
+  mesher->SetInputData(edge);
+  mesher->SetMaximumSpacing(0.45);
+  mesher->Update();
+  vtkDataArray* out = mesher->GetOutput()->GetPointData()->GetArray("Value");
+  ASSERT_NE(out, nullptr);
+  for (vtkIdType i = 0; i < mesher->GetOutput()->GetNumberOfPoints(); ++i)
+    EXPECT_NEAR(out->GetTuple1(i), 5.0 + 2.0 * mesher->GetOutput()->GetPoint(i)[0], 1e-12);
+}
+
 TEST(CenterlineGraphMesher, BadInputFailsCleanly)
 {
   vtkNew<vtkPolyData> empty;

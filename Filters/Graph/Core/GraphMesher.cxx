@@ -46,6 +46,8 @@ ResampledEdge ResampleEdge(const std::vector<Vec3>& points, const std::vector<do
       out.Points.push_back(points.back());
       out.Radii.push_back(radii.back());
       out.Abscissas.push_back(out.Length);
+      out.Segments.push_back(int(points.size()) - 2);
+      out.Weights.push_back(1.0);
       break;
     }
     const double target = out.Spacing * i;
@@ -56,6 +58,8 @@ ResampledEdge ResampleEdge(const std::vector<Vec3>& points, const std::vector<do
     out.Points.push_back(Lerp(points[k], points[k + 1], t));
     out.Radii.push_back(radii[k] * (1.0 - t) + radii[k + 1] * t);
     out.Abscissas.push_back(target);
+    out.Segments.push_back(int(k));
+    out.Weights.push_back(t);
   }
   return out;
 }

@@ -16,6 +16,9 @@ struct ResampledEdge
   std::vector<Vec3> Points;
   std::vector<double> Radii;     // interpolated linearly in arc length
   std::vector<double> Abscissas; // arc length from the edge's start
+  /// Where each node lies on the input polyline: segment [k, k+1] and weight t in [0, 1].
+  std::vector<int> Segments;
+  std::vector<double> Weights;
   double Length = 0.0;
   double Spacing = 0.0;
 };

@@ -1,0 +1,157 @@
+"""The paper's femoral occlusion case (Sect. 9.4.2): the thigh network of Table 9.1 before and after
+stenting, calibrated on the presurgical Doppler peak velocities of Table 9.2, then predicting
+the postsurgical ones.
+
+The topology (Fig. 9.9 is not reproduced in the issue, so this plausible one is used):
+1 -> {2, 3}, 3 -> {4, 10}, 4 -> 5, 5 -> {6, 7}, 7 -> {8, 9}, 10 -> {11, 12}, 12 -> {13, 14};
+terminals 2, 6, 8, 9, 11, 13, 14. Vessel 5 is the occlusion: presurgical diameter -60%
+(lumen -84%) and resistance x3; postsurgical as vessel 4.
+"""
+import math
+
+import vtk
+from vtkmodules.util.numpy_support import numpy_to_vtk  # noqa: F401  (numpy arrays for users)
+
+from .pamtkFilters import vtkCenterlineGraphMesher, vtkNetworkHemodynamics
+
+# Table 9.1: length [cm] and diameter [cm] of vessels 1..14.
+LENGTH_CM = [4.63, 6.51, 14.09, 1.0, 0.79, 4.11, 2.08, 8.07, 38.75, 1.67, 4.5, 8.17, 3.55, 12.7]
+DIAMETER_CM = [1.25, 0.72, 0.94, 0.93, 0.93, 0.45, 0.84, 0.41, 0.61, 0.83, 0.46, 0.63, 0.45, 0.44]
+CHILDREN = {1: (2, 3), 3: (4, 10), 4: (5,), 5: (6, 7), 7: (8, 9), 10: (11, 12), 12: (13, 14)}
+TERMINALS = (2, 6, 8, 9, 11, 13, 14)
+OCCLUSION = 5
+OCCLUSION_DIAMETER_FACTOR = 0.4  # diameter -60%
+OCCLUSION_RESISTANCE_FACTOR = 3.0
+NAMES = {3: "common femoral", 4: "proximal SFA", 12: "deep femoral", 5: "occlusion", 7: "distal SFA",
+         9: "popliteal"}
+# Table 9.2: peak velocity [cm/s], (patient, paper's model), pre then post; None: not given.
+TABLE_9_2 = {3: ((148, 149), (150, 155)), 4: ((48, 54), (65, 70)), 12: ((103, 93), (69, 83)),
+             5: ((300, 340), (None, 71)), 7: ((None, 67), (98, 86)), 9: ((52, 56), (72, 72))}
+# A triphasic femoral inflow shape (peak 1 at 0.1 of the cycle), linear between the samples.
+INFLOW_SHAPE = [(0.00, 0.0), (0.05, 0.45), (0.10, 1.0), (0.15, 0.75), (0.20, 0.25), (0.25, -0.10),
+                (0.30, -0.25), (0.35, -0.15), (0.40, 0.0), (0.45, 0.08), (0.50, 0.05), (0.60, 0.0)]
+
+
+def femoral_graph(occluded):
+    """The network as a vascular graph (mm): one polyline per vessel, shared node points, cell
+    data MeanRadius, Length, StenosisDiameterFactor, StenosisResistanceFactor, VesselNumber;
+    point data MaximumInscribedSphereRadius (for vtkCenterlineGraphMesher)."""
+    points, lines = vtk.vtkPoints(), vtk.vtkCellArray()
+    radius_pt = vtk.vtkDoubleArray()
+    radius_pt.SetName("MaximumInscribedSphereRadius")
+    cells = {n: vtk.vtkDoubleArray() for n in ("MeanRadius", "Length", "StenosisDiameterFactor",
+                                               "StenosisResistanceFactor")}
+    number = vtk.vtkIntArray()
+    number.SetName("VesselNumber")
+    for name, a in cells.items():
+        a.SetName(name)
+
+    def add(vessel, start_id, start, direction):
+        length, r = 10.0 * LENGTH_CM[vessel - 1], 5.0 * DIAMETER_CM[vessel - 1]
+        end = [start[i] + length * direction[i] for i in range(3)]
+        end_id = points.InsertNextPoint(end)
+        radius_pt.InsertNextValue(r)
+        lines.InsertNextCell(2)
+        lines.InsertCellPoint(start_id)
+        lines.InsertCellPoint(end_id)
+        stenosed = occluded and vessel == OCCLUSION
+        cells["MeanRadius"].InsertNextValue(r)
+        cells["Length"].InsertNextValue(length)
+        cells["StenosisDiameterFactor"].InsertNextValue(OCCLUSION_DIAMETER_FACTOR if stenosed else 1.0)
+        cells["StenosisResistanceFactor"].InsertNextValue(OCCLUSION_RESISTANCE_FACTOR if stenosed else 1.0)
+        number.InsertNextValue(vessel)
+        for k, child in enumerate(CHILDREN.get(vessel, ())):
+            angle = 0.0 if len(CHILDREN[vessel]) == 1 else (-0.35 if k == 0 else 0.35)
+            c, s = math.cos(angle), math.sin(angle)
+            add(child, end_id, end, [c * direction[0] - s * direction[2], 0.0, s * direction[0] + c * direction[2]])
+
+    root = points.InsertNextPoint(0.0, 0.0, 0.0)
+    radius_pt.InsertNextValue(5.0 * DIAMETER_CM[0])
+    add(1, root, [0.0, 0.0, 0.0], [0.0, 0.0, -1.0])
+    graph = vtk.vtkPolyData()
+    graph.SetPoints(points)
+    graph.SetLines(lines)
+    graph.GetPointData().AddArray(radius_pt)
+    for a in list(cells.values()) + [number]:
+        graph.GetCellData().AddArray(a)
+    return graph
+
+
+def inflow_table(peak_flow, period=1.0):
+    """The inlet flow over one cycle [m^3/s] as a vtkTable (Time, Flow)."""
+    table, t, q = vtk.vtkTable(), vtk.vtkDoubleArray(), vtk.vtkDoubleArray()
+    t.SetName("Time")
+    q.SetName("Flow")
+    for phase, value in INFLOW_SHAPE:
+        t.InsertNextValue(phase * period)
+        q.InsertNextValue(value * peak_flow)
+    table.AddColumn(t)
+    table.AddColumn(q)
+    return table
+
+
+class Parameters:
+    """What the calibration sets: peak inflow, wave speed, one resistance per terminal [SI]."""
+
+    def __init__(self, peak_flow=1.2e-4, wave_speed=8.0, resistance=None):
+        self.peak_flow = peak_flow
+        self.wave_speed = wave_speed
+        # Start from Murray's law: resistance ~ 1 / d^3, 6e8 Pa s/m^3 for a 1 cm outlet.
+        self.resistance = resistance or {v: 6e8 / DIAMETER_CM[v - 1] ** 3 for v in TERMINALS}
+
+
+def simulate(params, occluded, cell_size=2.0, steps=50, cycles=30):
+    """Runs graph -> 1D mesh -> vtkNetworkHemodynamics; returns (peak velocity [cm/s] per vessel
+    number, the filter, the mesh)."""
+    graph = femoral_graph(occluded)
+    # Outlet resistances on the terminals' end points.
+    resistance = vtk.vtkDoubleArray()
+    resistance.SetName("OutletResistance")
+    resistance.SetNumberOfTuples(graph.GetNumberOfPoints())
+    resistance.Fill(0.0)
+    numbers = graph.GetCellData().GetArray("VesselNumber")
+    for cell in range(graph.GetNumberOfCells()):
+        vessel = numbers.GetValue(cell)
+        if vessel in params.resistance:
+            ids = graph.GetCell(cell).GetPointIds()
+            resistance.SetValue(ids.GetId(ids.GetNumberOfIds() - 1), params.resistance[vessel])
+    graph.GetPointData().AddArray(resistance)
+    mesher = vtkCenterlineGraphMesher()
+    mesher.SetInputData(graph)
+    mesher.SetMaximumSpacing(cell_size)
+    flow = vtkNetworkHemodynamics()
+    flow.SetInputConnection(0, mesher.GetOutputPort())
+    flow.SetInputDataObject(1, inflow_table(params.peak_flow))
+    flow.SetDefaultWaveSpeed(params.wave_speed)
+    flow.SetCellSize(cell_size)
+    flow.SetNumberOfTimeSteps(steps)
+    flow.SetMaximumCycles(cycles)
+    if not flow.GetExecutive().Update():
+        raise RuntimeError("the femoral simulation failed (see the VTK error above)")
+    peak = flow.GetOutput().GetFieldData().GetArray("PeakVelocity")
+    mesh_numbers = mesher.GetOutput().GetCellData().GetArray("VesselNumber")
+    velocities = {mesh_numbers.GetValue(k): 100.0 * peak.GetValue(k) for k in range(peak.GetNumberOfTuples())}
+    return velocities, flow, mesher.GetOutput()
+
+
+def calibrate(wave_speed=8.0, iterations=15, tolerance=0.02, log=print):
+    """Fits the peak inflow and the terminal resistances to the presurgical peak velocities of
+    Table 9.2 (vessels 3, 4, 12, 9; vessel 5 follows from 4) by multiplicative fixed-point updates:
+    the inflow scales vessel 3, the resistances of the SFA terminals {6, 8, 9} vessel 4, of the
+    deep femoral terminals {13, 14} vessel 12, of terminal 9 alone vessel 9."""
+    params = Parameters(wave_speed=wave_speed)
+    targets = {v: TABLE_9_2[v][0][0] for v in (3, 4, 12, 9)}
+    groups = {4: (6, 8, 9), 12: (13, 14), 9: (9,)}
+    for iteration in range(iterations):
+        v, _, _ = simulate(params, occluded=True)
+        errors = {k: v[k] / targets[k] - 1.0 for k in targets}
+        log("calibration %2d: " % iteration + ", ".join("v%d %.0f cm/s (%+.1f%%)" % (k, v[k], 100 * e)
+                                                         for k, e in errors.items()))
+        if max(abs(e) for e in errors.values()) < tolerance:
+            break
+        params.peak_flow *= targets[3] / v[3]
+        for vessel, terminals in groups.items():
+            ratio = min(4.0, max(0.25, (v[vessel] / targets[vessel]) ** 2))
+            for t in terminals:
+                params.resistance[t] = min(1e13, params.resistance[t] * ratio)  # 1e13: closed
+    return params
