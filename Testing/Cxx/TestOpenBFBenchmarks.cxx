@@ -68,6 +68,7 @@ struct Errors
 Errors Compare(const OpenBFModel& model, const CycleResult& run, const std::string& folder, int vessel)
 {
   const Vessel& v = model.Net.Vessels[vessel];
+  const std::vector<WallLaw> walls = ExpandNodeWalls(v, model.Net.Rho);
   const Reference P = ReadReference(folder + "/" + model.Labels[vessel] + "_P.csv");
   const Reference Q = ReadReference(folder + "/" + model.Labels[vessel] + "_Q.csv");
   const int nodes[5] = { 0, v.Cells / 4, v.Cells / 2, 3 * v.Cells / 4, v.Cells };
@@ -77,7 +78,7 @@ Errors Compare(const OpenBFModel& model, const CycleResult& run, const std::stri
     std::vector<double> p, q;
     for (const auto& snapshot : run.Snapshots)
     {
-      p.push_back(v.Wall.Pressure(snapshot[vessel].S[nodes[j]]));
+      p.push_back(walls[nodes[j]].Pressure(snapshot[vessel].S[nodes[j]]));
       q.push_back(snapshot[vessel].S[nodes[j]] * snapshot[vessel].U[nodes[j]]);
     }
     double ep = 0.0, eq = 0.0, qmax = 0.0;
@@ -98,7 +99,7 @@ void RunBenchmark(const std::string& name)
 {
   const std::string folder = std::string(PAMTK_TEST_DATA_DIR) + "/openbf/" + name;
   const OpenBFModel model = ReadOpenBFModel(folder + "/" + name + ".yaml", 1e-3);
-  NetworkSolver solver(model.Net, {}, 0.0);
+  NetworkSolver solver(model.Net, {}, model.Net.Vessels.front().Wall.P0); // start at p = Pext
   CycleOptions options;
   options.Period = model.Period;
   options.Tolerance = 1e-6; // a converged cycle: the stored volume returns to 4e-7 of the inflow

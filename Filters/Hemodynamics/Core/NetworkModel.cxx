@@ -43,6 +43,15 @@ void PeriodicTable::Validate(const std::string& what) const
     throw std::invalid_argument(what + ": the table has no period");
 }
 
+std::vector<WallLaw> ExpandNodeWalls(const Vessel& vessel, double rho)
+{
+  std::vector<WallLaw> walls =
+    vessel.NodeWalls.empty() ? std::vector<WallLaw>(vessel.Cells + 1, vessel.Wall) : vessel.NodeWalls;
+  for (WallLaw& w : walls)
+    w.Rho = rho;
+  return walls;
+}
+
 void Network::Validate() const
 {
   if (this->Vessels.empty())
@@ -67,6 +76,14 @@ void Network::Validate() const
       throw std::invalid_argument(name + ": wave speed c must be positive (c = " + std::to_string(v.Wall.C0) + " m/s)");
     if (v.Wall.Type == WallLawType::Beta && !(v.Wall.BetaPa > 0.0))
       throw std::invalid_argument(name + ": beta must be positive");
+    if (!v.NodeWalls.empty() && int(v.NodeWalls.size()) != v.Cells + 1)
+      throw std::invalid_argument(name + ": a tapered vessel needs one wall law per node (Cells + 1)");
+    for (const WallLaw& w : v.NodeWalls)
+    {
+      if (!(w.S0 > 0.0) || (w.Type == WallLawType::Beta && !(w.BetaPa > 0.0)) ||
+        (w.Type == WallLawType::ExpLn && !(w.C0 > 0.0)))
+        throw std::invalid_argument(name + ": a node's wall law has a non-positive area, beta or wave speed");
+    }
     if (!(v.FrictionFactor >= 0.0) || !std::isfinite(v.FrictionFactor))
       throw std::invalid_argument(name + ": the friction factor must be >= 0");
     if (!(v.StartResistance >= 0.0) || !(v.EndResistance >= 0.0))

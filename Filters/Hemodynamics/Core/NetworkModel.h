@@ -35,7 +35,12 @@ struct Vessel
   double EndResistance = 0.0;
   /// Multiplies the friction f_fr: a stenosis's resistance factor (the paper: x3).
   double FrictionFactor = 1.0;
+  /// A tapered vessel: one wall law per node (Cells + 1 of them); empty: Wall everywhere.
+  std::vector<WallLaw> NodeWalls;
 };
+
+/// The wall law at each node of a vessel (NodeWalls, or Wall repeated), density rho.
+std::vector<WallLaw> ExpandNodeWalls(const Vessel& vessel, double rho);
 
 enum class NodeKind
 {

@@ -20,8 +20,28 @@ NetworkSolver::NetworkSolver(Network network, SolverOptions options, double init
     v.Wall.Rho = this->Net.Rho;
     this->NodeConnections[v.StartNode].push_back({ int(k), true });
     this->NodeConnections[v.EndNode].push_back({ int(k), false });
-    this->States[k].S.assign(v.Cells + 1, v.Wall.Area(initialPressure));
+    this->Walls.push_back(ExpandNodeWalls(v, this->Net.Rho));
+    std::vector<WallLaw> half;
+    for (int j = 0; j < v.Cells; ++j)
+    {
+      WallLaw w = this->Walls[k][j];
+      const WallLaw& b = this->Walls[k][j + 1];
+      w.S0 = 0.5 * (w.S0 + b.S0);
+      w.P0 = 0.5 * (w.P0 + b.P0);
+      w.C0 = 0.5 * (w.C0 + b.C0);
+      w.BetaPa = 0.5 * (w.BetaPa + b.BetaPa);
+      half.push_back(w);
+    }
+    this->HalfWalls.push_back(half);
+    for (const WallLaw& w : this->Walls[k])
+      this->States[k].S.push_back(w.Area(initialPressure));
     this->States[k].U.assign(v.Cells + 1, 0.0);
+    for (std::size_t i = 0; i < this->States[k].S.size(); ++i)
+    {
+      if (!(this->States[k].S[i] > 0.0))
+        throw std::invalid_argument("the initial pressure " + std::to_string(initialPressure) +
+          " Pa gives no positive area in " + this->Where(int(k)) + ": start from the reference pressure");
+    }
   }
   this->Pc.assign(this->Net.Nodes.size(), 0.0);
   for (std::size_t n = 0; n < this->Net.Nodes.size(); ++n)
@@ -41,7 +61,7 @@ std::string NetworkSolver::Where(int vessel) const
 
 double NetworkSolver::Pressure(int vessel, int node) const
 {
-  return this->Net.Vessels[vessel].Wall.Pressure(this->States[vessel].S[node]);
+  return this->Walls[vessel][node].Pressure(this->States[vessel].S[node]);
 }
 
 double NetworkSolver::Flow(int vessel, int node) const
@@ -58,7 +78,7 @@ double NetworkSolver::StableTimeStep() const
     const double h = v.Length / v.Cells;
     const VesselState& s = this->States[k];
     for (std::size_t i = 0; i < s.S.size(); ++i)
-      dt = std::min(dt, h / (std::abs(s.U[i]) + v.Wall.WaveSpeed(s.S[i])));
+      dt = std::min(dt, h / (std::abs(s.U[i]) + this->Walls[k][i].WaveSpeed(s.S[i])));
   }
   return this->Options.Courant * dt;
 }
@@ -68,11 +88,13 @@ void NetworkSolver::UpdateInterior(int k, double dt, VesselState& next) const
   const Vessel& v = this->Net.Vessels[k];
   const VesselState& s = this->States[k];
   const int n = v.Cells;
-  const double h = v.Length / n, rho = this->Net.Rho, S0 = v.Wall.S0;
+  const double h = v.Length / n, rho = this->Net.Rho;
+  const std::vector<WallLaw>& wall = this->Walls[k];
+  const std::vector<WallLaw>& half = this->HalfWalls[k];
   const Friction& law = this->Net.FrictionLaw;
-  auto friction = [&](double S, double u, double S0) { return v.FrictionFactor * law(S, u, S0); };
+  auto friction = [&](double S, double u, const WallLaw& w) { return v.FrictionFactor * law(S, u, w.S0); };
   auto fluxS = [](double S, double u) { return S * u; };
-  auto fluxU = [&](double S, double u) { return 0.5 * u * u + v.Wall.Pressure(S) / rho; };
+  auto fluxU = [&](double S, double u, const WallLaw& w) { return 0.5 * u * u + w.Pressure(S) / rho; };
 
   // Lax-Wendroff (Richtmyer) half step at j + 1/2, and Rusanov's interface fluxes.
   std::vector<double> hS(n), hU(n), rS(n), rU(n);
@@ -80,11 +102,12 @@ void NetworkSolver::UpdateInterior(int k, double dt, VesselState& next) const
   {
     const double S1 = s.S[j], S2 = s.S[j + 1], u1 = s.U[j], u2 = s.U[j + 1];
     const double F1 = fluxS(S1, u1), F2 = fluxS(S2, u2);
-    const double G1 = fluxU(S1, u1), G2 = fluxU(S2, u2);
+    const double G1 = fluxU(S1, u1, wall[j]), G2 = fluxU(S2, u2, wall[j + 1]);
     hS[j] = 0.5 * (S1 + S2) - 0.5 * dt / h * (F2 - F1);
     hU[j] = 0.5 * (u1 + u2) - 0.5 * dt / h * (G2 - G1) +
-      0.25 * dt * (friction(S1, u1, S0) + friction(S2, u2, S0));
-    const double a = std::max(std::abs(u1) + v.Wall.WaveSpeed(S1), std::abs(u2) + v.Wall.WaveSpeed(S2));
+      0.25 * dt * (friction(S1, u1, wall[j]) + friction(S2, u2, wall[j + 1]));
+    const double a =
+      std::max(std::abs(u1) + wall[j].WaveSpeed(S1), std::abs(u2) + wall[j + 1].WaveSpeed(S2));
     rS[j] = 0.5 * (F1 + F2) - 0.5 * a * (S2 - S1);
     rU[j] = 0.5 * (G1 + G2) - 0.5 * a * (u2 - u1);
   }
@@ -117,8 +140,9 @@ void NetworkSolver::UpdateInterior(int k, double dt, VesselState& next) const
       throw SimulationError("the area became non-positive in " + this->Where(k) +
         ": the time step is unstable or the inflow too large for the vessel");
     const double highS = s.S[i] - dt / h * (fluxS(hS[i], hU[i]) - fluxS(hS[i - 1], hU[i - 1]));
-    const double highU = s.U[i] - dt / h * (fluxU(hS[i], hU[i]) - fluxU(hS[i - 1], hU[i - 1])) +
-      0.5 * dt * (friction(hS[i], hU[i], S0) + friction(hS[i - 1], hU[i - 1], S0));
+    const double highU = s.U[i] -
+      dt / h * (fluxU(hS[i], hU[i], half[i]) - fluxU(hS[i - 1], hU[i - 1], half[i - 1])) +
+      0.5 * dt * (friction(hS[i], hU[i], half[i]) + friction(hS[i - 1], hU[i - 1], half[i - 1]));
     // First order where the second-order update would create a new extremum.
     if (acceptable(s.S, i, highS) && acceptable(s.U, i, highU))
     {
@@ -128,7 +152,7 @@ void NetworkSolver::UpdateInterior(int k, double dt, VesselState& next) const
     else
     {
       next.S[i] = s.S[i] - dt / h * (rS[i] - rS[i - 1]);
-      next.U[i] = s.U[i] - dt / h * (rU[i] - rU[i - 1]) + dt * friction(s.S[i], s.U[i], S0);
+      next.U[i] = s.U[i] - dt / h * (rU[i] - rU[i - 1]) + dt * friction(s.S[i], s.U[i], wall[i]);
     }
   }
 }
@@ -140,12 +164,17 @@ NetworkSolver::EndRelation NetworkSolver::Compatibility(int k, bool atStart, dou
   const double h = v.Length / v.Cells;
   const int end = atStart ? 0 : v.Cells, inner = atStart ? 1 : v.Cells - 1;
   // The outgoing characteristic: u - c at x = 0, u + c at x = L; its foot at time t.
-  const double c = v.Wall.WaveSpeed(s.S[end]);
+  const WallLaw& wall = this->Walls[k][end];
+  const double c = wall.WaveSpeed(s.S[end]);
   const double speed = atStart ? s.U[end] - c : s.U[end] + c;
   const double w = std::clamp(std::abs(speed) * dt / h, 0.0, 1.0);
   const double S = s.S[end] + w * (s.S[inner] - s.S[end]);
   const double u = s.U[end] + w * (s.U[inner] - s.U[end]);
-  const double cf = v.Wall.WaveSpeed(S), f = v.FrictionFactor * this->Net.FrictionLaw(S, u, v.Wall.S0);
+  const double cf = wall.WaveSpeed(S);
+  // A tapered vessel's pressure also changes along x at fixed S: -(1/rho) dp/dx|_S joins f.
+  const WallLaw& other = this->Walls[k][inner];
+  const double dpdx = (atStart ? other.Pressure(S) - wall.Pressure(S) : wall.Pressure(S) - other.Pressure(S)) / h;
+  const double f = v.FrictionFactor * this->Net.FrictionLaw(S, u, wall.S0) - dpdx / this->Net.Rho;
   // du -+ (c / S) dS = f dt along the characteristic.
   return { S, u + f * dt, atStart ? cf / S : -cf / S };
 }
@@ -157,6 +186,7 @@ void NetworkSolver::SolveBoundary(
   const Connection& end = this->NodeConnections[node][0];
   const Vessel& v = this->Net.Vessels[end.Vessel];
   const int i = end.AtStart ? 0 : v.Cells;
+  const WallLaw& wall = this->Walls[end.Vessel][i];
   const double sigma = end.AtStart ? -1.0 : 1.0; // flow out of the vessel = sigma S u
   const double t = this->T + dt;
   double S = this->States[end.Vessel].S[i];
@@ -191,7 +221,7 @@ void NetworkSolver::SolveBoundary(
       break;
     }
     case NodeKind::InletPressure:
-      S = v.Wall.Area(bc.Table(t));
+      S = wall.Area(bc.Table(t));
       break;
     case NodeKind::OutletResistance:
     case NodeKind::OutletWindkessel:
@@ -199,8 +229,8 @@ void NetworkSolver::SolveBoundary(
       const double downstream =
         bc.Kind == NodeKind::OutletResistance ? bc.VenousPressure : this->Pc[node];
       newton([&](double x, double& r, double& dr) {
-        r = v.Wall.Pressure(x) - downstream - bc.R1 * sigma * x * rel.Velocity(x);
-        dr = v.Wall.Slope(x) - bc.R1 * sigma * rel.FlowSlope(x);
+        r = wall.Pressure(x) - downstream - bc.R1 * sigma * x * rel.Velocity(x);
+        dr = wall.Slope(x) - bc.R1 * sigma * rel.FlowSlope(x);
       });
       break;
     }
@@ -225,7 +255,7 @@ void NetworkSolver::SolveJunction(
     S[k] = this->States[ends[k].Vessel].S[i];
     eps[k] = ends[k].AtStart ? -1.0 : 1.0; // (9.9, 9.10): +1 incoming (x = L), -1 outgoing
     R[k] = ends[k].AtStart ? v.StartResistance : v.EndResistance;
-    p += v.Wall.Pressure(S[k]) / double(m);
+    p += this->Walls[ends[k].Vessel][i].Pressure(S[k]) / double(m);
   }
   bool converged = false;
   int polish = 1; // one more Newton step after convergence: (9.10) then holds to round-off
@@ -236,10 +266,11 @@ void NetworkSolver::SolveJunction(
     for (std::size_t k = 0; k < m; ++k)
     {
       const Vessel& v = this->Net.Vessels[ends[k].Vessel];
+      const WallLaw& wall = this->Walls[ends[k].Vessel][ends[k].AtStart ? 0 : v.Cells];
       const double u = rel[k].Velocity(S[k]);
-      r[k] = v.Wall.Pressure(S[k]) - p - eps[k] * R[k] * S[k] * u;
+      r[k] = wall.Pressure(S[k]) - p - eps[k] * R[k] * S[k] * u;
       const double dq = rel[k].FlowSlope(S[k]);
-      J[k] = v.Wall.Slope(S[k]) - eps[k] * R[k] * dq;
+      J[k] = wall.Slope(S[k]) - eps[k] * R[k] * dq;
       g[k] = eps[k] * dq;
       rm += eps[k] * S[k] * u;
       qmax = std::max(qmax, std::abs(S[k] * u));
@@ -282,7 +313,7 @@ void NetworkSolver::SolveJunction(
     next[ends[k].Vessel].U[i] = rel[k].Velocity(S[k]);
     const double Q = S[k] * next[ends[k].Vessel].U[i];
     balance += eps[k] * Q;
-    scale = std::max({ scale, std::abs(Q), 1e-6 * S[k] * v.Wall.WaveSpeed(S[k]) });
+    scale = std::max({ scale, std::abs(Q), 1e-6 * S[k] * this->Walls[ends[k].Vessel][i].WaveSpeed(S[k]) });
   }
   this->JunctionImbalance = std::max(this->JunctionImbalance, std::abs(balance) / scale);
 }

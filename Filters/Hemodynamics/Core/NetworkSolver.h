@@ -64,6 +64,8 @@ public:
   /// flow there (or to 1e-6 S c when the flows are smaller: the round-off floor of the
   /// characteristic relations is 1e-16 S c).
   double WorstJunctionImbalance() const { return this->JunctionImbalance; }
+  /// The wall law at a node of a vessel.
+  const WallLaw& Wall(int vessel, int node) const { return this->Walls[vessel][node]; }
   /// Windkessel capacitor pressure of a node (0 for other nodes).
   double CapacitorPressure(int node) const { return this->Pc[node]; }
 
@@ -93,6 +95,8 @@ private:
   SolverOptions Options;
   double T = 0.0;
   std::vector<VesselState> States;
+  std::vector<std::vector<WallLaw>> Walls;     // per vessel, per node
+  std::vector<std::vector<WallLaw>> HalfWalls; // per vessel, between nodes j and j + 1
   std::vector<std::vector<Connection>> NodeConnections;
   std::vector<double> Pc; // Windkessel capacitor pressures
   double JunctionImbalance = 0.0;

@@ -86,23 +86,27 @@ OpenBFModel ReadOpenBFModel(const std::string& path, double cellSize)
     v.StartNode = node(need(y, "sn", label).as<int>());
     v.EndNode = node(need(y, "tn", label).as<int>());
     v.Length = need(y, "L", label).as<double>();
-    double R0;
-    if (y["R0"])
-      R0 = y["R0"].as<double>();
-    else
-    {
-      const double Rp = need(y, "Rp", label).as<double>(), Rd = need(y, "Rd", label).as<double>();
-      if (std::abs(Rp - Rd) > 1e-12 * Rp)
-        throw std::invalid_argument(path + ": " + label + " is tapered (Rp != Rd), not supported yet");
-      R0 = Rp;
-    }
+    const double Rp = y["R0"] ? y["R0"].as<double>() : need(y, "Rp", label).as<double>();
+    const double Rd = y["R0"] ? Rp : need(y, "Rd", label).as<double>();
     const double E = need(y, "E", label).as<double>();
-    const double h0 = y["h0"] ? y["h0"].as<double>() : OpenBFWallThickness(R0);
-    v.Wall.Type = WallLawType::Beta;
-    v.Wall.S0 = M_PI * R0 * R0;
-    v.Wall.BetaPa = std::sqrt(M_PI / v.Wall.S0) * h0 * E / (1.0 - 0.25);
-    v.Wall.P0 = y["Pext"] ? y["Pext"].as<double>() : 0.0;
+    const double Pext = y["Pext"] ? y["Pext"].as<double>() : 0.0;
     v.Cells = y["M"] ? y["M"].as<int>() : std::max(5, int(std::ceil(v.Length / cellSize)));
+    // beta = sqrt(pi / A0) h0 E / (1 - 0.25), A0 at zero transmural pressure (p = Pext).
+    auto wall = [&](double R0) {
+      WallLaw w;
+      w.Type = WallLawType::Beta;
+      w.S0 = M_PI * R0 * R0;
+      const double h0 = y["h0"] ? y["h0"].as<double>() : OpenBFWallThickness(R0);
+      w.BetaPa = std::sqrt(M_PI / w.S0) * h0 * E / (1.0 - 0.25);
+      w.P0 = Pext;
+      return w;
+    };
+    v.Wall = wall(Rp);
+    if (std::abs(Rp - Rd) > 1e-12 * Rp) // tapered: R0 linear from Rp to Rd
+    {
+      for (int i = 0; i <= v.Cells; ++i)
+        v.NodeWalls.push_back(wall(Rp + (Rd - Rp) * double(i) / v.Cells));
+    }
     const double g = y["gamma_profile"] ? y["gamma_profile"].as<double>() : 9.0;
     if (gamma >= 0.0 && g != gamma)
       throw std::invalid_argument(path + ": " + label + " has another gamma_profile than the other vessels (one per model is supported)");
