@@ -1,3 +1,7 @@
 find_package(benchmark REQUIRED)
 add_executable(pamtkBenchmarkCenterlineGraph BenchmarkCenterlineGraph.cxx)
 target_link_libraries(pamtkBenchmarkCenterlineGraph PRIVATE pamtkTestingSupport benchmark::benchmark)
+
+add_executable(pamtkBenchmarkHemodynamics BenchmarkHemodynamics.cxx)
+target_link_libraries(pamtkBenchmarkHemodynamics PRIVATE pamtkTestingSupport)
+target_compile_definitions(pamtkBenchmarkHemodynamics PRIVATE PAMTK_TEST_DATA_DIR="${CMAKE_SOURCE_DIR}/Testing/Data")

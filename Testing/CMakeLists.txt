@@ -6,9 +6,9 @@ set(PAMTK_TEST_OUTPUT_DIR "${CMAKE_CURRENT_BINARY_DIR}/Temporary")
 file(MAKE_DIRECTORY "${PAMTK_TEST_OUTPUT_DIR}")
 
 # Synthetic centerlines with a known graph (also used by Benchmarks/).
-add_library(pamtkTestingSupport STATIC Cxx/SyntheticCenterlines.cxx)
+add_library(pamtkTestingSupport STATIC Cxx/SyntheticCenterlines.cxx Cxx/OpenBFComparison.cxx)
 target_include_directories(pamtkTestingSupport PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/Cxx")
-target_link_libraries(pamtkTestingSupport PUBLIC pamtkGraphCore)
+target_link_libraries(pamtkTestingSupport PUBLIC pamtkGraphCore pamtkHemodynamicsCore)
 
 # Core unit tests: plain C++, no VTK (these also run under PAMTK_SANITIZE).
 add_executable(pamtkCoreTests Cxx/TestCenterlineGraphCore.cxx Cxx/TestGraphMesherCore.cxx)
@@ -19,7 +19,7 @@ add_executable(pamtkHemodynamicsCoreTests Cxx/TestNetworkHemodynamicsCore.cxx)
 target_link_libraries(pamtkHemodynamicsCoreTests PRIVATE pamtkHemodynamicsCore GTest::gtest_main)
 gtest_discover_tests(pamtkHemodynamicsCoreTests PROPERTIES LABELS core)
 add_executable(pamtkOpenBFBenchmarkTests Cxx/TestOpenBFBenchmarks.cxx)
-target_link_libraries(pamtkOpenBFBenchmarkTests PRIVATE pamtkHemodynamicsCore GTest::gtest_main)
+target_link_libraries(pamtkOpenBFBenchmarkTests PRIVATE pamtkTestingSupport GTest::gtest_main)
 target_compile_definitions(pamtkOpenBFBenchmarkTests PRIVATE PAMTK_TEST_DATA_DIR="${PAMTK_TEST_DATA_DIR}")
 gtest_discover_tests(pamtkOpenBFBenchmarkTests PROPERTIES LABELS core)
 

@@ -39,7 +39,7 @@ PeriodicTable ReadInletFile(const std::string& path)
 }
 }
 
-OpenBFModel ReadOpenBFModel(const std::string& path, double cellSize)
+OpenBFModel ReadOpenBFModel(const std::string& path, double cellSize, bool useModelCells)
 {
   YAML::Node root;
   try
@@ -90,7 +90,7 @@ OpenBFModel ReadOpenBFModel(const std::string& path, double cellSize)
     const double Rd = y["R0"] ? Rp : need(y, "Rd", label).as<double>();
     const double E = need(y, "E", label).as<double>();
     const double Pext = y["Pext"] ? y["Pext"].as<double>() : 0.0;
-    v.Cells = y["M"] ? y["M"].as<int>() : std::max(5, int(std::ceil(v.Length / cellSize)));
+    v.Cells = y["M"] && useModelCells ? y["M"].as<int>() : std::max(5, int(std::ceil(v.Length / cellSize)));
     // beta = sqrt(pi / A0) h0 E / (1 - 0.25), A0 at zero transmural pressure (p = Pext).
     auto wall = [&](double R0) {
       WallLaw w;

@@ -2,6 +2,7 @@
 
   pamtk demo [--output DIR]                     the main job on the embedded default data
   pamtk graph CENTERLINES.vtp [--output DIR]    VMTK centerlines -> graph, 1D mesh, picture
+  pamtk femoral [--output DIR]                  the femoral occlusion before and after stenting
 """
 import argparse
 import json
@@ -37,6 +38,41 @@ def run_graph(centerlines_path, output, radius_array, factor, spacing, quiet=Fal
     return summary
 
 
+def write_table_csv(table, path):
+    """Writes a vtkTable as CSV (the exporter of hemodynamics results)."""
+    from vtkmodules.vtkIOCore import vtkDelimitedTextWriter
+    writer = vtkDelimitedTextWriter()
+    writer.SetFileName(path)
+    writer.SetInputData(table)
+    writer.Write()
+    return path
+
+
+def run_femoral(output, quiet=False):
+    """Calibrates the thigh network on the presurgical Doppler data, predicts the postsurgical
+    peak velocities, writes the table beside Table 9.2, CSV waveforms, .vtp results, a PNG."""
+    from . import femoral
+    os.makedirs(output, exist_ok=True)
+    log = (lambda *a: None) if quiet else print
+    log("femoral occlusion: calibrating c_k, inflow and terminal resistances on the presurgical data")
+    params = femoral.calibrate(log=log)
+    rows, pre, post = femoral.compare(params)
+    text = femoral.format_table(rows)
+    text += "\ncalibrated: c_k = %g m/s, peak inflow %.3g mL/s, terminal resistances %s Pa s/m^3" % (
+        params.wave_speed, 1e6 * params.peak_flow,
+        ", ".join("%d: %.3g" % (v, r) for v, r in sorted(params.resistance.items())))
+    with open(os.path.join(output, "peak_velocities.txt"), "w") as f:
+        f.write(text + "\n")
+    for (flow, _), name in ((pre, "presurgical"), (post, "postsurgical")):
+        write_table_csv(flow.GetOutputDataObject(1), os.path.join(output, name + "_waveforms.csv"))
+        graphs.write_polydata(flow.GetOutput(), os.path.join(output, name + ".vtp"))
+    femoral.plot_waveforms(pre, post, os.path.join(output, "waveforms.png"))
+    log(text)
+    log("  wrote peak_velocities.txt, waveforms.png, *_waveforms.csv, presurgical.vtp, postsurgical.vtp in "
+        + output)
+    return rows
+
+
 def main(argv=None):
     parser = argparse.ArgumentParser(prog="pamtk", description="Personalized Anatomical Modeling Toolkit")
     sub = parser.add_subparsers(dest="command", required=True)
@@ -48,12 +84,18 @@ def main(argv=None):
     graph.add_argument("--radius-array", default="MaximumInscribedSphereRadius")
     graph.add_argument("--branch-length-factor", type=float, default=3.0)
     graph.add_argument("--spacing", type=float, default=1.0, help="1D mesh spacing [mm]")
+    fem = sub.add_parser("femoral", help="femoral occlusion before and after stenting (Tables 9.1, 9.2)")
+    fem.add_argument("--output", default="pamtk-femoral")
     args = parser.parse_args(argv)
     try:
         if args.command == "demo":
             print("pamtk demo: vascular chain (VMTK centerlines -> graph -> 1D mesh)")
             run_graph(graphs.DEFAULT_CENTERLINES, os.path.join(args.output, "vascular"),
                       "MaximumInscribedSphereRadius", 3.0, 1.0)
+            print("pamtk demo: network hemodynamics (femoral occlusion before and after stenting)")
+            run_femoral(os.path.join(args.output, "femoral"))
+        elif args.command == "femoral":
+            run_femoral(args.output)
         else:
             run_graph(args.centerlines, args.output, args.radius_array, args.branch_length_factor, args.spacing)
     except (OSError, ValueError, RuntimeError) as error:

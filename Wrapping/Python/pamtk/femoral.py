@@ -134,24 +134,91 @@ def simulate(params, occluded, cell_size=2.0, steps=50, cycles=30):
     return velocities, flow, mesher.GetOutput()
 
 
-def calibrate(wave_speed=8.0, iterations=15, tolerance=0.02, log=print):
-    """Fits the peak inflow and the terminal resistances to the presurgical peak velocities of
-    Table 9.2 (vessels 3, 4, 12, 9; vessel 5 follows from 4) by multiplicative fixed-point updates:
-    the inflow scales vessel 3, the resistances of the SFA terminals {6, 8, 9} vessel 4, of the
-    deep femoral terminals {13, 14} vessel 12, of terminal 9 alone vessel 9."""
+def fit_resistances(wave_speed, iterations=15, tolerance=0.05, log=print):
+    """Fits the peak inflow and the terminal resistances, at a given wave speed, to the
+    presurgical peak velocities of Table 9.2 (vessels 3, 4, 12, 9; vessel 5 follows from 4) by
+    multiplicative fixed-point updates: the inflow scales vessel 3, the resistances of the SFA
+    terminals {6, 8, 9} vessel 4, of the deep femoral terminals {13, 14} vessel 12, of terminal 9
+    alone vessel 9. Returns (parameters, largest relative misfit)."""
     params = Parameters(wave_speed=wave_speed)
     targets = {v: TABLE_9_2[v][0][0] for v in (3, 4, 12, 9)}
     groups = {4: (6, 8, 9), 12: (13, 14), 9: (9,)}
+    misfit = float("inf")
     for iteration in range(iterations):
         v, _, _ = simulate(params, occluded=True)
         errors = {k: v[k] / targets[k] - 1.0 for k in targets}
-        log("calibration %2d: " % iteration + ", ".join("v%d %.0f cm/s (%+.1f%%)" % (k, v[k], 100 * e)
-                                                         for k, e in errors.items()))
-        if max(abs(e) for e in errors.values()) < tolerance:
+        misfit = max(abs(e) for e in errors.values())
+        log("  c = %g m/s, iteration %2d: " % (wave_speed, iteration) +
+            ", ".join("v%d %.0f cm/s (%+.1f%%)" % (k, v[k], 100 * e) for k, e in errors.items()))
+        if misfit < tolerance:
             break
         params.peak_flow *= targets[3] / v[3]
         for vessel, terminals in groups.items():
             ratio = min(4.0, max(0.25, (v[vessel] / targets[vessel]) ** 2))
             for t in terminals:
                 params.resistance[t] = min(1e13, params.resistance[t] * ratio)  # 1e13: closed
-    return params
+    return params, misfit
+
+
+def calibrate(wave_speeds=(20.0, 30.0, 40.0), tolerance=0.05, log=print):
+    """The paper's calibration on the presurgical measurements: for each wave speed c_k (from the
+    most compliant up) fit inflow and terminal resistances; keep the first c_k that fits every
+    given presurgical peak velocity within tolerance (else the best fit)."""
+    best = None
+    for c in wave_speeds:
+        params, misfit = fit_resistances(c, tolerance=tolerance, log=log)
+        if best is None or misfit < best[1]:
+            best = (params, misfit)
+        if misfit < tolerance:
+            break
+    return best[0]
+
+
+def compare(params, log=print):
+    """Simulates before and after stenting with the calibrated parameters; returns rows
+    (vessel, name, patient pre, paper pre, ours pre, patient post, paper post, ours post) and
+    the two filters (for their probe tables)."""
+    pre, pre_filter, pre_mesh = simulate(params, occluded=True)
+    post, post_filter, post_mesh = simulate(params, occluded=False)
+    rows = []
+    for vessel, ((patient_pre, paper_pre), (patient_post, paper_post)) in TABLE_9_2.items():
+        rows.append((vessel, NAMES[vessel], patient_pre, paper_pre, pre[vessel], patient_post, paper_post,
+                     post[vessel]))
+    return rows, (pre_filter, pre_mesh), (post_filter, post_mesh)
+
+
+def format_table(rows):
+    """Table 9.2 beside ours, as text."""
+    def cell(x):
+        return "-" if x is None else "%.0f" % x
+    lines = ["peak velocity [cm/s]         presurgical: patient paper pamtk | postsurgical: patient paper pamtk"]
+    for vessel, name, a, b, c, d, e, f in rows:
+        lines.append("%2d %-26s %8s %5s %5s | %8s %5s %5s" % (vessel, name, cell(a), cell(b), cell(c), cell(d),
+                                                             cell(e), cell(f)))
+    return "\n".join(lines)
+
+
+def plot_waveforms(pre, post, path):
+    """PNG of the velocity waveforms at the measurement points, before and after stenting."""
+    from .render import plt
+    fig, axes = plt.subplots(2, 3, figsize=(11, 6), dpi=100, sharex=True)
+    for ax, vessel in zip(axes.flat, (3, 4, 12, 5, 7, 9)):
+        for (flow, mesh), label, style in ((pre, "presurgical", "-"), (post, "postsurgical", "--")):
+            table = flow.GetOutputDataObject(1)
+            numbers = mesh.GetCellData().GetArray("VesselNumber")
+            k = [numbers.GetValue(c) for c in range(numbers.GetNumberOfTuples())].index(vessel)
+            t = table.GetColumnByName("Time")
+            u = table.GetColumnByName("Velocity_%d" % k)
+            ax.plot([t.GetValue(i) for i in range(t.GetNumberOfTuples())],
+                    [100 * u.GetValue(i) for i in range(u.GetNumberOfTuples())], style, label=label)
+        ax.set_title("%d %s" % (vessel, NAMES[vessel]))
+        ax.set_ylabel("velocity [cm/s]")
+        ax.grid(alpha=0.3)
+    for ax in axes[1]:
+        ax.set_xlabel("t [s]")
+    axes[0][0].legend()
+    fig.suptitle("Femoral occlusion: mid-vessel velocity over the last cycle")
+    fig.tight_layout()
+    fig.savefig(path)
+    plt.close(fig)
+    return path
