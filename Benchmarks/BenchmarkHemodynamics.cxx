@@ -15,7 +15,8 @@ int main(int argc, char* argv[])
   const std::string folder = argc > 3 ? argv[2] : PAMTK_TEST_DATA_DIR "/openbf/adan56";
   const std::string name = argc > 3 ? argv[3] : "adan56";
   // ADAN56 gives M per vessel (about 1 mm); the benchmark uses cellSize instead.
-  const pamtk::testing::OpenBFRun run = pamtk::testing::RunOpenBF(folder, name, cellSize, 1e-5, 40, false);
+  const pamtk::testing::OpenBFRun run =
+    pamtk::testing::RunOpenBF(folder, name, cellSize, 1e-5, 40, false);
   long nodes = 0;
   for (const auto& v : run.Model.Net.Vessels)
     nodes += v.Cells + 1;
@@ -28,7 +29,8 @@ int main(int argc, char* argv[])
     worstP = std::max(worstP, e.Pressure);
     worstQ = std::max(worstQ, e.Flow);
   }
-  std::printf("worst errors: pressure %.2f%%, flow %.2f%%; (in - out) / in over the cycle %.2e\n", 100 * worstP,
-    100 * worstQ, (run.Cycle.InflowVolume - run.Cycle.OutflowVolume) / run.Cycle.InflowVolume);
+  std::printf("worst errors: pressure %.2f%%, flow %.2f%%; (in - out) / in over the cycle %.2e\n",
+    100 * worstP, 100 * worstQ,
+    (run.Cycle.InflowVolume - run.Cycle.OutflowVolume) / run.Cycle.InflowVolume);
   return 0;
 }

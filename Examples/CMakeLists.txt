@@ -1,6 +1,8 @@
 # Examples are built and run by ctest (label "examples"), so they cannot rot.
 add_executable(CenterlineGraphExample Cxx/CenterlineGraph.cxx)
 target_link_libraries(CenterlineGraphExample PRIVATE pamtk::Filters VTK::IOXML)
+add_executable(CarotidHemodynamicsExample Cxx/CarotidHemodynamics.cxx)
+target_link_libraries(CarotidHemodynamicsExample PRIVATE pamtk::Filters VTK::IOXML)
 
 if(BUILD_TESTING)
   set(example_out "${CMAKE_BINARY_DIR}/Testing/Temporary/examples")
@@ -10,7 +12,16 @@ if(BUILD_TESTING)
     COMMAND CenterlineGraphExample "${carotid}" "${example_out}/cxx")
   set_tests_properties(example.cxx.CenterlineGraph PROPERTIES LABELS examples
     PASS_REGULAR_EXPRESSION "1D mesh: [0-9]+ nodes")
+  add_test(NAME example.cxx.CarotidHemodynamics
+    COMMAND CarotidHemodynamicsExample "${carotid}" "${example_out}/carotid_flow.vtp")
+  set_tests_properties(example.cxx.CarotidHemodynamics PROPERTIES LABELS examples
+    PASS_REGULAR_EXPRESSION "vessel 2: mean flow")
   if(PAMTK_WRAP_PYTHON)
+    add_test(NAME example.python.femoral_occlusion
+      COMMAND "${PAMTK_PYTHON_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/femoral_occlusion.py"
+        "${example_out}/femoral" 30)
+    set_tests_properties(example.python.femoral_occlusion PROPERTIES LABELS examples
+      ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${PAMTK_PYTHON_SITE}")
     add_test(NAME example.python.vascular_graph
       COMMAND "${PAMTK_PYTHON_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/vascular_graph.py"
         "${CMAKE_SOURCE_DIR}/Testing/Data/aneurisk_C0015mod_profiles_centerlines.vtp" "${example_out}/python")

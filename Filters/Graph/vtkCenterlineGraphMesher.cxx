@@ -189,7 +189,8 @@ int vtkCenterlineGraphMesher::RequestData(
       {
         const vtkIdType id = points->InsertNextPoint(mesh.Points[i].data());
         const int k = mesh.Segments[i];
-        outPD->InterpolateEdge(input->GetPointData(), id, edge.Ids[k], edge.Ids[k + 1], mesh.Weights[i]);
+        outPD->InterpolateEdge(
+          input->GetPointData(), id, edge.Ids[k], edge.Ids[k + 1], mesh.Weights[i]);
         outLines->InsertCellPoint(id);
         nodeIds->InsertNextValue(-1);
       }

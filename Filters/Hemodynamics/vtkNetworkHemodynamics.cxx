@@ -132,14 +132,16 @@ int vtkNetworkHemodynamics::RequestData(
     auto sim = std::make_unique<Simulation>();
     Network& net = sim->Net;
     net.Rho = this->Density;
-    net.FrictionLaw.Type = this->FrictionModel == PROFILE_FRICTION ? FrictionType::Profile : FrictionType::Paper;
+    net.FrictionLaw.Type =
+      this->FrictionModel == PROFILE_FRICTION ? FrictionType::Profile : FrictionType::Paper;
     net.FrictionLaw.Nu = this->Viscosity / this->Density;
     net.FrictionLaw.Gamma = this->VelocityProfileGamma;
 
     // Vessels from the polylines; nodes from their end points.
     std::map<vtkIdType, int> nodeOfPoint;
     std::vector<vtkIdType> pointOfNode;
-    auto node = [&](vtkIdType p) {
+    auto node = [&](vtkIdType p)
+    {
       auto it = nodeOfPoint.find(p);
       if (it != nodeOfPoint.end())
         return it->second;
@@ -152,8 +154,9 @@ int vtkNetworkHemodynamics::RequestData(
       radius = input->GetCellData()->GetArray("MeanRadius");
     if (!radius)
     {
-      vtkErrorMacro("The input has no cell array `ReferenceRadius` or `MeanRadius`: give each vessel "
-                    "its radius (vtkCenterlineGraphBuilder writes MeanRadius).");
+      vtkErrorMacro(
+        "The input has no cell array `ReferenceRadius` or `MeanRadius`: give each vessel "
+        "its radius (vtkCenterlineGraphBuilder writes MeanRadius).");
       return 0;
     }
     vtkNew<vtkIdList> ids;
@@ -217,12 +220,14 @@ int vtkNetworkHemodynamics::RequestData(
     PeriodicTable inflow;
     if (inletTable)
     {
-      vtkDataArray* t = vtkArrayDownCast<vtkDataArray>(inletTable->GetColumnByName(this->InletTimeArrayName));
-      vtkDataArray* q = vtkArrayDownCast<vtkDataArray>(inletTable->GetColumnByName(this->InletFlowArrayName));
+      vtkDataArray* t =
+        vtkArrayDownCast<vtkDataArray>(inletTable->GetColumnByName(this->InletTimeArrayName));
+      vtkDataArray* q =
+        vtkArrayDownCast<vtkDataArray>(inletTable->GetColumnByName(this->InletFlowArrayName));
       if (!t || !q)
       {
-        vtkErrorMacro("The inlet table has no numeric columns '" << this->InletTimeArrayName << "' and '"
-                                                                 << this->InletFlowArrayName << "'.");
+        vtkErrorMacro("The inlet table has no numeric columns '"
+          << this->InletTimeArrayName << "' and '" << this->InletFlowArrayName << "'.");
         return 0;
       }
       for (vtkIdType i = 0; i < t->GetNumberOfTuples(); ++i)
@@ -284,9 +289,9 @@ int vtkNetworkHemodynamics::RequestData(
     }
     if (!sim->Cycle.Converged)
     {
-      vtkErrorMacro("The flow did not become periodic in " << sim->Cycle.Cycles
-        << " cycles: the largest cycle-to-cycle pressure change is " << sim->Cycle.Norm
-        << " of the pulse pressure, in vessel " << sim->Cycle.WorstVessel
+      vtkErrorMacro("The flow did not become periodic in "
+        << sim->Cycle.Cycles << " cycles: the largest cycle-to-cycle pressure change is "
+        << sim->Cycle.Norm << " of the pulse pressure, in vessel " << sim->Cycle.WorstVessel
         << ". Raise MaximumCycles or ConvergenceTolerance, or check the outlets.");
       return 0;
     }
@@ -355,7 +360,8 @@ int vtkNetworkHemodynamics::RequestData(
   {
     const Vessel& v = sim.Net.Vessels[k];
     const int mid = v.Cells / 2;
-    auto P = Named("Pressure_" + std::to_string(k), samples), U = Named("Velocity_" + std::to_string(k), samples),
+    auto P = Named("Pressure_" + std::to_string(k), samples),
+         U = Named("Velocity_" + std::to_string(k), samples),
          Q = Named("Flow_" + std::to_string(k), samples);
     double maxU = -1e300, maxQ = -1e300, maxP = -1e300, sumU = 0, sumQ = 0, sumP = 0;
     for (int s = 0; s < samples; ++s)
@@ -384,7 +390,8 @@ int vtkNetworkHemodynamics::RequestData(
   vtkFieldData* fd = output->GetFieldData();
   for (auto* a : { peakU.Get(), meanU.Get(), peakQ.Get(), meanQ.Get(), peakP.Get(), meanP.Get() })
     fd->AddArray(a);
-  auto scalar = [&](const char* name, double value) {
+  auto scalar = [&](const char* name, double value)
+  {
     auto a = Named(name, 1);
     a->SetValue(0, value);
     fd->AddArray(a);
@@ -396,9 +403,10 @@ int vtkNetworkHemodynamics::RequestData(
   scalar("OutflowVolume", cycle.OutflowVolume);
   vtkNew<vtkStringArray> units;
   units->SetName("Units");
-  for (const char* u : { "Pressure: Pa", "Velocity: m/s", "Area: m^2", "Flow: m^3/s", "PeakVelocity: m/s",
-         "MeanVelocity: m/s", "PeakFlow: m^3/s", "MeanFlow: m^3/s", "PeakPressure: Pa", "MeanPressure: Pa",
-         "InflowVolume: m^3", "OutflowVolume: m^3", "Time: s" })
+  for (const char* u :
+    { "Pressure: Pa", "Velocity: m/s", "Area: m^2", "Flow: m^3/s", "PeakVelocity: m/s",
+      "MeanVelocity: m/s", "PeakFlow: m^3/s", "MeanFlow: m^3/s", "PeakPressure: Pa",
+      "MeanPressure: Pa", "InflowVolume: m^3", "OutflowVolume: m^3", "Time: s" })
     units->InsertNextValue(u);
   fd->AddArray(units);
   this->UpdateProgress(1.0);
@@ -417,8 +425,12 @@ void vtkNetworkHemodynamics::PrintSelf(ostream& os, vtkIndent indent)
      << indent << "FrictionModel: " << this->FrictionModel << "\n"
      << indent << "VelocityProfileGamma: " << this->VelocityProfileGamma << "\n"
      << indent << "InletFlow: " << this->InletFlow << "\n"
-     << indent << "InletTimeArrayName: " << (this->InletTimeArrayName ? this->InletTimeArrayName : "(none)") << "\n"
-     << indent << "InletFlowArrayName: " << (this->InletFlowArrayName ? this->InletFlowArrayName : "(none)") << "\n"
+     << indent
+     << "InletTimeArrayName: " << (this->InletTimeArrayName ? this->InletTimeArrayName : "(none)")
+     << "\n"
+     << indent
+     << "InletFlowArrayName: " << (this->InletFlowArrayName ? this->InletFlowArrayName : "(none)")
+     << "\n"
      << indent << "OutletModel: " << this->OutletModel << "\n"
      << indent << "OutletResistance: " << this->OutletResistance << "\n"
      << indent << "WindkesselR1: " << this->WindkesselR1 << "\n"

@@ -40,7 +40,8 @@ Reference ReadReference(const std::string& path)
 }
 
 /// Our value at time t (periodic linear interpolation of the last cycle's samples).
-double AtPhase(const hemo::CycleResult& run, double period, const std::vector<double>& ours, double t)
+double AtPhase(
+  const hemo::CycleResult& run, double period, const std::vector<double>& ours, double t)
 {
   const double t0 = run.Times.front() - period / run.Times.size(); // the cycle's start
   double phase = std::fmod(t - t0, period);
@@ -54,8 +55,8 @@ double AtPhase(const hemo::CycleResult& run, double period, const std::vector<do
 }
 }
 
-OpenBFRun RunOpenBF(const std::string& folder, const std::string& name, double cellSize, double tolerance,
-  int maximumCycles, bool useModelCells)
+OpenBFRun RunOpenBF(const std::string& folder, const std::string& name, double cellSize,
+  double tolerance, int maximumCycles, bool useModelCells)
 {
   OpenBFRun result;
   result.Model = hemo::ReadOpenBFModel(folder + "/" + name + ".yaml", cellSize, useModelCells);
@@ -96,7 +97,8 @@ OpenBFRun RunOpenBF(const std::string& folder, const std::string& name, double c
       for (std::size_t s = 0; s < P.Times.size(); ++s)
       {
         const double period = result.Model.Period;
-        ep += std::pow((AtPhase(result.Cycle, period, p, P.Times[s]) - P.Values[j][s]) / P.Values[j][s], 2);
+        ep += std::pow(
+          (AtPhase(result.Cycle, period, p, P.Times[s]) - P.Values[j][s]) / P.Values[j][s], 2);
         eq += std::pow((AtPhase(result.Cycle, period, q, Q.Times[s]) - Q.Values[j][s]) / qmax, 2);
       }
       e.Pressure = std::max(e.Pressure, std::sqrt(ep / P.Times.size()));
@@ -111,14 +113,16 @@ std::string FormatErrors(const OpenBFRun& run)
 {
   std::ostringstream s;
   char line[256];
-  std::snprintf(line, sizeof line, "%d cycles (change %.2e), %ld steps, %.2f s, %.1f M cell-updates/s\n",
-    run.Cycle.Cycles, run.Cycle.Norm, run.Cycle.Steps, run.Seconds, 1e-6 * run.CellUpdates / run.Seconds);
+  std::snprintf(line, sizeof line,
+    "%d cycles (change %.2e), %ld steps, %.2f s, %.1f M cell-updates/s\n", run.Cycle.Cycles,
+    run.Cycle.Norm, run.Cycle.Steps, run.Seconds, 1e-6 * run.CellUpdates / run.Seconds);
   s << line;
   std::snprintf(line, sizeof line, "  %-32s %10s %10s\n", "vessel", "P RMS [%]", "Q RMS [%]");
   s << line;
   for (const VesselError& e : run.Errors)
   {
-    std::snprintf(line, sizeof line, "  %-32s %10.3f %10.3f\n", e.Label.c_str(), 100 * e.Pressure, 100 * e.Flow);
+    std::snprintf(line, sizeof line, "  %-32s %10.3f %10.3f\n", e.Label.c_str(), 100 * e.Pressure,
+      100 * e.Flow);
     s << line;
   }
   return s.str();

@@ -29,8 +29,8 @@ struct OpenBFRun
 
 /// Reads folder/name.yaml (cells of cellSize, or the model's M if useModelCells), runs cycles
 /// to `tolerance` (from p = Pext), compares with folder/<label>_P.csv and _Q.csv.
-OpenBFRun RunOpenBF(const std::string& folder, const std::string& name, double cellSize, double tolerance,
-  int maximumCycles = 40, bool useModelCells = true);
+OpenBFRun RunOpenBF(const std::string& folder, const std::string& name, double cellSize,
+  double tolerance, int maximumCycles = 40, bool useModelCells = true);
 
 /// The error table as text.
 std::string FormatErrors(const OpenBFRun& run);

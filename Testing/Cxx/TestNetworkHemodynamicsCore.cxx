@@ -47,7 +47,7 @@ NodeCondition Resistance(double R)
 Network SvOneDFluid()
 {
   Network net;
-  net.Rho = 1060.0;                 // 1.06 g/cm^3
+  net.Rho = 1060.0;                    // 1.06 g/cm^3
   net.FrictionLaw.Nu = 0.004 / 1060.0; // mu = 0.04 poise
   return net;
 }
@@ -73,8 +73,8 @@ TEST(NetworkHemodynamics, SteadyBifurcationMatchesSvOneDSolver)
   // svOneDSolver bifurcation_R.in: parent 8.6 cm, 2.3235 cm^2; daughters 8.5 cm, 1.131 cm^2,
   // R = 991.36 dyn s/cm^5 each; Q = 7.985 mL/s.
   Network net = SvOneDFluid();
-  net.Vessels = { StiffVessel(0, 1, 8.6, 2.32352192659501, 50), StiffVessel(1, 2, 8.5, 1.13097335529233, 50),
-    StiffVessel(1, 3, 8.5, 1.13097335529233, 50) };
+  net.Vessels = { StiffVessel(0, 1, 8.6, 2.32352192659501, 50),
+    StiffVessel(1, 2, 8.5, 1.13097335529233, 50), StiffVessel(1, 3, 8.5, 1.13097335529233, 50) };
   net.Nodes = { ConstantInflow(7.985 * mLs), NodeCondition{}, Resistance(991.36 * Rcgs),
     Resistance(991.36 * Rcgs) };
   NetworkSolver solver(net);
@@ -93,9 +93,9 @@ TEST(NetworkHemodynamics, SteadyBifurcationMatchesSvOneDSolver)
   EXPECT_LE(worstImbalance, 1e-10) << "(9.10) after every Newton solve";
   std::cout << "measured: bifurcation_R inlet " << solver.Pressure(0, 0) / Pa << ", junction "
             << solver.Pressure(0, 50) / Pa << ", outlets " << solver.Pressure(1, 50) / Pa << " / "
-            << solver.Pressure(2, 50) / Pa << " dyn/cm^2, daughter flows " << solver.Flow(1, 50) / mLs
-            << " / " << solver.Flow(2, 50) / mLs << " mL/s, worst junction imbalance "
-            << worstImbalance << "\n";
+            << solver.Pressure(2, 50) / Pa << " dyn/cm^2, daughter flows "
+            << solver.Flow(1, 50) / mLs << " / " << solver.Flow(2, 50) / mLs
+            << " mL/s, worst junction imbalance " << worstImbalance << "\n";
 }
 
 namespace
@@ -201,7 +201,8 @@ TEST(NetworkHemodynamics, BadInputIsRejected)
   Network net = SvOneDFluid();
   net.Vessels = { StiffVessel(0, 1, 10.0, 1.0, 50) };
   net.Nodes = { ConstantInflow(1e-4), Resistance(1e7) };
-  auto message = [](const Network& n) {
+  auto message = [](const Network& n)
+  {
     try
     {
       NetworkSolver solver(n);

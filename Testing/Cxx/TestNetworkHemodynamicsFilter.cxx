@@ -46,7 +46,8 @@ vtkSmartPointer<vtkPolyData> StraightVessel(double L, double r, int points = 11)
 
 TEST(NetworkHemodynamicsFilter, SteadyPoiseuilleDropPlusOutletResistance)
 {
-  // L = 100 mm, r = 3 mm, Q = 5 mL/s, R = 1e8 Pa s/m^3, stiff wall: p_in = (R + 8 pi mu L / S0^2) Q.
+  // L = 100 mm, r = 3 mm, Q = 5 mL/s, R = 1e8 Pa s/m^3, stiff wall: p_in = (R + 8 pi mu L / S0^2)
+  // Q.
   vtkNew<vtkNetworkHemodynamics> flow;
   flow->SetInputData(StraightVessel(100.0, 3.0));
   flow->SetDefaultWaveSpeed(50.0);
@@ -98,7 +99,8 @@ TEST(NetworkHemodynamicsFilter, TemporalOutputOnTheCarotidGraph)
   vtkDataArray* mean = out->GetFieldData()->GetArray("MeanFlow");
   ASSERT_EQ(mean->GetNumberOfTuples(), 3);
   EXPECT_NEAR(mean->GetTuple1(0), 6e-6, 1e-3 * 6e-6);
-  EXPECT_NEAR(mean->GetTuple1(1) + mean->GetTuple1(2), mean->GetTuple1(0), 1e-3 * mean->GetTuple1(0));
+  EXPECT_NEAR(
+    mean->GetTuple1(1) + mean->GetTuple1(2), mean->GetTuple1(0), 1e-3 * mean->GetTuple1(0));
   const double in = out->GetFieldData()->GetArray("InflowVolume")->GetTuple1(0);
   const double outV = out->GetFieldData()->GetArray("OutflowVolume")->GetTuple1(0);
   EXPECT_NEAR(in, outV, 1e-3 * in);
@@ -106,7 +108,8 @@ TEST(NetworkHemodynamicsFilter, TemporalOutputOnTheCarotidGraph)
 
 TEST(NetworkHemodynamicsFilter, BadInputFailsCleanly)
 {
-  auto fails = [](vtkPolyData* input) {
+  auto fails = [](vtkPolyData* input)
+  {
     vtkNew<vtkNetworkHemodynamics> flow;
     flow->SetInputData(input);
     vtkObject::GlobalWarningDisplayOff();

@@ -13,8 +13,8 @@ namespace
 void ExpectWithinBoileauTolerances(const std::string& name)
 {
   // Tolerance 1e-6: a converged cycle, the stored volume returns to within 4e-7 of the inflow.
-  const pamtk::testing::OpenBFRun run =
-    pamtk::testing::RunOpenBF(std::string(PAMTK_TEST_DATA_DIR) + "/openbf/" + name, name, 1e-3, 1e-6);
+  const pamtk::testing::OpenBFRun run = pamtk::testing::RunOpenBF(
+    std::string(PAMTK_TEST_DATA_DIR) + "/openbf/" + name, name, 1e-3, 1e-6);
   std::cout << "openBF " << name << ": " << pamtk::testing::FormatErrors(run);
   for (const auto& e : run.Errors)
   {
@@ -22,10 +22,11 @@ void ExpectWithinBoileauTolerances(const std::string& name)
     EXPECT_LE(e.Flow, 0.05) << e.Label;
   }
   EXPECT_TRUE(run.Cycle.Converged);
-  const double imbalance = std::abs(run.Cycle.InflowVolume - run.Cycle.OutflowVolume) / run.Cycle.InflowVolume;
-  std::cout << "  cycle volumes: in " << run.Cycle.InflowVolume << " m^3, out " << run.Cycle.OutflowVolume
-            << " m^3, (in - out) / in = " << imbalance << ", worst junction imbalance "
-            << run.Cycle.WorstJunctionImbalance << "\n";
+  const double imbalance =
+    std::abs(run.Cycle.InflowVolume - run.Cycle.OutflowVolume) / run.Cycle.InflowVolume;
+  std::cout << "  cycle volumes: in " << run.Cycle.InflowVolume << " m^3, out "
+            << run.Cycle.OutflowVolume << " m^3, (in - out) / in = " << imbalance
+            << ", worst junction imbalance " << run.Cycle.WorstJunctionImbalance << "\n";
   EXPECT_LE(imbalance, 1e-4);
   EXPECT_LE(run.Cycle.WorstJunctionImbalance, 1e-10);
 }

@@ -31,22 +31,27 @@ double PeriodicTable::operator()(double t) const
 void PeriodicTable::Validate(const std::string& what) const
 {
   if (this->Values.empty() || this->Times.size() != this->Values.size())
-    throw std::invalid_argument(what + ": the table needs one time per value and at least one value");
+    throw std::invalid_argument(
+      what + ": the table needs one time per value and at least one value");
   for (std::size_t i = 0; i < this->Times.size(); ++i)
   {
     if (!std::isfinite(this->Times[i]) || !std::isfinite(this->Values[i]))
-      throw std::invalid_argument(what + ": the table has a non-finite entry at row " + std::to_string(i));
+      throw std::invalid_argument(
+        what + ": the table has a non-finite entry at row " + std::to_string(i));
     if (i > 0 && !(this->Times[i] > this->Times[i - 1]))
-      throw std::invalid_argument(what + ": the table's times must increase (row " + std::to_string(i) + ")");
+      throw std::invalid_argument(
+        what + ": the table's times must increase (row " + std::to_string(i) + ")");
   }
-  if (this->Values.size() > 1 && !(this->Period > 0.0) && !(this->Times.back() > this->Times.front()))
+  if (this->Values.size() > 1 && !(this->Period > 0.0) &&
+    !(this->Times.back() > this->Times.front()))
     throw std::invalid_argument(what + ": the table has no period");
 }
 
 std::vector<WallLaw> ExpandNodeWalls(const Vessel& vessel, double rho)
 {
-  std::vector<WallLaw> walls =
-    vessel.NodeWalls.empty() ? std::vector<WallLaw>(vessel.Cells + 1, vessel.Wall) : vessel.NodeWalls;
+  std::vector<WallLaw> walls = vessel.NodeWalls.empty()
+    ? std::vector<WallLaw>(vessel.Cells + 1, vessel.Wall)
+    : vessel.NodeWalls;
   for (WallLaw& w : walls)
     w.Rho = rho;
   return walls;
@@ -62,27 +67,32 @@ void Network::Validate() const
   for (std::size_t k = 0; k < this->Vessels.size(); ++k)
   {
     const Vessel& v = this->Vessels[k];
-    const std::string name = "vessel " + std::to_string(k) + (v.Name.empty() ? "" : " (" + v.Name + ")");
+    const std::string name =
+      "vessel " + std::to_string(k) + (v.Name.empty() ? "" : " (" + v.Name + ")");
     if (v.StartNode < 0 || v.EndNode < 0 || v.StartNode >= int(this->Nodes.size()) ||
       v.EndNode >= int(this->Nodes.size()))
       throw std::invalid_argument(name + ": its start or end node is not a node of the network");
     if (!(v.Length > 0.0) || !std::isfinite(v.Length))
-      throw std::invalid_argument(name + ": length must be positive (L = " + std::to_string(v.Length) + " m)");
+      throw std::invalid_argument(
+        name + ": length must be positive (L = " + std::to_string(v.Length) + " m)");
     if (v.Cells < 2)
       throw std::invalid_argument(name + ": at least 2 cells are needed");
     if (!(v.Wall.S0 > 0.0) || !std::isfinite(v.Wall.S0))
       throw std::invalid_argument(name + ": reference area S0 must be positive");
     if (v.Wall.Type == WallLawType::ExpLn && !(v.Wall.C0 > 0.0))
-      throw std::invalid_argument(name + ": wave speed c must be positive (c = " + std::to_string(v.Wall.C0) + " m/s)");
+      throw std::invalid_argument(
+        name + ": wave speed c must be positive (c = " + std::to_string(v.Wall.C0) + " m/s)");
     if (v.Wall.Type == WallLawType::Beta && !(v.Wall.BetaPa > 0.0))
       throw std::invalid_argument(name + ": beta must be positive");
     if (!v.NodeWalls.empty() && int(v.NodeWalls.size()) != v.Cells + 1)
-      throw std::invalid_argument(name + ": a tapered vessel needs one wall law per node (Cells + 1)");
+      throw std::invalid_argument(
+        name + ": a tapered vessel needs one wall law per node (Cells + 1)");
     for (const WallLaw& w : v.NodeWalls)
     {
       if (!(w.S0 > 0.0) || (w.Type == WallLawType::Beta && !(w.BetaPa > 0.0)) ||
         (w.Type == WallLawType::ExpLn && !(w.C0 > 0.0)))
-        throw std::invalid_argument(name + ": a node's wall law has a non-positive area, beta or wave speed");
+        throw std::invalid_argument(
+          name + ": a node's wall law has a non-positive area, beta or wave speed");
     }
     if (!(v.FrictionFactor >= 0.0) || !std::isfinite(v.FrictionFactor))
       throw std::invalid_argument(name + ": the friction factor must be >= 0");
@@ -99,7 +109,8 @@ void Network::Validate() const
     if (degree[n] == 0)
       throw std::invalid_argument(name + " joins no vessel");
     if (degree[n] == 1 && c.Kind == NodeKind::Junction)
-      throw std::invalid_argument(name + " is the end of one vessel only: give it an inlet or outlet condition");
+      throw std::invalid_argument(
+        name + " is the end of one vessel only: give it an inlet or outlet condition");
     if (degree[n] > 1 && c.Kind != NodeKind::Junction)
       throw std::invalid_argument(name + " joins " + std::to_string(degree[n]) +
         " vessels: a boundary condition needs a free vessel end");
@@ -114,6 +125,7 @@ void Network::Validate() const
       throw std::invalid_argument(name + ": Windkessel needs R1 >= 0, R2 > 0 and C > 0");
   }
   if (!inlet)
-    throw std::invalid_argument("the network has no inlet: give one node an inlet flow or pressure");
+    throw std::invalid_argument(
+      "the network has no inlet: give one node an inlet flow or pressure");
 }
 }

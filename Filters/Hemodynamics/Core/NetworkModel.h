@@ -44,11 +44,11 @@ std::vector<WallLaw> ExpandNodeWalls(const Vessel& vessel, double rho);
 
 enum class NodeKind
 {
-  Junction,           // (9.9, 9.10): two or more vessels
-  InletFlow,          // Q(t) into the network [m^3/s]
-  InletPressure,      // p(t) [Pa]
-  OutletResistance,   // p - Pv = R Q
-  OutletWindkessel    // three-element Windkessel: R1, then C parallel to R2 to Pv
+  Junction,         // (9.9, 9.10): two or more vessels
+  InletFlow,        // Q(t) into the network [m^3/s]
+  InletPressure,    // p(t) [Pa]
+  OutletResistance, // p - Pv = R Q
+  OutletWindkessel  // three-element Windkessel: R1, then C parallel to R2 to Pv
 };
 
 struct NodeCondition
@@ -57,7 +57,7 @@ struct NodeCondition
   PeriodicTable Table; // Q(t) or p(t) of an inlet
   double R1 = 0.0;     // resistance [Pa s / m^3] (OutletResistance: R)
   double R2 = 0.0;
-  double C = 0.0;      // compliance [m^3 / Pa]
+  double C = 0.0; // compliance [m^3 / Pa]
   double VenousPressure = 0.0;
 };
 

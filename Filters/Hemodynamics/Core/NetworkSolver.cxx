@@ -40,7 +40,8 @@ NetworkSolver::NetworkSolver(Network network, SolverOptions options, double init
     {
       if (!(this->States[k].S[i] > 0.0))
         throw std::invalid_argument("the initial pressure " + std::to_string(initialPressure) +
-          " Pa gives no positive area in " + this->Where(int(k)) + ": start from the reference pressure");
+          " Pa gives no positive area in " + this->Where(int(k)) +
+          ": start from the reference pressure");
     }
   }
   this->Pc.assign(this->Net.Nodes.size(), 0.0);
@@ -92,9 +93,11 @@ void NetworkSolver::UpdateInterior(int k, double dt, VesselState& next) const
   const std::vector<WallLaw>& wall = this->Walls[k];
   const std::vector<WallLaw>& half = this->HalfWalls[k];
   const Friction& law = this->Net.FrictionLaw;
-  auto friction = [&](double S, double u, const WallLaw& w) { return v.FrictionFactor * law(S, u, w.S0); };
+  auto friction = [&](double S, double u, const WallLaw& w)
+  { return v.FrictionFactor * law(S, u, w.S0); };
   auto fluxS = [](double S, double u) { return S * u; };
-  auto fluxU = [&](double S, double u, const WallLaw& w) { return 0.5 * u * u + w.Pressure(S) / rho; };
+  auto fluxU = [&](double S, double u, const WallLaw& w)
+  { return 0.5 * u * u + w.Pressure(S) / rho; };
 
   // Lax-Wendroff (Richtmyer) half step at j + 1/2, and Rusanov's interface fluxes.
   std::vector<double> hS(n), hU(n), rS(n), rU(n);
@@ -116,15 +119,18 @@ void NetworkSolver::UpdateInterior(int k, double dt, VesselState& next) const
   // resolved peak, not the ringing behind a front) the range is widened to the extremum of the
   // parabola through the three values when it lies between x_{i-1} and x_{i+1}, since a smooth
   // peak between nodes may move onto node i: smooth extrema keep second order.
-  auto secondDifference = [n](const std::vector<double>& q, int i) {
+  auto secondDifference = [n](const std::vector<double>& q, int i)
+  {
     i = std::clamp(i, 1, n - 1);
     return q[i + 1] - 2.0 * q[i] + q[i - 1];
   };
-  auto acceptable = [&](const std::vector<double>& q, int i, double x) {
+  auto acceptable = [&](const std::vector<double>& q, int i, double x)
+  {
     double lo = std::min({ q[i - 1], q[i], q[i + 1] }), hi = std::max({ q[i - 1], q[i], q[i + 1] });
     if (x >= lo && x <= hi)
       return true;
-    const double a = secondDifference(q, i - 1), d2 = secondDifference(q, i), b = secondDifference(q, i + 1);
+    const double a = secondDifference(q, i - 1), d2 = secondDifference(q, i),
+                 b = secondDifference(q, i + 1);
     const double smallest = std::min({ std::abs(a), std::abs(d2), std::abs(b) });
     const double largest = std::max({ std::abs(a), std::abs(d2), std::abs(b) });
     const bool smooth = a * d2 > 0.0 && b * d2 > 0.0 && largest <= 2.0 * smallest;
@@ -173,7 +179,8 @@ NetworkSolver::EndRelation NetworkSolver::Compatibility(int k, bool atStart, dou
   const double cf = wall.WaveSpeed(S);
   // A tapered vessel's pressure also changes along x at fixed S: -(1/rho) dp/dx|_S joins f.
   const WallLaw& other = this->Walls[k][inner];
-  const double dpdx = (atStart ? other.Pressure(S) - wall.Pressure(S) : wall.Pressure(S) - other.Pressure(S)) / h;
+  const double dpdx =
+    (atStart ? other.Pressure(S) - wall.Pressure(S) : wall.Pressure(S) - other.Pressure(S)) / h;
   const double f = v.FrictionFactor * this->Net.FrictionLaw(S, u, wall.S0) - dpdx / this->Net.Rho;
   // du -+ (c / S) dS = f dt along the characteristic.
   return { S, u + f * dt, atStart ? cf / S : -cf / S };
@@ -191,7 +198,8 @@ void NetworkSolver::SolveBoundary(
   const double t = this->T + dt;
   double S = this->States[end.Vessel].S[i];
 
-  auto newton = [&](auto residual) {
+  auto newton = [&](auto residual)
+  {
     for (int it = 0; it < this->Options.NewtonIterations; ++it)
     {
       double r, dr;
@@ -214,10 +222,12 @@ void NetworkSolver::SolveBoundary(
     case NodeKind::InletFlow:
     {
       const double Q = bc.Table(t); // into the vessel: -sigma S (A + B S) = Q
-      newton([&](double x, double& r, double& dr) {
-        r = sigma * x * rel.Velocity(x) + Q;
-        dr = sigma * rel.FlowSlope(x);
-      });
+      newton(
+        [&](double x, double& r, double& dr)
+        {
+          r = sigma * x * rel.Velocity(x) + Q;
+          dr = sigma * rel.FlowSlope(x);
+        });
       break;
     }
     case NodeKind::InletPressure:
@@ -228,10 +238,12 @@ void NetworkSolver::SolveBoundary(
     {
       const double downstream =
         bc.Kind == NodeKind::OutletResistance ? bc.VenousPressure : this->Pc[node];
-      newton([&](double x, double& r, double& dr) {
-        r = wall.Pressure(x) - downstream - bc.R1 * sigma * x * rel.Velocity(x);
-        dr = wall.Slope(x) - bc.R1 * sigma * rel.FlowSlope(x);
-      });
+      newton(
+        [&](double x, double& r, double& dr)
+        {
+          r = wall.Pressure(x) - downstream - bc.R1 * sigma * x * rel.Velocity(x);
+          dr = wall.Slope(x) - bc.R1 * sigma * rel.FlowSlope(x);
+        });
       break;
     }
     case NodeKind::Junction:
@@ -313,7 +325,8 @@ void NetworkSolver::SolveJunction(
     next[ends[k].Vessel].U[i] = rel[k].Velocity(S[k]);
     const double Q = S[k] * next[ends[k].Vessel].U[i];
     balance += eps[k] * Q;
-    scale = std::max({ scale, std::abs(Q), 1e-6 * S[k] * this->Walls[ends[k].Vessel][i].WaveSpeed(S[k]) });
+    scale = std::max(
+      { scale, std::abs(Q), 1e-6 * S[k] * this->Walls[ends[k].Vessel][i].WaveSpeed(S[k]) });
   }
   this->JunctionImbalance = std::max(this->JunctionImbalance, std::abs(balance) / scale);
 }

@@ -87,8 +87,10 @@ private:
   };
   EndRelation Compatibility(int vessel, bool atStart, double dt) const;
   void UpdateInterior(int vessel, double dt, VesselState& next) const;
-  void SolveJunction(int node, const std::vector<EndRelation>& relations, std::vector<VesselState>& next);
-  void SolveBoundary(int node, const EndRelation& relation, double dt, std::vector<VesselState>& next);
+  void SolveJunction(
+    int node, const std::vector<EndRelation>& relations, std::vector<VesselState>& next);
+  void SolveBoundary(
+    int node, const EndRelation& relation, double dt, std::vector<VesselState>& next);
   std::string Where(int vessel) const;
 
   Network Net;

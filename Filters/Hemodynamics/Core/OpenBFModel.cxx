@@ -30,7 +30,8 @@ PeriodicTable ReadInletFile(const std::string& path)
     table.Values.push_back(q);
   }
   if (table.Times.size() < 2)
-    throw std::invalid_argument(path + ": an inlet file needs two columns t, Q and at least 2 rows");
+    throw std::invalid_argument(
+      path + ": an inlet file needs two columns t, Q and at least 2 rows");
   table.Period = table.Times.back() - table.Times.front();
   // openBF's file holds one period from t = 0 to t = T with Q(T) = Q(0): drop the repeated end.
   table.Times.pop_back();
@@ -51,7 +52,8 @@ OpenBFModel ReadOpenBFModel(const std::string& path, double cellSize, bool useMo
     throw std::invalid_argument("cannot read the openBF model " + path + ": " + e.what());
   }
   const std::string folder = path.substr(0, path.find_last_of('/') + 1);
-  auto need = [&](const YAML::Node& node, const char* key, const std::string& where) {
+  auto need = [&](const YAML::Node& node, const char* key, const std::string& where)
+  {
     if (!node[key])
       throw std::invalid_argument(path + ": " + where + " has no `" + key + "`");
     return node[key];
@@ -65,7 +67,8 @@ OpenBFModel ReadOpenBFModel(const std::string& path, double cellSize, bool useMo
 
   const YAML::Node vessels = need(root, "network", "the model");
   std::map<int, int> nodeIndex; // openBF node id -> ours
-  auto node = [&](int id) {
+  auto node = [&](int id)
+  {
     auto it = nodeIndex.find(id);
     if (it != nodeIndex.end())
       return it->second;
@@ -80,7 +83,8 @@ OpenBFModel ReadOpenBFModel(const std::string& path, double cellSize, bool useMo
   for (std::size_t k = 0; k < vessels.size(); ++k)
   {
     const YAML::Node y = vessels[k];
-    const std::string label = y["label"] ? y["label"].as<std::string>() : "vessel " + std::to_string(k);
+    const std::string label =
+      y["label"] ? y["label"].as<std::string>() : "vessel " + std::to_string(k);
     Vessel v;
     v.Name = label;
     v.StartNode = node(need(y, "sn", label).as<int>());
@@ -90,9 +94,11 @@ OpenBFModel ReadOpenBFModel(const std::string& path, double cellSize, bool useMo
     const double Rd = y["R0"] ? Rp : need(y, "Rd", label).as<double>();
     const double E = need(y, "E", label).as<double>();
     const double Pext = y["Pext"] ? y["Pext"].as<double>() : 0.0;
-    v.Cells = y["M"] && useModelCells ? y["M"].as<int>() : std::max(5, int(std::ceil(v.Length / cellSize)));
+    v.Cells =
+      y["M"] && useModelCells ? y["M"].as<int>() : std::max(5, int(std::ceil(v.Length / cellSize)));
     // beta = sqrt(pi / A0) h0 E / (1 - 0.25), A0 at zero transmural pressure (p = Pext).
-    auto wall = [&](double R0) {
+    auto wall = [&](double R0)
+    {
       WallLaw w;
       w.Type = WallLawType::Beta;
       w.S0 = M_PI * R0 * R0;
@@ -109,10 +115,12 @@ OpenBFModel ReadOpenBFModel(const std::string& path, double cellSize, bool useMo
     }
     const double g = y["gamma_profile"] ? y["gamma_profile"].as<double>() : 9.0;
     if (gamma >= 0.0 && g != gamma)
-      throw std::invalid_argument(path + ": " + label + " has another gamma_profile than the other vessels (one per model is supported)");
+      throw std::invalid_argument(path + ": " + label +
+        " has another gamma_profile than the other vessels (one per model is supported)");
     gamma = g;
     if (y["Rt"])
-      throw std::invalid_argument(path + ": " + label + " ends in a reflection coefficient (Rt), not supported yet");
+      throw std::invalid_argument(
+        path + ": " + label + " ends in a reflection coefficient (Rt), not supported yet");
     if (y["R1"] || y["R2"] || y["Cc"])
     {
       NodeCondition& out = net.Nodes[v.EndNode];

@@ -21,12 +21,14 @@ struct OpenBFModel
 };
 
 /// Reads an openBF model. cellSize [m] sets each vessel's node spacing (at least 5 cells)
-/// unless the vessel gives `M` and useModelCells. A tapered vessel (Rp, Rd) gets R0 linear along it and a wall
-/// law per node. Throws std::invalid_argument naming the file and vessel for a missing key or
-/// an outlet with a reflection coefficient (Rt: not supported yet).
-OpenBFModel ReadOpenBFModel(const std::string& path, double cellSize = 1e-3, bool useModelCells = true);
+/// unless the vessel gives `M` and useModelCells. A tapered vessel (Rp, Rd) gets R0 linear along it
+/// and a wall law per node. Throws std::invalid_argument naming the file and vessel for a missing
+/// key or an outlet with a reflection coefficient (Rt: not supported yet).
+OpenBFModel ReadOpenBFModel(
+  const std::string& path, double cellSize = 1e-3, bool useModelCells = true);
 
-/// openBF's wall thickness when a vessel gives none: h0 = R0 (0.2802 e^{-505.3 R0} + 0.1324 e^{-11.14 R0}).
+/// openBF's wall thickness when a vessel gives none: h0 = R0 (0.2802 e^{-505.3 R0} + 0.1324
+/// e^{-11.14 R0}).
 double OpenBFWallThickness(double R0);
 }
 

@@ -11,7 +11,7 @@ namespace pamtk::hemo
 {
 struct CycleOptions
 {
-  double Period = 1.0;     // [s]
+  double Period = 1.0; // [s]
   int MaximumCycles = 30;
   /// Converged when, for every vessel, the largest change of its mid-point pressure between two
   /// consecutive cycles is below Tolerance x its pulse pressure (max - min over the cycle; 1% of
@@ -24,8 +24,8 @@ struct CycleResult
 {
   int Cycles = 0;
   bool Converged = false;
-  double Norm = 0.0;     // the last cycle-to-cycle change (relative, see Tolerance)
-  int WorstVessel = -1;  // where it is largest
+  double Norm = 0.0;                   // the last cycle-to-cycle change (relative, see Tolerance)
+  int WorstVessel = -1;                // where it is largest
   double WorstJunctionImbalance = 0.0; // over the last cycle (see NetworkSolver)
   /// The last cycle: sample times (absolute) and the states at them.
   std::vector<double> Times;
@@ -35,7 +35,7 @@ struct CycleResult
   double InflowVolume = 0.0;
   double OutflowVolume = 0.0;
   double StoredVolumeChange = 0.0;
-  long Steps = 0;        // time steps taken in all
+  long Steps = 0; // time steps taken in all
 };
 
 /// Runs the solver from its current time, whole cycles, until converged or MaximumCycles.

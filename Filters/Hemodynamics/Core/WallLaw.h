@@ -59,7 +59,8 @@ struct WallLaw
 
 enum class FrictionType
 {
-  /// The paper's (9.8): f = -(4 pi nu u / (S S~)) (S~ + 1/S~); Poiseuille's -8 pi nu u / S at S~ = 1.
+  /// The paper's (9.8): f = -(4 pi nu u / (S S~)) (S~ + 1/S~); Poiseuille's -8 pi nu u / S at S~
+  /// = 1.
   Paper,
   /// A velocity profile of order gamma: f = -2 (gamma + 2) pi nu u / S (gamma = 2: Poiseuille).
   Profile

@@ -1,0 +1,27 @@
+"""The femoral occlusion before and after stenting (the paper's Sect. 9.4.2, Tables 9.1, 9.2):
+thigh graph -> 1D mesh -> vtkNetworkHemodynamics, calibrated on the presurgical Doppler peak
+velocities, predicting the postsurgical ones.
+
+    PYTHONPATH=build/lib/python3/dist-packages /usr/bin/python3 Examples/Python/femoral_occlusion.py \
+        [OUTPUT_DIR] [WAVE_SPEED ...]
+
+Writes peak_velocities.txt (beside Table 9.2), waveforms.png, the probe tables as CSV and the
+results as .vtp; with wave speeds given, only those are tried in the calibration.
+"""
+import os
+import sys
+
+from pamtk import cli, femoral
+
+output = sys.argv[1] if len(sys.argv) > 1 else "femoral-example"
+speeds = tuple(float(c) for c in sys.argv[2:]) or (20.0, 30.0, 40.0)
+os.makedirs(output, exist_ok=True)
+params = femoral.calibrate(wave_speeds=speeds, log=lambda *a: None)
+rows, pre, post = femoral.compare(params)
+print(femoral.format_table(rows))
+with open(os.path.join(output, "peak_velocities.txt"), "w") as f:
+    f.write(femoral.format_table(rows) + "\n")
+for (flow, _), name in ((pre, "presurgical"), (post, "postsurgical")):
+    cli.write_table_csv(flow.GetOutputDataObject(1), os.path.join(output, name + "_waveforms.csv"))
+femoral.plot_waveforms(pre, post, os.path.join(output, "waveforms.png"))
+print("c_k = %g m/s; results in %s" % (params.wave_speed, output))
