@@ -84,7 +84,7 @@ double NetworkSolver::StableTimeStep() const
   return this->Options.Courant * dt;
 }
 
-std::pair<double, double> NetworkSolver::UpdateInterior(int k, double dt, VesselState& next) const
+void NetworkSolver::UpdateInterior(int k, double dt, VesselState& next) const
 {
   const Vessel& v = this->Net.Vessels[k];
   const VesselState& s = this->States[k];
@@ -141,8 +141,6 @@ std::pair<double, double> NetworkSolver::UpdateInterior(int k, double dt, Vessel
     const double vertex = q[i] - 0.5 * d1 * d1 / d2;
     return x >= std::min(lo, vertex) && x <= std::max(hi, vertex);
   };
-  // Nodes where the second-order update would create a new extremum...
-  std::vector<char> rough(n + 1, 0);
   for (int i = 1; i < n; ++i)
   {
     if (!(hS[i] > 0.0) || !(hS[i - 1] > 0.0))
@@ -152,27 +150,18 @@ std::pair<double, double> NetworkSolver::UpdateInterior(int k, double dt, Vessel
     const double highU = s.U[i] -
       dt / h * (fluxU(hS[i], hU[i], half[i]) - fluxU(hS[i - 1], hU[i - 1], half[i - 1])) +
       0.5 * dt * (friction(hS[i], hU[i], half[i]) + friction(hS[i - 1], hU[i - 1], half[i - 1]));
-    rough[i] = !(acceptable(s.S, i, highS) && acceptable(s.U, i, highU));
+    // First order where the second-order update would create a new extremum.
+    if (acceptable(s.S, i, highS) && acceptable(s.U, i, highU))
+    {
+      next.S[i] = highS;
+      next.U[i] = highU;
+    }
+    else
+    {
+      next.S[i] = s.S[i] - dt / h * (rS[i] - rS[i - 1]);
+      next.U[i] = s.U[i] - dt / h * (rU[i] - rU[i - 1]) + dt * friction(s.S[i], s.U[i], wall[i]);
+    }
   }
-  // ...take the first-order monotone fluxes at their interfaces, the second-order ones
-  // elsewhere; one flux per interface keeps the update conservative.
-  std::vector<double> FS(n), FU(n);
-  std::vector<char> low(n);
-  for (int j = 0; j < n; ++j)
-  {
-    low[j] = rough[j] || rough[j + 1];
-    FS[j] = low[j] ? rS[j] : fluxS(hS[j], hU[j]);
-    FU[j] = low[j] ? rU[j] : fluxU(hS[j], hU[j], half[j]);
-  }
-  for (int i = 1; i < n; ++i)
-  {
-    next.S[i] = s.S[i] - dt / h * (FS[i] - FS[i - 1]);
-    const double source = low[i] || low[i - 1]
-      ? dt * friction(s.S[i], s.U[i], wall[i])
-      : 0.5 * dt * (friction(hS[i], hU[i], half[i]) + friction(hS[i - 1], hU[i - 1], half[i - 1]));
-    next.U[i] = s.U[i] - dt / h * (FU[i] - FU[i - 1]) + source;
-  }
-  return { FS[0], FS[n - 1] };
 }
 
 NetworkSolver::EndRelation NetworkSolver::Compatibility(int k, bool atStart, double dt) const
@@ -351,9 +340,8 @@ double NetworkSolver::Step(double maxDt)
     throw SimulationError("no stable time step at t = " + std::to_string(this->T) + " s");
   }
   std::vector<VesselState> next = this->States;
-  std::vector<std::pair<double, double>> interfaceFlux(this->Net.Vessels.size());
   for (std::size_t k = 0; k < this->Net.Vessels.size(); ++k)
-    interfaceFlux[k] = this->UpdateInterior(int(k), dt, next[k]);
+    this->UpdateInterior(int(k), dt, next[k]);
 
   // Windkessels: C dPc/dt = Q - (Pc - Pv) / R2 with the outflow at time t.
   for (std::size_t n = 0; n < this->Net.Nodes.size(); ++n)
@@ -378,30 +366,6 @@ double NetworkSolver::Step(double maxDt)
       this->SolveJunction(int(n), relations, next);
     else
       this->SolveBoundary(int(n), relations[0], dt, next);
-  }
-  // Conservative vessel ends: the characteristic solution gives the flow through each end;
-  // the half cell [0, h/2] (or [L - h/2, L]) then takes its area from its mass balance with the
-  // interior's first interface flux, so no mass is made or lost at ends and junctions.
-  for (std::size_t k = 0; k < next.size(); ++k)
-  {
-    const Vessel& v = this->Net.Vessels[k];
-    const double h = v.Length / v.Cells;
-    for (bool atStart : { true, false })
-    {
-      if (this->Net.Nodes[atStart ? v.StartNode : v.EndNode].Kind == NodeKind::InletPressure)
-        continue; // its area is prescribed
-      const int i = atStart ? 0 : v.Cells;
-      const double Qold = this->States[k].S[i] * this->States[k].U[i];
-      const double Qnew = next[k].S[i] * next[k].U[i];
-      const double Qmid = 0.5 * (Qold + Qnew);
-      const double S = atStart ? this->States[k].S[i] + 2.0 * dt / h * (Qmid - interfaceFlux[k].first)
-                               : this->States[k].S[i] + 2.0 * dt / h * (interfaceFlux[k].second - Qmid);
-      if (S > 0.0)
-      {
-        next[k].S[i] = S;
-        next[k].U[i] = Qnew / S;
-      }
-    }
   }
   for (std::size_t k = 0; k < next.size(); ++k)
   {

@@ -15,7 +15,6 @@
 #include "NetworkModel.h"
 
 #include <stdexcept>
-#include <utility>
 #include <string>
 #include <vector>
 
@@ -87,8 +86,7 @@ private:
     bool AtStart; // x = 0 (outgoing, eps = -1) or x = L (incoming, eps = +1)
   };
   EndRelation Compatibility(int vessel, bool atStart, double dt) const;
-  /// Returns the mass fluxes the interior update used at its first and last interfaces.
-  std::pair<double, double> UpdateInterior(int vessel, double dt, VesselState& next) const;
+  void UpdateInterior(int vessel, double dt, VesselState& next) const;
   void SolveJunction(
     int node, const std::vector<EndRelation>& relations, std::vector<VesselState>& next);
   void SolveBoundary(
