@@ -195,7 +195,16 @@ int vtkNetworkHemodynamics::RequestData(
       const double diameterFactor = CellValue(input, "StenosisDiameterFactor", cellId, 1.0);
       v.Wall.S0 = M_PI * r * r * diameterFactor * diameterFactor;
       v.FrictionFactor = CellValue(input, "StenosisResistanceFactor", cellId, 1.0);
-      v.Wall.C0 = CellValue(input, "WaveSpeed", cellId, this->DefaultWaveSpeed);
+      double c0 = this->DefaultWaveSpeed;
+      if (input->GetCellData()->GetArray("YoungModulus") &&
+        input->GetCellData()->GetArray("WallThickness"))
+      {
+        // Moens-Korteweg: c = sqrt(E h / (rho d))
+        const double E = CellValue(input, "YoungModulus", cellId, 0.0);
+        const double h = CellValue(input, "WallThickness", cellId, 0.0) * this->LengthUnit;
+        c0 = std::sqrt(E * h / (2.0 * this->Density * r));
+      }
+      v.Wall.C0 = CellValue(input, "WaveSpeed", cellId, c0);
       v.Wall.Rho = this->Density;
       v.Wall.P0 = this->ReferencePressure;
       v.Wall.Type = this->WallLaw == BETA ? WallLawType::Beta : WallLawType::ExpLn;
@@ -251,8 +260,15 @@ int vtkNetworkHemodynamics::RequestData(
       const vtkIdType p = pointOfNode[n];
       if (starts[n] == 1)
       {
-        c.Kind = NodeKind::InletFlow;
+        c.Kind = this->InletQuantity == VELOCITY ? NodeKind::InletVelocity
+          : this->InletQuantity == PRESSURE      ? NodeKind::InletPressure
+                                                 : NodeKind::InletFlow;
         c.Table = inflow;
+      }
+      else if (this->OutletModel == REFLECTION)
+      {
+        c.Kind = NodeKind::OutletReflection;
+        c.Reflection = PointValue(input, "ReflectionCoefficient", p, this->OutletReflection);
       }
       else if (this->OutletModel == WINDKESSEL)
       {
@@ -437,6 +453,8 @@ void vtkNetworkHemodynamics::PrintSelf(ostream& os, vtkIndent indent)
      << indent << "WindkesselR2: " << this->WindkesselR2 << "\n"
      << indent << "WindkesselC: " << this->WindkesselC << "\n"
      << indent << "VenousPressure: " << this->VenousPressure << "\n"
+     << indent << "OutletReflection: " << this->OutletReflection << "\n"
+     << indent << "InletQuantity: " << this->InletQuantity << "\n"
      << indent << "CellSize: " << this->CellSize << "\n"
      << indent << "Courant: " << this->Courant << "\n"
      << indent << "CardiacPeriod: " << this->CardiacPeriod << "\n"

@@ -21,15 +21,17 @@
  * Vessel parameters from the input's cell data, each optional:
  * - `Length` [input units] (else the polyline's arc length);
  * - `ReferenceRadius` [input units], else `MeanRadius` (vtkCenterlineGraphBuilder's): S0;
- * - `WaveSpeed` [m/s]: c_k (else DefaultWaveSpeed); for the beta law `Beta` [Pa] (else from
- *   c_k: beta = 2 rho c_k^2, so that both laws share c at S~ = 1);
+ * - `WaveSpeed` [m/s]: c_k; else from `YoungModulus` E [Pa] and `WallThickness` h [input units]
+ *   by Moens-Korteweg, c_k = sqrt(E h / (2 rho r)); else DefaultWaveSpeed. For the beta law
+ *   `Beta` [Pa] (else beta = 2 rho c_k^2, so that both laws share c at S~ = 1);
  * - `StenosisDiameterFactor` (S0 x factor^2) and `StenosisResistanceFactor` (f_fr x factor):
  *   the paper's stenosis is 0.4 and 3;
  * - `StartResistance`, `EndResistance` [Pa s/m^3]: R_k^l of (9.9) at each end (default 0).
- * Inlets are the nodes of degree 1 where a vessel starts, outlets where one ends. Outlets: a
- * resistance to VenousPressure (OutletResistance) or a three-element Windkessel (R1, C, R2),
- * per OutletModel; point arrays `OutletResistance`, `WindkesselR1`, `WindkesselR2`,
- * `WindkesselC` on the node points override the defaults per outlet.
+ * Inlets are the nodes of degree 1 where a vessel starts (a flow, velocity or pressure per
+ * InletQuantity), outlets where one ends. Outlets: a resistance to VenousPressure
+ * (OutletResistance), a three-element Windkessel (R1, C, R2) or a reflection coefficient, per
+ * OutletModel; point arrays `OutletResistance`, `WindkesselR1`, `WindkesselR2`, `WindkesselC`,
+ * `ReflectionCoefficient` on the node points override the defaults per outlet.
  *
  * The simulation runs cardiac cycles (CardiacPeriod, or the inlet table's period) until the
  * largest cycle-to-cycle change of a vessel's mid-point pressure is below
@@ -81,7 +83,14 @@ public:
   enum OutletModels
   {
     RESISTANCE = 0,
-    WINDKESSEL = 1
+    WINDKESSEL = 1,
+    REFLECTION = 2 ///< a reflection coefficient (linearised about VenousPressure)
+  };
+  enum InletQuantities
+  {
+    FLOW = 0,     ///< [m^3/s]
+    VELOCITY = 1, ///< [m/s]
+    PRESSURE = 2  ///< [Pa]
   };
 
   ///@{
@@ -121,7 +130,16 @@ public:
   ///@}
 
   ///@{
-  /** Inlet flow [m^3/s] without an inlet table (default 5e-6), and the table's column names. */
+  /**
+   * What the inlet prescribes: FLOW (default), VELOCITY or PRESSURE; the inlet table's second
+   * column (InletFlowArrayName) or InletFlow then holds that quantity.
+   */
+  vtkSetClampMacro(InletQuantity, int, FLOW, PRESSURE);
+  vtkGetMacro(InletQuantity, int);
+  ///@}
+
+  ///@{
+  /** Inlet value (a flow [m^3/s] by default 5e-6) without an inlet table, the table's columns. */
   vtkSetMacro(InletFlow, double);
   vtkGetMacro(InletFlow, double);
   vtkSetStringMacro(InletTimeArrayName);
@@ -131,8 +149,8 @@ public:
   ///@}
 
   ///@{
-  /** Outlets: RESISTANCE (default) or WINDKESSEL; their default values [SI]. */
-  vtkSetClampMacro(OutletModel, int, RESISTANCE, WINDKESSEL);
+  /** Outlets: RESISTANCE (default), WINDKESSEL or REFLECTION; their default values [SI]. */
+  vtkSetClampMacro(OutletModel, int, RESISTANCE, REFLECTION);
   vtkGetMacro(OutletModel, int);
   vtkSetClampMacro(OutletResistance, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(OutletResistance, double);
@@ -144,6 +162,8 @@ public:
   vtkGetMacro(WindkesselC, double);
   vtkSetMacro(VenousPressure, double);
   vtkGetMacro(VenousPressure, double);
+  vtkSetClampMacro(OutletReflection, double, -1.0, 1.0);
+  vtkGetMacro(OutletReflection, double);
   ///@}
 
   ///@{
@@ -192,6 +212,8 @@ protected:
   double WindkesselR2 = 1e9;
   double WindkesselC = 1e-10;
   double VenousPressure = 0.0;
+  double OutletReflection = 0.0;
+  int InletQuantity = FLOW;
   double CellSize = 1.0;
   double Courant = 0.9;
   double CardiacPeriod = 1.0;

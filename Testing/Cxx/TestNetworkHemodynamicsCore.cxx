@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <iostream>
+#include <utility>
 #include <vector>
 
 using namespace pamtk::hemo;
@@ -194,6 +195,58 @@ TEST(NetworkHemodynamics, SteepFrontStaysMonotone)
   EXPECT_GT(plateau, 0.0);
   EXPECT_LE(highest, plateau * 1.01) << "overshoot behind the front";
   EXPECT_GE(lowest, -0.01 * plateau) << "undershoot ahead of the front";
+}
+
+namespace
+{
+/// Peak pressure at x = 4 m of the 6 m pulse tube: the incident pulse, then the one reflected
+/// by the outlet.
+std::pair<double, double> IncidentAndReflected(const NodeCondition& outlet)
+{
+  Network net = PulseTube(1200);
+  net.Nodes[1] = outlet;
+  NetworkSolver solver(net);
+  double incident = 0.0, reflected = 0.0;
+  while (solver.Time() < 2.2)
+  {
+    solver.Step(1e-3);
+    const double p = solver.Pressure(0, 800), t = solver.Time();
+    if (t > 0.7 && t < 1.3)
+      incident = std::max(incident, std::abs(p));
+    if (t > 1.5 && t < 2.1)
+      reflected = std::max(reflected, std::abs(p));
+  }
+  return { incident, reflected };
+}
+}
+
+TEST(NetworkHemodynamics, ReflectionCoefficientOutlet)
+{
+  NodeCondition out;
+  out.Kind = NodeKind::OutletReflection;
+  for (double Rt : { 0.0, 0.5, 1.0 })
+  {
+    out.Reflection = Rt;
+    const auto [incident, reflected] = IncidentAndReflected(out);
+    EXPECT_NEAR(reflected / incident, Rt, 0.03) << "Rt = " << Rt;
+    std::cout << "measured: Rt = " << Rt << ", reflected / incident pressure "
+              << reflected / incident << "\n";
+  }
+}
+
+TEST(NetworkHemodynamics, VelocityInletGivesItsFlow)
+{
+  Network net = SvOneDFluid();
+  net.Vessels = { StiffVessel(0, 1, 10.0, 1.0, 50) };
+  NodeCondition in;
+  in.Kind = NodeKind::InletVelocity;
+  in.Table.Times = { 0.0 };
+  in.Table.Values = { 0.5 }; // m/s
+  net.Nodes = { in, Resistance(100.0 * Rcgs) };
+  NetworkSolver solver(net);
+  solver.AdvanceTo(1.0);
+  EXPECT_NEAR(solver.State()[0].U[0], 0.5, 1e-9);
+  EXPECT_NEAR(solver.Flow(0, 50), 0.5 * solver.State()[0].S[0], 1e-3 * 0.5e-4);
 }
 
 TEST(NetworkHemodynamics, BadInputIsRejected)

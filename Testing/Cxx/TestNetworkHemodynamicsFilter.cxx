@@ -22,6 +22,7 @@
 
 #include <cmath>
 #include <string>
+#include <utility>
 
 namespace
 {
@@ -104,6 +105,36 @@ TEST(NetworkHemodynamicsFilter, TemporalOutputOnTheCarotidGraph)
   const double in = out->GetFieldData()->GetArray("InflowVolume")->GetTuple1(0);
   const double outV = out->GetFieldData()->GetArray("OutflowVolume")->GetTuple1(0);
   EXPECT_NEAR(in, outV, 1e-3 * in);
+}
+
+TEST(NetworkHemodynamicsFilter, MoensKortewegWaveSpeedAndPressureInlet)
+{
+  // E = 400 kPa, h = 0.5 mm, r = 5 mm: c = sqrt(E h / (2 rho r)) = 4.364 m/s. A pressure inlet of
+  // 2 kPa into a closed (Rt = 1) vessel: at rest everywhere the pressure is the inlet's.
+  auto vessel = StraightVessel(100.0, 5.0);
+  for (auto [name, value] : { std::pair{ "YoungModulus", 4e5 }, std::pair{ "WallThickness", 0.5 } })
+  {
+    vtkNew<vtkDoubleArray> a;
+    a->SetName(name);
+    a->InsertNextValue(value);
+    vessel->GetCellData()->AddArray(a);
+  }
+  vtkNew<vtkNetworkHemodynamics> flow;
+  flow->SetInputData(vessel);
+  flow->SetInletQuantity(vtkNetworkHemodynamics::PRESSURE);
+  flow->SetInletFlow(2000.0); // the inlet's value: a pressure here
+  flow->SetOutletModel(vtkNetworkHemodynamics::REFLECTION);
+  flow->SetOutletReflection(1.0);
+  flow->SetCardiacPeriod(0.5);
+  flow->SetMaximumCycles(60);
+  ASSERT_EQ(flow->GetExecutive()->Update(), 1);
+  vtkDataArray* p = flow->GetOutput()->GetPointData()->GetArray("Pressure");
+  EXPECT_NEAR(p->GetTuple1(10), 2000.0, 0.01 * 2000.0);
+  // The area follows the exp/ln law with c = 4.364 m/s: S / S0 = 1 + ln(1 + p / (rho c^2)).
+  const double c = std::sqrt(4e5 * 0.5e-3 / (2.0 * 1050.0 * 5e-3));
+  const double expected = M_PI * 25e-6 * (1.0 + std::log1p(2000.0 / (1050.0 * c * c)));
+  EXPECT_NEAR(
+    flow->GetOutput()->GetPointData()->GetArray("Area")->GetTuple1(5), expected, 1e-3 * expected);
 }
 
 TEST(NetworkHemodynamicsFilter, BadInputFailsCleanly)

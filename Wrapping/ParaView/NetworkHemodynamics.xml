@@ -70,6 +70,7 @@
         <EnumerationDomain name="enum">
           <Entry value="0" text="resistance"/>
           <Entry value="1" text="Windkessel (R1, C, R2)"/>
+          <Entry value="2" text="reflection coefficient"/>
         </EnumerationDomain>
         <Documentation>Outlet boundary condition.</Documentation>
       </IntVectorProperty>
@@ -85,6 +86,18 @@
       <DoubleVectorProperty name="WindkesselC" command="SetWindkesselC" number_of_elements="1" default_values="1e-10">
         <Documentation>Windkessel compliance [m^3/Pa].</Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="OutletReflection" command="SetOutletReflection" number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="-1" max="1"/>
+        <Documentation>Reflection coefficient of the outlets (0: non-reflecting).</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="InletQuantity" command="SetInletQuantity" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="flow [m^3/s]"/>
+          <Entry value="1" text="velocity [m/s]"/>
+          <Entry value="2" text="pressure [Pa]"/>
+        </EnumerationDomain>
+        <Documentation>What the inlet table (or InletFlow) prescribes.</Documentation>
+      </IntVectorProperty>
       <DoubleVectorProperty name="VenousPressure" command="SetVenousPressure" number_of_elements="1" default_values="0">
         <Documentation>Pressure downstream of the outlets [Pa].</Documentation>
       </DoubleVectorProperty>

@@ -114,7 +114,8 @@ void Network::Validate() const
     if (degree[n] > 1 && c.Kind != NodeKind::Junction)
       throw std::invalid_argument(name + " joins " + std::to_string(degree[n]) +
         " vessels: a boundary condition needs a free vessel end");
-    if (c.Kind == NodeKind::InletFlow || c.Kind == NodeKind::InletPressure)
+    if (c.Kind == NodeKind::InletFlow || c.Kind == NodeKind::InletPressure ||
+      c.Kind == NodeKind::InletVelocity)
     {
       inlet = true;
       c.Table.Validate(name + " (inlet)");
@@ -123,6 +124,13 @@ void Network::Validate() const
       throw std::invalid_argument(name + ": outlet resistance must be >= 0");
     if (c.Kind == NodeKind::OutletWindkessel && (!(c.R1 >= 0.0) || !(c.R2 > 0.0) || !(c.C > 0.0)))
       throw std::invalid_argument(name + ": Windkessel needs R1 >= 0, R2 > 0 and C > 0");
+  }
+  for (std::size_t n = 0; n < this->Nodes.size(); ++n)
+  {
+    const double Rt = this->Nodes[n].Reflection;
+    if (this->Nodes[n].Kind == NodeKind::OutletReflection && !(Rt >= -1.0 && Rt <= 1.0))
+      throw std::invalid_argument(
+        "node " + std::to_string(n) + ": a reflection coefficient must be in [-1, 1]");
   }
   if (!inlet)
     throw std::invalid_argument(

@@ -46,9 +46,11 @@ enum class NodeKind
 {
   Junction,         // (9.9, 9.10): two or more vessels
   InletFlow,        // Q(t) into the network [m^3/s]
+  InletVelocity,    // u(t) into the network [m/s]
   InletPressure,    // p(t) [Pa]
   OutletResistance, // p - Pv = R Q
-  OutletWindkessel  // three-element Windkessel: R1, then C parallel to R2 to Pv
+  OutletWindkessel, // three-element Windkessel: R1, then C parallel to R2 to Pv
+  OutletReflection  // a reflection coefficient Rt of the incoming to the outgoing wave
 };
 
 struct NodeCondition
@@ -59,6 +61,9 @@ struct NodeCondition
   double R2 = 0.0;
   double C = 0.0; // compliance [m^3 / Pa]
   double VenousPressure = 0.0;
+  /// OutletReflection: the linearised incoming characteristic is -Rt times the outgoing one
+  /// about the state at VenousPressure (Rt = 0: non-reflecting, 1: closed, -1: open end).
+  double Reflection = 0.0;
 };
 
 struct Network

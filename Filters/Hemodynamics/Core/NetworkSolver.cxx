@@ -234,6 +234,23 @@ void NetworkSolver::SolveBoundary(
     case NodeKind::InletPressure:
       S = wall.Area(bc.Table(t));
       break;
+    case NodeKind::InletVelocity: // u into the vessel: -sigma u = u(t), with u = U + B (S - Sf)
+      S = rel.Sf + (-sigma * bc.Table(t) - rel.U) / rel.B;
+      break;
+    case NodeKind::OutletReflection:
+    {
+      // Linearised about the state at the reference pressure: the incoming characteristic
+      // perturbation is -Rt times the outgoing one, u = m (S - Sr).
+      const double Sr = wall.Area(bc.VenousPressure), k = wall.WaveSpeed(Sr) / Sr;
+      if (bc.Reflection <= -1.0 + 1e-12)
+      {
+        S = Sr; // an open end: the reference pressure
+        break;
+      }
+      const double m = sigma * k * (1.0 - bc.Reflection) / (1.0 + bc.Reflection);
+      S = (rel.U - rel.B * rel.Sf + m * Sr) / (m - rel.B);
+      break;
+    }
     case NodeKind::OutletResistance:
     case NodeKind::OutletWindkessel:
     {

@@ -118,9 +118,13 @@ OpenBFModel ReadOpenBFModel(const std::string& path, double cellSize, bool useMo
       throw std::invalid_argument(path + ": " + label +
         " has another gamma_profile than the other vessels (one per model is supported)");
     gamma = g;
-    if (y["Rt"])
-      throw std::invalid_argument(
-        path + ": " + label + " ends in a reflection coefficient (Rt), not supported yet");
+    if (y["Rt"]) // linearised about the state at zero transmural pressure (A = A0)
+    {
+      NodeCondition& out = net.Nodes[v.EndNode];
+      out.Kind = NodeKind::OutletReflection;
+      out.Reflection = y["Rt"].as<double>();
+      out.VenousPressure = Pext;
+    }
     if (y["R1"] || y["R2"] || y["Cc"])
     {
       NodeCondition& out = net.Nodes[v.EndNode];

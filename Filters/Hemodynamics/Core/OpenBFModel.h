@@ -22,8 +22,9 @@ struct OpenBFModel
 
 /// Reads an openBF model. cellSize [m] sets each vessel's node spacing (at least 5 cells)
 /// unless the vessel gives `M` and useModelCells. A tapered vessel (Rp, Rd) gets R0 linear along it
-/// and a wall law per node. Throws std::invalid_argument naming the file and vessel for a missing
-/// key or an outlet with a reflection coefficient (Rt: not supported yet).
+/// and a wall law per node; an outlet's reflection coefficient Rt acts on the characteristics
+/// linearised about A = A0. Throws std::invalid_argument naming the file and vessel for a
+/// missing key.
 OpenBFModel ReadOpenBFModel(
   const std::string& path, double cellSize = 1e-3, bool useModelCells = true);
 

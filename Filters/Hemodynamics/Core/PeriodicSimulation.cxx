@@ -23,7 +23,8 @@ void BoundaryFlows(const NetworkSolver& solver, double& in, double& out)
         continue;
       const double Q = solver.Flow(int(k), atStart ? 0 : v.Cells);
       const double outward = atStart ? -Q : Q; // out of the vessel through this end
-      if (kind == NodeKind::InletFlow || kind == NodeKind::InletPressure)
+      if (kind == NodeKind::InletFlow || kind == NodeKind::InletPressure ||
+        kind == NodeKind::InletVelocity)
         in -= outward;
       else
         out += outward;
