@@ -84,7 +84,7 @@ double NetworkSolver::StableTimeStep() const
   return this->Options.Courant * dt;
 }
 
-void NetworkSolver::UpdateInterior(int k, double dt, VesselState& next) const
+void NetworkSolver::UpdateInterior(int k, double dt, VesselState& next)
 {
   const Vessel& v = this->Net.Vessels[k];
   const VesselState& s = this->States[k];
@@ -99,22 +99,44 @@ void NetworkSolver::UpdateInterior(int k, double dt, VesselState& next) const
   auto fluxU = [&](double S, double u, const WallLaw& w)
   { return 0.5 * u * u + w.Pressure(S) / rho; };
 
-  // Lax-Wendroff (Richtmyer) half step at j + 1/2, and Rusanov's interface fluxes.
-  std::vector<double> hS(n), hU(n), rS(n), rU(n);
+  // Per node, once: the momentum flux, the wave speed and the friction.
+  Scratch& w = this->Work;
+  w.G.resize(n + 1);
+  w.C.resize(n + 1);
+  w.F.resize(n + 1);
+  for (int i = 0; i <= n; ++i)
+  {
+    double p;
+    wall[i].PressureAndWaveSpeed(s.S[i], p, w.C[i]);
+    w.G[i] = 0.5 * s.U[i] * s.U[i] + p / rho;
+    w.F[i] = friction(s.S[i], s.U[i], wall[i]);
+  }
+  // Lax-Wendroff (Richtmyer) half step at j + 1/2 with its fluxes and friction.
+  std::vector<double>&hS = w.HS, &hU = w.HU;
+  for (std::vector<double>* a : { &hS, &hU, &w.HFS, &w.HFU, &w.HF })
+    a->resize(n);
   for (int j = 0; j < n; ++j)
   {
     const double S1 = s.S[j], S2 = s.S[j + 1], u1 = s.U[j], u2 = s.U[j + 1];
-    const double F1 = fluxS(S1, u1), F2 = fluxS(S2, u2);
-    const double G1 = fluxU(S1, u1, wall[j]), G2 = fluxU(S2, u2, wall[j + 1]);
+    const double F1 = S1 * u1, F2 = S2 * u2, G1 = w.G[j], G2 = w.G[j + 1];
     hS[j] = 0.5 * (S1 + S2) - 0.5 * dt / h * (F2 - F1);
-    hU[j] = 0.5 * (u1 + u2) - 0.5 * dt / h * (G2 - G1) +
-      0.25 * dt * (friction(S1, u1, wall[j]) + friction(S2, u2, wall[j + 1]));
-    const double a =
-      std::max(std::abs(u1) + wall[j].WaveSpeed(S1), std::abs(u2) + wall[j + 1].WaveSpeed(S2));
-    // Diffusing S - S0(x), not S, keeps a tapered vessel at rest (well-balanced).
-    rS[j] = 0.5 * (F1 + F2) - 0.5 * a * ((S2 - wall[j + 1].S0) - (S1 - wall[j].S0));
-    rU[j] = 0.5 * (G1 + G2) - 0.5 * a * (u2 - u1);
+    hU[j] = 0.5 * (u1 + u2) - 0.5 * dt / h * (G2 - G1) + 0.25 * dt * (w.F[j] + w.F[j + 1]);
+    if (!(hS[j] > 0.0))
+      throw SimulationError("the area became non-positive in " + this->Where(k) +
+        ": the time step is unstable or the inflow too large for the vessel");
+    w.HFS[j] = fluxS(hS[j], hU[j]);
+    w.HFU[j] = fluxU(hS[j], hU[j], half[j]);
+    w.HF[j] = friction(hS[j], hU[j], half[j]);
   }
+  // Rusanov's interface flux, needed only next to the (few) nodes that take it.
+  auto rusanov = [&](int j, double& fS, double& fU)
+  {
+    const double S1 = s.S[j], S2 = s.S[j + 1], u1 = s.U[j], u2 = s.U[j + 1];
+    const double a = std::max(std::abs(u1) + w.C[j], std::abs(u2) + w.C[j + 1]);
+    // Diffusing S - S0(x), not S, keeps a tapered vessel at rest (well-balanced).
+    fS = 0.5 * (S1 * u1 + S2 * u2) - 0.5 * a * ((S2 - wall[j + 1].S0) - (S1 - wall[j].S0));
+    fU = 0.5 * (w.G[j] + w.G[j + 1]) - 0.5 * a * (u2 - u1);
+  };
   // The bounds of a monotone update at node i: the range of q_{i-1}, q_i, q_{i+1}. Where the
   // solution is smooth (second differences of one sign and within a factor 2 over i-1..i+1: a
   // resolved peak, not the ringing behind a front) the range is widened to the extremum of the
@@ -143,13 +165,9 @@ void NetworkSolver::UpdateInterior(int k, double dt, VesselState& next) const
   };
   for (int i = 1; i < n; ++i)
   {
-    if (!(hS[i] > 0.0) || !(hS[i - 1] > 0.0))
-      throw SimulationError("the area became non-positive in " + this->Where(k) +
-        ": the time step is unstable or the inflow too large for the vessel");
-    const double highS = s.S[i] - dt / h * (fluxS(hS[i], hU[i]) - fluxS(hS[i - 1], hU[i - 1]));
-    const double highU = s.U[i] -
-      dt / h * (fluxU(hS[i], hU[i], half[i]) - fluxU(hS[i - 1], hU[i - 1], half[i - 1])) +
-      0.5 * dt * (friction(hS[i], hU[i], half[i]) + friction(hS[i - 1], hU[i - 1], half[i - 1]));
+    const double highS = s.S[i] - dt / h * (w.HFS[i] - w.HFS[i - 1]);
+    const double highU =
+      s.U[i] - dt / h * (w.HFU[i] - w.HFU[i - 1]) + 0.5 * dt * (w.HF[i] + w.HF[i - 1]);
     // First order where the second-order update would create a new extremum.
     if (acceptable(s.S, i, highS) && acceptable(s.U, i, highU))
     {
@@ -158,8 +176,11 @@ void NetworkSolver::UpdateInterior(int k, double dt, VesselState& next) const
     }
     else
     {
-      next.S[i] = s.S[i] - dt / h * (rS[i] - rS[i - 1]);
-      next.U[i] = s.U[i] - dt / h * (rU[i] - rU[i - 1]) + dt * friction(s.S[i], s.U[i], wall[i]);
+      double lS, lU, rS, rU;
+      rusanov(i - 1, lS, lU);
+      rusanov(i, rS, rU);
+      next.S[i] = s.S[i] - dt / h * (rS - lS);
+      next.U[i] = s.U[i] - dt / h * (rU - lU) + dt * w.F[i];
     }
   }
 }
@@ -356,7 +377,8 @@ double NetworkSolver::Step(double maxDt)
   {
     throw SimulationError("no stable time step at t = " + std::to_string(this->T) + " s");
   }
-  std::vector<VesselState> next = this->States;
+  std::vector<VesselState>& next = this->Next;
+  next = this->States; // element-wise: reuses the buffers of the last step
   for (std::size_t k = 0; k < this->Net.Vessels.size(); ++k)
     this->UpdateInterior(int(k), dt, next[k]);
 

@@ -86,7 +86,7 @@ private:
     bool AtStart; // x = 0 (outgoing, eps = -1) or x = L (incoming, eps = +1)
   };
   EndRelation Compatibility(int vessel, bool atStart, double dt) const;
-  void UpdateInterior(int vessel, double dt, VesselState& next) const;
+  void UpdateInterior(int vessel, double dt, VesselState& next);
   void SolveJunction(
     int node, const std::vector<EndRelation>& relations, std::vector<VesselState>& next);
   void SolveBoundary(
@@ -102,6 +102,11 @@ private:
   std::vector<std::vector<Connection>> NodeConnections;
   std::vector<double> Pc; // Windkessel capacitor pressures
   double JunctionImbalance = 0.0;
+  std::vector<VesselState> Next; // the state being computed (kept to reuse its buffers)
+  struct Scratch                 // per-step work arrays of UpdateInterior, reused
+  {
+    std::vector<double> G, C, F, HS, HU, HFS, HFU, HF;
+  } Work;
 };
 }
 

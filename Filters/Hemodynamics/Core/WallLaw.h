@@ -44,6 +44,30 @@ struct WallLaw
   }
   /// Wave speed c(S) = sqrt(S / rho dp/dS).
   double WaveSpeed(double S) const { return std::sqrt(S * this->Slope(S) / this->Rho); }
+  /// Pressure and wave speed together (one square root or logarithm fewer).
+  void PressureAndWaveSpeed(double S, double& p, double& c) const
+  {
+    const double s = S / this->S0;
+    if (this->Type == WallLawType::Beta)
+    {
+      const double r = std::sqrt(s);
+      p = this->P0 + this->BetaPa * (r - 1.0);
+      c = std::sqrt(this->BetaPa * r / (2.0 * this->Rho)); // c^2 = beta sqrt(S~) / (2 rho)
+      return;
+    }
+    const double c2 = this->C0 * this->C0;
+    if (s > 1.0)
+    {
+      const double e = std::exp(s - 1.0);
+      p = this->P0 + this->Rho * c2 * (e - 1.0);
+      c = std::sqrt(c2 * s * e); // c^2 = c_k^2 S~ e^{S~ - 1}
+    }
+    else
+    {
+      p = this->P0 + this->Rho * c2 * std::log(s);
+      c = this->C0; // c^2 = c_k^2 S~ (1 / S~)
+    }
+  }
   /// The area at pressure p (the inverse of Pressure).
   double Area(double p) const
   {
