@@ -10,7 +10,6 @@ terminals 2, 6, 8, 9, 11, 13, 14. Vessel 5 is the occlusion: presurgical diamete
 import math
 
 import vtk
-from vtkmodules.util.numpy_support import numpy_to_vtk  # noqa: F401  (numpy arrays for users)
 
 from .pamtkFilters import vtkCenterlineGraphMesher, vtkNetworkHemodynamics
 
