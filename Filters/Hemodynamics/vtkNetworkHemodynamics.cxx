@@ -379,29 +379,24 @@ int vtkNetworkHemodynamics::RequestData(
     auto P = Named("Pressure_" + std::to_string(k), samples),
          U = Named("Velocity_" + std::to_string(k), samples),
          Q = Named("Flow_" + std::to_string(k), samples);
-    double maxU = -1e300, maxQ = -1e300, maxP = -1e300, sumU = 0, sumQ = 0, sumP = 0;
     for (int s = 0; s < samples; ++s)
     {
       const double S = cycle.Snapshots[s][k].S[mid], u = cycle.Snapshots[s][k].U[mid];
       P->SetValue(s, v.Wall.Pressure(S));
       U->SetValue(s, u);
       Q->SetValue(s, S * u);
-      maxU = std::max(maxU, u);
-      maxQ = std::max(maxQ, S * u);
-      maxP = std::max(maxP, v.Wall.Pressure(S));
-      sumU += u / samples;
-      sumQ += S * u / samples;
-      sumP += v.Wall.Pressure(S) / samples;
     }
     table->AddColumn(P);
     table->AddColumn(U);
     table->AddColumn(Q);
-    peakU->SetValue(k, maxU);
-    meanU->SetValue(k, sumU);
-    peakQ->SetValue(k, maxQ);
-    meanQ->SetValue(k, sumQ);
-    peakP->SetValue(k, maxP);
-    meanP->SetValue(k, sumP);
+    // Peaks and means over every time step of the last cycle, not just the output samples.
+    const CycleResult::MidPointStatistics& m = cycle.MidPoint[k];
+    peakU->SetValue(k, m.PeakVelocity);
+    meanU->SetValue(k, m.MeanVelocity);
+    peakQ->SetValue(k, m.PeakFlow);
+    meanQ->SetValue(k, m.MeanFlow);
+    peakP->SetValue(k, m.PeakPressure);
+    meanP->SetValue(k, m.MeanPressure);
   }
   vtkFieldData* fd = output->GetFieldData();
   for (auto* a : { peakU.Get(), meanU.Get(), peakQ.Get(), meanQ.Get(), peakP.Get(), meanP.Get() })

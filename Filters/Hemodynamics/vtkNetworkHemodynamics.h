@@ -44,9 +44,9 @@
  * interpolated in arc length from its uniform computational nodes (CellSize); at a shared node
  * point the values are those of the lowest-numbered vessel ending or starting there. Field data:
  * per vessel `PeakVelocity`, `MeanVelocity`, `PeakFlow`, `MeanFlow`, `PeakPressure`,
- * `MeanPressure` at the vessel's mid-point; `CyclesRun`, `ConvergenceNorm`,
- * `WorstConvergenceVessel`, `InflowVolume`, `OutflowVolume` over the last cycle; `Units`.
- * Output 1: a vtkTable of the last cycle at the vessels' mid-points: `Time`, then
+ * `MeanPressure` at the vessel's mid-point over every time step of the last cycle; `CyclesRun`,
+ * `ConvergenceNorm`, `WorstConvergenceVessel`, `InflowVolume`, `OutflowVolume` over the last cycle;
+ * `Units`. Output 1: a vtkTable of the last cycle at the vessels' mid-points: `Time`, then
  * `Pressure_<k>`, `Velocity_<k>`, `Flow_<k>` per vessel k.
  *
  * Bad input (no lines, non-positive or NaN radius or length, c <= 0, no inlet, a bad inlet

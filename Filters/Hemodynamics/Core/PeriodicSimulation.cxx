@@ -62,7 +62,19 @@ CycleResult RunCycles(NetworkSolver& solver, const CycleOptions& o)
     result.Snapshots.clear();
     result.InflowVolume = result.OutflowVolume = 0.0;
     result.WorstJunctionImbalance = 0.0;
+    result.MidPoint.assign(vessels, {});
     const double volumeAtStart = NetworkVolume(solver);
+    // Velocity, flow, pressure at each vessel's mid-point now.
+    auto midPoint = [&](std::size_t k, double& u, double& q, double& p)
+    {
+      const int mid = solver.Model().Vessels[k].Cells / 2;
+      u = solver.State()[k].U[mid];
+      q = solver.Flow(int(k), mid);
+      p = solver.Pressure(int(k), mid);
+    };
+    std::vector<double> u0(vessels), q0(vessels), p0(vessels);
+    for (std::size_t k = 0; k < vessels; ++k)
+      midPoint(k, u0[k], q0[k], p0[k]);
     double in0, out0;
     BoundaryFlows(solver, in0, out0);
     for (int s = 1; s <= o.SamplesPerCycle; ++s)
@@ -78,6 +90,19 @@ CycleResult RunCycles(NetworkSolver& solver, const CycleOptions& o)
         result.OutflowVolume += 0.5 * dt * (out0 + out1);
         in0 = in1;
         out0 = out1;
+        for (std::size_t k = 0; k < vessels; ++k)
+        {
+          double u1, q1, p1;
+          midPoint(k, u1, q1, p1);
+          CycleResult::MidPointStatistics& m = result.MidPoint[k];
+          m.PeakVelocity = std::max(m.PeakVelocity, u1);
+          m.PeakFlow = std::max(m.PeakFlow, q1);
+          m.PeakPressure = std::max(m.PeakPressure, p1);
+          m.MeanVelocity += 0.5 * dt * (u0[k] + u1) / o.Period;
+          m.MeanFlow += 0.5 * dt * (q0[k] + q1) / o.Period;
+          m.MeanPressure += 0.5 * dt * (p0[k] + p1) / o.Period;
+          u0[k] = u1, q0[k] = q1, p0[k] = p1;
+        }
         result.WorstJunctionImbalance =
           std::max(result.WorstJunctionImbalance, solver.WorstJunctionImbalance());
       }

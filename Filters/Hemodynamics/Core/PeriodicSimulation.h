@@ -36,6 +36,14 @@ struct CycleResult
   double OutflowVolume = 0.0;
   double StoredVolumeChange = 0.0;
   long Steps = 0; // time steps taken in all
+  /// Per vessel, at its mid-point over every time step of the last cycle: the largest velocity,
+  /// flow and pressure, and their time means (trapezoidal rule).
+  struct MidPointStatistics
+  {
+    double PeakVelocity = -1e300, PeakFlow = -1e300, PeakPressure = -1e300;
+    double MeanVelocity = 0.0, MeanFlow = 0.0, MeanPressure = 0.0;
+  };
+  std::vector<MidPointStatistics> MidPoint;
 };
 
 /// Runs the solver from its current time, whole cycles, until converged or MaximumCycles.
