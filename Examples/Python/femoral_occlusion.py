@@ -1,4 +1,4 @@
-"""The femoral occlusion before and after stenting (the paper's Sect. 9.4.2, Tables 9.1, 9.2):
+"""The femoral occlusion before and after stenting (the paper's Tables 9.1, 9.2):
 thigh graph -> 1D mesh -> vtkNetworkHemodynamics, calibrated on the presurgical Doppler peak
 velocities, predicting the postsurgical ones.
 

@@ -33,7 +33,7 @@
  * OutletModel; point arrays `OutletResistance`, `WindkesselR1`, `WindkesselR2`, `WindkesselC`,
  * `ReflectionCoefficient` on the node points override the defaults per outlet.
  *
- * The simulation runs cardiac cycles (CardiacPeriod, or the inlet table's period) until the
+ * The simulation runs cardiac cycles of CardiacPeriod (an inlet table repeats with it) until the
  * largest cycle-to-cycle change of a vessel's mid-point pressure is below
  * ConvergenceTolerance x its pulse pressure, at most MaximumCycles; not converging is an error
  * that names the worst vessel and the change reached.
@@ -175,7 +175,7 @@ public:
   ///@}
 
   ///@{
-  /** Cardiac period [s] without an inlet table (default 1), cycles and convergence. */
+  /** Cardiac period [s] (default 1; an inlet table repeats with it), cycles, convergence. */
   vtkSetClampMacro(CardiacPeriod, double, 1e-6, 1e6);
   vtkGetMacro(CardiacPeriod, double);
   vtkSetClampMacro(MaximumCycles, int, 1, 100000);

@@ -1,4 +1,4 @@
-"""The paper's femoral occlusion case (Sect. 9.4.2): the thigh network of Table 9.1 before and after
+"""The paper's femoral occlusion case: the thigh network of its Table 9.1 before and after
 stenting, calibrated on the presurgical Doppler peak velocities of Table 9.2, then predicting
 the postsurgical ones.
 
