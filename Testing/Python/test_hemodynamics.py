@@ -6,7 +6,7 @@ import os
 import vtk
 
 import pamtk
-from pamtk import cli, femoral, graphs
+from pamtk import cli, femoral
 
 DATA = os.environ.get("PAMTK_TEST_DATA_DIR", os.path.join(os.path.dirname(__file__), "..", "Data"))
 
@@ -117,4 +117,3 @@ def test_bad_input_is_an_error_not_a_crash():
     flow.AddObserver("ErrorEvent", lambda obj, event: errors.append(event))
     assert flow.GetExecutive().Update() == 0
     assert errors
-    assert graphs  # the package's helpers import

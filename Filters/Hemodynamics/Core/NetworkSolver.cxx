@@ -99,18 +99,9 @@ void NetworkSolver::UpdateInterior(int k, double dt, VesselState& next)
   auto fluxU = [&](double S, double u, const WallLaw& w)
   { return 0.5 * u * u + w.Pressure(S) / rho; };
 
-  // Per node, once: the momentum flux, the wave speed and the friction.
+  // The node quantities of this step (EvaluateNodes), and scratch for the rest.
   Scratch& w = this->Work;
-  w.G.resize(n + 1);
-  w.C.resize(n + 1);
-  w.F.resize(n + 1);
-  for (int i = 0; i <= n; ++i)
-  {
-    double p;
-    wall[i].PressureAndWaveSpeed(s.S[i], p, w.C[i]);
-    w.G[i] = 0.5 * s.U[i] * s.U[i] + p / rho;
-    w.F[i] = friction(s.S[i], s.U[i], wall[i]);
-  }
+  const NodeValues& node = this->Nodes[k];
   // Lax-Wendroff (Richtmyer) half step at j + 1/2 with its fluxes and friction.
   std::vector<double>&hS = w.HS, &hU = w.HU;
   for (std::vector<double>* a : { &hS, &hU, &w.HFS, &w.HFU, &w.HF })
@@ -118,9 +109,9 @@ void NetworkSolver::UpdateInterior(int k, double dt, VesselState& next)
   for (int j = 0; j < n; ++j)
   {
     const double S1 = s.S[j], S2 = s.S[j + 1], u1 = s.U[j], u2 = s.U[j + 1];
-    const double F1 = S1 * u1, F2 = S2 * u2, G1 = w.G[j], G2 = w.G[j + 1];
+    const double F1 = S1 * u1, F2 = S2 * u2, G1 = node.G[j], G2 = node.G[j + 1];
     hS[j] = 0.5 * (S1 + S2) - 0.5 * dt / h * (F2 - F1);
-    hU[j] = 0.5 * (u1 + u2) - 0.5 * dt / h * (G2 - G1) + 0.25 * dt * (w.F[j] + w.F[j + 1]);
+    hU[j] = 0.5 * (u1 + u2) - 0.5 * dt / h * (G2 - G1) + 0.25 * dt * (node.F[j] + node.F[j + 1]);
     if (!(hS[j] > 0.0))
       throw SimulationError("the area became non-positive in " + this->Where(k) +
         ": the time step is unstable or the inflow too large for the vessel");
@@ -132,10 +123,10 @@ void NetworkSolver::UpdateInterior(int k, double dt, VesselState& next)
   auto rusanov = [&](int j, double& fS, double& fU)
   {
     const double S1 = s.S[j], S2 = s.S[j + 1], u1 = s.U[j], u2 = s.U[j + 1];
-    const double a = std::max(std::abs(u1) + w.C[j], std::abs(u2) + w.C[j + 1]);
+    const double a = std::max(std::abs(u1) + node.C[j], std::abs(u2) + node.C[j + 1]);
     // Diffusing S - S0(x), not S, keeps a tapered vessel at rest (well-balanced).
     fS = 0.5 * (S1 * u1 + S2 * u2) - 0.5 * a * ((S2 - wall[j + 1].S0) - (S1 - wall[j].S0));
-    fU = 0.5 * (w.G[j] + w.G[j + 1]) - 0.5 * a * (u2 - u1);
+    fU = 0.5 * (node.G[j] + node.G[j + 1]) - 0.5 * a * (u2 - u1);
   };
   // The bounds of a monotone update at node i: the range of q_{i-1}, q_i, q_{i+1}. Where the
   // solution is smooth (second differences of one sign and within a factor 2 over i-1..i+1: a
@@ -180,7 +171,7 @@ void NetworkSolver::UpdateInterior(int k, double dt, VesselState& next)
       rusanov(i - 1, lS, lU);
       rusanov(i, rS, rU);
       next.S[i] = s.S[i] - dt / h * (rS - lS);
-      next.U[i] = s.U[i] - dt / h * (rU - lU) + dt * w.F[i];
+      next.U[i] = s.U[i] - dt / h * (rU - lU) + dt * node.F[i];
     }
   }
 }
@@ -370,9 +361,39 @@ void NetworkSolver::SolveJunction(
   this->JunctionImbalance = std::max(this->JunctionImbalance, std::abs(balance) / scale);
 }
 
+void NetworkSolver::EvaluateNodes()
+{
+  this->Nodes.resize(this->Net.Vessels.size());
+  for (std::size_t k = 0; k < this->Net.Vessels.size(); ++k)
+  {
+    const Vessel& v = this->Net.Vessels[k];
+    const VesselState& s = this->States[k];
+    NodeValues& node = this->Nodes[k];
+    node.G.resize(s.S.size());
+    node.C.resize(s.S.size());
+    node.F.resize(s.S.size());
+    for (std::size_t i = 0; i < s.S.size(); ++i)
+    {
+      double p;
+      this->Walls[k][i].PressureAndWaveSpeed(s.S[i], p, node.C[i]);
+      node.G[i] = 0.5 * s.U[i] * s.U[i] + p / this->Net.Rho;
+      node.F[i] = v.FrictionFactor * this->Net.FrictionLaw(s.S[i], s.U[i], this->Walls[k][i].S0);
+    }
+  }
+}
+
 double NetworkSolver::Step(double maxDt)
 {
-  const double dt = std::min(maxDt, this->StableTimeStep());
+  // Pressure, wave speed and friction at every node once: for the CFL step and the update.
+  this->EvaluateNodes();
+  double stable = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < this->Net.Vessels.size(); ++k)
+  {
+    const double h = this->Net.Vessels[k].Length / this->Net.Vessels[k].Cells;
+    for (std::size_t i = 0; i < this->Nodes[k].C.size(); ++i)
+      stable = std::min(stable, h / (std::abs(this->States[k].U[i]) + this->Nodes[k].C[i]));
+  }
+  const double dt = std::min(maxDt, this->Options.Courant * stable);
   if (!(dt > 0.0) || !std::isfinite(dt))
   {
     throw SimulationError("no stable time step at t = " + std::to_string(this->T) + " s");

@@ -103,9 +103,15 @@ private:
   std::vector<double> Pc; // Windkessel capacitor pressures
   double JunctionImbalance = 0.0;
   std::vector<VesselState> Next; // the state being computed (kept to reuse its buffers)
-  struct Scratch                 // per-step work arrays of UpdateInterior, reused
+  struct NodeValues // per vessel and node this step: momentum flux, wave speed, friction
   {
-    std::vector<double> G, C, F, HS, HU, HFS, HFU, HF;
+    std::vector<double> G, C, F;
+  };
+  std::vector<NodeValues> Nodes;
+  void EvaluateNodes();
+  struct Scratch // per-step work arrays of UpdateInterior, reused
+  {
+    std::vector<double> HS, HU, HFS, HFU, HF;
   } Work;
 };
 }
