@@ -19,7 +19,7 @@ if(BUILD_TESTING)
   if(PAMTK_WRAP_PYTHON)
     add_test(NAME example.python.femoral_occlusion
       COMMAND "${PAMTK_PYTHON_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/femoral_occlusion.py"
-        "${example_out}/femoral" 30)
+        "${example_out}/femoral" 10)
     set_tests_properties(example.python.femoral_occlusion PROPERTIES LABELS examples
       ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${PAMTK_PYTHON_SITE}")
     add_test(NAME example.python.vascular_graph

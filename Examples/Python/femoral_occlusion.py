@@ -14,7 +14,7 @@ import sys
 from pamtk import cli, femoral
 
 output = sys.argv[1] if len(sys.argv) > 1 else "femoral-example"
-speeds = tuple(float(c) for c in sys.argv[2:]) or (20.0, 30.0, 40.0)
+speeds = tuple(float(c) for c in sys.argv[2:]) or (10.0,)
 os.makedirs(output, exist_ok=True)
 params = femoral.calibrate(wave_speeds=speeds, log=lambda *a: None)
 rows, pre, post = femoral.compare(params)

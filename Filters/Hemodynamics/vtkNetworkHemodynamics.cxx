@@ -210,6 +210,14 @@ int vtkNetworkHemodynamics::RequestData(
       v.Wall.BetaPa = CellValue(input, "Beta", cellId, 2.0 * this->Density * v.Wall.C0 * v.Wall.C0);
       v.StartResistance = CellValue(input, "StartResistance", cellId, 0.0);
       v.EndResistance = CellValue(input, "EndResistance", cellId, 0.0);
+      if (diameterFactor < 1.0)
+      {
+        // The stenosis's expansion loss at its distal end (Young and Tsai 1973): flow leaving
+        // the lumen S_s for the normal S_0 loses Kt rho / 2 (Q / S_s - Q / S_0)^2.
+        const double kt = CellValue(input, "StenosisExpansionCoefficient", cellId, 1.52);
+        const double s0 = M_PI * r * r;
+        v.EndLoss = 0.5 * kt * this->Density * std::pow(1.0 / v.Wall.S0 - 1.0 / s0, 2);
+      }
       v.Cells = std::max(2, int(std::ceil(v.Length / (this->CellSize * this->LengthUnit) - 1e-9)));
       for (double& x : s) // the polyline's abscissa scaled to the vessel's length
         x *= s.back() > 0.0 ? v.Length / s.back() : 0.0;

@@ -25,7 +25,11 @@
  *   by Moens-Korteweg, c_k = sqrt(E h / (2 rho r)); else DefaultWaveSpeed. For the beta law
  *   `Beta` [Pa] (else beta = 2 rho c_k^2, so that both laws share c at S~ = 1);
  * - `StenosisDiameterFactor` (S0 x factor^2) and `StenosisResistanceFactor` (f_fr x factor):
- *   the paper's stenosis is 0.4 and 3;
+ *   the paper's stenosis is 0.4 and 3. A narrowed vessel (factor < 1) also loses, at its
+ *   distal end, the expansion loss of Young and Tsai (J. Biomech. 6, 1973),
+ *   Kt rho / 2 (1 / S_s - 1 / S_0)^2 |Q| Q with S_s, S_0 the narrowed and normal areas and Kt
+ *   `StenosisExpansionCoefficient` (default 1.52; 0 turns it off): added to R_k^l Q in (9.9)
+ *   at a junction, to R1 Q at a resistance or Windkessel outlet;
  * - `StartResistance`, `EndResistance` [Pa s/m^3]: R_k^l of (9.9) at each end (default 0).
  * Inlets are the nodes of degree 1 where a vessel starts (a flow, velocity or pressure per
  * InletQuantity), outlets where one ends. Outlets: a resistance to VenousPressure

@@ -99,6 +99,32 @@ TEST(NetworkHemodynamics, SteadyBifurcationMatchesSvOneDSolver)
             << " mL/s, worst junction imbalance " << worstImbalance << "\n";
 }
 
+TEST(NetworkHemodynamics, StenosisExpansionLossAtJunctionAndOutlet)
+{
+  // Normal -> narrowed -> normal, inviscid and stiff, steady Q: the pressure falls by exactly
+  // K Q^2 across the narrowed vessel's end (the Young-Tsai expansion loss, K = Kt rho / 2
+  // (1 / S_s - 1 / S_0)^2), and at an outlet the end loss adds to R Q.
+  Network net = SvOneDFluid();
+  net.FrictionLaw.Nu = 0.0;
+  net.Vessels = { StiffVessel(0, 1, 4.0, 0.5, 20), StiffVessel(1, 2, 1.0, 0.08, 10),
+    StiffVessel(2, 3, 4.0, 0.5, 20) };
+  const double S0 = 0.5e-4, Ss = 0.08e-4, Q = 5.0 * mLs, R = 1e8;
+  const double K = 0.5 * 1.52 * net.Rho * std::pow(1.0 / Ss - 1.0 / S0, 2);
+  net.Vessels[1].EndLoss = K;
+  net.Vessels[2].EndLoss = 0.5 * K;
+  net.Nodes = { ConstantInflow(Q), NodeCondition{}, NodeCondition{}, Resistance(R) };
+  NetworkSolver solver(net);
+  solver.AdvanceTo(0.5);
+  const double drop = solver.Pressure(1, 10) - solver.Pressure(2, 0);
+  EXPECT_NEAR(drop, K * Q * Q, 1e-3 * K * Q * Q);
+  // Static pressure is continuous at the entry (no loss there).
+  EXPECT_NEAR(solver.Pressure(0, 20), solver.Pressure(1, 0), 1e-6 * K * Q * Q);
+  EXPECT_NEAR(solver.Pressure(2, 20), (R + 0.5 * K * Q) * Q, 1e-3 * (R + 0.5 * K * Q) * Q);
+  EXPECT_NEAR(solver.Flow(2, 20), Q, 1e-6 * Q);
+  std::cout << "measured: stenosis expansion loss " << drop << " Pa (K Q^2 = " << K * Q * Q
+            << ")\n";
+}
+
 namespace
 {
 /// A long inviscid tube, c_k = 5 m/s, with a small smooth pulse of inflow.

@@ -81,7 +81,7 @@ def test_graph_to_hemodynamics_chain_conserves_mass():
 def test_femoral_network_and_series_continuity():
     graph = femoral.femoral_graph(occluded=True)
     assert graph.GetNumberOfCells() == 14
-    velocities, flow, mesh = femoral.simulate(femoral.Parameters(wave_speed=30.0), occluded=True)
+    velocities, flow, mesh = femoral.simulate(femoral.Parameters(), occluded=True)
     assert set(velocities) == set(range(1, 15))
     # Vessels 4 and 5 are in series and short: the same peak flow, so velocities scale as 1/area.
     ratio = velocities[5] / velocities[4]
@@ -89,12 +89,23 @@ def test_femoral_network_and_series_continuity():
     assert abs(ratio / expected - 1.0) < 0.1, (ratio, expected)
 
 
-def test_femoral_calibration_fits_the_presurgical_doppler_data():
-    params, misfit = femoral.fit_resistances(30.0, log=lambda *a: None)
-    rows, _, _ = femoral.compare(params)
-    for vessel, name, patient_pre, paper_pre, ours_pre, *_ in rows:
+def test_femoral_calibration_fits_the_presurgical_doppler_data_and_stenting_matters():
+    params, misfit = femoral.fit_resistances(10.0, log=lambda *a: None)
+    rows, (pre, pre_mesh), _ = femoral.compare(params)
+    assert abs(femoral.mean_pressure(pre, pre_mesh) / femoral.MEAN_PRESSURE - 1.0) < 0.05
+    ours = {}
+    for vessel, name, patient_pre, paper_pre, ours_pre, patient_post, paper_post, ours_post in rows:
+        ours[vessel] = (ours_pre, ours_post)
         if patient_pre is not None:
             assert abs(ours_pre / patient_pre - 1.0) <= 0.15, (vessel, name, ours_pre, patient_pre)
+    # Stenting predicts the measured direction: more flow down the SFA to the popliteal, less in
+    # the deep femoral; the common femoral, proximal SFA and popliteal within the paper's 20%.
+    # (Not yet met, issue 3: the deep femoral 12 and distal SFA 7 predictions, see its note.)
+    assert ours[4][1] > 1.2 * ours[4][0] and ours[9][1] > 1.2 * ours[9][0]
+    assert ours[12][1] < ours[12][0]
+    for vessel, name, _, _, _, patient_post, _, ours_post in rows:
+        if vessel in (3, 4, 9):
+            assert abs(ours_post / patient_post - 1.0) <= 0.2, (vessel, name, ours_post, patient_post)
 
 
 def test_csv_export_of_the_probe_table(tmp_path):

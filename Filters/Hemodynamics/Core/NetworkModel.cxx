@@ -98,6 +98,9 @@ void Network::Validate() const
       throw std::invalid_argument(name + ": the friction factor must be >= 0");
     if (!(v.StartResistance >= 0.0) || !(v.EndResistance >= 0.0))
       throw std::invalid_argument(name + ": junction resistances must be >= 0");
+    if (!(v.StartLoss >= 0.0) || !(v.EndLoss >= 0.0) || !std::isfinite(v.StartLoss) ||
+      !std::isfinite(v.EndLoss))
+      throw std::invalid_argument(name + ": end loss coefficients must be finite and >= 0");
     ++degree[v.StartNode];
     ++degree[v.EndNode];
   }

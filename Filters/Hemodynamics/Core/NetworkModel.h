@@ -33,6 +33,11 @@ struct Vessel
   /// R_k^l of (9.9) at the vessel's start (x = 0) and end (x = L) [Pa s / m^3].
   double StartResistance = 0.0;
   double EndResistance = 0.0;
+  /// A flow-dependent loss K |Q| Q added to R_k^l Q at each end [Pa s^2 / m^6]: the
+  /// expansion loss of a stenosis, K = Kt rho / 2 (1 / S_s - 1 / S_0)^2 (Young and Tsai 1973).
+  /// It applies at junctions and resistance or Windkessel outlets.
+  double StartLoss = 0.0;
+  double EndLoss = 0.0;
   /// Multiplies the friction f_fr: a stenosis's resistance factor (the paper: x3).
   double FrictionFactor = 1.0;
   /// A tapered vessel: one wall law per node (Cells + 1 of them); empty: Wall everywhere.

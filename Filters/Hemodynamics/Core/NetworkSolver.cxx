@@ -268,11 +268,13 @@ void NetworkSolver::SolveBoundary(
     {
       const double downstream =
         bc.Kind == NodeKind::OutletResistance ? bc.VenousPressure : this->Pc[node];
+      const double K = end.AtStart ? v.StartLoss : v.EndLoss;
       newton(
         [&](double x, double& r, double& dr)
         {
-          r = wall.Pressure(x) - downstream - bc.R1 * sigma * x * rel.Velocity(x);
-          dr = wall.Slope(x) - bc.R1 * sigma * rel.FlowSlope(x);
+          const double q = sigma * x * rel.Velocity(x), aq = std::abs(q);
+          r = wall.Pressure(x) - downstream - (bc.R1 + K * aq) * q;
+          dr = wall.Slope(x) - (bc.R1 + 2.0 * K * aq) * sigma * rel.FlowSlope(x);
         });
       break;
     }
@@ -288,7 +290,7 @@ void NetworkSolver::SolveJunction(
 {
   const std::vector<Connection>& ends = this->NodeConnections[node];
   const std::size_t m = ends.size();
-  std::vector<double> S(m), eps(m), R(m), J(m), g(m), r(m);
+  std::vector<double> S(m), eps(m), R(m), K(m), J(m), g(m), r(m);
   double p = 0.0;
   for (std::size_t k = 0; k < m; ++k)
   {
@@ -297,22 +299,25 @@ void NetworkSolver::SolveJunction(
     S[k] = this->States[ends[k].Vessel].S[i];
     eps[k] = ends[k].AtStart ? -1.0 : 1.0; // (9.9, 9.10): +1 incoming (x = L), -1 outgoing
     R[k] = ends[k].AtStart ? v.StartResistance : v.EndResistance;
+    K[k] = ends[k].AtStart ? v.StartLoss : v.EndLoss;
     p += this->Walls[ends[k].Vessel][i].Pressure(S[k]) / double(m);
   }
   bool converged = false;
   int polish = 1; // one more Newton step after convergence: (9.10) then holds to round-off
   for (int it = 0; it < this->Options.NewtonIterations && polish >= 0; ++it)
   {
-    // r_k = p_k(S_k) - p - eps_k R_k S_k u_k (9.9); r_m = sum eps_k S_k u_k (9.10)
+    // r_k = p_k(S_k) - p - eps_k (R_k + K_k |q_k|) q_k, q_k = S_k u_k (9.9, with a stenosis's
+    // quadratic loss); r_m = sum eps_k q_k (9.10)
     double rm = 0.0, qmax = 0.0, sumGJ = 0.0, sumGRJ = 0.0;
     for (std::size_t k = 0; k < m; ++k)
     {
       const Vessel& v = this->Net.Vessels[ends[k].Vessel];
       const WallLaw& wall = this->Walls[ends[k].Vessel][ends[k].AtStart ? 0 : v.Cells];
       const double u = rel[k].Velocity(S[k]);
-      r[k] = wall.Pressure(S[k]) - p - eps[k] * R[k] * S[k] * u;
+      const double q = S[k] * u, aq = std::abs(q);
+      r[k] = wall.Pressure(S[k]) - p - eps[k] * (R[k] + K[k] * aq) * q;
       const double dq = rel[k].FlowSlope(S[k]);
-      J[k] = wall.Slope(S[k]) - eps[k] * R[k] * dq;
+      J[k] = wall.Slope(S[k]) - eps[k] * (R[k] + 2.0 * K[k] * aq) * dq;
       g[k] = eps[k] * dq;
       rm += eps[k] * S[k] * u;
       qmax = std::max(qmax, std::abs(S[k] * u));

@@ -89,80 +89,119 @@ def inflow_table(peak_flow, period=1.0):
     return table
 
 
-class Parameters:
-    """What the calibration sets: peak inflow, wave speed, one resistance per terminal [SI]."""
+DENSITY = 1050.0  # [kg/m^3], vtkNetworkHemodynamics' default
+MEAN_PRESSURE = 12000.0  # [Pa] ~90 mmHg above venous: the mean arterial pressure the fit keeps
 
-    def __init__(self, peak_flow=1.2e-4, wave_speed=8.0, resistance=None):
+
+class Parameters:
+    """What the calibration sets: peak inflow [m^3/s], wave speed c_k [m/s], the total
+    resistance R_t of each terminal [Pa s/m^3] (a three-element Windkessel: R1 = rho c / S of
+    the terminal vessel, impedance-matched, R2 = R_t - R1, C = tau / R_t)."""
+
+    def __init__(self, peak_flow=1.2e-4, wave_speed=10.0, resistance=None, tau=1.0):
         self.peak_flow = peak_flow
         self.wave_speed = wave_speed
+        self.tau = tau  # [s] the peripheral R C time
         # Start from Murray's law: resistance ~ 1 / d^3, 6e8 Pa s/m^3 for a 1 cm outlet.
         self.resistance = resistance or {v: 6e8 / DIAMETER_CM[v - 1] ** 3 for v in TERMINALS}
 
+    def windkessel(self, vessel):
+        """(R1, R2, C) of a terminal vessel's outlet."""
+        area = math.pi * (0.005 * DIAMETER_CM[vessel - 1]) ** 2
+        total = self.resistance[vessel]
+        r1 = min(DENSITY * self.wave_speed / area, 0.9 * total)
+        return r1, total - r1, self.tau / total
 
-def simulate(params, occluded, cell_size=2.0, steps=50, cycles=30):
+
+def simulate(params, occluded, cell_size=2.0, steps=50, cycles=40):
     """Runs graph -> 1D mesh -> vtkNetworkHemodynamics; returns (peak velocity [cm/s] per vessel
-    number, the filter, the mesh)."""
+    number, the filter, the mesh). The occlusion (vessel 5) is narrowed, its friction x3 and it
+    loses the Young-Tsai expansion loss at its distal end (vtkNetworkHemodynamics' stenosis)."""
     graph = femoral_graph(occluded)
-    # Outlet resistances on the terminals' end points.
-    resistance = vtk.vtkDoubleArray()
-    resistance.SetName("OutletResistance")
-    resistance.SetNumberOfTuples(graph.GetNumberOfPoints())
-    resistance.Fill(0.0)
+    # Windkessel outlets on the terminals' end points.
+    arrays = {}
+    for name in ("WindkesselR1", "WindkesselR2", "WindkesselC"):
+        a = vtk.vtkDoubleArray()
+        a.SetName(name)
+        a.SetNumberOfTuples(graph.GetNumberOfPoints())
+        a.Fill(0.0)
+        graph.GetPointData().AddArray(a)
+        arrays[name] = a
     numbers = graph.GetCellData().GetArray("VesselNumber")
     for cell in range(graph.GetNumberOfCells()):
         vessel = numbers.GetValue(cell)
         if vessel in params.resistance:
             ids = graph.GetCell(cell).GetPointIds()
-            resistance.SetValue(ids.GetId(ids.GetNumberOfIds() - 1), params.resistance[vessel])
-    graph.GetPointData().AddArray(resistance)
+            end = ids.GetId(ids.GetNumberOfIds() - 1)
+            for name, value in zip(("WindkesselR1", "WindkesselR2", "WindkesselC"), params.windkessel(vessel)):
+                arrays[name].SetValue(end, value)
     mesher = vtkCenterlineGraphMesher()
     mesher.SetInputData(graph)
     mesher.SetMaximumSpacing(cell_size)
     flow = vtkNetworkHemodynamics()
     flow.SetInputConnection(0, mesher.GetOutputPort())
     flow.SetInputDataObject(1, inflow_table(params.peak_flow))
+    flow.SetDensity(DENSITY)
     flow.SetDefaultWaveSpeed(params.wave_speed)
+    flow.SetOutletModel(vtkNetworkHemodynamics.WINDKESSEL)
     flow.SetCellSize(cell_size)
     flow.SetNumberOfTimeSteps(steps)
     flow.SetMaximumCycles(cycles)
     if not flow.GetExecutive().Update():
         raise RuntimeError("the femoral simulation failed (see the VTK error above)")
-    peak = flow.GetOutput().GetFieldData().GetArray("PeakVelocity")
+    fields = flow.GetOutput().GetFieldData()
+    peak = fields.GetArray("PeakVelocity")
     mesh_numbers = mesher.GetOutput().GetCellData().GetArray("VesselNumber")
     velocities = {mesh_numbers.GetValue(k): 100.0 * peak.GetValue(k) for k in range(peak.GetNumberOfTuples())}
     return velocities, flow, mesher.GetOutput()
 
 
-def fit_resistances(wave_speed, iterations=15, tolerance=0.05, log=print):
+def mean_pressure(flow, mesh, vessel=1):
+    """The mean pressure [Pa] over the last cycle at a vessel's mid-point."""
+    numbers = mesh.GetCellData().GetArray("VesselNumber")
+    k = [numbers.GetValue(c) for c in range(numbers.GetNumberOfTuples())].index(vessel)
+    return flow.GetOutput().GetFieldData().GetArray("MeanPressure").GetValue(k)
+
+
+def fit_resistances(wave_speed, iterations=25, tolerance=0.03, log=print):
     """Fits the peak inflow and the terminal resistances, at a given wave speed, to the
-    presurgical peak velocities of Table 9.2 (vessels 3, 4, 12, 9; vessel 5 follows from 4) by
-    multiplicative fixed-point updates: the inflow scales vessel 3, the resistances of the SFA
-    terminals {6, 8, 9} vessel 4, of the deep femoral terminals {13, 14} vessel 12, of terminal 9
-    alone vessel 9. Returns (parameters, largest relative misfit)."""
+    presurgical peak velocities of Table 9.2 (vessels 3, 4, 12, 9; vessel 5 follows from 4) and
+    to a mean pressure of MEAN_PRESSURE in vessel 1, by multiplicative fixed-point updates: the
+    inflow scales vessel 3, the resistances of the SFA terminals {6, 8, 9} vessel 4, of the deep
+    femoral terminals {13, 14} vessel 12, of terminal 9 alone vessel 9, all of them together the
+    mean pressure (terminals 2 and 11 keep Murray's ratios). Returns (parameters, largest relative
+    misfit)."""
     params = Parameters(wave_speed=wave_speed)
     targets = {v: TABLE_9_2[v][0][0] for v in (3, 4, 12, 9)}
     groups = {4: (6, 8, 9), 12: (13, 14), 9: (9,)}
     misfit = float("inf")
     for iteration in range(iterations):
-        v, _, _ = simulate(params, occluded=True)
+        v, flow, mesh = simulate(params, occluded=True)
+        p = mean_pressure(flow, mesh)
         errors = {k: v[k] / targets[k] - 1.0 for k in targets}
+        errors["p"] = p / MEAN_PRESSURE - 1.0
         misfit = max(abs(e) for e in errors.values())
-        log("  c = %g m/s, iteration %2d: " % (wave_speed, iteration) +
-            ", ".join("v%d %.0f cm/s (%+.1f%%)" % (k, v[k], 100 * e) for k, e in errors.items()))
+        log("  c = %g m/s, iteration %2d: mean p %.0f mmHg (%+.1f%%), " % (wave_speed, iteration, p / 133.322,
+                                                                       100 * errors["p"]) +
+            ", ".join("v%d %.0f cm/s (%+.1f%%)" % (k, v[k], 100 * errors[k]) for k in targets))
         if misfit < tolerance:
             break
         params.peak_flow *= targets[3] / v[3]
         for vessel, terminals in groups.items():
             ratio = min(4.0, max(0.25, (v[vessel] / targets[vessel]) ** 2))
             for t in terminals:
-                params.resistance[t] = min(1e13, params.resistance[t] * ratio)  # 1e13: closed
+                params.resistance[t] *= ratio
+        for t in params.resistance:
+            params.resistance[t] *= MEAN_PRESSURE / p
     return params, misfit
 
 
-def calibrate(wave_speeds=(20.0, 30.0, 40.0), tolerance=0.05, log=print):
-    """The paper's calibration on the presurgical measurements: for each wave speed c_k (from the
-    most compliant up) fit inflow and terminal resistances; keep the first c_k that fits every
-    given presurgical peak velocity within tolerance (else the best fit)."""
+def calibrate(wave_speeds=(10.0,), tolerance=0.03, log=print):
+    """The paper's calibration on the presurgical measurements: for each wave speed c_k fit
+    inflow and terminal resistances; keep the first c_k that fits every given presurgical peak
+    velocity and the mean pressure within tolerance (else the best fit). The default c_k = 10 m/s
+    is a leg pulse wave velocity of adults (femoral-ankle PWV, 9-11 m/s): peak velocities alone do
+    not identify c_k, since every c_k from 8 to 16 m/s fits them within 3% here."""
     best = None
     for c in wave_speeds:
         params, misfit = fit_resistances(c, tolerance=tolerance, log=log)
