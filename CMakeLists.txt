@@ -15,7 +15,8 @@ endif()
 
 # Second pass: the ParaView plugin, compiled against ParaView's own VTK (Wrapping/ParaView).
 if(PAMTK_PARAVIEW_PLUGIN_PASS)
-  add_compile_options(-Wall -Wextra)
+  # No errno from the math functions: sqrt, exp, log inline to instructions in the hot loops.
+add_compile_options(-Wall -Wextra -fno-math-errno)
   find_package(ParaView 5.11 REQUIRED COMPONENTS RemotingCore RemotingServerManager VTKExtensionsCore)
   paraview_plugin_scan(
     PLUGIN_FILES "${CMAKE_CURRENT_SOURCE_DIR}/Wrapping/ParaView/paraview.plugin"
@@ -36,7 +37,8 @@ option(PAMTK_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitize
 set(PAMTK_PARAVIEW_PREFIX "${CMAKE_CURRENT_SOURCE_DIR}/.deps/paraview-prefix" CACHE PATH
   "Prefix with a complete ParaView 5.11 development install (scripts/paraview-prefix.sh makes it)")
 
-add_compile_options(-Wall -Wextra)
+# No errno from the math functions: sqrt, exp, log inline to instructions in the hot loops.
+add_compile_options(-Wall -Wextra -fno-math-errno)
 if(PAMTK_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)

@@ -32,7 +32,11 @@ NetworkSolver::NetworkSolver(Network network, SolverOptions options, double init
       w.BetaPa = 0.5 * (w.BetaPa + b.BetaPa);
       half.push_back(w);
     }
-    this->HalfWalls.push_back(half);
+    for (const WallLaw& w : this->Walls[k])
+      if (w.Type != this->Walls[k][0].Type)
+        throw std::invalid_argument(this->Where(int(k)) + ": its nodes mix wall law types");
+    this->NodeLaws.emplace_back(this->Walls[k], this->Net.FrictionLaw, v.FrictionFactor);
+    this->HalfLaws.emplace_back(half, this->Net.FrictionLaw, v.FrictionFactor);
     for (const WallLaw& w : this->Walls[k])
       this->States[k].S.push_back(w.Area(initialPressure));
     this->States[k].U.assign(v.Cells + 1, 0.0);
@@ -48,6 +52,76 @@ NetworkSolver::NetworkSolver(Network network, SolverOptions options, double init
   for (std::size_t n = 0; n < this->Net.Nodes.size(); ++n)
     if (this->Net.Nodes[n].Kind == NodeKind::OutletWindkessel)
       this->Pc[n] = initialPressure;
+}
+
+NetworkSolver::PointLaws::PointLaws(
+  const std::vector<WallLaw>& walls, const Friction& friction, double factor)
+{
+  this->Beta = !walls.empty() && walls[0].Type == WallLawType::Beta;
+  for (const WallLaw& w : walls)
+  {
+    this->S0.push_back(w.S0);
+    this->InvS0.push_back(1.0 / w.S0);
+    this->P0.push_back(w.P0);
+    this->A.push_back(this->Beta ? w.BetaPa : w.Rho * w.C0 * w.C0);
+    this->B.push_back(this->Beta ? w.BetaPa / (2.0 * w.Rho) : w.C0 * w.C0);
+  }
+  const bool paper = friction.Type == FrictionType::Paper;
+  this->Paper = paper ? 1.0 : 0.0;
+  this->Viscous = factor * M_PI * friction.Nu * (paper ? -4.0 : -2.0 * (friction.Gamma + 2.0));
+}
+
+// AVX2 where the processor has it (chosen at load time), SSE2 otherwise: 4 roots at a time.
+#if defined(__GNUC__) && defined(__x86_64__) && !defined(__clang__)
+__attribute__((target_clones("avx2", "default")))
+#endif
+void NetworkSolver::PointLaws::Evaluate(int n, const double* S, const double* u, double invRho,
+  double* pRho, double* c, double* f) const
+{
+  const double *invS0 = this->InvS0.data(), *s0 = this->S0.data(), *p0 = this->P0.data(),
+               *a = this->A.data(), *b = this->B.data();
+  if (this->Beta) // p = p_ext + beta (sqrt(S~) - 1), c^2 = beta sqrt(S~) / (2 rho)
+  {
+    for (int i = 0; i < n; ++i)
+      pRho[i] = (p0[i] + a[i] * (std::sqrt(S[i] * invS0[i]) - 1.0)) * invRho;
+    if (c)
+      for (int i = 0; i < n; ++i)
+        c[i] = std::sqrt(b[i] * std::sqrt(S[i] * invS0[i]));
+  }
+  else // (9.11, 9.12); c^2 = c_k^2 S~ e^{S~ - 1} for S~ > 1, c_k^2 below
+  {
+    for (int i = 0; i < n; ++i)
+    {
+      const double s = S[i] * invS0[i];
+      if (s > 1.0)
+      {
+        const double e = std::exp(s - 1.0);
+        pRho[i] = (p0[i] + a[i] * (e - 1.0)) * invRho;
+        if (c)
+          c[i] = std::sqrt(b[i] * s * e);
+      }
+      else
+      {
+        pRho[i] = (p0[i] + a[i] * std::log(s)) * invRho;
+        if (c)
+          c[i] = std::sqrt(b[i]);
+      }
+    }
+  }
+  // (9.8): -(4 pi nu u / (S S~)) (S~ + 1 / S~) = -4 pi nu u / S (1 + 1 / S~^2); the profile law
+  // -2 (gamma + 2) pi nu u / S.
+  for (int i = 0; i < n; ++i)
+  {
+    const double invS = 1.0 / S[i], inv = s0[i] * invS; // 1 / S~
+    f[i] = this->Viscous * u[i] * invS * (1.0 + this->Paper * inv * inv);
+  }
+}
+
+void NetworkSolver::ThrowBadState(int vessel, int node) const
+{
+  std::ostringstream s;
+  s << "non-positive or NaN area at node " << node << " of " << this->Where(vessel);
+  throw SimulationError(s.str());
 }
 
 std::string NetworkSolver::Where(int vessel) const
@@ -91,13 +165,7 @@ void NetworkSolver::UpdateInterior(int k, double dt, VesselState& next)
   const int n = v.Cells;
   const double h = v.Length / n, rho = this->Net.Rho;
   const std::vector<WallLaw>& wall = this->Walls[k];
-  const std::vector<WallLaw>& half = this->HalfWalls[k];
-  const Friction& law = this->Net.FrictionLaw;
-  auto friction = [&](double S, double u, const WallLaw& w)
-  { return v.FrictionFactor * law(S, u, w.S0); };
-  auto fluxS = [](double S, double u) { return S * u; };
-  auto fluxU = [&](double S, double u, const WallLaw& w)
-  { return 0.5 * u * u + w.Pressure(S) / rho; };
+  const double invRho = 1.0 / rho;
 
   // The node quantities of this step (EvaluateNodes), and scratch for the rest.
   Scratch& w = this->Work;
@@ -106,18 +174,24 @@ void NetworkSolver::UpdateInterior(int k, double dt, VesselState& next)
   std::vector<double>&hS = w.HS, &hU = w.HU;
   for (std::vector<double>* a : { &hS, &hU, &w.HFS, &w.HFU, &w.HF })
     a->resize(n);
+  const double ratio = 0.5 * dt / h;
+  bool positive = true;
   for (int j = 0; j < n; ++j)
   {
     const double S1 = s.S[j], S2 = s.S[j + 1], u1 = s.U[j], u2 = s.U[j + 1];
-    const double F1 = S1 * u1, F2 = S2 * u2, G1 = node.G[j], G2 = node.G[j + 1];
-    hS[j] = 0.5 * (S1 + S2) - 0.5 * dt / h * (F2 - F1);
-    hU[j] = 0.5 * (u1 + u2) - 0.5 * dt / h * (G2 - G1) + 0.25 * dt * (node.F[j] + node.F[j + 1]);
-    if (!(hS[j] > 0.0))
-      throw SimulationError("the area became non-positive in " + this->Where(k) +
-        ": the time step is unstable or the inflow too large for the vessel");
-    w.HFS[j] = fluxS(hS[j], hU[j]);
-    w.HFU[j] = fluxU(hS[j], hU[j], half[j]);
-    w.HF[j] = friction(hS[j], hU[j], half[j]);
+    hS[j] = 0.5 * (S1 + S2) - ratio * (S2 * u2 - S1 * u1);
+    hU[j] = 0.5 * (u1 + u2) - ratio * (node.G[j + 1] - node.G[j]) +
+      0.25 * dt * (node.F[j] + node.F[j + 1]);
+    positive &= hS[j] > 0.0;
+  }
+  if (!positive)
+    throw SimulationError("the area became non-positive in " + this->Where(k) +
+      ": the time step is unstable or the inflow too large for the vessel");
+  this->HalfLaws[k].Evaluate(n, hS.data(), hU.data(), invRho, w.HFU.data(), nullptr, w.HF.data());
+  for (int j = 0; j < n; ++j)
+  {
+    w.HFS[j] = hS[j] * hU[j];
+    w.HFU[j] += 0.5 * hU[j] * hU[j];
   }
   // Rusanov's interface flux, needed only next to the (few) nodes that take it.
   auto rusanov = [&](int j, double& fS, double& fU)
@@ -173,6 +247,8 @@ void NetworkSolver::UpdateInterior(int k, double dt, VesselState& next)
       next.S[i] = s.S[i] - dt / h * (rS - lS);
       next.U[i] = s.U[i] - dt / h * (rU - lU) + dt * node.F[i];
     }
+    if (!(next.S[i] > 0.0) || !std::isfinite(next.S[i]) || !std::isfinite(next.U[i]))
+      this->ThrowBadState(k, i);
   }
 }
 
@@ -283,6 +359,8 @@ void NetworkSolver::SolveBoundary(
   }
   next[end.Vessel].S[i] = S;
   next[end.Vessel].U[i] = rel.Velocity(S);
+  if (!(S > 0.0) || !std::isfinite(S) || !std::isfinite(next[end.Vessel].U[i]))
+    this->ThrowBadState(end.Vessel, i);
 }
 
 void NetworkSolver::SolveJunction(
@@ -290,7 +368,10 @@ void NetworkSolver::SolveJunction(
 {
   const std::vector<Connection>& ends = this->NodeConnections[node];
   const std::size_t m = ends.size();
-  std::vector<double> S(m), eps(m), R(m), K(m), J(m), g(m), r(m);
+  JunctionScratch& w = this->JunctionWork;
+  for (std::vector<double>* a : { &w.S, &w.Eps, &w.R, &w.K, &w.J, &w.G, &w.Res })
+    a->resize(m);
+  std::vector<double>&S = w.S, &eps = w.Eps, &R = w.R, &K = w.K, &J = w.J, &g = w.G, &r = w.Res;
   double p = 0.0;
   for (std::size_t k = 0; k < m; ++k)
   {
@@ -358,6 +439,8 @@ void NetworkSolver::SolveJunction(
     const int i = ends[k].AtStart ? 0 : v.Cells;
     next[ends[k].Vessel].S[i] = S[k];
     next[ends[k].Vessel].U[i] = rel[k].Velocity(S[k]);
+    if (!std::isfinite(S[k]) || !std::isfinite(next[ends[k].Vessel].U[i]))
+      this->ThrowBadState(ends[k].Vessel, i);
     const double Q = S[k] * next[ends[k].Vessel].U[i];
     balance += eps[k] * Q;
     scale = std::max(
@@ -371,19 +454,16 @@ void NetworkSolver::EvaluateNodes()
   this->Nodes.resize(this->Net.Vessels.size());
   for (std::size_t k = 0; k < this->Net.Vessels.size(); ++k)
   {
-    const Vessel& v = this->Net.Vessels[k];
     const VesselState& s = this->States[k];
     NodeValues& node = this->Nodes[k];
     node.G.resize(s.S.size());
     node.C.resize(s.S.size());
     node.F.resize(s.S.size());
-    for (std::size_t i = 0; i < s.S.size(); ++i)
-    {
-      double p;
-      this->Walls[k][i].PressureAndWaveSpeed(s.S[i], p, node.C[i]);
-      node.G[i] = 0.5 * s.U[i] * s.U[i] + p / this->Net.Rho;
-      node.F[i] = v.FrictionFactor * this->Net.FrictionLaw(s.S[i], s.U[i], this->Walls[k][i].S0);
-    }
+    const int n = int(s.S.size());
+    this->NodeLaws[k].Evaluate(
+      n, s.S.data(), s.U.data(), 1.0 / this->Net.Rho, node.G.data(), node.C.data(), node.F.data());
+    for (int i = 0; i < n; ++i)
+      node.G[i] += 0.5 * s.U[i] * s.U[i];
   }
 }
 
@@ -395,16 +475,25 @@ double NetworkSolver::Step(double maxDt)
   for (std::size_t k = 0; k < this->Net.Vessels.size(); ++k)
   {
     const double h = this->Net.Vessels[k].Length / this->Net.Vessels[k].Cells;
+    double fastest = 0.0;
     for (std::size_t i = 0; i < this->Nodes[k].C.size(); ++i)
-      stable = std::min(stable, h / (std::abs(this->States[k].U[i]) + this->Nodes[k].C[i]));
+      fastest = std::max(fastest, std::abs(this->States[k].U[i]) + this->Nodes[k].C[i]);
+    stable = std::min(stable, h / fastest);
   }
   const double dt = std::min(maxDt, this->Options.Courant * stable);
   if (!(dt > 0.0) || !std::isfinite(dt))
   {
     throw SimulationError("no stable time step at t = " + std::to_string(this->T) + " s");
   }
+  // Every node of next is written below (interiors by UpdateInterior, ends by the node
+  // solvers), so only its shape is set: no copy of the state.
   std::vector<VesselState>& next = this->Next;
-  next = this->States; // element-wise: reuses the buffers of the last step
+  next.resize(this->States.size());
+  for (std::size_t k = 0; k < next.size(); ++k)
+  {
+    next[k].S.resize(this->States[k].S.size());
+    next[k].U.resize(this->States[k].U.size());
+  }
   for (std::size_t k = 0; k < this->Net.Vessels.size(); ++k)
     this->UpdateInterior(int(k), dt, next[k]);
 
@@ -424,7 +513,8 @@ double NetworkSolver::Step(double maxDt)
   this->JunctionImbalance = 0.0;
   for (std::size_t n = 0; n < this->Net.Nodes.size(); ++n)
   {
-    std::vector<EndRelation> relations;
+    std::vector<EndRelation>& relations = this->Relations;
+    relations.clear();
     for (const Connection& c : this->NodeConnections[n])
       relations.push_back(this->Compatibility(c.Vessel, c.AtStart, dt));
     if (this->Net.Nodes[n].Kind == NodeKind::Junction)
@@ -432,19 +522,7 @@ double NetworkSolver::Step(double maxDt)
     else
       this->SolveBoundary(int(n), relations[0], dt, next);
   }
-  for (std::size_t k = 0; k < next.size(); ++k)
-  {
-    for (std::size_t i = 0; i < next[k].S.size(); ++i)
-    {
-      if (!(next[k].S[i] > 0.0) || !std::isfinite(next[k].S[i]) || !std::isfinite(next[k].U[i]))
-      {
-        std::ostringstream s;
-        s << "non-positive or NaN area at node " << i << " of " << this->Where(int(k));
-        throw SimulationError(s.str());
-      }
-    }
-  }
-  this->States.swap(next);
+  this->States.swap(next); // every node of next was checked where it was computed
   this->T += dt;
   return dt;
 }

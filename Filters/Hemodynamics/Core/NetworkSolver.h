@@ -92,27 +92,51 @@ private:
   void SolveBoundary(
     int node, const EndRelation& relation, double dt, std::vector<VesselState>& next);
   std::string Where(int vessel) const;
+  [[noreturn]] void ThrowBadState(int vessel, int node) const;
 
   Network Net;
   SolverOptions Options;
   double T = 0.0;
   std::vector<VesselState> States;
-  std::vector<std::vector<WallLaw>> Walls;     // per vessel, per node
-  std::vector<std::vector<WallLaw>> HalfWalls; // per vessel, between nodes j and j + 1
+  std::vector<std::vector<WallLaw>> Walls; // per vessel, per node
   std::vector<std::vector<Connection>> NodeConnections;
   std::vector<double> Pc; // Windkessel capacitor pressures
   double JunctionImbalance = 0.0;
-  std::vector<VesselState> Next; // the state being computed (kept to reuse its buffers)
+  std::vector<VesselState> Next;      // the state being computed (kept to reuse its buffers)
+  std::vector<EndRelation> Relations; // the end relations at one node (reused)
   struct NodeValues // per vessel and node this step: momentum flux, wave speed, friction
   {
     std::vector<double> G, C, F;
   };
   std::vector<NodeValues> Nodes;
   void EvaluateNodes();
-  struct Scratch // per-step work arrays of UpdateInterior, reused
+  /// The wall law and friction at a vessel's nodes (or half-points) as arrays with their
+  /// reciprocals precomputed: the hot loops' form of WallLaw::PressureAndWaveSpeed and Friction,
+  /// one division and two roots per point (vectorised for the beta law). Same formulas, the
+  /// same results to round-off. One wall law type per vessel.
+  struct PointLaws
+  {
+    bool Beta = false;
+    std::vector<double> InvS0, S0, P0;
+    std::vector<double> A; // beta (Beta) or rho c_k^2 (ExpLn)
+    std::vector<double> B; // beta / (2 rho) (Beta) or c_k^2 (ExpLn)
+    double Viscous = 0.0;  // -4 pi nu (paper friction) or -2 (gamma + 2) pi nu (profile)
+    double Paper = 0.0;    // 1 for the paper's friction (9.8), 0 for the profile law
+    PointLaws(const std::vector<WallLaw>& walls, const Friction& friction, double factor);
+    /// p / rho and, if c is not null, c at areas S[0, n); f_fr at (S, u).
+    void Evaluate(int n, const double* S, const double* u, double invRho, double* pRho, double* c,
+      double* f) const;
+  };
+  std::vector<PointLaws> NodeLaws; // per vessel, at nodes
+  std::vector<PointLaws> HalfLaws; // per vessel, between nodes j and j + 1
+  struct Scratch                   // per-step work arrays of UpdateInterior, reused
   {
     std::vector<double> HS, HU, HFS, HFU, HF;
   } Work;
+  struct JunctionScratch // per-junction work arrays of SolveJunction, reused
+  {
+    std::vector<double> S, Eps, R, K, J, G, Res;
+  } JunctionWork;
 };
 }
 
