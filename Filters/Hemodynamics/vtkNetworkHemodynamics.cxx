@@ -263,7 +263,10 @@ int vtkNetworkHemodynamics::RequestData(
     {
       NodeCondition& c = net.Nodes[n];
       if (starts[n] + ends[n] != 1)
+      {
+        c.TotalPressure = this->JunctionPressure == TOTAL_PRESSURE;
         continue; // a junction
+      }
       const vtkIdType p = pointOfNode[n];
       if (starts[n] == 1)
       {
@@ -449,6 +452,7 @@ void vtkNetworkHemodynamics::PrintSelf(ostream& os, vtkIndent indent)
      << indent
      << "InletFlowArrayName: " << (this->InletFlowArrayName ? this->InletFlowArrayName : "(none)")
      << "\n"
+     << indent << "JunctionPressure: " << this->JunctionPressure << "\n"
      << indent << "OutletModel: " << this->OutletModel << "\n"
      << indent << "OutletResistance: " << this->OutletResistance << "\n"
      << indent << "WindkesselR1: " << this->WindkesselR1 << "\n"

@@ -14,7 +14,8 @@
  * profile law -2 (gamma + 2) pi nu u / S; wall law the paper's p - p* = rho c_k^2 f(S~) (9.11,
  * 9.12) or the beta law p = p_ext + beta (sqrt(S~) - 1). Junctions: (9.9) p_k - p_node =
  * eps_k R_k S_k u_k and (9.10) sum eps_k S_k u_k = 0 with the compatibility condition of each
- * vessel's outgoing characteristic, solved by Newton. Time stepping: the explicit hybrid scheme
+ * vessel's outgoing characteristic, solved by Newton; JunctionPressure TOTAL_PRESSURE matches
+ * p_k + rho u_k^2 / 2 instead of p_k. Time stepping: the explicit hybrid scheme
  * of pamtk::hemo::NetworkSolver (second-order Lax-Wendroff where smooth, first-order monotone
  * where it would create a new extremum), dt from the CFL condition.
  *
@@ -90,6 +91,11 @@ public:
     WINDKESSEL = 1,
     REFLECTION = 2 ///< a reflection coefficient (linearised about VenousPressure)
   };
+  enum JunctionPressures
+  {
+    STATIC_PRESSURE = 0, ///< the paper's (9.9): p_k - p_node = eps_k R_k S_k u_k
+    TOTAL_PRESSURE = 1   ///< p_k + rho u_k^2 / 2 in (9.9) (Bernoulli across the junction)
+  };
   enum InletQuantities
   {
     FLOW = 0,     ///< [m^3/s]
@@ -154,6 +160,9 @@ public:
 
   ///@{
   /** Outlets: RESISTANCE (default), WINDKESSEL or REFLECTION; their default values [SI]. */
+  /// The pressure that (9.9) matches at junctions: static (default, the paper's) or total.
+  vtkSetClampMacro(JunctionPressure, int, STATIC_PRESSURE, TOTAL_PRESSURE);
+  vtkGetMacro(JunctionPressure, int);
   vtkSetClampMacro(OutletModel, int, RESISTANCE, REFLECTION);
   vtkGetMacro(OutletModel, int);
   vtkSetClampMacro(OutletResistance, double, 0.0, VTK_DOUBLE_MAX);
@@ -210,6 +219,7 @@ protected:
   double InletFlow = 5e-6;
   char* InletTimeArrayName = nullptr;
   char* InletFlowArrayName = nullptr;
+  int JunctionPressure = STATIC_PRESSURE;
   int OutletModel = RESISTANCE;
   double OutletResistance = 1e9;
   double WindkesselR1 = 1e8;

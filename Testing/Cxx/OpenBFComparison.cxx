@@ -56,10 +56,11 @@ double AtPhase(
 }
 
 OpenBFRun RunOpenBF(const std::string& folder, const std::string& name, double cellSize,
-  double tolerance, int maximumCycles, bool useModelCells)
+  double tolerance, int maximumCycles, bool useModelCells, hemo::TaperModel taper)
 {
   OpenBFRun result;
-  result.Model = hemo::ReadOpenBFModel(folder + "/" + name + ".yaml", cellSize, useModelCells);
+  result.Model =
+    hemo::ReadOpenBFModel(folder + "/" + name + ".yaml", cellSize, useModelCells, taper);
   const hemo::Network& net = result.Model.Net;
   const auto start = std::chrono::steady_clock::now();
   hemo::NetworkSolver solver(net, {}, net.Vessels.front().Wall.P0);

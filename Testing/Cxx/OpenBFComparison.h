@@ -28,9 +28,11 @@ struct OpenBFRun
 };
 
 /// Reads folder/name.yaml (cells of cellSize, or the model's M if useModelCells), runs cycles
-/// to `tolerance` (from p = Pext), compares with folder/<label>_P.csv and _Q.csv.
+/// to `tolerance` (from p = Pext), compares with folder/<label>_P.csv and _Q.csv. `taper`: see
+/// hemo::TaperModel.
 OpenBFRun RunOpenBF(const std::string& folder, const std::string& name, double cellSize,
-  double tolerance, int maximumCycles = 40, bool useModelCells = true);
+  double tolerance, int maximumCycles = 40, bool useModelCells = true,
+  hemo::TaperModel taper = hemo::TaperModel::Linear);
 
 /// The error table as text.
 std::string FormatErrors(const OpenBFRun& run);

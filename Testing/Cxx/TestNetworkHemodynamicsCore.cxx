@@ -125,6 +125,32 @@ TEST(NetworkHemodynamics, StenosisExpansionLossAtJunctionAndOutlet)
             << ")\n";
 }
 
+TEST(NetworkHemodynamics, TotalPressureJunctionKeepsBernoulli)
+{
+  // A wide vessel into a narrow one, inviscid and stiff, steady Q: a TotalPressure junction
+  // keeps p + rho u^2 / 2 across it (the static one keeps p).
+  for (bool total : { false, true })
+  {
+    Network net = SvOneDFluid();
+    net.FrictionLaw.Nu = 0.0;
+    net.Vessels = { StiffVessel(0, 1, 4.0, 1.0, 20), StiffVessel(1, 2, 4.0, 0.25, 20) };
+    const double Q = 20.0 * mLs;
+    net.Nodes = { ConstantInflow(Q), NodeCondition{}, Resistance(1e8) };
+    net.Nodes[1].TotalPressure = total;
+    NetworkSolver solver(net);
+    solver.AdvanceTo(0.5);
+    const double u1 = solver.Flow(0, 20) / solver.State()[0].S[20];
+    const double u2 = solver.Flow(1, 0) / solver.State()[1].S[0];
+    const double jump = solver.Pressure(0, 20) - solver.Pressure(1, 0);
+    const double bernoulli = 0.5 * net.Rho * (u2 * u2 - u1 * u1);
+    EXPECT_NEAR(jump, total ? bernoulli : 0.0, 1e-6 * bernoulli) << (total ? "total" : "static");
+    EXPECT_NEAR(solver.Flow(1, 0), Q, 1e-6 * Q);
+    if (total)
+      std::cout << "measured: total-pressure junction, static jump " << jump
+                << " Pa (rho/2 (u2^2 - u1^2) = " << bernoulli << ")\n";
+  }
+}
+
 namespace
 {
 /// A long inviscid tube, c_k = 5 m/s, with a small smooth pulse of inflow.

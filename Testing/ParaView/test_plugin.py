@@ -53,6 +53,7 @@ flow = NetworkHemodynamics(Input=mesher)  # noqa: F821
 flow.OutletModel = 1
 flow.WindkesselR1, flow.WindkesselR2, flow.WindkesselC = 2e7, 2e8, 1e-9
 flow.InletFlow = 6e-6
+flow.JunctionPressure = 1  # total pressure across the junction
 flow.NumberOfTimeSteps = 20
 flow.UpdatePipelineInformation()
 check(len(flow.TimestepValues) == 20, "NetworkHemodynamics has %d time steps" % len(flow.TimestepValues))

@@ -66,6 +66,13 @@
       <DoubleVectorProperty name="InletFlow" command="SetInletFlow" number_of_elements="1" default_values="5e-6">
         <Documentation>Constant inlet flow [m^3/s] when no inlet table is given.</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="JunctionPressure" command="SetJunctionPressure" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="static (the paper's 9.9)"/>
+          <Entry value="1" text="total (p + rho u^2 / 2)"/>
+        </EnumerationDomain>
+        <Documentation>The pressure matched across junctions.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="OutletModel" command="SetOutletModel" number_of_elements="1" default_values="0">
         <EnumerationDomain name="enum">
           <Entry value="0" text="resistance"/>

@@ -69,6 +69,10 @@ struct NodeCondition
   /// OutletReflection: the linearised incoming characteristic is -Rt times the outgoing one
   /// about the state at VenousPressure (Rt = 0: non-reflecting, 1: closed, -1: open end).
   double Reflection = 0.0;
+  /// Junction: the pressure of (9.9) is the static p_k (the paper's) or the total
+  /// p_k + rho u_k^2 / 2 (Bernoulli across the junction: Sherwin et al. 2003, and openBF at its
+  /// one-to-one conjunctions).
+  bool TotalPressure = false;
 };
 
 struct Network

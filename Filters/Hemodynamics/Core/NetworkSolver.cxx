@@ -383,12 +383,14 @@ void NetworkSolver::SolveJunction(
     K[k] = ends[k].AtStart ? v.StartLoss : v.EndLoss;
     p += this->Walls[ends[k].Vessel][i].Pressure(S[k]) / double(m);
   }
+  // rho / 2 for the total pressure p + rho u^2 / 2, 0 for the static one.
+  const double dynamic = this->Net.Nodes[node].TotalPressure ? 0.5 * this->Net.Rho : 0.0;
   bool converged = false;
   int polish = 1; // one more Newton step after convergence: (9.10) then holds to round-off
   for (int it = 0; it < this->Options.NewtonIterations && polish >= 0; ++it)
   {
-    // r_k = p_k(S_k) - p - eps_k (R_k + K_k |q_k|) q_k, q_k = S_k u_k (9.9, with a stenosis's
-    // quadratic loss); r_m = sum eps_k q_k (9.10)
+    // r_k = p_k(S_k) [+ rho u_k^2 / 2] - p - eps_k (R_k + K_k |q_k|) q_k, q_k = S_k u_k (9.9,
+    // with a stenosis's quadratic loss, static or total pressure); r_m = sum eps_k q_k (9.10)
     double rm = 0.0, qmax = 0.0, sumGJ = 0.0, sumGRJ = 0.0;
     for (std::size_t k = 0; k < m; ++k)
     {
@@ -396,9 +398,10 @@ void NetworkSolver::SolveJunction(
       const WallLaw& wall = this->Walls[ends[k].Vessel][ends[k].AtStart ? 0 : v.Cells];
       const double u = rel[k].Velocity(S[k]);
       const double q = S[k] * u, aq = std::abs(q);
-      r[k] = wall.Pressure(S[k]) - p - eps[k] * (R[k] + K[k] * aq) * q;
       const double dq = rel[k].FlowSlope(S[k]);
-      J[k] = wall.Slope(S[k]) - eps[k] * (R[k] + 2.0 * K[k] * aq) * dq;
+      r[k] = wall.Pressure(S[k]) + dynamic * u * u - p - eps[k] * (R[k] + K[k] * aq) * q;
+      J[k] =
+        wall.Slope(S[k]) + 2.0 * dynamic * u * rel[k].B - eps[k] * (R[k] + 2.0 * K[k] * aq) * dq;
       g[k] = eps[k] * dq;
       rm += eps[k] * S[k] * u;
       qmax = std::max(qmax, std::abs(S[k] * u));

@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -40,7 +41,8 @@ PeriodicTable ReadInletFile(const std::string& path)
 }
 }
 
-OpenBFModel ReadOpenBFModel(const std::string& path, double cellSize, bool useModelCells)
+OpenBFModel ReadOpenBFModel(
+  const std::string& path, double cellSize, bool useModelCells, TaperModel taper)
 {
   YAML::Node root;
   try
@@ -91,7 +93,13 @@ OpenBFModel ReadOpenBFModel(const std::string& path, double cellSize, bool useMo
     v.EndNode = node(need(y, "tn", label).as<int>());
     v.Length = need(y, "L", label).as<double>();
     const double Rp = y["R0"] ? y["R0"].as<double>() : need(y, "Rp", label).as<double>();
-    const double Rd = y["R0"] ? Rp : need(y, "Rd", label).as<double>();
+    double Rd = y["R0"] ? Rp : need(y, "Rd", label).as<double>();
+    if (taper == TaperModel::OpenBF)
+    {
+      const int given = y["M"] ? y["M"].as<int>() : 5;
+      const int M = std::max({ given, 5, int(std::ceil(v.Length * 1e3)) });
+      Rd = Rp + (Rd - Rp) / (M - 1) * v.Length;
+    }
     const double E = need(y, "E", label).as<double>();
     const double Pext = y["Pext"] ? y["Pext"].as<double>() : 0.0;
     v.Cells =
@@ -148,6 +156,16 @@ OpenBFModel ReadOpenBFModel(const std::string& path, double cellSize, bool useMo
     inletNode = net.Vessels.front().StartNode;
   if (inletFile.empty())
     throw std::invalid_argument(path + ": no inlet file");
+  // openBF joins two vessels by total pressure (conjunctions.jl), three by static pressure
+  // (bifurcations.jl).
+  std::vector<int> degree(net.Nodes.size(), 0);
+  for (const Vessel& v : net.Vessels)
+  {
+    ++degree[v.StartNode];
+    ++degree[v.EndNode];
+  }
+  for (std::size_t n = 0; n < net.Nodes.size(); ++n)
+    net.Nodes[n].TotalPressure = degree[n] == 2 && net.Nodes[n].Kind == NodeKind::Junction;
   NodeCondition& in = net.Nodes[inletNode];
   in.Kind = NodeKind::InletFlow;
   in.Table = ReadInletFile(inletFile[0] == '/' ? inletFile : folder + inletFile);
