@@ -50,6 +50,18 @@ target_link_libraries(pamtkHemodynamicsCore PRIVATE yaml-cpp)
 set_target_properties(pamtkHemodynamicsCore PROPERTIES
   CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON POSITION_INDEPENDENT_CODE ON)
 
+# Body meshing core: CGAL Mesh_3 on labeled images (header-only CGAL; ImageIO brings zlib).
+find_package(CGAL REQUIRED COMPONENTS ImageIO)
+set(pamtk_meshing_core_sources
+  Meshing/Core/LabelImageMesher.cxx)
+set(pamtk_meshing_core_headers
+  Meshing/Core/LabelImageMesher.h)
+add_library(pamtkMeshingCore STATIC ${pamtk_meshing_core_sources})
+target_include_directories(pamtkMeshingCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/Meshing/Core")
+target_link_libraries(pamtkMeshingCore PRIVATE CGAL::CGAL CGAL::CGAL_ImageIO)
+set_target_properties(pamtkMeshingCore PROPERTIES
+  CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON POSITION_INDEPENDENT_CODE ON)
+
 # The core as a plain C++ library as well, for unit tests without VTK (and the sanitizers).
 add_library(pamtkGraphCore STATIC ${pamtk_graph_core_sources})
 target_include_directories(pamtkGraphCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/Graph/Core")

@@ -1,0 +1,76 @@
+// Tetrahedral meshing of a labeled voxel image by CGAL's Mesh_3 (Sect. 9.3.1 of the paper):
+// plain C++, no VTK types. Lengths in the image's units (pamtk: mm for images).
+#ifndef pamtk_LabelImageMesher_h
+#define pamtk_LabelImageMesher_h
+
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace pamtk::meshing
+{
+/// A labeled image: Dimensions[0] x [1] x [2] voxels, x fastest; label 0 is the background
+/// (outside the mesh). Voxel (i, j, k) is centred at Origin + (i, j, k) * Spacing.
+struct LabelImage
+{
+  std::array<int, 3> Dimensions{ 0, 0, 0 };
+  std::array<double, 3> Spacing{ 1.0, 1.0, 1.0 };
+  std::array<double, 3> Origin{ 0.0, 0.0, 0.0 };
+  std::vector<std::uint8_t> Labels;
+  std::size_t Index(int i, int j, int k) const
+  {
+    return (std::size_t(k) * this->Dimensions[1] + j) * this->Dimensions[0] + i;
+  }
+};
+
+/// Mesh_3 criteria and optimizers. Sizes <= 0 take the documented defaults, in multiples of the
+/// largest voxel spacing h.
+struct MesherOptions
+{
+  double FacetAngle = 30.0;         ///< lower bound of surface facet angles [deg]
+  double FacetSize = 0.0;           ///< upper bound of surface facet radii (default 4 h)
+  double FacetDistance = 0.0;       ///< surface approximation error (default 1 h)
+  double CellRadiusEdgeRatio = 3.0; ///< upper bound of circumradius / shortest edge
+  double DefaultCellSize = 0.0;     ///< upper bound of tetrahedron circumradii (default 8 h)
+  std::map<int, double> CellSizes;  ///< per label, overriding DefaultCellSize
+  /// Seeds the triangulation with points on every connected component of every label
+  /// (CGAL::Mesh_3::initialize_triangulation_from_labeled_image), so small parts are not missed.
+  bool InitializeFromImage = true;
+  bool Odt = false;
+  bool Lloyd = false;
+  bool Perturb = true;
+  bool Exude = true;
+  double OptimizerTimeLimit = 30.0; ///< [s] per optimizer (0: none)
+  double SliverBound = 12.0;        ///< [deg] perturb and exude stop above this min dihedral
+  unsigned Seed = 0;                ///< CGAL's default random: the same seed, the same mesh
+};
+
+struct TetMesh
+{
+  std::vector<std::array<double, 3>> Points;
+  std::vector<std::array<int, 4>> Tets; ///< positively oriented
+  std::vector<int> Materials;           ///< the label of each tet
+};
+
+/// Meshes every label > 0 (a label without an entry in CellSizes takes DefaultCellSize):
+/// initialization, Delaunay refinement, then ODT, Lloyd, perturb, exude as enabled. Sequential,
+/// so the same Seed gives the same mesh. Bad input (no voxels, only background, a non-positive
+/// size or spacing, criteria Mesh_3 cannot meet) throws std::invalid_argument naming it.
+using Progress = std::function<void(double fraction, const char* stage)>;
+TetMesh MeshLabelImage(
+  const LabelImage& image, const MesherOptions& options, Progress progress = {});
+
+/// Reads an image CGAL reads (.inr, .inr.gz and others of its ImageIO) as labels.
+LabelImage ReadCGALImage(const std::string& path);
+
+/// The signed volume of tet t (positive for the orientation of TetMesh).
+double TetVolume(const TetMesh& mesh, std::size_t t);
+/// The smallest and largest of the 6 dihedral angles of tet t [deg].
+std::array<double, 2> TetDihedralRange(const TetMesh& mesh, std::size_t t);
+}
+
+#endif
