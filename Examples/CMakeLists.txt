@@ -22,6 +22,12 @@ if(BUILD_TESTING)
         "${example_out}/femoral" 10)
     set_tests_properties(example.python.femoral_occlusion PROPERTIES LABELS examples
       ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${PAMTK_PYTHON_SITE}")
+    add_test(NAME example.python.label_image_mesh
+      COMMAND "${PAMTK_PYTHON_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/label_image_mesh.py"
+        "${example_out}/label_image_mesh.vtu")
+    set_tests_properties(example.python.label_image_mesh PROPERTIES LABELS examples
+      ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${PAMTK_PYTHON_SITE}"
+      PASS_REGULAR_EXPRESSION "material 2: [0-9]+ mm")
     add_test(NAME example.python.vascular_graph
       COMMAND "${PAMTK_PYTHON_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/vascular_graph.py"
         "${CMAKE_SOURCE_DIR}/Testing/Data/aneurisk_C0015mod_profiles_centerlines.vtp" "${example_out}/python")

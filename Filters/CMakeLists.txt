@@ -32,16 +32,21 @@ set(pamtk_hemodynamics_core_headers
 
 set(pamtk_hemodynamics_classes
   Hemodynamics/vtkNetworkHemodynamics)
+set(pamtk_meshing_classes
+  Meshing/vtkLabelImageTetrahedralMesher)
 
 vtk_module_add_module(pamtk::Filters
-  CLASSES ${pamtk_graph_classes} ${pamtk_hemodynamics_classes}
+  CLASSES ${pamtk_graph_classes} ${pamtk_hemodynamics_classes} ${pamtk_meshing_classes}
   SOURCES ${pamtk_graph_core_sources} ${pamtk_hemodynamics_core_sources}
   PRIVATE_HEADERS ${pamtk_graph_core_headers} ${pamtk_hemodynamics_core_headers})
-vtk_module_link(pamtk::Filters PRIVATE yaml-cpp)
+# The meshing core (CGAL) is linked as its own static library: compiled once.
+vtk_module_link(pamtk::Filters PRIVATE yaml-cpp pamtkMeshingCore)
 vtk_module_include(pamtk::Filters
   PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Graph>"
     "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Hemodynamics>"
-  PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/Graph/Core" "${CMAKE_CURRENT_SOURCE_DIR}/Hemodynamics/Core")
+    "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Meshing>"
+  PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/Graph/Core" "${CMAKE_CURRENT_SOURCE_DIR}/Hemodynamics/Core"
+    "${CMAKE_CURRENT_SOURCE_DIR}/Meshing/Core")
 vtk_module_set_properties(pamtk::Filters CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
 
 add_library(pamtkHemodynamicsCore STATIC ${pamtk_hemodynamics_core_sources})

@@ -29,9 +29,10 @@ target_compile_definitions(pamtkMeshingCoreTests PRIVATE PAMTK_TEST_DATA_DIR="${
 gtest_discover_tests(pamtkMeshingCoreTests PROPERTIES LABELS core DISCOVERY_TIMEOUT 60)
 
 # The VTK adapters on real data.
-add_executable(pamtkFilterTests Cxx/TestCenterlineGraphFilters.cxx Cxx/TestNetworkHemodynamicsFilter.cxx)
+add_executable(pamtkFilterTests Cxx/TestCenterlineGraphFilters.cxx Cxx/TestNetworkHemodynamicsFilter.cxx
+  Cxx/TestLabelImageTetrahedralMesherFilter.cxx)
 target_link_libraries(pamtkFilterTests PRIVATE pamtk::Filters pamtkTestingSupport
-  VTK::IOXML VTK::CommonCore GTest::gtest_main)
+  VTK::IOXML VTK::CommonCore VTK::FiltersVerdict GTest::gtest_main)
 target_compile_definitions(pamtkFilterTests PRIVATE
   PAMTK_TEST_DATA_DIR="${PAMTK_TEST_DATA_DIR}" PAMTK_TEST_OUTPUT_DIR="${PAMTK_TEST_OUTPUT_DIR}")
 gtest_discover_tests(pamtkFilterTests PROPERTIES LABELS vtk)

@@ -66,6 +66,34 @@ check(abs(mean.GetValue(0) - 6e-6) < 6e-9, "mean inlet flow %g, expected 6e-6" %
 check(abs(mean.GetValue(1) + mean.GetValue(2) - mean.GetValue(0)) < 6e-9, "mean flows do not balance")
 probes = servermanager.Fetch(flow, idx=1)
 check(probes.GetNumberOfRows() == 20, "probe table has %d rows" % probes.GetNumberOfRows())
-print("pvbatch: pamtk plugin loaded; CenterlineGraphBuilder, CenterlineGraphMesher and NetworkHemodynamics "
-      "applied: %d edges, %d mesh points, mean flows %.3g = %.3g + %.3g m^3/s"
-      % (edges.GetNumberOfCells(), mesh.GetNumberOfPoints(), mean.GetValue(0), mean.GetValue(1), mean.GetValue(2)))
+
+# LabelImageTetrahedralMesher on a labeled image of two nested balls (labels 1 and 2).
+from vtkmodules.vtkCommonDataModel import vtkImageData  # noqa: E402
+from vtkmodules.util.vtkConstants import VTK_UNSIGNED_CHAR  # noqa: E402
+
+image = vtkImageData()
+image.SetDimensions(24, 24, 24)
+image.SetSpacing(2.0, 2.0, 2.0)
+image.SetOrigin(-23.0, -23.0, -23.0)
+image.AllocateScalars(VTK_UNSIGNED_CHAR, 1)
+labels = image.GetPointData().GetScalars()
+labels.SetName("labels")
+for p in range(image.GetNumberOfPoints()):
+    x, y, z = image.GetPoint(p)
+    r2 = x * x + y * y + z * z
+    labels.SetValue(p, 2 if r2 < 100.0 else (1 if r2 < 400.0 else 0))
+producer = PVTrivialProducer()  # noqa: F821
+producer.GetClientSideObject().SetOutput(image)
+tets = LabelImageTetrahedralMesher(Input=producer)  # noqa: F821
+tets.DefaultCellSize = 6.0
+tets.UpdatePipeline()
+grid = servermanager.Fetch(tets)
+material = grid.GetCellData().GetArray("Material")
+check(grid.GetNumberOfCells() > 50 and material is not None, "LabelImageTetrahedralMesher made no tets")
+check(set(int(material.GetValue(c)) for c in range(material.GetNumberOfTuples())) == {1, 2},
+      "the tets do not carry both materials")
+
+print("pvbatch: pamtk plugin loaded; CenterlineGraphBuilder, CenterlineGraphMesher, NetworkHemodynamics and "
+      "LabelImageTetrahedralMesher applied: %d edges, %d mesh points, mean flows %.3g = %.3g + %.3g m^3/s, "
+      "%d tets" % (edges.GetNumberOfCells(), mesh.GetNumberOfPoints(), mean.GetValue(0), mean.GetValue(1),
+                   mean.GetValue(2), grid.GetNumberOfCells()))

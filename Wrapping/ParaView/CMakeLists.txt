@@ -11,6 +11,7 @@ if(PAMTK_PARAVIEW_PLUGIN_PASS)
       CenterlineGraphBuilder.xml
       CenterlineGraphMesher.xml
       NetworkHemodynamics.xml
+      LabelImageTetrahedralMesher.xml
     XML_DOCUMENTATION OFF)
   return()
 endif()

@@ -1,0 +1,66 @@
+"""A labeled image -> multi-material tetrahedral mesh (vtkLabelImageTetrahedralMesher, CGAL
+Mesh_3), with a per-material cell size table, written as .vtu; prints each material's volume
+against its voxels and the smallest dihedral angle.
+
+    PYTHONPATH=build/lib/python3/dist-packages /usr/bin/python3 Examples/Python/label_image_mesh.py \\
+        [OUTPUT.vtu] [LABELS.nii.gz|.nrrd|.mha|.vti]
+
+Without an image it meshes two nested balls (labels 1 and 2) made here.
+"""
+import sys
+
+import vtk
+
+from pamtk import meshing
+from pamtk.pamtkFilters import vtkLabelImageTetrahedralMesher
+
+output = sys.argv[1] if len(sys.argv) > 1 else "label_image_mesh.vtu"
+if len(sys.argv) > 2:
+    image = meshing.read_label_image(sys.argv[2])
+else:
+    image = vtk.vtkImageData()
+    image.SetDimensions(32, 32, 32)
+    image.SetSpacing(1.5, 1.5, 1.5)
+    image.SetOrigin(-23.25, -23.25, -23.25)
+    image.AllocateScalars(vtk.VTK_UNSIGNED_CHAR, 1)
+    labels = image.GetPointData().GetScalars()
+    for p in range(image.GetNumberOfPoints()):
+        x, y, z = image.GetPoint(p)
+        r2 = x * x + y * y + z * z
+        labels.SetValue(p, 2 if r2 < 144.0 else (1 if r2 < 400.0 else 0))
+
+# Cell size per label: fine inside (label 2), coarse outside; other labels the default.
+sizes = vtk.vtkTable()
+label, size = vtk.vtkIntArray(), vtk.vtkDoubleArray()
+label.SetName("Label")
+size.SetName("CellSize")
+voxels = meshing.voxel_volumes(image)
+for l in sorted(voxels):
+    label.InsertNextValue(l)
+    size.InsertNextValue(2.0 if l == 2 else 6.0)
+sizes.AddColumn(label)
+sizes.AddColumn(size)
+
+mesher = vtkLabelImageTetrahedralMesher()
+mesher.SetInputData(0, image)
+mesher.SetInputData(1, sizes)
+mesher.SetFacetDistance(0.5)
+mesher.SetFacetSize(3.0)
+writer = vtk.vtkXMLUnstructuredGridWriter()
+writer.SetInputConnection(mesher.GetOutputPort())
+writer.SetFileName(output)
+if not writer.Write():
+    sys.exit("meshing failed")
+grid = mesher.GetOutput()
+quality = vtk.vtkMeshQuality()
+quality.SetInputData(grid)
+quality.SetTetQualityMeasureToMinAngle()
+quality.Update()
+smallest = quality.GetOutput().GetCellData().GetArray("Quality").GetRange()[0]
+meshed = meshing.material_volumes(grid)
+print("%d points, %d tets, smallest dihedral angle %.1f deg" % (grid.GetNumberOfPoints(), grid.GetNumberOfCells(),
+                                                                 smallest))
+for l in sorted(voxels):
+    print("material %d: %.0f mm^3 meshed, %.0f mm^3 of voxels (%+.1f%%)"
+          % (l, meshed.get(l, 0.0), voxels[l], 100.0 * (meshed.get(l, 0.0) / voxels[l] - 1.0)))
+print("wrote " + output)

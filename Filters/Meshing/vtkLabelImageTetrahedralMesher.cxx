@@ -1,0 +1,208 @@
+#include "vtkLabelImageTetrahedralMesher.h"
+
+#include "LabelImageMesher.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkDataArray.h"
+#include "vtkFieldData.h"
+#include "vtkIdTypeArray.h"
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkIntArray.h"
+#include "vtkMatrix3x3.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkTable.h"
+#include "vtkUnsignedCharArray.h"
+#include "vtkUnstructuredGrid.h"
+
+#include <cmath>
+#include <set>
+
+vtkStandardNewMacro(vtkLabelImageTetrahedralMesher);
+
+vtkLabelImageTetrahedralMesher::vtkLabelImageTetrahedralMesher()
+{
+  this->SetNumberOfInputPorts(2);
+}
+
+vtkLabelImageTetrahedralMesher::~vtkLabelImageTetrahedralMesher()
+{
+  this->SetLabelArrayName(nullptr);
+}
+
+int vtkLabelImageTetrahedralMesher::FillInputPortInformation(int port, vtkInformation* info)
+{
+  if (port == 0)
+  {
+    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
+    return 1;
+  }
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkTable");
+  info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+  return 1;
+}
+
+int vtkLabelImageTetrahedralMesher::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkImageData* input = vtkImageData::GetData(inputVector[0]);
+  vtkTable* sizes = vtkTable::GetData(inputVector[1]);
+  vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector);
+  if (!input || input->GetNumberOfPoints() == 0)
+  {
+    vtkErrorMacro("The input image is empty: give a labeled vtkImageData.");
+    return 0;
+  }
+  const bool named = this->LabelArrayName && *this->LabelArrayName; // "" as from ParaView: none
+  vtkDataArray* labels = named ? input->GetPointData()->GetArray(this->LabelArrayName)
+                               : input->GetPointData()->GetScalars();
+  if (!labels || labels->GetNumberOfComponents() != 1)
+  {
+    vtkErrorMacro("The input has no one-component label array "
+      << (named ? this->LabelArrayName : "(active scalars)")
+      << ": set LabelArrayName or the active point scalars.");
+    return 0;
+  }
+
+  pamtk::meshing::LabelImage image;
+  int extent[6];
+  input->GetExtent(extent);
+  for (int d = 0; d < 3; ++d)
+  {
+    image.Dimensions[d] = extent[2 * d + 1] - extent[2 * d] + 1;
+    image.Spacing[d] = std::abs(input->GetSpacing()[d]);
+  }
+  const vtkIdType n = input->GetNumberOfPoints();
+  image.Labels.resize(std::size_t(n));
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    const double v = labels->GetComponent(i, 0);
+    if (!(v >= 0.0 && v <= 255.0) || v != std::floor(v))
+    {
+      vtkErrorMacro("Voxel " << i << " has the label " << v
+                             << ": labels must be integers 0..255 (cast or relabel the image, "
+                                "e.g. vtkImageCast to unsigned char).");
+      return 0;
+    }
+    image.Labels[std::size_t(i)] = static_cast<std::uint8_t>(v);
+  }
+
+  pamtk::meshing::MesherOptions options;
+  options.FacetAngle = this->FacetAngle;
+  options.FacetSize = this->FacetSize;
+  options.FacetDistance = this->FacetDistance;
+  options.CellRadiusEdgeRatio = this->CellRadiusEdgeRatio;
+  options.DefaultCellSize = this->DefaultCellSize;
+  options.InitializeFromImage = this->InitializeFromImage;
+  options.Odt = this->Odt;
+  options.Lloyd = this->Lloyd;
+  options.Perturb = this->Perturb;
+  options.Exude = this->Exude;
+  options.OptimizerTimeLimit = this->OptimizerTimeLimit;
+  options.SliverBound = this->SliverBound;
+  options.Seed = this->Seed;
+  if (sizes)
+  {
+    vtkDataArray* label = vtkArrayDownCast<vtkDataArray>(sizes->GetColumnByName("Label"));
+    vtkDataArray* size = vtkArrayDownCast<vtkDataArray>(sizes->GetColumnByName("CellSize"));
+    if (!label || !size)
+    {
+      vtkErrorMacro("The size table needs numeric columns `Label` and `CellSize`.");
+      return 0;
+    }
+    for (vtkIdType r = 0; r < label->GetNumberOfTuples(); ++r)
+      options.CellSizes[int(label->GetTuple1(r))] = size->GetTuple1(r);
+    std::set<int> present(image.Labels.begin(), image.Labels.end());
+    for (int l : present)
+    {
+      if (l != 0 && !options.CellSizes.count(l))
+      {
+        vtkErrorMacro("Label " << l
+                               << " has no row in the size table: add a row (Label, CellSize) "
+                                  "for every label of the image.");
+        return 0;
+      }
+    }
+  }
+
+  pamtk::meshing::TetMesh mesh;
+  try
+  {
+    mesh = pamtk::meshing::MeshLabelImage(
+      image, options, [this](double f, const char*) { this->UpdateProgress(0.95 * f); });
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro("Meshing failed: " << e.what());
+    return 0;
+  }
+
+  // Mesh coordinates are index * spacing; place them with the image's origin and direction.
+  double origin[3], spacing[3];
+  input->GetOrigin(origin);
+  input->GetSpacing(spacing);
+  const double* direction = input->GetDirectionMatrix()->GetData();
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(vtkIdType(mesh.Points.size()));
+  double flip = 1.0; // a negative spacing or a mirroring direction reverses orientation
+  for (int d = 0; d < 3; ++d)
+    flip *= spacing[d] < 0.0 ? -1.0 : 1.0;
+  flip *= input->GetDirectionMatrix()->Determinant() < 0.0 ? -1.0 : 1.0;
+  for (std::size_t p = 0; p < mesh.Points.size(); ++p)
+  {
+    double local[3];
+    for (int d = 0; d < 3; ++d)
+      local[d] = (mesh.Points[p][d] / image.Spacing[d] + extent[2 * d]) * spacing[d];
+    double x[3];
+    for (int r = 0; r < 3; ++r)
+      x[r] = origin[r] + direction[3 * r] * local[0] + direction[3 * r + 1] * local[1] +
+        direction[3 * r + 2] * local[2];
+    points->SetPoint(vtkIdType(p), x);
+  }
+  vtkNew<vtkCellArray> cells;
+  cells->AllocateExact(vtkIdType(mesh.Tets.size()), vtkIdType(4 * mesh.Tets.size()));
+  vtkNew<vtkIntArray> material;
+  material->SetName("Material");
+  material->SetNumberOfTuples(vtkIdType(mesh.Tets.size()));
+  for (std::size_t t = 0; t < mesh.Tets.size(); ++t)
+  {
+    vtkIdType ids[4] = { mesh.Tets[t][0], mesh.Tets[t][1], mesh.Tets[t][2], mesh.Tets[t][3] };
+    if (flip < 0.0)
+      std::swap(ids[2], ids[3]);
+    cells->InsertNextCell(4, ids);
+    material->SetValue(vtkIdType(t), mesh.Materials[t]);
+  }
+  output->SetPoints(points);
+  output->SetCells(VTK_TETRA, cells);
+  output->GetCellData()->AddArray(material);
+  output->GetCellData()->SetActiveScalars("Material");
+  output->GetFieldData()->PassData(input->GetFieldData());
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+void vtkLabelImageTetrahedralMesher::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "LabelArrayName: " << (this->LabelArrayName ? this->LabelArrayName : "(none)")
+     << "\n"
+     << indent << "FacetAngle: " << this->FacetAngle << "\n"
+     << indent << "FacetSize: " << this->FacetSize << "\n"
+     << indent << "FacetDistance: " << this->FacetDistance << "\n"
+     << indent << "CellRadiusEdgeRatio: " << this->CellRadiusEdgeRatio << "\n"
+     << indent << "DefaultCellSize: " << this->DefaultCellSize << "\n"
+     << indent << "InitializeFromImage: " << this->InitializeFromImage << "\n"
+     << indent << "Odt: " << this->Odt << "\n"
+     << indent << "Lloyd: " << this->Lloyd << "\n"
+     << indent << "Perturb: " << this->Perturb << "\n"
+     << indent << "Exude: " << this->Exude << "\n"
+     << indent << "OptimizerTimeLimit: " << this->OptimizerTimeLimit << "\n"
+     << indent << "SliverBound: " << this->SliverBound << "\n"
+     << indent << "Seed: " << this->Seed << "\n";
+}

@@ -1,0 +1,125 @@
+/**
+ * @class   vtkLabelImageTetrahedralMesher
+ * @brief   multi-material tetrahedral mesh of a labeled image by CGAL Mesh_3 (Sect. 9.3.1)
+ *
+ * Input 0: a vtkImageData of integer labels 0..255 (the active point scalars, or the point array
+ * LabelArrayName), label 0 the background; voxel centres at the image points. Geometry in
+ * image units (pamtk: mm). Input 1 (optional): a vtkTable of per-material cell sizes, integer
+ * column `Label` and numeric column `CellSize` (the paper: small for vessels, large for fat and
+ * muscle); when given, every label of the image must have a row.
+ *
+ * The mesh is CGAL's Mesh_3 of the labeled-image domain (Labeled_mesh_domain_3), its
+ * triangulation first seeded on every connected component of every label
+ * (initialize_triangulation_from_labeled_image, InitializeFromImage) so that small parts are not
+ * missed, refined to the criteria FacetAngle [deg], FacetSize, FacetDistance,
+ * CellRadiusEdgeRatio and the cell size (per label, else DefaultCellSize), then improved by the
+ * optimizers switched on: ODT, Lloyd, perturb, exude (each at most OptimizerTimeLimit seconds,
+ * perturb and exude aiming at a minimum dihedral angle of SliverBound degrees). Sizes <= 0 mean
+ * the defaults: FacetSize 4 h, FacetDistance 1 h, DefaultCellSize 8 h with h the largest voxel
+ * spacing. Meshing is sequential with CGAL's random generator seeded by Seed: the same input
+ * and settings give the same mesh.
+ *
+ * Output: vtkUnstructuredGrid of positively oriented tetrahedra, cell data `Material` (the
+ * label), no isolated points; the input's field data (e.g. `TissueNames`) passed on.
+ *
+ * Bad input (an empty image, only background, non-integer scalars, labels outside 0..255, a
+ * label missing from the size table, a non-positive size, criteria Mesh_3 cannot meet) gives
+ * an error naming it, and RequestData returns 0.
+ *
+ * @sa vtkReferenceBodySource vtkSurfaceLayerExtrusion
+ */
+#ifndef vtkLabelImageTetrahedralMesher_h
+#define vtkLabelImageTetrahedralMesher_h
+
+#include "pamtkFiltersModule.h"
+#include "vtkUnstructuredGridAlgorithm.h"
+
+class PAMTKFILTERS_EXPORT vtkLabelImageTetrahedralMesher : public vtkUnstructuredGridAlgorithm
+{
+public:
+  static vtkLabelImageTetrahedralMesher* New();
+  vtkTypeMacro(vtkLabelImageTetrahedralMesher, vtkUnstructuredGridAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /** The label array (point data); null or empty: the active scalars. */
+  vtkSetStringMacro(LabelArrayName);
+  vtkGetStringMacro(LabelArrayName);
+  ///@}
+
+  ///@{
+  /** Mesh_3 criteria (see the class description). Defaults 30 deg, 0, 0, 3, 0. */
+  vtkSetClampMacro(FacetAngle, double, 1.0, 30.0);
+  vtkGetMacro(FacetAngle, double);
+  vtkSetMacro(FacetSize, double);
+  vtkGetMacro(FacetSize, double);
+  vtkSetMacro(FacetDistance, double);
+  vtkGetMacro(FacetDistance, double);
+  vtkSetClampMacro(CellRadiusEdgeRatio, double, 2.0, 100.0);
+  vtkGetMacro(CellRadiusEdgeRatio, double);
+  vtkSetMacro(DefaultCellSize, double);
+  vtkGetMacro(DefaultCellSize, double);
+  ///@}
+
+  ///@{
+  /** Seed the triangulation on every connected component of every label. Default on. */
+  vtkSetMacro(InitializeFromImage, bool);
+  vtkGetMacro(InitializeFromImage, bool);
+  vtkBooleanMacro(InitializeFromImage, bool);
+  ///@}
+
+  ///@{
+  /** Optimizers. Defaults: ODT off, Lloyd off, perturb on, exude on. */
+  vtkSetMacro(Odt, bool);
+  vtkGetMacro(Odt, bool);
+  vtkBooleanMacro(Odt, bool);
+  vtkSetMacro(Lloyd, bool);
+  vtkGetMacro(Lloyd, bool);
+  vtkBooleanMacro(Lloyd, bool);
+  vtkSetMacro(Perturb, bool);
+  vtkGetMacro(Perturb, bool);
+  vtkBooleanMacro(Perturb, bool);
+  vtkSetMacro(Exude, bool);
+  vtkGetMacro(Exude, bool);
+  vtkBooleanMacro(Exude, bool);
+  /** Seconds per optimizer (0: no limit; an unbounded exude can take minutes). Default 30. */
+  vtkSetClampMacro(OptimizerTimeLimit, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(OptimizerTimeLimit, double);
+  /** Minimum dihedral angle [deg] perturb and exude aim at. Default 12. */
+  vtkSetClampMacro(SliverBound, double, 0.0, 60.0);
+  vtkGetMacro(SliverBound, double);
+  ///@}
+
+  ///@{
+  /** Seed of CGAL's random generator. Default 0. */
+  vtkSetMacro(Seed, unsigned int);
+  vtkGetMacro(Seed, unsigned int);
+  ///@}
+
+protected:
+  vtkLabelImageTetrahedralMesher();
+  ~vtkLabelImageTetrahedralMesher() override;
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  char* LabelArrayName = nullptr;
+  double FacetAngle = 30.0;
+  double FacetSize = 0.0;
+  double FacetDistance = 0.0;
+  double CellRadiusEdgeRatio = 3.0;
+  double DefaultCellSize = 0.0;
+  bool InitializeFromImage = true;
+  bool Odt = false;
+  bool Lloyd = false;
+  bool Perturb = true;
+  bool Exude = true;
+  double OptimizerTimeLimit = 30.0;
+  double SliverBound = 12.0;
+  unsigned int Seed = 0;
+
+private:
+  vtkLabelImageTetrahedralMesher(const vtkLabelImageTetrahedralMesher&) = delete;
+  void operator=(const vtkLabelImageTetrahedralMesher&) = delete;
+};
+
+#endif

@@ -1,0 +1,71 @@
+"""Body meshing through the pamtk package: vtkLabelImageTetrahedralMesher in a VTK pipeline,
+volumes per material against the voxels, the readers, errors."""
+import os
+
+import pytest
+import vtk
+
+from pamtk import meshing
+from pamtk.pamtkFilters import vtkLabelImageTetrahedralMesher
+
+
+def nested_boxes():
+    """A 40 x 30 x 20 mm box (label 1) holding a 20 x 14 x 10 mm box (label 3), 1 mm voxels."""
+    image = vtk.vtkImageData()
+    image.SetDimensions(46, 36, 26)
+    image.SetOrigin(-22.5, -17.5, -12.5)
+    image.AllocateScalars(vtk.VTK_UNSIGNED_CHAR, 1)
+    labels = image.GetPointData().GetScalars()
+    for p in range(image.GetNumberOfPoints()):
+        x, y, z = image.GetPoint(p)
+        inner = abs(x) < 10 and abs(y) < 7 and abs(z) < 5
+        outer = abs(x) < 20 and abs(y) < 15 and abs(z) < 10
+        labels.SetValue(p, 3 if inner else (1 if outer else 0))
+    return image
+
+
+def test_mesher_in_a_pipeline_keeps_material_volumes(tmp_path):
+    image = nested_boxes()
+    mesher = vtkLabelImageTetrahedralMesher()
+    mesher.SetInputData(image)
+    mesher.SetFacetDistance(0.3)
+    mesher.SetFacetSize(2.0)
+    mesher.SetDefaultCellSize(3.0)
+    writer = vtk.vtkXMLUnstructuredGridWriter()
+    writer.SetInputConnection(mesher.GetOutputPort())
+    writer.SetFileName(str(tmp_path / "boxes.vtu"))
+    assert writer.Write() == 1
+    grid = mesher.GetOutput()
+    meshed, voxels = meshing.material_volumes(grid), meshing.voxel_volumes(image)
+    assert set(meshed) == {1, 3}
+    for label, volume in voxels.items():
+        assert abs(meshed[label] / volume - 1.0) < 0.03, (label, meshed[label], volume)
+
+
+def test_readers_by_extension(tmp_path):
+    image = nested_boxes()
+    path = str(tmp_path / "boxes.mha")
+    writer = vtk.vtkMetaImageWriter()
+    writer.SetInputData(image)
+    writer.SetFileName(path)
+    writer.SetCompression(False)
+    writer.Write()
+    read = meshing.read_label_image(path)
+    assert read.GetDimensions() == image.GetDimensions()
+    assert meshing.voxel_volumes(read) == meshing.voxel_volumes(image)
+    with pytest.raises(ValueError):
+        meshing.read_label_image(str(tmp_path / "labels.xyz"))
+    with pytest.raises(ValueError):
+        meshing.read_label_image(str(tmp_path / "missing.nii.gz"))
+
+
+def test_non_integer_labels_are_an_error():
+    image = nested_boxes()
+    values = vtk.vtkFloatArray()
+    values.SetNumberOfTuples(image.GetNumberOfPoints())
+    values.Fill(0.5)
+    image.GetPointData().SetScalars(values)
+    mesher = vtkLabelImageTetrahedralMesher()
+    mesher.SetInputData(image)
+    mesher.GlobalWarningDisplayOff()
+    assert mesher.GetExecutive().Update() == 0

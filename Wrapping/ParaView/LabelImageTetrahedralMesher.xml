@@ -1,0 +1,90 @@
+<ServerManagerConfiguration>
+  <ProxyGroup name="filters">
+    <SourceProxy name="LabelImageTetrahedralMesher" class="vtkLabelImageTetrahedralMesher"
+                 label="Label Image Tetrahedral Mesher">
+      <Documentation
+        short_help="Multi-material tetrahedral mesh of a labeled image (CGAL Mesh_3)."
+        long_help="Meshes every label > 0 of a labeled image with CGAL's Mesh_3: initialization on every connected component, Delaunay refinement to the facet and cell criteria (a cell size per label from an optional table), then the optimizers switched on.">
+        Input: a vtkImageData of integer labels 0..255 (0: background). Optional second input:
+        a table with columns Label and CellSize (every label of the image must have a row).
+        Output: an unstructured grid of positively oriented tetrahedra with cell data Material.
+        Sizes of 0 mean the defaults: facet size 4 h, facet distance 1 h, cell size 8 h (h the
+        largest voxel spacing).
+      </Documentation>
+      <InputProperty name="Input" port_index="0" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkImageData"/>
+        </DataTypeDomain>
+        <InputArrayDomain name="input_array" attribute_type="point" number_of_components="1"/>
+        <Documentation>The labeled image.</Documentation>
+      </InputProperty>
+      <InputProperty name="SizeTable" port_index="1" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkTable"/>
+        </DataTypeDomain>
+        <Hints>
+          <Optional/>
+        </Hints>
+        <Documentation>Optional cell size per label: columns Label and CellSize.</Documentation>
+      </InputProperty>
+      <StringVectorProperty name="LabelArrayName" command="SetLabelArrayName" number_of_elements="1"
+                            default_values="">
+        <Documentation>The point array of labels (empty: the active scalars).</Documentation>
+      </StringVectorProperty>
+      <DoubleVectorProperty name="FacetAngle" command="SetFacetAngle" number_of_elements="1" default_values="30">
+        <DoubleRangeDomain name="range" min="1" max="30"/>
+        <Documentation>Lower bound of the surface facets' angles [deg].</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="FacetSize" command="SetFacetSize" number_of_elements="1" default_values="0">
+        <Documentation>Upper bound of the surface facets' radii (0: 4 voxels).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="FacetDistance" command="SetFacetDistance" number_of_elements="1" default_values="0">
+        <Documentation>Largest distance of the surface from the label interfaces (0: 1 voxel).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="CellRadiusEdgeRatio" command="SetCellRadiusEdgeRatio" number_of_elements="1" default_values="3">
+        <DoubleRangeDomain name="range" min="2" max="100"/>
+        <Documentation>Upper bound of a tetrahedron's circumradius over its shortest edge.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="DefaultCellSize" command="SetDefaultCellSize" number_of_elements="1" default_values="0">
+        <Documentation>Upper bound of the tetrahedra's circumradii for labels without a row in the size table (0: 8 voxels).</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="InitializeFromImage" command="SetInitializeFromImage" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Seed the triangulation on every connected component of every label.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="Odt" command="SetOdt" number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>Optimal Delaunay triangulation smoothing.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="Lloyd" command="SetLloyd" number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>Lloyd smoothing.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="Perturb" command="SetPerturb" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Sliver perturbation.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="Exude" command="SetExude" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Sliver exudation.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="OptimizerTimeLimit" command="SetOptimizerTimeLimit" number_of_elements="1" default_values="30">
+        <Documentation>Seconds per optimizer (0: no limit).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="SliverBound" command="SetSliverBound" number_of_elements="1" default_values="12">
+        <Documentation>The minimum dihedral angle [deg] perturb and exude aim at.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="Seed" command="SetSeed" number_of_elements="1" default_values="0">
+        <Documentation>Seed of CGAL's random generator (the same seed, the same mesh).</Documentation>
+      </IntVectorProperty>
+    </SourceProxy>
+  </ProxyGroup>
+</ServerManagerConfiguration>
