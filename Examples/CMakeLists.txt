@@ -28,6 +28,12 @@ if(BUILD_TESTING)
     set_tests_properties(example.python.label_image_mesh PROPERTIES LABELS examples
       ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${PAMTK_PYTHON_SITE}"
       PASS_REGULAR_EXPRESSION "material 2: [0-9]+ mm")
+    add_test(NAME example.python.reference_body
+      COMMAND "${PAMTK_PYTHON_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/reference_body.py"
+        "${example_out}/reference_body")
+    set_tests_properties(example.python.reference_body PROPERTIES LABELS examples
+      ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${PAMTK_PYTHON_SITE}"
+      PASS_REGULAR_EXPRESSION "Lung \\(Inflated\\) +[0-9]+ mL")
     add_test(NAME example.python.vascular_graph
       COMMAND "${PAMTK_PYTHON_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/vascular_graph.py"
         "${CMAKE_SOURCE_DIR}/Testing/Data/aneurisk_C0015mod_profiles_centerlines.vtp" "${example_out}/python")

@@ -34,19 +34,23 @@ set(pamtk_hemodynamics_classes
   Hemodynamics/vtkNetworkHemodynamics)
 set(pamtk_meshing_classes
   Meshing/vtkLabelImageTetrahedralMesher)
+set(pamtk_sources_classes
+  Sources/vtkReferenceBodySource)
 
 vtk_module_add_module(pamtk::Filters
   CLASSES ${pamtk_graph_classes} ${pamtk_hemodynamics_classes} ${pamtk_meshing_classes}
+    ${pamtk_sources_classes}
   SOURCES ${pamtk_graph_core_sources} ${pamtk_hemodynamics_core_sources}
   PRIVATE_HEADERS ${pamtk_graph_core_headers} ${pamtk_hemodynamics_core_headers})
 # The meshing core (CGAL) is linked as its own static library: compiled once.
-vtk_module_link(pamtk::Filters PRIVATE yaml-cpp pamtkMeshingCore)
+vtk_module_link(pamtk::Filters PRIVATE yaml-cpp pamtkMeshingCore pamtkSourcesCore)
 vtk_module_include(pamtk::Filters
   PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Graph>"
     "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Hemodynamics>"
     "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Meshing>"
+    "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Sources>"
   PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/Graph/Core" "${CMAKE_CURRENT_SOURCE_DIR}/Hemodynamics/Core"
-    "${CMAKE_CURRENT_SOURCE_DIR}/Meshing/Core")
+    "${CMAKE_CURRENT_SOURCE_DIR}/Meshing/Core" "${CMAKE_CURRENT_SOURCE_DIR}/Sources/Core")
 vtk_module_set_properties(pamtk::Filters CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
 
 add_library(pamtkHemodynamicsCore STATIC ${pamtk_hemodynamics_core_sources})
@@ -65,6 +69,13 @@ add_library(pamtkMeshingCore STATIC ${pamtk_meshing_core_sources})
 target_include_directories(pamtkMeshingCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/Meshing/Core")
 target_link_libraries(pamtkMeshingCore PRIVATE CGAL::CGAL CGAL::CGAL_ImageIO)
 set_target_properties(pamtkMeshingCore PROPERTIES
+  CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON POSITION_INDEPENDENT_CODE ON)
+
+# The reference body (plain C++; it fills a meshing::LabelImage).
+add_library(pamtkSourcesCore STATIC Sources/Core/ReferenceBody.cxx)
+target_include_directories(pamtkSourcesCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/Sources/Core"
+  "${CMAKE_CURRENT_SOURCE_DIR}/Meshing/Core")
+set_target_properties(pamtkSourcesCore PROPERTIES
   CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON POSITION_INDEPENDENT_CODE ON)
 
 # The core as a plain C++ library as well, for unit tests without VTK (and the sanitizers).

@@ -93,7 +93,15 @@ check(grid.GetNumberOfCells() > 50 and material is not None, "LabelImageTetrahed
 check(set(int(material.GetValue(c)) for c in range(material.GetNumberOfTuples())) == {1, 2},
       "the tets do not carry both materials")
 
+body = ReferenceBodySource()  # noqa: F821
+body.Spacing = 8.0
+body.UpdatePipeline()
+labels_image = servermanager.Fetch(body)
+names = labels_image.GetFieldData().GetAbstractArray("TissueNames")
+check(names is not None and names.GetNumberOfValues() == 19, "ReferenceBodySource has no TissueNames")
+check(labels_image.GetPointData().GetScalars().GetRange()[1] == 18, "ReferenceBodySource labels")
+
 print("pvbatch: pamtk plugin loaded; CenterlineGraphBuilder, CenterlineGraphMesher, NetworkHemodynamics and "
-      "LabelImageTetrahedralMesher applied: %d edges, %d mesh points, mean flows %.3g = %.3g + %.3g m^3/s, "
+      "LabelImageTetrahedralMesher, ReferenceBodySource applied: %d edges, %d mesh points, mean flows %.3g = %.3g + %.3g m^3/s, "
       "%d tets" % (edges.GetNumberOfCells(), mesh.GetNumberOfPoints(), mean.GetValue(0), mean.GetValue(1),
                    mean.GetValue(2), grid.GetNumberOfCells()))

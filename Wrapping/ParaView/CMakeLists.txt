@@ -12,6 +12,7 @@ if(PAMTK_PARAVIEW_PLUGIN_PASS)
       CenterlineGraphMesher.xml
       NetworkHemodynamics.xml
       LabelImageTetrahedralMesher.xml
+      ReferenceBodySource.xml
     XML_DOCUMENTATION OFF)
   return()
 endif()

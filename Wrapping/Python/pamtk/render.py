@@ -48,3 +48,42 @@ def plot_graph(graph, nodes, path, radius_array="MaximumInscribedSphereRadius", 
     fig.savefig(path)
     plt.close(fig)
     return path
+
+
+def plot_label_slices(image, path, title="Reference body"):
+    """Writes a PNG of a labeled vtkImageData: a coronal and a sagittal slice through the middle,
+    tissues in colour with a legend from field data TissueNames (LPS: x left, y posterior, z up)."""
+    import numpy as np
+    from matplotlib.patches import Patch
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+
+    nx, ny, nz = image.GetDimensions()
+    labels = vtk_to_numpy(image.GetPointData().GetScalars()).reshape(nz, ny, nx)
+    names = image.GetFieldData().GetAbstractArray("TissueNames")
+    sx, sy, sz = image.GetSpacing()
+    ox, oy, oz = image.GetOrigin()
+    present = sorted(int(v) for v in np.unique(labels) if v > 0)
+    colours = plt.get_cmap("tab20", 20)
+    rgb = np.ones(labels.shape + (3,))
+    for value in present:
+        rgb[labels == value] = colours(value % 20)[:3]
+    fig, axes = plt.subplots(1, 2, figsize=(10, 9), dpi=100)
+    # Coronal through the trunk's middle (y = 0), sagittal through the midline (x = 0); viewed
+    # from the front, so the subject's right (x < 0) is on the left of the picture.
+    j = min(max(int(round(-oy / sy)), 0), ny - 1)
+    i = min(max(int(round(-ox / sx)), 0), nx - 1)
+    axes[0].imshow(rgb[:, j, :], origin="lower", extent=(ox, ox + (nx - 1) * sx, oz, oz + (nz - 1) * sz))
+    axes[0].set_title("coronal, y = %.0f mm" % (oy + j * sy))
+    axes[0].set_xlabel("x [mm] (subject's left)")
+    axes[1].imshow(rgb[:, :, i], origin="lower", extent=(oy, oy + (ny - 1) * sy, oz, oz + (nz - 1) * sz))
+    axes[1].set_title("sagittal, x = %.0f mm" % (ox + i * sx))
+    axes[1].set_xlabel("y [mm] (posterior)")
+    for ax in axes:
+        ax.set_ylabel("z [mm]")
+    handles = [Patch(color=colours(v % 20)[:3], label=names.GetValue(v) if names else str(v)) for v in present]
+    fig.legend(handles=handles, loc="center right", fontsize=8)
+    fig.suptitle(title)
+    fig.subplots_adjust(right=0.75)
+    fig.savefig(path)
+    plt.close(fig)
+    return path
