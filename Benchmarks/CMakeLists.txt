@@ -5,3 +5,5 @@ target_link_libraries(pamtkBenchmarkCenterlineGraph PRIVATE pamtkTestingSupport 
 add_executable(pamtkBenchmarkHemodynamics BenchmarkHemodynamics.cxx)
 target_link_libraries(pamtkBenchmarkHemodynamics PRIVATE pamtkTestingSupport)
 target_compile_definitions(pamtkBenchmarkHemodynamics PRIVATE PAMTK_TEST_DATA_DIR="${CMAKE_SOURCE_DIR}/Testing/Data")
+add_executable(pamtkBenchmarkBodyMesh BenchmarkBodyMesh.cxx)
+target_link_libraries(pamtkBenchmarkBodyMesh PRIVATE pamtkSourcesCore pamtkMeshingCore)

@@ -3,6 +3,8 @@
   pamtk demo [--output DIR]                     the main job on the embedded default data
   pamtk graph CENTERLINES.vtp [--output DIR]    VMTK centerlines -> graph, 1D mesh, picture
   pamtk femoral [--output DIR]                  the femoral occlusion before and after stenting
+  pamtk body [--output DIR] [--spacing MM] [--cell-size MM]
+                                                reference body -> tetrahedral mesh, pictures
 """
 import argparse
 import json
@@ -48,6 +50,48 @@ def write_table_csv(table, path):
     return path
 
 
+def run_body(output, spacing=4.0, cell_size=16.0, quiet=False):
+    """The body chain on the embedded reference body: labeled image -> CGAL tetrahedral mesh
+    (vtkLabelImageTetrahedralMesher), written as .vti and .vtu with pictures of a slice and of a
+    cut through the mesh, and each material's volume against its voxels."""
+    import vtk
+
+    from . import meshing
+    from .pamtkFilters import vtkLabelImageTetrahedralMesher, vtkReferenceBodySource
+
+    os.makedirs(output, exist_ok=True)
+    log = (lambda *a: None) if quiet else print
+    source = vtkReferenceBodySource()
+    source.SetSpacing(spacing)
+    mesher = vtkLabelImageTetrahedralMesher()
+    mesher.SetInputConnection(source.GetOutputPort())
+    mesher.SetDefaultCellSize(cell_size)
+    writer = vtk.vtkXMLUnstructuredGridWriter()
+    writer.SetInputConnection(mesher.GetOutputPort())
+    writer.SetFileName(os.path.join(output, "body_mesh.vtu"))
+    if not writer.Write():
+        raise RuntimeError("meshing the reference body failed (see the VTK error above)")
+    image, grid = source.GetOutput(), mesher.GetOutput()
+    image_writer = vtk.vtkXMLImageDataWriter()
+    image_writer.SetInputData(image)
+    image_writer.SetFileName(os.path.join(output, "reference_body.vti"))
+    image_writer.Write()
+    names = image.GetFieldData().GetAbstractArray("TissueNames")
+    render.plot_label_slices(image, os.path.join(output, "reference_body.png"))
+    render.plot_mesh_cut(grid, os.path.join(output, "body_mesh_cut.png"), names=names,
+                         title="Reference body mesh")
+    voxels, meshed = meshing.voxel_volumes(image), meshing.material_volumes(grid)
+    log("reference body: %d x %d x %d voxels of %g mm -> %d points, %d tets (cell size %g mm)"
+        % (image.GetDimensions() + (spacing, grid.GetNumberOfPoints(), grid.GetNumberOfCells(), cell_size)))
+    rows = []
+    for label in sorted(voxels):
+        rows.append((label, names.GetValue(label), voxels[label] / 1000.0, meshed.get(label, 0.0) / 1000.0))
+        log("  %2d %-30s voxels %8.1f mL, mesh %8.1f mL (%+.1f%%)"
+            % (rows[-1] + (100.0 * (rows[-1][3] / rows[-1][2] - 1.0),)))
+    log("  wrote reference_body.vti, body_mesh.vtu, reference_body.png, body_mesh_cut.png in " + output)
+    return rows
+
+
 def run_femoral(output, quiet=False):
     """Calibrates the thigh network on the presurgical Doppler data, predicts the postsurgical
     peak velocities, writes the table beside Table 9.2, CSV waveforms, .vtp results, a PNG."""
@@ -84,11 +128,17 @@ def main(argv=None):
     graph.add_argument("--radius-array", default="MaximumInscribedSphereRadius")
     graph.add_argument("--branch-length-factor", type=float, default=3.0)
     graph.add_argument("--spacing", type=float, default=1.0, help="1D mesh spacing [mm]")
+    body = sub.add_parser("body", help="reference body -> tetrahedral mesh (CGAL), pictures")
+    body.add_argument("--output", default="pamtk-body")
+    body.add_argument("--spacing", type=float, default=4.0, help="voxel size [mm]")
+    body.add_argument("--cell-size", type=float, default=16.0, help="largest tet circumradius [mm]")
     fem = sub.add_parser("femoral", help="femoral occlusion before and after stenting (Tables 9.1, 9.2)")
     fem.add_argument("--output", default="pamtk-femoral")
     args = parser.parse_args(argv)
     try:
         if args.command == "demo":
+            print("pamtk demo: body chain (reference body -> tetrahedral mesh)")
+            run_body(os.path.join(args.output, "body"))
             print("pamtk demo: vascular chain (VMTK centerlines -> graph -> 1D mesh)")
             run_graph(graphs.DEFAULT_CENTERLINES, os.path.join(args.output, "vascular"),
                       "MaximumInscribedSphereRadius", 3.0, 1.0)
@@ -96,6 +146,8 @@ def main(argv=None):
             run_femoral(os.path.join(args.output, "femoral"))
         elif args.command == "femoral":
             run_femoral(args.output)
+        elif args.command == "body":
+            run_body(args.output, args.spacing, args.cell_size)
         else:
             run_graph(args.centerlines, args.output, args.radius_array, args.branch_length_factor, args.spacing)
     except (OSError, ValueError, RuntimeError) as error:

@@ -87,3 +87,47 @@ def plot_label_slices(image, path, title="Reference body"):
     fig.savefig(path)
     plt.close(fig)
     return path
+
+
+def plot_mesh_cut(grid, path, names=None, normal=(0.0, 1.0, 0.0), origin=(0.0, 0.0, 0.0), title="Tetrahedral mesh"):
+    """Writes a PNG of a tetrahedral mesh cut by a plane (default: coronal, y = 0): each cut tet
+    a polygon coloured by its Material, edges drawn (the paper's Fig. 9.2 view), with a legend
+    from the names (a vtkStringArray indexed by material) when given."""
+    import vtk
+    from matplotlib.collections import PolyCollection
+    from matplotlib.patches import Patch
+
+    plane = vtk.vtkPlane()
+    plane.SetOrigin(origin)
+    plane.SetNormal(normal)
+    cutter = vtk.vtkCutter()
+    cutter.SetInputData(grid)
+    cutter.SetCutFunction(plane)
+    cutter.Update()
+    cut = cutter.GetOutput()
+    material = cut.GetCellData().GetArray("Material")
+    # Axes in the plane: for a y-normal cut x and z, else the two other coordinates.
+    axis = max(range(3), key=lambda d: abs(normal[d]))
+    u, v = [d for d in range(3) if d != axis]
+    polygons, values = [], []
+    for c in range(cut.GetNumberOfCells()):
+        ids = cut.GetCell(c).GetPointIds()
+        pts = [cut.GetPoint(ids.GetId(i)) for i in range(ids.GetNumberOfIds())]
+        polygons.append([(p[u], p[v]) for p in pts])
+        values.append(int(material.GetValue(c)) if material else 0)
+    colours = plt.get_cmap("tab20", 20)
+    fig, ax = plt.subplots(figsize=(7, 9), dpi=110)
+    ax.add_collection(PolyCollection(polygons, facecolors=[colours(m % 20) for m in values],
+                                     edgecolors="k", linewidths=0.1))
+    ax.autoscale()
+    ax.set_aspect("equal")
+    ax.set_xlabel("xyz"[u] + " [mm]")
+    ax.set_ylabel("xyz"[v] + " [mm]")
+    present = sorted(set(values))
+    handles = [Patch(color=colours(m % 20), label=names.GetValue(m) if names else str(m)) for m in present]
+    ax.legend(handles=handles, loc="center left", bbox_to_anchor=(1.0, 0.5), fontsize=7)
+    ax.set_title("%s: %d tets, cut %s = %g mm" % (title, grid.GetNumberOfCells(), "xyz"[axis], origin[axis]))
+    fig.tight_layout()
+    fig.savefig(path)
+    plt.close(fig)
+    return path
