@@ -62,9 +62,11 @@ set_target_properties(pamtkHemodynamicsCore PROPERTIES
 # Body meshing core: CGAL Mesh_3 on labeled images (header-only CGAL; ImageIO brings zlib).
 find_package(CGAL REQUIRED COMPONENTS ImageIO)
 set(pamtk_meshing_core_sources
-  Meshing/Core/LabelImageMesher.cxx)
+  Meshing/Core/LabelImageMesher.cxx
+  Meshing/Core/SurfaceLayer.cxx)
 set(pamtk_meshing_core_headers
-  Meshing/Core/LabelImageMesher.h)
+  Meshing/Core/LabelImageMesher.h
+  Meshing/Core/SurfaceLayer.h)
 add_library(pamtkMeshingCore STATIC ${pamtk_meshing_core_sources})
 target_include_directories(pamtkMeshingCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/Meshing/Core")
 target_link_libraries(pamtkMeshingCore PRIVATE CGAL::CGAL CGAL::CGAL_ImageIO)

@@ -1,0 +1,321 @@
+#include "SurfaceLayer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <stdexcept>
+#include <unordered_map>
+
+namespace pamtk::meshing
+{
+namespace
+{
+using Vec = std::array<double, 3>;
+
+Vec Sub(const Vec& a, const Vec& b)
+{
+  return { a[0] - b[0], a[1] - b[1], a[2] - b[2] };
+}
+Vec Cross(const Vec& a, const Vec& b)
+{
+  return { a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0] };
+}
+double Dot(const Vec& a, const Vec& b)
+{
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+double Norm(const Vec& a)
+{
+  return std::sqrt(Dot(a, a));
+}
+Vec Normalized(const Vec& a)
+{
+  const double n = Norm(a);
+  return n > 0.0 ? Vec{ a[0] / n, a[1] / n, a[2] / n } : Vec{ 0.0, 0.0, 0.0 };
+}
+
+struct KeyHash
+{
+  std::size_t operator()(const std::array<int, 3>& k) const
+  {
+    return (std::size_t(k[0]) * 73856093u) ^ (std::size_t(k[1]) * 19349663u) ^
+      (std::size_t(k[2]) * 83492791u);
+  }
+  std::size_t operator()(const std::array<int, 2>& k) const
+  {
+    return (std::size_t(k[0]) * 73856093u) ^ (std::size_t(k[1]) * 19349663u);
+  }
+};
+
+double SignedVolume(const Vec& a, const Vec& b, const Vec& c, const Vec& d)
+{
+  return Dot(Cross(Sub(b, a), Sub(c, a)), Sub(d, a)) / 6.0;
+}
+
+/// Union-find over the faces around one vertex.
+int Find(std::vector<int>& parent, int i)
+{
+  while (parent[i] != i)
+    i = parent[i] = parent[parent[i]];
+  return i;
+}
+}
+
+std::vector<std::array<int, 3>> OuterBoundary(const TetMesh& mesh)
+{
+  // Outward faces of a positive tet (v0, v1, v2, v3).
+  static const int faces[4][3] = { { 1, 2, 3 }, { 0, 3, 2 }, { 0, 1, 3 }, { 0, 2, 1 } };
+  std::unordered_map<std::array<int, 3>, std::pair<int, std::array<int, 3>>, KeyHash> seen;
+  seen.reserve(mesh.Tets.size() * 2);
+  for (const auto& t : mesh.Tets)
+    for (const auto& f : faces)
+    {
+      const std::array<int, 3> face = { t[f[0]], t[f[1]], t[f[2]] };
+      std::array<int, 3> key = face;
+      std::sort(key.begin(), key.end());
+      auto [it, added] = seen.emplace(key, std::make_pair(0, face));
+      ++it->second.first;
+    }
+  std::vector<std::array<int, 3>> boundary;
+  for (const auto& [key, value] : seen)
+    if (value.first == 1)
+      boundary.push_back(value.second);
+  std::sort(boundary.begin(), boundary.end()); // deterministic order
+  return boundary;
+}
+
+LayerResult ExtrudeBoundaryLayers(const TetMesh& mesh, const LayerOptions& options)
+{
+  if (mesh.Tets.empty() || mesh.Points.empty())
+    throw std::invalid_argument("the mesh is empty: give a tetrahedral mesh");
+  if (options.Layers.empty())
+    throw std::invalid_argument("no layers: give at least one layer thickness");
+  for (const Layer& l : options.Layers)
+    if (!(l.Thickness > 0.0) || !std::isfinite(l.Thickness))
+      throw std::invalid_argument("every layer thickness must be positive and finite");
+
+  LayerResult result;
+  result.Mesh = mesh;
+  result.LayerOfTet.assign(mesh.Tets.size(), -1);
+  result.BaseFaceOfTet.assign(mesh.Tets.size(), -1);
+  const std::vector<std::array<int, 3>> boundary = OuterBoundary(mesh);
+  result.BoundaryFaces = boundary;
+  if (boundary.empty())
+    throw std::invalid_argument("the mesh has no boundary faces");
+
+  // Boundary edges with their number of boundary faces (2: manifold).
+  std::unordered_map<std::array<int, 2>, int, KeyHash> edgeFaces;
+  auto edge = [](int a, int b) {
+    return a < b ? std::array<int, 2>{ a, b } : std::array<int, 2>{ b, a };
+  };
+  for (const auto& f : boundary)
+    for (int i = 0; i < 3; ++i)
+      ++edgeFaces[edge(f[i], f[(i + 1) % 3])];
+
+  // The sheets (fans) of boundary faces around every boundary vertex: faces joined through
+  // manifold edges. Each (vertex, sheet) is extruded once.
+  std::unordered_map<int, std::vector<int>> facesOf;
+  for (std::size_t f = 0; f < boundary.size(); ++f)
+    for (int v : boundary[f])
+      facesOf[v].push_back(int(f));
+  std::vector<std::array<int, 3>> sheetOf(boundary.size()); // per face and corner: sheet id
+  std::vector<int> sheetVertex;                             // per sheet: its base vertex
+  std::vector<int> vertices;
+  for (const auto& [v, fs] : facesOf)
+    vertices.push_back(v);
+  std::sort(vertices.begin(), vertices.end());
+  for (int v : vertices)
+  {
+    const std::vector<int>& fs = facesOf[v];
+    std::vector<int> parent(fs.size());
+    std::iota(parent.begin(), parent.end(), 0);
+    for (std::size_t a = 0; a < fs.size(); ++a)
+      for (std::size_t b = a + 1; b < fs.size(); ++b)
+      {
+        // Shared edge (v, w) of faces a and b, if manifold.
+        for (int wa : boundary[fs[a]])
+          if (wa != v && std::count(boundary[fs[b]].begin(), boundary[fs[b]].end(), wa) &&
+            edgeFaces[edge(v, wa)] == 2)
+            parent[Find(parent, int(a))] = Find(parent, int(b));
+      }
+    std::unordered_map<int, int> sheetOfRoot;
+    for (std::size_t a = 0; a < fs.size(); ++a)
+    {
+      const int root = Find(parent, int(a));
+      auto [it, added] = sheetOfRoot.emplace(root, int(sheetVertex.size()));
+      if (added)
+        sheetVertex.push_back(v);
+      const auto& face = boundary[fs[a]];
+      for (int c = 0; c < 3; ++c)
+        if (face[c] == v)
+          sheetOf[fs[a]][c] = it->second;
+    }
+    if (sheetOfRoot.size() > 1)
+      ++result.NonManifoldVertices;
+  }
+
+  // Robust outward normal per sheet: angle-weighted mean, then pulled towards the faces it
+  // sees worst until it sees all of them (dot > 0.1) or gives up.
+  const std::size_t sheets = sheetVertex.size();
+  std::vector<Vec> normal(sheets, Vec{ 0.0, 0.0, 0.0 });
+  std::vector<std::vector<Vec>> faceNormals(sheets);
+  for (std::size_t f = 0; f < boundary.size(); ++f)
+  {
+    const auto& t = boundary[f];
+    const Vec n = Normalized(
+      Cross(Sub(mesh.Points[t[1]], mesh.Points[t[0]]), Sub(mesh.Points[t[2]], mesh.Points[t[0]])));
+    for (int c = 0; c < 3; ++c)
+    {
+      const Vec e1 = Normalized(Sub(mesh.Points[t[(c + 1) % 3]], mesh.Points[t[c]]));
+      const Vec e2 = Normalized(Sub(mesh.Points[t[(c + 2) % 3]], mesh.Points[t[c]]));
+      const double angle = std::acos(std::clamp(Dot(e1, e2), -1.0, 1.0));
+      const int s = sheetOf[f][c];
+      for (int d = 0; d < 3; ++d)
+        normal[s][d] += angle * n[d];
+      faceNormals[s].push_back(n);
+    }
+  }
+  std::vector<double> stretch(sheets, 1.0);
+  for (std::size_t s = 0; s < sheets; ++s)
+  {
+    normal[s] = Normalized(normal[s]);
+    for (int it = 0; it < 20; ++it)
+    {
+      const Vec* worst = nullptr;
+      double lowest = 0.1;
+      for (const Vec& n : faceNormals[s])
+        if (Dot(n, normal[s]) < lowest)
+        {
+          lowest = Dot(n, normal[s]);
+          worst = &n;
+        }
+      if (!worst)
+        break;
+      for (int d = 0; d < 3; ++d)
+        normal[s][d] += 0.5 * (*worst)[d];
+      normal[s] = Normalized(normal[s]);
+    }
+    // Thickness-preserving offset: along a normal that leans by theta from a face, the layer
+    // is thinner by cos(theta); lengthen the extrusion by the mean of 1 / cos over the faces.
+    double cosines = 0.0;
+    for (const Vec& n : faceNormals[s])
+      cosines += std::max(0.5, Dot(n, normal[s]));
+    stretch[s] = faceNormals[s].empty() ? 1.0 : double(faceNormals[s].size()) / cosines;
+  }
+
+  // New points: per layer, per sheet. ids[k][s] = id of sheet s's point on top of layer k.
+  const std::size_t nLayers = options.Layers.size();
+  std::vector<double> depth(nLayers + 1, 0.0);
+  for (std::size_t k = 0; k < nLayers; ++k)
+    depth[k + 1] = depth[k] + options.Layers[k].Thickness;
+  std::vector<std::vector<int>> ids(nLayers, std::vector<int>(sheets));
+  int next = int(mesh.Points.size());
+  for (std::size_t k = 0; k < nLayers; ++k)
+    for (std::size_t s = 0; s < sheets; ++s)
+      ids[k][s] = next++;
+  std::vector<double> factor(sheets, 1.0);
+  auto place = [&](std::vector<std::array<double, 3>>& points)
+  {
+    points.resize(std::size_t(next));
+    for (std::size_t k = 0; k < nLayers; ++k)
+      for (std::size_t s = 0; s < sheets; ++s)
+      {
+        const Vec& p = mesh.Points[sheetVertex[s]];
+        for (int d = 0; d < 3; ++d)
+          points[ids[k][s]][d] = p[d] + factor[s] * stretch[s] * depth[k + 1] * normal[s][d];
+      }
+  };
+
+  // Prisms: per layer and boundary face, the 3 tets of Dompierre's rule, oriented by the base.
+  struct Prism
+  {
+    std::array<std::array<int, 4>, 3> Tets;
+    std::array<int, 3> Sheets;
+    double Scale; // the volume below which a tet counts as inverted
+  };
+  std::vector<Prism> prisms;
+  prisms.reserve(nLayers * boundary.size());
+  for (std::size_t k = 0; k < nLayers; ++k)
+    for (std::size_t f = 0; f < boundary.size(); ++f)
+    {
+      std::array<std::pair<int, int>, 3> pairs; // (bottom id, top id) per corner
+      for (int c = 0; c < 3; ++c)
+      {
+        const int s = sheetOf[f][c];
+        pairs[c] = { k == 0 ? boundary[f][c] : ids[k - 1][s], ids[k][s] };
+      }
+      // The permutation that sorts the corners by bottom id; its parity decides orientation.
+      std::array<int, 3> order = { 0, 1, 2 };
+      std::sort(
+        order.begin(), order.end(), [&](int a, int b) { return pairs[a].first < pairs[b].first; });
+      const bool even = (order[0] == 0 && order[1] == 1) || (order[0] == 1 && order[1] == 2) ||
+        (order[0] == 2 && order[1] == 0);
+      const int s0 = pairs[order[0]].first, s1 = pairs[order[1]].first, s2 = pairs[order[2]].first;
+      const int t0 = pairs[order[0]].second, t1 = pairs[order[1]].second,
+                t2 = pairs[order[2]].second;
+      Prism p;
+      p.Tets = { { { s0, s1, s2, t2 }, { s0, t1, s1, t2 }, { s0, t0, t1, t2 } } };
+      if (!even)
+        for (auto& t : p.Tets)
+          std::swap(t[1], t[2]);
+      p.Sheets = sheetOf[f];
+      const auto& b = boundary[f];
+      const double area = 0.5 *
+        Norm(Cross(
+          Sub(mesh.Points[b[1]], mesh.Points[b[0]]), Sub(mesh.Points[b[2]], mesh.Points[b[0]])));
+      p.Scale = options.InversionTolerance * options.Layers[k].Thickness * area / 3.0;
+      prisms.push_back(p);
+    }
+
+  // Clamp: reduce the thickness at the corners of prisms with an inverted tet.
+  std::vector<std::array<double, 3>> points = mesh.Points;
+  for (int iteration = 0;; ++iteration)
+  {
+    place(points);
+    std::vector<bool> shrink(sheets, false);
+    int inverted = 0;
+    for (const Prism& p : prisms)
+      for (const auto& t : p.Tets)
+        if (SignedVolume(points[t[0]], points[t[1]], points[t[2]], points[t[3]]) <= p.Scale)
+        {
+          ++inverted;
+          for (int s : p.Sheets)
+            shrink[s] = true;
+        }
+    if (iteration == 0)
+      result.InvertedBeforeClamp = inverted;
+    if (inverted == 0)
+      break;
+    if (iteration >= options.MaximumClampIterations)
+      throw std::runtime_error(std::to_string(inverted) +
+        " layer tets stay inverted after reducing the thickness " +
+        std::to_string(options.MaximumClampIterations) +
+        " times: the surface folds where the layer should be; smooth the surface or use a "
+        "thinner layer");
+    for (std::size_t s = 0; s < sheets; ++s)
+      if (shrink[s])
+        factor[s] *= 0.7;
+  }
+  for (std::size_t s = 0; s < sheets; ++s)
+    if (factor[s] < 1.0)
+    {
+      ++result.ClampedVertices;
+      result.SmallestThicknessFraction = std::min(result.SmallestThicknessFraction, factor[s]);
+    }
+
+  result.Mesh.Points = points;
+  std::size_t face = 0;
+  for (std::size_t q = 0; q < prisms.size(); ++q, ++face)
+  {
+    const int layer = int(q / boundary.size());
+    for (const auto& t : prisms[q].Tets)
+    {
+      result.Mesh.Tets.push_back(t);
+      result.Mesh.Materials.push_back(options.Layers[layer].Material);
+      result.LayerOfTet.push_back(layer);
+      result.BaseFaceOfTet.push_back(int(q % boundary.size()));
+    }
+  }
+  return result;
+}
+}

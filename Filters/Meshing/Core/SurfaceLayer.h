@@ -1,0 +1,58 @@
+// Prism layers on the outer boundary of a tetrahedral mesh, each prism split into 3 tetrahedra
+// conformally (the paper's skin and electrode layers): plain C++, no VTK types.
+//
+// Each boundary vertex is extruded along a robust outward normal (the angle-weighted mean of
+// its faces' normals, corrected so that it sees every one of them); a non-manifold boundary
+// vertex (two sheets of surface touching at it) is extruded once per sheet. A prism over the
+// base triangle with vertex ids s0 < s1 < s2 and extruded copies s0', s1', s2' becomes
+// (s0, s1, s2, s2'), (s0, s1', s1, s2'), (s0, s0', s1', s2') (Dompierre et al. 1999,
+// "How to subdivide pyramids, prisms and hexahedra into tetrahedra"): the diagonal of every
+// side quad joins its smaller id to the larger one's copy, so neighbouring prisms agree.
+// Where a prism would invert (thickness against concave curvature), the thickness of its
+// vertices is reduced until every tetrahedron is positive.
+#ifndef pamtk_SurfaceLayer_h
+#define pamtk_SurfaceLayer_h
+
+#include "LabelImageMesher.h" // TetMesh
+
+#include <vector>
+
+namespace pamtk::meshing
+{
+struct Layer
+{
+  double Thickness = 1.0; ///< [mesh units]
+  int Material = 0;       ///< the Material of its tetrahedra
+};
+
+struct LayerOptions
+{
+  std::vector<Layer> Layers; ///< from the surface outwards
+  /// Orientation check: a tet is inverted when its volume is below this fraction of
+  /// (thickness x base area) / 3.
+  double InversionTolerance = 1e-3;
+  int MaximumClampIterations = 30;
+};
+
+struct LayerResult
+{
+  TetMesh Mesh;                   ///< the input tets first, then the layers' (3 per prism)
+  std::vector<int> LayerOfTet;    ///< -1 for input tets, else the layer index
+  std::vector<int> BaseFaceOfTet; ///< -1 for input tets, else the boundary face it stands on
+  /// The outer boundary (the base of the first layer): triangles of input point ids, outward.
+  std::vector<std::array<int, 3>> BoundaryFaces;
+  int NonManifoldVertices = 0; ///< boundary vertices extruded more than once
+  int InvertedBeforeClamp = 0; ///< layer tets that would have been inverted at full thickness
+  int ClampedVertices = 0;     ///< extruded vertices whose thickness was reduced
+  double SmallestThicknessFraction = 1.0;
+};
+
+/// Throws std::invalid_argument for an empty mesh, no layers, a non-positive or non-finite
+/// thickness, or std::runtime_error when clamping cannot make every tet positive.
+LayerResult ExtrudeBoundaryLayers(const TetMesh& mesh, const LayerOptions& options);
+
+/// The boundary faces of a tet mesh (faces of exactly one tet), oriented outwards.
+std::vector<std::array<int, 3>> OuterBoundary(const TetMesh& mesh);
+}
+
+#endif
