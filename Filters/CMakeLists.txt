@@ -33,7 +33,8 @@ set(pamtk_hemodynamics_core_headers
 set(pamtk_hemodynamics_classes
   Hemodynamics/vtkNetworkHemodynamics)
 set(pamtk_meshing_classes
-  Meshing/vtkLabelImageTetrahedralMesher)
+  Meshing/vtkLabelImageTetrahedralMesher
+  Meshing/vtkSurfaceLayerExtrusion)
 set(pamtk_sources_classes
   Sources/vtkReferenceBodySource)
 

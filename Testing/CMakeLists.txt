@@ -30,9 +30,11 @@ gtest_discover_tests(pamtkMeshingCoreTests PROPERTIES LABELS core DISCOVERY_TIME
 
 # The VTK adapters on real data.
 add_executable(pamtkFilterTests Cxx/TestCenterlineGraphFilters.cxx Cxx/TestNetworkHemodynamicsFilter.cxx
-  Cxx/TestLabelImageTetrahedralMesherFilter.cxx Cxx/TestReferenceBodySource.cxx)
+  Cxx/TestLabelImageTetrahedralMesherFilter.cxx Cxx/TestReferenceBodySource.cxx
+  Cxx/TestSurfaceLayerExtrusionFilter.cxx)
 target_link_libraries(pamtkFilterTests PRIVATE pamtk::Filters pamtkTestingSupport
-  VTK::IOXML VTK::CommonCore VTK::FiltersVerdict GTest::gtest_main)
+  VTK::IOXML VTK::CommonCore VTK::FiltersCore VTK::FiltersVerdict VTK::FiltersGeometry
+  GTest::gtest_main)
 target_compile_definitions(pamtkFilterTests PRIVATE
   PAMTK_TEST_DATA_DIR="${PAMTK_TEST_DATA_DIR}" PAMTK_TEST_OUTPUT_DIR="${PAMTK_TEST_OUTPUT_DIR}"
   PAMTK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -92,6 +92,12 @@ material = grid.GetCellData().GetArray("Material")
 check(grid.GetNumberOfCells() > 50 and material is not None, "LabelImageTetrahedralMesher made no tets")
 check(set(int(material.GetValue(c)) for c in range(material.GetNumberOfTuples())) == {1, 2},
       "the tets do not carry both materials")
+skin = SurfaceLayerExtrusion(Input=tets)  # noqa: F821
+skin.Thickness = 1.0
+skin.UpdatePipeline()
+skinned = servermanager.Fetch(skin)
+check(skinned.GetNumberOfCells() > grid.GetNumberOfCells()
+      and skinned.GetCellData().GetArray("LayerId") is not None, "SurfaceLayerExtrusion added no layer")
 
 body = ReferenceBodySource()  # noqa: F821
 body.Spacing = 8.0
@@ -102,6 +108,6 @@ check(names is not None and names.GetNumberOfValues() == 19, "ReferenceBodySourc
 check(labels_image.GetPointData().GetScalars().GetRange()[1] == 18, "ReferenceBodySource labels")
 
 print("pvbatch: pamtk plugin loaded; CenterlineGraphBuilder, CenterlineGraphMesher, NetworkHemodynamics and "
-      "LabelImageTetrahedralMesher, ReferenceBodySource applied: %d edges, %d mesh points, mean flows %.3g = %.3g + %.3g m^3/s, "
+      "LabelImageTetrahedralMesher, SurfaceLayerExtrusion, ReferenceBodySource applied: %d edges, %d mesh points, mean flows %.3g = %.3g + %.3g m^3/s, "
       "%d tets" % (edges.GetNumberOfCells(), mesh.GetNumberOfPoints(), mean.GetValue(0), mean.GetValue(1),
                    mean.GetValue(2), grid.GetNumberOfCells()))

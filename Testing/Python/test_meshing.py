@@ -69,3 +69,26 @@ def test_non_integer_labels_are_an_error():
     mesher.SetInputData(image)
     mesher.GlobalWarningDisplayOff()
     assert mesher.GetExecutive().Update() == 0
+
+
+def test_skin_layer_in_a_pipeline():
+    from pamtk.pamtkFilters import vtkSurfaceLayerExtrusion
+
+    mesher = vtkLabelImageTetrahedralMesher()
+    mesher.SetInputData(nested_boxes())
+    mesher.SetDefaultCellSize(4.0)
+    skin = vtkSurfaceLayerExtrusion()
+    skin.SetInputConnection(mesher.GetOutputPort())
+    skin.SetThickness(1.0)
+    skin.SetNumberOfSubLayers(2)
+    skin.Update()
+    grid = skin.GetOutput()
+    layers = grid.GetCellData().GetArray("LayerId")
+    assert set(int(layers.GetValue(c)) for c in range(grid.GetNumberOfCells())) == {-1, 0, 1}
+    volumes = meshing.material_volumes(grid)
+    assert min(volumes.values()) > 0 and 4 in volumes  # the skin: one above the largest label (3)
+    quality = vtk.vtkMeshQuality()
+    quality.SetInputData(grid)
+    quality.SetTetQualityMeasureToVolume()
+    quality.Update()
+    assert quality.GetOutput().GetCellData().GetArray("Quality").GetRange()[0] > 0.0

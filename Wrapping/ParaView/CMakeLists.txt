@@ -13,6 +13,7 @@ if(PAMTK_PARAVIEW_PLUGIN_PASS)
       NetworkHemodynamics.xml
       LabelImageTetrahedralMesher.xml
       ReferenceBodySource.xml
+      SurfaceLayerExtrusion.xml
     XML_DOCUMENTATION OFF)
   return()
 endif()

@@ -179,10 +179,12 @@ LayerResult ExtrudeBoundaryLayers(const TetMesh& mesh, const LayerOptions& optio
   for (std::size_t s = 0; s < sheets; ++s)
   {
     normal[s] = Normalized(normal[s]);
-    for (int it = 0; it < 20; ++it)
+    // Maximise the smallest n . n_f (the axis of the faces' normal cone) by steps towards
+    // the worst face with a decreasing step.
+    for (int it = 0; it < 200; ++it)
     {
       const Vec* worst = nullptr;
-      double lowest = 0.1;
+      double lowest = 0.2;
       for (const Vec& n : faceNormals[s])
         if (Dot(n, normal[s]) < lowest)
         {
@@ -191,8 +193,9 @@ LayerResult ExtrudeBoundaryLayers(const TetMesh& mesh, const LayerOptions& optio
         }
       if (!worst)
         break;
+      const double step = 1.0 / (2.0 + 0.1 * it);
       for (int d = 0; d < 3; ++d)
-        normal[s][d] += 0.5 * (*worst)[d];
+        normal[s][d] += step * (*worst)[d];
       normal[s] = Normalized(normal[s]);
     }
     // Thickness-preserving offset: along a normal that leans by theta from a face, the layer
@@ -275,47 +278,90 @@ LayerResult ExtrudeBoundaryLayers(const TetMesh& mesh, const LayerOptions& optio
     std::vector<bool> shrink(sheets, false);
     int inverted = 0;
     for (const Prism& p : prisms)
+    {
+      // The threshold follows the (clamped) thickness at the prism.
+      const double scale =
+        p.Scale * std::min({ factor[p.Sheets[0]], factor[p.Sheets[1]], factor[p.Sheets[2]] });
       for (const auto& t : p.Tets)
-        if (SignedVolume(points[t[0]], points[t[1]], points[t[2]], points[t[3]]) <= p.Scale)
+        if (SignedVolume(points[t[0]], points[t[1]], points[t[2]], points[t[3]]) <= scale)
         {
           ++inverted;
           for (int s : p.Sheets)
             shrink[s] = true;
         }
+    }
     if (iteration == 0)
       result.InvertedBeforeClamp = inverted;
     if (inverted == 0)
       break;
     if (iteration >= options.MaximumClampIterations)
-      throw std::runtime_error(std::to_string(inverted) +
-        " layer tets stay inverted after reducing the thickness " +
-        std::to_string(options.MaximumClampIterations) +
-        " times: the surface folds where the layer should be; smooth the surface or use a "
-        "thinner layer");
+      break; // the rest are folds: collapsed below
     for (std::size_t s = 0; s < sheets; ++s)
       if (shrink[s])
         factor[s] *= 0.7;
   }
+  // Where the surface folds so that no direction sees all of a vertex's faces, no thickness
+  // helps: such vertices (clamped to almost nothing) are not extruded, the layer pinches to
+  // zero there and the prisms around them become pyramids or tets (degenerate tets dropped).
+  std::vector<bool> collapsed(sheets, false);
   for (std::size_t s = 0; s < sheets; ++s)
-    if (factor[s] < 1.0)
+    if (factor[s] < 1e-3)
+    {
+      collapsed[s] = true;
+      ++result.CollapsedVertices;
+    }
+  for (std::size_t s = 0; s < sheets; ++s)
+    if (factor[s] < 1.0 && !collapsed[s])
     {
       ++result.ClampedVertices;
       result.SmallestThicknessFraction = std::min(result.SmallestThicknessFraction, factor[s]);
     }
-
-  result.Mesh.Points = points;
-  std::size_t face = 0;
-  for (std::size_t q = 0; q < prisms.size(); ++q, ++face)
+  // Final ids: collapsed copies are their base vertex; the others numbered after the input's.
+  const int base = int(mesh.Points.size());
+  std::vector<int> finalId(std::size_t(next) - base);
+  int count = base;
+  result.Mesh.Points.assign(mesh.Points.begin(), mesh.Points.end());
+  for (std::size_t k = 0; k < nLayers; ++k)
+    for (std::size_t s = 0; s < sheets; ++s)
+    {
+      const int old = ids[k][s] - base;
+      if (collapsed[s])
+        finalId[old] = sheetVertex[s];
+      else
+      {
+        finalId[old] = count++;
+        result.Mesh.Points.push_back(points[ids[k][s]]);
+      }
+    }
+  auto remap = [&](int id) { return id < base ? id : finalId[id - base]; };
+  int inverted = 0;
+  Vec where{ 0.0, 0.0, 0.0 };
+  for (std::size_t q = 0; q < prisms.size(); ++q)
   {
     const int layer = int(q / boundary.size());
     for (const auto& t : prisms[q].Tets)
     {
-      result.Mesh.Tets.push_back(t);
+      const std::array<int, 4> tet = { remap(t[0]), remap(t[1]), remap(t[2]), remap(t[3]) };
+      std::array<int, 4> sorted = tet;
+      std::sort(sorted.begin(), sorted.end());
+      if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end())
+        continue; // a collapsed corner: degenerate
+      const auto& P = result.Mesh.Points;
+      if (!(SignedVolume(P[tet[0]], P[tet[1]], P[tet[2]], P[tet[3]]) > 0.0))
+      {
+        ++inverted;
+        where = P[tet[0]];
+      }
+      result.Mesh.Tets.push_back(tet);
       result.Mesh.Materials.push_back(options.Layers[layer].Material);
       result.LayerOfTet.push_back(layer);
       result.BaseFaceOfTet.push_back(int(q % boundary.size()));
     }
   }
+  if (inverted > 0)
+    throw std::runtime_error(std::to_string(inverted) + " layer tets are inverted, e.g. at (" +
+      std::to_string(where[0]) + ", " + std::to_string(where[1]) + ", " + std::to_string(where[2]) +
+      "), where the surface folds: smooth it or mesh it finer");
   return result;
 }
 }

@@ -9,7 +9,8 @@
 // "How to subdivide pyramids, prisms and hexahedra into tetrahedra"): the diagonal of every
 // side quad joins its smaller id to the larger one's copy, so neighbouring prisms agree.
 // Where a prism would invert (thickness against concave curvature), the thickness of its
-// vertices is reduced until every tetrahedron is positive.
+// vertices is reduced until every tetrahedron is positive; where the surface folds so that no
+// direction sees all of a vertex's faces, that vertex is not extruded (the layer pinches).
 #ifndef pamtk_SurfaceLayer_h
 #define pamtk_SurfaceLayer_h
 
@@ -44,11 +45,14 @@ struct LayerResult
   int NonManifoldVertices = 0; ///< boundary vertices extruded more than once
   int InvertedBeforeClamp = 0; ///< layer tets that would have been inverted at full thickness
   int ClampedVertices = 0;     ///< extruded vertices whose thickness was reduced
+  /// Vertices where the surface folds (no direction sees all their faces): not extruded, the
+  /// layer pinches to zero thickness there.
+  int CollapsedVertices = 0;
   double SmallestThicknessFraction = 1.0;
 };
 
 /// Throws std::invalid_argument for an empty mesh, no layers, a non-positive or non-finite
-/// thickness, or std::runtime_error when clamping cannot make every tet positive.
+/// thickness, or std::runtime_error naming a place when some tet stays inverted.
 LayerResult ExtrudeBoundaryLayers(const TetMesh& mesh, const LayerOptions& options);
 
 /// The boundary faces of a tet mesh (faces of exactly one tet), oriented outwards.

@@ -4,7 +4,7 @@
   pamtk graph CENTERLINES.vtp [--output DIR]    VMTK centerlines -> graph, 1D mesh, picture
   pamtk femoral [--output DIR]                  the femoral occlusion before and after stenting
   pamtk body [--output DIR] [--spacing MM] [--cell-size MM]
-                                                reference body -> tetrahedral mesh, pictures
+                                                reference body -> tetrahedral mesh + skin, pictures
 """
 import argparse
 import json
@@ -52,12 +52,13 @@ def write_table_csv(table, path):
 
 def run_body(output, spacing=4.0, cell_size=16.0, quiet=False):
     """The body chain on the embedded reference body: labeled image -> CGAL tetrahedral mesh
-    (vtkLabelImageTetrahedralMesher), written as .vti and .vtu with pictures of a slice and of a
-    cut through the mesh, and each material's volume against its voxels."""
+    (vtkLabelImageTetrahedralMesher) -> 1.5 mm skin (vtkSurfaceLayerExtrusion), written as .vti
+    and .vtu with pictures of a slice and of a cut through the mesh, and each material's volume
+    against its voxels."""
     import vtk
 
     from . import meshing
-    from .pamtkFilters import vtkLabelImageTetrahedralMesher, vtkReferenceBodySource
+    from .pamtkFilters import vtkLabelImageTetrahedralMesher, vtkReferenceBodySource, vtkSurfaceLayerExtrusion
 
     os.makedirs(output, exist_ok=True)
     log = (lambda *a: None) if quiet else print
@@ -66,28 +67,36 @@ def run_body(output, spacing=4.0, cell_size=16.0, quiet=False):
     mesher = vtkLabelImageTetrahedralMesher()
     mesher.SetInputConnection(source.GetOutputPort())
     mesher.SetDefaultCellSize(cell_size)
+    skin = vtkSurfaceLayerExtrusion()  # 1.5 mm of dry skin on the outer boundary
+    skin.SetInputConnection(mesher.GetOutputPort())
+    skin.SetThickness(1.5)
     writer = vtk.vtkXMLUnstructuredGridWriter()
-    writer.SetInputConnection(mesher.GetOutputPort())
+    writer.SetInputConnection(skin.GetOutputPort())
     writer.SetFileName(os.path.join(output, "body_mesh.vtu"))
     if not writer.Write():
         raise RuntimeError("meshing the reference body failed (see the VTK error above)")
-    image, grid = source.GetOutput(), mesher.GetOutput()
+    image, grid = source.GetOutput(), skin.GetOutput()
     image_writer = vtk.vtkXMLImageDataWriter()
     image_writer.SetInputData(image)
     image_writer.SetFileName(os.path.join(output, "reference_body.vti"))
     image_writer.Write()
-    names = image.GetFieldData().GetAbstractArray("TissueNames")
+    names = grid.GetFieldData().GetAbstractArray("TissueNames")
     render.plot_label_slices(image, os.path.join(output, "reference_body.png"))
     render.plot_mesh_cut(grid, os.path.join(output, "body_mesh_cut.png"), names=names,
                          title="Reference body mesh")
     voxels, meshed = meshing.voxel_volumes(image), meshing.material_volumes(grid)
-    log("reference body: %d x %d x %d voxels of %g mm -> %d points, %d tets (cell size %g mm)"
+    log("reference body: %d x %d x %d voxels of %g mm -> %d points, %d tets (cell size %g mm) with 1.5 mm of skin"
         % (image.GetDimensions() + (spacing, grid.GetNumberOfPoints(), grid.GetNumberOfCells(), cell_size)))
     rows = []
     for label in sorted(voxels):
         rows.append((label, names.GetValue(label), voxels[label] / 1000.0, meshed.get(label, 0.0) / 1000.0))
         log("  %2d %-30s voxels %8.1f mL, mesh %8.1f mL (%+.1f%%)"
             % (rows[-1] + (100.0 * (rows[-1][3] / rows[-1][2] - 1.0),)))
+    skin_label = max(meshed)
+    log("  %2d %-30s layer    %8.1f mL (%d vertices clamped, %d pinched)"
+        % (skin_label, names.GetValue(skin_label), meshed[skin_label] / 1000.0,
+           grid.GetFieldData().GetArray("ClampedVertices").GetValue(0),
+           grid.GetFieldData().GetArray("CollapsedVertices").GetValue(0)))
     log("  wrote reference_body.vti, body_mesh.vtu, reference_body.png, body_mesh_cut.png in " + output)
     return rows
 

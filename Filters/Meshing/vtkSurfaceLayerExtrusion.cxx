@@ -1,0 +1,163 @@
+#include "vtkSurfaceLayerExtrusion.h"
+
+#include "SurfaceLayer.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkCellTypes.h"
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkIntArray.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPoints.h"
+#include "vtkStringArray.h"
+#include "vtkUnstructuredGrid.h"
+
+#include <algorithm>
+#include <cmath>
+
+vtkStandardNewMacro(vtkSurfaceLayerExtrusion);
+
+vtkSurfaceLayerExtrusion::vtkSurfaceLayerExtrusion()
+{
+  this->SetSkinTissueName("Skin (Dry)");
+}
+
+vtkSurfaceLayerExtrusion::~vtkSurfaceLayerExtrusion()
+{
+  this->SetSkinTissueName(nullptr);
+}
+
+namespace
+{
+void AddValue(vtkFieldData* fd, const char* name, double value)
+{
+  vtkNew<vtkDoubleArray> a;
+  a->SetName(name);
+  a->InsertNextValue(value);
+  fd->AddArray(a);
+}
+}
+
+int vtkSurfaceLayerExtrusion::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkUnstructuredGrid* input = vtkUnstructuredGrid::GetData(inputVector[0]);
+  vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector);
+  if (!input || input->GetNumberOfCells() == 0)
+  {
+    vtkErrorMacro("The input mesh is empty: give a tetrahedral vtkUnstructuredGrid.");
+    return 0;
+  }
+  vtkDataArray* material = input->GetCellData()->GetArray("Material");
+  if (!material)
+  {
+    vtkErrorMacro("The input has no cell array `Material` (vtkLabelImageTetrahedralMesher "
+                  "writes it).");
+    return 0;
+  }
+  if (!(this->Thickness > 0.0) || !std::isfinite(this->Thickness))
+  {
+    vtkErrorMacro("Thickness " << this->Thickness << " must be positive.");
+    return 0;
+  }
+
+  pamtk::meshing::TetMesh mesh;
+  mesh.Points.resize(std::size_t(input->GetNumberOfPoints()));
+  for (vtkIdType p = 0; p < input->GetNumberOfPoints(); ++p)
+    input->GetPoint(p, mesh.Points[std::size_t(p)].data());
+  int largest = 0;
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < input->GetNumberOfCells(); ++c)
+  {
+    if (input->GetCellType(c) != VTK_TETRA)
+    {
+      vtkErrorMacro("Cell " << c << " is not a tetrahedron: the layer needs a tetrahedral mesh.");
+      return 0;
+    }
+    input->GetCellPoints(c, ids);
+    mesh.Tets.push_back(
+      { int(ids->GetId(0)), int(ids->GetId(1)), int(ids->GetId(2)), int(ids->GetId(3)) });
+    if (pamtk::meshing::TetVolume(mesh, mesh.Tets.size() - 1) < 0.0)
+      std::swap(mesh.Tets.back()[2], mesh.Tets.back()[3]);
+    mesh.Materials.push_back(int(material->GetTuple1(c)));
+    largest = std::max(largest, mesh.Materials.back());
+  }
+  const int layerMaterial = this->LayerMaterial >= 0 ? this->LayerMaterial : largest + 1;
+  pamtk::meshing::LayerOptions options;
+  for (int k = 0; k < this->NumberOfSubLayers; ++k)
+    options.Layers.push_back({ this->Thickness / this->NumberOfSubLayers, layerMaterial });
+  pamtk::meshing::LayerResult r;
+  try
+  {
+    this->UpdateProgress(0.1);
+    r = pamtk::meshing::ExtrudeBoundaryLayers(mesh, options);
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro("The layer failed: " << e.what());
+    return 0;
+  }
+
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(vtkIdType(r.Mesh.Points.size()));
+  for (std::size_t p = 0; p < r.Mesh.Points.size(); ++p)
+    points->SetPoint(vtkIdType(p), r.Mesh.Points[p].data());
+  vtkNew<vtkCellArray> cells;
+  cells->AllocateExact(vtkIdType(r.Mesh.Tets.size()), vtkIdType(4 * r.Mesh.Tets.size()));
+  vtkNew<vtkIntArray> materials, layers, electrodes;
+  materials->SetName("Material");
+  layers->SetName("LayerId");
+  electrodes->SetName("ElectrodeId");
+  for (vtkIntArray* a : { materials.Get(), layers.Get(), electrodes.Get() })
+    a->SetNumberOfTuples(vtkIdType(r.Mesh.Tets.size()));
+  for (std::size_t t = 0; t < r.Mesh.Tets.size(); ++t)
+  {
+    const vtkIdType tet[4] = { r.Mesh.Tets[t][0], r.Mesh.Tets[t][1], r.Mesh.Tets[t][2],
+      r.Mesh.Tets[t][3] };
+    cells->InsertNextCell(4, tet);
+    materials->SetValue(vtkIdType(t), r.Mesh.Materials[t]);
+    layers->SetValue(vtkIdType(t), r.LayerOfTet[t]);
+    electrodes->SetValue(vtkIdType(t), -1);
+  }
+  output->SetPoints(points);
+  output->SetCells(VTK_TETRA, cells);
+  output->GetCellData()->AddArray(materials);
+  output->GetCellData()->AddArray(layers);
+  output->GetCellData()->AddArray(electrodes);
+  output->GetCellData()->SetActiveScalars("Material");
+
+  vtkFieldData* fd = output->GetFieldData();
+  fd->PassData(input->GetFieldData());
+  if (auto* names = vtkStringArray::SafeDownCast(fd->GetAbstractArray("TissueNames")))
+  {
+    vtkNew<vtkStringArray> extended;
+    extended->DeepCopy(names);
+    while (extended->GetNumberOfValues() <= layerMaterial)
+      extended->InsertNextValue("");
+    extended->SetValue(layerMaterial, this->SkinTissueName ? this->SkinTissueName : "Skin (Dry)");
+    fd->RemoveArray("TissueNames");
+    fd->AddArray(extended);
+  }
+  AddValue(fd, "NonManifoldVertices", r.NonManifoldVertices);
+  AddValue(fd, "InvertedBeforeClamp", r.InvertedBeforeClamp);
+  AddValue(fd, "ClampedVertices", r.ClampedVertices);
+  AddValue(fd, "CollapsedVertices", r.CollapsedVertices);
+  AddValue(fd, "SmallestThicknessFraction", r.SmallestThicknessFraction);
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+void vtkSurfaceLayerExtrusion::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Thickness: " << this->Thickness << "\n"
+     << indent << "NumberOfSubLayers: " << this->NumberOfSubLayers << "\n"
+     << indent << "LayerMaterial: " << this->LayerMaterial << "\n"
+     << indent << "SkinTissueName: " << (this->SkinTissueName ? this->SkinTissueName : "") << "\n";
+}

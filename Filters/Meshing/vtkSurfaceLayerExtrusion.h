@@ -1,0 +1,79 @@
+/**
+ * @class   vtkSurfaceLayerExtrusion
+ * @brief   a skin layer of prisms on the outer boundary of a tetrahedral mesh (Sect. 9.3.1)
+ *
+ * Input: a vtkUnstructuredGrid of tetrahedra with cell data `Material` (as
+ * vtkLabelImageTetrahedralMesher writes it). The outer boundary (the faces of one tet) is
+ * extruded outwards by NumberOfSubLayers layers of Thickness / NumberOfSubLayers each; every
+ * prism is split into 3 tetrahedra by the rule that keeps neighbouring prisms conforming:
+ * with the base vertices ordered by global id s0 < s1 < s2 and their copies s0', s1', s2',
+ * (s0,s1,s2,s2'), (s0,s1',s1,s2'), (s0,s0',s1',s2') (Dompierre et al. 1999). Each boundary
+ * vertex moves along a robust outward normal (the angle-weighted mean of its faces', turned
+ * until it sees all of them), lengthened so the layer is Thickness thick across its faces; a
+ * vertex where two sheets of surface touch (non-manifold) is extruded once per sheet; where a
+ * prism would invert (concave spots) the thickness there is reduced until every tet is
+ * positive, and where the surface folds so that no direction sees all of a vertex's faces the
+ * vertex is not extruded (the layer pinches to zero thickness there; CollapsedVertices). The new
+ * tets get material LayerMaterial (default: one above the input's largest) and its name
+ * SkinTissueName in field data `TissueNames` when the input has it.
+ *
+ * Output: the input tets and the layer tets; cell data `Material`, `LayerId` (-1 input, else
+ * the sub-layer, from 0 at the body), `ElectrodeId` (-1: no electrode); field data
+ * `NonManifoldVertices`, `InvertedBeforeClamp`, `ClampedVertices`, `CollapsedVertices`,
+ * `SmallestThicknessFraction`.
+ *
+ * Bad input (no tets, other cells, no Material array, a non-positive thickness, a surface that
+ * folds so no thickness makes the prisms positive) gives an error and RequestData returns 0.
+ *
+ * @sa vtkLabelImageTetrahedralMesher
+ */
+#ifndef vtkSurfaceLayerExtrusion_h
+#define vtkSurfaceLayerExtrusion_h
+
+#include "pamtkFiltersModule.h"
+#include "vtkUnstructuredGridAlgorithm.h"
+
+class PAMTKFILTERS_EXPORT vtkSurfaceLayerExtrusion : public vtkUnstructuredGridAlgorithm
+{
+public:
+  static vtkSurfaceLayerExtrusion* New();
+  vtkTypeMacro(vtkSurfaceLayerExtrusion, vtkUnstructuredGridAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /** Total thickness of the layer, in mesh units. Default 1.5 (mm of skin). */
+  vtkSetMacro(Thickness, double);
+  vtkGetMacro(Thickness, double);
+  ///@}
+  ///@{
+  /** Number of prism layers the thickness is split into. Default 1. */
+  vtkSetClampMacro(NumberOfSubLayers, int, 1, 100);
+  vtkGetMacro(NumberOfSubLayers, int);
+  ///@}
+  ///@{
+  /** Material of the layer's tets; < 0: one above the input's largest. Default -1. */
+  vtkSetMacro(LayerMaterial, int);
+  vtkGetMacro(LayerMaterial, int);
+  ///@}
+  ///@{
+  /** Name of the layer's tissue in TissueNames. Default "Skin (Dry)" (Gabriel et al. 1996). */
+  vtkSetStringMacro(SkinTissueName);
+  vtkGetStringMacro(SkinTissueName);
+  ///@}
+
+protected:
+  vtkSurfaceLayerExtrusion();
+  ~vtkSurfaceLayerExtrusion() override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  double Thickness = 1.5;
+  int NumberOfSubLayers = 1;
+  int LayerMaterial = -1;
+  char* SkinTissueName = nullptr;
+
+private:
+  vtkSurfaceLayerExtrusion(const vtkSurfaceLayerExtrusion&) = delete;
+  void operator=(const vtkSurfaceLayerExtrusion&) = delete;
+};
+
+#endif

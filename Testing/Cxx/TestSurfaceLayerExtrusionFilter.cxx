@@ -1,0 +1,137 @@
+// vtkSurfaceLayerExtrusion on the reference body's CGAL mesh: every tet positive, conforming
+// (interior faces shared by two tets, the boundary exactly the skin's outer faces), volume =
+// thickness x mean area within 2%, the skin named in TissueNames; bad input.
+#include "vtkLabelImageTetrahedralMesher.h"
+#include "vtkReferenceBodySource.h"
+#include "vtkSurfaceLayerExtrusion.h"
+
+#include "vtkCellData.h"
+#include "vtkDataSetSurfaceFilter.h"
+#include "vtkExecutive.h"
+#include "vtkFieldData.h"
+#include "vtkIntArray.h"
+#include "vtkMassProperties.h"
+#include "vtkNew.h"
+#include "vtkStringArray.h"
+#include "vtkTetra.h"
+#include "vtkTriangleFilter.h"
+#include "vtkUnstructuredGrid.h"
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <iostream>
+#include <map>
+
+namespace
+{
+double SurfaceArea(vtkUnstructuredGrid* grid)
+{
+  vtkNew<vtkDataSetSurfaceFilter> surface;
+  surface->SetInputData(grid);
+  vtkNew<vtkTriangleFilter> triangles;
+  triangles->SetInputConnection(surface->GetOutputPort());
+  vtkNew<vtkMassProperties> mass;
+  mass->SetInputConnection(triangles->GetOutputPort());
+  mass->Update();
+  return mass->GetSurfaceArea();
+}
+}
+
+TEST(SurfaceLayerExtrusion, SkinOnTheReferenceBody)
+{
+  vtkNew<vtkReferenceBodySource> body;
+  body->SetSpacing(6.0);
+  vtkNew<vtkLabelImageTetrahedralMesher> mesher;
+  mesher->SetInputConnection(body->GetOutputPort());
+  mesher->SetDefaultCellSize(30.0);
+  mesher->SetPerturb(false);
+  mesher->SetExude(false);
+  vtkNew<vtkSurfaceLayerExtrusion> skin;
+  skin->SetInputConnection(mesher->GetOutputPort());
+  skin->SetThickness(1.5);
+  skin->Update();
+  vtkUnstructuredGrid* in = mesher->GetOutput();
+  vtkUnstructuredGrid* out = skin->GetOutput();
+  ASSERT_GT(out->GetNumberOfCells(), in->GetNumberOfCells());
+
+  auto* layer = vtkIntArray::SafeDownCast(out->GetCellData()->GetArray("LayerId"));
+  auto* material = vtkIntArray::SafeDownCast(out->GetCellData()->GetArray("Material"));
+  ASSERT_NE(layer, nullptr);
+  ASSERT_NE(out->GetCellData()->GetArray("ElectrodeId"), nullptr);
+  double layerVolume = 0.0, smallest = 1e300;
+  std::map<std::array<vtkIdType, 3>, int> faces;
+  for (vtkIdType c = 0; c < out->GetNumberOfCells(); ++c)
+  {
+    vtkIdType n;
+    const vtkIdType* ids;
+    out->GetCellPoints(c, n, ids);
+    double p[4][3];
+    for (int i = 0; i < 4; ++i)
+      out->GetPoint(ids[i], p[i]);
+    const double v = vtkTetra::ComputeVolume(p[0], p[1], p[2], p[3]);
+    smallest = std::min(smallest, v);
+    if (layer->GetValue(c) >= 0)
+    {
+      layerVolume += v;
+      EXPECT_EQ(material->GetValue(c), 19);
+    }
+    for (int skip = 0; skip < 4; ++skip)
+    {
+      std::array<vtkIdType, 3> f;
+      int m = 0;
+      for (int i = 0; i < 4; ++i)
+        if (i != skip)
+          f[m++] = ids[i];
+      std::sort(f.begin(), f.end());
+      ++faces[f];
+    }
+  }
+  EXPECT_GT(smallest, 0.0) << "an inverted tet";
+  int outer = 0;
+  for (const auto& [f, count] : faces)
+  {
+    ASSERT_LE(count, 2) << "a face of three tets";
+    outer += count == 1;
+  }
+  const double inner = SurfaceArea(in), outerArea = SurfaceArea(out);
+  const double expected = 1.5 * 0.5 * (inner + outerArea);
+  std::cout << "measured: skin volume " << layerVolume << " mm^3, 1.5 mm x mean area " << expected
+            << " mm^3; " << outer << " outer faces; field data:";
+  for (const char* name : { "NonManifoldVertices", "InvertedBeforeClamp", "ClampedVertices",
+         "CollapsedVertices", "SmallestThicknessFraction" })
+    std::cout << " " << name << " " << out->GetFieldData()->GetArray(name)->GetTuple1(0);
+  std::cout << "\n";
+  EXPECT_NEAR(layerVolume, expected, 0.02 * expected);
+  auto* names = vtkStringArray::SafeDownCast(out->GetFieldData()->GetAbstractArray("TissueNames"));
+  ASSERT_NE(names, nullptr);
+  EXPECT_EQ(names->GetValue(19), "Skin (Dry)");
+}
+
+TEST(SurfaceLayerExtrusion, BadInputIsAnError)
+{
+  vtkNew<vtkSurfaceLayerExtrusion> skin;
+  vtkNew<vtkUnstructuredGrid> empty;
+  skin->SetInputData(empty);
+  EXPECT_EQ(skin->GetExecutive()->Update(), 0);
+  vtkNew<vtkUnstructuredGrid> noMaterial;
+  vtkNew<vtkPoints> points;
+  points->InsertNextPoint(0, 0, 0);
+  points->InsertNextPoint(1, 0, 0);
+  points->InsertNextPoint(0, 1, 0);
+  points->InsertNextPoint(0, 0, 1);
+  noMaterial->SetPoints(points);
+  const vtkIdType tet[4] = { 0, 1, 2, 3 };
+  noMaterial->InsertNextCell(VTK_TETRA, 4, tet);
+  skin->SetInputData(noMaterial);
+  EXPECT_EQ(skin->GetExecutive()->Update(), 0);
+  vtkNew<vtkIntArray> material;
+  material->SetName("Material");
+  material->InsertNextValue(1);
+  noMaterial->GetCellData()->AddArray(material);
+  skin->SetThickness(-1.0);
+  EXPECT_EQ(skin->GetExecutive()->Update(), 0);
+  skin->SetThickness(0.01);
+  EXPECT_EQ(skin->GetExecutive()->Update(), 1);
+  EXPECT_EQ(skin->GetOutput()->GetNumberOfCells(), 13);
+}

@@ -1,0 +1,37 @@
+<ServerManagerConfiguration>
+  <ProxyGroup name="filters">
+    <SourceProxy name="SurfaceLayerExtrusion" class="vtkSurfaceLayerExtrusion" label="Surface Layer Extrusion">
+      <Documentation
+        short_help="A skin layer of prisms on a tetrahedral mesh's outer boundary."
+        long_help="Extrudes the outer boundary of a tetrahedral mesh by a layer of prisms, each split into 3 tetrahedra conformally (Dompierre et al. 1999), along robust normals, clamped where a prism would invert.">
+        Input: a tetrahedral mesh with cell data Material. Output: the mesh and the layer's
+        tetrahedra, cell data Material, LayerId, ElectrodeId; field data counts of non-manifold,
+        clamped and collapsed vertices.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkUnstructuredGrid"/>
+        </DataTypeDomain>
+        <Documentation>A tetrahedral mesh with cell data Material.</Documentation>
+      </InputProperty>
+      <DoubleVectorProperty name="Thickness" command="SetThickness" number_of_elements="1" default_values="1.5">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Layer thickness in mesh units (mm).</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="NumberOfSubLayers" command="SetNumberOfSubLayers" number_of_elements="1" default_values="1">
+        <IntRangeDomain name="range" min="1" max="100"/>
+        <Documentation>Prism layers the thickness is split into.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="LayerMaterial" command="SetLayerMaterial" number_of_elements="1" default_values="-1">
+        <Documentation>Material of the layer (-1: one above the input's largest).</Documentation>
+      </IntVectorProperty>
+      <StringVectorProperty name="SkinTissueName" command="SetSkinTissueName" number_of_elements="1" default_values="Skin (Dry)">
+        <Documentation>The layer's name in TissueNames.</Documentation>
+      </StringVectorProperty>
+    </SourceProxy>
+  </ProxyGroup>
+</ServerManagerConfiguration>
