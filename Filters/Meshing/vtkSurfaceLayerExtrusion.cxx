@@ -103,6 +103,66 @@ int vtkSurfaceLayerExtrusion::RequestData(
     return 0;
   }
 
+  // Electrodes: disjoint patches of the skin's outer surface, each extruded by gel and metal.
+  std::vector<int> electrodeOfTet(r.Mesh.Tets.size(), -1);
+  std::vector<double> areas;
+  const int gel = this->ElectrodeGelMaterial >= 0 ? this->ElectrodeGelMaterial : layerMaterial + 1;
+  const int metal =
+    this->ElectrodeMetalMaterial >= 0 ? this->ElectrodeMetalMaterial : layerMaterial + 2;
+  if (!this->Electrodes.empty())
+  {
+    try
+    {
+      const auto skinSurface = pamtk::meshing::OuterBoundary(r.Mesh);
+      std::vector<std::vector<std::array<int, 3>>> patches;
+      std::vector<int> owner(r.Mesh.Points.size(), -1);
+      for (std::size_t e = 0; 4 * e < this->Electrodes.size(); ++e)
+      {
+        const double* x = &this->Electrodes[4 * e];
+        patches.push_back(
+          pamtk::meshing::SelectPatch(r.Mesh, skinSurface, { x[0], x[1], x[2] }, x[3]));
+        double area = 0.0;
+        for (const auto& f : patches.back())
+        {
+          area += pamtk::meshing::TriangleArea(r.Mesh, f);
+          for (int v : f)
+          {
+            if (owner[v] >= 0 && owner[v] != int(e))
+              throw std::invalid_argument("electrodes " + std::to_string(owner[v]) + " and " +
+                std::to_string(e) + " touch: move them apart or make them smaller");
+            owner[v] = int(e);
+          }
+        }
+        areas.push_back(area);
+      }
+      for (std::size_t e = 0; e < patches.size(); ++e)
+      {
+        pamtk::meshing::LayerOptions electrode;
+        electrode.Faces = patches[e];
+        if (this->ElectrodeGelThickness > 0.0)
+          electrode.Layers.push_back({ this->ElectrodeGelThickness, gel });
+        if (this->ElectrodeMetalThickness > 0.0)
+          electrode.Layers.push_back({ this->ElectrodeMetalThickness, metal });
+        if (electrode.Layers.empty())
+          throw std::invalid_argument("an electrode needs a gel or metal thickness > 0");
+        const std::size_t before = r.Mesh.Tets.size();
+        pamtk::meshing::LayerResult er = pamtk::meshing::ExtrudeBoundaryLayers(r.Mesh, electrode);
+        r.Mesh = std::move(er.Mesh);
+        for (std::size_t t = before; t < r.Mesh.Tets.size(); ++t)
+        {
+          r.LayerOfTet.push_back(this->NumberOfSubLayers + er.LayerOfTet[t]);
+          electrodeOfTet.push_back(int(e));
+        }
+        this->UpdateProgress(0.5 + 0.4 * double(e + 1) / double(patches.size()));
+      }
+    }
+    catch (const std::exception& e)
+    {
+      vtkErrorMacro("The electrodes failed: " << e.what());
+      return 0;
+    }
+  }
+
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
   points->SetNumberOfPoints(vtkIdType(r.Mesh.Points.size()));
@@ -123,7 +183,7 @@ int vtkSurfaceLayerExtrusion::RequestData(
     cells->InsertNextCell(4, tet);
     materials->SetValue(vtkIdType(t), r.Mesh.Materials[t]);
     layers->SetValue(vtkIdType(t), r.LayerOfTet[t]);
-    electrodes->SetValue(vtkIdType(t), -1);
+    electrodes->SetValue(vtkIdType(t), electrodeOfTet[t]);
   }
   output->SetPoints(points);
   output->SetCells(VTK_TETRA, cells);
@@ -141,8 +201,23 @@ int vtkSurfaceLayerExtrusion::RequestData(
     while (extended->GetNumberOfValues() <= layerMaterial)
       extended->InsertNextValue("");
     extended->SetValue(layerMaterial, this->SkinTissueName ? this->SkinTissueName : "Skin (Dry)");
+    if (!this->Electrodes.empty())
+    {
+      while (extended->GetNumberOfValues() <= std::max(gel, metal))
+        extended->InsertNextValue("");
+      extended->SetValue(gel, "Electrode Gel");
+      extended->SetValue(metal, "Electrode Metal");
+    }
     fd->RemoveArray("TissueNames");
     fd->AddArray(extended);
+  }
+  if (!areas.empty())
+  {
+    vtkNew<vtkDoubleArray> area;
+    area->SetName("ElectrodeArea");
+    for (double a : areas)
+      area->InsertNextValue(a);
+    fd->AddArray(area);
   }
   AddValue(fd, "NonManifoldVertices", r.NonManifoldVertices);
   AddValue(fd, "InvertedBeforeClamp", r.InvertedBeforeClamp);
@@ -151,6 +226,21 @@ int vtkSurfaceLayerExtrusion::RequestData(
   AddValue(fd, "SmallestThicknessFraction", r.SmallestThicknessFraction);
   this->UpdateProgress(1.0);
   return 1;
+}
+
+void vtkSurfaceLayerExtrusion::AddElectrode(double x, double y, double z, double radius)
+{
+  this->Electrodes.insert(this->Electrodes.end(), { x, y, z, radius });
+  this->Modified();
+}
+
+void vtkSurfaceLayerExtrusion::RemoveAllElectrodes()
+{
+  if (!this->Electrodes.empty())
+  {
+    this->Electrodes.clear();
+    this->Modified();
+  }
 }
 
 void vtkSurfaceLayerExtrusion::PrintSelf(ostream& os, vtkIndent indent)

@@ -18,7 +18,8 @@
  * SkinTissueName in field data `TissueNames` when the input has it.
  *
  * Output: the input tets and the layer tets; cell data `Material`, `LayerId` (-1 input, else
- * the sub-layer, from 0 at the body), `ElectrodeId` (-1: no electrode); field data
+ * the sub-layer, from 0 at the body; electrodes NumberOfSubLayers (gel) and + 1 (metal)),
+ * `ElectrodeId` (-1: no electrode); field data `ElectrodeArea` (per electrode) and
  * `NonManifoldVertices`, `InvertedBeforeClamp`, `ClampedVertices`, `CollapsedVertices`,
  * `SmallestThicknessFraction`.
  *
@@ -32,6 +33,8 @@
 
 #include "pamtkFiltersModule.h"
 #include "vtkUnstructuredGridAlgorithm.h"
+
+#include <vector>
 
 class PAMTKFILTERS_EXPORT vtkSurfaceLayerExtrusion : public vtkUnstructuredGridAlgorithm
 {
@@ -61,6 +64,30 @@ public:
   vtkGetStringMacro(SkinTissueName);
   ///@}
 
+  ///@{
+  /**
+   * Electrodes on the skin: a disc of `radius` around the point of the skin nearest to
+   * (x, y, z) (e.g. a landmark of vtkReferenceBodySource), made of a gel layer then a metal
+   * layer over the skin faces whose centroid lies in the disc. Their tets get ElectrodeId k
+   * (in the order added) and the materials ElectrodeGelMaterial, ElectrodeMetalMaterial
+   * (default: the skin's + 1, + 2; named "Electrode Gel", "Electrode Metal", which are not in
+   * Gabriel's table: give them their own conductivities). Field data `ElectrodeArea` is each
+   * electrode's contact area with the skin (the S of I0 / S). A centre farther from the skin
+   * than its radius, or two electrodes sharing a vertex, is an error.
+   */
+  void AddElectrode(double x, double y, double z, double radius);
+  void RemoveAllElectrodes();
+  int GetNumberOfElectrodes() const { return int(this->Electrodes.size() / 4); }
+  vtkSetClampMacro(ElectrodeGelThickness, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(ElectrodeGelThickness, double);
+  vtkSetClampMacro(ElectrodeMetalThickness, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(ElectrodeMetalThickness, double);
+  vtkSetMacro(ElectrodeGelMaterial, int);
+  vtkGetMacro(ElectrodeGelMaterial, int);
+  vtkSetMacro(ElectrodeMetalMaterial, int);
+  vtkGetMacro(ElectrodeMetalMaterial, int);
+  ///@}
+
 protected:
   vtkSurfaceLayerExtrusion();
   ~vtkSurfaceLayerExtrusion() override;
@@ -70,6 +97,11 @@ protected:
   int NumberOfSubLayers = 1;
   int LayerMaterial = -1;
   char* SkinTissueName = nullptr;
+  std::vector<double> Electrodes; // x, y, z, radius per electrode
+  double ElectrodeGelThickness = 1.0;
+  double ElectrodeMetalThickness = 0.5;
+  int ElectrodeGelMaterial = -1;
+  int ElectrodeMetalMaterial = -1;
 
 private:
   vtkSurfaceLayerExtrusion(const vtkSurfaceLayerExtrusion&) = delete;

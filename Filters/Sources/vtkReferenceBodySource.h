@@ -19,7 +19,9 @@
  * `TissueNames` (string array indexed by label, names of the Gabriel et al. 1996 table
  * Filters/Bioimpedance/Data/gabriel1996_colecole.tsv). Output 1: vtkPolyData of landmarks (one
  * vertex each, point data `Name`): RightHand, LeftHand, RightWrist, RightFoot, RightAnkle,
- * RightKnee, HipJointRight, RightShoulder and the left ones, Vertex, Navel.
+ * RightKnee, HipJointRight, RightShoulder and the left ones, Vertex, Navel (inside the body),
+ * and on its surface for electrodes RightHandDorsum, RightWristDorsum, RightFootDorsum,
+ * RightAnkleFront and the left ones.
  *
  * Any real labeled image replaces it in the pipeline (pamtk.meshing.read_label_image reads
  * .nii/.nii.gz, .nrrd, .mha/.mhd; give its TissueNames the same way).

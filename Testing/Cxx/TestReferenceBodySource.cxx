@@ -102,6 +102,25 @@ TEST(ReferenceBodySource, LabelsNamesAndVolumes)
   landmarks->GetPoint(id["RightFoot"], foot);
   EXPECT_LT(hand[0], 0.0);
   EXPECT_LT(foot[2], 100.0);
+  // The electrode landmarks are on the surface: tissue and background within 2 voxels.
+  for (const char* name : { "RightHandDorsum", "RightWristDorsum", "RightFootDorsum",
+         "RightAnkleFront", "LeftHandDorsum", "LeftFootDorsum" })
+  {
+    ASSERT_TRUE(id.count(name)) << name;
+    double x[3];
+    landmarks->GetPoint(id[name], x);
+    bool tissue = false, air = false;
+    for (int dz = -2; dz <= 2; ++dz)
+      for (int dy = -2; dy <= 2; ++dy)
+        for (int dx = -2; dx <= 2; ++dx)
+        {
+          double q[3] = { x[0] + 2.0 * dx, x[1] + 2.0 * dy, x[2] + 2.0 * dz };
+          const vtkIdType v = image->FindPoint(q);
+          if (v >= 0)
+            (image->GetPointData()->GetScalars()->GetTuple1(v) > 0 ? tissue : air) = true;
+        }
+    EXPECT_TRUE(tissue && air) << name << " is not on the surface";
+  }
   for (const char* name : { "RightHand", "RightFoot" })
   {
     double x[3];

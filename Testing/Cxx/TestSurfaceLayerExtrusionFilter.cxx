@@ -7,11 +7,14 @@
 
 #include "vtkCellData.h"
 #include "vtkDataSetSurfaceFilter.h"
+#include "vtkDoubleArray.h"
 #include "vtkExecutive.h"
 #include "vtkFieldData.h"
+#include "vtkImageData.h"
 #include "vtkIntArray.h"
 #include "vtkMassProperties.h"
 #include "vtkNew.h"
+#include "vtkPointData.h"
 #include "vtkStringArray.h"
 #include "vtkTetra.h"
 #include "vtkTriangleFilter.h"
@@ -20,6 +23,7 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <cmath>
 #include <iostream>
 #include <map>
 
@@ -134,4 +138,76 @@ TEST(SurfaceLayerExtrusion, BadInputIsAnError)
   skin->SetThickness(0.01);
   EXPECT_EQ(skin->GetExecutive()->Update(), 1);
   EXPECT_EQ(skin->GetOutput()->GetNumberOfCells(), 13);
+}
+
+TEST(SurfaceLayerExtrusion, ElectrodesOnABall)
+{
+  // A ball of radius 40 mm (1.5 mm voxels), 1 mm of skin, two electrodes of radius 12 mm at
+  // its poles: contact area pi r^2 within 5%, gel and metal tets tagged by ElectrodeId.
+  vtkNew<vtkImageData> image;
+  image->SetDimensions(60, 60, 60);
+  image->SetSpacing(1.5, 1.5, 1.5);
+  image->SetOrigin(-44.25, -44.25, -44.25);
+  image->AllocateScalars(VTK_UNSIGNED_CHAR, 1);
+  for (vtkIdType p = 0; p < image->GetNumberOfPoints(); ++p)
+  {
+    double x[3];
+    image->GetPoint(p, x);
+    image->GetPointData()->GetScalars()->SetTuple1(
+      p, x[0] * x[0] + x[1] * x[1] + x[2] * x[2] < 1600.0 ? 1 : 0);
+  }
+  vtkNew<vtkLabelImageTetrahedralMesher> mesher;
+  mesher->SetInputData(image);
+  mesher->SetFacetSize(2.5);
+  mesher->SetFacetDistance(0.5);
+  mesher->SetDefaultCellSize(8.0);
+  mesher->SetPerturb(false);
+  mesher->SetExude(false);
+  vtkNew<vtkSurfaceLayerExtrusion> skin;
+  skin->SetInputConnection(mesher->GetOutputPort());
+  skin->SetThickness(1.0);
+  skin->AddElectrode(0.0, 0.0, 45.0, 12.0); // a little off the skin: projected onto it
+  skin->AddElectrode(0.0, 0.0, -41.0, 12.0);
+  skin->Update();
+  vtkUnstructuredGrid* out = skin->GetOutput();
+  auto* area = vtkDoubleArray::SafeDownCast(out->GetFieldData()->GetArray("ElectrodeArea"));
+  ASSERT_NE(area, nullptr);
+  ASSERT_EQ(area->GetNumberOfTuples(), 2);
+  const double disc = M_PI * 12.0 * 12.0;
+  auto* electrode = vtkIntArray::SafeDownCast(out->GetCellData()->GetArray("ElectrodeId"));
+  auto* material = vtkIntArray::SafeDownCast(out->GetCellData()->GetArray("Material"));
+  std::map<int, int> tets;
+  double smallest = 1e300;
+  for (vtkIdType c = 0; c < out->GetNumberOfCells(); ++c)
+  {
+    if (electrode->GetValue(c) >= 0)
+    {
+      ++tets[electrode->GetValue(c)];
+      EXPECT_TRUE(material->GetValue(c) == 3 || material->GetValue(c) == 4);
+    }
+    vtkIdType n;
+    const vtkIdType* ids;
+    out->GetCellPoints(c, n, ids);
+    double p[4][3];
+    for (int i = 0; i < 4; ++i)
+      out->GetPoint(ids[i], p[i]);
+    smallest = std::min(smallest, vtkTetra::ComputeVolume(p[0], p[1], p[2], p[3]));
+  }
+  for (int e = 0; e < 2; ++e)
+  {
+    std::cout << "measured: electrode " << e << " contact area " << area->GetValue(e)
+              << " mm^2 (pi r^2 = " << disc << "), " << tets[e] << " tets\n";
+    EXPECT_NEAR(area->GetValue(e), disc, 0.05 * disc);
+    EXPECT_GT(tets[e], 0);
+  }
+  EXPECT_GT(smallest, 0.0);
+
+  // Off the surface, and touching electrodes, are errors.
+  skin->RemoveAllElectrodes();
+  skin->AddElectrode(0.0, 0.0, 80.0, 12.0);
+  EXPECT_EQ(skin->GetExecutive()->Update(), 0);
+  skin->RemoveAllElectrodes();
+  skin->AddElectrode(0.0, 0.0, 41.0, 12.0);
+  skin->AddElectrode(0.0, 10.0, 40.0, 12.0);
+  EXPECT_EQ(skin->GetExecutive()->Update(), 0);
 }

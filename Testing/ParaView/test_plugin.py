@@ -94,8 +94,11 @@ check(set(int(material.GetValue(c)) for c in range(material.GetNumberOfTuples())
       "the tets do not carry both materials")
 skin = SurfaceLayerExtrusion(Input=tets)  # noqa: F821
 skin.Thickness = 1.0
+skin.Electrodes = [0.0, 0.0, 20.0, 6.0]  # one electrode on the top of the outer ball
 skin.UpdatePipeline()
 skinned = servermanager.Fetch(skin)
+electrode_area = skinned.GetFieldData().GetArray("ElectrodeArea")
+check(electrode_area is not None and electrode_area.GetNumberOfTuples() == 1, "no electrode made")
 check(skinned.GetNumberOfCells() > grid.GetNumberOfCells()
       and skinned.GetCellData().GetArray("LayerId") is not None, "SurfaceLayerExtrusion added no layer")
 

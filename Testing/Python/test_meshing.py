@@ -92,3 +92,25 @@ def test_skin_layer_in_a_pipeline():
     quality.SetTetQualityMeasureToVolume()
     quality.Update()
     assert quality.GetOutput().GetCellData().GetArray("Quality").GetRange()[0] > 0.0
+
+
+def test_electrodes_on_the_skin():
+    from pamtk.pamtkFilters import vtkSurfaceLayerExtrusion
+
+    mesher = vtkLabelImageTetrahedralMesher()
+    mesher.SetInputData(nested_boxes())
+    mesher.SetDefaultCellSize(4.0)
+    mesher.SetFacetSize(2.0)
+    skin = vtkSurfaceLayerExtrusion()
+    skin.SetInputConnection(mesher.GetOutputPort())
+    skin.AddElectrode(0.0, 0.0, 11.0, 5.0)   # on the top face of the outer box (z = 10)
+    skin.AddElectrode(0.0, 0.0, -11.0, 5.0)  # and the bottom one
+    skin.Update()
+    grid = skin.GetOutput()
+    ids = grid.GetCellData().GetArray("ElectrodeId")
+    assert set(int(ids.GetValue(c)) for c in range(grid.GetNumberOfCells())) == {-1, 0, 1}
+    areas = grid.GetFieldData().GetArray("ElectrodeArea")
+    for e in range(2):  # a disc on a plane face: pi r^2 within 10% on this coarse mesh
+        assert abs(areas.GetValue(e) / (3.14159265 * 25.0) - 1.0) < 0.1, areas.GetValue(e)
+    names = grid.GetFieldData().GetAbstractArray("TissueNames")
+    assert names is None  # the synthetic image has no names

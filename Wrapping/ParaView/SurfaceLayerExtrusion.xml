@@ -32,6 +32,17 @@
       <StringVectorProperty name="SkinTissueName" command="SetSkinTissueName" number_of_elements="1" default_values="Skin (Dry)">
         <Documentation>The layer's name in TissueNames.</Documentation>
       </StringVectorProperty>
+      <DoubleVectorProperty name="Electrodes" command="AddElectrode" clean_command="RemoveAllElectrodes"
+                            repeat_command="1" number_of_elements_per_command="4" number_of_elements="0"
+                            use_index="0">
+        <Documentation>Electrodes: centre x, y, z and radius per electrode (a gel then a metal layer on the skin faces within the radius of the centre's nearest skin point).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="ElectrodeGelThickness" command="SetElectrodeGelThickness" number_of_elements="1" default_values="1">
+        <Documentation>Gel layer thickness of every electrode (mesh units).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="ElectrodeMetalThickness" command="SetElectrodeMetalThickness" number_of_elements="1" default_values="0.5">
+        <Documentation>Metal layer thickness of every electrode (mesh units).</Documentation>
+      </DoubleVectorProperty>
     </SourceProxy>
   </ProxyGroup>
 </ServerManagerConfiguration>

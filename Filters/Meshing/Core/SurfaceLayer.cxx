@@ -84,6 +84,65 @@ std::vector<std::array<int, 3>> OuterBoundary(const TetMesh& mesh)
   return boundary;
 }
 
+double TriangleArea(const TetMesh& mesh, const std::array<int, 3>& f)
+{
+  return 0.5 *
+    Norm(
+      Cross(Sub(mesh.Points[f[1]], mesh.Points[f[0]]), Sub(mesh.Points[f[2]], mesh.Points[f[0]])));
+}
+
+std::vector<std::array<int, 3>> SelectPatch(const TetMesh& mesh,
+  const std::vector<std::array<int, 3>>& boundary, const std::array<double, 3>& centre,
+  double radius)
+{
+  if (!(radius > 0.0) || !std::isfinite(radius))
+    throw std::invalid_argument("an electrode radius must be positive and finite");
+  // The boundary point nearest to the centre: the nearest point of the nearest face
+  // (approximated by the nearest of its vertices and centroid).
+  double best = 1e300;
+  Vec foot = centre;
+  for (const auto& f : boundary)
+  {
+    Vec c{ 0.0, 0.0, 0.0 };
+    for (int v : f)
+    {
+      for (int d = 0; d < 3; ++d)
+        c[d] += mesh.Points[v][d] / 3.0;
+      const double dv = Norm(Sub(mesh.Points[v], centre));
+      if (dv < best)
+      {
+        best = dv;
+        foot = mesh.Points[v];
+      }
+    }
+    const double dc = Norm(Sub(c, centre));
+    if (dc < best)
+    {
+      best = dc;
+      foot = c;
+    }
+  }
+  if (best > radius)
+    throw std::invalid_argument("the electrode centre (" + std::to_string(centre[0]) + ", " +
+      std::to_string(centre[1]) + ", " + std::to_string(centre[2]) + ") is " +
+      std::to_string(best) + " from the surface, more than its radius " + std::to_string(radius) +
+      ": put it on the skin");
+  std::vector<std::array<int, 3>> patch;
+  for (const auto& f : boundary)
+  {
+    Vec c{ 0.0, 0.0, 0.0 };
+    for (int v : f)
+      for (int d = 0; d < 3; ++d)
+        c[d] += mesh.Points[v][d] / 3.0;
+    if (Norm(Sub(c, foot)) <= radius)
+      patch.push_back(f);
+  }
+  if (patch.empty())
+    throw std::invalid_argument("no surface face lies within the electrode radius " +
+      std::to_string(radius) + ": use a larger radius or a finer mesh");
+  return patch;
+}
+
 LayerResult ExtrudeBoundaryLayers(const TetMesh& mesh, const LayerOptions& options)
 {
   if (mesh.Tets.empty() || mesh.Points.empty())
@@ -98,7 +157,8 @@ LayerResult ExtrudeBoundaryLayers(const TetMesh& mesh, const LayerOptions& optio
   result.Mesh = mesh;
   result.LayerOfTet.assign(mesh.Tets.size(), -1);
   result.BaseFaceOfTet.assign(mesh.Tets.size(), -1);
-  const std::vector<std::array<int, 3>> boundary = OuterBoundary(mesh);
+  const std::vector<std::array<int, 3>> boundary =
+    options.Faces.empty() ? OuterBoundary(mesh) : options.Faces;
   result.BoundaryFaces = boundary;
   if (boundary.empty())
     throw std::invalid_argument("the mesh has no boundary faces");

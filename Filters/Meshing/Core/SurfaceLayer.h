@@ -29,6 +29,9 @@ struct Layer
 struct LayerOptions
 {
   std::vector<Layer> Layers; ///< from the surface outwards
+  /// The boundary faces to extrude (outward triangles of input point ids, e.g. an electrode's
+  /// patch); empty: the whole outer boundary.
+  std::vector<std::array<int, 3>> Faces;
   /// Orientation check: a tet is inverted when its volume is below this fraction of
   /// (thickness x base area) / 3.
   double InversionTolerance = 1e-3;
@@ -57,6 +60,16 @@ LayerResult ExtrudeBoundaryLayers(const TetMesh& mesh, const LayerOptions& optio
 
 /// The boundary faces of a tet mesh (faces of exactly one tet), oriented outwards.
 std::vector<std::array<int, 3>> OuterBoundary(const TetMesh& mesh);
+
+/// An electrode patch: the boundary faces whose centroid lies within `radius` of the point of
+/// the boundary nearest to `centre`. Throws std::invalid_argument when the centre is farther
+/// than `radius` from the boundary (off the surface) or no face is selected.
+std::vector<std::array<int, 3>> SelectPatch(const TetMesh& mesh,
+  const std::vector<std::array<int, 3>>& boundary, const std::array<double, 3>& centre,
+  double radius);
+
+/// The area of triangles of mesh points.
+double TriangleArea(const TetMesh& mesh, const std::array<int, 3>& face);
 }
 
 #endif

@@ -222,6 +222,15 @@ ReferenceBody MakeReferenceBody(const BodyOptions& o)
     body.Landmarks.push_back({ std::string(s) + "Knee", knee });
     body.Landmarks.push_back({ "HipJoint" + std::string(s), hip });
     body.Landmarks.push_back({ std::string(s) + "Shoulder", shoulder });
+    // Points on the body's surface for electrodes (the hand's and wrist's backs face posterior
+    // in the anatomical position): mid-hand, wrist, mid-foot instep, shin above the ankle.
+    body.Landmarks.push_back({ std::string(s) + "HandDorsum",
+      { side * W(0.140), W(0.014), 0.5 * (wrist[2] + fingers[2]) } });
+    body.Landmarks.push_back({ std::string(s) + "WristDorsum", { wrist[0], W(0.016), wrist[2] } });
+    body.Landmarks.push_back(
+      { std::string(s) + "FootDorsum", { side * W(0.051), -L(0.040), L(0.0185) + W(0.0185) } });
+    body.Landmarks.push_back(
+      { std::string(s) + "AnkleFront", { side * W(0.050), -W(0.0197), L(0.050) } });
   }
   const Vec neckA = { 0.0, W(0.005), L(0.815) }, neckB = { 0.0, W(0.005), L(0.885) };
   const double neckR = W(0.034);

@@ -68,7 +68,11 @@ struct Landmark
 struct ReferenceBody
 {
   meshing::LabelImage Image;
-  std::vector<Landmark> Landmarks; ///< e.g. "RightHand", "RightFoot", "Vertex", "HipJointRight"
+  /// Inside the body (axes, joints): "RightHand", "RightWrist", "RightFoot", "RightAnkle",
+  /// "RightKnee", "HipJointRight", "RightShoulder", the left ones, "Vertex", "Navel"; on its
+  /// surface, for electrodes: "RightHandDorsum", "RightWristDorsum", "RightFootDorsum",
+  /// "RightAnkleFront" and the left ones.
+  std::vector<Landmark> Landmarks;
 };
 
 /// The voxel grid of the body (Dimensions, Spacing, Origin; no labels). Throws

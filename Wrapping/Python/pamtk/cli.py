@@ -52,7 +52,8 @@ def write_table_csv(table, path):
 
 def run_body(output, spacing=4.0, cell_size=16.0, quiet=False):
     """The body chain on the embedded reference body: labeled image -> CGAL tetrahedral mesh
-    (vtkLabelImageTetrahedralMesher) -> 1.5 mm skin (vtkSurfaceLayerExtrusion), written as .vti
+    (vtkLabelImageTetrahedralMesher) -> 1.5 mm skin and four electrodes (right hand and foot;
+    vtkSurfaceLayerExtrusion), written as .vti
     and .vtu with pictures of a slice and of a cut through the mesh, and each material's volume
     against its voxels."""
     import vtk
@@ -70,6 +71,15 @@ def run_body(output, spacing=4.0, cell_size=16.0, quiet=False):
     skin = vtkSurfaceLayerExtrusion()  # 1.5 mm of dry skin on the outer boundary
     skin.SetInputConnection(mesher.GetOutputPort())
     skin.SetThickness(1.5)
+    # Four electrodes, right hand and right foot: current on the hand and foot, voltage at the
+    # wrist and ankle (the tetrapolar whole-body scheme), radius 2.5 voxels.
+    source.Update()
+    landmarks = source.GetOutputDataObject(1)
+    which = landmarks.GetPointData().GetAbstractArray("Name")
+    where = {which.GetValue(i): landmarks.GetPoint(i) for i in range(landmarks.GetNumberOfPoints())}
+    electrodes = ("RightHandDorsum", "RightFootDorsum", "RightWristDorsum", "RightAnkleFront")
+    for name in electrodes:
+        skin.AddElectrode(*(where[name] + (2.5 * spacing,)))
     writer = vtk.vtkXMLUnstructuredGridWriter()
     writer.SetInputConnection(skin.GetOutputPort())
     writer.SetFileName(os.path.join(output, "body_mesh.vtu"))
@@ -92,11 +102,15 @@ def run_body(output, spacing=4.0, cell_size=16.0, quiet=False):
         rows.append((label, names.GetValue(label), voxels[label] / 1000.0, meshed.get(label, 0.0) / 1000.0))
         log("  %2d %-30s voxels %8.1f mL, mesh %8.1f mL (%+.1f%%)"
             % (rows[-1] + (100.0 * (rows[-1][3] / rows[-1][2] - 1.0),)))
-    skin_label = max(meshed)
+    skin_label = max(m for m in meshed if names.GetValue(m).startswith("Skin"))
     log("  %2d %-30s layer    %8.1f mL (%d vertices clamped, %d pinched)"
         % (skin_label, names.GetValue(skin_label), meshed[skin_label] / 1000.0,
            grid.GetFieldData().GetArray("ClampedVertices").GetValue(0),
            grid.GetFieldData().GetArray("CollapsedVertices").GetValue(0)))
+    areas = grid.GetFieldData().GetArray("ElectrodeArea")
+    for e, name in enumerate(electrodes):
+        log("  electrode %d at %s: contact area %.0f mm^2 (pi r^2 = %.0f)"
+            % (e, name, areas.GetValue(e), 3.14159265 * (2.5 * spacing) ** 2))
     log("  wrote reference_body.vti, body_mesh.vtu, reference_body.png, body_mesh_cut.png in " + output)
     return rows
 
