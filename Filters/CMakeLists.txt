@@ -34,7 +34,8 @@ set(pamtk_hemodynamics_classes
   Hemodynamics/vtkNetworkHemodynamics)
 set(pamtk_meshing_classes
   Meshing/vtkLabelImageTetrahedralMesher
-  Meshing/vtkSurfaceLayerExtrusion)
+  Meshing/vtkSurfaceLayerExtrusion
+  Meshing/vtkTetrahedralMeshQuality)
 set(pamtk_sources_classes
   Sources/vtkReferenceBodySource)
 

@@ -1,6 +1,7 @@
 // vtkLabelImageTetrahedralMesher: volumes per material against the voxels, orientation, the
 // image's origin and spacing, the size table, bad input.
 #include "vtkLabelImageTetrahedralMesher.h"
+#include "vtkTetrahedralMeshQuality.h"
 
 #include "vtkCellData.h"
 #include "vtkDoubleArray.h"
@@ -11,13 +12,16 @@
 #include "vtkMeshQuality.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
+#include "vtkPoints.h"
 #include "vtkTable.h"
 #include "vtkTetra.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkUnstructuredGrid.h"
+#include "vtkVariant.h"
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <iostream>
 #include <map>
@@ -175,4 +179,49 @@ TEST(LabelImageTetrahedralMesher, BadInputIsAnError)
   mesher->SetInputData(0, image);
   mesher->SetInputData(1, table);
   EXPECT_EQ(mesher->GetExecutive()->Update(), 0);
+}
+
+TEST(TetrahedralMeshQuality, KnownAnswersAndPerMaterialReport)
+{
+  // A regular tet (dihedral 70.53 deg everywhere, radius ratio 1) of material 1 and the
+  // corner tet (54.74..90 deg) of material 2, inverted.
+  vtkNew<vtkUnstructuredGrid> grid;
+  vtkNew<vtkPoints> points;
+  for (const auto& p : { std::array<double, 3>{ 1, 1, 1 }, { 1, -1, -1 }, { -1, 1, -1 },
+         { -1, -1, 1 }, { 5, 0, 0 }, { 6, 0, 0 }, { 5, 1, 0 }, { 5, 0, 1 } })
+    points->InsertNextPoint(p.data());
+  grid->SetPoints(points);
+  const vtkIdType regular[4] = { 0, 2, 1, 3 }, corner[4] = { 4, 6, 5, 7 }; // +, -
+  grid->InsertNextCell(VTK_TETRA, 4, regular);
+  grid->InsertNextCell(VTK_TETRA, 4, corner);
+  vtkNew<vtkIntArray> material;
+  material->SetName("Material");
+  material->InsertNextValue(1);
+  material->InsertNextValue(2);
+  grid->GetCellData()->AddArray(material);
+  vtkNew<vtkTetrahedralMeshQuality> quality;
+  quality->SetInputData(grid);
+  quality->Update();
+  auto* out = vtkUnstructuredGrid::SafeDownCast(quality->GetOutputDataObject(0));
+  vtkDataArray* minAngle = out->GetCellData()->GetArray("MinDihedralAngle");
+  vtkDataArray* maxAngle = out->GetCellData()->GetArray("MaxDihedralAngle");
+  vtkDataArray* ratio = out->GetCellData()->GetArray("RadiusRatio");
+  EXPECT_NEAR(minAngle->GetTuple1(0), 70.5288, 1e-3);
+  EXPECT_NEAR(maxAngle->GetTuple1(0), 70.5288, 1e-3);
+  EXPECT_NEAR(ratio->GetTuple1(0), 1.0, 1e-9);
+  EXPECT_NEAR(minAngle->GetTuple1(1), 54.7356, 1e-3);
+  EXPECT_NEAR(maxAngle->GetTuple1(1), 90.0, 1e-9);
+  auto* summary = vtkTable::SafeDownCast(quality->GetOutputDataObject(1));
+  ASSERT_EQ(summary->GetNumberOfRows(), 2);
+  EXPECT_EQ(summary->GetValueByName(0, "Inverted").ToInt(), 0);
+  EXPECT_EQ(summary->GetValueByName(1, "Inverted").ToInt(), 1);
+  auto* histogram = vtkTable::SafeDownCast(quality->GetOutputDataObject(2));
+  EXPECT_EQ(histogram->GetNumberOfRows(), 18);
+  EXPECT_EQ(histogram->GetValueByName(14, "Material_1").ToInt(), 1); // 70.5 in [70, 75)
+  EXPECT_EQ(histogram->GetValueByName(10, "Material_2").ToInt(), 1); // 54.7 in [50, 55)
+  EXPECT_EQ(histogram->GetValueByName(14, "All").ToInt(), 1);
+
+  vtkNew<vtkUnstructuredGrid> empty;
+  quality->SetInputData(empty);
+  EXPECT_EQ(quality->GetExecutive()->Update(), 0);
 }

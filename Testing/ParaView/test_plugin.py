@@ -101,6 +101,13 @@ electrode_area = skinned.GetFieldData().GetArray("ElectrodeArea")
 check(electrode_area is not None and electrode_area.GetNumberOfTuples() == 1, "no electrode made")
 check(skinned.GetNumberOfCells() > grid.GetNumberOfCells()
       and skinned.GetCellData().GetArray("LayerId") is not None, "SurfaceLayerExtrusion added no layer")
+report = TetrahedralMeshQuality(Input=skin)  # noqa: F821
+report.UpdatePipeline()
+summary = servermanager.Fetch(report, idx=1)
+check(summary.GetNumberOfRows() >= 3 and summary.GetColumnByName("Inverted") is not None,
+      "TetrahedralMeshQuality made no summary")
+check(sum(summary.GetColumnByName("Inverted").GetValue(r) for r in range(summary.GetNumberOfRows())) == 0,
+      "inverted tets after the skin layer")
 
 body = ReferenceBodySource()  # noqa: F821
 body.Spacing = 8.0
@@ -111,6 +118,6 @@ check(names is not None and names.GetNumberOfValues() == 19, "ReferenceBodySourc
 check(labels_image.GetPointData().GetScalars().GetRange()[1] == 18, "ReferenceBodySource labels")
 
 print("pvbatch: pamtk plugin loaded; CenterlineGraphBuilder, CenterlineGraphMesher, NetworkHemodynamics and "
-      "LabelImageTetrahedralMesher, SurfaceLayerExtrusion, ReferenceBodySource applied: %d edges, %d mesh points, mean flows %.3g = %.3g + %.3g m^3/s, "
+      "LabelImageTetrahedralMesher, SurfaceLayerExtrusion, TetrahedralMeshQuality, ReferenceBodySource applied: %d edges, %d mesh points, mean flows %.3g = %.3g + %.3g m^3/s, "
       "%d tets" % (edges.GetNumberOfCells(), mesh.GetNumberOfPoints(), mean.GetValue(0), mean.GetValue(1),
                    mean.GetValue(2), grid.GetNumberOfCells()))

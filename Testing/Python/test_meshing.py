@@ -114,3 +114,24 @@ def test_electrodes_on_the_skin():
         assert abs(areas.GetValue(e) / (3.14159265 * 25.0) - 1.0) < 0.1, areas.GetValue(e)
     names = grid.GetFieldData().GetAbstractArray("TissueNames")
     assert names is None  # the synthetic image has no names
+
+
+def test_quality_report_per_material():
+    from pamtk.pamtkFilters import vtkTetrahedralMeshQuality
+
+    mesher = vtkLabelImageTetrahedralMesher()
+    mesher.SetInputData(nested_boxes())
+    mesher.SetDefaultCellSize(4.0)
+    report = vtkTetrahedralMeshQuality()
+    report.SetInputConnection(mesher.GetOutputPort())
+    report.Update()
+    summary = report.GetOutputDataObject(1)
+    rows = {int(summary.GetColumnByName("Material").GetValue(r)): r for r in range(summary.GetNumberOfRows())}
+    assert set(rows) == {1, 3}
+    tets = sum(summary.GetColumnByName("Tets").GetValue(r) for r in rows.values())
+    assert tets == mesher.GetOutput().GetNumberOfCells()
+    assert all(summary.GetColumnByName("Inverted").GetValue(r) == 0 for r in rows.values())
+    assert min(summary.GetColumnByName("MinDihedralAngle").GetValue(r) for r in rows.values()) >= 10.0
+    histogram = report.GetOutputDataObject(2)
+    counts = histogram.GetColumnByName("All")
+    assert sum(counts.GetValue(b) for b in range(counts.GetNumberOfTuples())) == tets

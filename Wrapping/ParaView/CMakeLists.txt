@@ -14,6 +14,7 @@ if(PAMTK_PARAVIEW_PLUGIN_PASS)
       LabelImageTetrahedralMesher.xml
       ReferenceBodySource.xml
       SurfaceLayerExtrusion.xml
+      TetrahedralMeshQuality.xml
     XML_DOCUMENTATION OFF)
   return()
 endif()

@@ -107,11 +107,24 @@ def run_body(output, spacing=4.0, cell_size=16.0, quiet=False):
         % (skin_label, names.GetValue(skin_label), meshed[skin_label] / 1000.0,
            grid.GetFieldData().GetArray("ClampedVertices").GetValue(0),
            grid.GetFieldData().GetArray("CollapsedVertices").GetValue(0)))
+    from .pamtkFilters import vtkTetrahedralMeshQuality
+    quality = vtkTetrahedralMeshQuality()
+    quality.SetInputData(grid)
+    quality.Update()
+    summary = quality.GetOutputDataObject(1)
+    write_table_csv(summary, os.path.join(output, "mesh_quality.csv"))
+    write_table_csv(quality.GetOutputDataObject(2), os.path.join(output, "dihedral_histogram.csv"))
+    column = summary.GetColumnByName
+    rows = range(summary.GetNumberOfRows())
+    log("  quality: %d inverted tets; smallest dihedral angle %.1f deg, largest %.1f deg (mesh_quality.csv)"
+        % (sum(column("Inverted").GetValue(r) for r in rows), min(column("MinDihedralAngle").GetValue(r) for r in rows),
+           max(column("MaxDihedralAngle").GetValue(r) for r in rows)))
     areas = grid.GetFieldData().GetArray("ElectrodeArea")
     for e, name in enumerate(electrodes):
         log("  electrode %d at %s: contact area %.0f mm^2 (pi r^2 = %.0f)"
             % (e, name, areas.GetValue(e), 3.14159265 * (2.5 * spacing) ** 2))
-    log("  wrote reference_body.vti, body_mesh.vtu, reference_body.png, body_mesh_cut.png in " + output)
+    log("  wrote reference_body.vti, body_mesh.vtu, reference_body.png, body_mesh_cut.png, mesh_quality.csv, "
+        "dihedral_histogram.csv in " + output)
     return rows
 
 
