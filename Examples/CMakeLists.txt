@@ -34,6 +34,12 @@ if(BUILD_TESTING)
     set_tests_properties(example.python.reference_body PROPERTIES LABELS examples
       ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${PAMTK_PYTHON_SITE}"
       PASS_REGULAR_EXPRESSION "Lung \\(Inflated\\) +[0-9]+ mL")
+    add_test(NAME example.python.skin_and_electrodes
+      COMMAND "${PAMTK_PYTHON_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/skin_and_electrodes.py"
+        "${example_out}/skin_and_electrodes")
+    set_tests_properties(example.python.skin_and_electrodes PROPERTIES LABELS examples
+      ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${PAMTK_PYTHON_SITE}"
+      PASS_REGULAR_EXPRESSION "inverted tets: 0;")
     add_test(NAME example.python.vascular_graph
       COMMAND "${PAMTK_PYTHON_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/vascular_graph.py"
         "${CMAKE_SOURCE_DIR}/Testing/Data/aneurisk_C0015mod_profiles_centerlines.vtp" "${example_out}/python")

@@ -29,6 +29,18 @@
 
 namespace
 {
+/// The signed volume of tetrahedron c (vtkTetra's orientation).
+double CellVolume(vtkUnstructuredGrid* grid, vtkIdType c)
+{
+  vtkIdType n;
+  const vtkIdType* ids;
+  grid->GetCellPoints(c, n, ids);
+  double p[4][3];
+  for (int i = 0; i < 4; ++i)
+    grid->GetPoint(ids[i], p[i]);
+  return vtkTetra::ComputeVolume(p[0], p[1], p[2], p[3]);
+}
+
 double SurfaceArea(vtkUnstructuredGrid* grid)
 {
   vtkNew<vtkDataSetSurfaceFilter> surface;
@@ -70,10 +82,7 @@ TEST(SurfaceLayerExtrusion, SkinOnTheReferenceBody)
     vtkIdType n;
     const vtkIdType* ids;
     out->GetCellPoints(c, n, ids);
-    double p[4][3];
-    for (int i = 0; i < 4; ++i)
-      out->GetPoint(ids[i], p[i]);
-    const double v = vtkTetra::ComputeVolume(p[0], p[1], p[2], p[3]);
+    const double v = CellVolume(out, c);
     smallest = std::min(smallest, v);
     if (layer->GetValue(c) >= 0)
     {
@@ -185,13 +194,7 @@ TEST(SurfaceLayerExtrusion, ElectrodesOnABall)
       ++tets[electrode->GetValue(c)];
       EXPECT_TRUE(material->GetValue(c) == 3 || material->GetValue(c) == 4);
     }
-    vtkIdType n;
-    const vtkIdType* ids;
-    out->GetCellPoints(c, n, ids);
-    double p[4][3];
-    for (int i = 0; i < 4; ++i)
-      out->GetPoint(ids[i], p[i]);
-    smallest = std::min(smallest, vtkTetra::ComputeVolume(p[0], p[1], p[2], p[3]));
+    smallest = std::min(smallest, CellVolume(out, c));
   }
   for (int e = 0; e < 2; ++e)
   {

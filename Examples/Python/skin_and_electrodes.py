@@ -1,0 +1,62 @@
+"""Skin, electrodes and a quality report on the reference body: vtkReferenceBodySource ->
+vtkLabelImageTetrahedralMesher -> vtkSurfaceLayerExtrusion (1.5 mm of skin and four electrodes
+of the tetrapolar whole-body scheme: current on the right hand and foot, voltage at the right
+wrist and ankle) -> vtkTetrahedralMeshQuality. Writes the mesh (.vtu), a cut through it by
+material (PNG) and the quality table (CSV).
+
+    PYTHONPATH=build/lib/python3/dist-packages /usr/bin/python3 Examples/Python/skin_and_electrodes.py \\
+        [OUTPUT_DIR] [VOXEL_MM]
+"""
+import os
+import sys
+
+import vtk
+
+from pamtk import cli, render
+from pamtk.pamtkFilters import (vtkLabelImageTetrahedralMesher, vtkReferenceBodySource, vtkSurfaceLayerExtrusion,
+                                vtkTetrahedralMeshQuality)
+
+output = sys.argv[1] if len(sys.argv) > 1 else "skin-and-electrodes"
+spacing = float(sys.argv[2]) if len(sys.argv) > 2 else 6.0
+os.makedirs(output, exist_ok=True)
+
+body = vtkReferenceBodySource()
+body.SetSpacing(spacing)
+body.Update()
+landmarks = body.GetOutputDataObject(1)
+names = landmarks.GetPointData().GetAbstractArray("Name")
+where = {names.GetValue(i): landmarks.GetPoint(i) for i in range(landmarks.GetNumberOfPoints())}
+
+mesher = vtkLabelImageTetrahedralMesher()
+mesher.SetInputConnection(body.GetOutputPort())
+mesher.SetDefaultCellSize(5.0 * spacing)
+skin = vtkSurfaceLayerExtrusion()
+skin.SetInputConnection(mesher.GetOutputPort())
+skin.SetThickness(1.5)
+electrodes = ("RightHandDorsum", "RightFootDorsum", "RightWristDorsum", "RightAnkleFront")
+for name in electrodes:
+    skin.AddElectrode(*(where[name] + (3.0 * spacing,)))
+quality = vtkTetrahedralMeshQuality()
+quality.SetInputConnection(skin.GetOutputPort())
+writer = vtk.vtkXMLUnstructuredGridWriter()
+writer.SetInputConnection(quality.GetOutputPort(0))
+writer.SetFileName(os.path.join(output, "body_skin_electrodes.vtu"))
+if not writer.Write():
+    sys.exit("the chain failed (see the VTK error above)")
+
+grid = skin.GetOutput()
+render.plot_mesh_cut(grid, os.path.join(output, "cut.png"), names=grid.GetFieldData().GetAbstractArray("TissueNames"),
+                     title="Body with skin and electrodes")
+cli.write_table_csv(quality.GetOutputDataObject(1), os.path.join(output, "quality.csv"))
+areas = grid.GetFieldData().GetArray("ElectrodeArea")
+electrode_id = grid.GetCellData().GetArray("ElectrodeId")
+print("%d tets; skin and electrodes added, %d vertices clamped, %d pinched"
+      % (grid.GetNumberOfCells(), grid.GetFieldData().GetArray("ClampedVertices").GetValue(0),
+         grid.GetFieldData().GetArray("CollapsedVertices").GetValue(0)))
+for e, name in enumerate(electrodes):
+    tets = sum(1 for c in range(grid.GetNumberOfCells()) if electrode_id.GetValue(c) == e)
+    print("electrode %d (%s): contact area %.0f mm^2, %d tets" % (e, name, areas.GetValue(e), tets))
+summary = quality.GetOutputDataObject(1)
+inverted = summary.GetColumnByName("Inverted")
+print("inverted tets: %d; wrote body_skin_electrodes.vtu, cut.png, quality.csv in %s"
+      % (sum(inverted.GetValue(r) for r in range(summary.GetNumberOfRows())), output))
