@@ -34,6 +34,12 @@ if(BUILD_TESTING)
     set_tests_properties(example.python.reference_body PROPERTIES LABELS examples
       ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${PAMTK_PYTHON_SITE}"
       PASS_REGULAR_EXPRESSION "Lung \\(Inflated\\) +[0-9]+ mL")
+    add_test(NAME example.python.label_image_mesh_liver
+      COMMAND "${PAMTK_PYTHON_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/label_image_mesh.py"
+        "${example_out}/liver_mesh.vtu" "${CMAKE_SOURCE_DIR}/Testing/Data/images/liver.inr.gz")
+    set_tests_properties(example.python.label_image_mesh_liver PROPERTIES LABELS examples
+      ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${PAMTK_PYTHON_SITE}"
+      PASS_REGULAR_EXPRESSION "material 255: [0-9]+ mm")
     add_test(NAME example.python.skin_and_electrodes
       COMMAND "${PAMTK_PYTHON_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/skin_and_electrodes.py"
         "${example_out}/skin_and_electrodes")

@@ -35,7 +35,8 @@ set(pamtk_hemodynamics_classes
 set(pamtk_meshing_classes
   Meshing/vtkLabelImageTetrahedralMesher
   Meshing/vtkSurfaceLayerExtrusion
-  Meshing/vtkTetrahedralMeshQuality)
+  Meshing/vtkTetrahedralMeshQuality
+  Meshing/vtkCGALImageReader)
 set(pamtk_sources_classes
   Sources/vtkReferenceBodySource)
 

@@ -3,7 +3,7 @@ Mesh_3), with a per-material cell size table, written as .vtu; prints each mater
 against its voxels and the smallest dihedral angle.
 
     PYTHONPATH=build/lib/python3/dist-packages /usr/bin/python3 Examples/Python/label_image_mesh.py \\
-        [OUTPUT.vtu] [LABELS.nii.gz|.nrrd|.mha|.vti]
+        [OUTPUT.vtu] [LABELS.nii.gz|.nrrd|.mha|.vti|.inr.gz]
 
 Without an image it meshes two nested balls (labels 1 and 2) made here.
 """

@@ -1,5 +1,6 @@
 // vtkLabelImageTetrahedralMesher: volumes per material against the voxels, orientation, the
 // image's origin and spacing, the size table, bad input.
+#include "vtkCGALImageReader.h"
 #include "vtkLabelImageTetrahedralMesher.h"
 #include "vtkTetrahedralMeshQuality.h"
 
@@ -224,4 +225,26 @@ TEST(TetrahedralMeshQuality, KnownAnswersAndPerMaterialReport)
   vtkNew<vtkUnstructuredGrid> empty;
   quality->SetInputData(empty);
   EXPECT_EQ(quality->GetExecutive()->Update(), 0);
+}
+
+TEST(CGALImageReader, ReadsTheLiver)
+{
+  vtkNew<vtkCGALImageReader> reader;
+  reader->SetFileName(PAMTK_TEST_DATA_DIR "/images/liver.inr.gz");
+  reader->Update();
+  vtkImageData* image = reader->GetOutput();
+  int dims[3];
+  image->GetDimensions(dims);
+  EXPECT_EQ(dims[0], 438);
+  EXPECT_EQ(dims[1], 353);
+  EXPECT_EQ(dims[2], 165);
+  EXPECT_NEAR(image->GetSpacing()[2], 1.33333, 1e-4);
+  double range[2];
+  image->GetPointData()->GetScalars()->GetRange(range);
+  EXPECT_EQ(range[1], 255.0);
+  reader->Modified(); // a second read gives the same image
+  reader->Update();
+  EXPECT_EQ(reader->GetOutput()->GetNumberOfPoints(), 438 * 353 * 165);
+  reader->SetFileName("/nonexistent.inr");
+  EXPECT_EQ(reader->GetExecutive()->Update(), 0);
 }

@@ -109,6 +109,10 @@ check(summary.GetNumberOfRows() >= 3 and summary.GetColumnByName("Inverted") is 
 check(sum(summary.GetColumnByName("Inverted").GetValue(r) for r in range(summary.GetNumberOfRows())) == 0,
       "inverted tets after the skin layer")
 
+liver = CGALImageReader(FileName=os.path.join(data, "images", "liver.inr.gz"))  # noqa: F821
+liver.UpdatePipeline()
+check(servermanager.Fetch(liver).GetDimensions() == (438, 353, 165), "CGALImageReader did not read the liver")
+
 body = ReferenceBodySource()  # noqa: F821
 body.Spacing = 8.0
 body.UpdatePipeline()
@@ -118,6 +122,6 @@ check(names is not None and names.GetNumberOfValues() == 19, "ReferenceBodySourc
 check(labels_image.GetPointData().GetScalars().GetRange()[1] == 18, "ReferenceBodySource labels")
 
 print("pvbatch: pamtk plugin loaded; CenterlineGraphBuilder, CenterlineGraphMesher, NetworkHemodynamics and "
-      "LabelImageTetrahedralMesher, SurfaceLayerExtrusion, TetrahedralMeshQuality, ReferenceBodySource applied: %d edges, %d mesh points, mean flows %.3g = %.3g + %.3g m^3/s, "
+      "LabelImageTetrahedralMesher, SurfaceLayerExtrusion, TetrahedralMeshQuality, ReferenceBodySource, CGALImageReader applied: %d edges, %d mesh points, mean flows %.3g = %.3g + %.3g m^3/s, "
       "%d tets" % (edges.GetNumberOfCells(), mesh.GetNumberOfPoints(), mean.GetValue(0), mean.GetValue(1),
                    mean.GetValue(2), grid.GetNumberOfCells()))

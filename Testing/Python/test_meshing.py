@@ -135,3 +135,15 @@ def test_quality_report_per_material():
     histogram = report.GetOutputDataObject(2)
     counts = histogram.GetColumnByName("All")
     assert sum(counts.GetValue(b) for b in range(counts.GetNumberOfTuples())) == tets
+
+
+def test_liver_inr_with_a_tissue_table(tmp_path):
+    data = os.environ.get("PAMTK_TEST_DATA_DIR", os.path.join(os.path.dirname(__file__), "..", "Data"))
+    table = tmp_path / "liver_tissues.tsv"
+    table.write_text("# label, tissue\n84\tBlood\n85\tBlood\n127\tGall Bladder\n255\tLiver\n")
+    image = meshing.read_label_image(os.path.join(data, "images", "liver.inr.gz"), str(table))
+    assert image.GetDimensions() == (438, 353, 165)
+    names = image.GetFieldData().GetAbstractArray("TissueNames")
+    assert names.GetValue(255) == "Liver" and names.GetValue(0) == "Background"
+    with pytest.raises(ValueError):
+        meshing.read_label_image(os.path.join(data, "images", "liver.inr.gz"), {255: "Liver"})

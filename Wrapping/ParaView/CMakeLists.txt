@@ -15,6 +15,7 @@ if(PAMTK_PARAVIEW_PLUGIN_PASS)
       ReferenceBodySource.xml
       SurfaceLayerExtrusion.xml
       TetrahedralMeshQuality.xml
+      CGALImageReader.xml
     XML_DOCUMENTATION OFF)
   return()
 endif()

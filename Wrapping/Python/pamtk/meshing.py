@@ -5,11 +5,44 @@ import os
 import vtk
 
 
-def read_label_image(path):
-    """Reads a labeled image (.nii, .nii.gz, .nrrd, .nhdr, .mha, .mhd, .vti) with VTK's readers;
-    returns the vtkImageData. Raises ValueError for another extension or a failed read."""
+def read_tissue_table(path):
+    """Reads a label -> tissue table: one `label<TAB>name` (or `label,name`) per line, `#`
+    comments; names as in Gabriel et al. 1996 (Filters/Bioimpedance/Data). Returns {label: name}."""
+    table = {}
+    with open(path) as f:
+        for number, line in enumerate(f, 1):
+            line = line.strip()
+            if not line or line.startswith("#"):
+                continue
+            parts = line.split("\t") if "\t" in line else line.split(",", 1)
+            try:
+                table[int(parts[0])] = parts[1].strip()
+            except (ValueError, IndexError):
+                raise ValueError("%s:%d: expected `label<TAB>name`, got %r" % (path, number, line))
+    return table
+
+
+def set_tissue_names(image, table):
+    """Puts field data TissueNames (indexed by label, "" where unnamed) on a labeled image."""
+    names = vtk.vtkStringArray()
+    names.SetName("TissueNames")
+    for label in range(max(table) + 1 if table else 0):
+        names.InsertNextValue(table.get(label, "Background" if label == 0 else ""))
+    image.GetFieldData().RemoveArray("TissueNames")
+    image.GetFieldData().AddArray(names)
+    return image
+
+
+def read_label_image(path, tissue_table=None):
+    """Reads a labeled image (.nii, .nii.gz, .nrrd, .nhdr, .mha, .mhd, .vti with VTK's readers;
+    .inr, .inr.gz with pamtk's vtkCGALImageReader); with tissue_table (a path, see
+    read_tissue_table, or a {label: name} dict) sets TissueNames. Returns the vtkImageData.
+    Raises ValueError for another extension, a failed read or a bad table."""
     name = path.lower()
-    if name.endswith((".nii", ".nii.gz")):
+    if name.endswith((".inr", ".inr.gz")):
+        from .pamtkFilters import vtkCGALImageReader
+        reader = vtkCGALImageReader()
+    elif name.endswith((".nii", ".nii.gz")):
         reader = vtk.vtkNIFTIImageReader()
     elif name.endswith((".nrrd", ".nhdr")):
         reader = vtk.vtkNrrdReader()
@@ -18,7 +51,7 @@ def read_label_image(path):
     elif name.endswith(".vti"):
         reader = vtk.vtkXMLImageDataReader()
     else:
-        raise ValueError("%s: read .nii/.nii.gz, .nrrd, .mha/.mhd or .vti labeled images" % path)
+        raise ValueError("%s: read .nii/.nii.gz, .nrrd, .mha/.mhd, .vti or .inr/.inr.gz labeled images" % path)
     if not os.path.exists(path):
         raise ValueError("%s does not exist" % path)
     reader.SetFileName(path)
@@ -26,6 +59,13 @@ def read_label_image(path):
     image = reader.GetOutput()
     if image.GetNumberOfPoints() == 0:
         raise ValueError("%s: no voxels read" % path)
+    if tissue_table is not None:
+        table = tissue_table if isinstance(tissue_table, dict) else read_tissue_table(tissue_table)
+        present = set(voxel_volumes(image))
+        missing = sorted(present - set(table))
+        if missing:
+            raise ValueError("labels %s of %s have no row in the tissue table" % (missing, path))
+        set_tissue_names(image, table)
     return image
 
 
