@@ -12,11 +12,17 @@ import sys
 import vtk
 
 from pamtk import meshing
-from pamtk.pamtkFilters import vtkLabelImageTetrahedralMesher
+from pamtk.pamtkFilters import vtkCGALImageReader, vtkLabelImageTetrahedralMesher
 
 output = sys.argv[1] if len(sys.argv) > 1 else "label_image_mesh.vtu"
-if len(sys.argv) > 2:
-    image = meshing.read_label_image(sys.argv[2])
+if len(sys.argv) > 2 and sys.argv[2].endswith((".inr", ".inr.gz")):
+    # CGAL's own format (e.g. its liver segmentation) through pamtk's reader, in the pipeline.
+    reader = vtkCGALImageReader()
+    reader.SetFileName(sys.argv[2])
+    reader.Update()
+    image = reader.GetOutput()
+elif len(sys.argv) > 2:
+    image = meshing.read_label_image(sys.argv[2])  # .nii/.nii.gz, .nrrd, .mha/.mhd, .vti
 else:
     image = vtk.vtkImageData()
     image.SetDimensions(32, 32, 32)
