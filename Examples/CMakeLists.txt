@@ -17,40 +17,28 @@ if(BUILD_TESTING)
   set_tests_properties(example.cxx.CarotidHemodynamics PROPERTIES LABELS examples
     PASS_REGULAR_EXPRESSION "vessel 2: mean flow")
   if(PAMTK_WRAP_PYTHON)
-    add_test(NAME example.python.femoral_occlusion
-      COMMAND "${PAMTK_PYTHON_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/femoral_occlusion.py"
-        "${example_out}/femoral" 10)
-    set_tests_properties(example.python.femoral_occlusion PROPERTIES LABELS examples
-      ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${PAMTK_PYTHON_SITE}")
-    add_test(NAME example.python.label_image_mesh
-      COMMAND "${PAMTK_PYTHON_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/label_image_mesh.py"
-        "${example_out}/label_image_mesh.vtu")
-    set_tests_properties(example.python.label_image_mesh PROPERTIES LABELS examples
-      ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${PAMTK_PYTHON_SITE}"
-      PASS_REGULAR_EXPRESSION "material 2: [0-9]+ mm")
-    add_test(NAME example.python.reference_body
-      COMMAND "${PAMTK_PYTHON_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/reference_body.py"
-        "${example_out}/reference_body")
-    set_tests_properties(example.python.reference_body PROPERTIES LABELS examples
-      ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${PAMTK_PYTHON_SITE}"
-      PASS_REGULAR_EXPRESSION "Lung \\(Inflated\\) +[0-9]+ mL")
-    add_test(NAME example.python.label_image_mesh_liver
-      COMMAND "${PAMTK_PYTHON_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/label_image_mesh.py"
-        "${example_out}/liver_mesh.vtu" "${CMAKE_SOURCE_DIR}/Testing/Data/images/liver.inr.gz")
-    set_tests_properties(example.python.label_image_mesh_liver PROPERTIES LABELS examples
-      ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${PAMTK_PYTHON_SITE}"
-      PASS_REGULAR_EXPRESSION "material 255: [0-9]+ mm")
-    add_test(NAME example.python.skin_and_electrodes
-      COMMAND "${PAMTK_PYTHON_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/skin_and_electrodes.py"
-        "${example_out}/skin_and_electrodes")
-    set_tests_properties(example.python.skin_and_electrodes PROPERTIES LABELS examples
-      ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${PAMTK_PYTHON_SITE}"
-      PASS_REGULAR_EXPRESSION "inverted tets: 0;")
-    add_test(NAME example.python.vascular_graph
-      COMMAND "${PAMTK_PYTHON_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/vascular_graph.py"
-        "${CMAKE_SOURCE_DIR}/Testing/Data/aneurisk_C0015mod_profiles_centerlines.vtp" "${example_out}/python")
-    set_tests_properties(example.python.vascular_graph PROPERTIES LABELS examples
-      ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${PAMTK_PYTHON_SITE}")
+    # A Python example run with the build's pamtk package: name, script, the regular expression
+    # its output must show ("" for none), then its arguments.
+    function(pamtk_add_python_example name script pass)
+      add_test(NAME example.python.${name}
+        COMMAND "${PAMTK_PYTHON_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/${script}" ${ARGN})
+      set_tests_properties(example.python.${name} PROPERTIES LABELS examples
+        ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${PAMTK_PYTHON_SITE}")
+      if(pass)
+        set_tests_properties(example.python.${name} PROPERTIES PASS_REGULAR_EXPRESSION "${pass}")
+      endif()
+    endfunction()
+    pamtk_add_python_example(femoral_occlusion femoral_occlusion.py "" "${example_out}/femoral" 10)
+    pamtk_add_python_example(label_image_mesh label_image_mesh.py "material 2: [0-9]+ mm"
+      "${example_out}/label_image_mesh.vtu")
+    pamtk_add_python_example(reference_body reference_body.py "Lung \\(Inflated\\) +[0-9]+ mL"
+      "${example_out}/reference_body")
+    pamtk_add_python_example(label_image_mesh_liver label_image_mesh.py "material 255: [0-9]+ mm"
+      "${example_out}/liver_mesh.vtu" "${CMAKE_SOURCE_DIR}/Testing/Data/images/liver.inr.gz")
+    pamtk_add_python_example(skin_and_electrodes skin_and_electrodes.py "inverted tets: 0;"
+      "${example_out}/skin_and_electrodes")
+    pamtk_add_python_example(vascular_graph vascular_graph.py ""
+      "${CMAKE_SOURCE_DIR}/Testing/Data/aneurisk_C0015mod_profiles_centerlines.vtp" "${example_out}/python")
   endif()
   if(PAMTK_BUILD_PARAVIEW_PLUGIN)
     # Debian's ParaView renders through GLX: a virtual X server for the screenshot.

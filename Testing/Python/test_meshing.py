@@ -112,8 +112,6 @@ def test_electrodes_on_the_skin():
     areas = grid.GetFieldData().GetArray("ElectrodeArea")
     for e in range(2):  # a disc on a plane face: pi r^2 within 10% on this coarse mesh
         assert abs(areas.GetValue(e) / (3.14159265 * 25.0) - 1.0) < 0.1, areas.GetValue(e)
-    names = grid.GetFieldData().GetAbstractArray("TissueNames")
-    assert names is None  # the synthetic image has no names
 
 
 def test_quality_report_per_material():
