@@ -108,6 +108,22 @@ def test_femoral_calibration_fits_the_presurgical_doppler_data_and_stenting_matt
             assert abs(ours_post / patient_post - 1.0) <= 0.2, (vessel, name, ours_post, patient_post)
 
 
+def test_femoral_collateral_carries_flow_around_the_occlusion_only_before_stenting():
+    params = femoral.Parameters(collateral=(0.3, 30.0))
+    graph = femoral.femoral_graph(occluded=True, collateral=params.collateral)
+    assert graph.GetNumberOfCells() == 15  # a loop: 12 -> 15 -> popliteal node
+    mean_flow = {}
+    for occluded in (True, False):
+        velocities, flow, mesh = femoral.simulate(params, occluded=occluded)
+        numbers = mesh.GetCellData().GetArray("VesselNumber")
+        k = [numbers.GetValue(c) for c in range(numbers.GetNumberOfTuples())].index(femoral.COLLATERAL)
+        mean_flow[occluded] = flow.GetOutput().GetFieldData().GetArray("MeanFlow").GetValue(k)
+    # From the deep femoral (high pressure) to the post-stenotic popliteal (low) while occluded;
+    # once stented both ends sit at about the same pressure.
+    assert mean_flow[True] > 5e-7, mean_flow
+    assert abs(mean_flow[False]) < 0.1 * mean_flow[True], mean_flow
+
+
 def test_csv_export_of_the_probe_table(tmp_path):
     flow = pamtk.vtkNetworkHemodynamics()
     flow.SetInputData(straight_vessel(50.0, 2.0))

@@ -31,10 +31,17 @@ INFLOW_SHAPE = [(0.00, 0.0), (0.05, 0.45), (0.10, 1.0), (0.15, 0.75), (0.20, 0.2
                 (0.30, -0.25), (0.35, -0.15), (0.40, 0.0), (0.45, 0.08), (0.50, 0.05), (0.60, 0.0)]
 
 
-def femoral_graph(occluded):
+COLLATERAL = 15  # the vessel number of the optional collateral
+
+
+def femoral_graph(occluded, collateral=None):
     """The network as a vascular graph (mm): one polyline per vessel, shared node points, cell
     data MeanRadius, Length, StenosisDiameterFactor, StenosisResistanceFactor, VesselNumber;
-    point data MaximumInscribedSphereRadius (for vtkCenterlineGraphMesher)."""
+    point data MaximumInscribedSphereRadius (for vtkCenterlineGraphMesher).
+
+    collateral: None (Table 9.1's tree) or (diameter [cm], length [cm]) of a vessel 15 from the
+    deep femoral's distal node (12 -> {13, 14}) to the popliteal node (7 -> {8, 9}), the
+    genicular collateral path an SFA occlusion recruits; it makes the graph a loop."""
     points, lines = vtk.vtkPoints(), vtk.vtkCellArray()
     radius_pt = vtk.vtkDoubleArray()
     radius_pt.SetName("MaximumInscribedSphereRadius")
@@ -67,6 +74,20 @@ def femoral_graph(occluded):
     root = points.InsertNextPoint(0.0, 0.0, 0.0)
     radius_pt.InsertNextValue(5.0 * DIAMETER_CM[0])
     add(1, root, [0.0, 0.0, 0.0], [0.0, 0.0, -1.0])
+    if collateral is not None:
+        ends = {}
+        for cell in range(lines.GetNumberOfCells()):
+            ids = vtk.vtkIdList()
+            lines.GetCellAtId(cell, ids)
+            ends[number.GetValue(cell)] = ids.GetId(1)
+        lines.InsertNextCell(2)
+        lines.InsertCellPoint(ends[12])
+        lines.InsertCellPoint(ends[7])
+        cells["MeanRadius"].InsertNextValue(5.0 * collateral[0])
+        cells["Length"].InsertNextValue(10.0 * collateral[1])
+        cells["StenosisDiameterFactor"].InsertNextValue(1.0)
+        cells["StenosisResistanceFactor"].InsertNextValue(1.0)
+        number.InsertNextValue(COLLATERAL)
     graph = vtk.vtkPolyData()
     graph.SetPoints(points)
     graph.SetLines(lines)
@@ -96,10 +117,12 @@ MEAN_PRESSURE = 12000.0  # [Pa] ~90 mmHg above venous: the mean arterial pressur
 class Parameters:
     """What the calibration sets: peak inflow [m^3/s], wave speed c_k [m/s], the total
     resistance R_t of each terminal [Pa s/m^3] (a three-element Windkessel: R1 = rho c / S of
-    the terminal vessel, impedance-matched, R2 = R_t - R1, C = tau / R_t)."""
+    the terminal vessel, impedance-matched, R2 = R_t - R1, C = tau / R_t); and, not
+    calibrated, the optional collateral's (diameter, length) [cm] (see femoral_graph)."""
 
-    def __init__(self, peak_flow=1.2e-4, wave_speed=10.0, resistance=None, tau=1.0):
+    def __init__(self, peak_flow=1.2e-4, wave_speed=10.0, resistance=None, tau=1.0, collateral=None):
         self.peak_flow = peak_flow
+        self.collateral = collateral
         self.wave_speed = wave_speed
         self.tau = tau  # [s] the peripheral R C time
         # Start from Murray's law: resistance ~ 1 / d^3, 6e8 Pa s/m^3 for a 1 cm outlet.
@@ -117,7 +140,7 @@ def simulate(params, occluded, cell_size=2.0, steps=50, cycles=40):
     """Runs graph -> 1D mesh -> vtkNetworkHemodynamics; returns (peak velocity [cm/s] per vessel
     number, the filter, the mesh). The occlusion (vessel 5) is narrowed, its friction x3 and it
     loses the Young-Tsai expansion loss at its distal end (vtkNetworkHemodynamics' stenosis)."""
-    graph = femoral_graph(occluded)
+    graph = femoral_graph(occluded, params.collateral)
     # Windkessel outlets on the terminals' end points.
     arrays = {}
     for name in ("WindkesselR1", "WindkesselR2", "WindkesselC"):
@@ -163,7 +186,7 @@ def mean_pressure(flow, mesh, vessel=1):
     return flow.GetOutput().GetFieldData().GetArray("MeanPressure").GetValue(k)
 
 
-def fit_resistances(wave_speed, iterations=25, tolerance=0.03, log=print):
+def fit_resistances(wave_speed, iterations=25, tolerance=0.03, log=print, collateral=None):
     """Fits the peak inflow and the terminal resistances, at a given wave speed, to the
     presurgical peak velocities of Table 9.2 (vessels 3, 4, 12, 9; vessel 5 follows from 4) and
     to a mean pressure of MEAN_PRESSURE in vessel 1, by multiplicative fixed-point updates: the
@@ -171,7 +194,7 @@ def fit_resistances(wave_speed, iterations=25, tolerance=0.03, log=print):
     femoral terminals {13, 14} vessel 12, of terminal 9 alone vessel 9, all of them together the
     mean pressure (terminals 2 and 11 keep Murray's ratios). Returns (parameters, largest relative
     misfit)."""
-    params = Parameters(wave_speed=wave_speed)
+    params = Parameters(wave_speed=wave_speed, collateral=collateral)
     targets = {v: TABLE_9_2[v][0][0] for v in (3, 4, 12, 9)}
     groups = {4: (6, 8, 9), 12: (13, 14), 9: (9,)}
     misfit = float("inf")
@@ -196,7 +219,7 @@ def fit_resistances(wave_speed, iterations=25, tolerance=0.03, log=print):
     return params, misfit
 
 
-def calibrate(wave_speeds=(10.0,), tolerance=0.03, log=print):
+def calibrate(wave_speeds=(10.0,), tolerance=0.03, log=print, collateral=None):
     """The paper's calibration on the presurgical measurements: for each wave speed c_k fit
     inflow and terminal resistances; keep the first c_k that fits every given presurgical peak
     velocity and the mean pressure within tolerance (else the best fit). The default c_k = 10 m/s
@@ -204,7 +227,7 @@ def calibrate(wave_speeds=(10.0,), tolerance=0.03, log=print):
     not identify c_k, since every c_k from 8 to 16 m/s fits them within 3% here."""
     best = None
     for c in wave_speeds:
-        params, misfit = fit_resistances(c, tolerance=tolerance, log=log)
+        params, misfit = fit_resistances(c, tolerance=tolerance, log=log, collateral=collateral)
         if best is None or misfit < best[1]:
             best = (params, misfit)
         if misfit < tolerance:
