@@ -62,8 +62,13 @@ target_link_libraries(pamtkHemodynamicsCore PRIVATE yaml-cpp)
 set_target_properties(pamtkHemodynamicsCore PROPERTIES
   CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON POSITION_INDEPENDENT_CODE ON)
 
-# Body meshing core: CGAL Mesh_3 on labeled images (header-only CGAL; ImageIO brings zlib).
+# Body meshing core: CGAL Mesh_3 on labeled images (header-only CGAL; ImageIO brings zlib),
+# TBB for the parallel mesher, ITK for CGAL's label weights (a Gaussian of each label).
 find_package(CGAL REQUIRED COMPONENTS ImageIO)
+find_package(TBB REQUIRED)
+include(CGAL_TBB_support)
+find_package(ITK REQUIRED COMPONENTS ITKCommon ITKSmoothing ITKThresholding ITKImageIntensity)
+include(CGAL_ITK_support)
 set(pamtk_meshing_core_sources
   Meshing/Core/LabelImageMesher.cxx
   Meshing/Core/SurfaceLayer.cxx)
@@ -72,7 +77,8 @@ set(pamtk_meshing_core_headers
   Meshing/Core/SurfaceLayer.h)
 add_library(pamtkMeshingCore STATIC ${pamtk_meshing_core_sources})
 target_include_directories(pamtkMeshingCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/Meshing/Core")
-target_link_libraries(pamtkMeshingCore PRIVATE CGAL::CGAL CGAL::CGAL_ImageIO)
+target_link_libraries(pamtkMeshingCore PRIVATE CGAL::CGAL CGAL::CGAL_ImageIO CGAL::TBB_support
+  CGAL::ITK_support)
 set_target_properties(pamtkMeshingCore PROPERTIES
   CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON POSITION_INDEPENDENT_CODE ON)
 

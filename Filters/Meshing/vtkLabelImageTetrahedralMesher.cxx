@@ -106,6 +106,10 @@ int vtkLabelImageTetrahedralMesher::RequestData(
   options.OptimizerTimeLimit = this->OptimizerTimeLimit;
   options.SliverBound = this->SliverBound;
   options.Seed = this->Seed;
+  options.LabelWeightSigma = this->LabelWeightSigma;
+  options.ProtectBoxEdges = this->ProtectBoxEdges;
+  options.FeatureEdgeSize = this->FeatureEdgeSize;
+  options.Parallel = this->Parallel;
   if (sizes)
   {
     vtkDataArray* label = vtkArrayDownCast<vtkDataArray>(sizes->GetColumnByName("Label"));
@@ -115,8 +119,25 @@ int vtkLabelImageTetrahedralMesher::RequestData(
       vtkErrorMacro("The size table needs numeric columns `Label` and `CellSize`.");
       return 0;
     }
+    vtkDataArray* facetSize = vtkArrayDownCast<vtkDataArray>(sizes->GetColumnByName("FacetSize"));
+    vtkDataArray* facetDistance =
+      vtkArrayDownCast<vtkDataArray>(sizes->GetColumnByName("FacetDistance"));
+    if ((sizes->GetColumnByName("FacetSize") && !facetSize) ||
+      (sizes->GetColumnByName("FacetDistance") && !facetDistance))
+    {
+      vtkErrorMacro("The size table's columns `FacetSize` and `FacetDistance` must be numeric.");
+      return 0;
+    }
     for (vtkIdType r = 0; r < label->GetNumberOfTuples(); ++r)
-      options.CellSizes[int(label->GetTuple1(r))] = size->GetTuple1(r);
+    {
+      const int l = int(label->GetTuple1(r));
+      options.CellSizes[l] = size->GetTuple1(r);
+      // A non-positive (or NaN) facet value in a row: the global criterion for that label.
+      if (facetSize && facetSize->GetTuple1(r) > 0.0)
+        options.FacetSizes[l] = facetSize->GetTuple1(r);
+      if (facetDistance && facetDistance->GetTuple1(r) > 0.0)
+        options.FacetDistances[l] = facetDistance->GetTuple1(r);
+    }
     std::set<int> present(image.Labels.begin(), image.Labels.end());
     for (int l : present)
     {
@@ -204,5 +225,9 @@ void vtkLabelImageTetrahedralMesher::PrintSelf(ostream& os, vtkIndent indent)
      << indent << "Exude: " << this->Exude << "\n"
      << indent << "OptimizerTimeLimit: " << this->OptimizerTimeLimit << "\n"
      << indent << "SliverBound: " << this->SliverBound << "\n"
-     << indent << "Seed: " << this->Seed << "\n";
+     << indent << "LabelWeightSigma: " << this->LabelWeightSigma << "\n"
+     << indent << "ProtectBoxEdges: " << this->ProtectBoxEdges << "\n"
+     << indent << "FeatureEdgeSize: " << this->FeatureEdgeSize << "\n"
+     << indent << "Seed: " << this->Seed << "\n"
+     << indent << "Parallel: " << this->Parallel << "\n";
 }

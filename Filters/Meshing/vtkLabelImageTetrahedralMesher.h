@@ -4,9 +4,12 @@
  *
  * Input 0: a vtkImageData of integer labels 0..255 (the active point scalars, or the point array
  * LabelArrayName), label 0 the background; voxel centres at the image points. Geometry in
- * image units (pamtk: mm). Input 1 (optional): a vtkTable of per-material cell sizes, integer
- * column `Label` and numeric column `CellSize` (the paper: small for vessels, large for fat and
- * muscle); when given, every label of the image must have a row.
+ * image units (pamtk: mm). Input 1 (optional): a vtkTable of per-material sizes, integer
+ * column `Label`, numeric column `CellSize` (the paper: small for vessels, large for fat and
+ * muscle) and optional numeric columns `FacetSize` and `FacetDistance` (the surfaces bounding a
+ * label; an interface takes the smaller of its two labels' values; a value <= 0 in a row means
+ * the global one): fine surfaces for thin vessels without refining the whole body. When the
+ * table is given, every label of the image must have a row.
  *
  * The mesh is CGAL's Mesh_3 of the labeled-image domain (Labeled_mesh_domain_3), its
  * triangulation first seeded on every connected component of every label
@@ -16,8 +19,19 @@
  * optimizers switched on: ODT, Lloyd, perturb, exude (each at most OptimizerTimeLimit seconds,
  * perturb and exude aiming at a minimum dihedral angle of SliverBound degrees). Sizes <= 0 mean
  * the defaults: FacetSize 4 h, FacetDistance 1 h, DefaultCellSize 8 h with h the largest voxel
- * spacing. Meshing is sequential with CGAL's random generator seeded by Seed: the same input
- * and settings give the same mesh.
+ * spacing.
+ *
+ * Options: LabelWeightSigma > 0 builds the domain on CGAL's label weights
+ * (Mesh_3::generate_label_weights, a Gaussian of that standard deviation in image units on each
+ * label's indicator, Stalling et al. 1998) for smooth instead of staircase surfaces;
+ * ProtectBoxEdges protects the lines where labels meet the image box as 1D features
+ * (CGAL::polylines_to_protect) sampled at FeatureEdgeSize (<= 0: FacetSize), so that labels cut
+ * by the box keep their edges (measured: two labels filling a 24^3 box, each exactly half of the
+ * box with protection, 3.5% short without).
+ *
+ * By default meshing is sequential with CGAL's random generator seeded by Seed: the same input
+ * and settings give the same mesh. Parallel uses CGAL's TBB mode on all cores: faster, not
+ * reproducible.
  *
  * Output: vtkUnstructuredGrid of positively oriented tetrahedra, cell data `Material` (the
  * label), no isolated points; the input's field data (e.g. `TissueNames`) passed on.
@@ -91,9 +105,29 @@ public:
   ///@}
 
   ///@{
+  /** Label weights: the Gaussian's standard deviation [image units]; 0 (default): off. */
+  vtkSetClampMacro(LabelWeightSigma, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(LabelWeightSigma, double);
+  ///@}
+
+  ///@{
+  /** Protect the lines where labels meet the image box. Default off. */
+  vtkSetMacro(ProtectBoxEdges, bool);
+  vtkGetMacro(ProtectBoxEdges, bool);
+  vtkBooleanMacro(ProtectBoxEdges, bool);
+  /** The protected lines' sampling; <= 0 (default): FacetSize. */
+  vtkSetMacro(FeatureEdgeSize, double);
+  vtkGetMacro(FeatureEdgeSize, double);
+  ///@}
+
+  ///@{
   /** Seed of CGAL's random generator. Default 0. */
   vtkSetMacro(Seed, unsigned int);
   vtkGetMacro(Seed, unsigned int);
+  /** CGAL's parallel (TBB) meshing; default off (sequential, reproducible). */
+  vtkSetMacro(Parallel, bool);
+  vtkGetMacro(Parallel, bool);
+  vtkBooleanMacro(Parallel, bool);
   ///@}
 
 protected:
@@ -115,7 +149,11 @@ protected:
   bool Exude = true;
   double OptimizerTimeLimit = 30.0;
   double SliverBound = 12.0;
+  double LabelWeightSigma = 0.0;
+  bool ProtectBoxEdges = false;
+  double FeatureEdgeSize = 0.0;
   unsigned int Seed = 0;
+  bool Parallel = false;
 
 private:
   vtkLabelImageTetrahedralMesher(const vtkLabelImageTetrahedralMesher&) = delete;

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <iostream>
@@ -30,6 +32,27 @@ std::map<int, double> MeshVolumes(const TetMesh& mesh)
   for (std::size_t t = 0; t < mesh.Tets.size(); ++t)
     v[mesh.Materials[t]] += TetVolume(mesh, t);
   return v;
+}
+
+/// The boundary faces of each label: faces of exactly one of its tets (sorted vertex triples).
+std::map<int, std::vector<std::array<int, 3>>> LabelSurfaces(const TetMesh& mesh)
+{
+  std::map<std::pair<int, std::array<int, 3>>, int> count;
+  for (std::size_t t = 0; t < mesh.Tets.size(); ++t)
+    for (int skip = 0; skip < 4; ++skip)
+    {
+      std::array<int, 3> f;
+      for (int i = 0, m = 0; i < 4; ++i)
+        if (i != skip)
+          f[m++] = mesh.Tets[t][i];
+      std::sort(f.begin(), f.end());
+      ++count[{ mesh.Materials[t], f }];
+    }
+  std::map<int, std::vector<std::array<int, 3>>> surfaces;
+  for (const auto& [key, n] : count)
+    if (n == 1)
+      surfaces[key.first].push_back(key.second);
+  return surfaces;
 }
 
 /// A box of label 1 with a ball of label 2 inside, in a background margin.
@@ -138,7 +161,166 @@ TEST(LabelImageMesher, BadInputIsAnError)
   MesherOptions bad;
   bad.CellSizes[2] = -1.0;
   EXPECT_THROW(MeshLabelImage(ball, bad), std::invalid_argument);
+  bad.CellSizes.clear();
+  bad.FacetDistances[1] = 0.0;
+  EXPECT_THROW(MeshLabelImage(ball, bad), std::invalid_argument);
+  bad.FacetDistances.clear();
+  bad.LabelWeightSigma = -1.0;
+  EXPECT_THROW(MeshLabelImage(ball, bad), std::invalid_argument);
   ball.Spacing[1] = 0.0;
   EXPECT_THROW(MeshLabelImage(ball, {}), std::invalid_argument);
   EXPECT_THROW(ReadCGALImage("/nonexistent.inr"), std::invalid_argument);
+}
+
+TEST(LabelImageMesher, PerMaterialFacetSizeRefinesOnlyThatSurface)
+{
+  const LabelImage image = BallInBox(32, 1.0);
+  MesherOptions options;
+  const auto coarse = LabelSurfaces(MeshLabelImage(image, options));
+  options.FacetSizes[2] = 1.5;
+  options.FacetDistances[2] = 0.25;
+  const TetMesh fineMesh = MeshLabelImage(image, options);
+  const auto fine = LabelSurfaces(fineMesh);
+  std::cout << "measured: ball surface " << coarse.at(2).size() << " -> " << fine.at(2).size()
+            << " faces; box surface (outer + ball) " << coarse.at(1).size() << " -> "
+            << fine.at(1).size() << "\n";
+  EXPECT_GT(fine.at(2).size(), 3 * coarse.at(2).size());
+  // The box's outer faces (label 1 only, not shared with the ball) keep the default size.
+  const double outer = double(coarse.at(1).size() - coarse.at(2).size());
+  const double outerFine = double(fine.at(1).size() - fine.at(2).size());
+  EXPECT_NEAR(outerFine, outer, 0.25 * outer);
+  const auto voxels = VoxelVolumes(image);
+  const auto meshed = MeshVolumes(fineMesh);
+  EXPECT_NEAR(meshed.at(2), voxels.at(2), 0.03 * voxels.at(2));
+}
+
+TEST(LabelImageMesher, LabelWeightsSmoothTheStaircase)
+{
+  // A ball of radius 8 voxels: without weights its surface follows the voxel staircase, with
+  // CGAL's label weights (Gaussian sigma = 1 voxel) it is round: the spread of the surface
+  // vertices' distance to the centre shrinks.
+  const int n = 24;
+  LabelImage image;
+  image.Dimensions = { n, n, n };
+  image.Labels.assign(std::size_t(n) * n * n, 0);
+  const double c = 0.5 * (n - 1) + 0.3, r = 8.0; // off-centre so the staircase is irregular
+  for (int k = 0; k < n; ++k)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i)
+        image.Labels[image.Index(i, j, k)] =
+          (i - c) * (i - c) + (j - c) * (j - c) + (k - c) * (k - c) <= r * r ? 1 : 0;
+  // Roundness: the RMS angle [deg] between the surface faces' normals and the radial direction
+  // (a staircase has axis-aligned faces), and the mean distance of the face centres from c.
+  auto roundness = [&](const TetMesh& mesh)
+  {
+    const auto surfaces = LabelSurfaces(mesh);
+    double angle2 = 0.0, radius = 0.0;
+    for (const auto& f : surfaces.at(1))
+    {
+      const auto &p = mesh.Points[f[0]], &q = mesh.Points[f[1]], &w = mesh.Points[f[2]];
+      double u[3], v[3], m[3], nrm[3];
+      for (int i = 0; i < 3; ++i)
+      {
+        u[i] = q[i] - p[i];
+        v[i] = w[i] - p[i];
+        m[i] = (p[i] + q[i] + w[i]) / 3.0 - c;
+      }
+      nrm[0] = u[1] * v[2] - u[2] * v[1];
+      nrm[1] = u[2] * v[0] - u[0] * v[2];
+      nrm[2] = u[0] * v[1] - u[1] * v[0];
+      const double ln = std::sqrt(nrm[0] * nrm[0] + nrm[1] * nrm[1] + nrm[2] * nrm[2]);
+      const double lm = std::sqrt(m[0] * m[0] + m[1] * m[1] + m[2] * m[2]);
+      const double cosine = std::abs(nrm[0] * m[0] + nrm[1] * m[1] + nrm[2] * m[2]) / (ln * lm);
+      const double a = std::acos(std::min(1.0, cosine)) * 180.0 / M_PI;
+      angle2 += a * a;
+      radius += lm;
+    }
+    const double n = double(surfaces.at(1).size());
+    return std::array<double, 2>{ radius / n, std::sqrt(angle2 / n) };
+  };
+  MesherOptions options;
+  options.FacetSize = 1.5;
+  options.FacetDistance = 0.2;
+  options.Perturb = options.Exude = false; // the surfaces are compared, not the slivers
+  auto start = std::chrono::steady_clock::now();
+  const auto plain = roundness(MeshLabelImage(image, options));
+  const double plainSeconds =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  options.LabelWeightSigma = 1.0;
+  start = std::chrono::steady_clock::now();
+  const TetMesh weighted = MeshLabelImage(image, options);
+  const double weightedSeconds =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const auto smooth = roundness(weighted);
+  std::cout << "measured: ball surface radius " << plain[0] << ", normals " << plain[1]
+            << " deg RMS off radial without weights (" << plainSeconds << " s); " << smooth[0]
+            << ", " << smooth[1] << " deg with (" << weightedSeconds << " s)\n";
+  // Measured 19.3 -> 14.5 deg (sigma 0.5: 17.2, 2: 14.1).
+  EXPECT_LT(smooth[1], 0.85 * plain[1]);
+  EXPECT_NEAR(smooth[0], r, 0.5);
+  for (std::size_t t = 0; t < weighted.Tets.size(); ++t)
+    ASSERT_GT(TetVolume(weighted, t), 0.0);
+}
+
+TEST(LabelImageMesher, BoxEdgeProtection)
+{
+  // Two labels filling the image, meeting on the plane x = 11.5: the plane crosses the box
+  // faces in four lines; protected, those lines are sampled by mesh vertices.
+  const int n = 24;
+  LabelImage image;
+  image.Dimensions = { n, n, n };
+  image.Labels.assign(std::size_t(n) * n * n, 0);
+  for (int k = 0; k < n; ++k)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i)
+        image.Labels[image.Index(i, j, k)] = i < n / 2 ? 1 : 2;
+  auto onLines = [&](const TetMesh& mesh)
+  {
+    int count = 0;
+    for (const auto& p : mesh.Points)
+    {
+      const bool onInterface = std::abs(p[0] - 11.5) < 1e-6;
+      const bool onY = std::abs(p[1]) < 1e-6 || std::abs(p[1] - (n - 1)) < 1e-6;
+      const bool onZ = std::abs(p[2]) < 1e-6 || std::abs(p[2] - (n - 1)) < 1e-6;
+      count += onInterface && (onY || onZ);
+    }
+    return count;
+  };
+  MesherOptions options;
+  const TetMesh plain = MeshLabelImage(image, options);
+  const auto plainVolumes = MeshVolumes(plain);
+  options.ProtectBoxEdges = true;
+  options.FeatureEdgeSize = 2.0;
+  const TetMesh protectedMesh = MeshLabelImage(image, options);
+  std::cout << "measured: vertices on the 4 interface-box lines: " << onLines(plain)
+            << " unprotected, " << onLines(protectedMesh) << " protected\n";
+  // Four lines of 23 voxels sampled at most 2 apart: at least 4 x 12 vertices.
+  EXPECT_GE(onLines(protectedMesh), 48);
+  const auto meshed = MeshVolumes(protectedMesh);
+  // The domain is the box of voxel centres, [0, 23]^3: each half is 23^3 / 2.
+  const double half = 0.5 * 23.0 * 23.0 * 23.0;
+  for (int label : { 1, 2 })
+  {
+    std::cout << "  label " << label << ": " << meshed.at(label) << " mm^3 protected, "
+              << plainVolumes.at(label) << " unprotected (box half " << half << ")\n";
+    EXPECT_NEAR(meshed.at(label), half, 0.005 * half);
+  }
+  for (std::size_t t = 0; t < protectedMesh.Tets.size(); ++t)
+    ASSERT_GT(TetVolume(protectedMesh, t), 0.0);
+}
+
+TEST(LabelImageMesher, ParallelMeshIsValid)
+{
+  const LabelImage image = BallInBox(32, 1.0);
+  MesherOptions options;
+  options.CellSizes[2] = 1.5;
+  options.Parallel = true;
+  const TetMesh mesh = MeshLabelImage(image, options);
+  const auto voxels = VoxelVolumes(image);
+  const auto meshed = MeshVolumes(mesh);
+  std::cout << "measured: parallel mesh " << mesh.Tets.size() << " tets\n";
+  for (const auto& [label, volume] : voxels)
+    EXPECT_NEAR(meshed.at(label), volume, 0.05 * volume) << "label " << label;
+  for (std::size_t t = 0; t < mesh.Tets.size(); ++t)
+    ASSERT_GT(TetVolume(mesh, t), 0.0);
 }

@@ -86,6 +86,7 @@ producer = PVTrivialProducer()  # noqa: F821
 producer.GetClientSideObject().SetOutput(image)
 tets = LabelImageTetrahedralMesher(Input=producer)  # noqa: F821
 tets.DefaultCellSize = 6.0
+tets.LabelWeightSigma = 1.0  # smooth ball surfaces (CGAL label weights)
 tets.UpdatePipeline()
 grid = servermanager.Fetch(tets)
 material = grid.GetCellData().GetArray("Material")

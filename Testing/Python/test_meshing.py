@@ -42,6 +42,70 @@ def test_mesher_in_a_pipeline_keeps_material_volumes(tmp_path):
         assert abs(meshed[label] / volume - 1.0) < 0.03, (label, meshed[label], volume)
 
 
+def interface_faces(grid, label):
+    """The number of faces of material `label`'s tets not shared with another of its tets."""
+    material = grid.GetCellData().GetArray("Material")
+    count = {}
+    for c in range(grid.GetNumberOfCells()):
+        if material.GetValue(c) != label:
+            continue
+        ids = grid.GetCell(c).GetPointIds()
+        v = [ids.GetId(i) for i in range(4)]
+        for skip in range(4):
+            face = tuple(sorted(v[i] for i in range(4) if i != skip))
+            count[face] = count.get(face, 0) + 1
+    return sum(1 for n in count.values() if n == 1)
+
+
+def size_table(rows):
+    """A vtkTable of (Label, CellSize, FacetSize, FacetDistance) rows."""
+    table = vtk.vtkTable()
+    for k, name in enumerate(("Label", "CellSize", "FacetSize", "FacetDistance")):
+        column = vtk.vtkIntArray() if k == 0 else vtk.vtkDoubleArray()
+        column.SetName(name)
+        for row in rows:
+            column.InsertNextValue(row[k])
+        table.AddColumn(column)
+    return table
+
+
+def test_per_material_facet_size_from_the_table():
+    image = nested_boxes()
+    grids = []
+    for inner_facet in (0.0, 1.0):  # 0: the global FacetSize for that label
+        mesher = vtkLabelImageTetrahedralMesher()
+        mesher.SetInputData(image)
+        mesher.SetInputDataObject(1, size_table([(1, 3.0, 0.0, 0.0), (3, 3.0, inner_facet, 0.0)]))
+        mesher.SetFacetSize(3.0)
+        mesher.SetOptimizerTimeLimit(1.0)  # the box's corners keep perturb busy otherwise
+        mesher.Update()
+        grids.append(mesher.GetOutput())
+    coarse, fine = interface_faces(grids[0], 3), interface_faces(grids[1], 3)
+    assert fine > 3 * coarse, (coarse, fine)
+
+
+def test_box_edge_protection_and_parallel_mode():
+    """Two labels filling the image (each cut by the box): protected, each is exactly half the
+    box of voxel centres; the parallel mode meshes it too."""
+    image = vtk.vtkImageData()
+    image.SetDimensions(20, 16, 12)
+    image.AllocateScalars(vtk.VTK_UNSIGNED_CHAR, 1)
+    labels = image.GetPointData().GetScalars()
+    for p in range(image.GetNumberOfPoints()):
+        labels.SetValue(p, 1 if image.GetPoint(p)[0] < 9.5 else 2)
+    half = 0.5 * 19 * 15 * 11
+    for parallel in (False, True):
+        mesher = vtkLabelImageTetrahedralMesher()
+        mesher.SetInputData(image)
+        mesher.ProtectBoxEdgesOn()
+        mesher.SetFeatureEdgeSize(2.0)
+        mesher.SetParallel(parallel)
+        mesher.Update()
+        meshed = meshing.material_volumes(mesher.GetOutput())
+        for label in (1, 2):
+            assert abs(meshed[label] / half - 1.0) < 0.005, (parallel, label, meshed[label], half)
+
+
 def test_readers_by_extension(tmp_path):
     image = nested_boxes()
     path = str(tmp_path / "boxes.mha")

@@ -82,8 +82,23 @@
       <DoubleVectorProperty name="SliverBound" command="SetSliverBound" number_of_elements="1" default_values="12">
         <Documentation>The minimum dihedral angle [deg] perturb and exude aim at.</Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="LabelWeightSigma" command="SetLabelWeightSigma" number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Label weights for smooth surfaces: the Gaussian's standard deviation in image units (about one voxel); 0: off.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="ProtectBoxEdges" command="SetProtectBoxEdges" number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>Protect the lines where labels meet the image box (for labels cut by the box).</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="FeatureEdgeSize" command="SetFeatureEdgeSize" number_of_elements="1" default_values="0">
+        <Documentation>Sampling of the protected lines; 0: FacetSize.</Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="Seed" command="SetSeed" number_of_elements="1" default_values="0">
         <Documentation>Seed of CGAL's random generator (the same seed, the same mesh).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="Parallel" command="SetParallel" number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>CGAL's parallel (TBB) meshing: faster, not reproducible.</Documentation>
       </IntVectorProperty>
     </SourceProxy>
   </ProxyGroup>

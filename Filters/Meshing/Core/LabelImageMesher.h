@@ -37,6 +37,19 @@ struct MesherOptions
   double CellRadiusEdgeRatio = 3.0; ///< upper bound of circumradius / shortest edge
   double DefaultCellSize = 0.0;     ///< upper bound of tetrahedron circumradii (default 8 h)
   std::map<int, double> CellSizes;  ///< per label, overriding DefaultCellSize
+  /// Per label, overriding FacetSize and FacetDistance on the surfaces bounding that label (an
+  /// interface between two labels takes the smaller of their values): fine surfaces for thin
+  /// vessels without refining the whole body.
+  std::map<int, double> FacetSizes;
+  std::map<int, double> FacetDistances;
+  /// Label weights (CGAL::Mesh_3::generate_label_weights, Stalling et al. 1998): a Gaussian of
+  /// this standard deviation [image units] smooths each label's indicator, so that surfaces are
+  /// smooth instead of staircases. 0: off (the plain labeled image).
+  double LabelWeightSigma = 0.0;
+  /// Protects, as 1D features sampled at FeatureEdgeSize (default FacetSize), the lines where
+  /// labels meet the image box (CGAL::polylines_to_protect), for labels cut by the box.
+  bool ProtectBoxEdges = false;
+  double FeatureEdgeSize = 0.0;
   /// Seeds the triangulation with points on every connected component of every label
   /// (CGAL::Mesh_3::initialize_triangulation_from_labeled_image), so small parts are not missed.
   bool InitializeFromImage = true;
@@ -47,6 +60,9 @@ struct MesherOptions
   double OptimizerTimeLimit = 30.0; ///< [s] per optimizer (0: none)
   double SliverBound = 12.0;        ///< [deg] perturb and exude stop above this min dihedral
   unsigned Seed = 0;                ///< CGAL's default random: the same seed, the same mesh
+  /// Parallel refinement and optimization (CGAL's TBB mode, all cores): faster, but the mesh
+  /// depends on thread scheduling, so Seed no longer makes it reproducible.
+  bool Parallel = false;
 };
 
 struct TetMesh
@@ -57,9 +73,10 @@ struct TetMesh
 };
 
 /// Meshes every label > 0 (a label without an entry in CellSizes takes DefaultCellSize):
-/// initialization, Delaunay refinement, then ODT, Lloyd, perturb, exude as enabled. Sequential,
-/// so the same Seed gives the same mesh. Bad input (no voxels, only background, a non-positive
-/// size or spacing, criteria Mesh_3 cannot meet) throws std::invalid_argument naming it.
+/// initialization, Delaunay refinement, then ODT, Lloyd, perturb, exude as enabled. Sequential
+/// (the default), the same Seed gives the same mesh. Bad input (no voxels, only background, a
+/// non-positive size or spacing, criteria Mesh_3 cannot meet) throws std::invalid_argument naming
+/// it.
 using Progress = std::function<void(double fraction, const char* stage)>;
 TetMesh MeshLabelImage(
   const LabelImage& image, const MesherOptions& options, Progress progress = {});
