@@ -1,7 +1,8 @@
 // Speed and memory of the body-meshing chain on pamtk's reference body: wall time per stage
 // (labeled image, CGAL Mesh_3 refinement and optimizers), tets and vertices, peak resident
 // memory, and each material's volume against its voxels. A harness that prints figures.
-//   pamtkBenchmarkBodyMesh [SPACING_MM] [CELL_SIZE_MM] [FACET_DISTANCE_MM]
+//   pamtkBenchmarkBodyMesh [SPACING_MM] [CELL_SIZE_MM] [FACET_DISTANCE_MM] [VESSEL_FACET_MM]
+// VESSEL_FACET_MM: facet size and distance/4 on the blood vessels' surfaces (0: global).
 #include "LabelImageMesher.h"
 #include "ReferenceBody.h"
 
@@ -22,6 +23,11 @@ int main(int argc, char* argv[])
   mesher.DefaultCellSize = argc > 2 ? std::atof(argv[2]) : 8.0;
   mesher.FacetDistance = argc > 3 ? std::atof(argv[3]) : 0.0;
   mesher.OptimizerTimeLimit = 30.0;
+  if (argc > 4 && std::atof(argv[4]) > 0.0)
+  {
+    mesher.FacetSizes[pamtk::sources::Blood] = std::atof(argv[4]);
+    mesher.FacetDistances[pamtk::sources::Blood] = 0.25 * std::atof(argv[4]);
+  }
   std::map<std::string, double> stage;
   auto last = clock::now();
   const pamtk::sources::ReferenceBody reference = pamtk::sources::MakeReferenceBody(body);

@@ -2,13 +2,21 @@
 // (ICRP 89 reference adult male), landmarks in the body, scaling with height and girth, errors.
 #include "vtkReferenceBodySource.h"
 
+#include "vtkLabelImageTetrahedralMesher.h"
+
+#include "vtkCellData.h"
+#include "vtkDoubleArray.h"
 #include "vtkExecutive.h"
 #include "vtkFieldData.h"
 #include "vtkImageData.h"
+#include "vtkIntArray.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkStringArray.h"
+#include "vtkTable.h"
+#include "vtkTetra.h"
+#include "vtkUnstructuredGrid.h"
 
 #include <gtest/gtest.h>
 
@@ -128,6 +136,74 @@ TEST(ReferenceBodySource, LabelsNamesAndVolumes)
     const vtkIdType voxel = image->FindPoint(x);
     ASSERT_GE(voxel, 0);
     EXPECT_GT(image->GetPointData()->GetScalars()->GetTuple1(voxel), 0.0) << name;
+  }
+}
+
+TEST(ReferenceBodySource, MeshedAtTwoMillimetresEveryMaterialKeepsItsVolume)
+{
+  // The test: the default body (2 mm voxels) through the mesher, every material within
+  // 3% of its voxel volume. Facets 1 mm from the labels (half a voxel) for the layers two
+  // voxels thick (cortical bone, marrow); the vessels' surfaces finer still through the size
+  // table (facets 2 mm, 0.5 mm from the labels), as the paper sized its vessels.
+  vtkNew<vtkReferenceBodySource> source;
+  vtkNew<vtkTable> sizes;
+  vtkNew<vtkIntArray> label;
+  vtkNew<vtkDoubleArray> cell, facet, distance;
+  label->SetName("Label");
+  cell->SetName("CellSize");
+  facet->SetName("FacetSize");
+  distance->SetName("FacetDistance");
+  for (int l = 1; l < 19; ++l)
+  {
+    label->InsertNextValue(l);
+    cell->InsertNextValue(8.0);
+    facet->InsertNextValue(l == 10 ? 2.0 : 0.0); // 10: Blood; 0: the global criteria
+    distance->InsertNextValue(l == 10 ? 0.5 : 0.0);
+  }
+  sizes->AddColumn(label);
+  sizes->AddColumn(cell);
+  sizes->AddColumn(facet);
+  sizes->AddColumn(distance);
+  vtkNew<vtkLabelImageTetrahedralMesher> mesher;
+  mesher->SetInputConnection(source->GetOutputPort());
+  mesher->SetInputData(1, sizes);
+  mesher->SetFacetDistance(1.0);
+  mesher->SetOptimizerTimeLimit(5.0);
+  ASSERT_TRUE(mesher->GetExecutive()->Update());
+  source->Update();
+  vtkImageData* image = source->GetOutput();
+  std::map<int, double> voxels, meshed;
+  vtkDataArray* labels = image->GetPointData()->GetScalars();
+  for (vtkIdType p = 0; p < labels->GetNumberOfTuples(); ++p)
+    if (labels->GetTuple1(p) > 0)
+      voxels[int(labels->GetTuple1(p))] += 8.0;
+  vtkUnstructuredGrid* mesh = mesher->GetOutput();
+  vtkDataArray* material = mesh->GetCellData()->GetArray("Material");
+  ASSERT_NE(material, nullptr);
+  vtkIdType inverted = 0;
+  for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
+  {
+    double x[4][3];
+    vtkIdType npts;
+    const vtkIdType* ids;
+    mesh->GetCellPoints(c, npts, ids);
+    for (int i = 0; i < 4; ++i)
+      mesh->GetPoint(ids[i], x[i]);
+    const double v = vtkTetra::ComputeVolume(x[0], x[1], x[2], x[3]);
+    inverted += v <= 0.0;
+    meshed[int(material->GetTuple1(c))] += std::abs(v);
+  }
+  auto* names =
+    vtkStringArray::SafeDownCast(image->GetFieldData()->GetAbstractArray("TissueNames"));
+  std::cout << "measured: body mesh " << mesh->GetNumberOfPoints() << " points, "
+            << mesh->GetNumberOfCells() << " tets, " << meshed.size() << " materials\n";
+  EXPECT_EQ(inverted, 0);
+  EXPECT_GE(meshed.size(), 15u);
+  for (const auto& [l, v] : voxels)
+  {
+    const double error = meshed[l] / v - 1.0;
+    std::cout << "  " << l << " " << names->GetValue(l) << ": " << 100.0 * error << "%\n";
+    EXPECT_LE(std::abs(error), 0.03) << names->GetValue(l);
   }
 }
 
