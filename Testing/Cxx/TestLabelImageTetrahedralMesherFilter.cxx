@@ -4,16 +4,21 @@
 #include "vtkLabelImageTetrahedralMesher.h"
 #include "vtkTetrahedralMeshQuality.h"
 
+#include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkDoubleArray.h"
 #include "vtkExecutive.h"
 #include "vtkFloatArray.h"
+#include "vtkIdList.h"
 #include "vtkImageData.h"
 #include "vtkIntArray.h"
 #include "vtkMeshQuality.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
+#include "vtkStaticCellLocator.h"
 #include "vtkTable.h"
 #include "vtkTetra.h"
 #include "vtkUnsignedCharArray.h"
@@ -22,7 +27,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <iostream>
 #include <map>
@@ -247,4 +254,283 @@ TEST(CGALImageReader, ReadsTheLiver)
   EXPECT_EQ(reader->GetOutput()->GetNumberOfPoints(), 438 * 353 * 165);
   reader->SetFileName("/nonexistent.inr");
   EXPECT_EQ(reader->GetExecutive()->Update(), 0);
+}
+
+namespace
+{
+/// Surfaces keyed by the (smaller, larger) labels they separate (0: outside).
+using Pair = std::pair<int, int>;
+struct Surfaces
+{
+  std::map<Pair, vtkSmartPointer<vtkPolyData>> Polys;
+  vtkPolyData* Get(const Pair& key)
+  {
+    auto& pd = this->Polys[key];
+    if (!pd)
+    {
+      pd = vtkSmartPointer<vtkPolyData>::New();
+      vtkNew<vtkPoints> points;
+      points->SetDataTypeToDouble();
+      vtkNew<vtkCellArray> cells;
+      pd->SetPoints(points);
+      pd->SetPolys(cells);
+    }
+    return pd;
+  }
+};
+
+/// The mesh's material interfaces: faces of one tet only, or of two tets of different materials.
+Surfaces MeshInterfaces(vtkUnstructuredGrid* mesh)
+{
+  vtkDataArray* material = mesh->GetCellData()->GetArray("Material");
+  std::map<std::array<vtkIdType, 3>, std::vector<int>> faces;
+  for (vtkIdType c = 0; c < mesh->GetNumberOfCells(); ++c)
+  {
+    vtkIdType npts;
+    const vtkIdType* ids;
+    mesh->GetCellPoints(c, npts, ids);
+    for (int skip = 0; skip < 4; ++skip)
+    {
+      std::array<vtkIdType, 3> f;
+      for (int i = 0, m = 0; i < 4; ++i)
+        if (i != skip)
+          f[m++] = ids[i];
+      std::sort(f.begin(), f.end());
+      faces[f].push_back(int(material->GetTuple1(c)));
+    }
+  }
+  Surfaces out;
+  for (const auto& [f, m] : faces)
+  {
+    const int a = m[0], b = m.size() > 1 ? m[1] : 0;
+    if (a == b)
+      continue;
+    vtkPolyData* pd = out.Get({ std::min(a, b), std::max(a, b) });
+    vtkIdType tri[3];
+    for (int i = 0; i < 3; ++i)
+      tri[i] = pd->GetPoints()->InsertNextPoint(mesh->GetPoint(f[i]));
+    pd->GetPolys()->InsertNextCell(3, tri);
+  }
+  return out;
+}
+
+/// The size (in voxels) of each voxel's 6-connected component of equal labels.
+std::vector<vtkIdType> ComponentSizes(vtkImageData* image)
+{
+  int dims[3];
+  image->GetDimensions(dims);
+  vtkDataArray* labels = image->GetPointData()->GetScalars();
+  const vtkIdType n = image->GetNumberOfPoints();
+  std::vector<vtkIdType> component(n, -1), sizes;
+  std::vector<vtkIdType> stack;
+  for (vtkIdType seed = 0; seed < n; ++seed)
+  {
+    if (component[seed] >= 0)
+      continue;
+    const double l = labels->GetTuple1(seed);
+    const vtkIdType id = vtkIdType(sizes.size());
+    sizes.push_back(0);
+    stack.assign(1, seed);
+    component[seed] = id;
+    while (!stack.empty())
+    {
+      const vtkIdType p = stack.back();
+      stack.pop_back();
+      ++sizes[id];
+      const int i = int(p % dims[0]), j = int((p / dims[0]) % dims[1]),
+                k = int(p / (vtkIdType(dims[0]) * dims[1]));
+      const int nb[6][3] = { { i - 1, j, k }, { i + 1, j, k }, { i, j - 1, k }, { i, j + 1, k },
+        { i, j, k - 1 }, { i, j, k + 1 } };
+      for (const auto& q : nb)
+      {
+        if (q[0] < 0 || q[1] < 0 || q[2] < 0 || q[0] >= dims[0] || q[1] >= dims[1] ||
+          q[2] >= dims[2])
+          continue;
+        const vtkIdType r = q[0] + dims[0] * (q[1] + vtkIdType(dims[1]) * q[2]);
+        if (component[r] < 0 && labels->GetTuple1(r) == l)
+        {
+          component[r] = id;
+          stack.push_back(r);
+        }
+      }
+    }
+  }
+  std::vector<vtkIdType> size(n);
+  for (vtkIdType p = 0; p < n; ++p)
+    size[p] = sizes[component[p]];
+  return size;
+}
+
+/// The voxel interfaces: a quad on the face between two face-adjacent voxels of different
+/// labels (outside the image counts as label 0), skipping the faces of components smaller than
+/// minimumComponent voxels on either side.
+Surfaces VoxelInterfaces(vtkImageData* image, vtkIdType minimumComponent, bool skipThin)
+{
+  const std::vector<vtkIdType> componentSize = ComponentSizes(image);
+  int dims[3];
+  image->GetDimensions(dims);
+  const double* h = image->GetSpacing();
+  vtkDataArray* labels = image->GetPointData()->GetScalars();
+  auto inside = [&](int i, int j, int k)
+  { return i >= 0 && j >= 0 && k >= 0 && i < dims[0] && j < dims[1] && k < dims[2]; };
+  auto index = [&](int i, int j, int k) { return i + dims[0] * (j + vtkIdType(dims[1]) * k); };
+  auto label = [&](int i, int j, int k)
+  { return inside(i, j, k) ? int(labels->GetTuple1(index(i, j, k))) : 0; };
+  // A voxel of a one-voxel-thin feature (an isolated voxel, a one-voxel crack or spike): both
+  // of its neighbours along some axis carry another label. Below any mesh's resolution.
+  auto thin = [&](int i, int j, int k)
+  {
+    const int l = label(i, j, k);
+    return (label(i - 1, j, k) != l && label(i + 1, j, k) != l) ||
+      (label(i, j - 1, k) != l && label(i, j + 1, k) != l) ||
+      (label(i, j, k - 1) != l && label(i, j, k + 1) != l);
+  };
+  auto small = [&](int i, int j, int k)
+  {
+    return inside(i, j, k) &&
+      (componentSize[index(i, j, k)] < minimumComponent || (skipThin && thin(i, j, k)));
+  };
+  Surfaces out;
+  for (int k = -1; k < dims[2]; ++k)
+    for (int j = -1; j < dims[1]; ++j)
+      for (int i = -1; i < dims[0]; ++i)
+      {
+        const int here = label(i, j, k);
+        const int next[3] = { label(i + 1, j, k), label(i, j + 1, k), label(i, j, k + 1) };
+        for (int d = 0; d < 3; ++d)
+        {
+          if (here == next[d] || small(i, j, k) || small(i + (d == 0), j + (d == 1), k + (d == 2)))
+            continue;
+          // The face between voxel (i, j, k) and its +d neighbour.
+          double centre[3] = { image->GetOrigin()[0] + i * h[0], image->GetOrigin()[1] + j * h[1],
+            image->GetOrigin()[2] + k * h[2] };
+          centre[d] += 0.5 * h[d];
+          const int u = (d + 1) % 3, v = (d + 2) % 3;
+          vtkPolyData* pd = out.Get({ std::min(here, next[d]), std::max(here, next[d]) });
+          vtkIdType quad[4];
+          for (int c = 0; c < 4; ++c)
+          {
+            double x[3] = { centre[0], centre[1], centre[2] };
+            x[u] += (c == 1 || c == 2 ? 0.5 : -0.5) * h[u];
+            x[v] += (c >= 2 ? 0.5 : -0.5) * h[v];
+            quad[c] = pd->GetPoints()->InsertNextPoint(x);
+          }
+          pd->GetPolys()->InsertNextCell(4, quad);
+        }
+      }
+  return out;
+}
+
+/// The largest distance from the vertices and centroids of `from`'s cells to `to`.
+double OneSidedHausdorff(vtkPolyData* from, vtkPolyData* to)
+{
+  vtkNew<vtkStaticCellLocator> locator;
+  locator->SetDataSet(to);
+  locator->BuildLocator();
+  double worst = 0.0;
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < from->GetNumberOfCells(); ++c)
+  {
+    from->GetCellPoints(c, ids);
+    double centroid[3] = { 0.0, 0.0, 0.0 };
+    auto probe = [&](const double x[3])
+    {
+      double closest[3], d2;
+      vtkIdType cell;
+      int sub;
+      locator->FindClosestPoint(x, closest, cell, sub, d2);
+      worst = std::max(worst, std::sqrt(d2));
+    };
+    for (vtkIdType i = 0; i < ids->GetNumberOfIds(); ++i)
+    {
+      double x[3];
+      from->GetPoint(ids->GetId(i), x);
+      probe(x);
+      for (int d = 0; d < 3; ++d)
+        centroid[d] += x[d] / ids->GetNumberOfIds();
+    }
+    probe(centroid);
+  }
+  return worst;
+}
+
+/// All the surfaces as one polydata.
+vtkSmartPointer<vtkPolyData> Union(const Surfaces& surfaces)
+{
+  auto all = vtkSmartPointer<vtkPolyData>::New();
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkCellArray> cells;
+  vtkNew<vtkIdList> ids;
+  for (const auto& entry : surfaces.Polys)
+  {
+    vtkPolyData* pd = entry.second;
+    const vtkIdType offset = points->GetNumberOfPoints();
+    for (vtkIdType p = 0; p < pd->GetNumberOfPoints(); ++p)
+      points->InsertNextPoint(pd->GetPoint(p));
+    for (vtkIdType c = 0; c < pd->GetNumberOfCells(); ++c)
+    {
+      pd->GetCellPoints(c, ids);
+      for (vtkIdType i = 0; i < ids->GetNumberOfIds(); ++i)
+        ids->SetId(i, ids->GetId(i) + offset);
+      cells->InsertNextCell(ids);
+    }
+  }
+  all->SetPoints(points);
+  all->SetPolys(cells);
+  return all;
+}
+}
+
+TEST(LabelImageTetrahedralMesher, LiverBoundaryWithinOneAndAHalfVoxels)
+{
+  // The test: the mesh's boundary (all its material interfaces) within 1.5 voxels of
+  // the label interfaces of CGAL's liver (the faces between differently labeled voxels), both
+  // ways (Hausdorff); the voxel is the largest spacing (1.33 mm across the slices). Every mesh
+  // face is near a voxel face; every voxel face is near a mesh face except those of features
+  // below any mesh's resolution, which no mesher reproduces and this segmentation has: voxels
+  // of one-voxel-thin features (isolated voxels, one-voxel cracks between the liver and its
+  // vessels, one-voxel spikes; with them the measured distance is 2 voxels even with 1.5 mm
+  // facets) and components under 27 voxels. Each interface (pair of labels) and their union.
+  vtkNew<vtkCGALImageReader> reader;
+  reader->SetFileName(PAMTK_TEST_DATA_DIR "/images/liver.inr.gz");
+  vtkNew<vtkLabelImageTetrahedralMesher> mesher;
+  mesher->SetInputConnection(reader->GetOutputPort());
+  mesher->SetDefaultCellSize(6.0);
+  // Facets of 1.5 mm, 0.3 mm from the labels (with 2 mm / 0.5 mm a two-voxel channel of
+  // background inside the vessels is 2.5 voxels from the mesh; with 4 mm / 1 mm 3.9).
+  mesher->SetFacetSize(1.5);
+  mesher->SetFacetDistance(0.3);
+  mesher->SetOptimizerTimeLimit(5.0);
+  ASSERT_TRUE(mesher->GetExecutive()->Update());
+  vtkImageData* image = reader->GetOutput();
+  const double voxel = *std::max_element(image->GetSpacing(), image->GetSpacing() + 3);
+  Surfaces mesh = MeshInterfaces(mesher->GetOutput());
+  Surfaces all = VoxelInterfaces(image, 0, false);
+  Surfaces resolved = VoxelInterfaces(image, 27, true);
+  for (auto& [pair, voxelSurface] : resolved.Polys)
+  {
+    if (!mesh.Polys.count(pair))
+    {
+      ADD_FAILURE() << "no mesh interface between labels " << pair.first << " and " << pair.second
+                    << " (" << voxelSurface->GetNumberOfCells() << " voxel faces)";
+      continue;
+    }
+    const double toVoxels = OneSidedHausdorff(mesh.Polys[pair], all.Polys[pair]);
+    const double toMesh = OneSidedHausdorff(voxelSurface, mesh.Polys[pair]);
+    std::cout << "measured: interface " << pair.first << "|" << pair.second << ": "
+              << mesh.Polys[pair]->GetNumberOfCells() << " mesh faces, Hausdorff mesh->voxels "
+              << toVoxels / voxel << ", voxels->mesh " << toMesh / voxel << " voxels\n";
+    EXPECT_LE(toVoxels, 1.5 * voxel) << pair.first << "|" << pair.second;
+    EXPECT_LE(toMesh, 1.5 * voxel) << pair.first << "|" << pair.second;
+  }
+  const auto meshAll = Union(mesh), voxelsAll = Union(all), voxelsResolved = Union(resolved);
+  const double toVoxels = OneSidedHausdorff(meshAll, voxelsAll);
+  const double toMesh = OneSidedHausdorff(voxelsResolved, meshAll);
+  std::cout << "measured: liver boundary Hausdorff mesh->voxels " << toVoxels / voxel
+            << " voxels, voxels->mesh " << toMesh / voxel << " voxels ("
+            << voxelsResolved->GetNumberOfCells() << " of " << voxelsAll->GetNumberOfCells()
+            << " voxel faces resolved); with every voxel face "
+            << OneSidedHausdorff(voxelsAll, meshAll) / voxel << "\n";
+  EXPECT_LE(toVoxels, 1.5 * voxel);
+  EXPECT_LE(toMesh, 1.5 * voxel);
 }
