@@ -2,6 +2,7 @@
 // (labeled image, CGAL Mesh_3 refinement and optimizers), tets and vertices, peak resident
 // memory, and each material's volume against its voxels. A harness that prints figures.
 //   pamtkBenchmarkBodyMesh [SPACING_MM] [CELL_SIZE_MM] [FACET_DISTANCE_MM] [VESSEL_FACET_MM]
+//   [parallel]
 // VESSEL_FACET_MM: facet size and distance/4 on the blood vessels' surfaces (0: global).
 #include "LabelImageMesher.h"
 #include "ReferenceBody.h"
@@ -23,6 +24,7 @@ int main(int argc, char* argv[])
   mesher.DefaultCellSize = argc > 2 ? std::atof(argv[2]) : 8.0;
   mesher.FacetDistance = argc > 3 ? std::atof(argv[3]) : 0.0;
   mesher.OptimizerTimeLimit = 30.0;
+  mesher.Parallel = argc > 5 && std::string(argv[5]) == "parallel";
   if (argc > 4 && std::atof(argv[4]) > 0.0)
   {
     mesher.FacetSizes[pamtk::sources::Blood] = std::atof(argv[4]);
@@ -45,9 +47,10 @@ int main(int argc, char* argv[])
   struct rusage usage;
   getrusage(RUSAGE_SELF, &usage);
   std::printf("reference body: %d x %d x %d voxels of %g mm; Mesh_3 cell size %g mm, facet "
-              "distance %g mm (0: 1 voxel), sequential\n",
+              "distance %g mm (0: 1 voxel), %s\n",
     reference.Image.Dimensions[0], reference.Image.Dimensions[1], reference.Image.Dimensions[2],
-    body.Spacing, mesher.DefaultCellSize, mesher.FacetDistance);
+    body.Spacing, mesher.DefaultCellSize, mesher.FacetDistance,
+    mesher.Parallel ? "parallel (TBB)" : "sequential");
   double total = 0.0;
   for (const char* name :
     { "labeled image", "domain", "initialization", "refinement", "perturb", "exude", "output" })

@@ -92,6 +92,8 @@ int vtkSurfaceLayerExtrusion::RequestData(
   for (int k = 0; k < this->NumberOfSubLayers; ++k)
     options.Layers.push_back({ this->Thickness / this->NumberOfSubLayers, layerMaterial });
   pamtk::meshing::LayerResult r;
+  options.QualitySweeps = this->QualitySweeps;
+  options.QualityTarget = this->QualityTarget;
   try
   {
     this->UpdateProgress(0.1);
@@ -139,6 +141,8 @@ int vtkSurfaceLayerExtrusion::RequestData(
       {
         pamtk::meshing::LayerOptions electrode;
         electrode.Faces = patches[e];
+        electrode.QualitySweeps = this->QualitySweeps;
+        electrode.QualityTarget = this->QualityTarget;
         if (this->ElectrodeGelThickness > 0.0)
           electrode.Layers.push_back({ this->ElectrodeGelThickness, gel });
         if (this->ElectrodeMetalThickness > 0.0)
@@ -148,6 +152,11 @@ int vtkSurfaceLayerExtrusion::RequestData(
         const std::size_t before = r.Mesh.Tets.size();
         pamtk::meshing::LayerResult er = pamtk::meshing::ExtrudeBoundaryLayers(r.Mesh, electrode);
         r.Mesh = std::move(er.Mesh);
+        r.SmallestLayerDihedralBefore =
+          std::min(r.SmallestLayerDihedralBefore, er.SmallestLayerDihedralBefore);
+        r.SmallestLayerDihedralAfter =
+          std::min(r.SmallestLayerDihedralAfter, er.SmallestLayerDihedralAfter);
+        r.ImprovedVertices += er.ImprovedVertices;
         for (std::size_t t = before; t < r.Mesh.Tets.size(); ++t)
         {
           r.LayerOfTet.push_back(this->NumberOfSubLayers + er.LayerOfTet[t]);
@@ -224,6 +233,9 @@ int vtkSurfaceLayerExtrusion::RequestData(
   AddValue(fd, "ClampedVertices", r.ClampedVertices);
   AddValue(fd, "CollapsedVertices", r.CollapsedVertices);
   AddValue(fd, "SmallestThicknessFraction", r.SmallestThicknessFraction);
+  AddValue(fd, "SmallestLayerDihedralBefore", r.SmallestLayerDihedralBefore);
+  AddValue(fd, "SmallestLayerDihedralAfter", r.SmallestLayerDihedralAfter);
+  AddValue(fd, "ImprovedVertices", r.ImprovedVertices);
   this->UpdateProgress(1.0);
   return 1;
 }
@@ -249,5 +261,7 @@ void vtkSurfaceLayerExtrusion::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Thickness: " << this->Thickness << "\n"
      << indent << "NumberOfSubLayers: " << this->NumberOfSubLayers << "\n"
      << indent << "LayerMaterial: " << this->LayerMaterial << "\n"
-     << indent << "SkinTissueName: " << (this->SkinTissueName ? this->SkinTissueName : "") << "\n";
+     << indent << "SkinTissueName: " << (this->SkinTissueName ? this->SkinTissueName : "") << "\n"
+     << indent << "QualitySweeps: " << this->QualitySweeps << "\n"
+     << indent << "QualityTarget: " << this->QualityTarget << "\n";
 }

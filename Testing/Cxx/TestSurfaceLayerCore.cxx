@@ -143,3 +143,41 @@ TEST(SurfaceLayer, BadInputIsAnError)
   for (std::size_t t = 0; t < r.Mesh.Tets.size(); ++t)
     EXPECT_GT(TetVolume(r.Mesh, t), 0.0) << "tet " << t;
 }
+
+TEST(SurfaceLayer, QualityImprovementKeepsEveryTetPositive)
+{
+  const TetMesh base = Ellipsoid();
+  // A thin layer on 3 mm facets: flat prisms, a few of them poorer than the rest.
+  LayerOptions options;
+  options.Layers = { { 0.4, 7 } };
+  options.QualityTarget = 10.0;
+  options.QualitySweeps = 0;
+  const LayerResult plain = ExtrudeBoundaryLayers(base, options);
+  options.QualitySweeps = 5;
+  const LayerResult improved = ExtrudeBoundaryLayers(base, options);
+  auto stats = [&](const LayerResult& r)
+  {
+    double volume = 0.0, smallestVolume = 1e300;
+    int poor = 0;
+    for (std::size_t t = base.Tets.size(); t < r.Mesh.Tets.size(); ++t)
+    {
+      volume += TetVolume(r.Mesh, t);
+      smallestVolume = std::min(smallestVolume, TetVolume(r.Mesh, t));
+      poor += TetDihedralRange(r.Mesh, t)[0] < 3.0;
+    }
+    return std::array<double, 3>{ volume, smallestVolume, double(poor) };
+  };
+  const auto a = stats(plain), b = stats(improved);
+  std::cout << "measured: layer smallest dihedral " << improved.SmallestLayerDihedralBefore
+            << " -> " << improved.SmallestLayerDihedralAfter << " deg, tets under 3 deg " << a[2]
+            << " -> " << b[2] << ", " << improved.ImprovedVertices
+            << " vertices moved; layer volume " << a[0] << " -> " << b[0] << "\n";
+  EXPECT_DOUBLE_EQ(plain.SmallestLayerDihedralBefore, improved.SmallestLayerDihedralBefore);
+  EXPECT_GT(improved.SmallestLayerDihedralAfter, improved.SmallestLayerDihedralBefore);
+  EXPECT_LE(b[2], a[2]);
+  EXPECT_GT(b[1], 0.0);
+  EXPECT_NEAR(b[0], a[0], 1e-9 * a[0]); // the layer's volume is kept
+  // The input mesh's vertices never move.
+  for (std::size_t p = 0; p < base.Points.size(); ++p)
+    ASSERT_EQ(improved.Mesh.Points[p], base.Points[p]);
+}

@@ -95,6 +95,8 @@ check(set(int(material.GetValue(c)) for c in range(material.GetNumberOfTuples())
       "the tets do not carry both materials")
 skin = SurfaceLayerExtrusion(Input=tets)  # noqa: F821
 skin.Thickness = 1.0
+skin.QualitySweeps = 5  # the layer quality step (the default)
+skin.QualityTarget = 10.0
 skin.Electrodes = [0.0, 0.0, 20.0, 6.0]  # one electrode on the top of the outer ball
 skin.UpdatePipeline()
 skinned = servermanager.Fetch(skin)

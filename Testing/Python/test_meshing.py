@@ -158,6 +158,41 @@ def test_skin_layer_in_a_pipeline():
     assert quality.GetOutput().GetCellData().GetArray("Quality").GetRange()[0] > 0.0
 
 
+def test_layer_quality_step_raises_the_smallest_angle():
+    from pamtk.pamtkFilters import vtkSurfaceLayerExtrusion
+
+    mesher = vtkLabelImageTetrahedralMesher()
+    mesher.SetInputData(nested_boxes())
+    mesher.SetDefaultCellSize(4.0)
+    smallest = {}
+    for sweeps in (0, 5):
+        skin = vtkSurfaceLayerExtrusion()
+        skin.SetInputConnection(mesher.GetOutputPort())
+        skin.SetThickness(0.5)
+        skin.SetQualitySweeps(sweeps)
+        skin.SetQualityTarget(10.0)
+        skin.Update()
+        grid = skin.GetOutput()
+        fields = grid.GetFieldData()
+        before = fields.GetArray("SmallestLayerDihedralBefore").GetValue(0)
+        after = fields.GetArray("SmallestLayerDihedralAfter").GetValue(0)
+        quality = vtk.vtkMeshQuality()
+        quality.SetInputData(grid)
+        quality.SetTetQualityMeasureToMinAngle()
+        quality.Update()
+        angles = quality.GetOutput().GetCellData().GetArray("Quality")
+        layers = grid.GetCellData().GetArray("LayerId")
+        layer_min = min(angles.GetValue(c) for c in range(grid.GetNumberOfCells()) if layers.GetValue(c) >= 0)
+        assert abs(layer_min - after) < 1e-6 * max(1.0, after), (layer_min, after)  # the report is the mesh's
+        quality.SetTetQualityMeasureToVolume()
+        quality.Update()
+        assert quality.GetOutput().GetCellData().GetArray("Quality").GetRange()[0] > 0.0
+        smallest[sweeps] = (before, after, fields.GetArray("ImprovedVertices").GetValue(0))
+    assert smallest[0][0] == smallest[0][1] and smallest[0][2] == 0  # off: nothing moves
+    assert smallest[5][0] == smallest[0][0]
+    assert smallest[5][1] > smallest[5][0] and smallest[5][2] > 0, smallest
+
+
 def test_electrodes_on_the_skin():
     from pamtk.pamtkFilters import vtkSurfaceLayerExtrusion
 

@@ -22,6 +22,14 @@
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>Layer thickness in mesh units (mm).</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="QualitySweeps" command="SetQualitySweeps" number_of_elements="1" default_values="5">
+        <IntRangeDomain name="range" min="0" max="100"/>
+        <Documentation>Sweeps of the layer quality improvement (0: off).</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="QualityTarget" command="SetQualityTarget" number_of_elements="1" default_values="5">
+        <DoubleRangeDomain name="range" min="0" max="70"/>
+        <Documentation>Layer tets with a smallest dihedral angle under this [deg] are improved.</Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="NumberOfSubLayers" command="SetNumberOfSubLayers" number_of_elements="1" default_values="1">
         <IntRangeDomain name="range" min="1" max="100"/>
         <Documentation>Prism layers the thickness is split into.</Documentation>

@@ -378,6 +378,7 @@ LayerResult ExtrudeBoundaryLayers(const TetMesh& mesh, const LayerOptions& optio
     }
   // Final ids: collapsed copies are their base vertex; the others numbered after the input's.
   const int base = int(mesh.Points.size());
+  result.InputPoints = base;
   std::vector<int> finalId(std::size_t(next) - base);
   int count = base;
   result.Mesh.Points.assign(mesh.Points.begin(), mesh.Points.end());
@@ -391,6 +392,7 @@ LayerResult ExtrudeBoundaryLayers(const TetMesh& mesh, const LayerOptions& optio
       {
         finalId[old] = count++;
         result.Mesh.Points.push_back(points[ids[k][s]]);
+        result.BaseOfPoint.push_back(k == 0 ? sheetVertex[s] : finalId[ids[k - 1][s] - base]);
       }
     }
   auto remap = [&](int id) { return id < base ? id : finalId[id - base]; };
@@ -422,6 +424,156 @@ LayerResult ExtrudeBoundaryLayers(const TetMesh& mesh, const LayerOptions& optio
     throw std::runtime_error(std::to_string(inverted) + " layer tets are inverted, e.g. at (" +
       std::to_string(where[0]) + ", " + std::to_string(where[1]) + ", " + std::to_string(where[2]) +
       "), where the surface folds: smooth it or mesh it finer");
+  ImproveLayerQuality(result, options);
   return result;
+}
+
+void ImproveLayerQuality(LayerResult& result, const LayerOptions& options)
+{
+  TetMesh& mesh = result.Mesh;
+  const int first = result.InputPoints;
+  const int nPoints = int(mesh.Points.size());
+  // The layer tets around each extruded vertex.
+  std::vector<std::vector<int>> tetsOf(std::size_t(nPoints - first));
+  double smallest = 180.0;
+  for (std::size_t t = 0; t < mesh.Tets.size(); ++t)
+  {
+    if (result.LayerOfTet[t] < 0)
+      continue;
+    smallest = std::min(smallest, TetDihedralRange(mesh, t)[0]);
+    for (int v : mesh.Tets[t])
+      if (v >= first)
+        tetsOf[std::size_t(v - first)].push_back(int(t));
+  }
+  result.SmallestLayerDihedralBefore = result.SmallestLayerDihedralAfter = smallest;
+  if (options.QualitySweeps <= 0 || tetsOf.empty())
+    return;
+  // Neighbours in the same layer: extruded vertices sharing a layer tet edge (any, is enough
+  // for a mean direction).
+  auto quality = [&](int v)
+  {
+    double q = 180.0;
+    for (int t : tetsOf[std::size_t(v - first)])
+    {
+      const auto& T = mesh.Tets[std::size_t(t)];
+      if (!(SignedVolume(
+              mesh.Points[T[0]], mesh.Points[T[1]], mesh.Points[T[2]], mesh.Points[T[3]]) > 0.0))
+        return -1.0;
+      q = std::min(q, TetDihedralRange(mesh, std::size_t(t))[0]);
+    }
+    return q;
+  };
+  // Each extruded vertex's original direction and height above the point below it: moves are
+  // tilts of at most 0.3 rad from that direction at the same height.
+  std::vector<Vec> direction(tetsOf.size());
+  std::vector<double> height(tetsOf.size());
+  auto below = [&](int v)
+  { return mesh.Points[std::size_t(result.BaseOfPoint[std::size_t(v - first)])]; };
+  for (int v = first; v < nPoints; ++v)
+  {
+    const Vec offset = Sub(mesh.Points[std::size_t(v)], below(v));
+    direction[std::size_t(v - first)] = Normalized(offset);
+    height[std::size_t(v - first)] = Norm(offset);
+  }
+  std::vector<bool> moved(tetsOf.size(), false);
+  for (int sweep = 0; sweep < options.QualitySweeps; ++sweep)
+  {
+    int changes = 0;
+    for (int v = first; v < nPoints; ++v)
+    {
+      const std::size_t i = std::size_t(v - first);
+      const double q0 = quality(v);
+      if (q0 >= options.QualityTarget || q0 < 0.0 || !(height[i] > 0.0))
+        continue;
+      const Vec base = below(v);
+      const Vec original = mesh.Points[std::size_t(v)];
+      const Vec n = direction[i];
+      // The neighbours' mean direction (extruded vertices of this vertex's tets at about the
+      // same height, i.e. the same layer's top).
+      Vec mean{ 0.0, 0.0, 0.0 };
+      for (int t : tetsOf[i])
+        for (int w : mesh.Tets[std::size_t(t)])
+          if (w >= first && w != v &&
+            std::abs(height[std::size_t(w - first)] - height[i]) < 0.5 * height[i])
+            for (int d = 0; d < 3; ++d)
+              mean[d] += direction[std::size_t(w - first)][d];
+      Vec e1 =
+        Normalized(Cross(n, std::abs(n[0]) < 0.9 ? Vec{ 1.0, 0.0, 0.0 } : Vec{ 0.0, 1.0, 0.0 }));
+      const Vec e2 = Cross(n, e1);
+      // Candidates: shifts parallel to the surface by up to 0.3 x the height, then corrected
+      // along the extrusion direction so that the volume of the vertex's tets stays; towards
+      // the neighbours' mean direction first.
+      std::vector<Vec> candidates;
+      if (Norm(mean) > 0.0 && Dot(Normalized(mean), n) > std::cos(0.3))
+      {
+        const Vec m = Normalized(mean);
+        const double c = Dot(m, n);
+        candidates.push_back({ m[0] / c, m[1] / c, m[2] / c });
+      }
+      for (double step : { 0.3, 0.15 })
+        for (const Vec& e : { e1, e2 })
+          for (double sign : { 1.0, -1.0 })
+            candidates.push_back(
+              { n[0] + sign * step * e[0], n[1] + sign * step * e[1], n[2] + sign * step * e[2] });
+      // The volume of the vertex's tets is affine in its position: its gradient, so that each
+      // shift is corrected along the extrusion direction to keep the layer's local volume.
+      auto volumeAround = [&]()
+      {
+        double sum = 0.0;
+        for (int t : tetsOf[i])
+        {
+          const auto& T = mesh.Tets[std::size_t(t)];
+          sum += SignedVolume(
+            mesh.Points[T[0]], mesh.Points[T[1]], mesh.Points[T[2]], mesh.Points[T[3]]);
+        }
+        return sum;
+      };
+      const double v0 = volumeAround();
+      Vec gradient;
+      for (int d = 0; d < 3; ++d)
+      {
+        mesh.Points[std::size_t(v)] = original;
+        mesh.Points[std::size_t(v)][d] += height[i];
+        gradient[d] = (volumeAround() - v0) / height[i];
+      }
+      const double along = Dot(gradient, n);
+      double best = q0;
+      Vec bestPoint = original;
+      for (std::size_t c = 0; c < candidates.size(); ++c)
+      {
+        const Vec& dir = candidates[c];
+        Vec p = { base[0] + height[i] * dir[0], base[1] + height[i] * dir[1],
+          base[2] + height[i] * dir[2] };
+        if (!(std::abs(along) > 1e-12))
+          continue;
+        const double lambda = -Dot(gradient, Sub(p, original)) / along;
+        if (Dot(Sub(p, base), n) + lambda < 0.5 * height[i])
+          continue; // would thin the layer too much
+        for (int d = 0; d < 3; ++d)
+          p[d] += lambda * n[d];
+        mesh.Points[std::size_t(v)] = p;
+        const double q = quality(v);
+        if (q > best + 1e-3)
+        {
+          best = q;
+          bestPoint = p;
+        }
+      }
+      mesh.Points[std::size_t(v)] = bestPoint;
+      if (bestPoint != original)
+      {
+        ++changes;
+        moved[i] = true;
+      }
+    }
+    if (changes == 0)
+      break;
+  }
+  result.ImprovedVertices = int(std::count(moved.begin(), moved.end(), true));
+  smallest = 180.0;
+  for (std::size_t t = 0; t < mesh.Tets.size(); ++t)
+    if (result.LayerOfTet[t] >= 0)
+      smallest = std::min(smallest, TetDihedralRange(mesh, t)[0]);
+  result.SmallestLayerDihedralAfter = smallest;
 }
 }

@@ -36,6 +36,12 @@ struct LayerOptions
   /// (thickness x base area) / 3.
   double InversionTolerance = 1e-3;
   int MaximumClampIterations = 30;
+  /// Quality improvement of the layer tets (ImproveLayerQuality): sweeps over the extruded
+  /// vertices (0: none) and the minimum dihedral angle [deg] below which a vertex's tets count
+  /// as poor (a prism of thickness t on a base of size L cannot beat about atan(t / L): 5 deg
+  /// for 1.5 mm skin on 16 mm facets).
+  int QualitySweeps = 5;
+  double QualityTarget = 5.0;
 };
 
 struct LayerResult
@@ -52,11 +58,28 @@ struct LayerResult
   /// layer pinches to zero thickness there.
   int CollapsedVertices = 0;
   double SmallestThicknessFraction = 1.0;
+  int InputPoints = 0;          ///< the input mesh's points come first, then the extruded ones
+  std::vector<int> BaseOfPoint; ///< for each extruded point, the point it was extruded from
+  /// Quality improvement: the smallest dihedral angle of the layer tets [deg] before and after,
+  /// and the extruded vertices it moved.
+  double SmallestLayerDihedralBefore = 0.0;
+  double SmallestLayerDihedralAfter = 0.0;
+  int ImprovedVertices = 0;
 };
 
 /// Throws std::invalid_argument for an empty mesh, no layers, a non-positive or non-finite
 /// thickness, or std::runtime_error naming a place when some tet stays inverted.
 LayerResult ExtrudeBoundaryLayers(const TetMesh& mesh, const LayerOptions& options);
+
+/// The improvement step for the layer tets (the paper's mesh cosmetics): a pattern search
+/// that shifts the extruded vertices of poor tets parallel to the surface (at most 0.3 x their
+/// height above the point below them, towards their neighbours' mean extrusion direction or
+/// along the tangent axes), each shift corrected along the extrusion direction so that the
+/// volume of the vertex's tets (affine in its position) stays the same; a move is kept only
+/// when it raises the smallest dihedral angle of the vertex's tets and leaves every one of
+/// them positive. The layer keeps its volume; the input mesh's vertices never move. Run by
+/// ExtrudeBoundaryLayers for options.QualitySweeps sweeps.
+void ImproveLayerQuality(LayerResult& result, const LayerOptions& options);
 
 /// The boundary faces of a tet mesh (faces of exactly one tet), oriented outwards.
 std::vector<std::array<int, 3>> OuterBoundary(const TetMesh& mesh);
