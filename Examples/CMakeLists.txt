@@ -33,8 +33,10 @@ if(BUILD_TESTING)
       "${example_out}/label_image_mesh.vtu")
     pamtk_add_python_example(reference_body reference_body.py "Lung \\(Inflated\\) +[0-9]+ mL"
       "${example_out}/reference_body")
-    pamtk_add_python_example(label_image_mesh_liver label_image_mesh.py "material 255: [0-9]+ mm"
-      "${example_out}/liver_mesh.vtu" "${CMAKE_SOURCE_DIR}/Testing/Data/images/liver.inr.gz")
+    pamtk_add_python_example(label_image_mesh_liver label_image_mesh.py
+      "material 255 \\(Liver\\): [0-9]+ mm"
+      "${example_out}/liver_mesh.vtu" "${CMAKE_SOURCE_DIR}/Testing/Data/images/liver.inr.gz"
+      "${CMAKE_SOURCE_DIR}/Testing/Data/images/liver_tissues.csv")
     pamtk_add_python_example(skin_and_electrodes skin_and_electrodes.py "inverted tets: 0;"
       "${example_out}/skin_and_electrodes")
     pamtk_add_python_example(vascular_graph vascular_graph.py ""

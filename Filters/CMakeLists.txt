@@ -36,7 +36,8 @@ set(pamtk_meshing_classes
   Meshing/vtkLabelImageTetrahedralMesher
   Meshing/vtkSurfaceLayerExtrusion
   Meshing/vtkTetrahedralMeshQuality
-  Meshing/vtkCGALImageReader)
+  Meshing/vtkCGALImageReader
+  Meshing/vtkAssignTissueNames)
 set(pamtk_sources_classes
   Sources/vtkReferenceBodySource)
 

@@ -1,9 +1,11 @@
 """A labeled image -> multi-material tetrahedral mesh (vtkLabelImageTetrahedralMesher, CGAL
 Mesh_3), with a per-material cell size table, written as .vtu; prints each material's volume
-against its voxels and the smallest dihedral angle.
+against its voxels and the smallest dihedral angle. With a label -> tissue table (a CSV with
+the header Label,Tissue), vtkAssignTissueNames names the labels in the pipeline and the mesh
+carries the names (field data TissueNames).
 
     PYTHONPATH=build/lib/python3/dist-packages /usr/bin/python3 Examples/Python/label_image_mesh.py \\
-        [OUTPUT.vtu] [LABELS.nii.gz|.nrrd|.mha|.vti|.inr.gz]
+        [OUTPUT.vtu] [LABELS.nii.gz|.nrrd|.mha|.vti|.inr.gz] [TISSUES.csv]
 
 Without an image it meshes two nested balls (labels 1 and 2) made here.
 """
@@ -12,7 +14,7 @@ import sys
 import vtk
 
 from pamtk import meshing
-from pamtk.pamtkFilters import vtkCGALImageReader, vtkLabelImageTetrahedralMesher
+from pamtk.pamtkFilters import vtkAssignTissueNames, vtkCGALImageReader, vtkLabelImageTetrahedralMesher
 
 output = sys.argv[1] if len(sys.argv) > 1 else "label_image_mesh.vtu"
 if len(sys.argv) > 2 and sys.argv[2].endswith((".inr", ".inr.gz")):
@@ -49,6 +51,15 @@ sizes.AddColumn(size)
 
 mesher = vtkLabelImageTetrahedralMesher()
 mesher.SetInputData(0, image)
+if len(sys.argv) > 3:
+    table = vtk.vtkDelimitedTextReader()
+    table.SetFileName(sys.argv[3])
+    table.SetHaveHeaders(True)
+    table.SetDetectNumericColumns(True)
+    names = vtkAssignTissueNames()
+    names.SetInputData(image)
+    names.SetInputConnection(1, table.GetOutputPort())
+    mesher.SetInputConnection(0, names.GetOutputPort())
 mesher.SetInputData(1, sizes)
 mesher.SetFacetDistance(0.5)
 mesher.SetFacetSize(3.0)
@@ -64,9 +75,11 @@ quality.SetTetQualityMeasureToMinAngle()
 quality.Update()
 smallest = quality.GetOutput().GetCellData().GetArray("Quality").GetRange()[0]
 meshed = meshing.material_volumes(grid)
+tissues = grid.GetFieldData().GetAbstractArray("TissueNames")
 print("%d points, %d tets, smallest dihedral angle %.1f deg" % (grid.GetNumberOfPoints(), grid.GetNumberOfCells(),
                                                                  smallest))
 for l in sorted(voxels):
-    print("material %d: %.0f mm^3 meshed, %.0f mm^3 of voxels (%+.1f%%)"
-          % (l, meshed.get(l, 0.0), voxels[l], 100.0 * (meshed.get(l, 0.0) / voxels[l] - 1.0)))
+    name = " (%s)" % tissues.GetValue(l) if tissues is not None and l < tissues.GetNumberOfValues() else ""
+    print("material %d%s: %.0f mm^3 meshed, %.0f mm^3 of voxels (%+.1f%%)"
+          % (l, name, meshed.get(l, 0.0), voxels[l], 100.0 * (meshed.get(l, 0.0) / voxels[l] - 1.0)))
 print("wrote " + output)

@@ -36,9 +36,9 @@
  * Output: vtkUnstructuredGrid of positively oriented tetrahedra, cell data `Material` (the
  * label), no isolated points; the input's field data (e.g. `TissueNames`) passed on.
  *
- * Bad input (an empty image, only background, non-integer scalars, labels outside 0..255, a
- * label missing from the size table, a non-positive size, criteria Mesh_3 cannot meet) gives
- * an error naming it, and RequestData returns 0.
+ * Bad input (an empty image, only background, one label everywhere, non-integer scalars, labels
+ * outside 0..255, a label missing from the size table, a non-positive size, criteria Mesh_3 cannot
+ * meet) gives an error naming it, and RequestData returns 0.
  *
  * @sa vtkReferenceBodySource vtkSurfaceLayerExtrusion
  */

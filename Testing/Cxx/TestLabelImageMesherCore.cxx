@@ -167,6 +167,9 @@ TEST(LabelImageMesher, BadInputIsAnError)
   bad.FacetDistances.clear();
   bad.LabelWeightSigma = -1.0;
   EXPECT_THROW(MeshLabelImage(ball, bad), std::invalid_argument);
+  LabelImage single = BallInBox(8, 1.0);
+  std::fill(single.Labels.begin(), single.Labels.end(), 3);
+  EXPECT_THROW(MeshLabelImage(single, {}), std::invalid_argument);
   ball.Spacing[1] = 0.0;
   EXPECT_THROW(MeshLabelImage(ball, {}), std::invalid_argument);
   EXPECT_THROW(ReadCGALImage("/nonexistent.inr"), std::invalid_argument);

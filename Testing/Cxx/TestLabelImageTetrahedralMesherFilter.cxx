@@ -1,5 +1,6 @@
 // vtkLabelImageTetrahedralMesher: volumes per material against the voxels, orientation, the
 // image's origin and spacing, the size table, bad input.
+#include "vtkAssignTissueNames.h"
 #include "vtkCGALImageReader.h"
 #include "vtkLabelImageTetrahedralMesher.h"
 #include "vtkTetrahedralMeshQuality.h"
@@ -8,6 +9,7 @@
 #include "vtkCellData.h"
 #include "vtkDoubleArray.h"
 #include "vtkExecutive.h"
+#include "vtkFieldData.h"
 #include "vtkFloatArray.h"
 #include "vtkIdList.h"
 #include "vtkImageData.h"
@@ -19,6 +21,7 @@
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
 #include "vtkStaticCellLocator.h"
+#include "vtkStringArray.h"
 #include "vtkTable.h"
 #include "vtkTetra.h"
 #include "vtkUnsignedCharArray.h"
@@ -533,4 +536,86 @@ TEST(LabelImageTetrahedralMesher, LiverBoundaryWithinOneAndAHalfVoxels)
             << OneSidedHausdorff(voxelsAll, meshAll) / voxel << "\n";
   EXPECT_LE(toVoxels, 1.5 * voxel);
   EXPECT_LE(toMesh, 1.5 * voxel);
+}
+
+namespace
+{
+vtkNew<vtkTable> TissueTable(const std::vector<std::pair<double, std::string>>& rows,
+  const char* labelName = "Label", const char* tissueName = "Tissue")
+{
+  vtkNew<vtkTable> table;
+  vtkNew<vtkDoubleArray> label;
+  vtkNew<vtkStringArray> tissue;
+  label->SetName(labelName);
+  tissue->SetName(tissueName);
+  for (const auto& [l, name] : rows)
+  {
+    label->InsertNextValue(l);
+    tissue->InsertNextValue(name);
+  }
+  table->AddColumn(label);
+  table->AddColumn(tissue);
+  return table;
+}
+}
+
+TEST(AssignTissueNames, NamesEveryLabelFromTheTable)
+{
+  vtkNew<vtkImageData> image = Balls(); // labels 0, 1, 2
+  vtkNew<vtkAssignTissueNames> names;
+  names->SetInputData(image);
+  names->SetInputData(
+    1, TissueTable({ { 2, "Muscle" }, { 1, "Fat (Not Infiltrated)" }, { 5, "Liver" } }));
+  ASSERT_TRUE(names->GetExecutive()->Update());
+  auto* tissues = vtkStringArray::SafeDownCast(
+    names->GetOutput()->GetFieldData()->GetAbstractArray("TissueNames"));
+  ASSERT_NE(tissues, nullptr);
+  ASSERT_EQ(tissues->GetNumberOfValues(), 6); // up to the largest label named
+  EXPECT_EQ(tissues->GetValue(0), "Background");
+  EXPECT_EQ(tissues->GetValue(1), "Fat (Not Infiltrated)");
+  EXPECT_EQ(tissues->GetValue(2), "Muscle");
+  EXPECT_EQ(tissues->GetValue(3), "");
+  EXPECT_EQ(tissues->GetValue(5), "Liver");
+  EXPECT_EQ(names->GetOutput()->GetNumberOfPoints(), image->GetNumberOfPoints());
+
+  // Without the column names (e.g. a CSV without header): the first column and the first
+  // string column.
+  names->SetInputData(1, TissueTable({ { 1, "Fat" }, { 2, "Blood" } }, "Field 0", "Field 1"));
+  ASSERT_TRUE(names->GetExecutive()->Update());
+  tissues = vtkStringArray::SafeDownCast(
+    names->GetOutput()->GetFieldData()->GetAbstractArray("TissueNames"));
+  EXPECT_EQ(tissues->GetValue(2), "Blood");
+
+  // The names reach the mesh.
+  vtkNew<vtkLabelImageTetrahedralMesher> mesher;
+  mesher->SetInputConnection(names->GetOutputPort());
+  mesher->SetDefaultCellSize(6.0);
+  ASSERT_TRUE(mesher->GetExecutive()->Update());
+  EXPECT_NE(mesher->GetOutput()->GetFieldData()->GetAbstractArray("TissueNames"), nullptr);
+}
+
+TEST(AssignTissueNames, BadTablesAreAnError)
+{
+  vtkNew<vtkImageData> image = Balls();
+  vtkNew<vtkAssignTissueNames> names;
+  names->SetInputData(image);
+  names->SetInputData(1, TissueTable({ { 1, "Fat" } })); // label 2 has no row
+  EXPECT_EQ(names->GetExecutive()->Update(), 0);
+  names->SetInputData(1, TissueTable({ { 1, "Fat" }, { 2, "Blood" }, { 2, "Muscle" } }));
+  EXPECT_EQ(names->GetExecutive()->Update(), 0); // two rows for label 2
+  names->SetInputData(1, TissueTable({ { 1.5, "Fat" }, { 2, "Blood" } }));
+  EXPECT_EQ(names->GetExecutive()->Update(), 0); // not an integer
+  names->SetInputData(1, TissueTable({ { 1, "Fat" }, { 300, "Blood" } }));
+  EXPECT_EQ(names->GetExecutive()->Update(), 0); // outside 0..255
+  vtkNew<vtkTable> numbersOnly;
+  vtkNew<vtkIntArray> column;
+  column->SetName("Label");
+  column->InsertNextValue(1);
+  numbersOnly->AddColumn(column);
+  names->SetInputData(1, numbersOnly);
+  EXPECT_EQ(names->GetExecutive()->Update(), 0); // no tissue column
+  vtkNew<vtkImageData> empty;
+  names->SetInputData(0, empty);
+  names->SetInputData(1, TissueTable({ { 1, "Fat" } }));
+  EXPECT_EQ(names->GetExecutive()->Update(), 0);
 }

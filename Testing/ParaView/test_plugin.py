@@ -124,7 +124,20 @@ names = labels_image.GetFieldData().GetAbstractArray("TissueNames")
 check(names is not None and names.GetNumberOfValues() == 19, "ReferenceBodySource has no TissueNames")
 check(labels_image.GetPointData().GetScalars().GetRange()[1] == 18, "ReferenceBodySource labels")
 
+# AssignTissueNames: a label -> tissue CSV (header Label,Tissue) read by ParaView's CSV reader.
+import tempfile  # noqa: E402
+
+table_path = os.path.join(tempfile.mkdtemp(), "tissues.csv")
+with open(table_path, "w") as f:
+    f.write("Label,Tissue\n1,Fat (Not Infiltrated)\n2,Muscle\n")
+tissue_table = CSVReader(FileName=[table_path])  # noqa: F821
+named = AssignTissueNames(Input=producer, TissueTable=tissue_table)  # noqa: F821
+named.UpdatePipeline()
+tissue_names = servermanager.Fetch(named).GetFieldData().GetAbstractArray("TissueNames")
+check(tissue_names is not None and tissue_names.GetValue(2) == "Muscle"
+      and tissue_names.GetValue(0) == "Background", "AssignTissueNames did not name the labels")
+
 print("pvbatch: pamtk plugin loaded; CenterlineGraphBuilder, CenterlineGraphMesher, NetworkHemodynamics and "
-      "LabelImageTetrahedralMesher, SurfaceLayerExtrusion, TetrahedralMeshQuality, ReferenceBodySource, CGALImageReader applied: %d edges, %d mesh points, mean flows %.3g = %.3g + %.3g m^3/s, "
+      "LabelImageTetrahedralMesher, SurfaceLayerExtrusion, TetrahedralMeshQuality, ReferenceBodySource, CGALImageReader, AssignTissueNames applied: %d edges, %d mesh points, mean flows %.3g = %.3g + %.3g m^3/s, "
       "%d tets" % (edges.GetNumberOfCells(), mesh.GetNumberOfPoints(), mean.GetValue(0), mean.GetValue(1),
                    mean.GetValue(2), grid.GetNumberOfCells()))

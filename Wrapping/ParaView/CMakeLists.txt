@@ -16,6 +16,7 @@ if(PAMTK_PARAVIEW_PLUGIN_PASS)
       SurfaceLayerExtrusion.xml
       TetrahedralMeshQuality.xml
       CGALImageReader.xml
+      AssignTissueNames.xml
     XML_DOCUMENTATION OFF)
   return()
 endif()

@@ -6,7 +6,8 @@
         short_help="Multi-material tetrahedral mesh of a labeled image (CGAL Mesh_3)."
         long_help="Meshes every label > 0 of a labeled image with CGAL's Mesh_3: initialization on every connected component, Delaunay refinement to the facet and cell criteria (a cell size per label from an optional table), then the optimizers switched on.">
         Input: a vtkImageData of integer labels 0..255 (0: background). Optional second input:
-        a table with columns Label and CellSize (every label of the image must have a row).
+        a table with columns Label, CellSize and optionally FacetSize, FacetDistance (every
+        label of the image must have a row).
         Output: an unstructured grid of positively oriented tetrahedra with cell data Material.
         Sizes of 0 mean the defaults: facet size 4 h, facet distance 1 h, cell size 8 h (h the
         largest voxel spacing).

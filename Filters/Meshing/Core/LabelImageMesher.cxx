@@ -107,6 +107,9 @@ void Validate(const LabelImage& image, const MesherOptions& options, std::set<in
   if (labels.empty())
     throw std::invalid_argument(
       "the image has only background (label 0): nothing to mesh; label the tissues 1..255");
+  if (labels.size() == 1 && !seen[0])
+    throw std::invalid_argument("every voxel has the label " + std::to_string(*labels.begin()) +
+      ": no interface to mesh; pad the image with background (label 0) around the tissues");
   for (const auto* table : { &options.CellSizes, &options.FacetSizes, &options.FacetDistances })
     for (const auto& [label, size] : *table)
       if (!(size > 0.0) || !std::isfinite(size))

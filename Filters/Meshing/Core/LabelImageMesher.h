@@ -74,9 +74,9 @@ struct TetMesh
 
 /// Meshes every label > 0 (a label without an entry in CellSizes takes DefaultCellSize):
 /// initialization, Delaunay refinement, then ODT, Lloyd, perturb, exude as enabled. Sequential
-/// (the default), the same Seed gives the same mesh. Bad input (no voxels, only background, a
-/// non-positive size or spacing, criteria Mesh_3 cannot meet) throws std::invalid_argument naming
-/// it.
+/// (the default), the same Seed gives the same mesh. Bad input (no voxels, only background, one
+/// label everywhere, a non-positive size or spacing, criteria Mesh_3 cannot meet) throws
+/// std::invalid_argument naming it.
 using Progress = std::function<void(double fraction, const char* stage)>;
 TetMesh MeshLabelImage(
   const LabelImage& image, const MesherOptions& options, Progress progress = {});

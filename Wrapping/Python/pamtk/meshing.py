@@ -22,14 +22,31 @@ def read_tissue_table(path):
     return table
 
 
+def tissue_table(table):
+    """A {label: name} dict as the vtkTable (columns Label, Tissue) vtkAssignTissueNames takes."""
+    result, labels, names = vtk.vtkTable(), vtk.vtkIntArray(), vtk.vtkStringArray()
+    labels.SetName("Label")
+    names.SetName("Tissue")
+    for label in sorted(table):
+        labels.InsertNextValue(label)
+        names.InsertNextValue(table[label])
+    result.AddColumn(labels)
+    result.AddColumn(names)
+    return result
+
+
 def set_tissue_names(image, table):
-    """Puts field data TissueNames (indexed by label, "" where unnamed) on a labeled image."""
-    names = vtk.vtkStringArray()
-    names.SetName("TissueNames")
-    for label in range(max(table) + 1 if table else 0):
-        names.InsertNextValue(table.get(label, "Background" if label == 0 else ""))
+    """Puts field data TissueNames (indexed by label, "Background" for 0, "" where unnamed) on a
+    labeled image through vtkAssignTissueNames; raises ValueError where it fails (a label of the
+    image without a row, see the VTK error)."""
+    from .pamtkFilters import vtkAssignTissueNames
+    names = vtkAssignTissueNames()
+    names.SetInputData(image)
+    names.SetInputData(1, tissue_table(table))
+    if not names.GetExecutive().Update():
+        raise ValueError("the tissue table does not fit the image (see the VTK error above)")
     image.GetFieldData().RemoveArray("TissueNames")
-    image.GetFieldData().AddArray(names)
+    image.GetFieldData().AddArray(names.GetOutput().GetFieldData().GetAbstractArray("TissueNames"))
     return image
 
 
