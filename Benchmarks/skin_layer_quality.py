@@ -6,8 +6,7 @@ tets and how many are under 1, 2, 5, 10 degrees, with the layer quality step's s
 import sys
 import time
 
-import vtk
-
+from pamtk import meshing
 from pamtk.pamtkFilters import vtkLabelImageTetrahedralMesher, vtkReferenceBodySource, vtkSurfaceLayerExtrusion
 
 sweeps = int(sys.argv[1]) if len(sys.argv) > 1 else 5
@@ -25,11 +24,7 @@ start = time.time()
 skin.Update()
 seconds = time.time() - start
 grid = skin.GetOutput()
-quality = vtk.vtkMeshQuality()
-quality.SetInputData(grid)
-quality.SetTetQualityMeasureToMinAngle()
-quality.Update()
-angles = quality.GetOutput().GetCellData().GetArray("Quality")
+angles = meshing.tet_quality(grid)
 layers = grid.GetCellData().GetArray("LayerId")
 skin_angles = [angles.GetValue(c) for c in range(grid.GetNumberOfCells()) if layers.GetValue(c) >= 0]
 print("skin layer: %d tets in %.1f s, %d sweeps; smallest dihedral %.3f deg" % (

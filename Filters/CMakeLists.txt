@@ -45,7 +45,8 @@ vtk_module_add_module(pamtk::Filters
   CLASSES ${pamtk_graph_classes} ${pamtk_hemodynamics_classes} ${pamtk_meshing_classes}
     ${pamtk_sources_classes}
   SOURCES ${pamtk_graph_core_sources} ${pamtk_hemodynamics_core_sources}
-  PRIVATE_HEADERS ${pamtk_graph_core_headers} ${pamtk_hemodynamics_core_headers})
+  PRIVATE_HEADERS ${pamtk_graph_core_headers} ${pamtk_hemodynamics_core_headers}
+    Meshing/pamtkLabelArrays.h)
 # The meshing core (CGAL) is linked as its own static library: compiled once.
 vtk_module_link(pamtk::Filters PRIVATE yaml-cpp pamtkMeshingCore pamtkSourcesCore)
 vtk_module_include(pamtk::Filters

@@ -69,11 +69,7 @@ writer.SetFileName(output)
 if not writer.Write():
     sys.exit("meshing failed")
 grid = mesher.GetOutput()
-quality = vtk.vtkMeshQuality()
-quality.SetInputData(grid)
-quality.SetTetQualityMeasureToMinAngle()
-quality.Update()
-smallest = quality.GetOutput().GetCellData().GetArray("Quality").GetRange()[0]
+smallest = meshing.tet_quality(grid).GetRange()[0]
 meshed = meshing.material_volumes(grid)
 tissues = grid.GetFieldData().GetAbstractArray("TissueNames")
 print("%d points, %d tets, smallest dihedral angle %.1f deg" % (grid.GetNumberOfPoints(), grid.GetNumberOfCells(),

@@ -1,5 +1,7 @@
 #include "vtkAssignTissueNames.h"
 
+#include "pamtkLabelArrays.h"
+
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
 #include "vtkImageData.h"
@@ -63,14 +65,12 @@ int vtkAssignTissueNames::RequestData(
     vtkErrorMacro("No tissue table: connect a vtkTable with columns Label and Tissue to input 1.");
     return 0;
   }
-  const bool named = this->LabelArrayName && *this->LabelArrayName;
-  vtkDataArray* labels = named ? input->GetPointData()->GetArray(this->LabelArrayName)
-                               : input->GetPointData()->GetScalars();
-  if (!labels || labels->GetNumberOfComponents() != 1)
+  std::string error;
+  vtkDataArray* labels = pamtk::labels::Find(input, this->LabelArrayName, error);
+  std::vector<std::uint8_t> voxels;
+  if (!labels || !pamtk::labels::ToBytes(labels, voxels, error))
   {
-    vtkErrorMacro("The input has no one-component label array "
-      << (named ? this->LabelArrayName : "(active scalars)")
-      << ": set LabelArrayName or the active point scalars.");
+    vtkErrorMacro(<< error);
     return 0;
   }
 
@@ -105,18 +105,7 @@ int vtkAssignTissueNames::RequestData(
       return 0;
     }
   }
-  std::set<int> present;
-  for (vtkIdType p = 0; p < labels->GetNumberOfTuples(); ++p)
-  {
-    const double v = labels->GetComponent(p, 0);
-    if (!(v >= 0.0 && v <= 255.0) || v != std::floor(v))
-    {
-      vtkErrorMacro("Voxel " << p << " has the label " << v
-                             << ": labels must be integers 0..255 (cast or relabel the image).");
-      return 0;
-    }
-    present.insert(int(v));
-  }
+  const std::set<int> present(voxels.begin(), voxels.end());
   for (int label : present)
     if (label != 0 && !names.count(label))
     {

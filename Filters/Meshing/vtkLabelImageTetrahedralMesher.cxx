@@ -1,6 +1,7 @@
 #include "vtkLabelImageTetrahedralMesher.h"
 
 #include "LabelImageMesher.h"
+#include "pamtkLabelArrays.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
@@ -58,38 +59,21 @@ int vtkLabelImageTetrahedralMesher::RequestData(
     vtkErrorMacro("The input image is empty: give a labeled vtkImageData.");
     return 0;
   }
-  const bool named = this->LabelArrayName && *this->LabelArrayName; // "" as from ParaView: none
-  vtkDataArray* labels = named ? input->GetPointData()->GetArray(this->LabelArrayName)
-                               : input->GetPointData()->GetScalars();
-  if (!labels || labels->GetNumberOfComponents() != 1)
+  std::string error;
+  vtkDataArray* labels = pamtk::labels::Find(input, this->LabelArrayName, error);
+  pamtk::meshing::LabelImage image;
+  if (!labels || !pamtk::labels::ToBytes(labels, image.Labels, error))
   {
-    vtkErrorMacro("The input has no one-component label array "
-      << (named ? this->LabelArrayName : "(active scalars)")
-      << ": set LabelArrayName or the active point scalars.");
+    vtkErrorMacro(<< error);
     return 0;
   }
 
-  pamtk::meshing::LabelImage image;
   int extent[6];
   input->GetExtent(extent);
   for (int d = 0; d < 3; ++d)
   {
     image.Dimensions[d] = extent[2 * d + 1] - extent[2 * d] + 1;
     image.Spacing[d] = std::abs(input->GetSpacing()[d]);
-  }
-  const vtkIdType n = input->GetNumberOfPoints();
-  image.Labels.resize(std::size_t(n));
-  for (vtkIdType i = 0; i < n; ++i)
-  {
-    const double v = labels->GetComponent(i, 0);
-    if (!(v >= 0.0 && v <= 255.0) || v != std::floor(v))
-    {
-      vtkErrorMacro("Voxel " << i << " has the label " << v
-                             << ": labels must be integers 0..255 (cast or relabel the image, "
-                                "e.g. vtkImageCast to unsigned char).");
-      return 0;
-    }
-    image.Labels[std::size_t(i)] = static_cast<std::uint8_t>(v);
   }
 
   pamtk::meshing::MesherOptions options;

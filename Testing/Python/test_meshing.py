@@ -151,11 +151,7 @@ def test_skin_layer_in_a_pipeline():
     assert set(int(layers.GetValue(c)) for c in range(grid.GetNumberOfCells())) == {-1, 0, 1}
     volumes = meshing.material_volumes(grid)
     assert min(volumes.values()) > 0 and 4 in volumes  # the skin: one above the largest label (3)
-    quality = vtk.vtkMeshQuality()
-    quality.SetInputData(grid)
-    quality.SetTetQualityMeasureToVolume()
-    quality.Update()
-    assert quality.GetOutput().GetCellData().GetArray("Quality").GetRange()[0] > 0.0
+    assert meshing.tet_quality(grid, "Volume").GetRange()[0] > 0.0
 
 
 def test_layer_quality_step_raises_the_smallest_angle():
@@ -176,17 +172,11 @@ def test_layer_quality_step_raises_the_smallest_angle():
         fields = grid.GetFieldData()
         before = fields.GetArray("SmallestLayerDihedralBefore").GetValue(0)
         after = fields.GetArray("SmallestLayerDihedralAfter").GetValue(0)
-        quality = vtk.vtkMeshQuality()
-        quality.SetInputData(grid)
-        quality.SetTetQualityMeasureToMinAngle()
-        quality.Update()
-        angles = quality.GetOutput().GetCellData().GetArray("Quality")
+        angles = meshing.tet_quality(grid)
         layers = grid.GetCellData().GetArray("LayerId")
         layer_min = min(angles.GetValue(c) for c in range(grid.GetNumberOfCells()) if layers.GetValue(c) >= 0)
         assert abs(layer_min - after) < 1e-6 * max(1.0, after), (layer_min, after)  # the report is the mesh's
-        quality.SetTetQualityMeasureToVolume()
-        quality.Update()
-        assert quality.GetOutput().GetCellData().GetArray("Quality").GetRange()[0] > 0.0
+        assert meshing.tet_quality(grid, "Volume").GetRange()[0] > 0.0
         smallest[sweeps] = (before, after, fields.GetArray("ImprovedVertices").GetValue(0))
     assert smallest[0][0] == smallest[0][1] and smallest[0][2] == 0  # off: nothing moves
     assert smallest[5][0] == smallest[0][0]

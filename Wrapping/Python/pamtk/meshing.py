@@ -86,13 +86,20 @@ def read_label_image(path, tissue_table=None):
     return image
 
 
-def material_volumes(grid):
-    """Volume per Material of a tetrahedral vtkUnstructuredGrid: {material: volume}."""
+def tet_quality(grid, measure="MinAngle"):
+    """A vtkMeshQuality tet measure of every cell of a tetrahedral grid ("MinAngle": the
+    smallest dihedral angle [deg], "Volume", or any SetTetQualityMeasureTo... name): the
+    vtkDataArray, one value per cell."""
     quality = vtk.vtkMeshQuality()
     quality.SetInputData(grid)
-    quality.SetTetQualityMeasureToVolume()
+    getattr(quality, "SetTetQualityMeasureTo" + measure)()
     quality.Update()
-    volume = quality.GetOutput().GetCellData().GetArray("Quality")
+    return quality.GetOutput().GetCellData().GetArray("Quality")
+
+
+def material_volumes(grid):
+    """Volume per Material of a tetrahedral vtkUnstructuredGrid: {material: volume}."""
+    volume = tet_quality(grid, "Volume")
     material = grid.GetCellData().GetArray("Material")
     totals = {}
     for c in range(grid.GetNumberOfCells()):
