@@ -8,12 +8,14 @@
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
+#include "vtkIdList.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkIntArray.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPoints.h"
+#include "vtkPolyData.h"
 #include "vtkStringArray.h"
 #include "vtkUnstructuredGrid.h"
 
@@ -24,7 +26,17 @@ vtkStandardNewMacro(vtkSurfaceLayerExtrusion);
 
 vtkSurfaceLayerExtrusion::vtkSurfaceLayerExtrusion()
 {
+  this->SetNumberOfInputPorts(2);
   this->SetSkinTissueName("Skin (Dry)");
+}
+
+int vtkSurfaceLayerExtrusion::FillInputPortInformation(int port, vtkInformation* info)
+{
+  if (port == 0)
+    return this->Superclass::FillInputPortInformation(port, info);
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+  return 1;
 }
 
 vtkSurfaceLayerExtrusion::~vtkSurfaceLayerExtrusion()
@@ -47,7 +59,30 @@ int vtkSurfaceLayerExtrusion::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkUnstructuredGrid* input = vtkUnstructuredGrid::GetData(inputVector[0]);
+  vtkPolyData* polygonInput = vtkPolyData::GetData(inputVector[1]);
   vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector);
+  // Electrode polygons: each polygon or polyline cell of input 1 (a closed polyline's repeated
+  // last point dropped).
+  std::vector<std::vector<std::array<double, 3>>> polygons;
+  if (polygonInput)
+  {
+    vtkNew<vtkIdList> ids;
+    for (vtkIdType c = 0; c < polygonInput->GetNumberOfCells(); ++c)
+    {
+      polygonInput->GetCellPoints(c, ids);
+      std::vector<std::array<double, 3>> polygon;
+      for (vtkIdType i = 0; i < ids->GetNumberOfIds(); ++i)
+      {
+        std::array<double, 3> x;
+        polygonInput->GetPoint(ids->GetId(i), x.data());
+        polygon.push_back(x);
+      }
+      if (polygon.size() > 3 && polygon.front() == polygon.back())
+        polygon.pop_back();
+      polygons.push_back(polygon);
+    }
+  }
+  const bool anyElectrode = !this->Electrodes.empty() || !polygons.empty();
   if (!input || input->GetNumberOfCells() == 0)
   {
     vtkErrorMacro("The input mesh is empty: give a tetrahedral vtkUnstructuredGrid.");
@@ -111,18 +146,26 @@ int vtkSurfaceLayerExtrusion::RequestData(
   const int gel = this->ElectrodeGelMaterial >= 0 ? this->ElectrodeGelMaterial : layerMaterial + 1;
   const int metal =
     this->ElectrodeMetalMaterial >= 0 ? this->ElectrodeMetalMaterial : layerMaterial + 2;
-  if (!this->Electrodes.empty())
+  if (anyElectrode)
   {
     try
     {
       const auto skinSurface = pamtk::meshing::OuterBoundary(r.Mesh);
       std::vector<std::vector<std::array<int, 3>>> patches;
       std::vector<int> owner(r.Mesh.Points.size(), -1);
-      for (std::size_t e = 0; 4 * e < this->Electrodes.size(); ++e)
+      // Discs first (in the order added), then the polygons (in cell order).
+      const std::size_t discs = this->Electrodes.size() / 4;
+      for (std::size_t e = 0; e < discs + polygons.size(); ++e)
       {
-        const double* x = &this->Electrodes[4 * e];
-        patches.push_back(
-          pamtk::meshing::SelectPatch(r.Mesh, skinSurface, { x[0], x[1], x[2] }, x[3]));
+        if (e < discs)
+        {
+          const double* x = &this->Electrodes[4 * e];
+          patches.push_back(
+            pamtk::meshing::SelectPatch(r.Mesh, skinSurface, { x[0], x[1], x[2] }, x[3]));
+        }
+        else
+          patches.push_back(
+            pamtk::meshing::SelectPolygonPatch(r.Mesh, skinSurface, polygons[e - discs]));
         double area = 0.0;
         for (const auto& f : patches.back())
         {
@@ -210,7 +253,7 @@ int vtkSurfaceLayerExtrusion::RequestData(
     while (extended->GetNumberOfValues() <= layerMaterial)
       extended->InsertNextValue("");
     extended->SetValue(layerMaterial, this->SkinTissueName ? this->SkinTissueName : "Skin (Dry)");
-    if (!this->Electrodes.empty())
+    if (anyElectrode)
     {
       while (extended->GetNumberOfValues() <= std::max(gel, metal))
         extended->InsertNextValue("");

@@ -34,6 +34,12 @@
  * Measured on the reference body (4 mm voxels, 16 mm cells, 1.5 mm skin): smallest skin
  * dihedral 0.05 -> 0.14 deg, skin tets under 2 deg 190 -> 36, under 5 deg 3958 -> 3428.
  *
+ * Electrodes as polygons: input 1 (optional), a vtkPolyData whose polygon or polyline cells
+ * are electrode outlines on the skin (corners in order, e.g. picked on the surface): each takes
+ * the skin faces facing the polygon's side whose centroid projects inside it (along its
+ * Newell normal), connected to the face nearest its centre; ElectrodeId after the discs, in
+ * cell order. A polygon farther than its size from the skin is an error.
+ *
  * Bad input (no tets, other cells, no Material array, a non-positive thickness, a surface that
  * folds so no thickness makes the prisms positive) gives an error and RequestData returns 0.
  *
@@ -108,9 +114,13 @@ public:
   vtkGetMacro(ElectrodeMetalMaterial, int);
   ///@}
 
+  /** Electrode polygons: shorthand for SetInputConnection(1, ...) (see the class description). */
+  void SetPolygonsConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
+
 protected:
   vtkSurfaceLayerExtrusion();
   ~vtkSurfaceLayerExtrusion() override;
+  int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   double Thickness = 1.5;

@@ -111,7 +111,9 @@ TEST(LabelImageMesher, LiverSegmentation)
     // Label 84 is 2 voxels: Mesh_3's boundary interpolates between voxel centres, so a blob of
     // a few voxels has about half their volume whatever the sizes; it must be present only.
     if (volume >= 1000.0 * voxel)
+    {
       EXPECT_LE(std::abs(error), 0.03) << "label " << label;
+    }
   }
   // Every vertex is used by a tet (numbered in order of first use).
   std::vector<bool> used(mesh.Points.size(), false);

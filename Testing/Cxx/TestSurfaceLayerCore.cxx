@@ -181,3 +181,40 @@ TEST(SurfaceLayer, QualityImprovementKeepsEveryTetPositive)
   for (std::size_t p = 0; p < base.Points.size(); ++p)
     ASSERT_EQ(improved.Mesh.Points[p], base.Points[p]);
 }
+
+TEST(SurfaceLayer, PolygonElectrodePatch)
+{
+  // A 20 x 14 mm rectangle just above the top of the ellipsoid (semi-axes 30, 22, 16): the
+  // patch's area projected on the rectangle's plane is the rectangle's, and only the top
+  // side is taken (the bottom faces project inside it too).
+  const TetMesh base = Ellipsoid();
+  const auto boundary = OuterBoundary(base);
+  const std::vector<std::array<double, 3>> rectangle = { { -10.0, -7.0, 16.5 },
+    { 10.0, -7.0, 16.5 }, { 10.0, 7.0, 16.5 }, { -10.0, 7.0, 16.5 } };
+  const auto patch = SelectPolygonPatch(base, boundary, rectangle);
+  double projected = 0.0, lowest = 1e300;
+  for (const auto& f : patch)
+  {
+    const auto &a = base.Points[f[0]], &b = base.Points[f[1]], &c = base.Points[f[2]];
+    projected +=
+      0.5 * ((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0])); // z-component
+    for (const auto* p : { &a, &b, &c })
+      lowest = std::min(lowest, (*p)[2]);
+  }
+  std::cout << "measured: polygon patch " << patch.size() << " faces, projected area " << projected
+            << " mm^2 (rectangle 280)\n";
+  EXPECT_NEAR(projected, 280.0, 0.1 * 280.0);
+  EXPECT_GT(lowest, 10.0) << "a face of the bottom side";
+  // The same rectangle given clockwise selects the same faces.
+  const std::vector<std::array<double, 3>> reversed(rectangle.rbegin(), rectangle.rend());
+  EXPECT_EQ(SelectPolygonPatch(base, boundary, reversed).size(), patch.size());
+  // Off the surface, degenerate, too few points.
+  std::vector<std::array<double, 3>> far = rectangle;
+  for (auto& p : far)
+    p[2] += 40.0;
+  EXPECT_THROW(SelectPolygonPatch(base, boundary, far), std::invalid_argument);
+  EXPECT_THROW(SelectPolygonPatch(base, boundary, { { 0, 0, 16 }, { 1, 0, 16 }, { 2, 0, 16 } }),
+    std::invalid_argument);
+  EXPECT_THROW(
+    SelectPolygonPatch(base, boundary, { { 0, 0, 16 }, { 1, 0, 16 } }), std::invalid_argument);
+}

@@ -5,6 +5,7 @@
 #include "vtkReferenceBodySource.h"
 #include "vtkSurfaceLayerExtrusion.h"
 
+#include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkDataSetSurfaceFilter.h"
 #include "vtkDoubleArray.h"
@@ -15,6 +16,8 @@
 #include "vtkMassProperties.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
 #include "vtkStringArray.h"
 #include "vtkTetra.h"
 #include "vtkTriangleFilter.h"
@@ -213,4 +216,41 @@ TEST(SurfaceLayerExtrusion, ElectrodesOnABall)
   skin->AddElectrode(0.0, 0.0, 41.0, 12.0);
   skin->AddElectrode(0.0, 10.0, 40.0, 12.0);
   EXPECT_EQ(skin->GetExecutive()->Update(), 0);
+
+  // A polygon electrode (input 1): a 24 x 16 mm rectangle over the equator at +x, after one
+  // disc at the north pole: ElectrodeId 1, its contact area within 10% of the sphere's area
+  // over the rectangle, 384 x (1 + mean(y^2 + z^2) / 2R^2) = 392 mm^2.
+  skin->RemoveAllElectrodes();
+  skin->AddElectrode(0.0, 0.0, 41.0, 12.0);
+  vtkNew<vtkPolyData> outline;
+  vtkNew<vtkPoints> corners;
+  for (const auto& c :
+    { std::array<double, 2>{ -12.0, -8.0 }, { 12.0, -8.0 }, { 12.0, 8.0 }, { -12.0, 8.0 } })
+    corners->InsertNextPoint(41.0, c[0], c[1]);
+  vtkNew<vtkCellArray> polygons;
+  const vtkIdType ids[4] = { 0, 1, 2, 3 };
+  polygons->InsertNextCell(4, ids);
+  outline->SetPoints(corners);
+  outline->SetPolys(polygons);
+  skin->SetInputData(1, outline);
+  ASSERT_TRUE(skin->GetExecutive()->Update());
+  out = skin->GetOutput();
+  area = vtkDoubleArray::SafeDownCast(out->GetFieldData()->GetArray("ElectrodeArea"));
+  ASSERT_EQ(area->GetNumberOfTuples(), 2);
+  electrode = vtkIntArray::SafeDownCast(out->GetCellData()->GetArray("ElectrodeId"));
+  double xmin = 1e300;
+  for (vtkIdType c = 0; c < out->GetNumberOfCells(); ++c)
+    if (electrode->GetValue(c) == 1)
+    {
+      vtkIdType n;
+      const vtkIdType* p;
+      out->GetCellPoints(c, n, p);
+      for (int i = 0; i < 4; ++i)
+        xmin = std::min(xmin, out->GetPoint(p[i])[0]);
+    }
+  std::cout << "measured: polygon electrode contact area " << area->GetValue(1)
+            << " mm^2 (392 over the rectangle), lowest x " << xmin << "\n";
+  EXPECT_NEAR(area->GetValue(1), 392.0, 0.1 * 392.0);
+  EXPECT_GT(xmin, 35.0) << "the polygon took faces away from its side of the ball";
+  skin->SetInputData(1, nullptr);
 }

@@ -98,10 +98,26 @@ skin.Thickness = 1.0
 skin.QualitySweeps = 5  # the layer quality step (the default)
 skin.QualityTarget = 10.0
 skin.Electrodes = [0.0, 0.0, 20.0, 6.0]  # one electrode on the top of the outer ball
+from vtkmodules.vtkCommonCore import vtkPoints  # noqa: E402
+from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData  # noqa: E402
+
+outline = vtkPolyData()  # and one polygon electrode, a square on the bottom of the outer ball
+corners = vtkPoints()
+for x, y in ((-4, -4), (4, -4), (4, 4), (-4, 4)):
+    corners.InsertNextPoint(x, y, -20.5)
+square = vtkCellArray()
+square.InsertNextCell(4)
+for i in range(4):
+    square.InsertCellPoint(i)
+outline.SetPoints(corners)
+outline.SetPolys(square)
+outline_producer = PVTrivialProducer()  # noqa: F821
+outline_producer.GetClientSideObject().SetOutput(outline)
+skin.ElectrodePolygons = outline_producer
 skin.UpdatePipeline()
 skinned = servermanager.Fetch(skin)
 electrode_area = skinned.GetFieldData().GetArray("ElectrodeArea")
-check(electrode_area is not None and electrode_area.GetNumberOfTuples() == 1, "no electrode made")
+check(electrode_area is not None and electrode_area.GetNumberOfTuples() == 2, "no disc and polygon electrodes")
 check(skinned.GetNumberOfCells() > grid.GetNumberOfCells()
       and skinned.GetCellData().GetArray("LayerId") is not None, "SurfaceLayerExtrusion added no layer")
 report = TetrahedralMeshQuality(Input=skin)  # noqa: F821

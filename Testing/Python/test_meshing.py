@@ -202,6 +202,23 @@ def test_electrodes_on_the_skin():
     for e in range(2):  # a disc on a plane face: pi r^2 within 10% on this coarse mesh
         assert abs(areas.GetValue(e) / (3.14159265 * 25.0) - 1.0) < 0.1, areas.GetValue(e)
 
+    # A polygon electrode (input 1): a 16 x 10 mm rectangle on the box's side face x = 20.
+    outline = vtk.vtkPolyData()
+    corners = vtk.vtkPoints()
+    for y, z in ((-8, -5), (8, -5), (8, 5), (-8, 5)):
+        corners.InsertNextPoint(20.5, y, z)
+    polygons = vtk.vtkCellArray()
+    polygons.InsertNextCell(4)
+    for i in range(4):
+        polygons.InsertCellPoint(i)
+    outline.SetPoints(corners)
+    outline.SetPolys(polygons)
+    skin.SetInputData(1, outline)
+    skin.Update()
+    areas = skin.GetOutput().GetFieldData().GetArray("ElectrodeArea")
+    assert areas.GetNumberOfTuples() == 3
+    assert abs(areas.GetValue(2) / 160.0 - 1.0) < 0.2, areas.GetValue(2)
+
 
 def test_quality_report_per_material():
     from pamtk.pamtkFilters import vtkTetrahedralMeshQuality

@@ -8,7 +8,7 @@
         tetrahedra, cell data Material, LayerId, ElectrodeId; field data counts of non-manifold,
         clamped and collapsed vertices.
       </Documentation>
-      <InputProperty name="Input" command="SetInputConnection">
+      <InputProperty name="Input" port_index="0" command="SetInputConnection">
         <ProxyGroupDomain name="groups">
           <Group name="sources"/>
           <Group name="filters"/>
@@ -17,6 +17,19 @@
           <DataType value="vtkUnstructuredGrid"/>
         </DataTypeDomain>
         <Documentation>A tetrahedral mesh with cell data Material.</Documentation>
+      </InputProperty>
+      <InputProperty name="ElectrodePolygons" port_index="1" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Hints>
+          <Optional/>
+        </Hints>
+        <Documentation>Optional electrode outlines: each polygon or polyline cell an electrode on the skin.</Documentation>
       </InputProperty>
       <DoubleVectorProperty name="Thickness" command="SetThickness" number_of_elements="1" default_values="1.5">
         <DoubleRangeDomain name="range" min="0"/>

@@ -143,6 +143,134 @@ std::vector<std::array<int, 3>> SelectPatch(const TetMesh& mesh,
   return patch;
 }
 
+std::vector<std::array<int, 3>> SelectPolygonPatch(const TetMesh& mesh,
+  const std::vector<std::array<int, 3>>& boundary,
+  const std::vector<std::array<double, 3>>& polygon)
+{
+  if (polygon.size() < 3)
+    throw std::invalid_argument("an electrode polygon needs at least 3 points");
+  Vec centre{ 0.0, 0.0, 0.0 }, normal{ 0.0, 0.0, 0.0 };
+  for (std::size_t i = 0; i < polygon.size(); ++i)
+  {
+    const Vec& a = polygon[i];
+    const Vec& b = polygon[(i + 1) % polygon.size()];
+    for (int d = 0; d < 3; ++d)
+    {
+      if (!std::isfinite(a[d]))
+        throw std::invalid_argument("an electrode polygon has a non-finite coordinate");
+      centre[d] += a[d] / double(polygon.size());
+    }
+    // Newell's normal: twice the polygon's vector area.
+    normal[0] += (a[1] - b[1]) * (a[2] + b[2]);
+    normal[1] += (a[2] - b[2]) * (a[0] + b[0]);
+    normal[2] += (a[0] - b[0]) * (a[1] + b[1]);
+  }
+  double size = 0.0;
+  for (const Vec& p : polygon)
+    size = std::max(size, Norm(Sub(p, centre)));
+  if (!(Norm(normal) > 1e-12 * size * size))
+    throw std::invalid_argument("an electrode polygon is degenerate (no area): give its corners "
+                                "in order around it");
+  normal = Normalized(normal);
+  // The face nearest to the centre, and its side.
+  auto centroid = [&](const std::array<int, 3>& f)
+  {
+    Vec c{ 0.0, 0.0, 0.0 };
+    for (int v : f)
+      for (int d = 0; d < 3; ++d)
+        c[d] += mesh.Points[v][d] / 3.0;
+    return c;
+  };
+  auto faceNormal = [&](const std::array<int, 3>& f)
+  {
+    return Cross(
+      Sub(mesh.Points[f[1]], mesh.Points[f[0]]), Sub(mesh.Points[f[2]], mesh.Points[f[0]]));
+  };
+  std::size_t nearest = 0;
+  double best = 1e300;
+  for (std::size_t f = 0; f < boundary.size(); ++f)
+  {
+    const double d = Norm(Sub(centroid(boundary[f]), centre));
+    if (d < best)
+    {
+      best = d;
+      nearest = f;
+    }
+  }
+  if (boundary.empty() || best > size)
+    throw std::invalid_argument("the electrode polygon around (" + std::to_string(centre[0]) +
+      ", " + std::to_string(centre[1]) + ", " + std::to_string(centre[2]) + ") is " +
+      std::to_string(best) + " from the surface, more than its size " + std::to_string(size) +
+      ": put it on the skin");
+  if (Dot(faceNormal(boundary[nearest]), normal) < 0.0)
+    normal = { -normal[0], -normal[1], -normal[2] };
+  // 2D coordinates in the polygon's plane; even-odd point-in-polygon test.
+  const Vec u = Normalized(
+    Cross(normal, std::abs(normal[0]) < 0.9 ? Vec{ 1.0, 0.0, 0.0 } : Vec{ 0.0, 1.0, 0.0 }));
+  const Vec w = Cross(normal, u);
+  std::vector<std::array<double, 2>> ring;
+  for (const Vec& p : polygon)
+    ring.push_back({ Dot(Sub(p, centre), u), Dot(Sub(p, centre), w) });
+  auto inside = [&](const Vec& p)
+  {
+    const double x = Dot(Sub(p, centre), u), y = Dot(Sub(p, centre), w);
+    bool in = false;
+    for (std::size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++)
+      if ((ring[i][1] > y) != (ring[j][1] > y) &&
+        x < (ring[j][0] - ring[i][0]) * (y - ring[i][1]) / (ring[j][1] - ring[i][1]) + ring[i][0])
+        in = !in;
+    return in;
+  };
+  std::vector<bool> candidate(boundary.size(), false);
+  for (std::size_t f = 0; f < boundary.size(); ++f)
+  {
+    const Vec c = centroid(boundary[f]);
+    candidate[f] = Dot(faceNormal(boundary[f]), normal) > 0.0 &&
+      std::abs(Dot(Sub(c, centre), normal)) <= size && inside(c);
+  }
+  // The candidates connected (through shared edges) to the one nearest the centre.
+  std::size_t seed = boundary.size();
+  best = 1e300;
+  for (std::size_t f = 0; f < boundary.size(); ++f)
+    if (candidate[f] && Norm(Sub(centroid(boundary[f]), centre)) < best)
+    {
+      best = Norm(Sub(centroid(boundary[f]), centre));
+      seed = f;
+    }
+  if (seed == boundary.size())
+    throw std::invalid_argument("no surface face lies inside the electrode polygon: make it "
+                                "larger or mesh the surface finer");
+  std::unordered_map<std::array<int, 2>, std::vector<std::size_t>, KeyHash> facesOfEdge;
+  for (std::size_t f = 0; f < boundary.size(); ++f)
+    if (candidate[f])
+      for (int e = 0; e < 3; ++e)
+      {
+        const int a = boundary[f][e], b = boundary[f][(e + 1) % 3];
+        facesOfEdge[{ std::min(a, b), std::max(a, b) }].push_back(f);
+      }
+  std::vector<bool> taken(boundary.size(), false);
+  std::vector<std::size_t> stack{ seed };
+  taken[seed] = true;
+  std::vector<std::array<int, 3>> patch;
+  while (!stack.empty())
+  {
+    const std::size_t f = stack.back();
+    stack.pop_back();
+    patch.push_back(boundary[f]);
+    for (int e = 0; e < 3; ++e)
+    {
+      const int a = boundary[f][e], b = boundary[f][(e + 1) % 3];
+      for (std::size_t g : facesOfEdge[{ std::min(a, b), std::max(a, b) }])
+        if (!taken[g])
+        {
+          taken[g] = true;
+          stack.push_back(g);
+        }
+    }
+  }
+  return patch;
+}
+
 LayerResult ExtrudeBoundaryLayers(const TetMesh& mesh, const LayerOptions& options)
 {
   if (mesh.Tets.empty() || mesh.Points.empty())

@@ -91,6 +91,16 @@ std::vector<std::array<int, 3>> SelectPatch(const TetMesh& mesh,
   const std::vector<std::array<int, 3>>& boundary, const std::array<double, 3>& centre,
   double radius);
 
+/// An electrode patch given by a polygon on the skin (vertices in order, e.g. picked on the
+/// surface): the boundary faces facing the polygon's side whose centroid projects, along the
+/// polygon's normal (Newell's), inside the polygon and lies within the polygon's size of its
+/// plane, the part connected to the face nearest the polygon's centroid. Throws
+/// std::invalid_argument for fewer than 3 points, a degenerate polygon, a polygon farther than
+/// its size from the surface (off the surface) or no face selected.
+std::vector<std::array<int, 3>> SelectPolygonPatch(const TetMesh& mesh,
+  const std::vector<std::array<int, 3>>& boundary,
+  const std::vector<std::array<double, 3>>& polygon);
+
 /// The area of triangles of mesh points.
 double TriangleArea(const TetMesh& mesh, const std::array<int, 3>& face);
 }
