@@ -73,9 +73,14 @@ find_package(ITK REQUIRED COMPONENTS ITKCommon ITKSmoothing ITKThresholding ITKI
 include(CGAL_ITK_support)
 set(pamtk_meshing_core_sources
   Meshing/Core/LabelImageMesher.cxx
+  Meshing/Core/LabelImageMesherSequential.cxx
+  Meshing/Core/LabelImageMesherParallel.cxx
+  Meshing/Core/LabelImageWeights.cxx
   Meshing/Core/SurfaceLayer.cxx)
 set(pamtk_meshing_core_headers
   Meshing/Core/LabelImageMesher.h
+  Meshing/Core/LabelImageMesherImpl.h
+  Meshing/Core/LabelImageMesherModes.h
   Meshing/Core/SurfaceLayer.h)
 add_library(pamtkMeshingCore STATIC ${pamtk_meshing_core_sources})
 target_include_directories(pamtkMeshingCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/Meshing/Core")

@@ -1,0 +1,202 @@
+// The CGAL Mesh_3 pipeline of MeshLabelImage, one template for both concurrency modes; each
+// mode is instantiated in its own translation unit (LabelImageMesherSequential.cxx,
+// LabelImageMesherParallel.cxx) so the two heavy compiles run side by side. Private to the core.
+#ifndef pamtk_LabelImageMesherImpl_h
+#define pamtk_LabelImageMesherImpl_h
+
+#include "LabelImageMesherModes.h"
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Image_3.h>
+#include <CGAL/Labeled_mesh_domain_3.h>
+#include <CGAL/Mesh_3/initialize_triangulation_from_labeled_image.h>
+#include <CGAL/Mesh_3/polylines_to_protect.h>
+#include <CGAL/Mesh_complex_3_in_triangulation_3.h>
+#include <CGAL/Mesh_constant_domain_field_3.h>
+#include <CGAL/Mesh_criteria_3.h>
+#include <CGAL/Mesh_domain_with_polyline_features_3.h>
+#include <CGAL/Mesh_triangulation_3.h>
+#include <CGAL/Random.h>
+#include <CGAL/exude_mesh_3.h>
+#include <CGAL/lloyd_optimize_mesh_3.h>
+#include <CGAL/make_mesh_3.h>
+#include <CGAL/odt_optimize_mesh_3.h>
+#include <CGAL/perturb_mesh_3.h>
+#include <CGAL/refine_mesh_3.h>
+
+#include <algorithm>
+#include <cstring>
+#include <set>
+#include <unordered_map>
+
+namespace pamtk::meshing::detail
+{
+/// CGAL::Mesh_3::generate_label_weights, compiled in LabelImageWeights.cxx only (CGAL 5.5
+/// defines it non-inline in its header: two translation units including it do not link).
+CGAL::Image_3 LabelWeights(const CGAL::Image_3& image, float sigma);
+
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Domain = CGAL::Mesh_domain_with_polyline_features_3<CGAL::Labeled_mesh_domain_3<K>>;
+using SizeField = CGAL::Mesh_constant_domain_field_3<K, Domain::Index>;
+namespace params = CGAL::parameters;
+
+/// A facet criterion per surface patch: the smaller of the two labels' values where given, else
+/// the default (label 0, the background, has none).
+class PatchField
+{
+public:
+  PatchField(const Domain& domain, const std::map<int, double>& values, double fallback)
+    : DomainPtr(&domain)
+    , Values(values)
+    , Fallback(fallback)
+  {
+  }
+  template <class Point>
+  K::FT operator()(const Point&, int, const Domain::Index& index) const
+  {
+    const Domain::Surface_patch_index* patch = boost::get<Domain::Surface_patch_index>(&index);
+    if (!patch)
+      return this->Fallback;
+    double value = this->Fallback;
+    bool found = false;
+    for (int label : { patch->first, patch->second })
+    {
+      auto it = this->Values.find(label);
+      if (it != this->Values.end())
+      {
+        value = found ? std::min(value, it->second) : it->second;
+        found = true;
+      }
+    }
+    return value;
+  }
+
+private:
+  const Domain* DomainPtr;
+  std::map<int, double> Values;
+  double Fallback;
+};
+
+/// The image as CGAL's Image_3 (8-bit unsigned labels, translated to the origin).
+inline CGAL::Image_3 ToCGAL(const LabelImage& image)
+{
+  _image* im = _createImage(std::size_t(image.Dimensions[0]), std::size_t(image.Dimensions[1]),
+    std::size_t(image.Dimensions[2]), 1, image.Spacing[0], image.Spacing[1], image.Spacing[2], 1,
+    WK_FIXED, SGN_UNSIGNED);
+  if (!im)
+    throw std::runtime_error("CGAL could not allocate the image");
+  std::memcpy(im->data, image.Labels.data(), image.Labels.size());
+  im->tx = float(image.Origin[0]);
+  im->ty = float(image.Origin[1]);
+  im->tz = float(image.Origin[2]);
+  return CGAL::Image_3(im);
+}
+
+/// The mesher for one concurrency mode (CGAL::Sequential_tag or CGAL::Parallel_tag).
+template <class Concurrency>
+TetMesh Mesh(const LabelImage& image, const MesherOptions& options, const std::set<int>& labels,
+  const Progress& report)
+{
+  using Tr = typename CGAL::Mesh_triangulation_3<Domain, CGAL::Default, Concurrency>::type;
+  using C3t3 =
+    CGAL::Mesh_complex_3_in_triangulation_3<Tr, Domain::Corner_index, Domain::Curve_index>;
+  using Criteria = CGAL::Mesh_criteria_3<Tr>;
+
+  const double h = std::max({ image.Spacing[0], image.Spacing[1], image.Spacing[2] });
+  const double facetSize = options.FacetSize > 0.0 ? options.FacetSize : 4.0 * h;
+  const double facetDistance = options.FacetDistance > 0.0 ? options.FacetDistance : 1.0 * h;
+  const double cellSize = options.DefaultCellSize > 0.0 ? options.DefaultCellSize : 8.0 * h;
+  const double edgeSize = options.FeatureEdgeSize > 0.0 ? options.FeatureEdgeSize : facetSize;
+
+  CGAL::get_default_random() = CGAL::Random(options.Seed);
+  CGAL::Random random(options.Seed);
+  const CGAL::Image_3 cgalImage = ToCGAL(image);
+  report(0.0, "domain");
+  CGAL::Image_3 weights;
+  if (options.LabelWeightSigma > 0.0)
+    weights = LabelWeights(cgalImage, float(options.LabelWeightSigma));
+  Domain domain = options.LabelWeightSigma > 0.0
+    ? Domain::create_labeled_image_mesh_domain(cgalImage, params::weights = weights,
+        params::relative_error_bound = 1e-6 * h, params::p_rng = &random)
+    : Domain::create_labeled_image_mesh_domain(
+        cgalImage, params::relative_error_bound = 1e-6 * h, params::p_rng = &random);
+  if (options.ProtectBoxEdges)
+  {
+    std::vector<std::vector<K::Point_3>> lines;
+    CGAL::polylines_to_protect<K::Point_3, unsigned char>(cgalImage, lines);
+    domain.add_features(lines.begin(), lines.end());
+  }
+
+  SizeField sizes(cellSize);
+  for (const auto& [label, size] : options.CellSizes)
+    if (labels.count(label))
+      sizes.set_size(size, 3, domain.index_from_subdomain_index(label));
+  const PatchField facetSizes(domain, options.FacetSizes, facetSize);
+  const PatchField facetDistances(domain, options.FacetDistances, facetDistance);
+  const Criteria criteria(params::edge_size = edgeSize, params::facet_angle = options.FacetAngle,
+    params::facet_size = facetSizes, params::facet_distance = facetDistances,
+    params::cell_radius_edge_ratio = options.CellRadiusEdgeRatio, params::cell_size = sizes);
+
+  C3t3 c3t3;
+  report(0.05, "initialization");
+  if (options.InitializeFromImage)
+    initialize_triangulation_from_labeled_image(
+      c3t3, domain, cgalImage, criteria, static_cast<unsigned char>(0), options.ProtectBoxEdges);
+  else if (options.ProtectBoxEdges)
+    CGAL::Mesh_3::internal::init_c3t3_with_features(c3t3, domain, criteria);
+  report(0.1, "refinement");
+  CGAL::refine_mesh_3(c3t3, domain, criteria, params::no_perturb(), params::no_exude());
+  const double limit = std::max(0.0, options.OptimizerTimeLimit);
+  if (options.Odt)
+  {
+    report(0.5, "ODT");
+    CGAL::odt_optimize_mesh_3(c3t3, domain, params::time_limit = limit);
+  }
+  if (options.Lloyd)
+  {
+    report(0.6, "Lloyd");
+    CGAL::lloyd_optimize_mesh_3(c3t3, domain, params::time_limit = limit);
+  }
+  if (options.Perturb)
+  {
+    report(0.7, "perturb");
+    CGAL::perturb_mesh_3(
+      c3t3, domain, params::time_limit = limit, params::sliver_bound = options.SliverBound);
+  }
+  if (options.Exude)
+  {
+    report(0.85, "exude");
+    CGAL::exude_mesh_3(
+      c3t3, params::time_limit = limit, params::sliver_bound = options.SliverBound);
+  }
+
+  // The tets in the complex, their vertices numbered in order of first use (no isolated points).
+  report(0.95, "output");
+  TetMesh mesh;
+  std::unordered_map<typename Tr::Vertex_handle, int> index;
+  for (auto c = c3t3.cells_in_complex_begin(); c != c3t3.cells_in_complex_end(); ++c)
+  {
+    std::array<int, 4> tet;
+    for (int i = 0; i < 4; ++i)
+    {
+      const typename Tr::Vertex_handle v = c->vertex(i);
+      auto [it, added] = index.emplace(v, int(mesh.Points.size()));
+      if (added)
+      {
+        const auto p = c3t3.triangulation().point(v);
+        mesh.Points.push_back(
+          { CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()) });
+      }
+      tet[i] = it->second;
+    }
+    mesh.Tets.push_back(tet);
+    mesh.Materials.push_back(int(c3t3.subdomain_index(c)));
+    if (TetVolume(mesh, mesh.Tets.size() - 1) < 0.0)
+      std::swap(mesh.Tets.back()[2], mesh.Tets.back()[3]);
+  }
+  report(1.0, "done");
+  return mesh;
+}
+}
+
+#endif
