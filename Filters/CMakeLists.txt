@@ -89,6 +89,12 @@ target_link_libraries(pamtkMeshingCore PRIVATE CGAL::CGAL CGAL::CGAL_ImageIO CGA
 set_target_properties(pamtkMeshingCore PROPERTIES
   CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON POSITION_INDEPENDENT_CODE ON)
 
+# Bioimpedance core: tissue properties (Gabriel et al. 1996 Cole-Cole), plain C++.
+add_library(pamtkBioimpedanceCore STATIC Bioimpedance/Core/TissueProperties.cxx)
+target_include_directories(pamtkBioimpedanceCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/Bioimpedance/Core")
+set_target_properties(pamtkBioimpedanceCore PROPERTIES
+  CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON POSITION_INDEPENDENT_CODE ON)
+
 # The reference body (plain C++; it fills a meshing::LabelImage).
 add_library(pamtkSourcesCore STATIC Sources/Core/ReferenceBody.cxx)
 target_include_directories(pamtkSourcesCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/Sources/Core"

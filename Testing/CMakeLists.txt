@@ -28,6 +28,12 @@ target_link_libraries(pamtkMeshingCoreTests PRIVATE pamtkMeshingCore GTest::gtes
 target_compile_definitions(pamtkMeshingCoreTests PRIVATE PAMTK_TEST_DATA_DIR="${PAMTK_TEST_DATA_DIR}")
 gtest_discover_tests(pamtkMeshingCoreTests PROPERTIES LABELS core DISCOVERY_TIMEOUT 60)
 
+add_executable(pamtkBioimpedanceCoreTests Cxx/TestTissuePropertiesCore.cxx)
+target_link_libraries(pamtkBioimpedanceCoreTests PRIVATE pamtkBioimpedanceCore GTest::gtest_main)
+target_compile_definitions(pamtkBioimpedanceCoreTests PRIVATE PAMTK_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  PAMTK_TEST_OUTPUT_DIR="${PAMTK_TEST_OUTPUT_DIR}")
+gtest_discover_tests(pamtkBioimpedanceCoreTests PROPERTIES LABELS core)
+
 # The VTK adapters on real data.
 add_executable(pamtkFilterTests Cxx/TestCenterlineGraphFilters.cxx Cxx/TestNetworkHemodynamicsFilter.cxx
   Cxx/TestLabelImageTetrahedralMesherFilter.cxx Cxx/TestReferenceBodySource.cxx
