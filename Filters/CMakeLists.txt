@@ -89,9 +89,13 @@ target_link_libraries(pamtkMeshingCore PRIVATE CGAL::CGAL CGAL::CGAL_ImageIO CGA
 set_target_properties(pamtkMeshingCore PROPERTIES
   CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON POSITION_INDEPENDENT_CODE ON)
 
-# Bioimpedance core: tissue properties (Gabriel et al. 1996 Cole-Cole), plain C++.
-add_library(pamtkBioimpedanceCore STATIC Bioimpedance/Core/TissueProperties.cxx)
+# Bioimpedance core: tissue properties (Gabriel et al. 1996 Cole-Cole) and the P1 FEM (Eigen),
+# plain C++.
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+add_library(pamtkBioimpedanceCore STATIC Bioimpedance/Core/TissueProperties.cxx
+  Bioimpedance/Core/BioimpedanceFEM.cxx)
 target_include_directories(pamtkBioimpedanceCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/Bioimpedance/Core")
+target_link_libraries(pamtkBioimpedanceCore PRIVATE Eigen3::Eigen)
 set_target_properties(pamtkBioimpedanceCore PROPERTIES
   CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON POSITION_INDEPENDENT_CODE ON)
 

@@ -28,7 +28,8 @@ target_link_libraries(pamtkMeshingCoreTests PRIVATE pamtkMeshingCore GTest::gtes
 target_compile_definitions(pamtkMeshingCoreTests PRIVATE PAMTK_TEST_DATA_DIR="${PAMTK_TEST_DATA_DIR}")
 gtest_discover_tests(pamtkMeshingCoreTests PROPERTIES LABELS core DISCOVERY_TIMEOUT 60)
 
-add_executable(pamtkBioimpedanceCoreTests Cxx/TestTissuePropertiesCore.cxx)
+add_executable(pamtkBioimpedanceCoreTests Cxx/TestTissuePropertiesCore.cxx
+  Cxx/TestBioimpedanceFEMCore.cxx)
 target_link_libraries(pamtkBioimpedanceCoreTests PRIVATE pamtkBioimpedanceCore GTest::gtest_main)
 target_compile_definitions(pamtkBioimpedanceCoreTests PRIVATE PAMTK_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   PAMTK_TEST_OUTPUT_DIR="${PAMTK_TEST_OUTPUT_DIR}")
