@@ -53,8 +53,10 @@ ConductorMesh Box(double L, double W, double H, std::array<int, 3> n,
   return m;
 }
 
-/// The boundary triangles of the box mesh lying in the plane x = x0.
-Electrode FacesAtX(const ConductorMesh& m, double x0)
+/// The tet faces of the box mesh lying in the plane where coordinate `axis` is `value` (the
+/// box's faces there), with their centroid's x in (x0, x1).
+Electrode FacesOnPlane(
+  const ConductorMesh& m, int axis, double value, double x0 = -1e300, double x1 = 1e300)
 {
   Electrode faces;
   for (const auto& t : m.Tets)
@@ -63,16 +65,24 @@ Electrode FacesAtX(const ConductorMesh& m, double x0)
       std::array<int, 3> f;
       int c = 0;
       bool on = true;
+      double cx = 0.0;
       for (int a = 0; a < 4; ++a)
         if (a != skip)
         {
           f[c++] = t[a];
-          on = on && std::abs(m.Points[t[a]][0] - x0) < 1e-12;
+          on = on && std::abs(m.Points[t[a]][axis] - value) < 1e-12;
+          cx += m.Points[t[a]][0] / 3.0;
         }
-      if (on)
+      if (on && cx > x0 && cx < x1)
         faces.push_back(f);
     }
   return faces;
+}
+
+/// The box's end faces at x = x0.
+Electrode FacesAtX(const ConductorMesh& m, double x0)
+{
+  return FacesOnPlane(m, 0, x0);
 }
 }
 
@@ -125,28 +135,7 @@ TEST(BioimpedanceFEM, ReciprocityOfFourElectrodes)
   const Complex sigma(0.35, 0.03);
   const ConductorMesh m = Box(L, W, H, { 10, 4, 4 }, [&](double) { return sigma; });
   // Electrodes on the y = 0 face: four patches of faces by x range.
-  auto patch = [&](double x0, double x1)
-  {
-    Electrode faces;
-    for (const auto& t : m.Tets)
-      for (int skip = 0; skip < 4; ++skip)
-      {
-        std::array<int, 3> f;
-        int c = 0;
-        bool on = true;
-        double cx = 0.0;
-        for (int a = 0; a < 4; ++a)
-          if (a != skip)
-          {
-            f[c++] = t[a];
-            on = on && std::abs(m.Points[t[a]][1]) < 1e-12;
-            cx += m.Points[t[a]][0] / 3.0;
-          }
-        if (on && cx > x0 && cx < x1)
-          faces.push_back(f);
-      }
-    return faces;
-  };
+  auto patch = [&](double x0, double x1) { return FacesOnPlane(m, 1, 0.0, x0, x1); };
   const std::vector<Electrode> e = { patch(0.0, 0.02), patch(0.06, 0.08), patch(0.12, 0.14),
     patch(0.18, 0.2) };
   Injection a;

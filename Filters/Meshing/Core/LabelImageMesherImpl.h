@@ -45,9 +45,8 @@ namespace params = CGAL::parameters;
 class PatchField
 {
 public:
-  PatchField(const Domain& domain, const std::map<int, double>& values, double fallback)
-    : DomainPtr(&domain)
-    , Values(values)
+  PatchField(const std::map<int, double>& values, double fallback)
+    : Values(values)
     , Fallback(fallback)
   {
   }
@@ -72,7 +71,6 @@ public:
   }
 
 private:
-  const Domain* DomainPtr;
   std::map<int, double> Values;
   double Fallback;
 };
@@ -131,8 +129,8 @@ TetMesh Mesh(const LabelImage& image, const MesherOptions& options, const std::s
   for (const auto& [label, size] : options.CellSizes)
     if (labels.count(label))
       sizes.set_size(size, 3, domain.index_from_subdomain_index(label));
-  const PatchField facetSizes(domain, options.FacetSizes, facetSize);
-  const PatchField facetDistances(domain, options.FacetDistances, facetDistance);
+  const PatchField facetSizes(options.FacetSizes, facetSize);
+  const PatchField facetDistances(options.FacetDistances, facetDistance);
   const Criteria criteria(params::edge_size = edgeSize, params::facet_angle = options.FacetAngle,
     params::facet_size = facetSizes, params::facet_distance = facetDistances,
     params::cell_radius_edge_ratio = options.CellRadiusEdgeRatio, params::cell_size = sizes);
