@@ -8,13 +8,17 @@ velocities, predicting the postsurgical ones.
 Writes peak_velocities.txt (beside Table 9.2), waveforms.png, the probe tables as CSV and the
 results as .vtp; with wave speeds given, only those are tried in the calibration.
 """
+import argparse
 import os
-import sys
 
 from pamtk import cli, femoral
 
-output = sys.argv[1] if len(sys.argv) > 1 else "femoral-example"
-speeds = tuple(float(c) for c in sys.argv[2:]) or (10.0,)
+parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+parser.add_argument("output", nargs="?", default="femoral-example", help="output folder")
+parser.add_argument("wave_speeds", nargs="*", type=float, default=[10.0], metavar="WAVE_SPEED",
+                    help="wave speeds c_k [m/s] tried in the calibration (default 10)")
+args = parser.parse_args()
+output, speeds = args.output, tuple(args.wave_speeds)
 os.makedirs(output, exist_ok=True)
 params = femoral.calibrate(wave_speeds=speeds, log=lambda *a: None)
 rows, pre, post = femoral.compare(params)

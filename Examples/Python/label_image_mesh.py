@@ -9,6 +9,7 @@ carries the names (field data TissueNames).
 
 Without an image it meshes two nested balls (labels 1 and 2) made here.
 """
+import argparse
 import sys
 
 import vtk
@@ -16,15 +17,20 @@ import vtk
 from pamtk import meshing
 from pamtk.pamtkFilters import vtkAssignTissueNames, vtkCGALImageReader, vtkLabelImageTetrahedralMesher
 
-output = sys.argv[1] if len(sys.argv) > 1 else "label_image_mesh.vtu"
-if len(sys.argv) > 2 and sys.argv[2].endswith((".inr", ".inr.gz")):
+parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+parser.add_argument("output", nargs="?", default="label_image_mesh.vtu", help="the mesh (.vtu)")
+parser.add_argument("labels", nargs="?", help="labeled image (.nii/.nii.gz, .nrrd, .mha/.mhd, .vti, .inr/.inr.gz)")
+parser.add_argument("tissues", nargs="?", help="label -> tissue table (CSV with the header Label,Tissue)")
+args = parser.parse_args()
+output = args.output
+if args.labels and args.labels.endswith((".inr", ".inr.gz")):
     # CGAL's own format (e.g. its liver segmentation) through pamtk's reader, in the pipeline.
     reader = vtkCGALImageReader()
-    reader.SetFileName(sys.argv[2])
+    reader.SetFileName(args.labels)
     reader.Update()
     image = reader.GetOutput()
-elif len(sys.argv) > 2:
-    image = meshing.read_label_image(sys.argv[2])  # .nii/.nii.gz, .nrrd, .mha/.mhd, .vti
+elif args.labels:
+    image = meshing.read_label_image(args.labels)  # .nii/.nii.gz, .nrrd, .mha/.mhd, .vti
 else:
     image = vtk.vtkImageData()
     image.SetDimensions(32, 32, 32)
@@ -51,9 +57,9 @@ sizes.AddColumn(size)
 
 mesher = vtkLabelImageTetrahedralMesher()
 mesher.SetInputData(0, image)
-if len(sys.argv) > 3:
+if args.tissues:
     table = vtk.vtkDelimitedTextReader()
-    table.SetFileName(sys.argv[3])
+    table.SetFileName(args.tissues)
     table.SetHaveHeaders(True)
     table.SetDetectNumericColumns(True)
     names = vtkAssignTissueNames()

@@ -4,21 +4,26 @@ landmarks as .vtp and a PNG of a coronal and a sagittal slice with the tissues n
     PYTHONPATH=build/lib/python3/dist-packages /usr/bin/python3 Examples/Python/reference_body.py \\
         [OUTPUT_DIR] [HEIGHT_MM] [GIRTH_SCALE]
 """
+import argparse
 import os
-import sys
 
 import vtk
 
 from pamtk import meshing, render
 from pamtk.pamtkFilters import vtkReferenceBodySource
 
-output = sys.argv[1] if len(sys.argv) > 1 else "reference-body"
+parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+parser.add_argument("output", nargs="?", default="reference-body", help="output folder")
+parser.add_argument("height", nargs="?", type=float, help="standing height [mm]")
+parser.add_argument("girth_scale", nargs="?", type=float, help="girth factor (1 = the reference)")
+args = parser.parse_args()
+output = args.output
 os.makedirs(output, exist_ok=True)
 source = vtkReferenceBodySource()
-if len(sys.argv) > 2:
-    source.SetHeight(float(sys.argv[2]))
-if len(sys.argv) > 3:
-    source.SetGirthScale(float(sys.argv[3]))
+if args.height is not None:
+    source.SetHeight(args.height)
+if args.girth_scale is not None:
+    source.SetGirthScale(args.girth_scale)
 writer = vtk.vtkXMLImageDataWriter()
 writer.SetInputConnection(source.GetOutputPort(0))
 writer.SetFileName(os.path.join(output, "reference_body.vti"))

@@ -7,8 +7,9 @@ material (PNG) and the quality table (CSV).
     PYTHONPATH=build/lib/python3/dist-packages /usr/bin/python3 Examples/Python/skin_and_electrodes.py \\
         [OUTPUT_DIR] [VOXEL_MM]
 """
-import os
+import argparse
 import sys
+import os
 
 import vtk
 
@@ -16,8 +17,11 @@ from pamtk import cli, render
 from pamtk.pamtkFilters import (vtkLabelImageTetrahedralMesher, vtkReferenceBodySource, vtkSurfaceLayerExtrusion,
                                 vtkTetrahedralMeshQuality)
 
-output = sys.argv[1] if len(sys.argv) > 1 else "skin-and-electrodes"
-spacing = float(sys.argv[2]) if len(sys.argv) > 2 else 6.0
+parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+parser.add_argument("output", nargs="?", default="skin-and-electrodes", help="output folder")
+parser.add_argument("voxel_mm", nargs="?", type=float, default=6.0, help="voxel size of the body [mm]")
+args = parser.parse_args()
+output, spacing = args.output, args.voxel_mm
 os.makedirs(output, exist_ok=True)
 
 body = vtkReferenceBodySource()

@@ -5,16 +5,19 @@
 
 Writes graph.vtp, nodes.vtp, mesh.vtp and graph.png; prints the edges.
 """
+import argparse
 import os
-import sys
 
 import vtk
 
 import pamtk
 from pamtk import graphs, render
 
-path = sys.argv[1] if len(sys.argv) > 1 else graphs.DEFAULT_CENTERLINES
-output = sys.argv[2] if len(sys.argv) > 2 else "vascular-graph-example"
+parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+parser.add_argument("centerlines", nargs="?", default=graphs.DEFAULT_CENTERLINES, help="VMTK centerlines (.vtp)")
+parser.add_argument("output", nargs="?", default="vascular-graph-example", help="output folder")
+args = parser.parse_args()
+path, output = args.centerlines, args.output
 os.makedirs(output, exist_ok=True)
 
 reader = vtk.vtkXMLPolyDataReader()
