@@ -40,22 +40,27 @@ set(pamtk_meshing_classes
   Meshing/vtkAssignTissueNames)
 set(pamtk_sources_classes
   Sources/vtkReferenceBodySource)
+set(pamtk_bioimpedance_classes
+  Bioimpedance/vtkBioimpedanceSolver)
 
 vtk_module_add_module(pamtk::Filters
   CLASSES ${pamtk_graph_classes} ${pamtk_hemodynamics_classes} ${pamtk_meshing_classes}
-    ${pamtk_sources_classes}
+    ${pamtk_sources_classes} ${pamtk_bioimpedance_classes}
   SOURCES ${pamtk_graph_core_sources} ${pamtk_hemodynamics_core_sources}
   PRIVATE_HEADERS ${pamtk_graph_core_headers} ${pamtk_hemodynamics_core_headers}
     Meshing/pamtkLabelArrays.h)
 # The meshing core (CGAL) is linked as its own static library: compiled once.
-vtk_module_link(pamtk::Filters PRIVATE yaml-cpp pamtkMeshingCore pamtkSourcesCore)
+vtk_module_link(pamtk::Filters PRIVATE yaml-cpp pamtkMeshingCore pamtkSourcesCore
+  pamtkBioimpedanceCore)
 vtk_module_include(pamtk::Filters
   PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Graph>"
     "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Hemodynamics>"
     "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Meshing>"
     "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Sources>"
+    "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Bioimpedance>"
   PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/Graph/Core" "${CMAKE_CURRENT_SOURCE_DIR}/Hemodynamics/Core"
-    "${CMAKE_CURRENT_SOURCE_DIR}/Meshing/Core" "${CMAKE_CURRENT_SOURCE_DIR}/Sources/Core")
+    "${CMAKE_CURRENT_SOURCE_DIR}/Meshing/Core" "${CMAKE_CURRENT_SOURCE_DIR}/Sources/Core"
+    "${CMAKE_CURRENT_SOURCE_DIR}/Bioimpedance/Core")
 vtk_module_set_properties(pamtk::Filters CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
 
 add_library(pamtkHemodynamicsCore STATIC ${pamtk_hemodynamics_core_sources})
@@ -88,14 +93,36 @@ target_link_libraries(pamtkMeshingCore PRIVATE CGAL::CGAL CGAL::CGAL_ImageIO CGA
   CGAL::ITK_support)
 set_target_properties(pamtkMeshingCore PROPERTIES
   CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON POSITION_INDEPENDENT_CODE ON)
+if(PAMTK_SANITIZE)
+  # CGAL 5.5's parallel refinement copies a Mesher_level Zone whose locate_type it leaves
+  # uninitialized when a cell lock fails (Triangulation_mesher_level_traits_3.h:62), which
+  # UBSan's enum check reports at random, depending on thread timing. The value is never used
+  # on that path; the check stays on everywhere else.
+  set_source_files_properties(Meshing/Core/LabelImageMesherParallel.cxx PROPERTIES
+    COMPILE_OPTIONS "-fno-sanitize=enum")
+endif()
 
-# Bioimpedance core: tissue properties (Gabriel et al. 1996 Cole-Cole) and the P1 FEM (Eigen),
-# plain C++.
+# Bioimpedance core: tissue properties (Gabriel et al. 1996 Cole-Cole), the P1 FEM (Eigen for
+# the element algebra) and its COCG solver preconditioned by hypre's BoomerAMG (Debian's
+# libhypre-dev, built on MPI; one process here).
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(MPI REQUIRED COMPONENTS C)
+find_path(HYPRE_INCLUDE_DIR HYPRE.h PATH_SUFFIXES hypre REQUIRED)
+find_library(HYPRE_LIBRARY HYPRE REQUIRED)
+file(READ "${CMAKE_CURRENT_SOURCE_DIR}/Bioimpedance/Data/gabriel1996_colecole.tsv"
+  PAMTK_COLECOLE_TABLE)
+configure_file(Bioimpedance/Core/ShippedTissueTable.cxx.in
+  "${CMAKE_CURRENT_BINARY_DIR}/ShippedTissueTable.cxx" @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+  "${CMAKE_CURRENT_SOURCE_DIR}/Bioimpedance/Data/gabriel1996_colecole.tsv")
 add_library(pamtkBioimpedanceCore STATIC Bioimpedance/Core/TissueProperties.cxx
-  Bioimpedance/Core/BioimpedanceFEM.cxx)
+  "${CMAKE_CURRENT_BINARY_DIR}/ShippedTissueTable.cxx"
+  Bioimpedance/Core/BioimpedanceFEM.cxx Bioimpedance/Core/AlgebraicMultigrid.cxx)
 target_include_directories(pamtkBioimpedanceCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/Bioimpedance/Core")
-target_link_libraries(pamtkBioimpedanceCore PRIVATE Eigen3::Eigen)
+target_include_directories(pamtkBioimpedanceCore PRIVATE "${HYPRE_INCLUDE_DIR}")
+target_link_libraries(pamtkBioimpedanceCore PRIVATE Eigen3::Eigen "${HYPRE_LIBRARY}" MPI::MPI_C)
+# The C API only (Open MPI's mpi.h would pull in its deprecated C++ bindings otherwise).
+target_compile_definitions(pamtkBioimpedanceCore PRIVATE OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX)
 set_target_properties(pamtkBioimpedanceCore PROPERTIES
   CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON POSITION_INDEPENDENT_CODE ON)
 

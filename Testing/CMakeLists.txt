@@ -38,10 +38,10 @@ gtest_discover_tests(pamtkBioimpedanceCoreTests PROPERTIES LABELS core)
 # The VTK adapters on real data.
 add_executable(pamtkFilterTests Cxx/TestCenterlineGraphFilters.cxx Cxx/TestNetworkHemodynamicsFilter.cxx
   Cxx/TestLabelImageTetrahedralMesherFilter.cxx Cxx/TestReferenceBodySource.cxx
-  Cxx/TestSurfaceLayerExtrusionFilter.cxx)
+  Cxx/TestSurfaceLayerExtrusionFilter.cxx Cxx/TestBioimpedanceSolverFilter.cxx)
 target_link_libraries(pamtkFilterTests PRIVATE pamtk::Filters pamtkTestingSupport
-  VTK::IOXML VTK::CommonCore VTK::FiltersCore VTK::FiltersVerdict VTK::FiltersGeometry
-  GTest::gtest_main)
+  pamtkBioimpedanceCore VTK::IOXML VTK::CommonCore VTK::FiltersCore VTK::FiltersVerdict
+  VTK::FiltersGeometry VTK::FiltersGeneral VTK::ImagingMorphological GTest::gtest_main)
 target_compile_definitions(pamtkFilterTests PRIVATE
   PAMTK_TEST_DATA_DIR="${PAMTK_TEST_DATA_DIR}" PAMTK_TEST_OUTPUT_DIR="${PAMTK_TEST_OUTPUT_DIR}"
   PAMTK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -1,30 +1,50 @@
 // P1 bioimpedance FEM against analytic answers: a bar with full end electrodes (the exact
-// potential is linear, which P1 reproduces), a series bar of two materials, reciprocity of a
-// four-electrode measurement, errors.
+// potential is linear, which P1 reproduces), a series bar of two materials, concentric spheres
+// under refinement, a Wenner array on a block approximating a half-space, current
+// conservation, reciprocity of a four-electrode measurement, a frequency sweep reusing the
+// multigrid, errors.
 #include "BioimpedanceFEM.h"
 #include "TissueProperties.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <iostream>
+#include <map>
 
 using namespace pamtk::bioimpedance;
 
 namespace
 {
-/// A box [0, L] x [0, W] x [0, H] of n[0] x n[1] x n[2] cubes, each split into 6 tets around
-/// its main diagonal (conforming), positively oriented; conductivity by the cell centre's x.
-ConductorMesh Box(double L, double W, double H, std::array<int, 3> n,
-  const std::function<Complex(double)>& conductivity)
+double Det(const std::array<double, 3>& a, const std::array<double, 3>& b,
+  const std::array<double, 3>& c, const std::array<double, 3>& d)
+{
+  double e[3][3];
+  for (int dd = 0; dd < 3; ++dd)
+  {
+    e[0][dd] = b[dd] - a[dd];
+    e[1][dd] = c[dd] - a[dd];
+    e[2][dd] = d[dd] - a[dd];
+  }
+  return e[0][0] * (e[1][1] * e[2][2] - e[1][2] * e[2][1]) -
+    e[0][1] * (e[1][0] * e[2][2] - e[1][2] * e[2][0]) +
+    e[0][2] * (e[1][0] * e[2][1] - e[1][1] * e[2][0]);
+}
+
+/// A tensor grid of the coordinates xs x ys x zs, each cell split into 6 tets around its main
+/// diagonal (conforming), positively oriented; conductivity by the cell centre's x.
+ConductorMesh Grid(const std::vector<double>& xs, const std::vector<double>& ys,
+  const std::vector<double>& zs, const std::function<Complex(double)>& conductivity)
 {
   ConductorMesh m;
+  const std::array<int, 3> n = { int(xs.size()) - 1, int(ys.size()) - 1, int(zs.size()) - 1 };
   auto id = [&](int i, int j, int k) { return (k * (n[1] + 1) + j) * (n[0] + 1) + i; };
   for (int k = 0; k <= n[2]; ++k)
     for (int j = 0; j <= n[1]; ++j)
       for (int i = 0; i <= n[0]; ++i)
-        m.Points.push_back({ L * i / n[0], W * j / n[1], H * k / n[2] });
+        m.Points.push_back({ xs[i], ys[j], zs[k] });
   // The 6 paths from corner 0 to corner 7 of a cube (bits x = 1, y = 2, z = 4).
   const int paths[6][2] = { { 1, 3 }, { 1, 5 }, { 2, 3 }, { 2, 6 }, { 4, 5 }, { 4, 6 } };
   for (int k = 0; k < n[2]; ++k)
@@ -36,27 +56,141 @@ ConductorMesh Box(double L, double W, double H, std::array<int, 3> n,
         for (const auto& p : paths)
         {
           std::array<int, 4> t = { corner(0), corner(p[0]), corner(p[1]), corner(7) };
-          const auto& a = m.Points[t[0]];
-          double e[3][3];
-          for (int r = 0; r < 3; ++r)
-            for (int d = 0; d < 3; ++d)
-              e[r][d] = m.Points[t[r + 1]][d] - a[d];
-          const double det = e[0][0] * (e[1][1] * e[2][2] - e[1][2] * e[2][1]) -
-            e[0][1] * (e[1][0] * e[2][2] - e[1][2] * e[2][0]) +
-            e[0][2] * (e[1][0] * e[2][1] - e[1][1] * e[2][0]);
-          if (det < 0.0)
+          if (Det(m.Points[t[0]], m.Points[t[1]], m.Points[t[2]], m.Points[t[3]]) < 0.0)
             std::swap(t[2], t[3]);
           m.Tets.push_back(t);
-          m.Conductivity.push_back(conductivity(L * (i + 0.5) / n[0]));
+          m.Conductivity.push_back(conductivity(0.5 * (xs[i] + xs[i + 1])));
         }
       }
   return m;
 }
 
-/// The tet faces of the box mesh lying in the plane where coordinate `axis` is `value` (the
-/// box's faces there), with their centroid's x in (x0, x1).
-Electrode FacesOnPlane(
-  const ConductorMesh& m, int axis, double value, double x0 = -1e300, double x1 = 1e300)
+std::vector<double> Uniform(double length, int cells)
+{
+  std::vector<double> x;
+  for (int i = 0; i <= cells; ++i)
+    x.push_back(length * i / cells);
+  return x;
+}
+
+/// A box [0, L] x [0, W] x [0, H] of n[0] x n[1] x n[2] equal cells.
+ConductorMesh Box(double L, double W, double H, std::array<int, 3> n,
+  const std::function<Complex(double)>& conductivity)
+{
+  return Grid(Uniform(L, n[0]), Uniform(W, n[1]), Uniform(H, n[2]), conductivity);
+}
+
+/// Coordinates over [-outer, outer]: spacing h within [-inner, inner], growing by `ratio` per
+/// cell beyond it (the last cell ends exactly at +-outer).
+std::vector<double> Graded(double inner, double outer, double h, double ratio)
+{
+  std::vector<double> half;
+  for (double x = 0.0; x < inner - 1e-9 * h; x += h)
+    half.push_back(x);
+  half.push_back(inner);
+  for (double step = h * ratio, x = inner; x < outer;)
+  {
+    x = (outer - x < 1.5 * step) ? outer : x + step;
+    half.push_back(x);
+    step *= ratio;
+  }
+  std::vector<double> xs;
+  for (auto it = half.rbegin(); it != half.rend(); ++it)
+    if (*it > 0.0)
+      xs.push_back(-*it);
+  xs.insert(xs.end(), half.begin(), half.end());
+  return xs;
+}
+
+/// Concentric spherical shells a < c < b of conductivities s1 (r < c) and s2: an icosahedron
+/// subdivided `subdivisions` times on the sphere, layers of prisms at geometric radii (`layers`
+/// on each side of c), each prism split into 3 tets by the global-id rule (conforming).
+/// Electrodes: the inner sphere (0) and the outer (1).
+ConductorMesh Spheres(double a, double c, double b, int subdivisions, int layers, Complex s1,
+  Complex s2, std::vector<Electrode>& electrodes)
+{
+  const double g = (1.0 + std::sqrt(5.0)) / 2.0;
+  std::vector<std::array<double, 3>> v = { { -1, g, 0 }, { 1, g, 0 }, { -1, -g, 0 }, { 1, -g, 0 },
+    { 0, -1, g }, { 0, 1, g }, { 0, -1, -g }, { 0, 1, -g }, { g, 0, -1 }, { g, 0, 1 },
+    { -g, 0, -1 }, { -g, 0, 1 } };
+  std::vector<std::array<int, 3>> f = { { 0, 11, 5 }, { 0, 5, 1 }, { 0, 1, 7 }, { 0, 7, 10 },
+    { 0, 10, 11 }, { 1, 5, 9 }, { 5, 11, 4 }, { 11, 10, 2 }, { 10, 7, 6 }, { 7, 1, 8 }, { 3, 9, 4 },
+    { 3, 4, 2 }, { 3, 2, 6 }, { 3, 6, 8 }, { 3, 8, 9 }, { 4, 9, 5 }, { 2, 4, 11 }, { 6, 2, 10 },
+    { 8, 6, 7 }, { 9, 8, 1 } };
+  auto unit = [](std::array<double, 3> p)
+  {
+    const double r = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+    return std::array<double, 3>{ p[0] / r, p[1] / r, p[2] / r };
+  };
+  for (auto& p : v)
+    p = unit(p);
+  for (int s = 0; s < subdivisions; ++s)
+  {
+    std::map<std::pair<int, int>, int> middle;
+    auto mid = [&](int i, int j)
+    {
+      const auto key = std::minmax(i, j);
+      auto it = middle.find(key);
+      if (it != middle.end())
+        return it->second;
+      v.push_back(unit({ v[i][0] + v[j][0], v[i][1] + v[j][1], v[i][2] + v[j][2] }));
+      return middle[key] = int(v.size()) - 1;
+    };
+    std::vector<std::array<int, 3>> finer;
+    for (const auto& t : f)
+    {
+      const int ab = mid(t[0], t[1]), bc = mid(t[1], t[2]), ca = mid(t[2], t[0]);
+      finer.push_back({ t[0], ab, ca });
+      finer.push_back({ t[1], bc, ab });
+      finer.push_back({ t[2], ca, bc });
+      finer.push_back({ ab, bc, ca });
+    }
+    f = finer;
+  }
+  std::vector<double> radii;
+  for (int l = 0; l <= layers; ++l)
+    radii.push_back(a * std::pow(c / a, double(l) / layers));
+  for (int l = 1; l <= layers; ++l)
+    radii.push_back(c * std::pow(b / c, double(l) / layers));
+  ConductorMesh m;
+  const int nv = int(v.size());
+  for (double r : radii)
+    for (const auto& p : v)
+      m.Points.push_back({ r * p[0], r * p[1], r * p[2] });
+  for (std::size_t l = 0; l + 1 < radii.size(); ++l)
+    for (auto t : f)
+    {
+      std::sort(t.begin(), t.end());
+      const int o = int(l) * nv, i0 = o + t[0], i1 = o + t[1], i2 = o + t[2];
+      for (std::array<int, 4> tet :
+        { std::array<int, 4>{ i0, i1, i2, i2 + nv }, std::array<int, 4>{ i0, i1 + nv, i1, i2 + nv },
+          std::array<int, 4>{ i0, i0 + nv, i1 + nv, i2 + nv } })
+      {
+        if (Det(m.Points[tet[0]], m.Points[tet[1]], m.Points[tet[2]], m.Points[tet[3]]) < 0.0)
+          std::swap(tet[2], tet[3]);
+        m.Tets.push_back(tet);
+        m.Conductivity.push_back(radii[l] < c * (1.0 - 1e-12) ? s1 : s2);
+      }
+    }
+  electrodes.assign(2, {});
+  const int top = int(radii.size() - 1) * nv;
+  for (const auto& t : f)
+  {
+    electrodes[0].push_back(t);
+    electrodes[1].push_back({ top + t[0], top + t[1], top + t[2] });
+  }
+  return m;
+}
+
+Complex SpheresImpedance(double a, double c, double b, Complex s1, Complex s2)
+{
+  return (1.0 / a - 1.0 / c) / (4.0 * M_PI * s1) + (1.0 / c - 1.0 / b) / (4.0 * M_PI * s2);
+}
+
+/// The tet faces lying in the plane where coordinate `axis` is `value` (the grid's faces
+/// there), those whose centroid `keep` accepts.
+Electrode FacesOnPlane(const ConductorMesh& m, int axis, double value,
+  const std::function<bool(const std::array<double, 3>&)>& keep = nullptr)
 {
   Electrode faces;
   for (const auto& t : m.Tets)
@@ -65,15 +199,16 @@ Electrode FacesOnPlane(
       std::array<int, 3> f;
       int c = 0;
       bool on = true;
-      double cx = 0.0;
+      std::array<double, 3> centroid{};
       for (int a = 0; a < 4; ++a)
         if (a != skip)
         {
           f[c++] = t[a];
           on = on && std::abs(m.Points[t[a]][axis] - value) < 1e-12;
-          cx += m.Points[t[a]][0] / 3.0;
+          for (int d = 0; d < 3; ++d)
+            centroid[d] += m.Points[t[a]][d] / 3.0;
         }
-      if (on && cx > x0 && cx < x1)
+      if (on && (!keep || keep(centroid)))
         faces.push_back(f);
     }
   return faces;
@@ -126,6 +261,130 @@ TEST(BioimpedanceFEM, SeriesBarOfTwoMaterials)
   EXPECT_LT(std::abs(z / exact - 1.0), 1e-8);
 }
 
+TEST(BioimpedanceFEM, ConcentricSpheresConvergeToTheAnalyticImpedance)
+{
+  // Radial current between spheres a = 1 cm and b = 4 cm, muscle inside c = 2 cm and a fat-like
+  // shell outside: Z = (1/a - 1/c) / (4 pi s1) + (1/c - 1/b) / (4 pi s2). The electrodes are
+  // inscribed polyhedra, so the error (from them and from P1) falls as the mesh is refined.
+  const auto tissues =
+    ReadColeColeTable(PAMTK_SOURCE_DIR "/Filters/Bioimpedance/Data/gabriel1996_colecole.tsv");
+  const Complex s1 = ComplexConductivity(tissues.at("Muscle"), 50e3);
+  const Complex s2 = ComplexConductivity(tissues.at("Fat (Not Infiltrated)"), 50e3);
+  const double a = 0.01, c = 0.02, b = 0.04;
+  const Complex exact = SpheresImpedance(a, c, b, s1, s2);
+  double previous = 1e300;
+  for (const auto& [subdivisions, layers] :
+    { std::pair{ 1, 2 }, std::pair{ 2, 4 }, std::pair{ 3, 8 } })
+  {
+    std::vector<Electrode> e;
+    const ConductorMesh m = Spheres(a, c, b, subdivisions, layers, s1, s2, e);
+    Injection in;
+    const FieldSolution s = SolveInjection(m, e, in);
+    const double error = std::abs(TransferImpedance(s, 0, 1, in) / exact - 1.0);
+    std::cout << "measured: spheres, " << m.Tets.size() << " tets: Z "
+              << TransferImpedance(s, 0, 1, in) << " ohm for " << exact << ", error " << error
+              << ", " << s.Iterations << " COCG iterations\n";
+    EXPECT_LT(error, 0.6 * previous);
+    previous = error;
+  }
+  EXPECT_LT(previous, 0.01);
+}
+
+TEST(BioimpedanceFEM, WennerArrayOnAHalfSpace)
+{
+  // Four electrodes a = 2 cm apart in a line on top of a block 24a x 20a x 10a (a half-space
+  // for them): current in and out by the outer two, Delta V = I / (2 pi sigma a) between the
+  // inner two. Electrodes are the 8 faces around a grid node (a/4 wide); the grid is a/8 fine
+  // around the line and grows by 1.25 per cell outwards.
+  const Complex sigma(0.2, 0.02);
+  const double a = 0.02, h = a / 8.0;
+  std::vector<double> zs;
+  for (double z : Graded(0.5 * a, 10.0 * a, h, 1.25))
+    if (z <= 0.0)
+      zs.push_back(z);
+  const ConductorMesh m = Grid(Graded(2.0 * a, 12.0 * a, h, 1.25),
+    Graded(0.5 * a, 10.0 * a, h, 1.25), zs, [&](double) { return sigma; });
+  std::vector<Electrode> e;
+  for (double x : { -1.5 * a, -0.5 * a, 0.5 * a, 1.5 * a })
+    e.push_back(FacesOnPlane(
+      m, 2, 0.0, [&](const auto& p) { return std::abs(p[0] - x) < h && std::abs(p[1]) < h; }));
+  for (const auto& electrode : e)
+    ASSERT_EQ(electrode.size(), 8u);
+  Injection in;
+  in.Source = 0;
+  in.Sink = 3;
+  in.Current = 1e-3;
+  const FieldSolution s = SolveInjection(m, e, in);
+  const Complex dv = TransferImpedance(s, 1, 2, in) * in.Current;
+  const Complex exact = in.Current / (2.0 * M_PI * sigma * a);
+  std::cout << "measured: Wenner on " << m.Tets.size() << " tets: Delta V " << dv << " V for "
+            << exact << ", error " << std::abs(dv / exact - 1.0) << ", " << s.Iterations
+            << " COCG iterations\n";
+  EXPECT_LT(std::abs(dv / exact - 1.0), 0.03);
+}
+
+TEST(BioimpedanceFEM, CurrentIsConserved)
+{
+  // What enters by the source leaves by the sink: the current through the ground vertex (the
+  // only other way out) is below 1e-10 I0 once COCG has converged to 1e-12.
+  std::vector<Electrode> e;
+  const ConductorMesh m =
+    Spheres(0.01, 0.02, 0.04, 2, 4, Complex(0.35, 0.03), Complex(0.04, 1e-3), e);
+  ConductorSystem system(m.Points, m.Tets, e);
+  SolverOptions tight;
+  tight.Tolerance = 1e-12;
+  Injection in;
+  in.Current = 2e-3;
+  const FieldSolution s = system.Solve(m.Conductivity, in, tight);
+  std::cout << "measured: current through the ground " << s.GroundCurrent << " I0, residual "
+            << s.RelativeResidual << ", " << s.Iterations << " iterations\n";
+  EXPECT_LT(s.GroundCurrent, 1e-10);
+  EXPECT_LE(s.RelativeResidual, 1e-12);
+}
+
+TEST(BioimpedanceFEM, SweepReusesTheMultigridWithWarmStarts)
+{
+  // Muscle inside, dry skin outside (almost purely capacitive at tens of kHz) from 1 kHz to
+  // 1 MHz: every frequency within 1.5% of the analytic Z on the same mesh, with the multigrid
+  // of K(Re C + |Im C|) built for the first frequency kept while it works.
+  const auto tissues =
+    ReadColeColeTable(PAMTK_SOURCE_DIR "/Filters/Bioimpedance/Data/gabriel1996_colecole.tsv");
+  const double a = 0.01, c = 0.02, b = 0.04;
+  std::vector<Electrode> e;
+  ConductorMesh m = Spheres(a, c, b, 3, 8, 1.0, 1.0, e);
+  ConductorSystem system(m.Points, m.Tets, e);
+  std::vector<Complex> previous;
+  int iterations = 0;
+  for (int k = 0; k < 10; ++k)
+  {
+    const double f = 1e3 * std::pow(1e3, k / 9.0);
+    const Complex s1 = ComplexConductivity(tissues.at("Muscle"), f);
+    const Complex s2 = ComplexConductivity(tissues.at("Skin (Dry)"), f);
+    std::vector<Complex> sigma(m.Tets.size());
+    for (std::size_t t = 0; t < m.Tets.size(); ++t)
+    {
+      double r = 0.0;
+      for (int v : m.Tets[t])
+        r += std::sqrt(m.Points[v][0] * m.Points[v][0] + m.Points[v][1] * m.Points[v][1] +
+               m.Points[v][2] * m.Points[v][2]) /
+          4.0;
+      sigma[t] = r < c ? s1 : s2;
+    }
+    const Injection in;
+    const FieldSolution s = system.Solve(sigma, in, {}, previous.empty() ? nullptr : &previous);
+    const Complex z = TransferImpedance(s, 0, 1, in);
+    const Complex exact = SpheresImpedance(a, c, b, s1, s2);
+    std::cout << "measured: " << f << " Hz: Z " << z << " ohm for " << exact << ", " << s.Iterations
+              << " iterations\n";
+    EXPECT_LT(std::abs(z / exact - 1.0), 0.015) << f << " Hz";
+    iterations += s.Iterations;
+    previous = s.Potential;
+  }
+  std::cout << "measured: sweep of 10 frequencies, " << iterations << " iterations, "
+            << system.PreconditionerBuilds() << " multigrid builds\n";
+  EXPECT_LT(system.PreconditionerBuilds(), 10);
+}
+
 TEST(BioimpedanceFEM, ReciprocityOfFourElectrodes)
 {
   // Four electrodes in a line on one side of a bar (one mesh cell apart): swapping the current
@@ -135,19 +394,20 @@ TEST(BioimpedanceFEM, ReciprocityOfFourElectrodes)
   const Complex sigma(0.35, 0.03);
   const ConductorMesh m = Box(L, W, H, { 10, 4, 4 }, [&](double) { return sigma; });
   // Electrodes on the y = 0 face: four patches of faces by x range.
-  auto patch = [&](double x0, double x1) { return FacesOnPlane(m, 1, 0.0, x0, x1); };
+  auto patch = [&](double x0, double x1)
+  { return FacesOnPlane(m, 1, 0.0, [&](const auto& c) { return c[0] > x0 && c[0] < x1; }); };
   const std::vector<Electrode> e = { patch(0.0, 0.02), patch(0.06, 0.08), patch(0.12, 0.14),
     patch(0.18, 0.2) };
   Injection a;
   a.Source = 0;
   a.Sink = 3;
-  a.Ground = 0;
   Injection b;
   b.Source = 1;
   b.Sink = 2;
-  b.Ground = 0;
-  const Complex zab = TransferImpedance(SolveInjection(m, e, a), 1, 2, a);
-  const Complex zba = TransferImpedance(SolveInjection(m, e, b), 0, 3, b);
+  ConductorSystem system(m.Points, m.Tets, e, 0); // one ground and multigrid for both
+  const Complex zab = TransferImpedance(system.Solve(m.Conductivity, a), 1, 2, a);
+  const Complex zba = TransferImpedance(system.Solve(m.Conductivity, b), 0, 3, b);
+  EXPECT_EQ(system.PreconditionerBuilds(), 1);
   std::cout << "measured: Z(current 0-3, voltage 1-2) = " << zab << ", swapped " << zba << "\n";
   EXPECT_LT(std::abs(zab / zba - 1.0), 1e-8);
   EXPECT_GT(zab.real(), 0.0);
@@ -179,4 +439,16 @@ TEST(BioimpedanceFEM, BadInputIsAnError)
     two.Tets.push_back({ t[0] + offset, t[1] + offset, t[2] + offset, t[3] + offset });
   two.Conductivity.insert(two.Conductivity.end(), m.Conductivity.begin(), m.Conductivity.end());
   EXPECT_THROW(SolveInjection(two, e, in), std::invalid_argument);
+  // Not converged within the iteration limit.
+  ConductorSystem system(m.Points, m.Tets, e);
+  SolverOptions few;
+  few.Tolerance = 1e-15;
+  few.MaxIterations = 1;
+  EXPECT_THROW(system.Solve(m.Conductivity, in, few), std::runtime_error);
+  // NaN conductivity, zero current.
+  ConductorMesh nan = m;
+  nan.Conductivity[0] = Complex(std::nan(""), 0.0);
+  EXPECT_THROW(system.Solve(nan.Conductivity, in), std::invalid_argument);
+  in.Current = 0.0;
+  EXPECT_THROW(system.Solve(m.Conductivity, in), std::invalid_argument);
 }

@@ -8,6 +8,7 @@
 #include "vtkDoubleArray.h"
 #include "vtkExecutive.h"
 #include "vtkFieldData.h"
+#include "vtkImageConnectivityFilter.h"
 #include "vtkImageData.h"
 #include "vtkIntArray.h"
 #include "vtkNew.h"
@@ -137,6 +138,22 @@ TEST(ReferenceBodySource, LabelsNamesAndVolumes)
     ASSERT_GE(voxel, 0);
     EXPECT_GT(image->GetPointData()->GetScalars()->GetTuple1(voxel), 0.0) << name;
   }
+}
+
+TEST(ReferenceBodySource, OneConnectedBody)
+{
+  // Current must flow from a hand to a foot: the tissue voxels form one face-connected piece
+  // (the arms hang from the shoulders, not beside the trunk).
+  vtkNew<vtkReferenceBodySource> source;
+  source->SetSpacing(4.0);
+  vtkNew<vtkImageConnectivityFilter> pieces;
+  pieces->SetInputConnection(source->GetOutputPort());
+  pieces->SetScalarRange(1, 255);
+  pieces->SetExtractionModeToAllRegions();
+  pieces->Update();
+  std::cout << "measured: " << pieces->GetNumberOfExtractedRegions()
+            << " connected piece(s) of tissue at 4 mm\n";
+  EXPECT_EQ(pieces->GetNumberOfExtractedRegions(), 1);
 }
 
 TEST(ReferenceBodySource, MeshedAtTwoMillimetresEveryMaterialKeepsItsVolume)

@@ -1,11 +1,11 @@
 #include "BioimpedanceFEM.h"
 
 #include <Eigen/Dense>
-#include <Eigen/Sparse>
-#include <Eigen/SparseLU>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <numeric>
 #include <stdexcept>
 #include <string>
@@ -15,64 +15,124 @@ namespace pamtk::bioimpedance
 namespace
 {
 using Vec = Eigen::Vector3d;
+using Clock = std::chrono::steady_clock;
 
-Vec At(const ConductorMesh& m, int p)
+double Since(Clock::time_point start)
 {
-  return Vec(m.Points[std::size_t(p)][0], m.Points[std::size_t(p)][1], m.Points[std::size_t(p)][2]);
+  return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
-/// The gradients of the 4 barycentric (P1) functions of tet t and its volume.
-double Gradients(const ConductorMesh& m, std::size_t t, Eigen::Matrix<double, 4, 3>& grad)
+Vec At(const std::vector<std::array<double, 3>>& points, int p)
 {
-  const auto& T = m.Tets[t];
+  const auto& x = points[std::size_t(p)];
+  return Vec(x[0], x[1], x[2]);
+}
+
+/// The gradients of the 4 barycentric (P1) functions of a tet and its volume (0 or less when
+/// it is degenerate or inverted).
+double Gradients(const std::vector<std::array<double, 3>>& points, const std::array<int, 4>& t,
+  Eigen::Matrix<double, 4, 3>& grad)
+{
   Eigen::Matrix3d J;
   for (int k = 0; k < 3; ++k)
-    J.col(k) = At(m, T[k + 1]) - At(m, T[0]);
+    J.col(k) = At(points, t[std::size_t(k) + 1]) - At(points, t[0]);
   const double det = J.determinant();
   if (!(det > 0.0))
-    throw std::invalid_argument(
-      "tet " + std::to_string(t) + " is degenerate or inverted (orient every tet positively)");
-  const Eigen::Matrix3d inverseT = J.inverse().transpose(); // rows of J^-1: grads of lambda 1..3
+    return det;
+  const Eigen::Matrix3d inverseT = J.inverse().transpose(); // columns: grads of lambda 1..3
   for (int k = 0; k < 3; ++k)
     grad.row(k + 1) = inverseT.col(k).transpose();
   grad.row(0) = -(grad.row(1) + grad.row(2) + grad.row(3));
   return det / 6.0;
 }
 
-double FaceArea(const ConductorMesh& m, const std::array<int, 3>& f)
+double FaceArea(const std::vector<std::array<double, 3>>& points, const std::array<int, 3>& f)
 {
-  return 0.5 * (At(m, f[1]) - At(m, f[0])).cross(At(m, f[2]) - At(m, f[0])).norm();
+  return 0.5 *
+    (At(points, f[1]) - At(points, f[0])).cross(At(points, f[2]) - At(points, f[0])).norm();
+}
+
+/// Complex symmetric products without conjugation (COCG's bilinear form).
+Complex Dot(const std::vector<Complex>& a, const std::vector<Complex>& b)
+{
+  Complex s = 0.0;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    s += a[i] * b[i];
+  return s;
+}
+
+double Norm(const std::vector<Complex>& a)
+{
+  double s = 0.0;
+  for (const Complex& x : a)
+    s += std::norm(x);
+  return std::sqrt(s);
+}
+
+void Multiply(const CsrMatrix<double>& pattern, const std::vector<Complex>& values,
+  const std::vector<Complex>& x, std::vector<Complex>& y)
+{
+  for (int i = 0; i < pattern.Size; ++i)
+  {
+    Complex s = 0.0;
+    for (int k = pattern.RowStart[std::size_t(i)]; k < pattern.RowStart[std::size_t(i) + 1]; ++k)
+      s += values[std::size_t(k)] * x[std::size_t(pattern.Column[std::size_t(k)])];
+    y[std::size_t(i)] = s;
+  }
+}
+
+/// z = M^-1 r with the real multigrid on the real and imaginary parts.
+void Precondition(const AlgebraicMultigrid& amg, const std::vector<Complex>& r,
+  std::vector<Complex>& z, std::vector<double>& re, std::vector<double>& im)
+{
+  const std::size_t n = r.size();
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    re[i] = r[i].real();
+    im[i] = r[i].imag();
+  }
+  std::vector<double> out(n);
+  amg.Apply(re.data(), out.data());
+  amg.Apply(im.data(), re.data());
+  for (std::size_t i = 0; i < n; ++i)
+    z[i] = Complex(out[i], re[i]);
 }
 }
 
-FieldSolution SolveInjection(
-  const ConductorMesh& mesh, const std::vector<Electrode>& electrodes, const Injection& injection)
+ConductorSystem::ConductorSystem(std::vector<std::array<double, 3>> points,
+  std::vector<std::array<int, 4>> tets, std::vector<Electrode> electrodes, int ground)
+  : Points(std::move(points))
+  , Tets(std::move(tets))
+  , Electrodes(std::move(electrodes))
 {
-  const int n = int(mesh.Points.size());
-  if (mesh.Tets.empty() || n == 0)
+  const int n = int(this->Points.size());
+  if (this->Tets.empty() || n == 0)
     throw std::invalid_argument("the mesh is empty: give a tetrahedral mesh");
-  if (mesh.Conductivity.size() != mesh.Tets.size())
-    throw std::invalid_argument("give one conductivity per tet");
-  for (std::size_t t = 0; t < mesh.Tets.size(); ++t)
-    if (!std::isfinite(mesh.Conductivity[t].real()) ||
-      !std::isfinite(mesh.Conductivity[t].imag()) || std::abs(mesh.Conductivity[t]) == 0.0)
-      throw std::invalid_argument("tet " + std::to_string(t) +
-        " has a zero or non-finite conductivity: give every material its properties");
-  const int ne = int(electrodes.size());
+  Eigen::Matrix<double, 4, 3> grad;
+  for (std::size_t t = 0; t < this->Tets.size(); ++t)
+  {
+    for (int v : this->Tets[t])
+      if (v < 0 || v >= n)
+        throw std::invalid_argument(
+          "tet " + std::to_string(t) + " has a point id outside the mesh");
+    if (!(Gradients(this->Points, this->Tets[t], grad) > 0.0))
+      throw std::invalid_argument(
+        "tet " + std::to_string(t) + " is degenerate or inverted (orient every tet positively)");
+  }
+  const int ne = int(this->Electrodes.size());
   if (ne < 2)
     throw std::invalid_argument("at least two electrodes are needed (a current pair)");
-  if (injection.Source == injection.Sink || injection.Source < 0 || injection.Sink < 0 ||
-    injection.Source >= ne || injection.Sink >= ne)
-    throw std::invalid_argument("the current must enter and leave by two different electrodes");
   std::vector<int> owner(std::size_t(n), -1);
-  std::vector<double> area(std::size_t(ne), 0.0);
+  this->Area.assign(std::size_t(ne), 0.0);
+  this->Weights.resize(std::size_t(ne));
+  std::vector<Vec> centre(std::size_t(ne), Vec::Zero());
   for (int e = 0; e < ne; ++e)
   {
-    if (electrodes[std::size_t(e)].empty())
+    const Electrode& faces = this->Electrodes[std::size_t(e)];
+    if (faces.empty())
       throw std::invalid_argument("electrode " + std::to_string(e) + " covers no face");
-    for (const auto& f : electrodes[std::size_t(e)])
-    {
-      area[std::size_t(e)] += FaceArea(mesh, f);
+    std::vector<double> share;
+    for (const auto& f : faces)
       for (int v : f)
       {
         if (v < 0 || v >= n)
@@ -83,7 +143,28 @@ FieldSolution SolveInjection(
             " and " + std::to_string(e) + " share a vertex: separate them");
         owner[std::size_t(v)] = e;
       }
+    std::vector<int> vertices;
+    for (const auto& f : faces)
+      vertices.insert(vertices.end(), f.begin(), f.end());
+    std::sort(vertices.begin(), vertices.end());
+    vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
+    share.assign(vertices.size(), 0.0);
+    for (const auto& f : faces)
+    {
+      const double a = FaceArea(this->Points, f);
+      this->Area[std::size_t(e)] += a;
+      centre[std::size_t(e)] +=
+        a * (At(this->Points, f[0]) + At(this->Points, f[1]) + At(this->Points, f[2])) / 3.0;
+      for (int v : f)
+        share[std::size_t(
+          std::lower_bound(vertices.begin(), vertices.end(), v) - vertices.begin())] += a / 3.0;
     }
+    if (!(this->Area[std::size_t(e)] > 0.0))
+      throw std::invalid_argument("electrode " + std::to_string(e) + " has no area");
+    centre[std::size_t(e)] /= this->Area[std::size_t(e)];
+    for (std::size_t k = 0; k < vertices.size(); ++k)
+      this->Weights[std::size_t(e)].push_back(
+        { vertices[k], share[k] / this->Area[std::size_t(e)] });
   }
 
   // One piece: a piece without the ground would float (a singular system).
@@ -95,105 +176,276 @@ FieldSolution SolveInjection(
       i = parent[std::size_t(i)] = parent[std::size_t(parent[std::size_t(i)])];
     return i;
   };
-  for (const auto& t : mesh.Tets)
-    for (int a = 1; a < 4; ++a)
-      parent[std::size_t(find(t[a]))] = find(t[0]);
   std::vector<bool> used(static_cast<std::size_t>(n), false);
-  for (const auto& t : mesh.Tets)
-    for (int v : t)
-      used[std::size_t(v)] = true;
+  for (const auto& t : this->Tets)
+    for (int a = 0; a < 4; ++a)
+    {
+      used[std::size_t(t[std::size_t(a)])] = true;
+      parent[std::size_t(find(t[std::size_t(a)]))] = find(t[0]);
+    }
   int pieces = 0;
   for (int p = 0; p < n; ++p)
     pieces += used[std::size_t(p)] && find(p) == p;
   if (pieces != 1)
     throw std::invalid_argument("the mesh is in " + std::to_string(pieces) +
       " pieces: the current cannot reach all of it; mesh one connected body");
+  for (int e = 0; e < ne; ++e)
+    for (const Weight& w : this->Weights[std::size_t(e)])
+      if (!used[std::size_t(w.Vertex)])
+        throw std::invalid_argument(
+          "electrode " + std::to_string(e) + " has a vertex that no tet uses");
 
-  // Stiffness: K_ij = sum_t C_t V_t grad(phi_i) . grad(phi_j).
-  std::vector<Eigen::Triplet<Complex>> entries;
-  entries.reserve(16 * mesh.Tets.size());
-  Eigen::Matrix<double, 4, 3> grad;
-  for (std::size_t t = 0; t < mesh.Tets.size(); ++t)
-  {
-    const double volume = Gradients(mesh, t, grad);
-    const Eigen::Matrix4d local = volume * grad * grad.transpose();
-    for (int a = 0; a < 4; ++a)
-      for (int b = 0; b < 4; ++b)
-        entries.emplace_back(mesh.Tets[t][a], mesh.Tets[t][b], mesh.Conductivity[t] * local(a, b));
-  }
-  // Load: +-I0 / S spread over the electrode faces (each vertex a third of each face's area).
-  Eigen::VectorXcd f = Eigen::VectorXcd::Zero(n);
-  for (const auto& [e, sign] :
-    { std::pair{ injection.Source, 1.0 }, std::pair{ injection.Sink, -1.0 } })
-    for (const auto& face : electrodes[std::size_t(e)])
-      for (int v : face)
-        f[v] += sign * injection.Current * FaceArea(mesh, face) / (3.0 * area[std::size_t(e)]);
-
-  // Ground: the vertex farthest from both current electrodes unless given.
-  int ground = injection.Ground;
+  // Ground: the used vertex off the electrodes farthest from its nearest electrode.
   if (ground >= n)
     throw std::invalid_argument("the ground vertex is outside the mesh");
+  if (ground >= 0 && !used[std::size_t(ground)])
+    throw std::invalid_argument("the ground vertex is not a vertex of any tet");
   if (ground < 0)
   {
     double best = -1.0;
     for (int p = 0; p < n; ++p)
     {
-      if (owner[std::size_t(p)] >= 0)
+      if (owner[std::size_t(p)] >= 0 || !used[std::size_t(p)])
         continue;
       double nearest = 1e300;
-      for (int e : { injection.Source, injection.Sink })
-        for (const auto& face : electrodes[std::size_t(e)])
-          nearest = std::min(nearest, (At(mesh, p) - At(mesh, face[0])).norm());
+      for (const Vec& c : centre)
+        nearest = std::min(nearest, (At(this->Points, p) - c).squaredNorm());
       if (nearest > best)
       {
         best = nearest;
         ground = p;
       }
     }
-    if (ground < 0)
-      ground = 0;
+    if (ground < 0) // every vertex on an electrode
+      ground = this->Tets[0][0];
   }
-  // U(ground) = 0: its row and column replaced by the identity.
-  Eigen::SparseMatrix<Complex> K(n, n);
-  std::vector<Eigen::Triplet<Complex>> kept;
-  kept.reserve(entries.size());
-  for (const auto& e : entries)
-    if (e.row() != ground && e.col() != ground)
-      kept.push_back(e);
-  kept.emplace_back(ground, ground, Complex(1.0, 0.0));
-  K.setFromTriplets(kept.begin(), kept.end());
-  Eigen::VectorXcd rhs = f;
-  rhs[ground] = 0.0;
+  this->GroundVertex = ground;
+  for (std::size_t t = 0; t < this->Tets.size(); ++t)
+    if (std::find(this->Tets[t].begin(), this->Tets[t].end(), ground) != this->Tets[t].end())
+      this->GroundTets.push_back(int(t));
 
-  Eigen::SparseLU<Eigen::SparseMatrix<Complex>> lu;
-  lu.compute(K);
-  if (lu.info() != Eigen::Success)
-    throw std::runtime_error(
-      "the system is singular: is the mesh in several pieces? (" + lu.lastErrorMessage() + ")");
-  const Eigen::VectorXcd u = lu.solve(rhs);
+  // The pattern of K: the diagonal and the tet edges, both ways, sorted per row.
+  std::vector<std::uint64_t> edges;
+  edges.reserve(12 * this->Tets.size() + std::size_t(n));
+  for (int p = 0; p < n; ++p)
+    edges.push_back((std::uint64_t(p) << 32) | std::uint64_t(p));
+  for (const auto& t : this->Tets)
+    for (int a = 0; a < 4; ++a)
+      for (int b = 0; b < 4; ++b)
+        if (a != b)
+          edges.push_back(
+            (std::uint64_t(t[std::size_t(a)]) << 32) | std::uint64_t(t[std::size_t(b)]));
+  std::sort(edges.begin(), edges.end());
+  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  this->Pattern.Size = n;
+  this->Pattern.RowStart.assign(std::size_t(n) + 1, 0);
+  this->Pattern.Column.resize(edges.size());
+  for (std::size_t k = 0; k < edges.size(); ++k)
+  {
+    ++this->Pattern.RowStart[std::size_t(edges[k] >> 32) + 1];
+    this->Pattern.Column[k] = int(edges[k] & 0xffffffffu);
+  }
+  std::partial_sum(
+    this->Pattern.RowStart.begin(), this->Pattern.RowStart.end(), this->Pattern.RowStart.begin());
+}
+
+ConductorSystem::~ConductorSystem() = default;
+
+void ConductorSystem::ResetPreconditioner()
+{
+  this->Multigrid.reset();
+}
+
+int ConductorSystem::Slot(int row, int column) const
+{
+  const auto begin = this->Pattern.Column.begin() + this->Pattern.RowStart[std::size_t(row)];
+  const auto end = this->Pattern.Column.begin() + this->Pattern.RowStart[std::size_t(row) + 1];
+  return int(std::lower_bound(begin, end, column) - this->Pattern.Column.begin());
+}
+
+void ConductorSystem::Assemble(
+  const std::vector<Complex>& c, std::vector<Complex>& k, std::vector<double>* kReal)
+{
+  // K_ij = sum_t C_t V_t grad(phi_i) . grad(phi_j); the ground's row and column are the
+  // identity's (U = 0 there is exact, so the column's entries are simply dropped).
+  const int g = this->GroundVertex;
+  k.assign(this->Pattern.Column.size(), 0.0);
+  if (kReal)
+    kReal->assign(this->Pattern.Column.size(), 0.0);
+  Eigen::Matrix<double, 4, 3> grad;
+  for (std::size_t t = 0; t < this->Tets.size(); ++t)
+  {
+    const auto& T = this->Tets[t];
+    const double volume = Gradients(this->Points, T, grad);
+    const Eigen::Matrix4d local = volume * grad * grad.transpose();
+    const double preconditionerC = c[t].real() + std::abs(c[t].imag());
+    for (int a = 0; a < 4; ++a)
+    {
+      if (T[std::size_t(a)] == g)
+        continue;
+      for (int b = 0; b < 4; ++b)
+      {
+        if (T[std::size_t(b)] == g)
+          continue;
+        const auto s = std::size_t(this->Slot(T[std::size_t(a)], T[std::size_t(b)]));
+        k[s] += c[t] * local(a, b);
+        if (kReal)
+          (*kReal)[s] += preconditionerC * local(a, b);
+      }
+    }
+  }
+  const auto s = std::size_t(this->Slot(g, g));
+  k[s] = 1.0;
+  if (kReal)
+    (*kReal)[s] = 1.0;
+}
+
+FieldSolution ConductorSystem::Solve(const std::vector<Complex>& conductivity,
+  const Injection& injection, const SolverOptions& options, const std::vector<Complex>* initial)
+{
+  const int n = int(this->Points.size());
+  const int ne = this->NumberOfElectrodes();
+  if (conductivity.size() != this->Tets.size())
+    throw std::invalid_argument("give one conductivity per tet");
+  for (std::size_t t = 0; t < conductivity.size(); ++t)
+    if (!std::isfinite(conductivity[t].real()) || !std::isfinite(conductivity[t].imag()) ||
+      std::abs(conductivity[t]) == 0.0)
+      throw std::invalid_argument("tet " + std::to_string(t) +
+        " has a zero or non-finite conductivity: give every material its properties");
+  if (injection.Source == injection.Sink || injection.Source < 0 || injection.Sink < 0 ||
+    injection.Source >= ne || injection.Sink >= ne)
+    throw std::invalid_argument("the current must enter and leave by two different electrodes");
+  if (!(std::abs(injection.Current) > 0.0) || !std::isfinite(injection.Current))
+    throw std::invalid_argument("the injected current must be finite and not zero");
+  if (initial && initial->size() != std::size_t(n))
+    throw std::invalid_argument("the initial potential needs one value per point");
 
   FieldSolution s;
-  s.Potential.assign(u.data(), u.data() + n);
-  s.RelativeResidual = (K * u - rhs).norm() / std::max(rhs.norm(), 1e-300);
+  auto start = Clock::now();
+  std::vector<Complex> k;
+  std::vector<double> kReal;
+  const bool build = !this->Multigrid;
+  this->Assemble(conductivity, k, build ? &kReal : nullptr);
+  // Load: +-I0 / S spread over the electrode faces (each vertex a third of each face's area).
+  std::vector<Complex> f(std::size_t(n), 0.0);
+  for (const auto& [e, sign] :
+    { std::pair{ injection.Source, 1.0 }, std::pair{ injection.Sink, -1.0 } })
+    for (const Weight& w : this->Weights[std::size_t(e)])
+      f[std::size_t(w.Vertex)] += sign * injection.Current * w.Share;
+  f[std::size_t(this->GroundVertex)] = 0.0;
+  s.AssemblySeconds = Since(start);
+
+  if (build)
+  {
+    CsrMatrix<double> real{ this->Pattern.Size, this->Pattern.RowStart, this->Pattern.Column,
+      std::move(kReal) };
+    this->Multigrid = std::make_unique<AlgebraicMultigrid>(real);
+    s.PreconditionerSeconds = this->Multigrid->SetupSeconds();
+    ++this->Builds;
+    this->Fresh = true;
+  }
+
+  // COCG (van der Vorst & Melissen 1990) with the symmetric multigrid preconditioner.
+  start = Clock::now();
+  const auto size = static_cast<std::size_t>(n);
+  std::vector<Complex> u(size, 0.0), r(size), z(size), p(size), q(size);
+  std::vector<double> re(size), im(size);
+  if (initial)
+  {
+    u = *initial;
+    u[std::size_t(this->GroundVertex)] = 0.0;
+  }
+  Multiply(this->Pattern, k, u, q);
+  for (std::size_t i = 0; i < std::size_t(n); ++i)
+    r[i] = f[i] - q[i];
+  const double fNorm = Norm(f);
+  double residual = Norm(r) / fNorm;
+  int it = 0;
+  if (residual > options.Tolerance)
+  {
+    Precondition(*this->Multigrid, r, z, re, im);
+    p = z;
+    Complex rho = Dot(r, z);
+    for (it = 1; it <= options.MaxIterations; ++it)
+    {
+      Multiply(this->Pattern, k, p, q);
+      const Complex pq = Dot(p, q);
+      if (std::abs(pq) == 0.0 || !std::isfinite(std::abs(pq)))
+        throw std::runtime_error("COCG broke down (p^T K p = 0) at iteration " +
+          std::to_string(it) + "; the conductivities may be far out of range");
+      const Complex alpha = rho / pq;
+      for (std::size_t i = 0; i < std::size_t(n); ++i)
+      {
+        u[i] += alpha * p[i];
+        r[i] -= alpha * q[i];
+      }
+      residual = Norm(r) / fNorm;
+      if (residual <= options.Tolerance)
+        break;
+      Precondition(*this->Multigrid, r, z, re, im);
+      const Complex rhoNext = Dot(r, z);
+      const Complex beta = rhoNext / rho;
+      rho = rhoNext;
+      for (std::size_t i = 0; i < std::size_t(n); ++i)
+        p[i] = z[i] + beta * p[i];
+    }
+    if (it > options.MaxIterations)
+      throw std::runtime_error("COCG did not converge: relative residual " +
+        std::to_string(residual) + " after " + std::to_string(options.MaxIterations) +
+        " iterations (tolerance " + std::to_string(options.Tolerance) +
+        "); raise MaxIterations or the tolerance");
+  }
+  s.SolveSeconds = Since(start);
+  s.Iterations = it;
+  s.RelativeResidual = residual;
+  // Keep the multigrid while it stays good: rebuild when the iterations double.
+  if (this->Fresh)
+  {
+    this->IterationsAfterBuild = std::max(it, 1);
+    this->Fresh = false;
+  }
+  else if (it > 2 * this->IterationsAfterBuild)
+    this->Multigrid.reset();
+
+  s.Potential = std::move(u);
+  const auto& U = s.Potential;
   s.ElectrodePotential.assign(std::size_t(ne), 0.0);
   for (int e = 0; e < ne; ++e)
-    for (const auto& face : electrodes[std::size_t(e)])
-      for (int v : face)
-        s.ElectrodePotential[std::size_t(e)] +=
-          u[v] * FaceArea(mesh, face) / (3.0 * area[std::size_t(e)]);
-  s.Current.resize(mesh.Tets.size());
-  for (std::size_t t = 0; t < mesh.Tets.size(); ++t)
+    for (const Weight& w : this->Weights[std::size_t(e)])
+      s.ElectrodePotential[std::size_t(e)] += w.Share * U[std::size_t(w.Vertex)];
+  Eigen::Matrix<double, 4, 3> grad;
+  s.Current.resize(this->Tets.size());
+  for (std::size_t t = 0; t < this->Tets.size(); ++t)
   {
-    Gradients(mesh, t, grad);
+    Gradients(this->Points, this->Tets[t], grad);
     for (int d = 0; d < 3; ++d)
     {
       Complex g = 0.0;
       for (int a = 0; a < 4; ++a)
-        g += u[mesh.Tets[t][a]] * grad(a, d);
-      s.Current[t][std::size_t(d)] = -mesh.Conductivity[t] * g;
+        g += U[std::size_t(this->Tets[t][std::size_t(a)])] * grad(a, d);
+      s.Current[t][std::size_t(d)] = -conductivity[t] * g;
     }
   }
+  // The current through the ground: its row of the unconstrained K times U.
+  Complex groundCurrent = 0.0;
+  for (int t : this->GroundTets)
+  {
+    const auto& T = this->Tets[std::size_t(t)];
+    const double volume = Gradients(this->Points, T, grad);
+    const int a = int(std::find(T.begin(), T.end(), this->GroundVertex) - T.begin());
+    for (int b = 0; b < 4; ++b)
+      groundCurrent += conductivity[std::size_t(t)] * volume * grad.row(a).dot(grad.row(b)) *
+        U[std::size_t(T[std::size_t(b)])];
+  }
+  s.GroundCurrent = std::abs(groundCurrent) / std::abs(injection.Current);
   return s;
+}
+
+FieldSolution SolveInjection(const ConductorMesh& mesh, const std::vector<Electrode>& electrodes,
+  const Injection& injection, int ground)
+{
+  ConductorSystem system(mesh.Points, mesh.Tets, electrodes, ground);
+  return system.Solve(mesh.Conductivity, injection);
 }
 
 Complex TransferImpedance(

@@ -1,12 +1,22 @@
-// P1 finite elements for the bioimpedance problem (the paper's eqs 9.1-9.5), issue 5's second
-// piece: div(C grad U) = 0 with complex C per tet, (J, n) = +-I0 / S on the current
-// electrodes, no flux elsewhere, U = 0 at the ground vertex. Plain C++, SI units; Eigen's
-// sparse LU for now (the issue's COCG + AMG for the body's size is still to come).
+// P1 finite elements for the bioimpedance problem (the paper's eqs 9.1-9.5): div(C grad U) = 0
+// with a complex conductivity C per tet, (J, n) = +-I0 / S on the current electrodes, no flux
+// elsewhere, U = 0 at a ground vertex. Plain C++, SI units.
+//
+// The complex symmetric system K(C) U = f is solved by COCG (conjugate orthogonal conjugate
+// gradients: CG with the unconjugated bilinear form u^T v) preconditioned by an algebraic
+// multigrid V-cycle (hypre BoomerAMG) of the real SPD matrix K(Re C + |Im C|): dry skin at
+// 50 kHz is almost purely capacitive (sigma 7e-5 S/m), so a preconditioner of Re C alone would
+// see it as an insulator. ConductorSystem builds the geometry, electrodes and matrix pattern once
+// and keeps the multigrid across the solves of a frequency sweep (rebuilt when a solve takes
+// more than twice the iterations of the first after the last build), with warm starts.
 #ifndef pamtk_BioimpedanceFEM_h
 #define pamtk_BioimpedanceFEM_h
 
+#include "AlgebraicMultigrid.h"
+
 #include <array>
 #include <complex>
+#include <memory>
 #include <vector>
 
 namespace pamtk::bioimpedance
@@ -28,7 +38,12 @@ struct Injection
   int Source = 0;       ///< the electrode the current I0 enters by
   int Sink = 1;         ///< the electrode it leaves by
   double Current = 1.0; ///< I0 [A]
-  int Ground = -1;      ///< the vertex held at U = 0 (-1: the farthest from both electrodes)
+};
+
+struct SolverOptions
+{
+  double Tolerance = 1e-10; ///< COCG stops at |f - K U| <= Tolerance |f|
+  int MaxIterations = 500;  ///< more is an error (std::runtime_error)
 };
 
 struct FieldSolution
@@ -38,15 +53,69 @@ struct FieldSolution
   /// The physical current density -C grad U per tet [A/m^2] (the paper's J = C grad U of
   /// (9.5) with (J, n) = +I0 / S on the source is its negative).
   std::vector<std::array<Complex, 3>> Current;
-  double RelativeResidual = 0.0; ///< |K U - f| / |f|
+  double RelativeResidual = 0.0; ///< |f - K U| / |f| reached
+  int Iterations = 0;            ///< COCG iterations
+  /// |current through the ground vertex| / I0: what the discrete solution fails to conserve
+  /// (the sum of the currents in and out of the mesh).
+  double GroundCurrent = 0.0;
+  double AssemblySeconds = 0.0;
+  double PreconditionerSeconds = 0.0; ///< 0 when the multigrid of an earlier solve was reused
+  double SolveSeconds = 0.0;
 };
 
-/// Assembles and solves. Throws std::invalid_argument for an empty mesh, a conductivity that
-/// is zero or not finite, a degenerate or inverted tet, fewer than two electrodes, an empty or
-/// shared electrode, the same source and sink, or a ground outside the mesh; std::runtime_error
-/// when the factorisation fails (a mesh in several pieces).
-FieldSolution SolveInjection(
-  const ConductorMesh& mesh, const std::vector<Electrode>& electrodes, const Injection& injection);
+/// A mesh with its electrodes, ready for solves at any conductivity and current pair.
+class ConductorSystem
+{
+public:
+  /// Checks and prepares. Throws std::invalid_argument for an empty mesh, a point id outside
+  /// the mesh, a degenerate or inverted tet, fewer than two electrodes, an empty electrode,
+  /// electrodes sharing a vertex, a mesh in several pieces, or a ground outside the mesh.
+  /// ground < 0: the vertex farthest from its nearest electrode.
+  ConductorSystem(std::vector<std::array<double, 3>> points, std::vector<std::array<int, 4>> tets,
+    std::vector<Electrode> electrodes, int ground = -1);
+  ~ConductorSystem();
+
+  /// Solves for one conductivity per tet and one current pair, from `initial` when given (a
+  /// warm start, e.g. the previous frequency's potential). Throws std::invalid_argument for a
+  /// conductivity that is zero or not finite or a bad pair, std::runtime_error when COCG does
+  /// not reach the tolerance.
+  FieldSolution Solve(const std::vector<Complex>& conductivity, const Injection& injection,
+    const SolverOptions& options = {}, const std::vector<Complex>* initial = nullptr);
+
+  /// The next solve builds the multigrid anew (e.g. after a large change of conductivity).
+  void ResetPreconditioner();
+
+  int Ground() const { return this->GroundVertex; }
+  int NumberOfElectrodes() const { return int(this->Electrodes.size()); }
+  double ElectrodeArea(int e) const { return this->Area[std::size_t(e)]; }
+  int PreconditionerBuilds() const { return this->Builds; }
+
+private:
+  struct Weight
+  {
+    int Vertex;
+    double Share; ///< the vertex's part of the electrode's surface
+  };
+  void Assemble(const std::vector<Complex>& c, std::vector<Complex>& k, std::vector<double>* kReal);
+  int Slot(int row, int column) const;
+
+  std::vector<std::array<double, 3>> Points;
+  std::vector<std::array<int, 4>> Tets;
+  std::vector<Electrode> Electrodes;
+  std::vector<double> Area;
+  std::vector<std::vector<Weight>> Weights;
+  std::vector<int> GroundTets;
+  int GroundVertex = -1;
+  CsrMatrix<double> Pattern; ///< structure of K (values unused)
+  std::unique_ptr<AlgebraicMultigrid> Multigrid;
+  int Builds = 0;
+  int IterationsAfterBuild = 0;
+  bool Fresh = false;
+};
+
+/// One solve with the default options (a convenience for a single frequency and pair).
+FieldSolution SolveInjection(const ConductorMesh& mesh, const std::vector<Electrode>& electrodes,
+  const Injection& injection, int ground = -1);
 
 /// The transfer impedance of a measuring pair: (U+ - U-) / I0 with the electrodes' mean
 /// potentials.

@@ -13,6 +13,17 @@ std::map<std::string, ColeCole> ReadColeColeTable(const std::string& path)
   std::ifstream in(path);
   if (!in)
     throw std::invalid_argument("cannot read the tissue table " + path);
+  return ParseColeColeTable(in, path);
+}
+
+std::map<std::string, ColeCole> ShippedColeColeTable()
+{
+  std::istringstream in(ShippedColeColeText);
+  return ParseColeColeTable(in, "gabriel1996_colecole.tsv (built in)");
+}
+
+std::map<std::string, ColeCole> ParseColeColeTable(std::istream& in, const std::string& path)
+{
   std::map<std::string, ColeCole> tissues;
   std::string line;
   for (int number = 1; std::getline(in, line); ++number)

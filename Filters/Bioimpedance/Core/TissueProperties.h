@@ -7,6 +7,7 @@
 
 #include <array>
 #include <complex>
+#include <istream>
 #include <map>
 #include <string>
 
@@ -29,6 +30,13 @@ struct ColeCole
 /// starting with `tissue`; tau columns in ps, ns, us, ms): name -> parameters. Throws
 /// std::invalid_argument naming the file and line for a missing file or a malformed row.
 std::map<std::string, ColeCole> ReadColeColeTable(const std::string& path);
+
+/// The same from a stream; `path` names it in the errors.
+std::map<std::string, ColeCole> ParseColeColeTable(std::istream& in, const std::string& path);
+
+/// The shipped table, compiled into the library (no file to find at run time).
+std::map<std::string, ColeCole> ShippedColeColeTable();
+extern const char* const ShippedColeColeText;
 
 /// The complex relative permittivity eps*(w) at frequency f [Hz] > 0.
 std::complex<double> RelativePermittivity(const ColeCole& tissue, double frequency);

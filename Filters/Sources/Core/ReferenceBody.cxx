@@ -197,6 +197,7 @@ ReferenceBody MakeReferenceBody(const BodyOptions& o)
     double RA, RB;
   };
   std::vector<Segment> limbs;
+  std::vector<Segment> shoulders; // trunk to upper arm (the deltoid's bulk): one body
   for (double side : { -1.0, 1.0 })
   {
     const Vec hip = { side * W(0.050), 0.0, L(0.530) }, knee = { side * W(0.050), 0.0, L(0.285) },
@@ -213,6 +214,7 @@ ReferenceBody MakeReferenceBody(const BodyOptions& o)
     limbs.push_back({ shoulder, elbow, W(0.027), W(0.021) }); // upper arm
     limbs.push_back({ elbow, wrist, W(0.022), W(0.015) });    // forearm
     limbs.push_back({ wrist, fingers, W(0.016), W(0.012) });  // hand
+    shoulders.push_back({ { side * W(0.075), 0.0, L(0.795) }, shoulder, W(0.032), W(0.027) });
     const char* s = side < 0.0 ? "Right" : "Left";
     body.Landmarks.push_back(
       { std::string(s) + "Hand", { side * W(0.140), 0.0, 0.5 * (wrist[2] + fingers[2]) } });
@@ -244,8 +246,9 @@ ReferenceBody MakeReferenceBody(const BodyOptions& o)
   {
     paint.Paint(
       trunkLo, trunkHi, [&](const Vec& p) { return trunk.Inside(p, inset); }, label);
-    for (const Segment& s : limbs)
-      paint.Capsule(s.A, s.B, s.RA - insetLimb, s.RB - insetLimb, label);
+    for (const auto* segments : { &limbs, &shoulders })
+      for (const Segment& s : *segments)
+        paint.Capsule(s.A, s.B, s.RA - insetLimb, s.RB - insetLimb, label);
     paint.Capsule(neckA, neckB, neckR - insetLimb, neckR - insetLimb, label);
     paint.Ellipsoid(
       head, { headR[0] - insetHead, headR[1] - insetHead, headR[2] - insetHead }, label);

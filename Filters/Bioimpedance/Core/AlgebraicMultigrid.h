@@ -1,0 +1,49 @@
+// An algebraic multigrid V-cycle (hypre's BoomerAMG) as a fixed, symmetric preconditioner for
+// a real symmetric positive definite matrix in CSR form, for the bioimpedance solver's COCG
+// iteration. One process (MPI_COMM_SELF); MPI is initialised here when the program has not
+// done it (and finalised at exit), so plain programs, Python and pvbatch all work.
+#ifndef pamtk_AlgebraicMultigrid_h
+#define pamtk_AlgebraicMultigrid_h
+
+#include <memory>
+#include <vector>
+
+namespace pamtk::bioimpedance
+{
+/// A square sparse matrix in compressed sparse row form (column indices sorted per row).
+template <typename T>
+struct CsrMatrix
+{
+  int Size = 0;
+  std::vector<int> RowStart; ///< Size + 1 offsets into Column and Value
+  std::vector<int> Column;
+  std::vector<T> Value;
+};
+
+class AlgebraicMultigrid
+{
+public:
+  /// Builds the hierarchy (BoomerAMG: HMIS coarsening, extended+i interpolation truncated to
+  /// 4 entries, strength threshold 0.5 as hypre recommends in 3D, symmetric Gauss-Seidel
+  /// smoothing, so the V-cycle is a symmetric operator). Throws std::runtime_error when hypre
+  /// fails.
+  explicit AlgebraicMultigrid(const CsrMatrix<double>& matrix);
+  ~AlgebraicMultigrid();
+  AlgebraicMultigrid(const AlgebraicMultigrid&) = delete;
+  AlgebraicMultigrid& operator=(const AlgebraicMultigrid&) = delete;
+
+  /// z = M^-1 r: one V-cycle from a zero initial guess.
+  void Apply(const double* r, double* z) const;
+
+  int Size() const { return this->N; }
+  double SetupSeconds() const { return this->Setup; }
+
+private:
+  struct Hypre;
+  std::unique_ptr<Hypre> H;
+  int N = 0;
+  double Setup = 0.0;
+};
+}
+
+#endif

@@ -1,0 +1,543 @@
+#include "vtkBioimpedanceSolver.h"
+
+#include "BioimpedanceFEM.h"
+#include "TissueProperties.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkCellType.h"
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkIdList.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkIntArray.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkSmartPointer.h"
+#include "vtkStringArray.h"
+#include "vtkTable.h"
+#include "vtkUnsignedCharArray.h"
+#include "vtkUnstructuredGrid.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <map>
+#include <memory>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+vtkStandardNewMacro(vtkBioimpedanceSolver);
+
+namespace
+{
+using pamtk::bioimpedance::Complex;
+namespace bio = pamtk::bioimpedance;
+
+/// A material's properties: Cole-Cole by tissue name or fixed (sigma, eps_r) values.
+struct Property
+{
+  bool Fixed = false;
+  double Sigma = 0.0;
+  double EpsR = 0.0;
+  bio::ColeCole Tissue;
+
+  Complex At(double f) const
+  {
+    return this->Fixed ? Complex(this->Sigma, 2.0 * M_PI * f * bio::VacuumPermittivity * this->EpsR)
+                       : bio::ComplexConductivity(this->Tissue, f);
+  }
+};
+
+vtkSmartPointer<vtkDoubleArray> Array(const char* name, int components, vtkIdType tuples)
+{
+  auto a = vtkSmartPointer<vtkDoubleArray>::New();
+  a->SetName(name);
+  a->SetNumberOfComponents(components);
+  a->SetNumberOfTuples(tuples);
+  return a;
+}
+
+/// The boundary faces (faces of one tet only) of the cells of each electrode.
+std::vector<bio::Electrode> ElectrodeSurfaces(const std::vector<std::array<int, 4>>& tets,
+  const std::vector<int>& electrodeOfTet, int electrodes, std::size_t points)
+{
+  std::vector<bool> near(points, false);
+  for (std::size_t t = 0; t < tets.size(); ++t)
+    if (electrodeOfTet[t] >= 0)
+      for (int v : tets[t])
+        near[std::size_t(v)] = true;
+  // Faces of any tet with all three vertices on electrode cells: sorted, counted.
+  struct Face
+  {
+    std::array<int, 3> V;
+    int Tet;
+  };
+  std::vector<Face> faces;
+  for (std::size_t t = 0; t < tets.size(); ++t)
+    for (int skip = 0; skip < 4; ++skip)
+    {
+      std::array<int, 3> f;
+      int c = 0;
+      bool all = true;
+      for (int a = 0; a < 4; ++a)
+        if (a != skip)
+        {
+          f[std::size_t(c++)] = tets[t][std::size_t(a)];
+          all = all && near[std::size_t(tets[t][std::size_t(a)])];
+        }
+      if (all)
+      {
+        Face face{ f, int(t) };
+        std::sort(face.V.begin(), face.V.end());
+        faces.push_back(face);
+      }
+    }
+  std::sort(faces.begin(), faces.end(), [](const Face& a, const Face& b) { return a.V < b.V; });
+  std::vector<bio::Electrode> out(static_cast<std::size_t>(electrodes));
+  for (std::size_t i = 0; i < faces.size();)
+  {
+    std::size_t j = i + 1;
+    while (j < faces.size() && faces[j].V == faces[i].V)
+      ++j;
+    const int e = electrodeOfTet[std::size_t(faces[i].Tet)];
+    if (j == i + 1 && e >= 0)
+      out[std::size_t(e)].push_back(faces[i].V);
+    i = j;
+  }
+  return out;
+}
+}
+
+vtkBioimpedanceSolver::vtkBioimpedanceSolver()
+{
+  this->SetNumberOfInputPorts(2);
+  this->SetNumberOfOutputPorts(2);
+}
+
+vtkBioimpedanceSolver::~vtkBioimpedanceSolver() = default;
+
+void vtkBioimpedanceSolver::AddFrequency(double hertz)
+{
+  this->Frequencies.push_back(hertz);
+  this->Modified();
+}
+
+void vtkBioimpedanceSolver::RemoveAllFrequencies()
+{
+  this->Frequencies.clear();
+  this->Modified();
+}
+
+void vtkBioimpedanceSolver::SetFrequency(double hertz)
+{
+  this->Frequencies.assign(1, hertz);
+  this->Modified();
+}
+
+void vtkBioimpedanceSolver::AddMeasuringPair(int plus, int minus)
+{
+  this->Pairs.push_back(plus);
+  this->Pairs.push_back(minus);
+  this->Modified();
+}
+
+void vtkBioimpedanceSolver::RemoveAllMeasuringPairs()
+{
+  this->Pairs.clear();
+  this->Modified();
+}
+
+vtkTable* vtkBioimpedanceSolver::GetImpedanceTable()
+{
+  return vtkTable::SafeDownCast(this->GetOutputDataObject(1));
+}
+
+int vtkBioimpedanceSolver::FillInputPortInformation(int port, vtkInformation* info)
+{
+  if (port == 0)
+    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkUnstructuredGrid");
+  else
+  {
+    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkTable");
+    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+  }
+  return 1;
+}
+
+int vtkBioimpedanceSolver::FillOutputPortInformation(int port, vtkInformation* info)
+{
+  info->Set(vtkDataObject::DATA_TYPE_NAME(), port == 0 ? "vtkUnstructuredGrid" : "vtkTable");
+  return 1;
+}
+
+int vtkBioimpedanceSolver::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkUnstructuredGrid* input = vtkUnstructuredGrid::GetData(inputVector[0], 0);
+  vtkTable* userTable = vtkTable::GetData(inputVector[1], 0);
+  vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector, 0);
+  vtkTable* table = vtkTable::GetData(outputVector, 1);
+  if (!input || input->GetNumberOfCells() == 0 || !input->GetPoints())
+  {
+    vtkErrorMacro("The input has no cells: give a tetrahedral mesh (e.g. from "
+                  "vtkLabelImageTetrahedralMesher and vtkSurfaceLayerExtrusion).");
+    return 0;
+  }
+  const vtkIdType nCells = input->GetNumberOfCells();
+  const vtkIdType nPoints = input->GetNumberOfPoints();
+  for (vtkIdType c = 0; c < nCells; ++c)
+    if (input->GetCellType(c) != VTK_TETRA)
+    {
+      vtkErrorMacro("Cell " << c << " is not a tetrahedron (type " << input->GetCellType(c)
+                            << "): the solver takes linear tetrahedra only (vtkTetrahedralize "
+                               "or mesh with vtkLabelImageTetrahedralMesher).");
+      return 0;
+    }
+  vtkDataArray* material = input->GetCellData()->GetArray("Material");
+  if (!material || material->GetNumberOfComponents() != 1)
+  {
+    vtkErrorMacro("The input has no cell data Material: give each tet its material label.");
+    return 0;
+  }
+  vtkDataArray* electrodeIds = input->GetCellData()->GetArray("ElectrodeId");
+  if (!electrodeIds)
+  {
+    vtkErrorMacro("The input has no cell data ElectrodeId, so no electrodes: add them with "
+                  "vtkSurfaceLayerExtrusion::AddElectrode (or mark the electrode cells).");
+    return 0;
+  }
+  if (this->Frequencies.empty())
+  {
+    vtkErrorMacro("No frequency: AddFrequency (Hz).");
+    return 0;
+  }
+  for (double f : this->Frequencies)
+    if (!(f > 0.0) || !std::isfinite(f))
+    {
+      vtkErrorMacro("The frequency " << f << " Hz is not positive: give frequencies > 0.");
+      return 0;
+    }
+
+  // Geometry (SI) and electrodes.
+  std::vector<std::array<double, 3>> points(static_cast<std::size_t>(nPoints));
+  for (vtkIdType p = 0; p < nPoints; ++p)
+  {
+    double x[3];
+    input->GetPoint(p, x);
+    for (int d = 0; d < 3; ++d)
+    {
+      if (!std::isfinite(x[d]))
+      {
+        vtkErrorMacro("Point " << p << " has a non-finite coordinate: fix the mesh.");
+        return 0;
+      }
+      points[std::size_t(p)][std::size_t(d)] = x[d] * this->LengthUnit;
+    }
+  }
+  std::vector<std::array<int, 4>> tets(static_cast<std::size_t>(nCells));
+  std::vector<int> electrodeOfTet(static_cast<std::size_t>(nCells));
+  std::vector<int> labelOfTet(static_cast<std::size_t>(nCells));
+  int electrodes = 0;
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < nCells; ++c)
+  {
+    input->GetCellPoints(c, ids);
+    for (int a = 0; a < 4; ++a)
+      tets[std::size_t(c)][std::size_t(a)] = int(ids->GetId(a));
+    electrodeOfTet[std::size_t(c)] = int(electrodeIds->GetComponent(c, 0));
+    electrodes = std::max(electrodes, electrodeOfTet[std::size_t(c)] + 1);
+    labelOfTet[std::size_t(c)] = int(material->GetComponent(c, 0));
+  }
+  // VTK's tets may be negatively oriented (e.g. from other meshers): orient them.
+  for (auto& t : tets)
+  {
+    const auto& a = points[std::size_t(t[0])];
+    double e[3][3];
+    for (int r = 0; r < 3; ++r)
+      for (int d = 0; d < 3; ++d)
+        e[r][d] = points[std::size_t(t[std::size_t(r) + 1])][std::size_t(d)] - a[std::size_t(d)];
+    const double det = e[0][0] * (e[1][1] * e[2][2] - e[1][2] * e[2][1]) -
+      e[0][1] * (e[1][0] * e[2][2] - e[1][2] * e[2][0]) +
+      e[0][2] * (e[1][0] * e[2][1] - e[1][1] * e[2][0]);
+    if (det < 0.0)
+      std::swap(t[2], t[3]);
+  }
+  if (electrodes < 2)
+  {
+    vtkErrorMacro("The mesh has " << electrodes
+                                  << " electrode(s) (cell data ElectrodeId): at least two "
+                                     "are needed for a current pair.");
+    return 0;
+  }
+  std::vector<int> pairs = this->Pairs;
+  if (pairs.empty())
+    pairs = { this->SourceElectrode, this->SinkElectrode };
+  for (int e : pairs)
+    if (e < 0 || e >= electrodes)
+    {
+      vtkErrorMacro("Measuring electrode " << e << " does not exist (the mesh has electrodes 0.."
+                                           << electrodes - 1 << ").");
+      return 0;
+    }
+  for (std::size_t k = 0; k < pairs.size(); k += 2)
+    if (pairs[k] == pairs[k + 1])
+    {
+      vtkErrorMacro("The measuring pair (" << pairs[k] << ", " << pairs[k + 1]
+                                           << ") uses one electrode twice.");
+      return 0;
+    }
+  if (this->SourceElectrode < 0 || this->SinkElectrode < 0 || this->SourceElectrode >= electrodes ||
+    this->SinkElectrode >= electrodes || this->SourceElectrode == this->SinkElectrode)
+  {
+    vtkErrorMacro("The current pair (" << this->SourceElectrode << ", " << this->SinkElectrode
+                                       << ") must be two different electrodes of 0.."
+                                       << electrodes - 1 << ".");
+    return 0;
+  }
+  const std::vector<bio::Electrode> surfaces =
+    ElectrodeSurfaces(tets, electrodeOfTet, electrodes, points.size());
+
+  // Material properties: the user's table, then tissue names, then the electrode defaults.
+  std::map<int, Property> properties;
+  {
+    static const std::map<std::string, bio::ColeCole> gabriel = bio::ShippedColeColeTable();
+    auto* names =
+      vtkStringArray::SafeDownCast(input->GetFieldData()->GetAbstractArray("TissueNames"));
+    std::vector<int> labels(labelOfTet);
+    std::sort(labels.begin(), labels.end());
+    labels.erase(std::unique(labels.begin(), labels.end()), labels.end());
+    for (int label : labels)
+    {
+      const std::string name =
+        names && label >= 0 && label < names->GetNumberOfValues() ? names->GetValue(label) : "";
+      Property p;
+      if (auto it = gabriel.find(name); it != gabriel.end())
+      {
+        p.Tissue = it->second;
+        properties[label] = p;
+      }
+      else if (name == "Electrode Gel" || name == "Electrode Metal")
+      {
+        p.Fixed = true;
+        p.Sigma = name == "Electrode Gel" ? 1.0 : 1e3;
+        p.EpsR = name == "Electrode Gel" ? 80.0 : 1.0;
+        properties[label] = p;
+      }
+    }
+    if (userTable)
+    {
+      vtkAbstractArray* m = userTable->GetColumnByName("Material");
+      vtkAbstractArray* s = userTable->GetColumnByName("Conductivity");
+      vtkAbstractArray* e = userTable->GetColumnByName("RelativePermittivity");
+      if (!m || !s || !e)
+      {
+        vtkErrorMacro("The material table (input 1) needs the columns Material, Conductivity "
+                      "[S/m] and RelativePermittivity.");
+        return 0;
+      }
+      for (vtkIdType r = 0; r < userTable->GetNumberOfRows(); ++r)
+      {
+        Property p;
+        p.Fixed = true;
+        p.Sigma = s->GetVariantValue(r).ToDouble();
+        p.EpsR = e->GetVariantValue(r).ToDouble();
+        if (!std::isfinite(p.Sigma) || !std::isfinite(p.EpsR) || p.Sigma < 0.0 || p.EpsR < 0.0 ||
+          (p.Sigma == 0.0 && p.EpsR == 0.0))
+        {
+          vtkErrorMacro("Row " << r << " of the material table has Conductivity " << p.Sigma
+                               << " and RelativePermittivity " << p.EpsR
+                               << ": give finite, non-negative values, not both zero.");
+          return 0;
+        }
+        properties[m->GetVariantValue(r).ToInt()] = p;
+      }
+    }
+    std::ostringstream missing;
+    for (int label : labels)
+      if (!properties.count(label))
+        missing << " " << label
+                << (names && label >= 0 && label < names->GetNumberOfValues()
+                       ? " (\"" + names->GetValue(label) + "\")"
+                       : std::string());
+    if (!missing.str().empty())
+    {
+      vtkErrorMacro("No electrical properties for material(s)"
+        << missing.str()
+        << ": name them after Gabriel et al.'s tissues (field data TissueNames, e.g. with "
+           "vtkAssignTissueNames) or give Conductivity and RelativePermittivity in the "
+           "material table (input 1).");
+      return 0;
+    }
+  }
+
+  std::unique_ptr<bio::ConductorSystem> system;
+  try
+  {
+    system =
+      std::make_unique<bio::ConductorSystem>(points, tets, surfaces, int(this->GroundPointId));
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro("Cannot set up the problem: " << e.what() << ".");
+    return 0;
+  }
+
+  const int nF = int(this->Frequencies.size());
+  const int nP = int(pairs.size() / 2);
+  const int fieldFrequency = std::min(this->FieldFrequencyIndex, nF - 1);
+  auto impedance = Array("Impedance", 2, vtkIdType(nF) * nP);
+  impedance->SetComponentName(0, "R");
+  impedance->SetComponentName(1, "X");
+  auto magnitude = Array("ImpedanceMagnitude", 1, vtkIdType(nF) * nP);
+  auto phase = Array("ImpedancePhase", 1, vtkIdType(nF) * nP);
+  auto frequency = Array("Frequency", 1, nF);
+  auto iterations = vtkSmartPointer<vtkIntArray>::New();
+  iterations->SetName("SolverIterations");
+  iterations->SetNumberOfTuples(nF);
+  auto residual = Array("SolverResidual", 1, nF);
+  auto groundCurrent = Array("GroundCurrent", 1, nF);
+  auto assembly = Array("AssemblySeconds", 1, nF);
+  auto setup = Array("PreconditionerSeconds", 1, nF);
+  auto solve = Array("SolveSeconds", 1, nF);
+  for (const char* name : { "Frequency", "Plus", "Minus", "R", "X", "ImpedanceMagnitude", "Phase" })
+    table->AddColumn(Array(name, 1, vtkIdType(nF) * nP));
+
+  output->ShallowCopy(input);
+  bio::Injection injection;
+  injection.Source = this->SourceElectrode;
+  injection.Sink = this->SinkElectrode;
+  injection.Current = this->Current;
+  bio::SolverOptions options;
+  options.Tolerance = this->Tolerance;
+  options.MaxIterations = this->MaxIterations;
+  std::vector<Complex> previous;
+  std::vector<Complex> conductivity(tets.size());
+  for (int k = 0; k < nF; ++k)
+  {
+    const double f = this->Frequencies[std::size_t(k)];
+    std::map<int, Complex> byLabel;
+    for (const auto& [label, p] : properties)
+      byLabel[label] = p.At(f);
+    for (std::size_t t = 0; t < tets.size(); ++t)
+      conductivity[t] = byLabel[labelOfTet[t]];
+    bio::FieldSolution s;
+    try
+    {
+      s = system->Solve(conductivity, injection, options, previous.empty() ? nullptr : &previous);
+    }
+    catch (const std::exception& e)
+    {
+      vtkErrorMacro("At " << f << " Hz: " << e.what() << ".");
+      return 0;
+    }
+    frequency->SetValue(k, f);
+    iterations->SetValue(k, s.Iterations);
+    residual->SetValue(k, s.RelativeResidual);
+    groundCurrent->SetValue(k, s.GroundCurrent);
+    assembly->SetValue(k, s.AssemblySeconds);
+    setup->SetValue(k, s.PreconditionerSeconds);
+    solve->SetValue(k, s.SolveSeconds);
+    for (int p = 0; p < nP; ++p)
+    {
+      const Complex z = bio::TransferImpedance(
+        s, pairs[std::size_t(2 * p)], pairs[std::size_t(2 * p + 1)], injection);
+      const vtkIdType row = vtkIdType(k) * nP + p;
+      const double deg = std::arg(z) * 180.0 / M_PI;
+      impedance->SetTuple2(row, z.real(), z.imag());
+      magnitude->SetValue(row, std::abs(z));
+      phase->SetValue(row, deg);
+      const double values[7] = { f, double(pairs[std::size_t(2 * p)]),
+        double(pairs[std::size_t(2 * p + 1)]), z.real(), z.imag(), std::abs(z), deg };
+      for (int c = 0; c < 7; ++c)
+        vtkDoubleArray::SafeDownCast(table->GetColumn(c))->SetValue(row, values[c]);
+    }
+    if (k == fieldFrequency)
+    {
+      auto potential = Array("Potential", 2, nPoints);
+      potential->SetComponentName(0, "Real");
+      potential->SetComponentName(1, "Imaginary");
+      auto potentialMagnitude = Array("PotentialMagnitude", 1, nPoints);
+      for (vtkIdType i = 0; i < nPoints; ++i)
+      {
+        const Complex u = s.Potential[std::size_t(i)];
+        potential->SetTuple2(i, u.real(), u.imag());
+        potentialMagnitude->SetValue(i, std::abs(u));
+      }
+      auto jRe = Array("CurrentDensity", 3, nCells);
+      auto jIm = Array("CurrentDensityImaginary", 3, nCells);
+      auto jAbs = Array("CurrentDensityMagnitude", 1, nCells);
+      auto sigma = Array("Conductivity", 2, nCells);
+      sigma->SetComponentName(0, "Real");
+      sigma->SetComponentName(1, "Imaginary");
+      for (vtkIdType c = 0; c < nCells; ++c)
+      {
+        const auto& J = s.Current[std::size_t(c)];
+        jRe->SetTuple3(c, J[0].real(), J[1].real(), J[2].real());
+        jIm->SetTuple3(c, J[0].imag(), J[1].imag(), J[2].imag());
+        jAbs->SetValue(c, std::sqrt(std::norm(J[0]) + std::norm(J[1]) + std::norm(J[2])));
+        sigma->SetTuple2(
+          c, conductivity[std::size_t(c)].real(), conductivity[std::size_t(c)].imag());
+      }
+      output->GetPointData()->AddArray(potential);
+      output->GetPointData()->AddArray(potentialMagnitude);
+      output->GetCellData()->AddArray(jRe);
+      output->GetCellData()->AddArray(jIm);
+      output->GetCellData()->AddArray(jAbs);
+      output->GetCellData()->AddArray(sigma);
+      output->GetCellData()->SetActiveVectors("CurrentDensity");
+      output->GetPointData()->SetActiveScalars("PotentialMagnitude");
+    }
+    previous = std::move(s.Potential);
+    this->UpdateProgress(double(k + 1) / nF);
+  }
+
+  vtkFieldData* fd = output->GetFieldData();
+  for (vtkAbstractArray* a : std::initializer_list<vtkAbstractArray*>{ impedance, magnitude, phase,
+         frequency, iterations, residual, groundCurrent, assembly, setup, solve })
+    fd->AddArray(a);
+  auto pairArray = vtkSmartPointer<vtkIntArray>::New();
+  pairArray->SetName("MeasuringPairs");
+  pairArray->SetNumberOfComponents(2);
+  for (int p = 0; p < nP; ++p)
+    pairArray->InsertNextTuple2(pairs[std::size_t(2 * p)], pairs[std::size_t(2 * p + 1)]);
+  fd->AddArray(pairArray);
+  auto ground = vtkSmartPointer<vtkIntArray>::New();
+  ground->SetName("GroundPointId");
+  ground->InsertNextValue(system->Ground());
+  fd->AddArray(ground);
+  auto area = Array("ElectrodeArea", 1, electrodes);
+  for (int e = 0; e < electrodes; ++e)
+    area->SetValue(e, system->ElectrodeArea(e));
+  fd->AddArray(area);
+  auto units = vtkSmartPointer<vtkStringArray>::New();
+  units->SetName("Units");
+  for (const char* u : { "Potential: V", "CurrentDensity: A/m^2", "Conductivity: S/m",
+         "Impedance: ohm", "ImpedancePhase: deg", "Frequency: Hz", "ElectrodeArea: m^2",
+         "GroundCurrent: fraction of I0" })
+    units->InsertNextValue(u);
+  fd->AddArray(units);
+  return 1;
+}
+
+void vtkBioimpedanceSolver::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "LengthUnit: " << this->LengthUnit << "\n";
+  os << indent << "Frequencies:";
+  for (double f : this->Frequencies)
+    os << " " << f;
+  os << "\n"
+     << indent << "Current pair: " << this->SourceElectrode << " -> " << this->SinkElectrode << ", "
+     << this->Current << " A\n"
+     << indent << "Measuring pairs: " << this->Pairs.size() / 2 << "\n"
+     << indent << "GroundPointId: " << this->GroundPointId << "\n"
+     << indent << "Tolerance: " << this->Tolerance << ", MaxIterations: " << this->MaxIterations
+     << "\n"
+     << indent << "FieldFrequencyIndex: " << this->FieldFrequencyIndex << "\n";
+}

@@ -1,0 +1,159 @@
+/**
+ * @class   vtkBioimpedanceSolver
+ * @brief   complex P1 finite elements for bioimpedance on a tetrahedral body mesh (Sect. 9.2)
+ *
+ * Solves the paper's eqs 9.1-9.5: div(C grad U) = 0 in the mesh with the complex conductivity
+ * C = sigma + j omega eps0 eps_r of each material, (J, n) = +-I0 / S on the source and sink
+ * electrodes, no flux through the rest of the boundary, U = 0 at one vertex (the ground), with
+ * conventional P1 (piecewise linear) elements on tetrahedra; SI units inside (LengthUnit
+ * converts the mesh, default 1e-3 m per unit: millimetres).
+ *
+ * Input 0: a vtkUnstructuredGrid of tetrahedra with cell data `Material` (int label) and
+ * `ElectrodeId` (k >= 0 on the cells of electrode k, -1 elsewhere), as
+ * vtkLabelImageTetrahedralMesher -> vtkSurfaceLayerExtrusion write them. Electrode k's contact
+ * surface is the boundary faces of its cells (for vtkSurfaceLayerExtrusion's electrodes: the
+ * metal's outer face and the rims of the gel and metal).
+ *
+ * Material properties, per frequency: by tissue name (field data `TissueNames`, a string array
+ * indexed by label) from Gabriel, Lau & Gabriel's (1996) four-pole Cole-Cole model (the shipped
+ * table Filters/Bioimpedance/Data/gabriel1996_colecole.tsv, compiled in); or user values from
+ * input 1 (optional vtkTable with columns `Material`, `Conductivity` [S/m] and
+ * `RelativePermittivity`, frequency-independent), which take precedence. Built in for the
+ * electrode materials of vtkSurfaceLayerExtrusion: "Electrode Gel" sigma 1 S/m, eps_r 80 (an
+ * electrolyte gel) and "Electrode Metal" sigma 1e3 S/m, eps_r 1 (a conductor a thousand times
+ * better than any tissue, so the plate is close to equipotential; a metal's true 1e7 S/m would
+ * only make the system stiffer). A material with no properties is an error.
+ *
+ * Frequencies: AddFrequency (a list is a sweep; default 50 kHz). The current I0 (Current,
+ * default 1 mA) enters by SourceElectrode and leaves by SinkElectrode; AddMeasuringPair(plus,
+ * minus) adds voltage pairs (none: the current pair itself). Z = (U+ - U-) / I0 with U+- the
+ * mean potential over each electrode's surface (weighted as the current is spread, so the
+ * measurement is reciprocal).
+ *
+ * Solver: COCG on the complex symmetric system, preconditioned by an algebraic multigrid
+ * V-cycle (hypre BoomerAMG) of the real SPD matrix K(Re C + |Im C|) (dry skin is almost purely
+ * capacitive at 50 kHz, so Re C alone would see it as an insulator), built once and reused
+ * across the frequencies of a sweep (rebuilt when the iterations double), each frequency
+ * warm-started from the previous one's potential. Tolerance (relative residual, default 1e-10)
+ * and MaxIterations (default 500) are properties; not converging is an error.
+ *
+ * Output 0: the input mesh with point data `Potential` (2 components: real, imaginary) [V] and
+ * `PotentialMagnitude`; cell data `CurrentDensity` (the real, in-phase part of J = -C grad U,
+ * a vector for streamlines) [A/m^2], `CurrentDensityImaginary`, `CurrentDensityMagnitude`
+ * (|J| of the complex vector) and `Conductivity` (2 components) [S/m], all at the frequency
+ * FieldFrequencyIndex (default 0); field data, per frequency f and measuring pair p (tuple
+ * f * pairs + p): `Impedance` (R, X) [ohm], `ImpedanceMagnitude`, `ImpedancePhase` [deg];
+ * `Frequency` [Hz], `MeasuringPairs` (plus, minus), and per frequency `SolverIterations`,
+ * `SolverResidual`, `GroundCurrent` (current through the ground / I0: what the discrete
+ * solution fails to conserve), `AssemblySeconds`, `PreconditionerSeconds`, `SolveSeconds`;
+ * `GroundPointId`, `ElectrodeArea` [m^2], `Units`.
+ * Output 1: a vtkTable with one row per frequency and pair: Frequency, Plus, Minus, R, X,
+ * ImpedanceMagnitude, Phase (the data of a Cole plot).
+ *
+ * Bad input (no tets or other cells, no Material, no ElectrodeId or fewer than two electrodes,
+ * an electrode without boundary faces, electrodes sharing vertices, a material without
+ * properties, a non-finite point or property, a mesh in several pieces, a pair out of range, a
+ * non-positive frequency, not converging) gives an error naming it, and RequestData returns 0.
+ *
+ * @sa vtkSurfaceLayerExtrusion vtkLabelImageTetrahedralMesher vtkAssignTissueNames
+ */
+#ifndef vtkBioimpedanceSolver_h
+#define vtkBioimpedanceSolver_h
+
+#include "pamtkFiltersModule.h"
+#include "vtkUnstructuredGridAlgorithm.h"
+
+#include <vector>
+
+class vtkTable;
+
+class PAMTKFILTERS_EXPORT vtkBioimpedanceSolver : public vtkUnstructuredGridAlgorithm
+{
+public:
+  static vtkBioimpedanceSolver* New();
+  vtkTypeMacro(vtkBioimpedanceSolver, vtkUnstructuredGridAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /** Metres per mesh unit. Default 1e-3 (millimetres). */
+  vtkSetClampMacro(LengthUnit, double, 1e-12, 1e12);
+  vtkGetMacro(LengthUnit, double);
+  ///@}
+  ///@{
+  /** The frequencies [Hz] solved, in order. Default: 50 kHz alone. */
+  void AddFrequency(double hertz);
+  void RemoveAllFrequencies();
+  /** Shorthand for RemoveAllFrequencies() then AddFrequency(hertz) (a ParaView property). */
+  void SetFrequency(double hertz);
+  int GetNumberOfFrequencies() const { return int(this->Frequencies.size()); }
+  double GetFrequency(int i) const { return this->Frequencies.at(std::size_t(i)); }
+  ///@}
+  ///@{
+  /** The current pair: I0 enters by SourceElectrode (default 0) and leaves by SinkElectrode
+   * (default 1). */
+  vtkSetMacro(SourceElectrode, int);
+  vtkGetMacro(SourceElectrode, int);
+  vtkSetMacro(SinkElectrode, int);
+  vtkGetMacro(SinkElectrode, int);
+  ///@}
+  ///@{
+  /** I0 [A]. Default 1e-3 (1 mA; whole-body analysers inject about 0.8 mA). */
+  vtkSetMacro(Current, double);
+  vtkGetMacro(Current, double);
+  ///@}
+  ///@{
+  /** Voltage pairs measured: Z = (U_plus - U_minus) / I0. None: the current pair. */
+  void AddMeasuringPair(int plus, int minus);
+  void RemoveAllMeasuringPairs();
+  int GetNumberOfMeasuringPairs() const { return int(this->Pairs.size() / 2); }
+  ///@}
+  ///@{
+  /** The point held at U = 0; < 0 (default): the vertex farthest from its nearest electrode. */
+  vtkSetMacro(GroundPointId, vtkIdType);
+  vtkGetMacro(GroundPointId, vtkIdType);
+  ///@}
+  ///@{
+  /** COCG's relative residual tolerance (default 1e-10) and iteration limit (default 500). */
+  vtkSetClampMacro(Tolerance, double, 1e-16, 1e-2);
+  vtkGetMacro(Tolerance, double);
+  vtkSetClampMacro(MaxIterations, int, 1, 100000);
+  vtkGetMacro(MaxIterations, int);
+  ///@}
+  ///@{
+  /** The frequency (index into the list) whose fields go to the point and cell data. Default
+   * 0. */
+  vtkSetClampMacro(FieldFrequencyIndex, int, 0, VTK_INT_MAX);
+  vtkGetMacro(FieldFrequencyIndex, int);
+  ///@}
+  /** User material properties: shorthand for SetInputConnection(1, ...). */
+  void SetMaterialPropertiesConnection(vtkAlgorithmOutput* output)
+  {
+    this->SetInputConnection(1, output);
+  }
+  /** The impedance table (output 1). */
+  vtkTable* GetImpedanceTable();
+
+protected:
+  vtkBioimpedanceSolver();
+  ~vtkBioimpedanceSolver() override;
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int FillOutputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  double LengthUnit = 1e-3;
+  std::vector<double> Frequencies{ 50e3 };
+  int SourceElectrode = 0;
+  int SinkElectrode = 1;
+  double Current = 1e-3;
+  std::vector<int> Pairs; // plus, minus per pair
+  vtkIdType GroundPointId = -1;
+  double Tolerance = 1e-10;
+  int MaxIterations = 500;
+  int FieldFrequencyIndex = 0;
+
+private:
+  vtkBioimpedanceSolver(const vtkBioimpedanceSolver&) = delete;
+  void operator=(const vtkBioimpedanceSolver&) = delete;
+};
+
+#endif

@@ -1,0 +1,210 @@
+// vtkBioimpedanceSolver on a bar of muscle between two metal end plates (electrodes made of
+// cells, as vtkSurfaceLayerExtrusion makes them): Z against the series formula at three
+// frequencies, the outputs' arrays and table, user material values, bad input.
+#include "vtkBioimpedanceSolver.h"
+
+#include "vtkCellData.h"
+#include "vtkDataSetTriangleFilter.h"
+#include "vtkDoubleArray.h"
+#include "vtkExecutive.h"
+#include "vtkFieldData.h"
+#include "vtkImageData.h"
+#include "vtkIntArray.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkSmartPointer.h"
+#include "vtkStringArray.h"
+#include "vtkTable.h"
+#include "vtkUnstructuredGrid.h"
+
+#include "TissueProperties.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <complex>
+#include <functional>
+#include <iostream>
+#include <tuple>
+
+namespace
+{
+using Complex = std::complex<double>;
+constexpr double L = 120.0, W = 20.0, H = 20.0, Plate = 5.0; // mm
+
+/// The bar [0, L] x [0, W] x [0, H] mm of 5 mm cubes as tets: material 1 (muscle) inside,
+/// plates of material 2 (metal) 5 mm thick at both ends, electrodes 0 (x = L) and 1 (x = 0).
+vtkSmartPointer<vtkUnstructuredGrid> Bar(bool names = true)
+{
+  vtkNew<vtkImageData> image;
+  image->SetDimensions(int(L / 5) + 1, int(W / 5) + 1, int(H / 5) + 1);
+  image->SetSpacing(5.0, 5.0, 5.0);
+  vtkNew<vtkIntArray> material, electrode;
+  material->SetName("Material");
+  electrode->SetName("ElectrodeId");
+  for (vtkIdType c = 0; c < image->GetNumberOfCells(); ++c)
+  {
+    const int i = int(c % (int(L / 5)));
+    const bool plate = i * 5.0 < Plate || (i + 1) * 5.0 > L - Plate;
+    material->InsertNextValue(plate ? 2 : 1);
+    electrode->InsertNextValue(plate ? (i * 5.0 < Plate ? 1 : 0) : -1);
+  }
+  image->GetCellData()->AddArray(material);
+  image->GetCellData()->AddArray(electrode);
+  vtkNew<vtkDataSetTriangleFilter> tets;
+  tets->SetInputData(image);
+  tets->Update();
+  auto grid = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  grid->ShallowCopy(tets->GetOutput());
+  if (names)
+  {
+    vtkNew<vtkStringArray> tissue;
+    tissue->SetName("TissueNames");
+    for (const char* n : { "Background", "Muscle", "Electrode Metal" })
+      tissue->InsertNextValue(n);
+    grid->GetFieldData()->AddArray(tissue);
+  }
+  return grid;
+}
+
+Complex Series(Complex tissue, Complex metal)
+{
+  const double a = W * H * 1e-6, l = (L - 2 * Plate) * 1e-3, t = Plate * 1e-3;
+  return l / (tissue * a) + 2.0 * t / (metal * a);
+}
+}
+
+TEST(BioimpedanceSolver, MuscleBarBetweenMetalPlates)
+{
+  // Z = (L - 2t) / (sigma*_muscle A) + 2 t / (sigma_metal A); the plates' rims also take
+  // current, but the metal (1e3 S/m) is near equipotential: within 1e-3.
+  const auto tissues = pamtk::bioimpedance::ShippedColeColeTable();
+  vtkNew<vtkBioimpedanceSolver> solver;
+  solver->SetInputData(Bar());
+  solver->RemoveAllFrequencies();
+  for (double f : { 5e3, 50e3, 500e3 })
+    solver->AddFrequency(f);
+  solver->SetFieldFrequencyIndex(1);
+  solver->Update();
+  vtkUnstructuredGrid* out = solver->GetOutput();
+  auto* z = vtkDoubleArray::SafeDownCast(out->GetFieldData()->GetArray("Impedance"));
+  ASSERT_NE(z, nullptr);
+  ASSERT_EQ(z->GetNumberOfTuples(), 3);
+  const double fs[3] = { 5e3, 50e3, 500e3 };
+  for (int k = 0; k < 3; ++k)
+  {
+    const Complex exact = Series(
+      pamtk::bioimpedance::ComplexConductivity(tissues.at("Muscle"), fs[k]), Complex(1e3, 0.0));
+    const Complex got(z->GetComponent(k, 0), z->GetComponent(k, 1));
+    std::cout << "measured: bar at " << fs[k] << " Hz: Z " << got << " ohm, series formula "
+              << exact << ", " << out->GetFieldData()->GetArray("SolverIterations")->GetTuple1(k)
+              << " iterations\n";
+    EXPECT_LT(std::abs(got / exact - 1.0), 1e-3);
+  }
+  // The table (the Cole plot data) matches the field data; phases are negative (capacitive).
+  vtkTable* table = solver->GetImpedanceTable();
+  ASSERT_EQ(table->GetNumberOfRows(), 3);
+  EXPECT_DOUBLE_EQ(table->GetValueByName(1, "R").ToDouble(), z->GetComponent(1, 0));
+  EXPECT_DOUBLE_EQ(table->GetValueByName(2, "Frequency").ToDouble(), 500e3);
+  EXPECT_LT(table->GetValueByName(1, "Phase").ToDouble(), 0.0);
+  // Fields at 50 kHz: the current density in the muscle is I0 / A along -x (from the source
+  // at x = L), the potential falls from the source to the sink.
+  auto* j = out->GetCellData()->GetArray("CurrentDensity");
+  ASSERT_NE(j, nullptr);
+  EXPECT_EQ(j->GetNumberOfComponents(), 3);
+  const double expected = 1e-3 / (W * H * 1e-6);
+  auto* material = out->GetCellData()->GetArray("Material");
+  for (vtkIdType c = 0; c < out->GetNumberOfCells(); ++c)
+  {
+    if (material->GetTuple1(c) == 1)
+    {
+      ASSERT_NEAR(j->GetComponent(c, 0), -expected, 2e-3 * expected) << "cell " << c;
+    }
+  }
+  auto* u = out->GetPointData()->GetArray("Potential");
+  ASSERT_NE(u, nullptr);
+  EXPECT_EQ(u->GetNumberOfComponents(), 2);
+  EXPECT_LT(out->GetFieldData()->GetArray("GroundCurrent")->GetTuple1(1), 1e-8);
+  EXPECT_NE(out->GetFieldData()->GetAbstractArray("Units"), nullptr);
+}
+
+TEST(BioimpedanceSolver, UserMaterialValues)
+{
+  // Without tissue names, the table gives sigma and eps_r per material.
+  vtkNew<vtkTable> values;
+  vtkNew<vtkIntArray> m;
+  m->SetName("Material");
+  vtkNew<vtkDoubleArray> s, e;
+  s->SetName("Conductivity");
+  e->SetName("RelativePermittivity");
+  for (auto [label, sigma, eps] : { std::tuple{ 1, 0.5, 1000.0 }, std::tuple{ 2, 1e4, 1.0 } })
+  {
+    m->InsertNextValue(label);
+    s->InsertNextValue(sigma);
+    e->InsertNextValue(eps);
+  }
+  values->AddColumn(m);
+  values->AddColumn(s);
+  values->AddColumn(e);
+  vtkNew<vtkBioimpedanceSolver> solver;
+  solver->SetInputData(Bar(false));
+  solver->SetInputData(1, values);
+  solver->SetFrequency(10e3);
+  solver->Update();
+  auto* z = solver->GetOutput()->GetFieldData()->GetArray("Impedance");
+  ASSERT_NE(z, nullptr);
+  const double w = 2 * M_PI * 10e3 * pamtk::bioimpedance::VacuumPermittivity;
+  const Complex exact = Series(Complex(0.5, w * 1000.0), Complex(1e4, w));
+  const Complex got(z->GetComponent(0, 0), z->GetComponent(0, 1));
+  std::cout << "measured: user values: Z " << got << " ohm for " << exact << "\n";
+  EXPECT_LT(std::abs(got / exact - 1.0), 1e-3);
+}
+
+TEST(BioimpedanceSolver, BadInputIsAnError)
+{
+  auto run = [](vtkDataObject* input, const std::function<void(vtkBioimpedanceSolver*)>& set = {})
+  {
+    vtkNew<vtkBioimpedanceSolver> solver;
+    solver->SetInputData(input);
+    if (set)
+      set(solver);
+    return solver->GetExecutive()->Update() ? 1 : 0;
+  };
+  vtkObject::GlobalWarningDisplayOff();
+  EXPECT_EQ(run(vtkNew<vtkUnstructuredGrid>()), 0); // empty
+  auto noMaterial = Bar();
+  noMaterial->GetCellData()->RemoveArray("Material");
+  EXPECT_EQ(run(noMaterial), 0);
+  auto noElectrodes = Bar();
+  noElectrodes->GetCellData()->RemoveArray("ElectrodeId");
+  EXPECT_EQ(run(noElectrodes), 0);
+  auto oneElectrode = Bar();
+  auto* ids = oneElectrode->GetCellData()->GetArray("ElectrodeId");
+  for (vtkIdType c = 0; c < ids->GetNumberOfTuples(); ++c)
+    if (ids->GetTuple1(c) == 1)
+      ids->SetTuple1(c, 0);
+  EXPECT_EQ(run(oneElectrode), 0);
+  auto unnamed = Bar();
+  vtkStringArray::SafeDownCast(unnamed->GetFieldData()->GetAbstractArray("TissueNames"))
+    ->SetValue(1, "Unobtainium");
+  EXPECT_EQ(run(unnamed), 0); // a material without properties
+  EXPECT_EQ(run(Bar(), [](vtkBioimpedanceSolver* s) { s->SetFrequency(-1.0); }), 0);
+  EXPECT_EQ(run(Bar(), [](vtkBioimpedanceSolver* s) { s->SetSinkElectrode(0); }), 0);
+  EXPECT_EQ(run(Bar(), [](vtkBioimpedanceSolver* s) { s->AddMeasuringPair(0, 5); }), 0);
+  EXPECT_EQ(run(Bar(), [](vtkBioimpedanceSolver* s) { s->SetMaxIterations(1); }), 0);
+  auto nan = Bar();
+  nan->GetPoints()->SetPoint(3, std::nan(""), 0.0, 0.0);
+  EXPECT_EQ(run(nan), 0);
+  // A plate electrode touching the other: shared vertices.
+  auto touching = Bar();
+  auto* e = touching->GetCellData()->GetArray("ElectrodeId");
+  auto* m = touching->GetCellData()->GetArray("Material");
+  for (vtkIdType c = 0; c < e->GetNumberOfTuples(); ++c)
+    if (e->GetTuple1(c) == -1)
+    {
+      e->SetTuple1(c, 1);
+      m->SetTuple1(c, 2);
+    }
+  EXPECT_EQ(run(touching), 0);
+  vtkObject::GlobalWarningDisplayOn();
+}
