@@ -39,6 +39,8 @@ if(BUILD_TESTING)
       "${CMAKE_SOURCE_DIR}/Testing/Data/images/liver_tissues.csv")
     pamtk_add_python_example(skin_and_electrodes skin_and_electrodes.py "inverted tets: 0;"
       "${example_out}/skin_and_electrodes")
+    pamtk_add_python_example(bioimpedance_body bioimpedance_body.py " 50 kHz  2-3 +[0-9.]+ +-[0-9.]+"
+      "${example_out}/bioimpedance_body")
     pamtk_add_python_example(vascular_graph vascular_graph.py ""
       "${CMAKE_SOURCE_DIR}/Testing/Data/aneurisk_C0015mod_profiles_centerlines.vtp" "${example_out}/python")
   endif()

@@ -120,7 +120,7 @@ add_library(pamtkBioimpedanceCore STATIC Bioimpedance/Core/TissueProperties.cxx
   Bioimpedance/Core/BioimpedanceFEM.cxx Bioimpedance/Core/AlgebraicMultigrid.cxx)
 target_include_directories(pamtkBioimpedanceCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/Bioimpedance/Core")
 target_include_directories(pamtkBioimpedanceCore PRIVATE "${HYPRE_INCLUDE_DIR}")
-target_link_libraries(pamtkBioimpedanceCore PRIVATE Eigen3::Eigen "${HYPRE_LIBRARY}" MPI::MPI_C)
+target_link_libraries(pamtkBioimpedanceCore PRIVATE Eigen3::Eigen TBB::tbb "${HYPRE_LIBRARY}" MPI::MPI_C)
 # The C API only (Open MPI's mpi.h would pull in its deprecated C++ bindings otherwise).
 target_compile_definitions(pamtkBioimpedanceCore PRIVATE OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX)
 set_target_properties(pamtkBioimpedanceCore PROPERTIES

@@ -416,7 +416,9 @@ int vtkBioimpedanceSolver::RequestData(
   bio::SolverOptions options;
   options.Tolerance = this->Tolerance;
   options.MaxIterations = this->MaxIterations;
-  std::vector<Complex> previous;
+  // Warm starts: the previous frequency's potential, or the line in log f through the last
+  // two (U changes smoothly with frequency).
+  std::vector<Complex> previous, older, guess;
   std::vector<Complex> conductivity(tets.size());
   for (int k = 0; k < nF; ++k)
   {
@@ -429,7 +431,17 @@ int vtkBioimpedanceSolver::RequestData(
     bio::FieldSolution s;
     try
     {
-      s = system->Solve(conductivity, injection, options, previous.empty() ? nullptr : &previous);
+      if (!older.empty())
+      {
+        const double step = std::log(f / this->Frequencies[std::size_t(k - 1)]) /
+          std::log(this->Frequencies[std::size_t(k - 1)] / this->Frequencies[std::size_t(k - 2)]);
+        guess.resize(previous.size());
+        for (std::size_t i = 0; i < guess.size(); ++i)
+          guess[i] = previous[i] + step * (previous[i] - older[i]);
+      }
+      else
+        guess = previous;
+      s = system->Solve(conductivity, injection, options, guess.empty() ? nullptr : &guess);
     }
     catch (const std::exception& e)
     {
@@ -493,7 +505,12 @@ int vtkBioimpedanceSolver::RequestData(
       output->GetCellData()->SetActiveVectors("CurrentDensity");
       output->GetPointData()->SetActiveScalars("PotentialMagnitude");
     }
+    older = std::move(previous);
     previous = std::move(s.Potential);
+    if (k > 0 &&
+      (!std::isfinite(std::log(f / this->Frequencies[std::size_t(k - 1)])) ||
+        f == this->Frequencies[std::size_t(k - 1)]))
+      older.clear(); // a repeated frequency: no line through the two
     this->UpdateProgress(double(k + 1) / nF);
   }
 

@@ -153,7 +153,25 @@ tissue_names = servermanager.Fetch(named).GetFieldData().GetAbstractArray("Tissu
 check(tissue_names is not None and tissue_names.GetValue(2) == "Muscle"
       and tissue_names.GetValue(0) == "Background", "AssignTissueNames did not name the labels")
 
+# BioimpedanceSolver on the skinned balls, with user values from a CSV (Material,
+# Conductivity, RelativePermittivity) read by ParaView's CSV reader, at two frequencies.
+values_path = os.path.join(tempfile.mkdtemp(), "materials.csv")
+with open(values_path, "w") as f:
+    f.write("Material,Conductivity,RelativePermittivity\n")
+    for label in range(0, 12):
+        f.write("%d,%g,%g\n" % (label, 0.3 + 0.05 * label, 1000.0))
+materials = CSVReader(FileName=[values_path])  # noqa: F821
+impedance = BioimpedanceSolver(Input=skin, MaterialProperties=materials)  # noqa: F821
+impedance.Frequencies = [10000.0, 100000.0]
+impedance.UpdatePipeline()
+solved = servermanager.Fetch(impedance)
+z_table = servermanager.Fetch(impedance, idx=1)
+check(solved.GetPointData().GetArray("Potential") is not None, "BioimpedanceSolver wrote no Potential")
+check(z_table.GetNumberOfRows() == 2 and z_table.GetColumnByName("R").GetValue(0) > 0.0,
+      "BioimpedanceSolver made no impedance table")
+
 print("pvbatch: pamtk plugin loaded; CenterlineGraphBuilder, CenterlineGraphMesher, NetworkHemodynamics and "
-      "LabelImageTetrahedralMesher, SurfaceLayerExtrusion, TetrahedralMeshQuality, ReferenceBodySource, CGALImageReader, AssignTissueNames applied: %d edges, %d mesh points, mean flows %.3g = %.3g + %.3g m^3/s, "
-      "%d tets" % (edges.GetNumberOfCells(), mesh.GetNumberOfPoints(), mean.GetValue(0), mean.GetValue(1),
-                   mean.GetValue(2), grid.GetNumberOfCells()))
+      "LabelImageTetrahedralMesher, SurfaceLayerExtrusion, TetrahedralMeshQuality, ReferenceBodySource, CGALImageReader, AssignTissueNames, BioimpedanceSolver applied: %d edges, %d mesh points, mean flows %.3g = %.3g + %.3g m^3/s, "
+      "%d tets, Z(10 kHz) = %.1f %+.1fj ohm" % (edges.GetNumberOfCells(), mesh.GetNumberOfPoints(), mean.GetValue(0), mean.GetValue(1),
+                   mean.GetValue(2), grid.GetNumberOfCells(), z_table.GetColumnByName("R").GetValue(0),
+                   z_table.GetColumnByName("X").GetValue(0)))

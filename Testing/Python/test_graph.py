@@ -120,3 +120,15 @@ def test_demo_runs_on_embedded_data(tmp_path):
     assert cli.main(["demo", "--output", str(tmp_path)]) == 0
     summary = json.loads((tmp_path / "vascular" / "graph.json").read_text())
     assert len(summary["edges"]) == 3 and len(summary["nodes"]) == 4
+    # Bioimpedance of the body mesh (hand -> foot current, wrist - ankle voltage): 3 frequencies;
+    # at 50 kHz the phase is in the measured adults' range (issue: 3-8 deg, capacitive); R is
+    # reported (the isotropic Gabriel muscle makes it higher than the measured 595 +- 63 ohm).
+    rows = (tmp_path / "bioimpedance" / "impedance.csv").read_text().strip().splitlines()
+    header = [h.strip('"') for h in rows[0].split(",")]
+    values = [dict(zip(header, map(float, r.split(",")))) for r in rows[1:]]
+    assert "Phase" in header and [v["Frequency"] for v in values] == [5e3, 50e3, 500e3]
+    at50 = values[1]
+    print("measured: demo body at 50 kHz R %.1f X %.1f ohm phase %.2f deg" % (at50["R"], at50["X"], at50["Phase"]))
+    assert -8.0 < at50["Phase"] < -3.0 and at50["R"] > 350.0
+    assert values[0]["ImpedanceMagnitude"] > at50["ImpedanceMagnitude"] > values[2]["ImpedanceMagnitude"]
+    assert (tmp_path / "bioimpedance" / "potential_cut.png").stat().st_size > 20000

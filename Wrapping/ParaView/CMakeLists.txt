@@ -17,6 +17,7 @@ if(PAMTK_PARAVIEW_PLUGIN_PASS)
       TetrahedralMeshQuality.xml
       CGALImageReader.xml
       AssignTissueNames.xml
+      BioimpedanceSolver.xml
     XML_DOCUMENTATION OFF)
   return()
 endif()

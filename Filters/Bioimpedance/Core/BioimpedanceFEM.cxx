@@ -2,6 +2,10 @@
 
 #include <Eigen/Dense>
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/parallel_reduce.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -52,50 +56,71 @@ double FaceArea(const std::vector<std::array<double, 3>>& points, const std::arr
     (At(points, f[1]) - At(points, f[0])).cross(At(points, f[2]) - At(points, f[0])).norm();
 }
 
+/// Parallel loops over [0, n) in fixed chunks; the reductions add the chunks in a fixed
+/// order, so results do not depend on the thread count or timing.
+template <typename F>
+void ForEach(std::size_t n, F&& f)
+{
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 4096),
+    [&](const tbb::blocked_range<std::size_t>& r)
+    {
+      for (std::size_t i = r.begin(); i < r.end(); ++i)
+        f(i);
+    });
+}
+
+template <typename T, typename F>
+T Sum(std::size_t n, F&& term)
+{
+  return tbb::parallel_deterministic_reduce(
+    tbb::blocked_range<std::size_t>(0, n, 4096), T(0),
+    [&](const tbb::blocked_range<std::size_t>& r, T s)
+    {
+      for (std::size_t i = r.begin(); i < r.end(); ++i)
+        s += term(i);
+      return s;
+    },
+    [](T a, T b) { return a + b; });
+}
+
 /// Complex symmetric products without conjugation (COCG's bilinear form).
 Complex Dot(const std::vector<Complex>& a, const std::vector<Complex>& b)
 {
-  Complex s = 0.0;
-  for (std::size_t i = 0; i < a.size(); ++i)
-    s += a[i] * b[i];
-  return s;
+  return Sum<Complex>(a.size(), [&](std::size_t i) { return a[i] * b[i]; });
 }
 
 double Norm(const std::vector<Complex>& a)
 {
-  double s = 0.0;
-  for (const Complex& x : a)
-    s += std::norm(x);
-  return std::sqrt(s);
+  return std::sqrt(Sum<double>(a.size(), [&](std::size_t i) { return std::norm(a[i]); }));
 }
 
 void Multiply(const CsrMatrix<double>& pattern, const std::vector<Complex>& values,
   const std::vector<Complex>& x, std::vector<Complex>& y)
 {
-  for (int i = 0; i < pattern.Size; ++i)
-  {
-    Complex s = 0.0;
-    for (int k = pattern.RowStart[std::size_t(i)]; k < pattern.RowStart[std::size_t(i) + 1]; ++k)
-      s += values[std::size_t(k)] * x[std::size_t(pattern.Column[std::size_t(k)])];
-    y[std::size_t(i)] = s;
-  }
+  ForEach(std::size_t(pattern.Size),
+    [&](std::size_t i)
+    {
+      Complex s = 0.0;
+      for (int k = pattern.RowStart[i]; k < pattern.RowStart[i + 1]; ++k)
+        s += values[std::size_t(k)] * x[std::size_t(pattern.Column[std::size_t(k)])];
+      y[i] = s;
+    });
 }
 
 /// z = M^-1 r with the real multigrid on the real and imaginary parts.
 void Precondition(const AlgebraicMultigrid& amg, const std::vector<Complex>& r,
-  std::vector<Complex>& z, std::vector<double>& re, std::vector<double>& im)
+  std::vector<Complex>& z, std::vector<double>& re, std::vector<double>& im,
+  std::vector<double>& out)
 {
-  const std::size_t n = r.size();
-  for (std::size_t i = 0; i < n; ++i)
-  {
-    re[i] = r[i].real();
-    im[i] = r[i].imag();
-  }
-  std::vector<double> out(n);
+  ForEach(r.size(),
+    [&](std::size_t i)
+    {
+      re[i] = r[i].real();
+      im[i] = r[i].imag();
+    });
   amg.Apply(re.data(), out.data());
   amg.Apply(im.data(), re.data());
-  for (std::size_t i = 0; i < n; ++i)
-    z[i] = Complex(out[i], re[i]);
+  ForEach(r.size(), [&](std::size_t i) { z[i] = Complex(out[i], re[i]); });
 }
 }
 
@@ -108,17 +133,32 @@ ConductorSystem::ConductorSystem(std::vector<std::array<double, 3>> points,
   const int n = int(this->Points.size());
   if (this->Tets.empty() || n == 0)
     throw std::invalid_argument("the mesh is empty: give a tetrahedral mesh");
-  Eigen::Matrix<double, 4, 3> grad;
   for (std::size_t t = 0; t < this->Tets.size(); ++t)
-  {
     for (int v : this->Tets[t])
       if (v < 0 || v >= n)
         throw std::invalid_argument(
           "tet " + std::to_string(t) + " has a point id outside the mesh");
-    if (!(Gradients(this->Points, this->Tets[t], grad) > 0.0))
-      throw std::invalid_argument(
-        "tet " + std::to_string(t) + " is degenerate or inverted (orient every tet positively)");
-  }
+  // Each tet's V grad(phi_a) . grad(phi_b), a <= b (10 values), kept for every assembly.
+  this->Local.resize(this->Tets.size());
+  std::vector<char> bad(this->Tets.size(), 0);
+  ForEach(this->Tets.size(),
+    [&](std::size_t t)
+    {
+      Eigen::Matrix<double, 4, 3> grad;
+      const double volume = Gradients(this->Points, this->Tets[t], grad);
+      if (!(volume > 0.0))
+      {
+        bad[t] = 1;
+        return;
+      }
+      int k = 0;
+      for (int a = 0; a < 4; ++a)
+        for (int b = a; b < 4; ++b)
+          this->Local[t][std::size_t(k++)] = volume * grad.row(a).dot(grad.row(b));
+    });
+  if (const auto it = std::find(bad.begin(), bad.end(), 1); it != bad.end())
+    throw std::invalid_argument("tet " + std::to_string(it - bad.begin()) +
+      " is degenerate or inverted (orient every tet positively)");
   const int ne = int(this->Electrodes.size());
   if (ne < 2)
     throw std::invalid_argument("at least two electrodes are needed (a current pair)");
@@ -224,29 +264,44 @@ ConductorSystem::ConductorSystem(std::vector<std::array<double, 3>> points,
     if (std::find(this->Tets[t].begin(), this->Tets[t].end(), ground) != this->Tets[t].end())
       this->GroundTets.push_back(int(t));
 
-  // The pattern of K: the diagonal and the tet edges, both ways, sorted per row.
-  std::vector<std::uint64_t> edges;
-  edges.reserve(12 * this->Tets.size() + std::size_t(n));
-  for (int p = 0; p < n; ++p)
-    edges.push_back((std::uint64_t(p) << 32) | std::uint64_t(p));
+  // Vertex -> tets (CSR), then the pattern of K row by row: the vertex and its tets' others.
+  this->TetStart.assign(std::size_t(n) + 1, 0);
   for (const auto& t : this->Tets)
-    for (int a = 0; a < 4; ++a)
-      for (int b = 0; b < 4; ++b)
-        if (a != b)
-          edges.push_back(
-            (std::uint64_t(t[std::size_t(a)]) << 32) | std::uint64_t(t[std::size_t(b)]));
-  std::sort(edges.begin(), edges.end());
-  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+    for (int v : t)
+      ++this->TetStart[std::size_t(v) + 1];
+  std::partial_sum(this->TetStart.begin(), this->TetStart.end(), this->TetStart.begin());
+  this->TetOfVertex.resize(4 * this->Tets.size());
+  {
+    std::vector<int> fill(this->TetStart.begin(), this->TetStart.end() - 1);
+    for (std::size_t t = 0; t < this->Tets.size(); ++t)
+      for (int v : this->Tets[t])
+        this->TetOfVertex[std::size_t(fill[std::size_t(v)]++)] = int(t);
+  }
+  std::vector<std::vector<int>> rows(static_cast<std::size_t>(n));
+  ForEach(std::size_t(n),
+    [&](std::size_t i)
+    {
+      auto& row = rows[i];
+      row.push_back(int(i));
+      for (int k = this->TetStart[i]; k < this->TetStart[i + 1]; ++k)
+        for (int v : this->Tets[std::size_t(this->TetOfVertex[std::size_t(k)])])
+          row.push_back(v);
+      std::sort(row.begin(), row.end());
+      row.erase(std::unique(row.begin(), row.end()), row.end());
+    });
   this->Pattern.Size = n;
   this->Pattern.RowStart.assign(std::size_t(n) + 1, 0);
-  this->Pattern.Column.resize(edges.size());
-  for (std::size_t k = 0; k < edges.size(); ++k)
-  {
-    ++this->Pattern.RowStart[std::size_t(edges[k] >> 32) + 1];
-    this->Pattern.Column[k] = int(edges[k] & 0xffffffffu);
-  }
-  std::partial_sum(
-    this->Pattern.RowStart.begin(), this->Pattern.RowStart.end(), this->Pattern.RowStart.begin());
+  for (int i = 0; i < n; ++i)
+    this->Pattern.RowStart[std::size_t(i) + 1] =
+      this->Pattern.RowStart[std::size_t(i)] + int(rows[std::size_t(i)].size());
+  this->Pattern.Column.resize(std::size_t(this->Pattern.RowStart.back()));
+  ForEach(std::size_t(n),
+    [&](std::size_t i)
+    {
+      std::copy(
+        rows[i].begin(), rows[i].end(), this->Pattern.Column.begin() + this->Pattern.RowStart[i]);
+      std::vector<int>().swap(rows[i]);
+    });
 }
 
 ConductorSystem::~ConductorSystem() = default;
@@ -266,34 +321,38 @@ int ConductorSystem::Slot(int row, int column) const
 void ConductorSystem::Assemble(
   const std::vector<Complex>& c, std::vector<Complex>& k, std::vector<double>* kReal)
 {
-  // K_ij = sum_t C_t V_t grad(phi_i) . grad(phi_j); the ground's row and column are the
-  // identity's (U = 0 there is exact, so the column's entries are simply dropped).
+  // K_ij = sum_t C_t V_t grad(phi_i) . grad(phi_j), row by row (in parallel, no races); the
+  // ground's row and column are the identity's (U = 0 there is exact, so the column's
+  // entries are simply dropped).
   const int g = this->GroundVertex;
   k.assign(this->Pattern.Column.size(), 0.0);
   if (kReal)
     kReal->assign(this->Pattern.Column.size(), 0.0);
-  Eigen::Matrix<double, 4, 3> grad;
-  for (std::size_t t = 0; t < this->Tets.size(); ++t)
-  {
-    const auto& T = this->Tets[t];
-    const double volume = Gradients(this->Points, T, grad);
-    const Eigen::Matrix4d local = volume * grad * grad.transpose();
-    const double preconditionerC = c[t].real() + std::abs(c[t].imag());
-    for (int a = 0; a < 4; ++a)
+  static constexpr int index[4][4] = { { 0, 1, 2, 3 }, { 1, 4, 5, 6 }, { 2, 5, 7, 8 },
+    { 3, 6, 8, 9 } };
+  ForEach(std::size_t(this->Pattern.Size),
+    [&](std::size_t i)
     {
-      if (T[std::size_t(a)] == g)
-        continue;
-      for (int b = 0; b < 4; ++b)
+      if (int(i) == g)
+        return;
+      for (int e = this->TetStart[i]; e < this->TetStart[i + 1]; ++e)
       {
-        if (T[std::size_t(b)] == g)
-          continue;
-        const auto s = std::size_t(this->Slot(T[std::size_t(a)], T[std::size_t(b)]));
-        k[s] += c[t] * local(a, b);
-        if (kReal)
-          (*kReal)[s] += preconditionerC * local(a, b);
+        const auto t = std::size_t(this->TetOfVertex[std::size_t(e)]);
+        const auto& T = this->Tets[t];
+        const int a = int(std::find(T.begin(), T.end(), int(i)) - T.begin());
+        const double preconditionerC = c[t].real() + std::abs(c[t].imag());
+        for (int b = 0; b < 4; ++b)
+        {
+          if (T[std::size_t(b)] == g)
+            continue;
+          const auto s = std::size_t(this->Slot(int(i), T[std::size_t(b)]));
+          const double local = this->Local[t][std::size_t(index[a][b])];
+          k[s] += c[t] * local;
+          if (kReal)
+            (*kReal)[s] += preconditionerC * local;
+        }
       }
-    }
-  }
+    });
   const auto s = std::size_t(this->Slot(g, g));
   k[s] = 1.0;
   if (kReal)
@@ -324,6 +383,32 @@ FieldSolution ConductorSystem::Solve(const std::vector<Complex>& conductivity,
   auto start = Clock::now();
   std::vector<Complex> k;
   std::vector<double> kReal;
+  // The multigrid is kept while the preconditioner's coefficients Re C + |Im C| stay within a
+  // factor RebuildSpread (max / min of their ratios to those it was built from bounds the
+  // preconditioned condition number's growth).
+  std::vector<double> coefficient(conductivity.size());
+  ForEach(conductivity.size(),
+    [&](std::size_t t)
+    { coefficient[t] = conductivity[t].real() + std::abs(conductivity[t].imag()); });
+  if (this->Multigrid)
+  {
+    const auto [low, high] = tbb::parallel_deterministic_reduce(
+      tbb::blocked_range<std::size_t>(0, coefficient.size(), 4096), std::pair{ 1e300, 0.0 },
+      [&](const tbb::blocked_range<std::size_t>& r, std::pair<double, double> m)
+      {
+        for (std::size_t t = r.begin(); t < r.end(); ++t)
+        {
+          const double ratio = coefficient[t] / this->BuiltFrom[t];
+          m = { std::min(m.first, ratio), std::max(m.second, ratio) };
+        }
+        return m;
+      },
+      [](std::pair<double, double> a, std::pair<double, double> b) {
+        return std::pair{ std::min(a.first, b.first), std::max(a.second, b.second) };
+      });
+    if (high > options.RebuildSpread * low)
+      this->Multigrid.reset();
+  }
   const bool build = !this->Multigrid;
   this->Assemble(conductivity, k, build ? &kReal : nullptr);
   // Load: +-I0 / S spread over the electrode faces (each vertex a third of each face's area).
@@ -343,13 +428,14 @@ FieldSolution ConductorSystem::Solve(const std::vector<Complex>& conductivity,
     s.PreconditionerSeconds = this->Multigrid->SetupSeconds();
     ++this->Builds;
     this->Fresh = true;
+    this->BuiltFrom = std::move(coefficient);
   }
 
   // COCG (van der Vorst & Melissen 1990) with the symmetric multigrid preconditioner.
   start = Clock::now();
   const auto size = static_cast<std::size_t>(n);
   std::vector<Complex> u(size, 0.0), r(size), z(size), p(size), q(size);
-  std::vector<double> re(size), im(size);
+  std::vector<double> re(size), im(size), out(size);
   if (initial)
   {
     u = *initial;
@@ -363,7 +449,7 @@ FieldSolution ConductorSystem::Solve(const std::vector<Complex>& conductivity,
   int it = 0;
   if (residual > options.Tolerance)
   {
-    Precondition(*this->Multigrid, r, z, re, im);
+    Precondition(*this->Multigrid, r, z, re, im, out);
     p = z;
     Complex rho = Dot(r, z);
     for (it = 1; it <= options.MaxIterations; ++it)
@@ -374,20 +460,20 @@ FieldSolution ConductorSystem::Solve(const std::vector<Complex>& conductivity,
         throw std::runtime_error("COCG broke down (p^T K p = 0) at iteration " +
           std::to_string(it) + "; the conductivities may be far out of range");
       const Complex alpha = rho / pq;
-      for (std::size_t i = 0; i < std::size_t(n); ++i)
-      {
-        u[i] += alpha * p[i];
-        r[i] -= alpha * q[i];
-      }
+      ForEach(size,
+        [&](std::size_t i)
+        {
+          u[i] += alpha * p[i];
+          r[i] -= alpha * q[i];
+        });
       residual = Norm(r) / fNorm;
       if (residual <= options.Tolerance)
         break;
-      Precondition(*this->Multigrid, r, z, re, im);
+      Precondition(*this->Multigrid, r, z, re, im, out);
       const Complex rhoNext = Dot(r, z);
       const Complex beta = rhoNext / rho;
       rho = rhoNext;
-      for (std::size_t i = 0; i < std::size_t(n); ++i)
-        p[i] = z[i] + beta * p[i];
+      ForEach(size, [&](std::size_t i) { p[i] = z[i] + beta * p[i]; });
     }
     if (it > options.MaxIterations)
       throw std::runtime_error("COCG did not converge: relative residual " +
@@ -413,19 +499,21 @@ FieldSolution ConductorSystem::Solve(const std::vector<Complex>& conductivity,
   for (int e = 0; e < ne; ++e)
     for (const Weight& w : this->Weights[std::size_t(e)])
       s.ElectrodePotential[std::size_t(e)] += w.Share * U[std::size_t(w.Vertex)];
-  Eigen::Matrix<double, 4, 3> grad;
   s.Current.resize(this->Tets.size());
-  for (std::size_t t = 0; t < this->Tets.size(); ++t)
-  {
-    Gradients(this->Points, this->Tets[t], grad);
-    for (int d = 0; d < 3; ++d)
+  ForEach(this->Tets.size(),
+    [&](std::size_t t)
     {
-      Complex g = 0.0;
-      for (int a = 0; a < 4; ++a)
-        g += U[std::size_t(this->Tets[t][std::size_t(a)])] * grad(a, d);
-      s.Current[t][std::size_t(d)] = -conductivity[t] * g;
-    }
-  }
+      Eigen::Matrix<double, 4, 3> grad;
+      Gradients(this->Points, this->Tets[t], grad);
+      for (int d = 0; d < 3; ++d)
+      {
+        Complex g = 0.0;
+        for (int a = 0; a < 4; ++a)
+          g += U[std::size_t(this->Tets[t][std::size_t(a)])] * grad(a, d);
+        s.Current[t][std::size_t(d)] = -conductivity[t] * g;
+      }
+    });
+  Eigen::Matrix<double, 4, 3> grad;
   // The current through the ground: its row of the unconstrained K times U.
   Complex groundCurrent = 0.0;
   for (int t : this->GroundTets)

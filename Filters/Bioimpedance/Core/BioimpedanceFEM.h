@@ -7,8 +7,8 @@
 // multigrid V-cycle (hypre BoomerAMG) of the real SPD matrix K(Re C + |Im C|): dry skin at
 // 50 kHz is almost purely capacitive (sigma 7e-5 S/m), so a preconditioner of Re C alone would
 // see it as an insulator. ConductorSystem builds the geometry, electrodes and matrix pattern once
-// and keeps the multigrid across the solves of a frequency sweep (rebuilt when a solve takes
-// more than twice the iterations of the first after the last build), with warm starts.
+// and keeps the multigrid across the solves of a frequency sweep while the conductivities stay
+// close to those it was built from (SolverOptions::RebuildSpread), with warm starts.
 #ifndef pamtk_BioimpedanceFEM_h
 #define pamtk_BioimpedanceFEM_h
 
@@ -44,6 +44,11 @@ struct SolverOptions
 {
   double Tolerance = 1e-10; ///< COCG stops at |f - K U| <= Tolerance |f|
   int MaxIterations = 500;  ///< more is an error (std::runtime_error)
+  /// The multigrid is rebuilt when the coefficients Re C + |Im C| of the tets have changed by
+  /// ratios whose max / min exceeds this since it was built (a sweep over decades of frequency
+  /// changes dry skin's |Im C| tenfold per decade), or when a solve took more than twice the
+  /// iterations of the first after the build.
+  double RebuildSpread = 10.0;
 };
 
 struct FieldSolution
@@ -105,6 +110,9 @@ private:
   std::vector<double> Area;
   std::vector<std::vector<Weight>> Weights;
   std::vector<int> GroundTets;
+  std::vector<std::array<double, 10>> Local; ///< V grad(phi_a) . grad(phi_b), a <= b, per tet
+  std::vector<int> TetStart, TetOfVertex;    ///< vertex -> tets
+  std::vector<double> BuiltFrom;             ///< Re C + |Im C| the multigrid was built from
   int GroundVertex = -1;
   CsrMatrix<double> Pattern; ///< structure of K (values unused)
   std::unique_ptr<AlgebraicMultigrid> Multigrid;

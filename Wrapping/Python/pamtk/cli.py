@@ -128,6 +128,48 @@ def run_body(output, spacing=4.0, cell_size=16.0, quiet=False):
     return rows
 
 
+def run_bioimpedance(mesh_path, output, frequencies=(5e3, 50e3, 500e3), current_pair=(0, 1),
+                     measuring_pairs=((2, 3),), quiet=False):
+    """Bioimpedance on a body mesh with electrodes (the body chain's body_mesh.vtu: electrodes
+    0 right hand, 1 right foot, 2 right wrist, 3 right ankle): the impedance of the tetrapolar
+    scheme at each frequency (printed, impedance.csv), the fields at 50 kHz (or the first
+    frequency) as bioimpedance.vtu and the paper's Fig. 9.1 view as potential_cut.png."""
+    import vtk
+
+    from . import bioimpedance
+
+    os.makedirs(output, exist_ok=True)
+    log = (lambda *a: None) if quiet else print
+    reader = vtk.vtkXMLUnstructuredGridReader()
+    reader.SetFileName(mesh_path)
+    reader.Update()
+    if reader.GetOutput().GetNumberOfCells() == 0:
+        raise OSError("cannot read a tetrahedral mesh from " + mesh_path)
+    field = min(range(len(frequencies)), key=lambda k: abs(frequencies[k] - 50e3))
+    solver = bioimpedance.solve(reader.GetOutput(), frequencies=frequencies, current_pair=current_pair,
+                                measuring_pairs=measuring_pairs, field_frequency=field)
+    rows = bioimpedance.impedance_rows(solver)
+    fd = solver.GetOutput().GetFieldData()
+    log("bioimpedance: %d points, %d tets; current %d -> %d, voltage %s"
+        % (reader.GetOutput().GetNumberOfPoints(), reader.GetOutput().GetNumberOfCells(), current_pair[0],
+           current_pair[1], ", ".join("%d-%d" % p for p in measuring_pairs)))
+    for line in bioimpedance.format_table(rows).splitlines():
+        log("  " + line)
+    seconds = [fd.GetArray(n) for n in ("AssemblySeconds", "PreconditionerSeconds", "SolveSeconds")]
+    log("  assembly %.1f s, multigrid %.1f s, COCG %.1f s in all"
+        % tuple(sum(a.GetValue(k) for k in range(a.GetNumberOfTuples())) for a in seconds))
+    write_table_csv(solver.GetOutputDataObject(1), os.path.join(output, "impedance.csv"))
+    writer = vtk.vtkXMLUnstructuredGridWriter()
+    writer.SetInputData(solver.GetOutput())
+    writer.SetFileName(os.path.join(output, "bioimpedance.vtu"))
+    writer.Write()
+    render.plot_potential_cut(solver.GetOutput(), os.path.join(output, "potential_cut.png"), source=current_pair[0],
+                              title="%g kHz" % (frequencies[field] / 1e3))
+    log("  wrote impedance.csv, bioimpedance.vtu (fields at %g kHz), potential_cut.png in %s"
+        % (frequencies[field] / 1e3, output))
+    return rows
+
+
 def run_femoral(output, quiet=False):
     """Calibrates the thigh network on the presurgical Doppler data, predicts the postsurgical
     peak velocities, writes the table beside Table 9.2, CSV waveforms, .vtp results, a PNG."""
@@ -170,11 +212,21 @@ def main(argv=None):
     body.add_argument("--cell-size", type=float, default=16.0, help="largest tet circumradius [mm]")
     fem = sub.add_parser("femoral", help="femoral occlusion before and after stenting (Tables 9.1, 9.2)")
     fem.add_argument("--output", default="pamtk-femoral")
+    bia = sub.add_parser("bioimpedance", help="body mesh with electrodes -> impedance at several frequencies")
+    bia.add_argument("mesh", help="tetrahedral mesh with Material and ElectrodeId (.vtu), e.g. pamtk body's")
+    bia.add_argument("--output", default="pamtk-bioimpedance")
+    bia.add_argument("--frequencies", type=float, nargs="+", default=[5e3, 50e3, 500e3], help="[Hz]")
+    bia.add_argument("--current", type=int, nargs=2, default=[0, 1], metavar=("SOURCE", "SINK"))
+    bia.add_argument("--voltage", type=int, nargs=2, action="append", metavar=("PLUS", "MINUS"),
+                     help="a measuring pair (repeatable; default 2 3)")
     args = parser.parse_args(argv)
     try:
         if args.command == "demo":
             print("pamtk demo: body chain (reference body -> tetrahedral mesh)")
             run_body(os.path.join(args.output, "body"))
+            print("pamtk demo: bioimpedance (right hand and foot current, wrist and ankle voltage)")
+            run_bioimpedance(os.path.join(args.output, "body", "body_mesh.vtu"),
+                             os.path.join(args.output, "bioimpedance"))
             print("pamtk demo: vascular chain (VMTK centerlines -> graph -> 1D mesh)")
             run_graph(graphs.DEFAULT_CENTERLINES, os.path.join(args.output, "vascular"),
                       "MaximumInscribedSphereRadius", 3.0, 1.0)
@@ -182,6 +234,9 @@ def main(argv=None):
             run_femoral(os.path.join(args.output, "femoral"))
         elif args.command == "femoral":
             run_femoral(args.output)
+        elif args.command == "bioimpedance":
+            run_bioimpedance(args.mesh, args.output, tuple(args.frequencies), tuple(args.current),
+                             tuple(tuple(p) for p in (args.voltage or [(2, 3)])))
         elif args.command == "body":
             run_body(args.output, args.spacing, args.cell_size)
         else:

@@ -131,3 +131,92 @@ def plot_mesh_cut(grid, path, names=None, normal=(0.0, 1.0, 0.0), origin=(0.0, 0
     fig.savefig(path)
     plt.close(fig)
     return path
+
+
+def electrode_centre(grid, electrode):
+    """The mean position of the points of the cells with ElectrodeId `electrode`."""
+    ids = grid.GetCellData().GetArray("ElectrodeId")
+    total, count = [0.0, 0.0, 0.0], 0
+    for c in range(grid.GetNumberOfCells()):
+        if int(ids.GetValue(c)) == electrode:
+            points = grid.GetCell(c).GetPoints()
+            for i in range(points.GetNumberOfPoints()):
+                p = points.GetPoint(i)
+                total = [t + x for t, x in zip(total, p)]
+                count += 1
+    if not count:
+        raise ValueError("no cell has ElectrodeId %d" % electrode)
+    return tuple(t / count for t in total)
+
+
+def plot_potential_cut(solved, path, source=0, normal=(0.0, 1.0, 0.0), origin=(0.0, 0.0, 0.0), seeds=60,
+                       title="Bioimpedance"):
+    """Writes a PNG like the paper's Fig. 9.1 of a vtkBioimpedanceSolver output: the in-phase
+    potential (Re U) on a cut plane (default coronal, y = 0) and streamlines of the in-phase
+    current density from the source electrode (traced in 3D, drawn projected on the plane)."""
+    import numpy as np
+    import vtk
+    from matplotlib.tri import Triangulation
+
+    plane = vtk.vtkPlane()
+    plane.SetOrigin(origin)
+    plane.SetNormal(normal)
+    cutter = vtk.vtkCutter()
+    cutter.SetInputData(solved)
+    cutter.SetCutFunction(plane)
+    triangles = vtk.vtkTriangleFilter()
+    triangles.SetInputConnection(cutter.GetOutputPort())
+    triangles.Update()
+    cut = triangles.GetOutput()
+    axis = max(range(3), key=lambda d: abs(normal[d]))
+    u, v = [d for d in range(3) if d != axis]
+    xy = np.array([cut.GetPoint(i) for i in range(cut.GetNumberOfPoints())])
+    potential = cut.GetPointData().GetArray("Potential")
+    values = np.array([potential.GetComponent(i, 0) for i in range(cut.GetNumberOfPoints())])
+    cells = np.array([[cut.GetCell(c).GetPointId(k) for k in range(3)] for c in range(cut.GetNumberOfCells())])
+
+    # Streamlines of Re J from seeds in a ball around the source electrode.
+    to_points = vtk.vtkCellDataToPointData()
+    to_points.SetInputData(solved)
+    seed = vtk.vtkPointSource()
+    seed.SetCenter(electrode_centre(solved, source))
+    seed.SetRadius(12.0)
+    seed.SetNumberOfPoints(seeds)
+    seed.SetRandomSequence(vtk.vtkMinimalStandardRandomSequence())
+    tracer = vtk.vtkStreamTracer()
+    tracer.SetInputConnection(to_points.GetOutputPort())
+    tracer.SetSourceConnection(seed.GetOutputPort())
+    tracer.SetInputArrayToProcess(0, 0, 0, vtk.vtkDataObject.FIELD_ASSOCIATION_POINTS, "CurrentDensity")
+    tracer.SetIntegrationDirectionToForward()
+    tracer.SetIntegratorTypeToRungeKutta45()
+    tracer.SetIntegrationStepUnit(vtk.vtkStreamTracer.LENGTH_UNIT)
+    tracer.SetInitialIntegrationStep(1.0)
+    tracer.SetMinimumIntegrationStep(0.1)
+    tracer.SetMaximumIntegrationStep(5.0)
+    tracer.SetMaximumPropagation(4000.0)
+    tracer.SetMaximumNumberOfSteps(20000)
+    tracer.SetTerminalSpeed(1e-9)
+    tracer.Update()
+    lines = tracer.GetOutput()
+
+    fig, ax = plt.subplots(figsize=(7, 9), dpi=110)
+    low, high = np.percentile(values, [2, 98]) if len(values) else (0.0, 1.0)
+    shaded = ax.tripcolor(Triangulation(xy[:, u], xy[:, v], cells), values, shading="gouraud", cmap="coolwarm",
+                          vmin=low, vmax=high)
+    fig.colorbar(shaded, ax=ax, shrink=0.6, label="Re U [V] (2-98% range)")
+    line_points = lines.GetPoints()
+    for c in range(lines.GetNumberOfCells()):
+        ids = lines.GetCell(c).GetPointIds()
+        if ids.GetNumberOfIds() < 2:
+            continue
+        p = np.array([line_points.GetPoint(ids.GetId(i)) for i in range(ids.GetNumberOfIds())])
+        ax.plot(p[:, u], p[:, v], color="k", linewidth=0.5)
+    ax.set_aspect("equal")
+    ax.set_xlabel("xyz"[u] + " [mm]")
+    ax.set_ylabel("xyz"[v] + " [mm]")
+    ax.set_title("%s: Re U on %s = %g mm,\nstreamlines of Re J from electrode %d" % (title, "xyz"[axis], origin[axis],
+                                                                                  source))
+    fig.tight_layout()
+    fig.savefig(path)
+    plt.close(fig)
+    return lines.GetNumberOfCells()

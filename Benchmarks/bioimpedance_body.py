@@ -1,0 +1,89 @@
+"""Speed and memory of vtkBioimpedanceSolver on the reference body at the paper's size.
+
+    # 1. the mesh: reference body at SPACING mm, cells CELL mm, facet distance FACET mm, 1.5 mm of
+    #    skin, four 10 mm electrodes (right hand, right foot, right wrist, right ankle)
+    PYTHONPATH=build/lib/python3/dist-packages /usr/bin/python3 Benchmarks/bioimpedance_body.py \\
+        mesh body.vtu [SPACING CELL FACET [parallel]]
+    # 2. in a fresh process (so the peak memory is the solver's): one frequency, then a sweep
+    PYTHONPATH=build/lib/python3/dist-packages /usr/bin/python3 Benchmarks/bioimpedance_body.py solve body.vtu \
+        [TOLERANCE]
+
+Prints the mesh size, and per run the wall time, assembly, multigrid and COCG seconds,
+iterations, Z of the tetrapolar pair, and the process's peak resident memory.
+"""
+import resource
+import sys
+import time
+
+import vtk
+
+from pamtk import bioimpedance
+from pamtk.pamtkFilters import vtkLabelImageTetrahedralMesher, vtkReferenceBodySource, vtkSurfaceLayerExtrusion
+
+
+def peak_gb():
+    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0 ** 2
+
+
+def make_mesh(path, spacing, cell, facet, parallel):
+    body = vtkReferenceBodySource()
+    body.SetSpacing(spacing)
+    body.Update()
+    mesher = vtkLabelImageTetrahedralMesher()
+    mesher.SetInputConnection(body.GetOutputPort())
+    mesher.SetDefaultCellSize(cell)
+    mesher.SetFacetDistance(facet)
+    mesher.SetParallel(parallel)
+    skin = vtkSurfaceLayerExtrusion()
+    skin.SetInputConnection(mesher.GetOutputPort())
+    skin.SetThickness(1.5)
+    landmarks = body.GetOutputDataObject(1)
+    names = landmarks.GetPointData().GetAbstractArray("Name")
+    where = {names.GetValue(i): landmarks.GetPoint(i) for i in range(landmarks.GetNumberOfPoints())}
+    for name in ("RightHandDorsum", "RightFootDorsum", "RightWristDorsum", "RightAnkleFront"):
+        skin.AddElectrode(*(where[name] + (10.0,)))
+    start = time.time()
+    writer = vtk.vtkXMLUnstructuredGridWriter()
+    writer.SetInputConnection(skin.GetOutputPort())
+    writer.SetFileName(path)
+    writer.SetDataModeToAppended()
+    writer.SetCompressorTypeToNone()
+    if not writer.Write():
+        sys.exit("meshing failed")
+    grid = skin.GetOutput()
+    print("mesh: %d points, %d tets (%g mm voxels, %g mm cells, facet distance %g mm, %s) in %.0f s -> %s"
+          % (grid.GetNumberOfPoints(), grid.GetNumberOfCells(), spacing, cell, facet,
+             "parallel" if parallel else "sequential", time.time() - start, path))
+
+
+def run(grid, frequencies, label, tolerance):
+    start = time.time()
+    solver = bioimpedance.solve(grid, frequencies=frequencies, measuring_pairs=((2, 3),), tolerance=tolerance)
+    wall = time.time() - start
+    fd = solver.GetOutput().GetFieldData()
+    total = {n: sum(fd.GetArray(n).GetValue(k) for k in range(len(frequencies)))
+             for n in ("AssemblySeconds", "PreconditionerSeconds", "SolveSeconds")}
+    iterations = [fd.GetArray("SolverIterations").GetValue(k) for k in range(len(frequencies))]
+    rows = bioimpedance.impedance_rows(solver)
+    z50 = min(rows, key=lambda r: abs(r["frequency"] - 50e3))
+    print("%s: %.1f s wall (assembly %.1f s, multigrid %.1f s, COCG %.1f s), iterations %s, "
+          "Z(%g kHz) = %.1f %+.1fj ohm, peak memory %.2f GB"
+          % (label, wall, total["AssemblySeconds"], total["PreconditionerSeconds"], total["SolveSeconds"],
+             iterations, z50["frequency"] / 1e3, z50["R"], z50["X"], peak_gb()))
+    return wall
+
+
+if sys.argv[1] == "mesh":
+    args = [float(a) for a in sys.argv[3:6]] or [2.0, 5.0, 1.0]
+    make_mesh(sys.argv[2], *args, parallel="parallel" in sys.argv)
+else:
+    reader = vtk.vtkXMLUnstructuredGridReader()
+    reader.SetFileName(sys.argv[2])
+    reader.Update()
+    grid = reader.GetOutput()
+    tolerance = float(sys.argv[3]) if len(sys.argv) > 3 else 1e-10
+    print("solve: %d points, %d tets, 2 cores, COCG tolerance %g"
+          % (grid.GetNumberOfPoints(), grid.GetNumberOfCells(), tolerance))
+    one = run(grid, (50e3,), "one frequency (50 kHz)", tolerance)
+    sweep = run(grid, tuple(1e3 * 1e3 ** (k / 9.0) for k in range(10)), "sweep of 10 (1 kHz - 1 MHz)", tolerance)
+    print("sweep / one frequency: %.2f" % (sweep / one))

@@ -1,0 +1,74 @@
+<ServerManagerConfiguration>
+  <ProxyGroup name="filters">
+    <SourceProxy name="BioimpedanceSolver" class="vtkBioimpedanceSolver" label="Bioimpedance Solver">
+      <Documentation
+        short_help="Complex P1 FEM of div(C grad U) = 0: potential, current density and measured impedance."
+        long_help="Solves the bioimpedance problem (the paper's eqs 9.1-9.5) on a tetrahedral mesh with cell data Material and ElectrodeId: current I0 in and out by two electrodes, the impedance Z = (U+ - U-)/I0 of measuring pairs at each frequency.">
+        Tissue properties by name (field data TissueNames) from Gabriel et al. 1996, or the
+        optional material table (columns Material, Conductivity [S/m], RelativePermittivity).
+        COCG preconditioned by an algebraic multigrid (hypre BoomerAMG) kept across the
+        frequencies. Output 0: the mesh with Potential, CurrentDensity and field data
+        Impedance; output 1: the impedance table (Frequency, Plus, Minus, R, X, |Z|, Phase).
+      </Documentation>
+      <OutputPort name="Mesh" index="0"/>
+      <OutputPort name="Impedance" index="1"/>
+      <InputProperty name="Input" port_index="0" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkUnstructuredGrid"/>
+        </DataTypeDomain>
+        <Documentation>Tetrahedra with cell data Material and ElectrodeId (e.g. from SurfaceLayerExtrusion).</Documentation>
+      </InputProperty>
+      <InputProperty name="MaterialProperties" port_index="1" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkTable"/>
+        </DataTypeDomain>
+        <Hints>
+          <Optional/>
+        </Hints>
+        <Documentation>Optional user values: columns Material, Conductivity [S/m], RelativePermittivity (e.g. a CSV file).</Documentation>
+      </InputProperty>
+      <DoubleVectorProperty name="Frequencies" command="AddFrequency" clean_command="RemoveAllFrequencies"
+                            repeat_command="1" number_of_elements_per_command="1" number_of_elements="1"
+                            default_values="50000" use_index="0">
+        <Documentation>The frequencies [Hz] solved (a list is a sweep).</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="SourceElectrode" command="SetSourceElectrode" number_of_elements="1" default_values="0">
+        <Documentation>The electrode the current enters by.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="SinkElectrode" command="SetSinkElectrode" number_of_elements="1" default_values="1">
+        <Documentation>The electrode the current leaves by.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="Current" command="SetCurrent" number_of_elements="1" default_values="0.001">
+        <Documentation>I0 [A].</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="MeasuringPairs" command="AddMeasuringPair" clean_command="RemoveAllMeasuringPairs"
+                         repeat_command="1" number_of_elements_per_command="2" number_of_elements="0"
+                         use_index="0">
+        <Documentation>Voltage pairs (plus, minus); none: the current pair.</Documentation>
+      </IntVectorProperty>
+      <IdTypeVectorProperty name="GroundPointId" command="SetGroundPointId" number_of_elements="1" default_values="-1">
+        <Documentation>The point held at U = 0 (-1: the vertex farthest from the electrodes).</Documentation>
+      </IdTypeVectorProperty>
+      <DoubleVectorProperty name="LengthUnit" command="SetLengthUnit" number_of_elements="1" default_values="0.001">
+        <Documentation>Metres per mesh unit (0.001: millimetres).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Tolerance" command="SetTolerance" number_of_elements="1" default_values="1e-10">
+        <Documentation>Relative residual at which COCG stops.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="MaxIterations" command="SetMaxIterations" number_of_elements="1" default_values="500">
+        <Documentation>COCG iteration limit (more is an error).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="FieldFrequencyIndex" command="SetFieldFrequencyIndex" number_of_elements="1" default_values="0">
+        <Documentation>Which frequency's potential and current density go to the mesh.</Documentation>
+      </IntVectorProperty>
+    </SourceProxy>
+  </ProxyGroup>
+</ServerManagerConfiguration>

@@ -1,0 +1,76 @@
+"""Bioimpedance on a tetrahedral body mesh with electrodes (vtkBioimpedanceSolver): the
+measured impedance of a current pair and voltage pairs over a list of frequencies, and the
+fields of one of them."""
+import vtk
+
+from .pamtkFilters import vtkBioimpedanceSolver
+
+
+def material_table(values):
+    """A vtkTable of user properties for input 1 of vtkBioimpedanceSolver from
+    {material: (conductivity [S/m], relative permittivity)}."""
+    table = vtk.vtkTable()
+    columns = [vtk.vtkIntArray(), vtk.vtkDoubleArray(), vtk.vtkDoubleArray()]
+    for array, name in zip(columns, ("Material", "Conductivity", "RelativePermittivity")):
+        array.SetName(name)
+        table.AddColumn(array)
+    for material, (sigma, eps_r) in sorted(values.items()):
+        columns[0].InsertNextValue(int(material))
+        columns[1].InsertNextValue(float(sigma))
+        columns[2].InsertNextValue(float(eps_r))
+    return table
+
+
+def solve(mesh, frequencies=(50e3,), current_pair=(0, 1), measuring_pairs=(), current=1e-3,
+          properties=None, field_frequency=0, tolerance=1e-10, length_unit=1e-3):
+    """Runs vtkBioimpedanceSolver on `mesh` (a vtkUnstructuredGrid or an algorithm whose output
+    is one) and returns the updated filter: output 0 the mesh with Potential and
+    CurrentDensity, output 1 the impedance table. Raises RuntimeError when the solver fails
+    (its VTK error says why)."""
+    solver = vtkBioimpedanceSolver()
+    if isinstance(mesh, vtk.vtkAlgorithm):
+        solver.SetInputConnection(mesh.GetOutputPort())
+    else:
+        solver.SetInputData(mesh)
+    if properties:
+        solver.SetInputData(1, material_table(properties))
+    solver.RemoveAllFrequencies()
+    for f in frequencies:
+        solver.AddFrequency(float(f))
+    solver.SetSourceElectrode(int(current_pair[0]))
+    solver.SetSinkElectrode(int(current_pair[1]))
+    for plus, minus in measuring_pairs:
+        solver.AddMeasuringPair(int(plus), int(minus))
+    solver.SetCurrent(current)
+    solver.SetFieldFrequencyIndex(field_frequency)
+    solver.SetTolerance(tolerance)
+    solver.SetLengthUnit(length_unit)
+    if not solver.GetExecutive().Update():
+        raise RuntimeError("the bioimpedance solve failed (see the VTK error above)")
+    return solver
+
+
+def impedance_rows(solver):
+    """The impedance table as a list of dicts: frequency [Hz], plus, minus, R, X [ohm],
+    magnitude [ohm], phase [deg], and the solver's iterations at that frequency."""
+    table = solver.GetOutputDataObject(1)
+    fd = solver.GetOutputDataObject(0).GetFieldData()
+    iterations = fd.GetArray("SolverIterations")
+    pairs = fd.GetArray("MeasuringPairs").GetNumberOfTuples()
+    column = table.GetColumnByName
+    rows = []
+    for r in range(table.GetNumberOfRows()):
+        rows.append({"frequency": column("Frequency").GetValue(r), "plus": int(column("Plus").GetValue(r)),
+                     "minus": int(column("Minus").GetValue(r)), "R": column("R").GetValue(r),
+                     "X": column("X").GetValue(r), "magnitude": column("ImpedanceMagnitude").GetValue(r),
+                     "phase": column("Phase").GetValue(r), "iterations": iterations.GetValue(r // pairs)})
+    return rows
+
+
+def format_table(rows):
+    lines = ["frequency    pair    R [ohm]   X [ohm]  |Z| [ohm]  phase [deg]  COCG iterations"]
+    for r in rows:
+        lines.append("%7.0f kHz  %d-%d  %9.1f %9.1f  %9.1f  %10.2f  %8d"
+                     % (r["frequency"] / 1e3, r["plus"], r["minus"], r["R"], r["X"], r["magnitude"], r["phase"],
+                        r["iterations"]))
+    return "\n".join(lines)
