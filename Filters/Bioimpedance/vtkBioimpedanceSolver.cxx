@@ -153,6 +153,18 @@ void vtkBioimpedanceSolver::RemoveAllMeasuringPairs()
   this->Modified();
 }
 
+void vtkBioimpedanceSolver::SetElectrodeContactImpedance(int electrode, double z)
+{
+  this->ElectrodeContact.emplace_back(electrode, z);
+  this->Modified();
+}
+
+void vtkBioimpedanceSolver::RemoveAllElectrodeContactImpedances()
+{
+  this->ElectrodeContact.clear();
+  this->Modified();
+}
+
 vtkTable* vtkBioimpedanceSolver::GetImpedanceTable()
 {
   return vtkTable::SafeDownCast(this->GetOutputDataObject(1));
@@ -376,11 +388,34 @@ int vtkBioimpedanceSolver::RequestData(
     }
   }
 
+  std::vector<double> contact;
+  if (this->ContactImpedance > 0.0 || !this->ElectrodeContact.empty())
+  {
+    contact.assign(std::size_t(electrodes), this->ContactImpedance);
+    for (const auto& [e, z] : this->ElectrodeContact)
+    {
+      if (e < 0 || e >= electrodes)
+      {
+        vtkErrorMacro("A contact impedance is given for electrode "
+          << e << ", which does not exist (electrodes 0.." << electrodes - 1 << ").");
+        return 0;
+      }
+      contact[std::size_t(e)] = z;
+    }
+    for (int e = 0; e < electrodes; ++e)
+      if (!(contact[std::size_t(e)] > 0.0) || !std::isfinite(contact[std::size_t(e)]))
+      {
+        vtkErrorMacro("Electrode " << e << " has the contact impedance " << contact[std::size_t(e)]
+                                   << " ohm m^2: with the complete electrode model every "
+                                      "electrode needs one > 0 (set ContactImpedance).");
+        return 0;
+      }
+  }
   std::unique_ptr<bio::ConductorSystem> system;
   try
   {
-    system =
-      std::make_unique<bio::ConductorSystem>(points, tets, surfaces, int(this->GroundPointId));
+    system = std::make_unique<bio::ConductorSystem>(
+      points, tets, surfaces, int(this->GroundPointId), contact);
   }
   catch (const std::exception& e)
   {
@@ -554,6 +589,8 @@ void vtkBioimpedanceSolver::PrintSelf(ostream& os, vtkIndent indent)
      << this->Current << " A\n"
      << indent << "Measuring pairs: " << this->Pairs.size() / 2 << "\n"
      << indent << "GroundPointId: " << this->GroundPointId << "\n"
+     << indent << "ContactImpedance: " << this->ContactImpedance << " ohm m^2 ("
+     << this->ElectrodeContact.size() << " per-electrode values)\n"
      << indent << "Tolerance: " << this->Tolerance << ", MaxIterations: " << this->MaxIterations
      << "\n"
      << indent << "FieldFrequencyIndex: " << this->FieldFrequencyIndex << "\n";

@@ -35,7 +35,8 @@
  * capacitive at 50 kHz, so Re C alone would see it as an insulator), built once and reused
  * across the frequencies of a sweep (rebuilt when the iterations double), each frequency
  * warm-started from the previous one's potential. Tolerance (relative residual, default 1e-10)
- * and MaxIterations (default 500) are properties; not converging is an error.
+ * and MaxIterations (default 500) are properties; not converging is an error. Optionally the
+ * complete electrode model with contact impedances (ContactImpedance).
  *
  * Output 0: the input mesh with point data `Potential` (2 components: real, imaginary) [V] and
  * `PotentialMagnitude`; cell data `CurrentDensity` (the real, in-phase part of J = -C grad U,
@@ -63,6 +64,7 @@
 #include "pamtkFiltersModule.h"
 #include "vtkUnstructuredGridAlgorithm.h"
 
+#include <utility>
 #include <vector>
 
 class vtkTable;
@@ -108,6 +110,19 @@ public:
   int GetNumberOfMeasuringPairs() const { return int(this->Pairs.size() / 2); }
   ///@}
   ///@{
+  /**
+   * Complete electrode model (beyond the paper; Somersalo, Cheney & Isaacson 1992, as EIDORS):
+   * with a contact impedance z_e [ohm m^2] > 0 each electrode is a conductor at potential V_e,
+   * U + z_e (J, n) = V_e under it, the net current I0 through the current pair; Z uses the
+   * V_e. ContactImpedance applies to every electrode (default 0: off, the paper's imposed
+   * current density); SetElectrodeContactImpedance(e, z) overrides one electrode.
+   */
+  vtkSetClampMacro(ContactImpedance, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(ContactImpedance, double);
+  void SetElectrodeContactImpedance(int electrode, double z);
+  void RemoveAllElectrodeContactImpedances();
+  ///@}
+  ///@{
   /** The point held at U = 0; < 0 (default): the vertex farthest from its nearest electrode. */
   vtkSetMacro(GroundPointId, vtkIdType);
   vtkGetMacro(GroundPointId, vtkIdType);
@@ -147,6 +162,8 @@ protected:
   double Current = 1e-3;
   std::vector<int> Pairs; // plus, minus per pair
   vtkIdType GroundPointId = -1;
+  double ContactImpedance = 0.0;
+  std::vector<std::pair<int, double>> ElectrodeContact;
   double Tolerance = 1e-10;
   int MaxIterations = 500;
   int FieldFrequencyIndex = 0;

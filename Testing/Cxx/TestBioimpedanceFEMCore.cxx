@@ -246,6 +246,42 @@ TEST(BioimpedanceFEM, BarWithEndElectrodesIsExact)
     ASSERT_LT(std::abs(J[0] + in.Current / (W * H)) / (in.Current / (W * H)), 1e-8);
 }
 
+TEST(BioimpedanceFEM, CompleteElectrodeModelAddsTheContactImpedances)
+{
+  // The bar with contact impedances z0, z1 [ohm m^2] on its end electrodes: the two-electrode
+  // Z = L / (sigma* A) + (z0 + z1) / A (the current is uniform, so P1 is exact again); with
+  // four electrodes the complete electrode model is still reciprocal.
+  const Complex sigma(0.35, 0.028);
+  const double L = 0.3, W = 0.04, H = 0.03, z0 = 2e-3, z1 = 5e-3;
+  const ConductorMesh m = Box(L, W, H, { 12, 3, 2 }, [&](double) { return sigma; });
+  ConductorSystem system(m.Points, m.Tets, { FacesAtX(m, L), FacesAtX(m, 0.0) }, -1, { z0, z1 });
+  Injection in;
+  in.Current = 1e-3;
+  const Complex z = TransferImpedance(system.Solve(m.Conductivity, in), 0, 1, in);
+  const Complex exact = L / (sigma * W * H) + (z0 + z1) / (W * H);
+  std::cout << "measured: bar with contact impedances Z = " << z << " ohm, exact " << exact << "\n";
+  EXPECT_LT(std::abs(z / exact - 1.0), 1e-8);
+
+  const ConductorMesh bar = Box(0.2, 0.04, 0.04, { 10, 4, 4 }, [&](double) { return sigma; });
+  auto patch = [&](double x0, double x1)
+  { return FacesOnPlane(bar, 1, 0.0, [&](const auto& c) { return c[0] > x0 && c[0] < x1; }); };
+  ConductorSystem four(bar.Points, bar.Tets,
+    { patch(0.0, 0.02), patch(0.06, 0.08), patch(0.12, 0.14), patch(0.18, 0.2) }, 0,
+    { 1e-3, 2e-3, 3e-3, 4e-3 });
+  Injection a, b;
+  a.Sink = 3;
+  b.Source = 1;
+  b.Sink = 2;
+  const Complex zab = TransferImpedance(four.Solve(bar.Conductivity, a), 1, 2, a);
+  const Complex zba = TransferImpedance(four.Solve(bar.Conductivity, b), 0, 3, b);
+  std::cout << "measured: complete electrode model, four electrodes: " << zab << ", swapped " << zba
+            << "\n";
+  EXPECT_LT(std::abs(zab / zba - 1.0), 1e-8);
+  EXPECT_THROW(
+    ConductorSystem(m.Points, m.Tets, { FacesAtX(m, L), FacesAtX(m, 0.0) }, -1, { z0, -1.0 }),
+    std::invalid_argument);
+}
+
 TEST(BioimpedanceFEM, SeriesBarOfTwoMaterials)
 {
   const Complex fat(0.0245, 2 * M_PI * 50e3 * VacuumPermittivity * 180.0);

@@ -160,6 +160,27 @@ TEST(BioimpedanceSolver, UserMaterialValues)
   EXPECT_LT(std::abs(got / exact - 1.0), 1e-3);
 }
 
+TEST(BioimpedanceSolver, ContactImpedancesAddToTheBar)
+{
+  // Complete electrode model: the two-electrode Z gains (z0 + z1) / S with S the plates'
+  // boundary (end face A and rims 2 (W + H) x 5 mm = A again: S = 2A); the metal is near
+  // equipotential, so the contact layer is in parallel over all of it.
+  vtkNew<vtkBioimpedanceSolver> solver;
+  solver->SetInputData(Bar());
+  solver->SetContactImpedance(1e-3);
+  solver->SetElectrodeContactImpedance(1, 4e-3);
+  solver->Update();
+  auto* z = solver->GetOutput()->GetFieldData()->GetArray("Impedance");
+  ASSERT_NE(z, nullptr);
+  const auto tissues = pamtk::bioimpedance::ShippedColeColeTable();
+  const Complex exact =
+    Series(pamtk::bioimpedance::ComplexConductivity(tissues.at("Muscle"), 50e3), 1e3) +
+    (1e-3 + 4e-3) / (W * H * 1e-6 + 2.0 * (W + H) * Plate * 1e-6);
+  const Complex got(z->GetComponent(0, 0), z->GetComponent(0, 1));
+  std::cout << "measured: bar with contact impedances: Z " << got << " ohm for " << exact << "\n";
+  EXPECT_LT(std::abs(got / exact - 1.0), 1e-3);
+}
+
 TEST(BioimpedanceSolver, BadInputIsAnError)
 {
   auto run = [](vtkDataObject* input, const std::function<void(vtkBioimpedanceSolver*)>& set = {})
@@ -192,6 +213,10 @@ TEST(BioimpedanceSolver, BadInputIsAnError)
   EXPECT_EQ(run(Bar(), [](vtkBioimpedanceSolver* s) { s->SetSinkElectrode(0); }), 0);
   EXPECT_EQ(run(Bar(), [](vtkBioimpedanceSolver* s) { s->AddMeasuringPair(0, 5); }), 0);
   EXPECT_EQ(run(Bar(), [](vtkBioimpedanceSolver* s) { s->SetMaxIterations(1); }), 0);
+  EXPECT_EQ(run(Bar(), [](vtkBioimpedanceSolver* s) { s->SetElectrodeContactImpedance(0, 1e-3); }),
+    0); // the other electrode without one
+  EXPECT_EQ(
+    run(Bar(), [](vtkBioimpedanceSolver* s) { s->SetElectrodeContactImpedance(9, 1e-3); }), 0);
   auto nan = Bar();
   nan->GetPoints()->SetPoint(3, std::nan(""), 0.0, 0.0);
   EXPECT_EQ(run(nan), 0);

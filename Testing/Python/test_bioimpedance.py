@@ -63,6 +63,16 @@ def test_user_values_give_the_series_impedance():
     assert "kHz" in bioimpedance.format_table(rows)
 
 
+def test_complete_electrode_model_adds_the_contact_impedance():
+    # z on both plates, whose boundary (end face and rims) is twice the cross-section A.
+    plain = bioimpedance.impedance_rows(bioimpedance.solve(bar()))[0]
+    rows = bioimpedance.impedance_rows(bioimpedance.solve(bar(), contact_impedance={0: 1e-3, 1: 3e-3}))
+    added = rows[0]["R"] - plain["R"]
+    expected = (1e-3 + 3e-3) / (2 * W * H * 1e-6)
+    print("measured: contact impedances add %.3f ohm (expected %.3f)" % (added, expected))
+    assert added == pytest.approx(expected, rel=1e-3)
+
+
 def test_gabriel_muscle_sweep_in_a_pipeline(tmp_path):
     # A VTK pipeline: producer -> solver; three frequencies; |Z| falls and the fields are there.
     producer = vtk.vtkTrivialProducer()

@@ -54,6 +54,10 @@
                          use_index="0">
         <Documentation>Voltage pairs (plus, minus); none: the current pair.</Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="ContactImpedance" command="SetContactImpedance" number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Contact impedance of every electrode [ohm m^2] for the complete electrode model (0: off, the paper's imposed current density).</Documentation>
+      </DoubleVectorProperty>
       <IdTypeVectorProperty name="GroundPointId" command="SetGroundPointId" number_of_elements="1" default_values="-1">
         <Documentation>The point held at U = 0 (-1: the vertex farthest from the electrodes).</Documentation>
       </IdTypeVectorProperty>

@@ -125,10 +125,12 @@ void Precondition(const AlgebraicMultigrid& amg, const std::vector<Complex>& r,
 }
 
 ConductorSystem::ConductorSystem(std::vector<std::array<double, 3>> points,
-  std::vector<std::array<int, 4>> tets, std::vector<Electrode> electrodes, int ground)
+  std::vector<std::array<int, 4>> tets, std::vector<Electrode> electrodes, int ground,
+  std::vector<double> contactImpedance)
   : Points(std::move(points))
   , Tets(std::move(tets))
   , Electrodes(std::move(electrodes))
+  , Contact(std::move(contactImpedance))
 {
   const int n = int(this->Points.size());
   if (this->Tets.empty() || n == 0)
@@ -162,6 +164,12 @@ ConductorSystem::ConductorSystem(std::vector<std::array<double, 3>> points,
   const int ne = int(this->Electrodes.size());
   if (ne < 2)
     throw std::invalid_argument("at least two electrodes are needed (a current pair)");
+  if (!this->Contact.empty() && this->Contact.size() != std::size_t(ne))
+    throw std::invalid_argument("give one contact impedance per electrode (or none)");
+  for (double z : this->Contact)
+    if (!(z > 0.0) || !std::isfinite(z))
+      throw std::invalid_argument(
+        "a contact impedance must be positive and finite [ohm m^2] (none: the paper's model)");
   std::vector<int> owner(std::size_t(n), -1);
   this->Area.assign(std::size_t(ne), 0.0);
   this->Weights.resize(std::size_t(ne));
@@ -277,7 +285,10 @@ ConductorSystem::ConductorSystem(std::vector<std::array<double, 3>> points,
       for (int v : this->Tets[t])
         this->TetOfVertex[std::size_t(fill[std::size_t(v)]++)] = int(t);
   }
-  std::vector<std::vector<int>> rows(static_cast<std::size_t>(n));
+  // With the complete electrode model, unknown n + e is electrode e's potential, coupled to
+  // its vertices.
+  const int unknowns = n + (this->Contact.empty() ? 0 : ne);
+  std::vector<std::vector<int>> rows(static_cast<std::size_t>(unknowns));
   ForEach(std::size_t(n),
     [&](std::size_t i)
     {
@@ -286,16 +297,25 @@ ConductorSystem::ConductorSystem(std::vector<std::array<double, 3>> points,
       for (int k = this->TetStart[i]; k < this->TetStart[i + 1]; ++k)
         for (int v : this->Tets[std::size_t(this->TetOfVertex[std::size_t(k)])])
           row.push_back(v);
+      if (!this->Contact.empty() && owner[i] >= 0)
+        row.push_back(n + owner[i]);
       std::sort(row.begin(), row.end());
       row.erase(std::unique(row.begin(), row.end()), row.end());
     });
-  this->Pattern.Size = n;
-  this->Pattern.RowStart.assign(std::size_t(n) + 1, 0);
-  for (int i = 0; i < n; ++i)
+  for (int e = 0; e < unknowns - n; ++e)
+  {
+    auto& row = rows[std::size_t(n + e)];
+    for (const Weight& w : this->Weights[std::size_t(e)])
+      row.push_back(w.Vertex); // sorted already
+    row.push_back(n + e);
+  }
+  this->Pattern.Size = unknowns;
+  this->Pattern.RowStart.assign(std::size_t(unknowns) + 1, 0);
+  for (int i = 0; i < unknowns; ++i)
     this->Pattern.RowStart[std::size_t(i) + 1] =
       this->Pattern.RowStart[std::size_t(i)] + int(rows[std::size_t(i)].size());
   this->Pattern.Column.resize(std::size_t(this->Pattern.RowStart.back()));
-  ForEach(std::size_t(n),
+  ForEach(std::size_t(unknowns),
     [&](std::size_t i)
     {
       std::copy(
@@ -330,7 +350,7 @@ void ConductorSystem::Assemble(
     kReal->assign(this->Pattern.Column.size(), 0.0);
   static constexpr int index[4][4] = { { 0, 1, 2, 3 }, { 1, 4, 5, 6 }, { 2, 5, 7, 8 },
     { 3, 6, 8, 9 } };
-  ForEach(std::size_t(this->Pattern.Size),
+  ForEach(this->Points.size(),
     [&](std::size_t i)
     {
       if (int(i) == g)
@@ -353,6 +373,35 @@ void ConductorSystem::Assemble(
         }
       }
     });
+  // Complete electrode model: (1/z_e) (int U w - V_e int w) under each electrode and its row
+  // (1/z_e) (|S_e| V_e - int U) = I_e (z_e real and positive, so the same in the real matrix).
+  const int n = int(this->Points.size());
+  for (std::size_t e = 0; e < this->Contact.size(); ++e)
+  {
+    const double y = 1.0 / this->Contact[e];
+    auto add = [&](int row, int column, double value)
+    {
+      if (row == g || column == g)
+        return;
+      const auto s = std::size_t(this->Slot(row, column));
+      k[s] += value;
+      if (kReal)
+        (*kReal)[s] += value;
+    };
+    const int v = n + int(e);
+    for (const auto& face : this->Electrodes[e])
+    {
+      const double area = FaceArea(this->Points, face);
+      for (int a = 0; a < 3; ++a)
+      {
+        for (int b = 0; b < 3; ++b)
+          add(face[std::size_t(a)], face[std::size_t(b)], y * area * (a == b ? 2.0 : 1.0) / 12.0);
+        add(face[std::size_t(a)], v, -y * area / 3.0);
+        add(v, face[std::size_t(a)], -y * area / 3.0);
+      }
+    }
+    add(v, v, y * this->Area[e]);
+  }
   const auto s = std::size_t(this->Slot(g, g));
   k[s] = 1.0;
   if (kReal)
@@ -378,6 +427,7 @@ FieldSolution ConductorSystem::Solve(const std::vector<Complex>& conductivity,
     throw std::invalid_argument("the injected current must be finite and not zero");
   if (initial && initial->size() != std::size_t(n))
     throw std::invalid_argument("the initial potential needs one value per point");
+  const int unknowns = this->Pattern.Size;
 
   FieldSolution s;
   auto start = Clock::now();
@@ -412,11 +462,15 @@ FieldSolution ConductorSystem::Solve(const std::vector<Complex>& conductivity,
   const bool build = !this->Multigrid;
   this->Assemble(conductivity, k, build ? &kReal : nullptr);
   // Load: +-I0 / S spread over the electrode faces (each vertex a third of each face's area).
-  std::vector<Complex> f(std::size_t(n), 0.0);
+  // With the complete electrode model the net currents I_e are the electrode rows' load.
+  std::vector<Complex> f(std::size_t(unknowns), 0.0);
   for (const auto& [e, sign] :
     { std::pair{ injection.Source, 1.0 }, std::pair{ injection.Sink, -1.0 } })
-    for (const Weight& w : this->Weights[std::size_t(e)])
-      f[std::size_t(w.Vertex)] += sign * injection.Current * w.Share;
+    if (unknowns > n)
+      f[std::size_t(n + e)] += sign * injection.Current;
+    else
+      for (const Weight& w : this->Weights[std::size_t(e)])
+        f[std::size_t(w.Vertex)] += sign * injection.Current * w.Share;
   f[std::size_t(this->GroundVertex)] = 0.0;
   s.AssemblySeconds = Since(start);
 
@@ -433,16 +487,19 @@ FieldSolution ConductorSystem::Solve(const std::vector<Complex>& conductivity,
 
   // COCG (van der Vorst & Melissen 1990) with the symmetric multigrid preconditioner.
   start = Clock::now();
-  const auto size = static_cast<std::size_t>(n);
+  const auto size = static_cast<std::size_t>(unknowns);
   std::vector<Complex> u(size, 0.0), r(size), z(size), p(size), q(size);
   std::vector<double> re(size), im(size), out(size);
   if (initial)
   {
-    u = *initial;
+    std::copy(initial->begin(), initial->end(), u.begin());
+    for (int e = 0; e < unknowns - n; ++e) // electrode potentials: the mean beneath
+      for (const Weight& w : this->Weights[std::size_t(e)])
+        u[std::size_t(n + e)] += w.Share * u[std::size_t(w.Vertex)];
     u[std::size_t(this->GroundVertex)] = 0.0;
   }
   Multiply(this->Pattern, k, u, q);
-  for (std::size_t i = 0; i < std::size_t(n); ++i)
+  for (std::size_t i = 0; i < size; ++i)
     r[i] = f[i] - q[i];
   const double fNorm = Norm(f);
   double residual = Norm(r) / fNorm;
@@ -493,12 +550,16 @@ FieldSolution ConductorSystem::Solve(const std::vector<Complex>& conductivity,
   else if (it > 2 * this->IterationsAfterBuild)
     this->Multigrid.reset();
 
-  s.Potential = std::move(u);
-  const auto& U = s.Potential;
   s.ElectrodePotential.assign(std::size_t(ne), 0.0);
   for (int e = 0; e < ne; ++e)
-    for (const Weight& w : this->Weights[std::size_t(e)])
-      s.ElectrodePotential[std::size_t(e)] += w.Share * U[std::size_t(w.Vertex)];
+    if (unknowns > n)
+      s.ElectrodePotential[std::size_t(e)] = u[std::size_t(n + e)];
+    else
+      for (const Weight& w : this->Weights[std::size_t(e)])
+        s.ElectrodePotential[std::size_t(e)] += w.Share * u[std::size_t(w.Vertex)];
+  u.resize(std::size_t(n));
+  s.Potential = std::move(u);
+  const auto& U = s.Potential;
   s.Current.resize(this->Tets.size());
   ForEach(this->Tets.size(),
     [&](std::size_t t)

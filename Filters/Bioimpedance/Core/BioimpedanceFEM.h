@@ -76,8 +76,15 @@ public:
   /// the mesh, a degenerate or inverted tet, fewer than two electrodes, an empty electrode,
   /// electrodes sharing a vertex, a mesh in several pieces, or a ground outside the mesh.
   /// ground < 0: the vertex farthest from its nearest electrode.
+  ///
+  /// contactImpedance: empty for the paper's model (the current density +-I0 / S imposed on
+  /// the current electrodes, the others ideal voltmeters over their surface), or one contact
+  /// impedance z_e [ohm m^2] > 0 per electrode for the complete electrode model (Somersalo,
+  /// Cheney & Isaacson 1992, as EIDORS): each electrode is a conductor at potential V_e with
+  /// U + z_e (J, n) = V_e under it and the net current I_e through it, V_e unknowns of the
+  /// system; the measured potential of an electrode is its V_e.
   ConductorSystem(std::vector<std::array<double, 3>> points, std::vector<std::array<int, 4>> tets,
-    std::vector<Electrode> electrodes, int ground = -1);
+    std::vector<Electrode> electrodes, int ground = -1, std::vector<double> contactImpedance = {});
   ~ConductorSystem();
 
   /// Solves for one conductivity per tet and one current pair, from `initial` when given (a
@@ -113,6 +120,7 @@ private:
   std::vector<std::array<double, 10>> Local; ///< V grad(phi_a) . grad(phi_b), a <= b, per tet
   std::vector<int> TetStart, TetOfVertex;    ///< vertex -> tets
   std::vector<double> BuiltFrom;             ///< Re C + |Im C| the multigrid was built from
+  std::vector<double> Contact;               ///< z_e [ohm m^2]; empty: no electrode unknowns
   int GroundVertex = -1;
   CsrMatrix<double> Pattern; ///< structure of K (values unused)
   std::unique_ptr<AlgebraicMultigrid> Multigrid;

@@ -22,11 +22,12 @@ def material_table(values):
 
 
 def solve(mesh, frequencies=(50e3,), current_pair=(0, 1), measuring_pairs=(), current=1e-3,
-          properties=None, field_frequency=0, tolerance=1e-10, length_unit=1e-3):
+          properties=None, field_frequency=0, tolerance=1e-10, length_unit=1e-3, contact_impedance=0.0):
     """Runs vtkBioimpedanceSolver on `mesh` (a vtkUnstructuredGrid or an algorithm whose output
     is one) and returns the updated filter: output 0 the mesh with Potential and
-    CurrentDensity, output 1 the impedance table. Raises RuntimeError when the solver fails
-    (its VTK error says why)."""
+    CurrentDensity, output 1 the impedance table. contact_impedance [ohm m^2] > 0 (one value,
+    or {electrode: value} for all of them) switches on the complete electrode model. Raises
+    RuntimeError when the solver fails (its VTK error says why)."""
     solver = vtkBioimpedanceSolver()
     if isinstance(mesh, vtk.vtkAlgorithm):
         solver.SetInputConnection(mesh.GetOutputPort())
@@ -42,6 +43,11 @@ def solve(mesh, frequencies=(50e3,), current_pair=(0, 1), measuring_pairs=(), cu
     for plus, minus in measuring_pairs:
         solver.AddMeasuringPair(int(plus), int(minus))
     solver.SetCurrent(current)
+    if isinstance(contact_impedance, dict):
+        for electrode, z in contact_impedance.items():
+            solver.SetElectrodeContactImpedance(int(electrode), float(z))
+    else:
+        solver.SetContactImpedance(float(contact_impedance))
     solver.SetFieldFrequencyIndex(field_frequency)
     solver.SetTolerance(tolerance)
     solver.SetLengthUnit(length_unit)
