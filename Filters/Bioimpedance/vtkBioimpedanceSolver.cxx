@@ -3,6 +3,7 @@
 #include "BioimpedanceFEM.h"
 #include "TissueProperties.h"
 
+#include "vtkCell.h"
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkCellType.h"
@@ -13,11 +14,14 @@
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkIntArray.h"
+#include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
+#include "vtkPointSet.h"
 #include "vtkPoints.h"
 #include "vtkSmartPointer.h"
+#include "vtkStaticPointLocator.h"
 #include "vtkStringArray.h"
 #include "vtkTable.h"
 #include "vtkUnsignedCharArray.h"
@@ -112,11 +116,107 @@ std::vector<bio::Electrode> ElectrodeSurfaces(const std::vector<std::array<int, 
   }
   return out;
 }
+
+/// Electrodes from a face selection: its triangles (cell data ElectrodeId) matched to mesh
+/// points by position, each a boundary face of the mesh. False with `error` otherwise.
+bool SelectedFaces(vtkPointSet* selection, vtkUnstructuredGrid* mesh,
+  const std::vector<std::array<int, 4>>& tets, std::vector<bio::Electrode>& out, std::string& error)
+{
+  vtkDataArray* ids = selection->GetCellData()->GetArray("ElectrodeId");
+  if (!ids || selection->GetNumberOfCells() == 0)
+  {
+    error = "The face selection (input 2) needs triangles with cell data ElectrodeId.";
+    return false;
+  }
+  vtkNew<vtkStaticPointLocator> locator;
+  locator->SetDataSet(mesh);
+  locator->BuildLocator();
+  const double tolerance = 1e-6 * mesh->GetLength();
+  std::vector<vtkIdType> match(std::size_t(selection->GetNumberOfPoints()), -1);
+  for (vtkIdType p = 0; p < selection->GetNumberOfPoints(); ++p)
+  {
+    double x[3], y[3];
+    selection->GetPoint(p, x);
+    const vtkIdType q = locator->FindClosestPoint(x);
+    mesh->GetPoint(q, y);
+    if (q < 0 || std::sqrt(vtkMath::Distance2BetweenPoints(x, y)) > tolerance)
+    {
+      std::ostringstream m;
+      m << "Point " << p << " of the face selection (" << x[0] << ", " << x[1] << ", " << x[2]
+        << ") is not a point of the mesh: select faces of this mesh's surface.";
+      error = m.str();
+      return false;
+    }
+    match[std::size_t(p)] = q;
+  }
+  std::vector<std::pair<std::array<int, 3>, int>> faces; // sorted ids, electrode
+  int electrodes = 0;
+  for (vtkIdType c = 0; c < selection->GetNumberOfCells(); ++c)
+  {
+    if (selection->GetCellType(c) != VTK_TRIANGLE)
+    {
+      error = "Cell " + std::to_string(c) +
+        " of the face selection is not a triangle: select triangle faces (a tet mesh's "
+        "surface, e.g. vtkDataSetSurfaceFilter).";
+      return false;
+    }
+    vtkIdList* pts = selection->GetCell(c)->GetPointIds();
+    std::array<int, 3> f;
+    for (int a = 0; a < 3; ++a)
+      f[std::size_t(a)] = int(match[std::size_t(pts->GetId(a))]);
+    std::sort(f.begin(), f.end());
+    const int e = int(ids->GetComponent(c, 0));
+    if (e < 0)
+      continue;
+    faces.emplace_back(f, e);
+    electrodes = std::max(electrodes, e + 1);
+  }
+  // Each selected face must be the face of exactly one tet (on the boundary).
+  std::vector<bool> near(std::size_t(mesh->GetNumberOfPoints()), false);
+  for (const auto& f : faces)
+    for (int v : f.first)
+      near[std::size_t(v)] = true;
+  std::vector<std::array<int, 3>> candidates;
+  for (const auto& t : tets)
+    for (int skip = 0; skip < 4; ++skip)
+    {
+      std::array<int, 3> f;
+      int k = 0;
+      bool all = true;
+      for (int a = 0; a < 4; ++a)
+        if (a != skip)
+        {
+          f[std::size_t(k++)] = t[std::size_t(a)];
+          all = all && near[std::size_t(t[std::size_t(a)])];
+        }
+      if (all)
+      {
+        std::sort(f.begin(), f.end());
+        candidates.push_back(f);
+      }
+    }
+  std::sort(candidates.begin(), candidates.end());
+  out.assign(std::size_t(electrodes), {});
+  for (std::size_t k = 0; k < faces.size(); ++k)
+  {
+    const auto range = std::equal_range(candidates.begin(), candidates.end(), faces[k].first);
+    if (range.second - range.first != 1)
+    {
+      error = "Face " + std::to_string(k) + " of the face selection is " +
+        (range.first == range.second ? "not a face of the mesh"
+                                     : "inside the mesh, not on its boundary") +
+        ": electrodes are boundary faces.";
+      return false;
+    }
+    out[std::size_t(faces[k].second)].push_back(faces[k].first);
+  }
+  return true;
+}
 }
 
 vtkBioimpedanceSolver::vtkBioimpedanceSolver()
 {
-  this->SetNumberOfInputPorts(2);
+  this->SetNumberOfInputPorts(3);
   this->SetNumberOfOutputPorts(2);
 }
 
@@ -176,7 +276,7 @@ int vtkBioimpedanceSolver::FillInputPortInformation(int port, vtkInformation* in
     info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkUnstructuredGrid");
   else
   {
-    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkTable");
+    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), port == 1 ? "vtkTable" : "vtkPointSet");
     info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
   }
   return 1;
@@ -193,6 +293,7 @@ int vtkBioimpedanceSolver::RequestData(
 {
   vtkUnstructuredGrid* input = vtkUnstructuredGrid::GetData(inputVector[0], 0);
   vtkTable* userTable = vtkTable::GetData(inputVector[1], 0);
+  vtkPointSet* selection = vtkPointSet::GetData(inputVector[2], 0);
   vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector, 0);
   vtkTable* table = vtkTable::GetData(outputVector, 1);
   if (!input || input->GetNumberOfCells() == 0 || !input->GetPoints())
@@ -218,7 +319,7 @@ int vtkBioimpedanceSolver::RequestData(
     return 0;
   }
   vtkDataArray* electrodeIds = input->GetCellData()->GetArray("ElectrodeId");
-  if (!electrodeIds)
+  if (!electrodeIds && !selection)
   {
     vtkErrorMacro("The input has no cell data ElectrodeId, so no electrodes: add them with "
                   "vtkSurfaceLayerExtrusion::AddElectrode (or mark the electrode cells).");
@@ -262,7 +363,7 @@ int vtkBioimpedanceSolver::RequestData(
     input->GetCellPoints(c, ids);
     for (int a = 0; a < 4; ++a)
       tets[std::size_t(c)][std::size_t(a)] = int(ids->GetId(a));
-    electrodeOfTet[std::size_t(c)] = int(electrodeIds->GetComponent(c, 0));
+    electrodeOfTet[std::size_t(c)] = electrodeIds ? int(electrodeIds->GetComponent(c, 0)) : -1;
     electrodes = std::max(electrodes, electrodeOfTet[std::size_t(c)] + 1);
     labelOfTet[std::size_t(c)] = int(material->GetComponent(c, 0));
   }
@@ -280,11 +381,24 @@ int vtkBioimpedanceSolver::RequestData(
     if (det < 0.0)
       std::swap(t[2], t[3]);
   }
+  std::vector<bio::Electrode> surfaces;
+  if (selection)
+  {
+    std::string error;
+    if (!SelectedFaces(selection, input, tets, surfaces, error))
+    {
+      vtkErrorMacro(<< error);
+      return 0;
+    }
+    electrodes = int(surfaces.size());
+  }
+  else
+    surfaces = ElectrodeSurfaces(tets, electrodeOfTet, electrodes, points.size());
   if (electrodes < 2)
   {
     vtkErrorMacro("The mesh has " << electrodes
-                                  << " electrode(s) (cell data ElectrodeId): at least two "
-                                     "are needed for a current pair.");
+                                  << " electrode(s) (cell data ElectrodeId or the face "
+                                     "selection): at least two are needed for a current pair.");
     return 0;
   }
   std::vector<int> pairs = this->Pairs;
@@ -312,8 +426,6 @@ int vtkBioimpedanceSolver::RequestData(
                                        << electrodes - 1 << ".");
     return 0;
   }
-  const std::vector<bio::Electrode> surfaces =
-    ElectrodeSurfaces(tets, electrodeOfTet, electrodes, points.size());
 
   // Material properties: the user's table, then tissue names, then the electrode defaults.
   std::map<int, Property> properties;

@@ -12,7 +12,10 @@
  * `ElectrodeId` (k >= 0 on the cells of electrode k, -1 elsewhere), as
  * vtkLabelImageTetrahedralMesher -> vtkSurfaceLayerExtrusion write them. Electrode k's contact
  * surface is the boundary faces of its cells (for vtkSurfaceLayerExtrusion's electrodes: the
- * metal's outer face and the rims of the gel and metal).
+ * metal's outer face and the rims of the gel and metal). Or input 2 (optional), a face
+ * selection: a vtkPolyData or vtkUnstructuredGrid of triangles on the mesh's boundary (e.g.
+ * cells picked on vtkDataSetSurfaceFilter's output) with cell data ElectrodeId, matched to the
+ * mesh's points by position; it replaces the cells' ElectrodeId (which is then not needed).
  *
  * Material properties, per frequency: by tissue name (field data `TissueNames`, a string array
  * indexed by label) from Gabriel, Lau & Gabriel's (1996) four-pole Cole-Cole model (the shipped
@@ -144,6 +147,11 @@ public:
   void SetMaterialPropertiesConnection(vtkAlgorithmOutput* output)
   {
     this->SetInputConnection(1, output);
+  }
+  /** Electrodes as a face selection: shorthand for SetInputConnection(2, ...). */
+  void SetElectrodeFacesConnection(vtkAlgorithmOutput* output)
+  {
+    this->SetInputConnection(2, output);
   }
   /** The impedance table (output 1). */
   vtkTable* GetImpedanceTable();

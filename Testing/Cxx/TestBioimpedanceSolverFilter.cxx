@@ -3,7 +3,9 @@
 // frequencies, the outputs' arrays and table, user material values, bad input.
 #include "vtkBioimpedanceSolver.h"
 
+#include "vtkCell.h"
 #include "vtkCellData.h"
+#include "vtkDataSetSurfaceFilter.h"
 #include "vtkDataSetTriangleFilter.h"
 #include "vtkDoubleArray.h"
 #include "vtkExecutive.h"
@@ -12,9 +14,11 @@
 #include "vtkIntArray.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
+#include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
 #include "vtkStringArray.h"
 #include "vtkTable.h"
+#include "vtkTriangleFilter.h"
 #include "vtkUnstructuredGrid.h"
 
 #include "TissueProperties.h"
@@ -179,6 +183,55 @@ TEST(BioimpedanceSolver, ContactImpedancesAddToTheBar)
   const Complex got(z->GetComponent(0, 0), z->GetComponent(0, 1));
   std::cout << "measured: bar with contact impedances: Z " << got << " ohm for " << exact << "\n";
   EXPECT_LT(std::abs(got / exact - 1.0), 1e-3);
+}
+
+TEST(BioimpedanceSolver, ElectrodesAsAFaceSelection)
+{
+  // The bar all muscle, no electrode cells: its end faces selected on the surface (x = L is
+  // electrode 0, x = 0 electrode 1) give Z = L / (sigma* A) (exact for P1).
+  auto bar = Bar();
+  bar->GetCellData()->RemoveArray("ElectrodeId");
+  auto* m = bar->GetCellData()->GetArray("Material");
+  for (vtkIdType c = 0; c < m->GetNumberOfTuples(); ++c)
+    m->SetTuple1(c, 1);
+  vtkNew<vtkDataSetSurfaceFilter> surface;
+  surface->SetInputData(bar);
+  vtkNew<vtkTriangleFilter> triangles;
+  triangles->SetInputConnection(surface->GetOutputPort());
+  triangles->Update();
+  vtkNew<vtkPolyData> selection;
+  selection->DeepCopy(triangles->GetOutput());
+  vtkNew<vtkIntArray> ids;
+  ids->SetName("ElectrodeId");
+  for (vtkIdType c = 0; c < selection->GetNumberOfCells(); ++c)
+  {
+    double b[6];
+    selection->GetCell(c)->GetBounds(b);
+    ids->InsertNextValue(b[1] < 1e-9 ? 1 : (b[0] > L - 1e-9 ? 0 : -1));
+  }
+  selection->GetCellData()->AddArray(ids);
+  vtkNew<vtkBioimpedanceSolver> solver;
+  solver->SetInputData(bar);
+  solver->SetInputData(2, selection);
+  solver->Update();
+  auto* z = solver->GetOutput()->GetFieldData()->GetArray("Impedance");
+  ASSERT_NE(z, nullptr);
+  const auto tissues = pamtk::bioimpedance::ShippedColeColeTable();
+  const Complex exact = L * 1e-3 /
+    (pamtk::bioimpedance::ComplexConductivity(tissues.at("Muscle"), 50e3) * (W * H * 1e-6));
+  const Complex got(z->GetComponent(0, 0), z->GetComponent(0, 1));
+  std::cout << "measured: face selection: Z " << got << " ohm for " << exact << "\n";
+  EXPECT_LT(std::abs(got / exact - 1.0), 1e-8);
+
+  // A selected face off the mesh is an error.
+  vtkObject::GlobalWarningDisplayOff();
+  selection->GetPoints()->SetPoint(0, 1e3, 1e3, 1e3);
+  selection->Modified();
+  vtkNew<vtkBioimpedanceSolver> bad;
+  bad->SetInputData(bar);
+  bad->SetInputData(2, selection);
+  EXPECT_EQ(bad->GetExecutive()->Update(), 0);
+  vtkObject::GlobalWarningDisplayOn();
 }
 
 TEST(BioimpedanceSolver, BadInputIsAnError)

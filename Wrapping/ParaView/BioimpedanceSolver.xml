@@ -35,6 +35,19 @@
         </Hints>
         <Documentation>Optional user values: columns Material, Conductivity [S/m], RelativePermittivity (e.g. a CSV file).</Documentation>
       </InputProperty>
+      <InputProperty name="ElectrodeFaces" port_index="2" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPointSet"/>
+        </DataTypeDomain>
+        <Hints>
+          <Optional/>
+        </Hints>
+        <Documentation>Optional face selection: boundary triangles of the mesh with cell data ElectrodeId (replaces the cells' ElectrodeId).</Documentation>
+      </InputProperty>
       <DoubleVectorProperty name="Frequencies" command="AddFrequency" clean_command="RemoveAllFrequencies"
                             repeat_command="1" number_of_elements_per_command="1" number_of_elements="1"
                             default_values="50000" use_index="0">
