@@ -265,6 +265,24 @@ void vtkBioimpedanceSolver::RemoveAllElectrodeContactImpedances()
   this->Modified();
 }
 
+void vtkBioimpedanceSolver::SetMaterialAnisotropy(int material, double ratio)
+{
+  if (!(ratio > 0.0) || !std::isfinite(ratio))
+  {
+    vtkErrorMacro(
+      "An anisotropy ratio must be positive (longitudinal / transverse), not " << ratio << ".");
+    return;
+  }
+  this->Anisotropy.emplace_back(material, ratio);
+  this->Modified();
+}
+
+void vtkBioimpedanceSolver::RemoveAllMaterialAnisotropies()
+{
+  this->Anisotropy.clear();
+  this->Modified();
+}
+
 vtkTable* vtkBioimpedanceSolver::GetImpedanceTable()
 {
   return vtkTable::SafeDownCast(this->GetOutputDataObject(1));
@@ -567,6 +585,36 @@ int vtkBioimpedanceSolver::RequestData(
   // two (U changes smoothly with frequency).
   std::vector<Complex> previous, older, guess;
   std::vector<Complex> conductivity(tets.size());
+  // Anisotropic materials: longitudinal = ratio x the material's conductivity along the
+  // cells' FibreDirection.
+  std::unique_ptr<bio::Fibres> fibres;
+  std::vector<double> ratioOfTet;
+  if (!this->Anisotropy.empty())
+  {
+    vtkDataArray* direction = input->GetCellData()->GetArray("FibreDirection");
+    if (!direction || direction->GetNumberOfComponents() != 3)
+    {
+      vtkErrorMacro("Anisotropic materials need cell data FibreDirection (3 components): give "
+                    "the fibre direction of their cells, or RemoveAllMaterialAnisotropies.");
+      return 0;
+    }
+    fibres = std::make_unique<bio::Fibres>();
+    fibres->Direction.assign(tets.size(), { 0.0, 0.0, 0.0 });
+    fibres->Longitudinal.assign(tets.size(), 0.0);
+    ratioOfTet.assign(tets.size(), 1.0);
+    std::map<int, double> ratio(this->Anisotropy.begin(), this->Anisotropy.end());
+    for (vtkIdType c = 0; c < nCells; ++c)
+    {
+      const auto it = ratio.find(labelOfTet[std::size_t(c)]);
+      double d[3];
+      direction->GetTuple(c, d);
+      const double length = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+      if (it == ratio.end() || !(length > 0.0) || !std::isfinite(length))
+        continue;
+      fibres->Direction[std::size_t(c)] = { d[0] / length, d[1] / length, d[2] / length };
+      ratioOfTet[std::size_t(c)] = it->second;
+    }
+  }
   for (int k = 0; k < nF; ++k)
   {
     const double f = this->Frequencies[std::size_t(k)];
@@ -574,7 +622,11 @@ int vtkBioimpedanceSolver::RequestData(
     for (const auto& [label, p] : properties)
       byLabel[label] = p.At(f);
     for (std::size_t t = 0; t < tets.size(); ++t)
+    {
       conductivity[t] = byLabel[labelOfTet[t]];
+      if (fibres)
+        fibres->Longitudinal[t] = ratioOfTet[t] * conductivity[t];
+    }
     bio::FieldSolution s;
     try
     {
@@ -588,7 +640,8 @@ int vtkBioimpedanceSolver::RequestData(
       }
       else
         guess = previous;
-      s = system->Solve(conductivity, injection, options, guess.empty() ? nullptr : &guess);
+      s = system->Solve(
+        conductivity, injection, options, guess.empty() ? nullptr : &guess, fibres.get());
     }
     catch (const std::exception& e)
     {

@@ -25,7 +25,8 @@
  * electrode materials of vtkSurfaceLayerExtrusion: "Electrode Gel" sigma 1 S/m, eps_r 80 (an
  * electrolyte gel) and "Electrode Metal" sigma 1e3 S/m, eps_r 1 (a conductor a thousand times
  * better than any tissue, so the plate is close to equipotential; a metal's true 1e7 S/m would
- * only make the system stiffer). A material with no properties is an error.
+ * only make the system stiffer). A material with no properties is an error. Optionally
+ * anisotropic materials along cell data FibreDirection (SetMaterialAnisotropy).
  *
  * Frequencies: AddFrequency (a list is a sweep; default 50 kHz). The current I0 (Current,
  * default 1 mA) enters by SourceElectrode and leaves by SinkElectrode; AddMeasuringPair(plus,
@@ -126,6 +127,16 @@ public:
   void RemoveAllElectrodeContactImpedances();
   ///@}
   ///@{
+  /**
+   * Anisotropic materials (e.g. skeletal muscle, which conducts better along its fibres): the
+   * material's conductivity (Gabriel's or the table's) is taken across the fibres and `ratio`
+   * times it along them, the fibres given per cell by cell data `FibreDirection` (3
+   * components, normalised here; zero: isotropic). Default: every material isotropic.
+   */
+  void SetMaterialAnisotropy(int material, double ratio);
+  void RemoveAllMaterialAnisotropies();
+  ///@}
+  ///@{
   /** The point held at U = 0; < 0 (default): the vertex farthest from its nearest electrode. */
   vtkSetMacro(GroundPointId, vtkIdType);
   vtkGetMacro(GroundPointId, vtkIdType);
@@ -172,6 +183,7 @@ protected:
   vtkIdType GroundPointId = -1;
   double ContactImpedance = 0.0;
   std::vector<std::pair<int, double>> ElectrodeContact;
+  std::vector<std::pair<int, double>> Anisotropy; // material, longitudinal / transverse
   double Tolerance = 1e-10;
   int MaxIterations = 500;
   int FieldFrequencyIndex = 0;

@@ -282,6 +282,52 @@ TEST(BioimpedanceFEM, CompleteElectrodeModelAddsTheContactImpedances)
     std::invalid_argument);
 }
 
+TEST(BioimpedanceFEM, AnisotropicMuscleAlongAndAcrossItsFibres)
+{
+  // Muscle conducting 3x better along its fibres: a bar with fibres along its axis has
+  // Z = L / (3 sigma* A); with fibres across it (y) Z = L / (sigma* A); both exact for P1.
+  // Tilted fibres (30 deg in xy) keep the four-electrode measurement reciprocal.
+  const Complex sigma(0.35, 0.028);
+  const double L = 0.3, W = 0.04, H = 0.03;
+  const ConductorMesh m = Box(L, W, H, { 12, 3, 2 }, [&](double) { return sigma; });
+  ConductorSystem system(m.Points, m.Tets, { FacesAtX(m, L), FacesAtX(m, 0.0) });
+  const Injection in;
+  for (const auto& [direction, factor] : { std::pair{ std::array<double, 3>{ 1, 0, 0 }, 3.0 },
+         std::pair{ std::array<double, 3>{ 0, 1, 0 }, 1.0 } })
+  {
+    Fibres fibres{ std::vector<std::array<double, 3>>(m.Tets.size(), direction),
+      std::vector<Complex>(m.Tets.size(), 3.0 * sigma) };
+    const FieldSolution s = system.Solve(m.Conductivity, in, {}, nullptr, &fibres);
+    const Complex z = TransferImpedance(s, 0, 1, in);
+    const Complex exact = L / (factor * sigma * W * H);
+    std::cout << "measured: fibres (" << direction[0] << ", " << direction[1] << ", "
+              << direction[2] << "): Z " << z << " ohm, exact " << exact << "\n";
+    EXPECT_LT(std::abs(z / exact - 1.0), 1e-8);
+    EXPECT_LT(s.GroundCurrent, 1e-9);
+  }
+  const ConductorMesh bar = Box(0.2, 0.04, 0.04, { 10, 4, 4 }, [&](double) { return sigma; });
+  auto patch = [&](double x0, double x1)
+  { return FacesOnPlane(bar, 1, 0.0, [&](const auto& c) { return c[0] > x0 && c[0] < x1; }); };
+  ConductorSystem four(bar.Points, bar.Tets,
+    { patch(0.0, 0.02), patch(0.06, 0.08), patch(0.12, 0.14), patch(0.18, 0.2) }, 0);
+  Fibres tilted{ std::vector<std::array<double, 3>>(
+                   bar.Tets.size(), { std::cos(M_PI / 6), std::sin(M_PI / 6), 0.0 }),
+    std::vector<Complex>(bar.Tets.size(), 4.0 * sigma) };
+  Injection a, b;
+  a.Sink = 3;
+  b.Source = 1;
+  b.Sink = 2;
+  const Complex zab =
+    TransferImpedance(four.Solve(bar.Conductivity, a, {}, nullptr, &tilted), 1, 2, a);
+  const Complex zba =
+    TransferImpedance(four.Solve(bar.Conductivity, b, {}, nullptr, &tilted), 0, 3, b);
+  std::cout << "measured: tilted fibres, four electrodes: " << zab << ", swapped " << zba << "\n";
+  EXPECT_LT(std::abs(zab / zba - 1.0), 1e-8);
+  Fibres wrong = tilted;
+  wrong.Direction[5] = { 2.0, 0.0, 0.0 };
+  EXPECT_THROW(four.Solve(bar.Conductivity, a, {}, nullptr, &wrong), std::invalid_argument);
+}
+
 TEST(BioimpedanceFEM, SeriesBarOfTwoMaterials)
 {
   const Complex fat(0.0245, 2 * M_PI * 50e3 * VacuumPermittivity * 180.0);

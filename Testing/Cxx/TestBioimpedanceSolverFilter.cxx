@@ -234,6 +234,37 @@ TEST(BioimpedanceSolver, ElectrodesAsAFaceSelection)
   vtkObject::GlobalWarningDisplayOn();
 }
 
+TEST(BioimpedanceSolver, AnisotropicMuscleAlongTheBar)
+{
+  // Muscle fibres along x with ratio 2: the muscle part of the bar conducts twice as well.
+  auto bar = Bar();
+  vtkNew<vtkDoubleArray> fibre;
+  fibre->SetName("FibreDirection");
+  fibre->SetNumberOfComponents(3);
+  for (vtkIdType c = 0; c < bar->GetNumberOfCells(); ++c)
+    fibre->InsertNextTuple3(1.0, 0.0, 0.0);
+  bar->GetCellData()->AddArray(fibre);
+  vtkNew<vtkBioimpedanceSolver> solver;
+  solver->SetInputData(bar);
+  solver->SetMaterialAnisotropy(1, 2.0);
+  solver->Update();
+  auto* z = solver->GetOutput()->GetFieldData()->GetArray("Impedance");
+  ASSERT_NE(z, nullptr);
+  const auto tissues = pamtk::bioimpedance::ShippedColeColeTable();
+  const Complex exact =
+    Series(2.0 * pamtk::bioimpedance::ComplexConductivity(tissues.at("Muscle"), 50e3), 1e3);
+  const Complex got(z->GetComponent(0, 0), z->GetComponent(0, 1));
+  std::cout << "measured: anisotropic muscle bar: Z " << got << " ohm for " << exact << "\n";
+  EXPECT_LT(std::abs(got / exact - 1.0), 1e-3);
+  // Anisotropy without fibre directions is an error.
+  vtkObject::GlobalWarningDisplayOff();
+  vtkNew<vtkBioimpedanceSolver> bad;
+  bad->SetInputData(Bar());
+  bad->SetMaterialAnisotropy(1, 2.0);
+  EXPECT_EQ(bad->GetExecutive()->Update(), 0);
+  vtkObject::GlobalWarningDisplayOn();
+}
+
 TEST(BioimpedanceSolver, BadInputIsAnError)
 {
   auto run = [](vtkDataObject* input, const std::function<void(vtkBioimpedanceSolver*)>& set = {})

@@ -132,3 +132,9 @@ def test_demo_runs_on_embedded_data(tmp_path):
     assert -8.0 < at50["Phase"] < -3.0 and at50["R"] > 350.0
     assert values[0]["ImpedanceMagnitude"] > at50["ImpedanceMagnitude"] > values[2]["ImpedanceMagnitude"]
     assert (tmp_path / "bioimpedance" / "potential_cut.png").stat().st_size > 20000
+    # With muscle twice as conductive along schematic limb fibres, R falls (about halves).
+    rows = (tmp_path / "bioimpedance" / "impedance_anisotropic_muscle.csv").read_text().strip().splitlines()
+    aniso = dict(zip(header, map(float, rows[1].split(","))))
+    print("measured: demo body, anisotropic muscle (ratio 2): R %.1f X %.1f ohm phase %.2f deg"
+          % (aniso["R"], aniso["X"], aniso["Phase"]))
+    assert 0.4 * at50["R"] < aniso["R"] < 0.7 * at50["R"] and -8.0 < aniso["Phase"] < -3.0

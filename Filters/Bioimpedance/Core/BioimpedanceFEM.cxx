@@ -338,8 +338,8 @@ int ConductorSystem::Slot(int row, int column) const
   return int(std::lower_bound(begin, end, column) - this->Pattern.Column.begin());
 }
 
-void ConductorSystem::Assemble(
-  const std::vector<Complex>& c, std::vector<Complex>& k, std::vector<double>* kReal)
+void ConductorSystem::Assemble(const std::vector<Complex>& c, const Fibres* fibres,
+  std::vector<Complex>& k, std::vector<double>* kReal)
 {
   // K_ij = sum_t C_t V_t grad(phi_i) . grad(phi_j), row by row (in parallel, no races); the
   // ground's row and column are the identity's (U = 0 there is exact, so the column's
@@ -361,15 +361,31 @@ void ConductorSystem::Assemble(
         const auto& T = this->Tets[t];
         const int a = int(std::find(T.begin(), T.end(), int(i)) - T.begin());
         const double preconditionerC = c[t].real() + std::abs(c[t].imag());
+        // Along a fibre d: + (C_l - C) V (grad phi_a . d)(grad phi_b . d).
+        std::array<double, 4> along{};
+        Complex extra = 0.0;
+        double extraReal = 0.0;
+        if (fibres && fibres->Direction[t] != std::array<double, 3>{})
+        {
+          Eigen::Matrix<double, 4, 3> grad;
+          const double volume = Gradients(this->Points, T, grad);
+          const Vec d(fibres->Direction[t][0], fibres->Direction[t][1], fibres->Direction[t][2]);
+          for (int b = 0; b < 4; ++b)
+            along[std::size_t(b)] = grad.row(b).dot(d) * std::sqrt(volume);
+          const Complex l = fibres->Longitudinal[t];
+          extra = l - c[t];
+          extraReal = l.real() + std::abs(l.imag()) - preconditionerC;
+        }
         for (int b = 0; b < 4; ++b)
         {
           if (T[std::size_t(b)] == g)
             continue;
           const auto s = std::size_t(this->Slot(int(i), T[std::size_t(b)]));
           const double local = this->Local[t][std::size_t(index[a][b])];
-          k[s] += c[t] * local;
+          const double fibre = along[std::size_t(a)] * along[std::size_t(b)];
+          k[s] += c[t] * local + extra * fibre;
           if (kReal)
-            (*kReal)[s] += preconditionerC * local;
+            (*kReal)[s] += preconditionerC * local + extraReal * fibre;
         }
       }
     });
@@ -409,7 +425,8 @@ void ConductorSystem::Assemble(
 }
 
 FieldSolution ConductorSystem::Solve(const std::vector<Complex>& conductivity,
-  const Injection& injection, const SolverOptions& options, const std::vector<Complex>* initial)
+  const Injection& injection, const SolverOptions& options, const std::vector<Complex>* initial,
+  const Fibres* fibres)
 {
   const int n = int(this->Points.size());
   const int ne = this->NumberOfElectrodes();
@@ -425,6 +442,24 @@ FieldSolution ConductorSystem::Solve(const std::vector<Complex>& conductivity,
     throw std::invalid_argument("the current must enter and leave by two different electrodes");
   if (!(std::abs(injection.Current) > 0.0) || !std::isfinite(injection.Current))
     throw std::invalid_argument("the injected current must be finite and not zero");
+  if (fibres)
+  {
+    if (fibres->Direction.size() != conductivity.size() ||
+      fibres->Longitudinal.size() != conductivity.size())
+      throw std::invalid_argument("give one fibre direction and longitudinal conductivity per tet");
+    for (std::size_t t = 0; t < conductivity.size(); ++t)
+    {
+      const auto& d = fibres->Direction[t];
+      const double length = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+      const Complex l = fibres->Longitudinal[t];
+      if (length != 0.0 &&
+        (std::abs(length - 1.0) > 1e-6 || !std::isfinite(l.real()) || !std::isfinite(l.imag()) ||
+          std::abs(l) == 0.0))
+        throw std::invalid_argument("tet " + std::to_string(t) +
+          " has a fibre direction that is not a unit vector or a zero or non-finite "
+          "longitudinal conductivity");
+    }
+  }
   if (initial && initial->size() != std::size_t(n))
     throw std::invalid_argument("the initial potential needs one value per point");
   const int unknowns = this->Pattern.Size;
@@ -460,7 +495,7 @@ FieldSolution ConductorSystem::Solve(const std::vector<Complex>& conductivity,
       this->Multigrid.reset();
   }
   const bool build = !this->Multigrid;
-  this->Assemble(conductivity, k, build ? &kReal : nullptr);
+  this->Assemble(conductivity, fibres, k, build ? &kReal : nullptr);
   // Load: +-I0 / S spread over the electrode faces (each vertex a third of each face's area).
   // With the complete electrode model the net currents I_e are the electrode rows' load.
   std::vector<Complex> f(std::size_t(unknowns), 0.0);
@@ -573,6 +608,17 @@ FieldSolution ConductorSystem::Solve(const std::vector<Complex>& conductivity,
           g += U[std::size_t(this->Tets[t][std::size_t(a)])] * grad(a, d);
         s.Current[t][std::size_t(d)] = -conductivity[t] * g;
       }
+      if (fibres && fibres->Direction[t] != std::array<double, 3>{})
+      {
+        const auto& d = fibres->Direction[t];
+        Complex along = 0.0; // d . grad U
+        for (int a = 0; a < 4; ++a)
+          along += U[std::size_t(this->Tets[t][std::size_t(a)])] *
+            (grad(a, 0) * d[0] + grad(a, 1) * d[1] + grad(a, 2) * d[2]);
+        for (int k = 0; k < 3; ++k)
+          s.Current[t][std::size_t(k)] -=
+            (fibres->Longitudinal[t] - conductivity[t]) * along * d[std::size_t(k)];
+      }
     });
   Eigen::Matrix<double, 4, 3> grad;
   // The current through the ground: its row of the unconstrained K times U.
@@ -583,8 +629,17 @@ FieldSolution ConductorSystem::Solve(const std::vector<Complex>& conductivity,
     const double volume = Gradients(this->Points, T, grad);
     const int a = int(std::find(T.begin(), T.end(), this->GroundVertex) - T.begin());
     for (int b = 0; b < 4; ++b)
-      groundCurrent += conductivity[std::size_t(t)] * volume * grad.row(a).dot(grad.row(b)) *
-        U[std::size_t(T[std::size_t(b)])];
+    {
+      Complex entry = conductivity[std::size_t(t)] * volume * grad.row(a).dot(grad.row(b));
+      if (fibres && fibres->Direction[std::size_t(t)] != std::array<double, 3>{})
+      {
+        const auto& dd = fibres->Direction[std::size_t(t)];
+        const Vec d(dd[0], dd[1], dd[2]);
+        entry += (fibres->Longitudinal[std::size_t(t)] - conductivity[std::size_t(t)]) * volume *
+          grad.row(a).dot(d) * grad.row(b).dot(d);
+      }
+      groundCurrent += entry * U[std::size_t(T[std::size_t(b)])];
+    }
   }
   s.GroundCurrent = std::abs(groundCurrent) / std::abs(injection.Current);
   return s;

@@ -33,6 +33,15 @@ struct ConductorMesh
 /// An electrode: boundary faces (triangles of point ids) it covers.
 using Electrode = std::vector<std::array<int, 3>>;
 
+/// Transversely isotropic tets (e.g. skeletal muscle): the conductivity tensor
+/// C I + (C_l - C) d d^T with C the tet's (transverse) conductivity, C_l its conductivity along
+/// the unit fibre direction d. A zero direction leaves the tet isotropic.
+struct Fibres
+{
+  std::vector<std::array<double, 3>> Direction; ///< per tet, unit or zero
+  std::vector<Complex> Longitudinal;            ///< C_l per tet [S/m]
+};
+
 struct Injection
 {
   int Source = 0;       ///< the electrode the current I0 enters by
@@ -91,8 +100,10 @@ public:
   /// warm start, e.g. the previous frequency's potential). Throws std::invalid_argument for a
   /// conductivity that is zero or not finite or a bad pair, std::runtime_error when COCG does
   /// not reach the tolerance.
+  /// `fibres` (optional) makes tets anisotropic.
   FieldSolution Solve(const std::vector<Complex>& conductivity, const Injection& injection,
-    const SolverOptions& options = {}, const std::vector<Complex>* initial = nullptr);
+    const SolverOptions& options = {}, const std::vector<Complex>* initial = nullptr,
+    const Fibres* fibres = nullptr);
 
   /// The next solve builds the multigrid anew (e.g. after a large change of conductivity).
   void ResetPreconditioner();
@@ -108,7 +119,8 @@ private:
     int Vertex;
     double Share; ///< the vertex's part of the electrode's surface
   };
-  void Assemble(const std::vector<Complex>& c, std::vector<Complex>& k, std::vector<double>* kReal);
+  void Assemble(const std::vector<Complex>& c, const Fibres* fibres, std::vector<Complex>& k,
+    std::vector<double>* kReal);
   int Slot(int row, int column) const;
 
   std::vector<std::array<double, 3>> Points;

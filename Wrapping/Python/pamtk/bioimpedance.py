@@ -22,11 +22,13 @@ def material_table(values):
 
 
 def solve(mesh, frequencies=(50e3,), current_pair=(0, 1), measuring_pairs=(), current=1e-3,
-          properties=None, field_frequency=0, tolerance=1e-10, length_unit=1e-3, contact_impedance=0.0):
+          properties=None, field_frequency=0, tolerance=1e-10, length_unit=1e-3, contact_impedance=0.0,
+          anisotropy=None):
     """Runs vtkBioimpedanceSolver on `mesh` (a vtkUnstructuredGrid or an algorithm whose output
     is one) and returns the updated filter: output 0 the mesh with Potential and
     CurrentDensity, output 1 the impedance table. contact_impedance [ohm m^2] > 0 (one value,
-    or {electrode: value} for all of them) switches on the complete electrode model. Raises
+    or {electrode: value} for all of them) switches on the complete electrode model;
+    anisotropy {material: longitudinal / transverse} uses cell data FibreDirection. Raises
     RuntimeError when the solver fails (its VTK error says why)."""
     solver = vtkBioimpedanceSolver()
     if isinstance(mesh, vtk.vtkAlgorithm):
@@ -43,6 +45,8 @@ def solve(mesh, frequencies=(50e3,), current_pair=(0, 1), measuring_pairs=(), cu
     for plus, minus in measuring_pairs:
         solver.AddMeasuringPair(int(plus), int(minus))
     solver.SetCurrent(current)
+    for material, ratio in (anisotropy or {}).items():
+        solver.SetMaterialAnisotropy(int(material), float(ratio))
     if isinstance(contact_impedance, dict):
         for electrode, z in contact_impedance.items():
             solver.SetElectrodeContactImpedance(int(electrode), float(z))
@@ -80,3 +84,43 @@ def format_table(rows):
                      % (r["frequency"] / 1e3, r["plus"], r["minus"], r["R"], r["X"], r["magnitude"], r["phase"],
                         r["iterations"]))
     return "\n".join(lines)
+
+
+def limb_fibres(grid, landmarks, materials):
+    """Adds cell data FibreDirection to a mesh of pamtk's reference body: for the cells of
+    `materials` (e.g. the muscle label), the axis of the nearest limb segment (shoulder -> wrist,
+    wrist -> hand, hip -> knee, knee -> ankle, ankle -> foot, both sides; from the body source's
+    landmarks, a vtkPolyData with point data Name) or the body's long axis (z) in the trunk,
+    neck and head; zero elsewhere. A schematic fibre field for SetMaterialAnisotropy."""
+    import numpy as np
+    from vtkmodules.util import numpy_support
+
+    names = landmarks.GetPointData().GetAbstractArray("Name")
+    where = {names.GetValue(i): np.array(landmarks.GetPoint(i)) for i in range(landmarks.GetNumberOfPoints())}
+    segments = []
+    for side in ("Right", "Left"):
+        chain = [side + "Shoulder", side + "Wrist", side + "Hand"], ["HipJoint" + side, side + "Knee", side + "Ankle",
+                                                                     side + "Foot"]
+        for names_in_chain in chain:
+            for a, b in zip(names_in_chain[:-1], names_in_chain[1:]):
+                segments.append((where[a], where[b]))
+    centres = vtk.vtkCellCenters()
+    centres.SetInputData(grid)
+    centres.Update()
+    x = numpy_support.vtk_to_numpy(centres.GetOutput().GetPoints().GetData()).astype(float)
+    best = np.full(len(x), np.inf)
+    direction = np.tile(np.array([0.0, 0.0, 1.0]), (len(x), 1))
+    trunk_half_width = abs(where["RightShoulder"][0]) * 0.75
+    for a, b in segments:
+        axis = (b - a) / np.linalg.norm(b - a)
+        s = np.clip((x - a) @ axis, 0.0, np.linalg.norm(b - a))
+        distance = np.linalg.norm(x - (a + s[:, None] * axis), axis=1)
+        closer = (distance < best) & (np.abs(x[:, 0]) > trunk_half_width * (x[:, 2] > where["HipJointRight"][2]))
+        best = np.where(closer, distance, best)
+        direction[closer] = axis
+    material = numpy_support.vtk_to_numpy(grid.GetCellData().GetArray("Material"))
+    direction[~np.isin(material, list(materials))] = 0.0
+    array = numpy_support.numpy_to_vtk(np.ascontiguousarray(direction), deep=True)
+    array.SetName("FibreDirection")
+    grid.GetCellData().AddArray(array)
+    return grid

@@ -129,11 +129,13 @@ def run_body(output, spacing=4.0, cell_size=16.0, quiet=False):
 
 
 def run_bioimpedance(mesh_path, output, frequencies=(5e3, 50e3, 500e3), current_pair=(0, 1),
-                     measuring_pairs=((2, 3),), quiet=False):
+                     measuring_pairs=((2, 3),), muscle_anisotropy=0.0, quiet=False):
     """Bioimpedance on a body mesh with electrodes (the body chain's body_mesh.vtu: electrodes
     0 right hand, 1 right foot, 2 right wrist, 3 right ankle): the impedance of the tetrapolar
     scheme at each frequency (printed, impedance.csv), the fields at 50 kHz (or the first
-    frequency) as bioimpedance.vtu and the paper's Fig. 9.1 view as potential_cut.png."""
+    frequency) as bioimpedance.vtu and the paper's Fig. 9.1 view as potential_cut.png. With
+    muscle_anisotropy > 0 (a mesh of pamtk's reference body), also Z with muscle that many times
+    more conductive along schematic limb-axis fibres (impedance_anisotropic_muscle.csv)."""
     import vtk
 
     from . import bioimpedance
@@ -165,6 +167,24 @@ def run_bioimpedance(mesh_path, output, frequencies=(5e3, 50e3, 500e3), current_
     writer.Write()
     render.plot_potential_cut(solver.GetOutput(), os.path.join(output, "potential_cut.png"), source=current_pair[0],
                               title="%g kHz" % (frequencies[field] / 1e3))
+    if muscle_anisotropy:
+        # Muscle conducting `muscle_anisotropy` times better along schematic fibres (the limb
+        # axes, vertical in the trunk) than Gabriel's isotropic value, which is taken across them.
+        from .pamtkFilters import vtkReferenceBodySource
+        body = vtkReferenceBodySource()
+        body.SetSpacing(8.0)  # the landmarks do not depend on the voxel size
+        body.Update()
+        grid = reader.GetOutput()
+        names = grid.GetFieldData().GetAbstractArray("TissueNames")
+        muscle = [m for m in range(names.GetNumberOfValues()) if names.GetValue(m) == "Muscle"]
+        bioimpedance.limb_fibres(grid, body.GetOutputDataObject(1), muscle)
+        anisotropic = bioimpedance.solve(grid, frequencies=(frequencies[field],), current_pair=current_pair,
+                                         measuring_pairs=measuring_pairs,
+                                         anisotropy={m: muscle_anisotropy for m in muscle})
+        row = bioimpedance.impedance_rows(anisotropic)[0]
+        log("  muscle %g x more conductive along the limbs (fibres): at %g kHz R %.1f ohm, X %.1f ohm, phase %.2f deg"
+            % (muscle_anisotropy, row["frequency"] / 1e3, row["R"], row["X"], row["phase"]))
+        write_table_csv(anisotropic.GetOutputDataObject(1), os.path.join(output, "impedance_anisotropic_muscle.csv"))
     log("  wrote impedance.csv, bioimpedance.vtu (fields at %g kHz), potential_cut.png in %s"
         % (frequencies[field] / 1e3, output))
     return rows
@@ -219,6 +239,8 @@ def main(argv=None):
     bia.add_argument("--current", type=int, nargs=2, default=[0, 1], metavar=("SOURCE", "SINK"))
     bia.add_argument("--voltage", type=int, nargs=2, action="append", metavar=("PLUS", "MINUS"),
                      help="a measuring pair (repeatable; default 2 3)")
+    bia.add_argument("--muscle-anisotropy", type=float, default=0.0,
+                     help="also solve with muscle this many times more conductive along the limbs (reference body)")
     args = parser.parse_args(argv)
     try:
         if args.command == "demo":
@@ -226,7 +248,7 @@ def main(argv=None):
             run_body(os.path.join(args.output, "body"))
             print("pamtk demo: bioimpedance (right hand and foot current, wrist and ankle voltage)")
             run_bioimpedance(os.path.join(args.output, "body", "body_mesh.vtu"),
-                             os.path.join(args.output, "bioimpedance"))
+                             os.path.join(args.output, "bioimpedance"), muscle_anisotropy=2.0)
             print("pamtk demo: vascular chain (VMTK centerlines -> graph -> 1D mesh)")
             run_graph(graphs.DEFAULT_CENTERLINES, os.path.join(args.output, "vascular"),
                       "MaximumInscribedSphereRadius", 3.0, 1.0)
@@ -236,7 +258,7 @@ def main(argv=None):
             run_femoral(args.output)
         elif args.command == "bioimpedance":
             run_bioimpedance(args.mesh, args.output, tuple(args.frequencies), tuple(args.current),
-                             tuple(tuple(p) for p in (args.voltage or [(2, 3)])))
+                             tuple(tuple(p) for p in (args.voltage or [(2, 3)])), args.muscle_anisotropy)
         elif args.command == "body":
             run_body(args.output, args.spacing, args.cell_size)
         else:
