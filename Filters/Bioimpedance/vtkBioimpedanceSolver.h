@@ -37,8 +37,10 @@
  * Solver: COCG on the complex symmetric system, preconditioned by an algebraic multigrid
  * V-cycle (hypre BoomerAMG) of the real SPD matrix K(Re C + |Im C|) (dry skin is almost purely
  * capacitive at 50 kHz, so Re C alone would see it as an insulator), built once and reused
- * across the frequencies of a sweep (rebuilt when the iterations double), each frequency
- * warm-started from the previous one's potential. Tolerance (relative residual, default 1e-10)
+ * across the frequencies of a sweep (rebuilt when the coefficients Re C + |Im C| have spread
+ * tenfold since, or the iterations double), each frequency started from the Galerkin
+ * projection on the earlier frequencies' potentials and the line through the last two in
+ * log f. Tolerance (relative residual, default 1e-10)
  * and MaxIterations (default 500) are properties; not converging is an error. Optionally the
  * complete electrode model with contact impedances (ContactImpedance).
  *

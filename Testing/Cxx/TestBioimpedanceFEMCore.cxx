@@ -428,7 +428,8 @@ TEST(BioimpedanceFEM, SweepReusesTheMultigridWithWarmStarts)
 {
   // Muscle inside, dry skin outside (almost purely capacitive at tens of kHz) from 1 kHz to
   // 1 MHz: every frequency within 1.5% of the analytic Z on the same mesh, with the multigrid
-  // of K(Re C + |Im C|) built for the first frequency kept while it works.
+  // of K(Re C + |Im C|) kept while the coefficients stay within a factor 10 and the earlier
+  // solutions recycled.
   const auto tissues =
     ReadColeColeTable(PAMTK_SOURCE_DIR "/Filters/Bioimpedance/Data/gabriel1996_colecole.tsv");
   const double a = 0.01, c = 0.02, b = 0.04;
@@ -465,6 +466,9 @@ TEST(BioimpedanceFEM, SweepReusesTheMultigridWithWarmStarts)
   std::cout << "measured: sweep of 10 frequencies, " << iterations << " iterations, "
             << system.PreconditionerBuilds() << " multigrid builds\n";
   EXPECT_LT(system.PreconditionerBuilds(), 10);
+  // Two materials: the solutions span few directions, so starting each frequency from the
+  // projection on the earlier ones pays (measured: 70 iterations in all; 172 without).
+  EXPECT_LT(iterations, 120);
 }
 
 TEST(BioimpedanceFEM, ReciprocityOfFourElectrodes)

@@ -533,6 +533,40 @@ FieldSolution ConductorSystem::Solve(const std::vector<Complex>& conductivity,
         u[std::size_t(n + e)] += w.Share * u[std::size_t(w.Vertex)];
     u[std::size_t(this->GroundVertex)] = 0.0;
   }
+  // Recycling across a sweep: the Galerkin projection on the span of the earlier solutions of
+  // this current pair (and the initial guess): u0 = V y with V^T K V y = V^T f.
+  if (this->BasisPair != std::pair{ injection.Source, injection.Sink })
+    this->Basis.clear();
+  this->BasisPair = { injection.Source, injection.Sink };
+  if (options.RecycledSolutions > 0 && !this->Basis.empty())
+  {
+    std::vector<const std::vector<Complex>*> columns;
+    for (const auto& b : this->Basis)
+      columns.push_back(&b);
+    if (initial)
+      columns.push_back(&u);
+    const auto m = columns.size();
+    std::vector<std::vector<Complex>> kv(m, std::vector<Complex>(size));
+    Eigen::MatrixXcd G(m, m);
+    Eigen::VectorXcd g(m);
+    for (std::size_t j = 0; j < m; ++j)
+      Multiply(this->Pattern, k, *columns[j], kv[j]);
+    for (std::size_t i = 0; i < m; ++i)
+    {
+      g[Eigen::Index(i)] = Dot(*columns[i], f);
+      for (std::size_t j = 0; j < m; ++j)
+        G(Eigen::Index(i), Eigen::Index(j)) = Dot(*columns[i], kv[j]);
+    }
+    const Eigen::VectorXcd y = G.fullPivLu().solve(g);
+    if (y.allFinite())
+    {
+      std::vector<Complex> projected(size, 0.0);
+      for (std::size_t j = 0; j < m; ++j)
+        ForEach(
+          size, [&](std::size_t i) { projected[i] += y[Eigen::Index(j)] * (*columns[j])[i]; });
+      u = std::move(projected);
+    }
+  }
   Multiply(this->Pattern, k, u, q);
   for (std::size_t i = 0; i < size; ++i)
     r[i] = f[i] - q[i];
@@ -585,6 +619,25 @@ FieldSolution ConductorSystem::Solve(const std::vector<Complex>& conductivity,
   else if (it > 2 * this->IterationsAfterBuild)
     this->Multigrid.reset();
 
+  // Keep the solution for the next solves (orthonormalised; the oldest dropped when full).
+  if (options.RecycledSolutions > 0)
+  {
+    std::vector<Complex> v = u;
+    for (int pass = 0; pass < 2; ++pass)
+      for (const auto& b : this->Basis)
+      {
+        const Complex c = Sum<Complex>(size, [&](std::size_t i) { return std::conj(b[i]) * v[i]; });
+        ForEach(size, [&](std::size_t i) { v[i] -= c * b[i]; });
+      }
+    const double length = Norm(v);
+    if (length > 1e-10 * Norm(u))
+    {
+      ForEach(size, [&](std::size_t i) { v[i] /= length; });
+      this->Basis.push_back(std::move(v));
+      while (int(this->Basis.size()) > options.RecycledSolutions)
+        this->Basis.erase(this->Basis.begin());
+    }
+  }
   s.ElectrodePotential.assign(std::size_t(ne), 0.0);
   for (int e = 0; e < ne; ++e)
     if (unknowns > n)

@@ -8,7 +8,9 @@
 // 50 kHz is almost purely capacitive (sigma 7e-5 S/m), so a preconditioner of Re C alone would
 // see it as an insulator. ConductorSystem builds the geometry, electrodes and matrix pattern once
 // and keeps the multigrid across the solves of a frequency sweep while the conductivities stay
-// close to those it was built from (SolverOptions::RebuildSpread), with warm starts.
+// close to those it was built from (SolverOptions::RebuildSpread), and starts each solve from
+// the Galerkin projection on the earlier solutions of the same current pair (and the warm start
+// given), which a sweep of a few materials needs only a few iterations from.
 #ifndef pamtk_BioimpedanceFEM_h
 #define pamtk_BioimpedanceFEM_h
 
@@ -17,6 +19,7 @@
 #include <array>
 #include <complex>
 #include <memory>
+#include <utility>
 #include <vector>
 
 namespace pamtk::bioimpedance
@@ -58,6 +61,9 @@ struct SolverOptions
   /// changes dry skin's |Im C| tenfold per decade), or when a solve took more than twice the
   /// iterations of the first after the build.
   double RebuildSpread = 10.0;
+  /// The solutions of earlier solves with the same current pair kept to start the next from
+  /// the best combination of them (a Galerkin projection; 0: off).
+  int RecycledSolutions = 8;
 };
 
 struct FieldSolution
@@ -133,6 +139,8 @@ private:
   std::vector<int> TetStart, TetOfVertex;    ///< vertex -> tets
   std::vector<double> BuiltFrom;             ///< Re C + |Im C| the multigrid was built from
   std::vector<double> Contact;               ///< z_e [ohm m^2]; empty: no electrode unknowns
+  std::vector<std::vector<Complex>> Basis;   ///< earlier solutions, orthonormal
+  std::pair<int, int> BasisPair{ -1, -1 };   ///< their current pair
   int GroundVertex = -1;
   CsrMatrix<double> Pattern; ///< structure of K (values unused)
   std::unique_ptr<AlgebraicMultigrid> Multigrid;
