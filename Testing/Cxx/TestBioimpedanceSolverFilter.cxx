@@ -3,6 +3,7 @@
 // frequencies, the outputs' arrays and table, user material values, bad input.
 #include "vtkBioimpedanceSolver.h"
 
+#include "vtkAppendFilter.h"
 #include "vtkCell.h"
 #include "vtkCellData.h"
 #include "vtkDataSetSurfaceFilter.h"
@@ -14,6 +15,7 @@
 #include "vtkIntArray.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
+#include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
 #include "vtkStringArray.h"
@@ -304,6 +306,28 @@ TEST(BioimpedanceSolver, BadInputIsAnError)
   auto nan = Bar();
   nan->GetPoints()->SetPoint(3, std::nan(""), 0.0, 0.0);
   EXPECT_EQ(run(nan), 0);
+  // Hexahedra instead of tets.
+  vtkNew<vtkImageData> cubes;
+  cubes->SetDimensions(3, 3, 3);
+  vtkNew<vtkAppendFilter> voxels;
+  voxels->AddInputData(cubes);
+  voxels->Update();
+  EXPECT_EQ(run(voxels->GetOutput()), 0);
+  // Two bars apart: a mesh in two pieces.
+  auto moved = Bar();
+  vtkNew<vtkPoints> shifted;
+  for (vtkIdType p = 0; p < moved->GetNumberOfPoints(); ++p)
+  {
+    double x[3];
+    moved->GetPoint(p, x);
+    shifted->InsertNextPoint(x[0], x[1] + 100.0, x[2]);
+  }
+  moved->SetPoints(shifted);
+  vtkNew<vtkAppendFilter> two;
+  two->AddInputData(Bar());
+  two->AddInputData(moved);
+  two->Update();
+  EXPECT_EQ(run(two->GetOutput()), 0);
   // A plate electrode touching the other: shared vertices.
   auto touching = Bar();
   auto* e = touching->GetCellData()->GetArray("ElectrodeId");
