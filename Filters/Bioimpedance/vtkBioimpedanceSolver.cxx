@@ -67,6 +67,41 @@ vtkSmartPointer<vtkDoubleArray> Array(const char* name, int components, vtkIdTyp
   return a;
 }
 
+/// A tet face (sorted point ids) and its tet.
+struct Face
+{
+  std::array<int, 3> V;
+  int Tet;
+};
+
+/// The faces of the tets whose three points are all marked, sorted by their point ids (a face
+/// that appears once is on the boundary).
+std::vector<Face> FacesOfMarkedPoints(
+  const std::vector<std::array<int, 4>>& tets, const std::vector<bool>& marked)
+{
+  std::vector<Face> faces;
+  for (std::size_t t = 0; t < tets.size(); ++t)
+    for (int skip = 0; skip < 4; ++skip)
+    {
+      Face face{ {}, int(t) };
+      int c = 0;
+      bool all = true;
+      for (int a = 0; a < 4; ++a)
+        if (a != skip)
+        {
+          face.V[std::size_t(c++)] = tets[t][std::size_t(a)];
+          all = all && marked[std::size_t(tets[t][std::size_t(a)])];
+        }
+      if (all)
+      {
+        std::sort(face.V.begin(), face.V.end());
+        faces.push_back(face);
+      }
+    }
+  std::sort(faces.begin(), faces.end(), [](const Face& a, const Face& b) { return a.V < b.V; });
+  return faces;
+}
+
 /// The boundary faces (faces of one tet only) of the cells of each electrode.
 std::vector<bio::Electrode> ElectrodeSurfaces(const std::vector<std::array<int, 4>>& tets,
   const std::vector<int>& electrodeOfTet, int electrodes, std::size_t points)
@@ -76,33 +111,7 @@ std::vector<bio::Electrode> ElectrodeSurfaces(const std::vector<std::array<int, 
     if (electrodeOfTet[t] >= 0)
       for (int v : tets[t])
         near[std::size_t(v)] = true;
-  // Faces of any tet with all three vertices on electrode cells: sorted, counted.
-  struct Face
-  {
-    std::array<int, 3> V;
-    int Tet;
-  };
-  std::vector<Face> faces;
-  for (std::size_t t = 0; t < tets.size(); ++t)
-    for (int skip = 0; skip < 4; ++skip)
-    {
-      std::array<int, 3> f;
-      int c = 0;
-      bool all = true;
-      for (int a = 0; a < 4; ++a)
-        if (a != skip)
-        {
-          f[std::size_t(c++)] = tets[t][std::size_t(a)];
-          all = all && near[std::size_t(tets[t][std::size_t(a)])];
-        }
-      if (all)
-      {
-        Face face{ f, int(t) };
-        std::sort(face.V.begin(), face.V.end());
-        faces.push_back(face);
-      }
-    }
-  std::sort(faces.begin(), faces.end(), [](const Face& a, const Face& b) { return a.V < b.V; });
+  const std::vector<Face> faces = FacesOfMarkedPoints(tets, near);
   std::vector<bio::Electrode> out(static_cast<std::size_t>(electrodes));
   for (std::size_t i = 0; i < faces.size();)
   {
@@ -177,25 +186,8 @@ bool SelectedFaces(vtkPointSet* selection, vtkUnstructuredGrid* mesh,
     for (int v : f.first)
       near[std::size_t(v)] = true;
   std::vector<std::array<int, 3>> candidates;
-  for (const auto& t : tets)
-    for (int skip = 0; skip < 4; ++skip)
-    {
-      std::array<int, 3> f;
-      int k = 0;
-      bool all = true;
-      for (int a = 0; a < 4; ++a)
-        if (a != skip)
-        {
-          f[std::size_t(k++)] = t[std::size_t(a)];
-          all = all && near[std::size_t(t[std::size_t(a)])];
-        }
-      if (all)
-      {
-        std::sort(f.begin(), f.end());
-        candidates.push_back(f);
-      }
-    }
-  std::sort(candidates.begin(), candidates.end());
+  for (const Face& f : FacesOfMarkedPoints(tets, near))
+    candidates.push_back(f.V);
   out.assign(std::size_t(electrodes), {});
   for (std::size_t k = 0; k < faces.size(); ++k)
   {

@@ -89,13 +89,10 @@ def plot_label_slices(image, path, title="Reference body"):
     return path
 
 
-def plot_mesh_cut(grid, path, names=None, normal=(0.0, 1.0, 0.0), origin=(0.0, 0.0, 0.0), title="Tetrahedral mesh"):
-    """Writes a PNG of a tetrahedral mesh cut by a plane (default: coronal, y = 0): each cut tet
-    a polygon coloured by its Material, edges drawn (the paper's Fig. 9.2 view), with a legend
-    from the names (a vtkStringArray indexed by material) when given."""
+def _cut(grid, normal, origin, triangles=False):
+    """The cut of a mesh by a plane (as triangles if asked), the index of the plane's normal
+    axis and the two in-plane axes (for a y-normal cut x and z)."""
     import vtk
-    from matplotlib.collections import PolyCollection
-    from matplotlib.patches import Patch
 
     plane = vtk.vtkPlane()
     plane.SetOrigin(origin)
@@ -103,12 +100,24 @@ def plot_mesh_cut(grid, path, names=None, normal=(0.0, 1.0, 0.0), origin=(0.0, 0
     cutter = vtk.vtkCutter()
     cutter.SetInputData(grid)
     cutter.SetCutFunction(plane)
-    cutter.Update()
-    cut = cutter.GetOutput()
-    material = cut.GetCellData().GetArray("Material")
-    # Axes in the plane: for a y-normal cut x and z, else the two other coordinates.
+    last = cutter
+    if triangles:
+        last = vtk.vtkTriangleFilter()
+        last.SetInputConnection(cutter.GetOutputPort())
+    last.Update()
     axis = max(range(3), key=lambda d: abs(normal[d]))
-    u, v = [d for d in range(3) if d != axis]
+    return last.GetOutput(), axis, [d for d in range(3) if d != axis]
+
+
+def plot_mesh_cut(grid, path, names=None, normal=(0.0, 1.0, 0.0), origin=(0.0, 0.0, 0.0), title="Tetrahedral mesh"):
+    """Writes a PNG of a tetrahedral mesh cut by a plane (default: coronal, y = 0): each cut tet
+    a polygon coloured by its Material, edges drawn (the paper's Fig. 9.2 view), with a legend
+    from the names (a vtkStringArray indexed by material) when given."""
+    from matplotlib.collections import PolyCollection
+    from matplotlib.patches import Patch
+
+    cut, axis, (u, v) = _cut(grid, normal, origin)
+    material = cut.GetCellData().GetArray("Material")
     polygons, values = [], []
     for c in range(cut.GetNumberOfCells()):
         ids = cut.GetCell(c).GetPointIds()
@@ -158,18 +167,7 @@ def plot_potential_cut(solved, path, source=0, normal=(0.0, 1.0, 0.0), origin=(0
     import vtk
     from matplotlib.tri import Triangulation
 
-    plane = vtk.vtkPlane()
-    plane.SetOrigin(origin)
-    plane.SetNormal(normal)
-    cutter = vtk.vtkCutter()
-    cutter.SetInputData(solved)
-    cutter.SetCutFunction(plane)
-    triangles = vtk.vtkTriangleFilter()
-    triangles.SetInputConnection(cutter.GetOutputPort())
-    triangles.Update()
-    cut = triangles.GetOutput()
-    axis = max(range(3), key=lambda d: abs(normal[d]))
-    u, v = [d for d in range(3) if d != axis]
+    cut, axis, (u, v) = _cut(solved, normal, origin, triangles=True)
     xy = np.array([cut.GetPoint(i) for i in range(cut.GetNumberOfPoints())])
     potential = cut.GetPointData().GetArray("Potential")
     values = np.array([potential.GetComponent(i, 0) for i in range(cut.GetNumberOfPoints())])
