@@ -66,9 +66,10 @@ def run(grid, frequencies, label, tolerance):
     iterations = [fd.GetArray("SolverIterations").GetValue(k) for k in range(len(frequencies))]
     rows = bioimpedance.impedance_rows(solver)
     z50 = min(rows, key=lambda r: abs(r["frequency"] - 50e3))
-    print("%s: %.1f s wall (assembly %.1f s, multigrid %.1f s, COCG %.1f s), iterations %s, "
+    print("%s: %.1f s wall (system setup %.1f s, assembly %.1f s, multigrid %.1f s, COCG %.1f s), iterations %s, "
           "Z(%g kHz) = %.1f %+.1fj ohm, peak memory %.2f GB"
-          % (label, wall, total["AssemblySeconds"], total["PreconditionerSeconds"], total["SolveSeconds"],
+          % (label, wall, fd.GetArray("SystemSetupSeconds").GetValue(0), total["AssemblySeconds"],
+             total["PreconditionerSeconds"], total["SolveSeconds"],
              iterations, z50["frequency"] / 1e3, z50["R"], z50["X"], peak_gb()))
     return wall
 

@@ -29,6 +29,7 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <map>
 #include <memory>
@@ -534,6 +535,7 @@ int vtkBioimpedanceSolver::RequestData(
       }
   }
   std::unique_ptr<bio::ConductorSystem> system;
+  const auto setupStart = std::chrono::steady_clock::now();
   try
   {
     system = std::make_unique<bio::ConductorSystem>(
@@ -545,6 +547,8 @@ int vtkBioimpedanceSolver::RequestData(
     return 0;
   }
 
+  const double setupSeconds =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - setupStart).count();
   const int nF = int(this->Frequencies.size());
   const int nP = int(pairs.size() / 2);
   const int fieldFrequency = std::min(this->FieldFrequencyIndex, nF - 1);
@@ -720,6 +724,9 @@ int vtkBioimpedanceSolver::RequestData(
   ground->SetName("GroundPointId");
   ground->InsertNextValue(system->Ground());
   fd->AddArray(ground);
+  auto systemSetup = Array("SystemSetupSeconds", 1, 1);
+  systemSetup->SetValue(0, setupSeconds);
+  fd->AddArray(systemSetup);
   auto area = Array("ElectrodeArea", 1, electrodes);
   for (int e = 0; e < electrodes; ++e)
     area->SetValue(e, system->ElectrodeArea(e));

@@ -53,7 +53,8 @@
  * `Frequency` [Hz], `MeasuringPairs` (plus, minus), and per frequency `SolverIterations`,
  * `SolverResidual`, `GroundCurrent` (current through the ground / I0: what the discrete
  * solution fails to conserve), `AssemblySeconds`, `PreconditionerSeconds`, `SolveSeconds`;
- * `GroundPointId`, `ElectrodeArea` [m^2], `Units`.
+ * `SystemSetupSeconds` (checks, electrodes, matrix pattern: once per run), `GroundPointId`,
+ * `ElectrodeArea` [m^2], `Units`.
  * Output 1: a vtkTable with one row per frequency and pair: Frequency, Plus, Minus, R, X,
  * ImpedanceMagnitude, Phase (the data of a Cole plot).
  *

@@ -282,8 +282,9 @@ ConductorSystem::ConductorSystem(std::vector<std::array<double, 3>> points,
   {
     std::vector<int> fill(this->TetStart.begin(), this->TetStart.end() - 1);
     for (std::size_t t = 0; t < this->Tets.size(); ++t)
-      for (int v : this->Tets[t])
-        this->TetOfVertex[std::size_t(fill[std::size_t(v)]++)] = int(t);
+      for (int a = 0; a < 4; ++a)
+        this->TetOfVertex[std::size_t(fill[std::size_t(this->Tets[t][std::size_t(a)])]++)] =
+          4 * int(t) + a;
   }
   // With the complete electrode model, unknown n + e is electrode e's potential, coupled to
   // its vertices.
@@ -295,7 +296,7 @@ ConductorSystem::ConductorSystem(std::vector<std::array<double, 3>> points,
       auto& row = rows[i];
       row.push_back(int(i));
       for (int k = this->TetStart[i]; k < this->TetStart[i + 1]; ++k)
-        for (int v : this->Tets[std::size_t(this->TetOfVertex[std::size_t(k)])])
+        for (int v : this->Tets[std::size_t(this->TetOfVertex[std::size_t(k)] / 4)])
           row.push_back(v);
       if (!this->Contact.empty() && owner[i] >= 0)
         row.push_back(n + owner[i]);
@@ -357,9 +358,9 @@ void ConductorSystem::Assemble(const std::vector<Complex>& c, const Fibres* fibr
         return;
       for (int e = this->TetStart[i]; e < this->TetStart[i + 1]; ++e)
       {
-        const auto t = std::size_t(this->TetOfVertex[std::size_t(e)]);
+        const auto t = std::size_t(this->TetOfVertex[std::size_t(e)] / 4);
         const auto& T = this->Tets[t];
-        const int a = int(std::find(T.begin(), T.end(), int(i)) - T.begin());
+        const int a = this->TetOfVertex[std::size_t(e)] % 4; // i is T[a]
         const double preconditionerC = c[t].real() + std::abs(c[t].imag());
         // Along a fibre d: + (C_l - C) V (grad phi_a . d)(grad phi_b . d).
         std::array<double, 4> along{};

@@ -136,7 +136,7 @@ private:
   std::vector<std::vector<Weight>> Weights;
   std::vector<int> GroundTets;
   std::vector<std::array<double, 10>> Local; ///< V grad(phi_a) . grad(phi_b), a <= b, per tet
-  std::vector<int> TetStart, TetOfVertex;    ///< vertex -> tets
+  std::vector<int> TetStart, TetOfVertex;    ///< vertex -> 4 x tet + its place in the tet
   std::vector<double> BuiltFrom;             ///< Re C + |Im C| the multigrid was built from
   std::vector<double> Contact;               ///< z_e [ohm m^2]; empty: no electrode unknowns
   std::vector<std::vector<Complex>> Basis;   ///< earlier solutions, orthonormal
