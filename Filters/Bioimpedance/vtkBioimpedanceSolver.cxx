@@ -318,9 +318,10 @@ int vtkBioimpedanceSolver::RequestData(
   for (vtkIdType c = 0; c < nCells; ++c)
     if (input->GetCellType(c) != VTK_TETRA)
     {
-      vtkErrorMacro("Cell " << c << " is not a tetrahedron (type " << input->GetCellType(c)
-                            << "): the solver takes linear tetrahedra only (vtkTetrahedralize "
-                               "or mesh with vtkLabelImageTetrahedralMesher).");
+      vtkErrorMacro(
+        "Cell " << c << " is not a tetrahedron (type " << input->GetCellType(c)
+                << "): the solver takes linear tetrahedra only (vtkDataSetTriangleFilter "
+                   "or mesh with vtkLabelImageTetrahedralMesher).");
       return 0;
     }
   vtkDataArray* material = input->GetCellData()->GetArray("Material");
