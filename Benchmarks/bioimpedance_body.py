@@ -17,7 +17,7 @@ import time
 
 import vtk
 
-from pamtk import bioimpedance
+from pamtk import bioimpedance, meshing
 from pamtk.pamtkFilters import vtkLabelImageTetrahedralMesher, vtkReferenceBodySource, vtkSurfaceLayerExtrusion
 
 
@@ -37,9 +37,7 @@ def make_mesh(path, spacing, cell, facet, parallel):
     skin = vtkSurfaceLayerExtrusion()
     skin.SetInputConnection(mesher.GetOutputPort())
     skin.SetThickness(1.5)
-    landmarks = body.GetOutputDataObject(1)
-    names = landmarks.GetPointData().GetAbstractArray("Name")
-    where = {names.GetValue(i): landmarks.GetPoint(i) for i in range(landmarks.GetNumberOfPoints())}
+    where = meshing.landmarks(body.GetOutputDataObject(1))
     for name in ("RightHandDorsum", "RightFootDorsum", "RightWristDorsum", "RightAnkleFront"):
         skin.AddElectrode(*(where[name] + (10.0,)))
     start = time.time()

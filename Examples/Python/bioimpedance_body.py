@@ -13,7 +13,7 @@ import os
 
 import vtk
 
-from pamtk import bioimpedance, cli, render
+from pamtk import bioimpedance, cli, meshing, render
 from pamtk.pamtkFilters import (vtkBioimpedanceSolver, vtkLabelImageTetrahedralMesher, vtkReferenceBodySource,
                                 vtkSurfaceLayerExtrusion)
 
@@ -26,9 +26,7 @@ os.makedirs(args.output, exist_ok=True)
 body = vtkReferenceBodySource()
 body.SetSpacing(args.voxel_mm)
 body.Update()
-landmarks = body.GetOutputDataObject(1)
-names = landmarks.GetPointData().GetAbstractArray("Name")
-where = {names.GetValue(i): landmarks.GetPoint(i) for i in range(landmarks.GetNumberOfPoints())}
+where = meshing.landmarks(body.GetOutputDataObject(1))
 
 mesher = vtkLabelImageTetrahedralMesher()
 mesher.SetInputConnection(body.GetOutputPort())

@@ -13,7 +13,7 @@ import os
 
 import vtk
 
-from pamtk import cli, render
+from pamtk import cli, meshing, render
 from pamtk.pamtkFilters import (vtkLabelImageTetrahedralMesher, vtkReferenceBodySource, vtkSurfaceLayerExtrusion,
                                 vtkTetrahedralMeshQuality)
 
@@ -27,9 +27,7 @@ os.makedirs(output, exist_ok=True)
 body = vtkReferenceBodySource()
 body.SetSpacing(spacing)
 body.Update()
-landmarks = body.GetOutputDataObject(1)
-names = landmarks.GetPointData().GetAbstractArray("Name")
-where = {names.GetValue(i): landmarks.GetPoint(i) for i in range(landmarks.GetNumberOfPoints())}
+where = meshing.landmarks(body.GetOutputDataObject(1))
 
 mesher = vtkLabelImageTetrahedralMesher()
 mesher.SetInputConnection(body.GetOutputPort())

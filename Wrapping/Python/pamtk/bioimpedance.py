@@ -95,8 +95,9 @@ def limb_fibres(grid, landmarks, materials):
     import numpy as np
     from vtkmodules.util import numpy_support
 
-    names = landmarks.GetPointData().GetAbstractArray("Name")
-    where = {names.GetValue(i): np.array(landmarks.GetPoint(i)) for i in range(landmarks.GetNumberOfPoints())}
+    from .meshing import landmarks as named
+
+    where = {name: np.array(x) for name, x in named(landmarks).items()}
     segments = []
     for side in ("Right", "Left"):
         chain = [side + "Shoulder", side + "Wrist", side + "Hand"], ["HipJoint" + side, side + "Knee", side + "Ankle",

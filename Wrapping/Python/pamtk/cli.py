@@ -74,9 +74,7 @@ def run_body(output, spacing=4.0, cell_size=16.0, quiet=False):
     # Four electrodes, right hand and right foot: current on the hand and foot, voltage at the
     # wrist and ankle (the tetrapolar whole-body scheme), radius 2.5 voxels.
     source.Update()
-    landmarks = source.GetOutputDataObject(1)
-    which = landmarks.GetPointData().GetAbstractArray("Name")
-    where = {which.GetValue(i): landmarks.GetPoint(i) for i in range(landmarks.GetNumberOfPoints())}
+    where = meshing.landmarks(source.GetOutputDataObject(1))
     electrodes = ("RightHandDorsum", "RightFootDorsum", "RightWristDorsum", "RightAnkleFront")
     for name in electrodes:
         skin.AddElectrode(*(where[name] + (2.5 * spacing,)))

@@ -5,6 +5,13 @@ import os
 import vtk
 
 
+def landmarks(points):
+    """The named landmarks of vtkReferenceBodySource's output 1 (a vtkPolyData with point data
+    Name) as {name: (x, y, z)} [mm]."""
+    names = points.GetPointData().GetAbstractArray("Name")
+    return {names.GetValue(i): points.GetPoint(i) for i in range(points.GetNumberOfPoints())}
+
+
 def read_tissue_table(path):
     """Reads a label -> tissue table: one `label<TAB>name` (or `label,name`) per line, `#`
     comments; names as in Gabriel et al. 1996 (Filters/Bioimpedance/Data). Returns {label: name}."""
