@@ -94,6 +94,17 @@ int vtkLabelImageTetrahedralMesher::RequestData(
   options.ProtectBoxEdges = this->ProtectBoxEdges;
   options.FeatureEdgeSize = this->FeatureEdgeSize;
   options.Parallel = this->Parallel;
+  for (std::size_t i = 0; i + 4 < this->RefinementSpheres.size(); i += 5)
+  {
+    // The core meshes in index * |spacing| coordinates (placed by origin and direction below).
+    const double* v = &this->RefinementSpheres[i];
+    double ijk[3];
+    input->TransformPhysicalPointToContinuousIndex(v, ijk);
+    options.RefinementSpheres.push_back(
+      { { (ijk[0] - extent[0]) * image.Spacing[0], (ijk[1] - extent[2]) * image.Spacing[1],
+          (ijk[2] - extent[4]) * image.Spacing[2] },
+        v[3], v[4] });
+  }
   if (sizes)
   {
     vtkDataArray* label = vtkArrayDownCast<vtkDataArray>(sizes->GetColumnByName("Label"));
@@ -211,7 +222,24 @@ void vtkLabelImageTetrahedralMesher::PrintSelf(ostream& os, vtkIndent indent)
      << indent << "SliverBound: " << this->SliverBound << "\n"
      << indent << "LabelWeightSigma: " << this->LabelWeightSigma << "\n"
      << indent << "ProtectBoxEdges: " << this->ProtectBoxEdges << "\n"
+     << indent << "RefinementSpheres: " << this->GetNumberOfRefinementSpheres() << "\n"
      << indent << "FeatureEdgeSize: " << this->FeatureEdgeSize << "\n"
      << indent << "Seed: " << this->Seed << "\n"
      << indent << "Parallel: " << this->Parallel << "\n";
+}
+
+void vtkLabelImageTetrahedralMesher::AddRefinementSphere(
+  double x, double y, double z, double radius, double size)
+{
+  this->RefinementSpheres.insert(this->RefinementSpheres.end(), { x, y, z, radius, size });
+  this->Modified();
+}
+
+void vtkLabelImageTetrahedralMesher::RemoveAllRefinementSpheres()
+{
+  if (!this->RefinementSpheres.empty())
+  {
+    this->RefinementSpheres.clear();
+    this->Modified();
+  }
 }

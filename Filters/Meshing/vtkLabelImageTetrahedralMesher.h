@@ -21,6 +21,10 @@
  * the defaults: FacetSize 4 h, FacetDistance 1 h, DefaultCellSize 8 h with h the largest voxel
  * spacing.
  *
+ * Local refinement: AddRefinementSphere(x, y, z, radius, size) caps the facet size at `size`
+ * within `radius` of the centre (e.g. at electrode sites, so that vtkSurfaceLayerExtrusion's
+ * patch of whole skin faces matches its disc's area pi r^2 on a coarse body mesh).
+ *
  * Options: LabelWeightSigma > 0 builds the domain on CGAL's label weights
  * (Mesh_3::generate_label_weights, a Gaussian of that standard deviation in image units on each
  * label's indicator, Stalling et al. 1998) for smooth instead of staircase surfaces;
@@ -48,6 +52,8 @@
 #include "pamtkFiltersModule.h"
 #include "vtkUnstructuredGridAlgorithm.h"
 
+#include <vector>
+
 class PAMTKFILTERS_EXPORT vtkLabelImageTetrahedralMesher : public vtkUnstructuredGridAlgorithm
 {
 public:
@@ -73,6 +79,13 @@ public:
   vtkGetMacro(CellRadiusEdgeRatio, double);
   vtkSetMacro(DefaultCellSize, double);
   vtkGetMacro(DefaultCellSize, double);
+  ///@}
+
+  ///@{
+  /** Facet size at most `size` within `radius` of (x, y, z) (image units); spheres add up. */
+  void AddRefinementSphere(double x, double y, double z, double radius, double size);
+  void RemoveAllRefinementSpheres();
+  int GetNumberOfRefinementSpheres() const { return int(this->RefinementSpheres.size() / 5); }
   ///@}
 
   ///@{
@@ -154,6 +167,7 @@ protected:
   double FeatureEdgeSize = 0.0;
   unsigned int Seed = 0;
   bool Parallel = false;
+  std::vector<double> RefinementSpheres; // x, y, z, radius, size per sphere
 
 private:
   vtkLabelImageTetrahedralMesher(const vtkLabelImageTetrahedralMesher&) = delete;

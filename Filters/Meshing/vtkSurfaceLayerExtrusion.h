@@ -99,7 +99,10 @@ public:
    * (default: the skin's + 1, + 2; named "Electrode Gel", "Electrode Metal", which are not in
    * Gabriel's table: give them their own conductivities). Field data `ElectrodeArea` is each
    * electrode's contact area with the skin (the S of I0 / S). A centre farther from the skin
-   * than its radius, or two electrodes sharing a vertex, is an error.
+   * than its radius, or two electrodes sharing a vertex, is an error. The patch is whole skin
+   * faces: for a contact area close to pi r^2, mesh with facets well below r there
+   * (vtkLabelImageTetrahedralMesher::AddRefinementSphere; measured on the 4 mm reference body
+   * with 2 mm facets within 2r and label weights: within 1.2% of pi r^2 for r = 10 mm).
    */
   void AddElectrode(double x, double y, double z, double radius);
   void RemoveAllElectrodes();

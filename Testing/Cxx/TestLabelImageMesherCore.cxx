@@ -55,6 +55,18 @@ std::map<int, std::vector<std::array<int, 3>>> LabelSurfaces(const TetMesh& mesh
   return surfaces;
 }
 
+double TriangleAreaSquared(const TetMesh& mesh, const std::array<int, 3>& f)
+{
+  const auto& a = mesh.Points[f[0]];
+  const auto& b = mesh.Points[f[1]];
+  const auto& c = mesh.Points[f[2]];
+  const double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
+  const double v[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
+  const double n[3] = { u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
+    u[0] * v[1] - u[1] * v[0] };
+  return 0.25 * (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+}
+
 /// A box of label 1 with a ball of label 2 inside, in a background margin.
 LabelImage BallInBox(int n, double h)
 {
@@ -197,6 +209,45 @@ TEST(LabelImageMesher, PerMaterialFacetSizeRefinesOnlyThatSurface)
   const auto voxels = VoxelVolumes(image);
   const auto meshed = MeshVolumes(fineMesh);
   EXPECT_NEAR(meshed.at(2), voxels.at(2), 0.03 * voxels.at(2));
+}
+
+TEST(LabelImageMesher, RefinementSphereRefinesTheSurfaceOnlyInside)
+{
+  // The box's outer surface (label 1 against the background) in a sphere of radius 6 around the
+  // centre of its top face: faces there become small, the rest keeps the default size.
+  const LabelImage image = BallInBox(32, 1.0);
+  MesherOptions options;
+  options.Perturb = options.Exude = false; // the surface is what counts here
+  const std::array<double, 3> centre{ 15.5, 15.5, 28.5 };
+  const auto faceSizes = [&](const TetMesh& mesh)
+  {
+    double inside = 0.0, outside = 0.0;
+    int nInside = 0, nOutside = 0;
+    const auto surfaces = LabelSurfaces(mesh);
+    for (const auto& f : surfaces.at(1))
+    {
+      std::array<double, 3> c{ 0.0, 0.0, 0.0 };
+      for (int v : f)
+        for (int d = 0; d < 3; ++d)
+          c[d] += mesh.Points[v][d] / 3.0;
+      const double a = std::sqrt(TriangleAreaSquared(mesh, f));
+      const double r = std::hypot(c[0] - centre[0], c[1] - centre[1], c[2] - centre[2]);
+      if (r < 5.0)
+        inside += a, ++nInside;
+      else if (r > 9.0)
+        outside += a, ++nOutside;
+    }
+    return std::array<double, 2>{ inside / nInside, outside / nOutside };
+  };
+  const auto coarse = faceSizes(MeshLabelImage(image, options));
+  options.RefinementSpheres.push_back({ centre, 6.0, 1.0 });
+  const auto fine = faceSizes(MeshLabelImage(image, options));
+  std::cout << "measured: mean face area in the sphere " << coarse[0] << " -> " << fine[0]
+            << ", outside " << coarse[1] << " -> " << fine[1] << "\n";
+  EXPECT_LT(fine[0], 0.25 * coarse[0]);
+  EXPECT_NEAR(fine[1], coarse[1], 0.25 * coarse[1]);
+  options.RefinementSpheres[0].Size = 0.0;
+  EXPECT_THROW(MeshLabelImage(image, options), std::invalid_argument);
 }
 
 TEST(LabelImageMesher, LabelWeightsSmoothTheStaircase)

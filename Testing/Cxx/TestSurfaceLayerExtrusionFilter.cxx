@@ -124,6 +124,55 @@ TEST(SurfaceLayerExtrusion, SkinOnTheReferenceBody)
   EXPECT_EQ(names->GetValue(19), "Skin (Dry)");
 }
 
+TEST(SurfaceLayerExtrusion, ElectrodesOnTheReferenceBody)
+{
+  // The tetrapolar electrodes of the demo (right hand and foot dorsum, wrist, ankle; r = 10 mm)
+  // on the 4 mm reference body with smooth surfaces (label weights) and the facets refined to
+  // 2 mm within 2r of each site: contact area pi r^2 within 5%, no inverted tet.
+  vtkNew<vtkReferenceBodySource> body;
+  body->SetSpacing(4.0);
+  body->Update();
+  vtkPolyData* landmarks = vtkPolyData::SafeDownCast(body->GetOutputDataObject(1));
+  auto* names = vtkStringArray::SafeDownCast(landmarks->GetPointData()->GetAbstractArray("Name"));
+  ASSERT_NE(names, nullptr);
+  const double r = 10.0;
+  vtkNew<vtkLabelImageTetrahedralMesher> mesher;
+  mesher->SetInputConnection(body->GetOutputPort());
+  mesher->SetDefaultCellSize(30.0);
+  mesher->SetLabelWeightSigma(4.0);
+  mesher->SetPerturb(false);
+  mesher->SetExude(false);
+  vtkNew<vtkSurfaceLayerExtrusion> skin;
+  skin->SetInputConnection(mesher->GetOutputPort());
+  skin->SetThickness(1.5);
+  for (const char* site :
+    { "RightHandDorsum", "RightFootDorsum", "RightWristDorsum", "RightAnkleFront" })
+  {
+    const vtkIdType i = names->LookupValue(site);
+    ASSERT_GE(i, 0) << site;
+    double x[3];
+    landmarks->GetPoint(i, x);
+    mesher->AddRefinementSphere(x[0], x[1], x[2], 2.0 * r, 2.0);
+    skin->AddElectrode(x[0], x[1], x[2], r);
+  }
+  skin->Update();
+  vtkUnstructuredGrid* out = skin->GetOutput();
+  auto* area = vtkDoubleArray::SafeDownCast(out->GetFieldData()->GetArray("ElectrodeArea"));
+  ASSERT_NE(area, nullptr);
+  ASSERT_EQ(area->GetNumberOfTuples(), 4);
+  const double disc = M_PI * r * r;
+  for (int e = 0; e < 4; ++e)
+  {
+    std::cout << "measured: body electrode " << e << " contact area " << area->GetValue(e)
+              << " mm^2 (pi r^2 = " << disc << ")\n";
+    EXPECT_NEAR(area->GetValue(e), disc, 0.05 * disc);
+  }
+  double smallest = 1e300;
+  for (vtkIdType c = 0; c < out->GetNumberOfCells(); ++c)
+    smallest = std::min(smallest, CellVolume(out, c));
+  EXPECT_GT(smallest, 0.0) << "an inverted tet";
+}
+
 TEST(SurfaceLayerExtrusion, BadInputIsAnError)
 {
   vtkNew<vtkSurfaceLayerExtrusion> skin;

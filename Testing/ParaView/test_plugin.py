@@ -3,6 +3,7 @@ centerlines and check the outputs.
 
 Usage: pvbatch test_plugin.py PLUGIN.so DATA_DIR
 """
+import math
 import os
 import sys
 
@@ -87,6 +88,7 @@ producer.GetClientSideObject().SetOutput(image)
 tets = LabelImageTetrahedralMesher(Input=producer)  # noqa: F821
 tets.DefaultCellSize = 6.0
 tets.LabelWeightSigma = 1.0  # smooth ball surfaces (CGAL label weights)
+tets.RefinementSpheres = [0.0, 0.0, 20.0, 12.0, 1.5]  # fine facets where the electrode goes
 tets.UpdatePipeline()
 grid = servermanager.Fetch(tets)
 material = grid.GetCellData().GetArray("Material")
@@ -118,6 +120,8 @@ skin.UpdatePipeline()
 skinned = servermanager.Fetch(skin)
 electrode_area = skinned.GetFieldData().GetArray("ElectrodeArea")
 check(electrode_area is not None and electrode_area.GetNumberOfTuples() == 2, "no disc and polygon electrodes")
+check(abs(electrode_area.GetValue(0) / (math.pi * 36.0) - 1.0) < 0.1,
+      "the disc electrode on refined facets has %g mm^2, pi r^2 = %g" % (electrode_area.GetValue(0), math.pi * 36.0))
 check(skinned.GetNumberOfCells() > grid.GetNumberOfCells()
       and skinned.GetCellData().GetArray("LayerId") is not None, "SurfaceLayerExtrusion added no layer")
 report = TetrahedralMeshQuality(Input=skin)  # noqa: F821

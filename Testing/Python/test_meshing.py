@@ -220,6 +220,29 @@ def test_electrodes_on_the_skin():
     assert abs(areas.GetValue(2) / 160.0 - 1.0) < 0.2, areas.GetValue(2)
 
 
+def test_refinement_spheres_make_electrode_patches_match_their_discs():
+    from pamtk.pamtkFilters import vtkSurfaceLayerExtrusion
+
+    ratios = {}
+    for refine in (False, True):  # coarse 4 mm facets, refined to 0.5 mm around the electrodes
+        mesher = vtkLabelImageTetrahedralMesher()
+        mesher.SetInputData(nested_boxes())
+        mesher.SetDefaultCellSize(4.0)
+        mesher.SetFacetSize(4.0)
+        skin = vtkSurfaceLayerExtrusion()
+        skin.SetInputConnection(mesher.GetOutputPort())
+        for z in (10.0, -10.0):
+            if refine:
+                mesher.AddRefinementSphere(0.0, 0.0, z, 8.0, 0.5)
+            skin.AddElectrode(0.0, 0.0, 1.1 * z, 5.0)
+        skin.Update()
+        areas = skin.GetOutput().GetFieldData().GetArray("ElectrodeArea")
+        ratios[refine] = [areas.GetValue(e) / (3.14159265 * 25.0) for e in range(2)]
+    assert mesher.GetNumberOfRefinementSpheres() == 2
+    assert max(abs(r - 1.0) for r in ratios[False]) > 0.1, ratios  # whole 4 mm faces: off by > 10%
+    assert max(abs(r - 1.0) for r in ratios[True]) < 0.02, ratios
+
+
 def test_quality_report_per_material():
     from pamtk.pamtkFilters import vtkTetrahedralMeshQuality
 

@@ -94,6 +94,11 @@
       <DoubleVectorProperty name="FeatureEdgeSize" command="SetFeatureEdgeSize" number_of_elements="1" default_values="0">
         <Documentation>Sampling of the protected lines; 0: FacetSize.</Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="RefinementSpheres" command="AddRefinementSphere" clean_command="RemoveAllRefinementSpheres"
+                            repeat_command="1" number_of_elements_per_command="5" number_of_elements="0"
+                            use_index="0">
+        <Documentation>Local refinement: centre x, y, z, radius and the facet size cap within it, per sphere (e.g. at electrode sites).</Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="Seed" command="SetSeed" number_of_elements="1" default_values="0">
         <Documentation>Seed of CGAL's random generator (the same seed, the same mesh).</Documentation>
       </IntVectorProperty>

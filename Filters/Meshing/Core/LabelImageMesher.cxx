@@ -43,6 +43,15 @@ void Validate(const LabelImage& image, const MesherOptions& options, std::set<in
               : table == &options.FacetSizes ? "facet size"
                                              : "facet distance") +
           " of label " + std::to_string(label) + " must be positive and finite");
+  for (std::size_t i = 0; i < options.RefinementSpheres.size(); ++i)
+  {
+    const auto& sphere = options.RefinementSpheres[i];
+    const bool finite = std::isfinite(sphere.Centre[0]) && std::isfinite(sphere.Centre[1]) &&
+      std::isfinite(sphere.Centre[2]) && std::isfinite(sphere.Radius) && std::isfinite(sphere.Size);
+    if (!finite || !(sphere.Radius > 0.0) || !(sphere.Size > 0.0))
+      throw std::invalid_argument("refinement sphere " + std::to_string(i) +
+        ": the centre must be finite and the radius and facet size positive");
+  }
   if (!(options.LabelWeightSigma >= 0.0) || !std::isfinite(options.LabelWeightSigma))
     throw std::invalid_argument("the label weight sigma must be >= 0 (0: no weights)");
   if (!(options.FacetAngle > 0.0 && options.FacetAngle <= 30.0))

@@ -42,6 +42,15 @@ struct MesherOptions
   /// vessels without refining the whole body.
   std::map<int, double> FacetSizes;
   std::map<int, double> FacetDistances;
+  /// Local surface refinement: within Radius of Centre the facet size is at most Size (e.g. at
+  /// electrode sites, so that a patch of whole faces matches its disc). Spheres overlap freely.
+  struct RefinementSphere
+  {
+    std::array<double, 3> Centre{ 0.0, 0.0, 0.0 };
+    double Radius = 0.0;
+    double Size = 0.0;
+  };
+  std::vector<RefinementSphere> RefinementSpheres;
   /// Label weights (CGAL::Mesh_3::generate_label_weights, Stalling et al. 1998): a Gaussian of
   /// this standard deviation [image units] smooths each label's indicator, so that surfaces are
   /// smooth instead of staircases. 0: off (the plain labeled image).

@@ -41,17 +41,34 @@ using SizeField = CGAL::Mesh_constant_domain_field_3<K, Domain::Index>;
 namespace params = CGAL::parameters;
 
 /// A facet criterion per surface patch: the smaller of the two labels' values where given, else
-/// the default (label 0, the background, has none).
+/// the default (label 0, the background, has none); then at most the size of every refinement
+/// sphere containing the point.
 class PatchField
 {
 public:
-  PatchField(const std::map<int, double>& values, double fallback)
+  PatchField(const std::map<int, double>& values, double fallback,
+    const std::vector<MesherOptions::RefinementSphere>& spheres = {})
     : Values(values)
     , Fallback(fallback)
+    , Spheres(spheres)
   {
   }
   template <class Point>
-  K::FT operator()(const Point&, int, const Domain::Index& index) const
+  K::FT operator()(const Point& p, int, const Domain::Index& index) const
+  {
+    double value = this->LabelValue(index);
+    for (const auto& sphere : this->Spheres)
+    {
+      const double dx = p.x() - sphere.Centre[0], dy = p.y() - sphere.Centre[1],
+                   dz = p.z() - sphere.Centre[2];
+      if (dx * dx + dy * dy + dz * dz <= sphere.Radius * sphere.Radius)
+        value = std::min(value, sphere.Size);
+    }
+    return value;
+  }
+
+private:
+  double LabelValue(const Domain::Index& index) const
   {
     const Domain::Surface_patch_index* patch = boost::get<Domain::Surface_patch_index>(&index);
     if (!patch)
@@ -70,9 +87,9 @@ public:
     return value;
   }
 
-private:
   std::map<int, double> Values;
   double Fallback;
+  std::vector<MesherOptions::RefinementSphere> Spheres;
 };
 
 /// The image as CGAL's Image_3 (8-bit unsigned labels, translated to the origin).
@@ -129,7 +146,7 @@ TetMesh Mesh(const LabelImage& image, const MesherOptions& options, const std::s
   for (const auto& [label, size] : options.CellSizes)
     if (labels.count(label))
       sizes.set_size(size, 3, domain.index_from_subdomain_index(label));
-  const PatchField facetSizes(options.FacetSizes, facetSize);
+  const PatchField facetSizes(options.FacetSizes, facetSize, options.RefinementSpheres);
   const PatchField facetDistances(options.FacetDistances, facetDistance);
   const Criteria criteria(params::edge_size = edgeSize, params::facet_angle = options.FacetAngle,
     params::facet_size = facetSizes, params::facet_distance = facetDistances,

@@ -72,12 +72,15 @@ def run_body(output, spacing=4.0, cell_size=16.0, quiet=False):
     skin.SetInputConnection(mesher.GetOutputPort())
     skin.SetThickness(1.5)
     # Four electrodes, right hand and right foot: current on the hand and foot, voltage at the
-    # wrist and ankle (the tetrapolar whole-body scheme), radius 2.5 voxels.
+    # wrist and ankle (the tetrapolar whole-body scheme), radius 2.5 voxels, on facets refined to
+    # half a voxel around them (whole faces then match the disc: 16 mm facets gave 78-115%).
     source.Update()
     where = meshing.landmarks(source.GetOutputDataObject(1))
     electrodes = ("RightHandDorsum", "RightFootDorsum", "RightWristDorsum", "RightAnkleFront")
+    radius = 2.5 * spacing
     for name in electrodes:
-        skin.AddElectrode(*(where[name] + (2.5 * spacing,)))
+        mesher.AddRefinementSphere(*(where[name] + (2.0 * radius, 0.5 * spacing)))
+        skin.AddElectrode(*(where[name] + (radius,)))
     writer = vtk.vtkXMLUnstructuredGridWriter()
     writer.SetInputConnection(skin.GetOutputPort())
     writer.SetFileName(os.path.join(output, "body_mesh.vtu"))
@@ -120,7 +123,7 @@ def run_body(output, spacing=4.0, cell_size=16.0, quiet=False):
     areas = grid.GetFieldData().GetArray("ElectrodeArea")
     for e, name in enumerate(electrodes):
         log("  electrode %d at %s: contact area %.0f mm^2 (pi r^2 = %.0f)"
-            % (e, name, areas.GetValue(e), 3.14159265 * (2.5 * spacing) ** 2))
+            % (e, name, areas.GetValue(e), 3.14159265 * radius ** 2))
     log("  wrote reference_body.vti, body_mesh.vtu, reference_body.png, body_mesh_cut.png, mesh_quality.csv, "
         "dihedral_histogram.csv in " + output)
     return rows
