@@ -704,10 +704,8 @@ int vtkBioimpedanceSolver::RequestData(
     }
     older = std::move(previous);
     previous = std::move(s.Potential);
-    if (k > 0 &&
-      (!std::isfinite(std::log(f / this->Frequencies[std::size_t(k - 1)])) ||
-        f == this->Frequencies[std::size_t(k - 1)]))
-      older.clear(); // a repeated frequency: no line through the two
+    if (k > 0 && f == this->Frequencies[std::size_t(k - 1)])
+      older.clear(); // a repeated frequency: no line through the two (frequencies are > 0)
     this->UpdateProgress(double(k + 1) / nF);
   }
 
