@@ -133,6 +133,18 @@ target_include_directories(pamtkSourcesCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/
 set_target_properties(pamtkSourcesCore PROPERTIES
   CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON POSITION_INDEPENDENT_CODE ON)
 
+# Personalization core: per-plane piecewise affine maps on CGAL's 2D Delaunay triangulation,
+# untangled with LBFGS++ (Debian's liblbfgspp-dev, header-only, on Eigen), warps over TBB.
+find_path(LBFGSPP_INCLUDE_DIR LBFGS.h REQUIRED)
+add_library(pamtkPersonalizationCore STATIC Personalization/Core/PlaneMap.cxx
+  Personalization/Core/PlaneWarp.cxx Personalization/Core/PartScaling.cxx)
+target_include_directories(pamtkPersonalizationCore PUBLIC
+  "${CMAKE_CURRENT_SOURCE_DIR}/Personalization/Core")
+target_include_directories(pamtkPersonalizationCore PRIVATE "${LBFGSPP_INCLUDE_DIR}")
+target_link_libraries(pamtkPersonalizationCore PUBLIC TBB::tbb PRIVATE CGAL::CGAL Eigen3::Eigen)
+set_target_properties(pamtkPersonalizationCore PROPERTIES
+  CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON POSITION_INDEPENDENT_CODE ON)
+
 # The core as a plain C++ library as well, for unit tests without VTK (and the sanitizers).
 add_library(pamtkGraphCore STATIC ${pamtk_graph_core_sources})
 target_include_directories(pamtkGraphCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/Graph/Core")

@@ -35,6 +35,10 @@ target_compile_definitions(pamtkBioimpedanceCoreTests PRIVATE PAMTK_SOURCE_DIR="
   PAMTK_TEST_OUTPUT_DIR="${PAMTK_TEST_OUTPUT_DIR}")
 gtest_discover_tests(pamtkBioimpedanceCoreTests PROPERTIES LABELS core)
 
+add_executable(pamtkPersonalizationCoreTests Cxx/TestPersonalizationCore.cxx)
+target_link_libraries(pamtkPersonalizationCoreTests PRIVATE pamtkPersonalizationCore GTest::gtest_main)
+gtest_discover_tests(pamtkPersonalizationCoreTests PROPERTIES LABELS core)
+
 # The VTK adapters on real data.
 add_executable(pamtkFilterTests Cxx/TestCenterlineGraphFilters.cxx Cxx/TestNetworkHemodynamicsFilter.cxx
   Cxx/TestLabelImageTetrahedralMesherFilter.cxx Cxx/TestReferenceBodySource.cxx

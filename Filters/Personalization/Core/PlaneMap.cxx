@@ -1,0 +1,474 @@
+#include "PlaneMap.h"
+
+#include <CGAL/Delaunay_triangulation_2.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Triangulation_vertex_base_with_info_2.h>
+
+#include <Eigen/Core>
+#include <LBFGS.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+namespace pamtk
+{
+namespace personalization
+{
+namespace
+{
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Vb = CGAL::Triangulation_vertex_base_with_info_2<int, K>;
+using Tds = CGAL::Triangulation_data_structure_2<Vb>;
+using Delaunay = CGAL::Delaunay_triangulation_2<K, Tds>;
+
+double Cross(const Point2& a, const Point2& b, const Point2& c)
+{
+  return (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
+}
+
+/// Delaunay triangles of the points (indices), counter-clockwise.
+std::vector<std::array<int, 3>> Triangulate(const std::vector<Point2>& points)
+{
+  std::vector<std::pair<K::Point_2, int>> input;
+  input.reserve(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i)
+    input.emplace_back(K::Point_2(points[i][0], points[i][1]), int(i));
+  Delaunay dt;
+  dt.insert(input.begin(), input.end());
+  std::vector<std::array<int, 3>> triangles;
+  for (auto f = dt.finite_faces_begin(); f != dt.finite_faces_end(); ++f)
+    triangles.push_back({ f->vertex(0)->info(), f->vertex(1)->info(), f->vertex(2)->info() });
+  return triangles;
+}
+
+int CountInverted(const PlaneMap& map, double& minDet)
+{
+  int inverted = 0;
+  minDet = std::numeric_limits<double>::infinity();
+  for (std::size_t t = 0; t < map.Triangles.size(); ++t)
+  {
+    const double d = map.DetJ(t);
+    minDet = std::min(minDet, d);
+    inverted += d <= 0.0;
+  }
+  return inverted;
+}
+
+/// Garanzha et al. 2021 ("Foldover-free maps in 50 lines of code", ACM TOG 40(4)): the
+/// regularized barrier energy sum_t A_t f_eps(J_t) with
+/// f = (1 - theta) tr(J^T J) / chi(det J, eps) + theta (det J^2 + 1) / chi(det J, eps),
+/// chi(D, eps) = (D + sqrt(eps^2 + D^2)) / 2, over the free vertices' reference positions.
+class UntangleEnergy
+{
+public:
+  UntangleEnergy(const PlaneMap& map, const std::vector<int>& freeIndex)
+    : Map(map)
+    , FreeIndex(freeIndex)
+  {
+    for (const auto& tri : map.Triangles)
+    {
+      const Point2 &p0 = map.Patient[tri[0]], &p1 = map.Patient[tri[1]], &p2 = map.Patient[tri[2]];
+      // The patient edge matrix P = [p1 - p0, p2 - p0] and its inverse.
+      const double a = p1[0] - p0[0], b = p2[0] - p0[0], c = p1[1] - p0[1], d = p2[1] - p0[1];
+      const double det = a * d - b * c;
+      this->Inverse.push_back({ d / det, -b / det, -c / det, a / det });
+      this->Area.push_back(0.5 * det);
+    }
+    double total = 0.0;
+    for (double a : this->Area)
+      total += a;
+    for (double& a : this->Area)
+      a /= total; // the energy of the identity is 1
+  }
+
+  double Eps = 1.0;
+  static constexpr double Theta = 1.0 / 128.0;
+
+  Point2 Position(const Eigen::VectorXd& x, int v) const
+  {
+    const int f = this->FreeIndex[v];
+    return f < 0 ? this->Map.Reference[v] : Point2{ x[2 * f], x[2 * f + 1] };
+  }
+
+  /// det J and J of triangle t at the free positions x.
+  std::array<double, 4> Jacobian(const Eigen::VectorXd& x, std::size_t t) const
+  {
+    const auto& tri = this->Map.Triangles[t];
+    const Point2 r0 = this->Position(x, tri[0]), r1 = this->Position(x, tri[1]),
+                 r2 = this->Position(x, tri[2]);
+    const double e[4] = { r1[0] - r0[0], r2[0] - r0[0], r1[1] - r0[1], r2[1] - r0[1] };
+    const auto& q = this->Inverse[t];
+    return { e[0] * q[0] + e[1] * q[2], e[0] * q[1] + e[1] * q[3], e[2] * q[0] + e[3] * q[2],
+      e[2] * q[1] + e[3] * q[3] };
+  }
+
+  double MinDet(const Eigen::VectorXd& x) const
+  {
+    double m = std::numeric_limits<double>::infinity();
+    for (std::size_t t = 0; t < this->Area.size(); ++t)
+    {
+      const auto J = this->Jacobian(x, t);
+      m = std::min(m, J[0] * J[3] - J[1] * J[2]);
+    }
+    return m;
+  }
+
+  double operator()(const Eigen::VectorXd& x, Eigen::VectorXd& grad) const
+  {
+    grad.setZero(x.size());
+    double energy = 0.0;
+    const double eps2 = this->Eps * this->Eps;
+    for (std::size_t t = 0; t < this->Area.size(); ++t)
+    {
+      const auto J = this->Jacobian(x, t);
+      const double det = J[0] * J[3] - J[1] * J[2];
+      const double root = std::sqrt(eps2 + det * det);
+      const double chi = 0.5 * (det + root), dchi = 0.5 * (1.0 + det / root);
+      const double trace = J[0] * J[0] + J[1] * J[1] + J[2] * J[2] + J[3] * J[3];
+      const double f = ((1.0 - Theta) * trace + Theta * (det * det + 1.0)) / chi;
+      energy += this->Area[t] * f;
+      // df/dJ = (1 - theta) 2 J / chi + [theta 2 det / chi - f dchi / chi] cof(J).
+      const double s = (Theta * 2.0 * det - f * dchi) / chi, u = (1.0 - Theta) * 2.0 / chi;
+      const double cof[4] = { J[3], -J[2], -J[1], J[0] };
+      double G[4];
+      for (int i = 0; i < 4; ++i)
+        G[i] = this->Area[t] * (u * J[i] + s * cof[i]);
+      // J = E P^-1, so dE = G P^-T; E's columns are r1 - r0 and r2 - r0.
+      const auto& q = this->Inverse[t];
+      const double dE[4] = { G[0] * q[0] + G[1] * q[1], G[0] * q[2] + G[1] * q[3],
+        G[2] * q[0] + G[3] * q[1], G[2] * q[2] + G[3] * q[3] };
+      const auto& tri = this->Map.Triangles[t];
+      const double g[3][2] = { { -dE[0] - dE[1], -dE[2] - dE[3] }, { dE[0], dE[2] },
+        { dE[1], dE[3] } };
+      for (int k = 0; k < 3; ++k)
+      {
+        const int f2 = this->FreeIndex[tri[k]];
+        if (f2 >= 0)
+        {
+          grad[2 * f2] += g[k][0];
+          grad[2 * f2 + 1] += g[k][1];
+        }
+      }
+    }
+    return energy;
+  }
+
+private:
+  const PlaneMap& Map;
+  const std::vector<int>& FreeIndex;
+  std::vector<std::array<double, 4>> Inverse;
+  std::vector<double> Area;
+};
+
+/// The piecewise affine map of `map` (before auxiliary points) at point p: the reference image
+/// of p through the triangle holding it (a start for the auxiliary points' positions).
+Point2 Evaluate(const PlaneMap& map, const Point2& p)
+{
+  double best = -std::numeric_limits<double>::infinity();
+  Point2 result = p;
+  for (const auto& tri : map.Triangles)
+  {
+    const Point2 &a = map.Patient[tri[0]], &b = map.Patient[tri[1]], &c = map.Patient[tri[2]];
+    const double area = Cross(a, b, c);
+    const double l1 = Cross(a, p, c) / area, l2 = Cross(a, b, p) / area, l0 = 1.0 - l1 - l2;
+    const double worst = std::min({ l0, l1, l2 });
+    if (worst > best)
+    {
+      best = worst;
+      for (int d = 0; d < 2; ++d)
+        result[d] = l0 * map.Reference[tri[0]][d] + l1 * map.Reference[tri[1]][d] +
+          l2 * map.Reference[tri[2]][d];
+    }
+  }
+  return result;
+}
+
+std::string Name(const PlaneMap& map, int v)
+{
+  std::ostringstream s;
+  if (map.Kinds[v] == VertexKind::Control)
+    s << "control point " << v;
+  else
+    s << (map.Kinds[v] == VertexKind::FrameAnchor ? "frame anchor at (" : "auxiliary point at (")
+      << map.Patient[v][0] << ", " << map.Patient[v][1] << ")";
+  return s.str();
+}
+
+/// Inserts the auxiliary points and moves them (control points and anchors fixed) until every
+/// det J > 0.
+void Untangle(PlaneMap& map, int controls, const PlaneMapOptions& options)
+{
+  const auto& frame = options.Frame;
+  std::vector<Point2> extra;
+  std::map<std::pair<int, int>, bool> seen;
+  for (const auto& tri : map.Triangles)
+    for (int k = 0; k < 3; ++k)
+    {
+      const int a = std::min(tri[k], tri[(k + 1) % 3]), b = std::max(tri[k], tri[(k + 1) % 3]);
+      if (a < controls && b < controls && !seen[{ a, b }])
+      {
+        seen[{ a, b }] = true;
+        extra.push_back({ 0.5 * (map.Patient[a][0] + map.Patient[b][0]),
+          0.5 * (map.Patient[a][1] + map.Patient[b][1]) });
+      }
+    }
+  const double h = options.AuxiliaryGridSpacing > 0.0
+    ? options.AuxiliaryGridSpacing
+    : std::max(frame[1] - frame[0], frame[3] - frame[2]) / 20.0;
+  for (double y = frame[2] + h; y < frame[3] - 0.5 * h; y += h)
+    for (double x = frame[0] + h; x < frame[1] - 0.5 * h; x += h)
+    {
+      bool far = true;
+      for (const Point2& p : map.Patient)
+        far = far && std::hypot(p[0] - x, p[1] - y) > 0.5 * h;
+      for (const Point2& p : extra)
+        far = far && std::hypot(p[0] - x, p[1] - y) > 0.5 * h;
+      if (far)
+        extra.push_back({ x, y });
+    }
+  // Start positions: the folded map itself (any start works; the energy's barrier does the rest).
+  const PlaneMap folded = map;
+  for (const Point2& p : extra)
+  {
+    map.Patient.push_back(p);
+    map.Reference.push_back(Evaluate(folded, p));
+    map.Kinds.push_back(VertexKind::Auxiliary);
+  }
+  map.AuxiliaryPoints = int(extra.size());
+  map.Triangles = Triangulate(map.Patient);
+
+  std::vector<int> freeIndex(map.Patient.size(), -1);
+  int nFree = 0;
+  for (std::size_t v = 0; v < map.Patient.size(); ++v)
+    if (map.Kinds[v] == VertexKind::Auxiliary)
+      freeIndex[v] = nFree++;
+  Eigen::VectorXd x(2 * nFree);
+  for (std::size_t v = 0; v < map.Patient.size(); ++v)
+    if (freeIndex[v] >= 0)
+    {
+      x[2 * freeIndex[v]] = map.Reference[v][0];
+      x[2 * freeIndex[v] + 1] = map.Reference[v][1];
+    }
+
+  UntangleEnergy energy(map, freeIndex);
+  LBFGSpp::LBFGSParam<double> param;
+  param.epsilon = 1e-8;
+  param.max_iterations = 200;
+  param.max_linesearch = 40;
+  LBFGSpp::LBFGSSolver<double> solver(param);
+  Eigen::VectorXd grad(x.size());
+  double E = energy(x, grad);
+  // The eps schedule of Garanzha et al. (their Listing 1).
+  energy.Eps = 1.0;
+  double minDet = energy.MinDet(x);
+  if (minDet < 0.0)
+    energy.Eps = std::sqrt(1e-12 + 0.04 * minDet * minDet);
+  for (int round = 0; round < options.MaxUntangleRounds; ++round)
+  {
+    const double previous = energy(x, grad);
+    double fx = previous;
+    try
+    {
+      solver.minimize(energy, x, fx);
+    }
+    catch (const std::exception&)
+    {
+      fx = energy(x, grad); // a line search that stalls: keep the best point reached
+    }
+    E = fx;
+    minDet = energy.MinDet(x);
+    const double sigma = std::max(1.0 - E / previous, 0.1);
+    const double det = minDet;
+    const double chi = 0.5 * (det + std::sqrt(energy.Eps * energy.Eps + det * det));
+    const double mu = (1.0 - sigma) * chi;
+    if (det < mu)
+      energy.Eps = 2.0 * std::sqrt(mu * (mu - det));
+    else
+      energy.Eps = 1e-10;
+    if (minDet > 0.0 && std::abs(previous - E) / E < 1e-3)
+      break;
+  }
+  for (std::size_t v = 0; v < map.Patient.size(); ++v)
+    if (freeIndex[v] >= 0)
+      map.Reference[v] = { x[2 * freeIndex[v]], x[2 * freeIndex[v] + 1] };
+}
+}
+
+double PlaneMap::DetJ(std::size_t t) const
+{
+  const auto& tri = this->Triangles[t];
+  const double patient = Cross(this->Patient[tri[0]], this->Patient[tri[1]], this->Patient[tri[2]]);
+  return Cross(this->Reference[tri[0]], this->Reference[tri[1]], this->Reference[tri[2]]) / patient;
+}
+
+PlaneMap BuildPlaneMap(const ControlPlane& plane, const PlaneMapOptions& options)
+{
+  const std::size_t n = plane.Patient.size();
+  if (plane.Reference.size() != n)
+    throw std::invalid_argument("the plane has " + std::to_string(n) + " patient points and " +
+      std::to_string(plane.Reference.size()) +
+      " reference points: give both sets with the same count and order");
+  if (n < 3)
+    throw std::invalid_argument(
+      "the plane has " + std::to_string(n) + " control points: give at least 3");
+  const auto& frame = options.Frame;
+  if (!(frame[1] > frame[0] && frame[3] > frame[2]))
+    throw std::invalid_argument("the plane's frame (the output image box) is empty");
+  const double size = std::max(frame[1] - frame[0], frame[3] - frame[2]);
+  const double tolerance = 1e-9 * size;
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    for (int d = 0; d < 2; ++d)
+      if (!std::isfinite(plane.Patient[i][d]) || !std::isfinite(plane.Reference[i][d]))
+        throw std::invalid_argument("control point " + std::to_string(i) + " is not finite");
+    const Point2& p = plane.Patient[i];
+    if (p[0] <= frame[0] || p[0] >= frame[1] || p[1] <= frame[2] || p[1] >= frame[3])
+      throw std::invalid_argument("control point " + std::to_string(i) + " (" +
+        std::to_string(p[0]) + ", " + std::to_string(p[1]) +
+        ") lies on or outside the output image's box: move it inside or enlarge the output");
+    for (std::size_t j = 0; j < i; ++j)
+      if (std::hypot(p[0] - plane.Patient[j][0], p[1] - plane.Patient[j][1]) <= tolerance)
+        throw std::invalid_argument("control points " + std::to_string(j) + " and " +
+          std::to_string(i) + " have the same patient position" +
+          (std::hypot(plane.Reference[i][0] - plane.Reference[j][0],
+             plane.Reference[i][1] - plane.Reference[j][1]) > tolerance
+              ? " but different reference positions: no one-to-one map can do that; remove one"
+              : ": remove the duplicate"));
+  }
+  bool collinear = true;
+  for (std::size_t i = 2; i < n && collinear; ++i)
+    collinear =
+      std::abs(Cross(plane.Patient[0], plane.Patient[1], plane.Patient[i])) <= tolerance * size;
+  if (collinear)
+    throw std::invalid_argument(
+      "the plane's patient control points are collinear: give points spanning the plane");
+
+  PlaneMap map;
+  map.Patient = plane.Patient;
+  map.Reference = plane.Reference;
+  map.Kinds.assign(n, VertexKind::Control);
+  const double xm = 0.5 * (frame[0] + frame[1]), ym = 0.5 * (frame[2] + frame[3]);
+  for (const Point2& a : { Point2{ frame[0], frame[2] }, Point2{ xm, frame[2] },
+         Point2{ frame[1], frame[2] }, Point2{ frame[1], ym }, Point2{ frame[1], frame[3] },
+         Point2{ xm, frame[3] }, Point2{ frame[0], frame[3] }, Point2{ frame[0], ym } })
+  {
+    map.Patient.push_back(a);
+    map.Reference.push_back(a);
+    map.Kinds.push_back(VertexKind::FrameAnchor);
+  }
+  map.Triangles = Triangulate(map.Patient);
+  map.InvertedBefore = CountInverted(map, map.MinDetJ);
+  if (map.InvertedBefore > 0)
+  {
+    Untangle(map, int(n), options);
+    map.InvertedAfter = CountInverted(map, map.MinDetJ);
+    if (map.InvertedAfter > 0)
+    {
+      std::ostringstream s;
+      s << map.InvertedAfter << " triangles stay folded after untangling (min det J " << map.MinDetJ
+        << "); the first joins ";
+      for (std::size_t t = 0; t < map.Triangles.size(); ++t)
+        if (map.DetJ(t) <= 0.0)
+        {
+          const auto& tri = map.Triangles[t];
+          s << Name(map, tri[0]) << ", " << Name(map, tri[1]) << " and " << Name(map, tri[2]);
+          break;
+        }
+      s << ": check those points' pairing (the reference points must keep the patient points' "
+           "order around each other)";
+      throw std::invalid_argument(s.str());
+    }
+  }
+  return map;
+}
+
+SampledPlaneMap SampleOnGrid(const PlaneMap& map, const PlaneGrid& grid)
+{
+  SampledPlaneMap out;
+  const std::size_t count = std::size_t(grid.Nx) * std::size_t(grid.Ny);
+  out.Reference.assign(count, { 0.0, 0.0 });
+  out.Jacobian.assign(count, { 0.0, 0.0, 0.0, 0.0 });
+  std::vector<char> covered(count, 0);
+  const double tolerance = 1e-9;
+  // Per triangle: its Jacobian J = [rb - ra, rc - ra] [b - a, c - a]^-1 (r = ra + J (p - a)).
+  std::vector<std::array<double, 4>> jacobians(map.Triangles.size());
+  for (std::size_t t = 0; t < map.Triangles.size(); ++t)
+  {
+    const auto& tri = map.Triangles[t];
+    const Point2 &a = map.Patient[tri[0]], &b = map.Patient[tri[1]], &c = map.Patient[tri[2]];
+    const Point2 &ra = map.Reference[tri[0]], &rb = map.Reference[tri[1]],
+                 &rc = map.Reference[tri[2]];
+    const double area = Cross(a, b, c);
+    const double p00 = b[0] - a[0], p01 = c[0] - a[0], p10 = b[1] - a[1], p11 = c[1] - a[1];
+    const double q[4] = { p11 / area, -p01 / area, -p10 / area, p00 / area };
+    const double e00 = rb[0] - ra[0], e01 = rc[0] - ra[0], e10 = rb[1] - ra[1], e11 = rc[1] - ra[1];
+    jacobians[t] = { e00 * q[0] + e01 * q[2], e00 * q[1] + e01 * q[3], e10 * q[0] + e11 * q[2],
+      e10 * q[1] + e11 * q[3] };
+  }
+  const auto apply = [&](std::size_t t, const Point2& p, std::size_t k)
+  {
+    const Point2& a = map.Patient[map.Triangles[t][0]];
+    const Point2& ra = map.Reference[map.Triangles[t][0]];
+    const auto& J = jacobians[t];
+    out.Reference[k] = { ra[0] + J[0] * (p[0] - a[0]) + J[1] * (p[1] - a[1]),
+      ra[1] + J[2] * (p[0] - a[0]) + J[3] * (p[1] - a[1]) };
+    out.Jacobian[k] = J;
+  };
+  const auto barycentric = [&](std::size_t t, const Point2& p)
+  {
+    const auto& tri = map.Triangles[t];
+    const Point2 &a = map.Patient[tri[0]], &b = map.Patient[tri[1]], &c = map.Patient[tri[2]];
+    const double area = Cross(a, b, c);
+    const double l1 = Cross(a, p, c) / area, l2 = Cross(a, b, p) / area;
+    return std::min({ 1.0 - l1 - l2, l1, l2 });
+  };
+  // Scan each triangle's bounding box (pixels on shared edges get either side's equal value).
+  for (std::size_t t = 0; t < map.Triangles.size(); ++t)
+  {
+    const auto& tri = map.Triangles[t];
+    const Point2 &a = map.Patient[tri[0]], &b = map.Patient[tri[1]], &c = map.Patient[tri[2]];
+    const double xmin = std::min({ a[0], b[0], c[0] }), xmax = std::max({ a[0], b[0], c[0] });
+    const double ymin = std::min({ a[1], b[1], c[1] }), ymax = std::max({ a[1], b[1], c[1] });
+    const int i0 = std::max(0, int(std::floor((xmin - grid.X0) / grid.Dx)));
+    const int i1 = std::min(grid.Nx - 1, int(std::ceil((xmax - grid.X0) / grid.Dx)));
+    const int j0 = std::max(0, int(std::floor((ymin - grid.Y0) / grid.Dy)));
+    const int j1 = std::min(grid.Ny - 1, int(std::ceil((ymax - grid.Y0) / grid.Dy)));
+    for (int j = j0; j <= j1; ++j)
+      for (int i = i0; i <= i1; ++i)
+      {
+        const Point2 p{ grid.X0 + i * grid.Dx, grid.Y0 + j * grid.Dy };
+        const std::size_t k = std::size_t(j) * grid.Nx + i;
+        if (barycentric(t, p) >= -tolerance)
+        {
+          apply(t, p, k);
+          covered[k] = 1;
+        }
+      }
+  }
+  for (int j = 0; j < grid.Ny; ++j)
+    for (int i = 0; i < grid.Nx; ++i)
+    {
+      const std::size_t k = std::size_t(j) * grid.Nx + i;
+      if (covered[k])
+        continue;
+      // Outside the frame: the least-outside triangle's affine map, extended.
+      const Point2 p{ grid.X0 + i * grid.Dx, grid.Y0 + j * grid.Dy };
+      std::size_t best = 0;
+      double bestValue = -std::numeric_limits<double>::infinity();
+      for (std::size_t t = 0; t < map.Triangles.size(); ++t)
+      {
+        const double value = barycentric(t, p);
+        if (value > bestValue)
+          bestValue = value, best = t;
+      }
+      apply(best, p, k);
+    }
+  return out;
+}
+}
+}

@@ -1,0 +1,175 @@
+// The volume warp between control planes (the paper's Sect. 9.3.2): each output voxel's
+// reference position is the linear combination, by its position along the body axis (z), of the
+// two neighbouring planes' piecewise affine maps; the reference image is sampled there (nearest
+// neighbour for labels, trilinear for intensities). Plain C++, no VTK types; TBB over slices.
+#ifndef pamtk_personalization_PlaneWarp_h
+#define pamtk_personalization_PlaneWarp_h
+
+#include "PlaneMap.h"
+
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <vector>
+
+namespace pamtk
+{
+namespace personalization
+{
+/// An axis-aligned image grid; z is the body axis, control planes are z = const.
+struct VolumeGrid
+{
+  std::array<int, 3> Dimensions{ 0, 0, 0 };
+  std::array<double, 3> Origin{ 0.0, 0.0, 0.0 };
+  std::array<double, 3> Spacing{ 1.0, 1.0, 1.0 };
+  std::size_t Count() const
+  {
+    return std::size_t(this->Dimensions[0]) * this->Dimensions[1] * this->Dimensions[2];
+  }
+};
+
+/// What the warp measured: the smallest det of the 3D Jacobian (output -> reference) over the
+/// voxels and how many voxels fold (det <= 0), which blending two valid planes can cause where
+/// their local rotations differ.
+struct WarpReport
+{
+  double MinJacobian3D = std::numeric_limits<double>::infinity();
+  std::size_t FoldedVoxels = 0;
+};
+
+class PlaneWarp
+{
+public:
+  /// Builds each plane's map on the output grid's in-plane box (PlaneMapOptions::Frame is set
+  /// from it) and samples it on the grid. Throws std::invalid_argument for no plane, two planes
+  /// at one patient position, planes whose reference positions are not in the patient
+  /// positions' order ("planes in the wrong order"), an empty grid, or a plane's own error
+  /// (prefixed by the plane's number).
+  PlaneWarp(std::vector<ControlPlane> planes, const VolumeGrid& output, PlaneMapOptions options);
+
+  const std::vector<ControlPlane>& Planes() const { return this->Sorted; }
+  const std::vector<PlaneMap>& Maps() const { return this->PlaneMaps; }
+  const VolumeGrid& Output() const { return this->Grid; }
+
+  /// Slice k's blend: planes a and b, weight t of b, the reference z and dz_ref/dz. Beyond the
+  /// outer planes the outer plane's map holds, shifted along z by its displacement.
+  struct SliceBlend
+  {
+    int A = 0, B = 0;
+    double T = 0.0, ReferenceZ = 0.0, DzRef = 1.0;
+  };
+  SliceBlend Blend(int k) const;
+
+  /// The reference position of output voxel (i, j, k).
+  std::array<double, 3> ReferencePosition(int i, int j, int k) const;
+
+  /// Warps `input` (on grid `in`) onto the output grid: nearest neighbour or trilinear, `outside`
+  /// where the reference position leaves the input. `displacement` (3 per voxel: reference
+  /// position - output position), if not null, is filled too.
+  template <class T>
+  WarpReport Warp(const T* input, const VolumeGrid& in, T* output, bool linear, T outside,
+    double* displacement = nullptr) const;
+
+private:
+  std::vector<ControlPlane> Sorted;
+  std::vector<PlaneMap> PlaneMaps;
+  std::vector<SampledPlaneMap> Samples;
+  VolumeGrid Grid;
+};
+
+template <class T>
+WarpReport PlaneWarp::Warp(const T* input, const VolumeGrid& in, T* output, bool linear, T outside,
+  double* displacement) const
+{
+  const int nx = this->Grid.Dimensions[0], ny = this->Grid.Dimensions[1],
+            nz = this->Grid.Dimensions[2];
+  const int mx = in.Dimensions[0], my = in.Dimensions[1], mz = in.Dimensions[2];
+  std::vector<double> sliceMin(std::size_t(nz), std::numeric_limits<double>::infinity());
+  std::vector<std::size_t> sliceFolded(std::size_t(nz), 0);
+  tbb::parallel_for(0, nz,
+    [&](int k)
+    {
+      const SliceBlend b = this->Blend(k);
+      const SampledPlaneMap &sa = this->Samples[std::size_t(b.A)],
+                            &sb = this->Samples[std::size_t(b.B)];
+      const double fz = (b.ReferenceZ - in.Origin[2]) / in.Spacing[2];
+      const double z = this->Grid.Origin[2] + k * this->Grid.Spacing[2];
+      double localMin = std::numeric_limits<double>::infinity();
+      std::size_t folded = 0;
+      for (int j = 0; j < ny; ++j)
+        for (int i = 0; i < nx; ++i)
+        {
+          const std::size_t p = std::size_t(j) * nx + i;
+          const std::size_t v = std::size_t(k) * nx * ny + p;
+          const Point2 &ra = sa.Reference[p], &rb = sb.Reference[p];
+          const double rx = (1.0 - b.T) * ra[0] + b.T * rb[0];
+          const double ry = (1.0 - b.T) * ra[1] + b.T * rb[1];
+          const auto &ja = sa.Jacobian[p], &jb = sb.Jacobian[p];
+          double J[4];
+          for (int c = 0; c < 4; ++c)
+            J[c] = (1.0 - b.T) * ja[c] + b.T * jb[c];
+          // The 3D Jacobian is block triangular (z_ref depends on z only): det = dz_ref/dz det J.
+          const double det = b.DzRef * (J[0] * J[3] - J[1] * J[2]);
+          localMin = std::min(localMin, det);
+          folded += det <= 0.0;
+          if (displacement)
+          {
+            displacement[3 * v] = rx - (this->Grid.Origin[0] + i * this->Grid.Spacing[0]);
+            displacement[3 * v + 1] = ry - (this->Grid.Origin[1] + j * this->Grid.Spacing[1]);
+            displacement[3 * v + 2] = b.ReferenceZ - z;
+          }
+          const double fx = (rx - in.Origin[0]) / in.Spacing[0];
+          const double fy = (ry - in.Origin[1]) / in.Spacing[1];
+          if (!linear)
+          {
+            const long ix = std::lround(fx), iy = std::lround(fy), iz = std::lround(fz);
+            output[v] = (ix < 0 || iy < 0 || iz < 0 || ix >= mx || iy >= my || iz >= mz)
+              ? outside
+              : input[(std::size_t(iz) * my + std::size_t(iy)) * mx + std::size_t(ix)];
+            continue;
+          }
+          if (fx < -0.5 || fy < -0.5 || fz < -0.5 || fx > mx - 0.5 || fy > my - 0.5 ||
+            fz > mz - 0.5)
+          {
+            output[v] = outside;
+            continue;
+          }
+          // Trilinear, corners clamped to the image (half a voxel of border holds the edge).
+          const double gx = std::clamp(fx, 0.0, double(mx - 1)),
+                       gy = std::clamp(fy, 0.0, double(my - 1)),
+                       gz = std::clamp(fz, 0.0, double(mz - 1));
+          const int x0 = std::min(int(gx), std::max(mx - 2, 0)),
+                    y0 = std::min(int(gy), std::max(my - 2, 0)),
+                    z0 = std::min(int(gz), std::max(mz - 2, 0));
+          const int x1 = std::min(x0 + 1, mx - 1), y1 = std::min(y0 + 1, my - 1),
+                    z1 = std::min(z0 + 1, mz - 1);
+          const double u = gx - x0, w = gy - y0, s = gz - z0;
+          auto at = [&](int a, int bb, int c)
+          { return double(input[(std::size_t(c) * my + std::size_t(bb)) * mx + std::size_t(a)]); };
+          const double value = (1 - s) *
+              ((1 - w) * ((1 - u) * at(x0, y0, z0) + u * at(x1, y0, z0)) +
+                w * ((1 - u) * at(x0, y1, z0) + u * at(x1, y1, z0))) +
+            s *
+              ((1 - w) * ((1 - u) * at(x0, y0, z1) + u * at(x1, y0, z1)) +
+                w * ((1 - u) * at(x0, y1, z1) + u * at(x1, y1, z1)));
+          output[v] = std::is_integral<T>::value ? T(std::lround(value)) : T(value);
+        }
+      sliceMin[std::size_t(k)] = localMin;
+      sliceFolded[std::size_t(k)] = folded;
+    });
+  WarpReport report;
+  for (int k = 0; k < nz; ++k)
+  {
+    report.MinJacobian3D = std::min(report.MinJacobian3D, sliceMin[std::size_t(k)]);
+    report.FoldedVoxels += sliceFolded[std::size_t(k)];
+  }
+  return report;
+}
+}
+}
+
+#endif
