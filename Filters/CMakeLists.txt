@@ -42,25 +42,29 @@ set(pamtk_sources_classes
   Sources/vtkReferenceBodySource)
 set(pamtk_bioimpedance_classes
   Bioimpedance/vtkBioimpedanceSolver)
+set(pamtk_personalization_classes
+  Personalization/vtkPiecewiseAffineImageWarp
+  Personalization/vtkAnthropometricScaling)
 
 vtk_module_add_module(pamtk::Filters
   CLASSES ${pamtk_graph_classes} ${pamtk_hemodynamics_classes} ${pamtk_meshing_classes}
-    ${pamtk_sources_classes} ${pamtk_bioimpedance_classes}
+    ${pamtk_sources_classes} ${pamtk_bioimpedance_classes} ${pamtk_personalization_classes}
   SOURCES ${pamtk_graph_core_sources} ${pamtk_hemodynamics_core_sources}
   PRIVATE_HEADERS ${pamtk_graph_core_headers} ${pamtk_hemodynamics_core_headers}
     Meshing/pamtkLabelArrays.h)
 # The meshing core (CGAL) is linked as its own static library: compiled once.
 vtk_module_link(pamtk::Filters PRIVATE yaml-cpp pamtkMeshingCore pamtkSourcesCore
-  pamtkBioimpedanceCore)
+  pamtkBioimpedanceCore pamtkPersonalizationCore)
 vtk_module_include(pamtk::Filters
   PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Graph>"
     "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Hemodynamics>"
     "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Meshing>"
     "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Sources>"
     "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Bioimpedance>"
+    "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Personalization>"
   PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/Graph/Core" "${CMAKE_CURRENT_SOURCE_DIR}/Hemodynamics/Core"
     "${CMAKE_CURRENT_SOURCE_DIR}/Meshing/Core" "${CMAKE_CURRENT_SOURCE_DIR}/Sources/Core"
-    "${CMAKE_CURRENT_SOURCE_DIR}/Bioimpedance/Core")
+    "${CMAKE_CURRENT_SOURCE_DIR}/Bioimpedance/Core" "${CMAKE_CURRENT_SOURCE_DIR}/Personalization/Core")
 vtk_module_set_properties(pamtk::Filters CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
 
 add_library(pamtkHemodynamicsCore STATIC ${pamtk_hemodynamics_core_sources})

@@ -14,7 +14,8 @@ vtk_module_wrap_python(
   BUILD_STATIC OFF)
 
 set(pamtk_python_files __init__.py __main__.py cli.py graphs.py render.py femoral.py meshing.py
-  bioimpedance.py data/carotid_centerlines.vtp data/README.md)
+  bioimpedance.py personalization.py data/carotid_centerlines.vtp data/example_control_planes.csv
+  data/README.md)
 set(pamtk_python_outputs)
 foreach(f IN LISTS pamtk_python_files)
   set(out "${CMAKE_BINARY_DIR}/${PAMTK_PYTHON_SITE}/pamtk/${f}")

@@ -1,6 +1,6 @@
 #include "PlaneMap.h"
 
-#include <CGAL/Delaunay_triangulation_2.h>
+#include <CGAL/Constrained_Delaunay_triangulation_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
 
@@ -22,26 +22,66 @@ namespace personalization
 namespace
 {
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
-using Vb = CGAL::Triangulation_vertex_base_with_info_2<int, K>;
-using Tds = CGAL::Triangulation_data_structure_2<Vb>;
-using Delaunay = CGAL::Delaunay_triangulation_2<K, Tds>;
+using CVb = CGAL::Triangulation_vertex_base_with_info_2<int, K>;
+using CFb = CGAL::Constrained_triangulation_face_base_2<K>;
+using CTds = CGAL::Triangulation_data_structure_2<CVb, CFb>;
+using ConstrainedDelaunay =
+  CGAL::Constrained_Delaunay_triangulation_2<K, CTds, CGAL::Exact_predicates_tag>;
 
 double Cross(const Point2& a, const Point2& b, const Point2& c)
 {
   return (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
 }
 
-/// Delaunay triangles of the points (indices), counter-clockwise.
-std::vector<std::array<int, 3>> Triangulate(const std::vector<Point2>& points)
+/// The convex hull of the first `count` points (indices, counter-clockwise; Andrew's monotone
+/// chain on CGAL's exact orientation predicate).
+std::vector<int> ConvexHull(const std::vector<Point2>& points, int count)
 {
-  std::vector<std::pair<K::Point_2, int>> input;
-  input.reserve(points.size());
+  std::vector<int> order(static_cast<std::size_t>(count));
+  for (int i = 0; i < count; ++i)
+    order[std::size_t(i)] = i;
+  std::sort(order.begin(), order.end(), [&](int a, int b) { return points[a] < points[b]; });
+  const auto turn = [&](int a, int b, int c)
+  {
+    return CGAL::orientation(K::Point_2(points[a][0], points[a][1]),
+      K::Point_2(points[b][0], points[b][1]), K::Point_2(points[c][0], points[c][1]));
+  };
+  std::vector<int> hull;
+  for (int pass = 0; pass < 2; ++pass)
+  {
+    const std::size_t start = hull.size();
+    for (int i : order)
+    {
+      while (hull.size() >= start + 2 &&
+        turn(hull[hull.size() - 2], hull[hull.size() - 1], i) != CGAL::LEFT_TURN)
+        hull.pop_back();
+      hull.push_back(i);
+    }
+    hull.pop_back();
+    std::reverse(order.begin(), order.end());
+  }
+  return hull;
+}
+
+/// The triangles (indices, counter-clockwise) of the points: the Delaunay triangulation of the
+/// first `controls` points (the paper's, and scikit-image's), completed outside their convex hull
+/// by the other points (frame anchors), the hull's edges kept as constraints so that the
+/// anchors do not change the triangles inside. Auxiliary points inside the hull refine it.
+std::vector<std::array<int, 3>> Triangulate(const std::vector<Point2>& points, int controls)
+{
+  ConstrainedDelaunay cdt;
+  std::vector<ConstrainedDelaunay::Vertex_handle> handles(points.size());
   for (std::size_t i = 0; i < points.size(); ++i)
-    input.emplace_back(K::Point_2(points[i][0], points[i][1]), int(i));
-  Delaunay dt;
-  dt.insert(input.begin(), input.end());
+  {
+    handles[i] = cdt.insert(K::Point_2(points[i][0], points[i][1]));
+    handles[i]->info() = int(i);
+  }
+  const std::vector<int> hull = ConvexHull(points, controls);
+  for (std::size_t h = 0; h < hull.size(); ++h)
+    cdt.insert_constraint(
+      handles[std::size_t(hull[h])], handles[std::size_t(hull[(h + 1) % hull.size()])]);
   std::vector<std::array<int, 3>> triangles;
-  for (auto f = dt.finite_faces_begin(); f != dt.finite_faces_end(); ++f)
+  for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f)
     triangles.push_back({ f->vertex(0)->info(), f->vertex(1)->info(), f->vertex(2)->info() });
   return triangles;
 }
@@ -240,7 +280,7 @@ void Untangle(PlaneMap& map, int controls, const PlaneMapOptions& options)
     map.Kinds.push_back(VertexKind::Auxiliary);
   }
   map.AuxiliaryPoints = int(extra.size());
-  map.Triangles = Triangulate(map.Patient);
+  map.Triangles = Triangulate(map.Patient, controls);
 
   std::vector<int> freeIndex(map.Patient.size(), -1);
   int nFree = 0;
@@ -258,7 +298,7 @@ void Untangle(PlaneMap& map, int controls, const PlaneMapOptions& options)
   UntangleEnergy energy(map, freeIndex);
   LBFGSpp::LBFGSParam<double> param;
   param.epsilon = 1e-8;
-  param.max_iterations = 200;
+  param.max_iterations = 2000;
   param.max_linesearch = 40;
   LBFGSpp::LBFGSSolver<double> solver(param);
   Eigen::VectorXd grad(x.size());
@@ -361,7 +401,7 @@ PlaneMap BuildPlaneMap(const ControlPlane& plane, const PlaneMapOptions& options
     map.Reference.push_back(a);
     map.Kinds.push_back(VertexKind::FrameAnchor);
   }
-  map.Triangles = Triangulate(map.Patient);
+  map.Triangles = Triangulate(map.Patient, int(n));
   map.InvertedBefore = CountInverted(map, map.MinDetJ);
   if (map.InvertedBefore > 0)
   {

@@ -34,7 +34,7 @@ struct PlaneMapOptions
   /// plus a grid of this spacing (0: a twentieth of the frame's larger side) kept half a
   /// spacing away from the control points.
   double AuxiliaryGridSpacing = 0.0;
-  int MaxUntangleRounds = 60; ///< rounds of the eps schedule
+  int MaxUntangleRounds = 200; ///< rounds of the eps schedule
 };
 
 /// Vertex kinds, in the order of PlaneMap's vertices.

@@ -1,0 +1,258 @@
+"""vtkPiecewiseAffineImageWarp and vtkAnthropometricScaling through the pamtk package: known
+answers (identity, one affine map against vtkImageReslice, scikit-image's piecewise affine warp,
+untangling), the control point readers (CSV, 3D Slicer .mrk.json), scaling heights, errors."""
+import json
+
+import numpy
+import pytest
+import vtk
+from vtk.util import numpy_support
+
+from pamtk import personalization
+from pamtk.pamtkFilters import vtkAnthropometricScaling, vtkPiecewiseAffineImageWarp, vtkReferenceBodySource
+
+
+def labels_of(image):
+    nx, ny, nz = image.GetDimensions()
+    return numpy_support.vtk_to_numpy(image.GetPointData().GetScalars()).reshape(nz, ny, nx)
+
+
+def image_from(array, spacing=1.0, origin=(0.0, 0.0, 0.0)):
+    image = vtk.vtkImageData()
+    nz, ny, nx = array.shape
+    image.SetDimensions(nx, ny, nz)
+    image.SetSpacing(spacing, spacing, spacing)
+    image.SetOrigin(*origin)
+    values = numpy_support.numpy_to_vtk(array.ravel(), deep=True, array_type=vtk.VTK_UNSIGNED_CHAR)
+    values.SetName("labels")
+    image.GetPointData().SetScalars(values)
+    return image
+
+
+def warp(image, planes, **settings):
+    w = vtkPiecewiseAffineImageWarp()
+    w.SetInputData(image)
+    w.SetInputData(1, personalization.control_points(planes))
+    for name, value in settings.items():
+        getattr(w, "Set" + name)(value)
+    ok = w.GetExecutive().Update()
+    return w, ok
+
+
+@pytest.fixture(scope="module")
+def body():
+    source = vtkReferenceBodySource()
+    source.SetSpacing(4.0)
+    source.Update()
+    return source.GetOutput()
+
+
+def test_identical_points_reproduce_the_input(body):
+    planes = personalization.example_patient_planes(body)
+    for p in planes:
+        p["patient"] = list(p["reference"])
+    w, ok = warp(body, planes)
+    assert ok
+    assert numpy.array_equal(labels_of(w.GetOutput()), labels_of(body))
+
+
+def test_one_affine_map_equals_vtkImageReslice(body):
+    # Every point of every plane moved by x' = A x + b (in-plane): inside the points' hull the
+    # warp is vtkImageReslice with that transform's inverse (nearest), except on exact ties.
+    A, b = numpy.array([[1.08, 0.05], [-0.03, 0.95]]), numpy.array([4.0, -6.0])
+    planes = personalization.example_patient_planes(body)
+    for p in planes:
+        p["patient"] = [tuple(A @ numpy.array(r) + b) for r in p["reference"]]
+    w, ok = warp(body, planes)
+    assert ok
+    transform = vtk.vtkTransform()
+    matrix = numpy.eye(4)
+    matrix[:2, :2], matrix[:2, 3] = A, b
+    transform.SetMatrix(matrix.ravel())
+    transform.Inverse()  # reslice: output point -> input point
+    reslice = vtk.vtkImageReslice()
+    reslice.SetInputData(body)
+    reslice.SetResliceTransform(transform)
+    reslice.SetInterpolationModeToNearestNeighbor()
+    reslice.SetOutputSpacing(body.GetSpacing())
+    reslice.SetOutputOrigin(body.GetOrigin())
+    reslice.SetOutputExtent(body.GetExtent())
+    reslice.Update()
+    ours, theirs = labels_of(w.GetOutput()), labels_of(reslice.GetOutput())
+    # Compare between the outer planes, inside each slice's patient hull (the hull of the
+    # middle plane's outline shrunk by 2 voxels, inside every plane's hull here).
+    from matplotlib.path import Path
+    nx, ny, nz = body.GetDimensions()
+    ox, oy, oz = body.GetOrigin()
+    h = body.GetSpacing()[0]
+    xs, ys = numpy.meshgrid(ox + h * numpy.arange(nx), oy + h * numpy.arange(ny))
+    pts = numpy.column_stack([xs.ravel(), ys.ravel()])
+    inside = numpy.ones(len(pts), bool)
+    for p in planes:
+        hull = Path(numpy.array(p["patient"][1:]))
+        inside &= hull.contains_points(pts, radius=-2 * h)
+    inside = inside.reshape(ny, nx)
+    k0 = int(round((planes[0]["patient_z"] - oz) / h))
+    k1 = int(round((planes[-1]["patient_z"] - oz) / h))
+    same = total = 0
+    for k in range(k0, k1 + 1):
+        same += int((ours[k][inside] == theirs[k][inside]).sum())
+        total += int(inside.sum())
+    print("measured: %d of %d voxels equal to vtkImageReslice (%.4f%%)" % (same, total, 100.0 * same / total))
+    assert total > 10000
+    assert same / total > 0.999
+
+
+def test_against_scikit_image_piecewise_affine(body):
+    skimage_transform = pytest.importorskip("skimage.transform")
+    from matplotlib.path import Path
+
+    # One axial slice (the trunk, 1 mm pixels) as a 2D image in pixel units; 30 points on a
+    # jittered grid over the body, moved by a smooth field (no fold: then both warps agree).
+    source = vtkReferenceBodySource()
+    source.SetSpacing(1.0)
+    source.Update()
+    labels = labels_of(source.GetOutput())
+    slice2d = labels[int(0.62 * labels.shape[0])]
+    rng = numpy.random.default_rng(7)
+    ny, nx = slice2d.shape
+    js, is_ = numpy.nonzero(slice2d)
+    gx, gy = numpy.meshgrid(numpy.linspace(is_.min() + 5, is_.max() - 5, 6), numpy.linspace(js.min() + 5, js.max() - 5, 5))
+    reference = numpy.column_stack([gx.ravel(), gy.ravel()]) + rng.uniform(-3.0, 3.0, (30, 2))
+    cx, cy = reference.mean(axis=0)
+    patient = reference + numpy.column_stack([8.0 * numpy.sin((reference[:, 1] - cy) / 60.0),
+                                              6.0 * numpy.cos((reference[:, 0] - cx) / 80.0)])
+    tform = skimage_transform.PiecewiseAffineTransform()
+    assert tform.estimate(patient, reference)  # output (patient) -> input (reference)
+    theirs = skimage_transform.warp(slice2d, tform, order=0, preserve_range=True).astype(numpy.uint8)
+    image = image_from(slice2d[numpy.newaxis].copy())
+    planes = [{"patient_z": 0.0, "reference_z": 0.0, "patient": [tuple(p) for p in patient],
+               "reference": [tuple(r) for r in reference]}]
+    w, ok = warp(image, planes)
+    assert ok
+    ours = labels_of(w.GetOutput())[0]
+    xs, ys = numpy.meshgrid(numpy.arange(nx), numpy.arange(ny))
+    from scipy.spatial import Delaunay
+    hull = Delaunay(patient)
+    inside = (hull.find_simplex(numpy.column_stack([xs.ravel(), ys.ravel()])) >= 0).reshape(ny, nx)
+    agreement = (ours[inside] == theirs[inside]).mean()
+    print("measured: %.4f%% of %d pixels in the hull equal to scikit-image's warp" % (100 * agreement, inside.sum()))
+    assert inside.sum() > 1000
+    assert agreement >= 0.995
+    assert w.GetOutput().GetFieldData().GetArray("InvertedTrianglesAfter").GetValue(0) == 0
+    # Outside the hull scikit-image has nothing (0); the frame anchors keep the body there.
+    assert (ours[~inside] > 0).sum() > (theirs[~inside] > 0).sum()
+    del Path
+
+
+def test_a_tangled_plane_is_untangled_and_reported(body):
+    planes = personalization.example_patient_planes(body)
+    p = planes[1]
+    # Push one outline point across its neighbour (patient order swapped, reference kept).
+    p["patient"][3], p["patient"][4] = p["patient"][4], p["patient"][3]
+    w, ok = warp(body, planes)
+    assert ok
+    fd = w.GetOutput().GetFieldData()
+    assert fd.GetArray("InvertedTrianglesBefore").GetValue(1) > 0
+    assert fd.GetArray("InvertedTrianglesAfter").GetValue(1) == 0
+    assert fd.GetArray("AuxiliaryPoints").GetValue(1) > 0
+    assert fd.GetArray("MinimumDetJ").GetValue(1) > 0
+    triangulations = w.GetOutputDataObject(2)
+    det = numpy_support.vtk_to_numpy(triangulations.GetCellData().GetArray("DetJ"))
+    assert det.min() > 0
+    # Only the input's labels.
+    assert set(numpy.unique(labels_of(w.GetOutput()))) <= set(numpy.unique(labels_of(body)))
+
+
+def test_impossible_and_bad_input_are_errors(body):
+    planes = personalization.example_patient_planes(body)
+    bad = [dict(p) for p in planes]
+    bad[0] = dict(bad[0], patient=list(bad[0]["patient"]))
+    bad[0]["patient"][2] = bad[0]["patient"][1]  # two control points at one patient position
+    w, ok = warp(body, bad)
+    assert not ok
+    wrong_order = [dict(p) for p in planes]
+    wrong_order[0] = dict(wrong_order[0], reference_z=planes[2]["reference_z"] + 10.0)
+    assert not warp(body, wrong_order)[1]
+    with pytest.raises(ValueError):
+        personalization.control_points([dict(planes[0], reference=planes[0]["reference"][:-1])])
+    empty = vtkPiecewiseAffineImageWarp()
+    empty.SetInputData(vtk.vtkImageData())
+    empty.SetInputData(1, personalization.control_points(planes))
+    assert not empty.GetExecutive().Update()
+
+
+def test_displacement_field_drives_vtkGridTransform(body):
+    planes = personalization.example_patient_planes(body)
+    w, ok = warp(body, planes, ProduceDisplacementField=True)
+    assert ok
+    field = w.GetOutputDataObject(1)
+    grid = vtk.vtkGridTransform()
+    grid.SetDisplacementGridData(field)
+    grid.SetInterpolationModeToLinear()
+    reslice = vtk.vtkImageReslice()
+    reslice.SetInputData(body)
+    reslice.SetResliceTransform(grid)
+    reslice.SetInterpolationModeToNearestNeighbor()
+    reslice.SetOutputSpacing(body.GetSpacing())
+    reslice.SetOutputOrigin(body.GetOrigin())
+    reslice.SetOutputExtent(body.GetExtent())
+    reslice.Update()
+    agreement = (labels_of(reslice.GetOutput()) == labels_of(w.GetOutput())).mean()
+    print("measured: vtkImageReslice through vtkGridTransform agrees on %.4f%% of voxels" % (100 * agreement))
+    assert agreement > 0.999
+
+
+def test_control_point_readers(tmp_path, body):
+    planes = personalization.example_patient_planes(body)
+    path = tmp_path / "planes.csv"
+    personalization.write_control_points_csv(planes, str(path))
+    back = personalization.read_control_points(str(path))
+    assert len(back) == 3 and back[1]["patient"] == pytest.approx(planes[1]["patient"])
+    # 3D Slicer markups: the patient file in RAS, the reference in LPS, labels shuffled.
+    def markups(points, system):
+        sign = -1.0 if system == "RAS" else 1.0
+        return {"markups": [{"type": "Fiducial", "coordinateSystem": system, "controlPoints": [
+            {"label": label, "position": [sign * x, sign * y, z]} for label, (x, y, z) in points]}]}
+    patient, reference = [], []
+    for k, p in enumerate(planes):
+        for n, ((px, py), (rx, ry)) in enumerate(zip(p["patient"], p["reference"])):
+            patient.append(("P%d-%d" % (k, n), (px, py, p["patient_z"])))
+            reference.append(("P%d-%d" % (k, n), (rx, ry, p["reference_z"])))
+    (tmp_path / "patient.mrk.json").write_text(json.dumps(markups(patient[::-1], "RAS")))
+    (tmp_path / "reference.mrk.json").write_text(json.dumps(markups(reference, "LPS")))
+    slicer = personalization.read_control_points(str(tmp_path / "patient.mrk.json"), str(tmp_path / "reference.mrk.json"))
+    assert len(slicer) == 3
+    w1, _ = warp(body, planes)
+    w2, _ = warp(body, slicer)
+    assert numpy.array_equal(labels_of(w1.GetOutput()), labels_of(w2.GetOutput()))
+    (tmp_path / "unpaired.mrk.json").write_text(json.dumps(markups(reference[:-1], "LPS")))
+    with pytest.raises(ValueError, match="partner"):
+        personalization.read_control_points(str(tmp_path / "patient.mrk.json"), str(tmp_path / "unpaired.mrk.json"))
+    # The shipped example points load and warp the default body.
+    assert len(personalization.read_control_points(personalization.shipped_control_points())) == 3
+
+
+def test_anthropometric_scaling_heights_and_widths(body):
+    heights = (72.0, 440.0, 420.0, 150.0, 330.0, 118.0, 240.0)
+    scaling = vtkAnthropometricScaling()
+    scaling.SetInputData(body)
+    for h, f in zip(heights, (1.0, 1.0, 1.1, 1.15, 1.05, 1.0, 1.0)):
+        scaling.AddPatientPart(h, f, f)
+    scaling.Update()
+    out = scaling.GetOutput()
+    labels = labels_of(out)
+    rows = numpy.nonzero(labels.reshape(labels.shape[0], -1).any(axis=1))[0]
+    height = (rows[-1] - rows[0] + 1) * out.GetSpacing()[2]
+    print("measured: scaled body height %.1f mm, sum of part heights %.1f mm" % (height, sum(heights)))
+    assert abs(height - sum(heights)) <= out.GetSpacing()[2]
+    assert numpy.all(numpy.diff(rows) == 1), "a gap between parts"
+    assert set(numpy.unique(labels)) <= set(numpy.unique(labels_of(body)))
+    borders = out.GetFieldData().GetArray("PatientBorders")
+    assert borders.GetNumberOfTuples() == 8
+    assert borders.GetValue(7) - borders.GetValue(0) == pytest.approx(sum(heights))
+    # Bad input: six patient parts of seven.
+    scaling.RemoveAllPatientParts()
+    for h in heights[:6]:
+        scaling.AddPatientPart(h, 1.0, 1.0)
+    assert not scaling.GetExecutive().Update()
