@@ -144,8 +144,36 @@ names = labels_image.GetFieldData().GetAbstractArray("TissueNames")
 check(names is not None and names.GetNumberOfValues() == 19, "ReferenceBodySource has no TissueNames")
 check(labels_image.GetPointData().GetScalars().GetRange()[1] == 18, "ReferenceBodySource labels")
 
-# AssignTissueNames: a label -> tissue CSV (header Label,Tissue) read by ParaView's CSV reader.
 import tempfile  # noqa: E402
+
+# AnthropometricScaling then PiecewiseAffineImageWarp on the reference body, control points
+# from a CSV (PlaneId, PatientX..ReferenceZ) read by ParaView's CSV reader: one plane whose
+# points are scaled by 1.1 about the body's centre at mid-height.
+scaled = AnthropometricScaling(Input=body)  # noqa: F821
+scaled.PatientParts = [h for part in range(7) for h in ((60.0, 1.0, 1.0) if part else (80.0, 1.1, 1.1))]
+scaled.UpdatePipeline()
+scaled_image = servermanager.Fetch(scaled)
+check(scaled_image.GetFieldData().GetArray("PatientBorders") is not None, "AnthropometricScaling made no borders")
+bounds = labels_image.GetBounds()
+zc = 8.0 * round(0.5 * (bounds[4] + bounds[5]) / 8.0)
+points_path = os.path.join(tempfile.mkdtemp(), "planes.csv")
+with open(points_path, "w") as f:
+    f.write("PlaneId,PatientX,PatientY,PatientZ,ReferenceX,ReferenceY,ReferenceZ\n")
+    for a in range(8):
+        x, y = 60.0 * math.cos(a * math.pi / 4), 40.0 * math.sin(a * math.pi / 4)
+        f.write("0,%g,%g,%g,%g,%g,%g\n" % (1.1 * x, 1.1 * y, zc, x, y, zc))
+control_table = CSVReader(FileName=[points_path])  # noqa: F821
+warped = PiecewiseAffineImageWarp(Input=body, ControlPoints=control_table)  # noqa: F821
+warped.ProduceDisplacementField = 1
+warped.UpdatePipeline()
+warped_image = servermanager.Fetch(warped)
+triangulation = servermanager.Fetch(warped, idx=2)
+check(warped_image.GetPointData().GetScalars() is not None
+      and warped_image.GetFieldData().GetArray("MinimumJacobian3D").GetValue(0) > 0.0,
+      "PiecewiseAffineImageWarp made no warped labels")
+check(triangulation.GetNumberOfCells() > 8, "PiecewiseAffineImageWarp made no triangulation")
+
+# AssignTissueNames: a label -> tissue CSV (header Label,Tissue) read by ParaView's CSV reader.
 
 table_path = os.path.join(tempfile.mkdtemp(), "tissues.csv")
 with open(table_path, "w") as f:
@@ -175,7 +203,7 @@ check(z_table.GetNumberOfRows() == 2 and z_table.GetColumnByName("R").GetValue(0
       "BioimpedanceSolver made no impedance table")
 
 print("pvbatch: pamtk plugin loaded; CenterlineGraphBuilder, CenterlineGraphMesher, NetworkHemodynamics and "
-      "LabelImageTetrahedralMesher, SurfaceLayerExtrusion, TetrahedralMeshQuality, ReferenceBodySource, CGALImageReader, AssignTissueNames, BioimpedanceSolver applied: %d edges, %d mesh points, mean flows %.3g = %.3g + %.3g m^3/s, "
+      "LabelImageTetrahedralMesher, SurfaceLayerExtrusion, TetrahedralMeshQuality, ReferenceBodySource, CGALImageReader, AssignTissueNames, BioimpedanceSolver, AnthropometricScaling, PiecewiseAffineImageWarp applied: %d edges, %d mesh points, mean flows %.3g = %.3g + %.3g m^3/s, "
       "%d tets, Z(10 kHz) = %.1f %+.1fj ohm" % (edges.GetNumberOfCells(), mesh.GetNumberOfPoints(), mean.GetValue(0), mean.GetValue(1),
                    mean.GetValue(2), grid.GetNumberOfCells(), z_table.GetColumnByName("R").GetValue(0),
                    z_table.GetColumnByName("X").GetValue(0)))

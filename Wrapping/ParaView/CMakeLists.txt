@@ -18,6 +18,8 @@ if(PAMTK_PARAVIEW_PLUGIN_PASS)
       CGALImageReader.xml
       AssignTissueNames.xml
       BioimpedanceSolver.xml
+      PiecewiseAffineImageWarp.xml
+      AnthropometricScaling.xml
     XML_DOCUMENTATION OFF)
   return()
 endif()

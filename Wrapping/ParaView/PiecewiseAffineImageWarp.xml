@@ -1,0 +1,72 @@
+<ServerManagerConfiguration>
+  <ProxyGroup name="filters">
+    <SourceProxy name="PiecewiseAffineImageWarp" class="vtkPiecewiseAffineImageWarp" label="Piecewise Affine Image Warp">
+      <Documentation
+        short_help="Warps a reference labeled image to a patient by piecewise affine maps on control planes."
+        long_help="Per control plane (z = const): Delaunay triangulation of the patient points plus frame anchors, the same topology on the reference points, one affine map per triangle, folds untangled (Garanzha et al. 2021); between planes the linear combination of the two planes' maps by z.">
+        Control points: a vtkPolyData (patient positions, point data ReferencePosition and
+        optionally PlaneId) or a table with columns PlaneId, PatientX, PatientY, PatientZ,
+        ReferenceX, ReferenceY, ReferenceZ (e.g. a CSV file). Outputs: the warped image (fold
+        reports in field data), the displacement field, the triangulations.
+      </Documentation>
+      <InputProperty name="Input" port_index="0" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkImageData"/>
+        </DataTypeDomain>
+        <InputArrayDomain name="input_array" attribute_type="point" number_of_components="1"/>
+        <Documentation>The reference image (labels or intensities).</Documentation>
+      </InputProperty>
+      <InputProperty name="ControlPoints" port_index="1" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+          <DataType value="vtkTable"/>
+        </DataTypeDomain>
+        <Documentation>The control points (see the filter's description).</Documentation>
+      </InputProperty>
+      <InputProperty name="OutputGeometry" port_index="2" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkImageData"/>
+        </DataTypeDomain>
+        <Hints>
+          <Optional/>
+        </Hints>
+        <Documentation>Optional: an image (e.g. the patient's) whose grid the output takes.</Documentation>
+      </InputProperty>
+      <StringVectorProperty name="ArrayName" command="SetArrayName" number_of_elements="1" default_values="">
+        <Documentation>The point array to warp (empty: the active scalars).</Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="Interpolation" command="SetInterpolation" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Nearest (labels)"/>
+          <Entry value="1" text="Linear (intensities)"/>
+        </EnumerationDomain>
+        <Documentation>Nearest neighbour for labels, trilinear for intensities.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="OutsideValue" command="SetOutsideValue" number_of_elements="1" default_values="0">
+        <Documentation>The value where the reference position leaves the input.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="AuxiliaryGridSpacing" command="SetAuxiliaryGridSpacing" number_of_elements="1" default_values="0">
+        <Documentation>Spacing of the auxiliary points for untangling; 0: a twentieth of the image box.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="ProduceDisplacementField" command="SetProduceDisplacementField" number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>Fill output 1 with the displacement field (reference - output position).</Documentation>
+      </IntVectorProperty>
+      <OutputPort name="Warped" index="0"/>
+      <OutputPort name="DisplacementField" index="1"/>
+      <OutputPort name="Triangulations" index="2"/>
+    </SourceProxy>
+  </ProxyGroup>
+</ServerManagerConfiguration>
