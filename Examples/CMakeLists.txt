@@ -41,6 +41,8 @@ if(BUILD_TESTING)
       "${example_out}/skin_and_electrodes")
     pamtk_add_python_example(bioimpedance_body bioimpedance_body.py " 50 kHz  2-3 +[0-9.]+ +-[0-9.]+"
       "${example_out}/bioimpedance_body")
+    pamtk_add_python_example(personalize_body personalize_body.py "folded voxels: 0"
+      --output "${example_out}/personalized_body" --spacing 8)
     pamtk_add_python_example(vascular_graph vascular_graph.py ""
       "${CMAKE_SOURCE_DIR}/Testing/Data/aneurisk_C0015mod_profiles_centerlines.vtp" "${example_out}/python")
   endif()

@@ -15,6 +15,7 @@
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkStringArray.h"
 
+#include <initializer_list>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -216,8 +217,24 @@ int vtkAnthropometricScaling::RequestData(
   borders->SetName("PatientBorders");
   for (double z : plan->PatientBorders())
     borders->InsertNextValue(z);
-  output->GetFieldData()->AddArray(names);
-  output->GetFieldData()->AddArray(borders);
+  vtkNew<vtkDoubleArray> referenceBorders;
+  referenceBorders->SetName("ReferenceBorders");
+  vtkNew<vtkDoubleArray> widths;
+  widths->SetName("PartWidthFactors");
+  widths->SetNumberOfComponents(2);
+  for (const pp::BodyPart& p : plan->Parts())
+  {
+    referenceBorders->InsertNextValue(p.ReferenceBottom);
+    widths->InsertNextTuple2(p.WidthX, p.WidthY);
+  }
+  referenceBorders->InsertNextValue(plan->Parts().back().ReferenceTop);
+  vtkNew<vtkDoubleArray> axis;
+  axis->SetName("BodyAxis");
+  axis->SetNumberOfComponents(2);
+  axis->InsertNextTuple2(plan->Axis()[0], plan->Axis()[1]);
+  for (vtkAbstractArray* a :
+    std::initializer_list<vtkAbstractArray*>{ names, borders, referenceBorders, widths, axis })
+    output->GetFieldData()->AddArray(a);
   return 1;
 }
 

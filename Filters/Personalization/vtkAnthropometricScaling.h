@@ -22,7 +22,9 @@
  * largest factors.
  *
  * Output: the scaled image, the input's field data (TissueNames) passed on, plus field data
- * PartNames and PatientBorders (the patient z of each part's bottom, and the top).
+ * PartNames, PatientBorders and ReferenceBorders (each part's bottom z in the patient and the
+ * reference, then the top), PartWidthFactors (x, y per part) and BodyAxis (x, y): with them a
+ * point of the reference maps forward (pamtk.personalization.scale_points).
  *
  * Bad input (an empty image or no body, non-contiguous or unordered parts, a non-positive height
  * or factor, a count of patient parts other than seven, a non-axis-aligned image) is an error

@@ -138,3 +138,12 @@ def test_demo_runs_on_embedded_data(tmp_path):
     print("measured: demo body, anisotropic muscle (ratio 2): R %.1f X %.1f ohm phase %.2f deg"
           % (aniso["R"], aniso["X"], aniso["Phase"]))
     assert 0.4 * at50["R"] < aniso["R"] < 0.7 * at50["R"] and -8.0 < aniso["Phase"] < -3.0
+    # Personalization: the patient (longer legs, wider trunk, fuller waist) against the reference
+    # body, both meshed and solved the same way: a larger body, a lower-resistance trunk but
+    # longer legs; |Z| within 25% of the reference's and a capacitive phase in the same range.
+    rows = (tmp_path / "personalization" / "impedance_change.csv").read_text().strip().splitlines()
+    z = {r.split(",")[0]: list(map(float, r.split(",")[1:])) for r in rows[1:]}
+    print("measured: demo personalization |Z| reference %.1f, patient %.1f ohm" % (z["reference"][2], z["patient"][2]))
+    assert abs(z["patient"][2] / z["reference"][2] - 1.0) < 0.25
+    assert -8.0 < z["patient"][3] < -3.0
+    assert (tmp_path / "personalization" / "control_planes.png").stat().st_size > 20000

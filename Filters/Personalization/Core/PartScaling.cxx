@@ -29,7 +29,7 @@ PartScaling::PartScaling(std::vector<BodyPart> parts, const VolumeGrid& input,
   std::array<double, 2> axis, double blendLength)
   : BodyParts(std::move(parts))
   , In(input)
-  , Axis(axis)
+  , Axis_(axis)
   , Blend(blendLength)
 {
   if (input.Count() == 0)

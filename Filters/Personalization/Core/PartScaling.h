@@ -52,6 +52,8 @@ public:
   const std::vector<BodyPart>& Parts() const { return this->BodyParts; }
   /// The patient z of the borders: PatientBorders()[i] is part i's bottom (n + 1 values).
   const std::vector<double>& PatientBorders() const { return this->Borders; }
+  /// The body axis (x, y) widths scale about.
+  const std::array<double, 2>& Axis() const { return this->Axis_; }
 
   /// The reference z and the width factors at patient z.
   std::array<double, 3> Map(double z) const;
@@ -63,7 +65,7 @@ private:
   std::vector<BodyPart> BodyParts;
   std::vector<double> Borders;
   VolumeGrid In, Grid;
-  std::array<double, 2> Axis;
+  std::array<double, 2> Axis_;
   double Blend;
 };
 
@@ -100,12 +102,12 @@ void PartScaling::Scale(const T* input, T* output, T outside) const
       for (int j = 0; j < ny; ++j)
       {
         const double y = this->Grid.Origin[1] + j * this->Grid.Spacing[1];
-        const double ry = this->Axis[1] + (y - this->Axis[1]) / m[2];
+        const double ry = this->Axis_[1] + (y - this->Axis_[1]) / m[2];
         const long iy = std::lround((ry - this->In.Origin[1]) / this->In.Spacing[1]);
         for (int i = 0; i < nx; ++i)
         {
           const double x = this->Grid.Origin[0] + i * this->Grid.Spacing[0];
-          const double rx = this->Axis[0] + (x - this->Axis[0]) / m[1];
+          const double rx = this->Axis_[0] + (x - this->Axis_[0]) / m[1];
           const long ix = std::lround((rx - this->In.Origin[0]) / this->In.Spacing[0]);
           const std::size_t v = (std::size_t(k) * ny + std::size_t(j)) * nx + std::size_t(i);
           output[v] = (ix < 0 || iy < 0 || iz < 0 || ix >= mx || iy >= my || iz >= mz)

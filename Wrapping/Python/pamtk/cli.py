@@ -8,6 +8,7 @@
 """
 import argparse
 import json
+import math
 import os
 import sys
 
@@ -127,6 +128,101 @@ def run_body(output, spacing=4.0, cell_size=16.0, quiet=False):
     log("  wrote reference_body.vti, body_mesh.vtu, reference_body.png, body_mesh_cut.png, mesh_quality.csv, "
         "dihedral_histogram.csv in " + output)
     return rows
+
+
+# The demo patient: 4% longer legs, a 10% wider pelvis and trunk (Drillis-Contini parts, feet
+# first: height factor, width factor), then the shipped control planes (a fuller waist).
+DEMO_PATIENT_PARTS = ((1.0, 1.0), (1.04, 1.0), (1.04, 1.0), (1.0, 1.1), (1.0, 1.1), (1.0, 1.0), (1.0, 1.0))
+
+
+def _body_impedance(image, landmarks, spacing, label):
+    """Meshes a labeled body, adds skin and the four electrodes at the landmarks (right hand,
+    foot, wrist, ankle), solves at 50 kHz; returns (mesh, Z = R + jX)."""
+    from . import bioimpedance
+    from .pamtkFilters import vtkLabelImageTetrahedralMesher, vtkSurfaceLayerExtrusion
+
+    mesher = vtkLabelImageTetrahedralMesher()
+    mesher.SetInputData(image)
+    mesher.SetDefaultCellSize(4.0 * spacing)
+    skin = vtkSurfaceLayerExtrusion()
+    skin.SetInputConnection(mesher.GetOutputPort())
+    skin.SetThickness(1.5)
+    for name in ("RightHandDorsum", "RightFootDorsum", "RightWristDorsum", "RightAnkleFront"):
+        skin.AddElectrode(*(tuple(landmarks[name]) + (2.5 * spacing,)))
+    if not skin.GetExecutive().Update():
+        raise RuntimeError("meshing the %s body failed (see the VTK error above)" % label)
+    solver = bioimpedance.solve(skin.GetOutput(), frequencies=(50e3,), measuring_pairs=((2, 3),))
+    r, x = solver.GetOutput().GetFieldData().GetArray("Impedance").GetTuple2(0)
+    return skin.GetOutput(), complex(r, x)
+
+
+def run_personalization(output, spacing=8.0, quiet=False):
+    """The personalization chain on the reference body (Sect. 9.3.2): anthropometric scaling to
+    the demo patient's part heights and widths (vtkAnthropometricScaling), then the piecewise
+    affine warp on the three shipped control planes (vtkPiecewiseAffineImageWarp), then the
+    body chain and the tetrapolar impedance at 50 kHz for the reference and the patient (the
+    electrode landmarks mapped forward through both steps). Writes patient_labels.vti,
+    patient_mesh.vtu, control_planes.png (the planes' triangulations, reference and patient) and
+    impedance_change.csv; returns (Z_reference, Z_patient)."""
+    import vtk
+
+    from . import meshing, personalization
+    from .pamtkFilters import vtkAnthropometricScaling, vtkPiecewiseAffineImageWarp, vtkReferenceBodySource
+
+    os.makedirs(output, exist_ok=True)
+    log = (lambda *a: None) if quiet else print
+    source = vtkReferenceBodySource()
+    source.SetSpacing(spacing)
+    source.Update()
+    reference = source.GetOutput()
+    landmarks = meshing.landmarks(source.GetOutputDataObject(1))
+    scaling = vtkAnthropometricScaling()
+    scaling.SetInputConnection(source.GetOutputPort())
+    borders = [0.0, 0.039, 0.285, 0.530, 0.620, 0.815, 0.885, 1.0]  # the filter's default parts
+    bounds = reference.GetBounds()
+    height = bounds[5] - bounds[4]
+    for k, (h, w) in enumerate(DEMO_PATIENT_PARTS):
+        scaling.AddPatientPart(h * (borders[k + 1] - borders[k]) * height, w, w)
+    scaling.Update()
+    scaled = scaling.GetOutput()
+    planes = personalization.example_patient_planes(scaled)
+    warp = vtkPiecewiseAffineImageWarp()
+    warp.SetInputConnection(scaling.GetOutputPort())
+    warp.SetInputData(1, personalization.control_points(planes))
+    warp.ProduceDisplacementFieldOn()
+    if not warp.GetExecutive().Update():
+        raise RuntimeError("the warp failed (see the VTK error above)")
+    patient = warp.GetOutput()
+    fd = patient.GetFieldData()
+    patient_landmarks = personalization.warp_points(personalization.scale_points(landmarks, scaled),
+                                                    warp.GetOutputDataObject(1))
+    writer = vtk.vtkXMLImageDataWriter()
+    writer.SetInputData(patient)
+    writer.SetFileName(os.path.join(output, "patient_labels.vti"))
+    writer.Write()
+    render.plot_control_planes(warp.GetOutputDataObject(2), os.path.join(output, "control_planes.png"))
+    pb = scaled.GetFieldData().GetArray("PatientBorders")
+    log("personalization: reference body %.0f mm -> patient %.0f mm (parts %s); %d control planes, "
+        "min det J %.2f, 3D Jacobian >= %.2f, %d folded voxels"
+        % (height, pb.GetValue(7) - pb.GetValue(0), ", ".join("%.0f" % (pb.GetValue(k + 1) - pb.GetValue(k)) for k in range(7)),
+           len(planes), min(fd.GetArray("MinimumDetJ").GetValue(k) for k in range(len(planes))),
+           fd.GetArray("MinimumJacobian3D").GetValue(0), fd.GetArray("FoldedVoxels").GetValue(0)))
+    voxels_ref, voxels_pat = meshing.voxel_volumes(reference), meshing.voxel_volumes(patient)
+    log("  body volume %.1f L -> %.1f L" % (sum(voxels_ref.values()) / 1e6, sum(voxels_pat.values()) / 1e6))
+    _, z_ref = _body_impedance(reference, landmarks, spacing, "reference")
+    mesh, z_pat = _body_impedance(patient, patient_landmarks, spacing, "patient")
+    mesh_writer = vtk.vtkXMLUnstructuredGridWriter()
+    mesh_writer.SetInputData(mesh)
+    mesh_writer.SetFileName(os.path.join(output, "patient_mesh.vtu"))
+    mesh_writer.Write()
+    with open(os.path.join(output, "impedance_change.csv"), "w") as f:
+        f.write("Body,R,X,Magnitude,PhaseDeg\n")
+        for name, z in (("reference", z_ref), ("patient", z_pat)):
+            f.write("%s,%.3f,%.3f,%.3f,%.3f\n" % (name, z.real, z.imag, abs(z), math.degrees(math.atan2(z.imag, z.real))))
+    log("  50 kHz hand-foot impedance: reference %.1f %+.1fj ohm, patient %.1f %+.1fj ohm (|Z| %+.1f%%)"
+        % (z_ref.real, z_ref.imag, z_pat.real, z_pat.imag, 100.0 * (abs(z_pat) / abs(z_ref) - 1.0)))
+    log("  wrote patient_labels.vti, patient_mesh.vtu, control_planes.png, impedance_change.csv in " + output)
+    return z_ref, z_pat
 
 
 def run_bioimpedance(mesh_path, output, frequencies=(5e3, 50e3, 500e3), current_pair=(0, 1),
@@ -250,6 +346,8 @@ def main(argv=None):
             print("pamtk demo: bioimpedance (right hand and foot current, wrist and ankle voltage)")
             run_bioimpedance(os.path.join(args.output, "body", "body_mesh.vtu"),
                              os.path.join(args.output, "bioimpedance"), muscle_anisotropy=2.0)
+            print("pamtk demo: personalization (scaling by parts, piecewise affine warp, mesh, impedance)")
+            run_personalization(os.path.join(args.output, "personalization"))
             print("pamtk demo: vascular chain (VMTK centerlines -> graph -> 1D mesh)")
             run_graph(graphs.DEFAULT_CENTERLINES, os.path.join(args.output, "vascular"),
                       "MaximumInscribedSphereRadius", 3.0, 1.0)

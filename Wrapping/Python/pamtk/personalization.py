@@ -170,3 +170,57 @@ def shipped_control_points():
     """The path of the example control points shipped with pamtk (CSV, the reference body's three
     planes at 2 mm; see data/README.md)."""
     return os.path.join(os.path.dirname(__file__), "data", "example_control_planes.csv")
+
+
+def scale_points(points, scaled):
+    """Maps reference points (e.g. landmarks) forward through vtkAnthropometricScaling, from its
+    output's field data (ReferenceBorders, PatientBorders, PartWidthFactors, BodyAxis): z part by
+    part, x and y by the part's width factors about the axis (the blend at borders ignored).
+    Returns {name: (x, y, z)} for a dict, else a list."""
+    fd = scaled.GetFieldData()
+    ref = [fd.GetArray("ReferenceBorders").GetValue(i) for i in range(fd.GetArray("ReferenceBorders").GetNumberOfTuples())]
+    pat = [fd.GetArray("PatientBorders").GetValue(i) for i in range(len(ref))]
+    widths = fd.GetArray("PartWidthFactors")
+    ax, ay = fd.GetArray("BodyAxis").GetTuple2(0)
+
+    def forward(p):
+        x, y, z = p
+        if z < ref[0]:
+            return (x, y, z)
+        if z >= ref[-1]:
+            return (x, y, z - ref[-1] + pat[-1])
+        i = max(k for k in range(len(ref) - 1) if ref[k] <= z)
+        sx, sy = widths.GetTuple2(i)
+        zp = pat[i] + (z - ref[i]) * (pat[i + 1] - pat[i]) / (ref[i + 1] - ref[i])
+        return (ax + sx * (x - ax), ay + sy * (y - ay), zp)
+
+    if isinstance(points, dict):
+        return {name: forward(p) for name, p in points.items()}
+    return [forward(p) for p in points]
+
+
+def warp_points(points, displacement):
+    """Maps reference points forward through vtkPiecewiseAffineImageWarp by its displacement
+    field (output 1: reference position - output position per voxel): each point goes to the
+    voxel whose reference position is nearest to it (to half a voxel where the map is smooth).
+    Returns {name: (x, y, z)} for a dict, else a list."""
+    from vtk.util import numpy_support
+    import numpy
+
+    nx, ny, nz = displacement.GetDimensions()
+    ox, oy, oz = displacement.GetOrigin()
+    dx, dy, dz = displacement.GetSpacing()
+    d = numpy_support.vtk_to_numpy(displacement.GetPointData().GetArray("Displacement")).reshape(nz, ny, nx, 3)
+    zs, ys, xs = numpy.meshgrid(oz + dz * numpy.arange(nz), oy + dy * numpy.arange(ny), ox + dx * numpy.arange(nx),
+                                indexing="ij")
+    reference = numpy.stack([xs + d[..., 0], ys + d[..., 1], zs + d[..., 2]], axis=-1)
+
+    def forward(p):
+        k = int(numpy.argmin(((reference - numpy.array(p)) ** 2).sum(axis=-1)))
+        kz, rest = divmod(k, nx * ny)
+        ky, kx = divmod(rest, nx)
+        return (ox + dx * kx, oy + dy * ky, oz + dz * kz)
+
+    if isinstance(points, dict):
+        return {name: forward(p) for name, p in points.items()}
+    return [forward(p) for p in points]

@@ -218,3 +218,41 @@ def plot_potential_cut(solved, path, source=0, normal=(0.0, 1.0, 0.0), origin=(0
     fig.savefig(path)
     plt.close(fig)
     return lines.GetNumberOfCells()
+
+
+def plot_control_planes(triangulations, path):
+    """The control planes of vtkPiecewiseAffineImageWarp (its output 2): per plane, the
+    triangulation on the reference points (left) and on the patient points (right), control
+    points dotted, triangles coloured by det J."""
+    from vtk.util import numpy_support
+    import numpy
+
+    points = numpy_support.vtk_to_numpy(triangulations.GetPoints().GetData())
+    reference = numpy_support.vtk_to_numpy(triangulations.GetPointData().GetArray("ReferencePosition"))
+    kind = numpy_support.vtk_to_numpy(triangulations.GetPointData().GetArray("VertexKind"))
+    plane = numpy_support.vtk_to_numpy(triangulations.GetCellData().GetArray("PlaneId"))
+    det = numpy_support.vtk_to_numpy(triangulations.GetCellData().GetArray("DetJ"))
+    cells = numpy_support.vtk_to_numpy(triangulations.GetPolys().GetConnectivityArray()).reshape(-1, 3)
+    planes = sorted(set(plane.tolist()))
+    fig, axes = plt.subplots(len(planes), 2, figsize=(9, 3.6 * len(planes)), squeeze=False)
+    for row, k in enumerate(planes):
+        tris = cells[plane == k]
+        used = numpy.unique(tris)
+        control = used[kind[used] == 0]
+        for col, (xy, title) in enumerate(((reference, "reference"), (points, "patient"))):
+            ax = axes[row][col]
+            shown = ax.tripcolor(xy[:, 0], xy[:, 1], tris, facecolors=det[plane == k], cmap="coolwarm",
+                                 vmin=0.5, vmax=1.5, edgecolors="k", linewidth=0.2)
+            ax.plot(xy[control, 0], xy[control, 1], "k.", markersize=4)
+            x0, x1 = xy[control, 0].min(), xy[control, 0].max()
+            y0, y1 = xy[control, 1].min(), xy[control, 1].max()
+            pad = 0.15 * max(x1 - x0, y1 - y0)
+            ax.set_xlim(x0 - pad, x1 + pad)
+            ax.set_ylim(y0 - pad, y1 + pad)
+            ax.set_aspect("equal")
+            ax.set_title("plane %d (z %.0f mm): %s" % (k, (reference if col == 0 else points)[control[0], 2], title),
+                         fontsize=9)
+        fig.colorbar(shown, ax=axes[row][1], label="det J")
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
