@@ -68,6 +68,18 @@ PlaneWarp::PlaneWarp(
         std::to_string(this->Sorted[k].PatientPosition) + "): " + e.what());
     }
     this->Samples.push_back(SampleOnGrid(this->PlaneMaps.back(), grid));
+    const SampledPlaneMap& sampled = this->Samples.back();
+    PlaneSamples soa;
+    for (std::size_t p = 0; p < sampled.Reference.size(); ++p)
+    {
+      soa.X.push_back(sampled.Reference[p][0]);
+      soa.Y.push_back(sampled.Reference[p][1]);
+      soa.J0.push_back(sampled.Jacobian[p][0]);
+      soa.J1.push_back(sampled.Jacobian[p][1]);
+      soa.J2.push_back(sampled.Jacobian[p][2]);
+      soa.J3.push_back(sampled.Jacobian[p][3]);
+    }
+    this->Soa.push_back(std::move(soa));
   }
 }
 

@@ -79,6 +79,12 @@ private:
   std::vector<ControlPlane> Sorted;
   std::vector<PlaneMap> PlaneMaps;
   std::vector<SampledPlaneMap> Samples;
+  /// The samples as separate arrays (the warp's inner loops vectorize over them).
+  struct PlaneSamples
+  {
+    std::vector<double> X, Y, J0, J1, J2, J3;
+  };
+  std::vector<PlaneSamples> Soa;
   VolumeGrid Grid;
 };
 
@@ -88,55 +94,71 @@ WarpReport PlaneWarp::Warp(const T* input, const VolumeGrid& in, T* output, bool
 {
   const int nx = this->Grid.Dimensions[0], ny = this->Grid.Dimensions[1],
             nz = this->Grid.Dimensions[2];
+  const std::size_t slice = std::size_t(nx) * std::size_t(ny);
   const int mx = in.Dimensions[0], my = in.Dimensions[1], mz = in.Dimensions[2];
+  const double ix0 = in.Origin[0], iy0 = in.Origin[1];
+  const double sx = 1.0 / in.Spacing[0], sy = 1.0 / in.Spacing[1];
   std::vector<double> sliceMin(std::size_t(nz), std::numeric_limits<double>::infinity());
   std::vector<std::size_t> sliceFolded(std::size_t(nz), 0);
   tbb::parallel_for(0, nz,
     [&](int k)
     {
       const SliceBlend b = this->Blend(k);
-      const SampledPlaneMap &sa = this->Samples[std::size_t(b.A)],
-                            &sb = this->Samples[std::size_t(b.B)];
+      const PlaneSamples &pa = this->Soa[std::size_t(b.A)], &pb = this->Soa[std::size_t(b.B)];
+      const double t = b.T, u = 1.0 - b.T;
       const double fz = (b.ReferenceZ - in.Origin[2]) / in.Spacing[2];
       const double z = this->Grid.Origin[2] + k * this->Grid.Spacing[2];
+      T* out = output + std::size_t(k) * slice;
+      // The 3D Jacobian is block triangular (z_ref depends on z only): det = dz_ref/dz det J.
       double localMin = std::numeric_limits<double>::infinity();
       std::size_t folded = 0;
-      for (int j = 0; j < ny; ++j)
-        for (int i = 0; i < nx; ++i)
+      for (std::size_t p = 0; p < slice; ++p)
+      {
+        const double j0 = u * pa.J0[p] + t * pb.J0[p], j1 = u * pa.J1[p] + t * pb.J1[p];
+        const double j2 = u * pa.J2[p] + t * pb.J2[p], j3 = u * pa.J3[p] + t * pb.J3[p];
+        const double det = b.DzRef * (j0 * j3 - j1 * j2);
+        localMin = std::min(localMin, det);
+        folded += det <= 0.0;
+      }
+      if (displacement)
+        for (int j = 0; j < ny; ++j)
+          for (int i = 0; i < nx; ++i)
+          {
+            const std::size_t p = std::size_t(j) * nx + i;
+            double* d = displacement + 3 * (std::size_t(k) * slice + p);
+            d[0] = u * pa.X[p] + t * pb.X[p] - (this->Grid.Origin[0] + i * this->Grid.Spacing[0]);
+            d[1] = u * pa.Y[p] + t * pb.Y[p] - (this->Grid.Origin[1] + j * this->Grid.Spacing[1]);
+            d[2] = b.ReferenceZ - z;
+          }
+      if (!linear)
+      {
+        // Nearest neighbour: index + 1/2, truncated, checked against the box.
+        const double gz = fz + 0.5;
+        if (!(gz >= 0.0) || gz >= double(mz))
         {
-          const std::size_t p = std::size_t(j) * nx + i;
-          const std::size_t v = std::size_t(k) * nx * ny + p;
-          const Point2 &ra = sa.Reference[p], &rb = sb.Reference[p];
-          const double rx = (1.0 - b.T) * ra[0] + b.T * rb[0];
-          const double ry = (1.0 - b.T) * ra[1] + b.T * rb[1];
-          const auto &ja = sa.Jacobian[p], &jb = sb.Jacobian[p];
-          double J[4];
-          for (int c = 0; c < 4; ++c)
-            J[c] = (1.0 - b.T) * ja[c] + b.T * jb[c];
-          // The 3D Jacobian is block triangular (z_ref depends on z only): det = dz_ref/dz det J.
-          const double det = b.DzRef * (J[0] * J[3] - J[1] * J[2]);
-          localMin = std::min(localMin, det);
-          folded += det <= 0.0;
-          if (displacement)
+          std::fill(out, out + slice, outside);
+        }
+        else
+        {
+          const T* plane = input + std::size_t(gz) * std::size_t(mx) * std::size_t(my);
+          for (std::size_t p = 0; p < slice; ++p)
           {
-            displacement[3 * v] = rx - (this->Grid.Origin[0] + i * this->Grid.Spacing[0]);
-            displacement[3 * v + 1] = ry - (this->Grid.Origin[1] + j * this->Grid.Spacing[1]);
-            displacement[3 * v + 2] = b.ReferenceZ - z;
+            const double gx = (u * pa.X[p] + t * pb.X[p] - ix0) * sx + 0.5;
+            const double gy = (u * pa.Y[p] + t * pb.Y[p] - iy0) * sy + 0.5;
+            const bool inside = gx >= 0.0 && gy >= 0.0 && gx < double(mx) && gy < double(my);
+            out[p] = inside ? plane[std::size_t(gy) * std::size_t(mx) + std::size_t(gx)] : outside;
           }
-          const double fx = (rx - in.Origin[0]) / in.Spacing[0];
-          const double fy = (ry - in.Origin[1]) / in.Spacing[1];
-          if (!linear)
-          {
-            const long ix = std::lround(fx), iy = std::lround(fy), iz = std::lround(fz);
-            output[v] = (ix < 0 || iy < 0 || iz < 0 || ix >= mx || iy >= my || iz >= mz)
-              ? outside
-              : input[(std::size_t(iz) * my + std::size_t(iy)) * mx + std::size_t(ix)];
-            continue;
-          }
+        }
+      }
+      else
+        for (std::size_t p = 0; p < slice; ++p)
+        {
+          const double fx = (u * pa.X[p] + t * pb.X[p] - ix0) * sx;
+          const double fy = (u * pa.Y[p] + t * pb.Y[p] - iy0) * sy;
           if (fx < -0.5 || fy < -0.5 || fz < -0.5 || fx > mx - 0.5 || fy > my - 0.5 ||
             fz > mz - 0.5)
           {
-            output[v] = outside;
+            out[p] = outside;
             continue;
           }
           // Trilinear, corners clamped to the image (half a voxel of border holds the edge).
@@ -148,16 +170,16 @@ WarpReport PlaneWarp::Warp(const T* input, const VolumeGrid& in, T* output, bool
                     z0 = std::min(int(gz), std::max(mz - 2, 0));
           const int x1 = std::min(x0 + 1, mx - 1), y1 = std::min(y0 + 1, my - 1),
                     z1 = std::min(z0 + 1, mz - 1);
-          const double u = gx - x0, w = gy - y0, s = gz - z0;
+          const double wx = gx - x0, wy = gy - y0, wz = gz - z0;
           auto at = [&](int a, int bb, int c)
           { return double(input[(std::size_t(c) * my + std::size_t(bb)) * mx + std::size_t(a)]); };
-          const double value = (1 - s) *
-              ((1 - w) * ((1 - u) * at(x0, y0, z0) + u * at(x1, y0, z0)) +
-                w * ((1 - u) * at(x0, y1, z0) + u * at(x1, y1, z0))) +
-            s *
-              ((1 - w) * ((1 - u) * at(x0, y0, z1) + u * at(x1, y0, z1)) +
-                w * ((1 - u) * at(x0, y1, z1) + u * at(x1, y1, z1)));
-          output[v] = std::is_integral<T>::value ? T(std::lround(value)) : T(value);
+          const double value = (1 - wz) *
+              ((1 - wy) * ((1 - wx) * at(x0, y0, z0) + wx * at(x1, y0, z0)) +
+                wy * ((1 - wx) * at(x0, y1, z0) + wx * at(x1, y1, z0))) +
+            wz *
+              ((1 - wy) * ((1 - wx) * at(x0, y0, z1) + wx * at(x1, y0, z1)) +
+                wy * ((1 - wx) * at(x0, y1, z1) + wx * at(x1, y1, z1)));
+          out[p] = std::is_integral<T>::value ? T(std::lround(value)) : T(value);
         }
       sliceMin[std::size_t(k)] = localMin;
       sliceFolded[std::size_t(k)] = folded;
