@@ -42,7 +42,8 @@ gtest_discover_tests(pamtkPersonalizationCoreTests PROPERTIES LABELS core)
 # The VTK adapters on real data.
 add_executable(pamtkFilterTests Cxx/TestCenterlineGraphFilters.cxx Cxx/TestNetworkHemodynamicsFilter.cxx
   Cxx/TestLabelImageTetrahedralMesherFilter.cxx Cxx/TestReferenceBodySource.cxx
-  Cxx/TestSurfaceLayerExtrusionFilter.cxx Cxx/TestBioimpedanceSolverFilter.cxx)
+  Cxx/TestSurfaceLayerExtrusionFilter.cxx Cxx/TestBioimpedanceSolverFilter.cxx
+  Cxx/TestPersonalizationFilters.cxx)
 target_link_libraries(pamtkFilterTests PRIVATE pamtk::Filters pamtkTestingSupport
   pamtkBioimpedanceCore VTK::IOXML VTK::CommonCore VTK::FiltersCore VTK::FiltersVerdict
   VTK::FiltersGeometry VTK::FiltersGeneral VTK::ImagingMorphological GTest::gtest_main)
