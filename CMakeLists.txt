@@ -52,7 +52,7 @@ if(PAMTK_WRAP_PYTHON)
 endif()
 find_package(VTK 9.1 REQUIRED COMPONENTS ${pamtk_vtk_python_components}
   CommonCore CommonDataModel CommonExecutionModel CommonMisc
-  IOXML IOLegacy FiltersCore FiltersSources FiltersVerdict FiltersGeometry
+  IOXML IOLegacy IOGeometry FiltersCore FiltersSources FiltersVerdict FiltersGeometry
   RenderingCore RenderingOpenGL2 RenderingFreeType RenderingAnnotation InteractionStyle IOImage)
 
 # Installed binaries find pamtk's library relative to themselves: bin/ and the Python package.

@@ -5,7 +5,8 @@
 # Each area lists its VTK adapters (CLASSES) and its plain C++ core (Core/, no VTK types).
 set(pamtk_graph_classes
   Graph/vtkCenterlineGraphBuilder
-  Graph/vtkCenterlineGraphMesher)
+  Graph/vtkCenterlineGraphMesher
+  Graph/vtkVoronoiCenterlines)
 set(pamtk_graph_core_sources
   Graph/Core/Geometry.cxx
   Graph/Core/TubeIndex.cxx
@@ -54,7 +55,7 @@ vtk_module_add_module(pamtk::Filters
     Meshing/pamtkLabelArrays.h)
 # The meshing core (CGAL) is linked as its own static library: compiled once.
 vtk_module_link(pamtk::Filters PRIVATE yaml-cpp pamtkMeshingCore pamtkSourcesCore
-  pamtkBioimpedanceCore pamtkPersonalizationCore)
+  pamtkBioimpedanceCore pamtkPersonalizationCore pamtkCenterlinesCore)
 vtk_module_include(pamtk::Filters
   PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Graph>"
     "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Hemodynamics>"
@@ -147,6 +148,14 @@ target_include_directories(pamtkPersonalizationCore PUBLIC
 target_include_directories(pamtkPersonalizationCore PRIVATE "${LBFGSPP_INCLUDE_DIR}")
 target_link_libraries(pamtkPersonalizationCore PUBLIC TBB::tbb PRIVATE CGAL::CGAL Eigen3::Eigen)
 set_target_properties(pamtkPersonalizationCore PROPERTIES
+  CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON POSITION_INDEPENDENT_CODE ON)
+
+# Voronoi centerlines (Graph area): CGAL's 3D Delaunay tetrahedralization and point-in-surface
+# test, in their own static library so the graph core stays dependency-free.
+add_library(pamtkCenterlinesCore STATIC Graph/Core/VoronoiCenterlines.cxx)
+target_include_directories(pamtkCenterlinesCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/Graph/Core")
+target_link_libraries(pamtkCenterlinesCore PRIVATE CGAL::CGAL)
+set_target_properties(pamtkCenterlinesCore PROPERTIES
   CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON POSITION_INDEPENDENT_CODE ON)
 
 # The core as a plain C++ library as well, for unit tests without VTK (and the sanitizers).

@@ -35,6 +35,10 @@ target_compile_definitions(pamtkBioimpedanceCoreTests PRIVATE PAMTK_SOURCE_DIR="
   PAMTK_TEST_OUTPUT_DIR="${PAMTK_TEST_OUTPUT_DIR}")
 gtest_discover_tests(pamtkBioimpedanceCoreTests PROPERTIES LABELS core)
 
+add_executable(pamtkCenterlinesCoreTests Cxx/TestVoronoiCenterlinesCore.cxx)
+target_link_libraries(pamtkCenterlinesCoreTests PRIVATE pamtkCenterlinesCore GTest::gtest_main)
+gtest_discover_tests(pamtkCenterlinesCoreTests PROPERTIES LABELS core)
+
 add_executable(pamtkPersonalizationCoreTests Cxx/TestPersonalizationCore.cxx)
 target_link_libraries(pamtkPersonalizationCoreTests PRIVATE pamtkPersonalizationCore GTest::gtest_main)
 gtest_discover_tests(pamtkPersonalizationCoreTests PROPERTIES LABELS core)
@@ -43,10 +47,10 @@ gtest_discover_tests(pamtkPersonalizationCoreTests PROPERTIES LABELS core)
 add_executable(pamtkFilterTests Cxx/TestCenterlineGraphFilters.cxx Cxx/TestNetworkHemodynamicsFilter.cxx
   Cxx/TestLabelImageTetrahedralMesherFilter.cxx Cxx/TestReferenceBodySource.cxx
   Cxx/TestSurfaceLayerExtrusionFilter.cxx Cxx/TestBioimpedanceSolverFilter.cxx
-  Cxx/TestPersonalizationFilters.cxx)
+  Cxx/TestPersonalizationFilters.cxx Cxx/TestVoronoiCenterlinesFilter.cxx)
 target_link_libraries(pamtkFilterTests PRIVATE pamtk::Filters pamtkTestingSupport
   pamtkBioimpedanceCore VTK::IOXML VTK::CommonCore VTK::FiltersCore VTK::FiltersVerdict
-  VTK::FiltersGeometry VTK::FiltersGeneral VTK::ImagingMorphological GTest::gtest_main)
+  VTK::FiltersGeometry VTK::FiltersGeneral VTK::ImagingMorphological VTK::IOGeometry GTest::gtest_main)
 target_compile_definitions(pamtkFilterTests PRIVATE
   PAMTK_TEST_DATA_DIR="${PAMTK_TEST_DATA_DIR}" PAMTK_TEST_OUTPUT_DIR="${PAMTK_TEST_OUTPUT_DIR}"
   PAMTK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

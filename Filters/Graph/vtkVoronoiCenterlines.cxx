@@ -1,0 +1,248 @@
+#include "vtkVoronoiCenterlines.h"
+
+#include "VoronoiCenterlines.h"
+
+#include "vtkCellArray.h"
+#include "vtkCleanPolyData.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkTriangleFilter.h"
+
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+
+vtkStandardNewMacro(vtkVoronoiCenterlines);
+
+namespace pc = pamtk::centerlines;
+
+vtkVoronoiCenterlines::vtkVoronoiCenterlines()
+{
+  this->SetNumberOfOutputPorts(2);
+  this->SetRadiusArrayName("MaximumInscribedSphereRadius");
+}
+
+vtkVoronoiCenterlines::~vtkVoronoiCenterlines()
+{
+  this->SetRadiusArrayName(nullptr);
+}
+
+int vtkVoronoiCenterlines::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  vtkPolyData* diagram = vtkPolyData::GetData(outputVector, 1);
+  if (!input || input->GetNumberOfPolys() == 0)
+  {
+    vtkErrorMacro("The input has no surface: give a vessel surface (vtkPolyData of polygons).");
+    return 0;
+  }
+  // Triangles with merged points (an STL repeats each point per triangle).
+  vtkNew<vtkTriangleFilter> triangles;
+  triangles->SetInputData(input);
+  triangles->PassLinesOff();
+  triangles->PassVertsOff();
+  vtkNew<vtkCleanPolyData> clean;
+  clean->SetInputConnection(triangles->GetOutputPort());
+  clean->PointMergingOn();
+  clean->SetTolerance(0.0);
+  clean->Update();
+  vtkPolyData* surface = clean->GetOutput();
+  pc::Surface s;
+  for (vtkIdType i = 0; i < surface->GetNumberOfPoints(); ++i)
+  {
+    double x[3];
+    surface->GetPoint(i, x);
+    s.Points.push_back({ x[0], x[1], x[2] });
+  }
+  vtkCellArray* polys = surface->GetPolys();
+  polys->InitTraversal();
+  vtkIdType n;
+  const vtkIdType* ids;
+  while (polys->GetNextCell(n, ids))
+    if (n == 3 && ids[0] != ids[1] && ids[1] != ids[2] && ids[0] != ids[2])
+      s.Triangles.push_back({ int(ids[0]), int(ids[1]), int(ids[2]) });
+
+  std::vector<pc::Centerline> lines;
+  pc::VoronoiDiagram voronoi;
+  std::vector<pc::Profile> profiles;
+  try
+  {
+    profiles = pc::BoundaryProfiles(s);
+    std::vector<int> centres;
+    const pc::Surface closed = pc::CapProfiles(s, profiles, centres);
+    int source = -1;
+    std::vector<int> targets;
+    if (this->SeedSelection == PROFILES)
+    {
+      if (profiles.size() < 2)
+        throw std::invalid_argument("the surface has " + std::to_string(profiles.size()) +
+          " open profiles: PROFILES seeding needs at least 2 (open the vessel ends, or use "
+          "POINT_IDS with source and target point ids)");
+      int sourceProfile = this->SourceProfile;
+      if (sourceProfile < 0)
+        sourceProfile = int(std::max_element(profiles.begin(), profiles.end(),
+                              [](const pc::Profile& a, const pc::Profile& b)
+                              { return a.MeanRadius < b.MeanRadius; }) -
+          profiles.begin());
+      if (sourceProfile >= int(profiles.size()))
+        throw std::invalid_argument("source profile " + std::to_string(sourceProfile) +
+          " does not exist (the surface has " + std::to_string(profiles.size()) + ")");
+      source = centres[std::size_t(sourceProfile)];
+      if (this->TargetProfiles.empty())
+      {
+        for (std::size_t p = 0; p < profiles.size(); ++p)
+          if (int(p) != sourceProfile)
+            targets.push_back(centres[p]);
+      }
+      else
+        for (int p : this->TargetProfiles)
+        {
+          if (p < 0 || p >= int(profiles.size()) || p == sourceProfile)
+            throw std::invalid_argument(
+              "target profile " + std::to_string(p) + " does not exist or is the source");
+          targets.push_back(centres[std::size_t(p)]);
+        }
+    }
+    else
+    {
+      if (this->SourceSeedId < 0 || this->TargetSeedIds.empty())
+        throw std::invalid_argument("POINT_IDS seeding needs a source seed id and at least one "
+                                    "target seed id");
+      // Seeds are the input's point ids: found again on the cleaned surface by position.
+      const auto cleaned = [&](vtkIdType id, const char* role)
+      {
+        if (id < 0 || id >= input->GetNumberOfPoints())
+          throw std::invalid_argument(std::string(role) + " seed " + std::to_string(id) +
+            " is not a point id of the input (it has " +
+            std::to_string(input->GetNumberOfPoints()) + " points)");
+        double x[3];
+        input->GetPoint(id, x);
+        const vtkIdType found = surface->FindPoint(x);
+        if (found < 0)
+          throw std::invalid_argument(std::string(role) + " seed " + std::to_string(id) +
+            " is not on the surface (a point of no polygon)");
+        return int(found);
+      };
+      source = cleaned(this->SourceSeedId, "source");
+      for (vtkIdType id : this->TargetSeedIds)
+        targets.push_back(cleaned(id, "target"));
+    }
+    this->UpdateProgress(0.1);
+    voronoi = pc::ComputeVoronoiDiagram(closed);
+    this->UpdateProgress(0.7);
+    pc::CenterlineOptions options;
+    options.SmoothingIterations = this->SmoothingIterations;
+    options.ResamplingStep = this->ResamplingStepLength;
+    options.AppendSeedPoints = this->SeedSelection == PROFILES; // as vmtkcenterlines
+    lines = pc::ComputeCenterlines(closed, voronoi, source, targets, options);
+  }
+  catch (const std::invalid_argument& e)
+  {
+    vtkErrorMacro("Centerlines: " << e.what() << ".");
+    return 0;
+  }
+
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkCellArray> cells;
+  vtkNew<vtkDoubleArray> radius;
+  radius->SetName(this->RadiusArrayName);
+  for (const pc::Centerline& line : lines)
+  {
+    cells->InsertNextCell(vtkIdType(line.Points.size()));
+    for (std::size_t i = 0; i < line.Points.size(); ++i)
+    {
+      cells->InsertCellPoint(points->InsertNextPoint(line.Points[i].data()));
+      radius->InsertNextValue(line.Radius[i]);
+    }
+  }
+  output->SetPoints(points);
+  output->SetLines(cells);
+  output->GetPointData()->AddArray(radius);
+  output->GetPointData()->SetActiveScalars(this->RadiusArrayName);
+  vtkNew<vtkDoubleArray> centres;
+  centres->SetName("ProfileCentres");
+  centres->SetNumberOfComponents(3);
+  vtkNew<vtkDoubleArray> radii;
+  radii->SetName("ProfileRadii");
+  for (const pc::Profile& p : profiles)
+  {
+    centres->InsertNextTuple(p.Centre.data());
+    radii->InsertNextValue(p.MeanRadius);
+  }
+  output->GetFieldData()->AddArray(centres);
+  output->GetFieldData()->AddArray(radii);
+
+  vtkNew<vtkPoints> vertices;
+  vtkNew<vtkDoubleArray> vertexRadius;
+  vertexRadius->SetName(this->RadiusArrayName);
+  for (std::size_t v = 0; v < voronoi.Vertices.size(); ++v)
+  {
+    vertices->InsertNextPoint(voronoi.Vertices[v].data());
+    vertexRadius->InsertNextValue(voronoi.Radius[v]);
+  }
+  vtkNew<vtkCellArray> edges;
+  for (const auto& e : voronoi.Edges)
+  {
+    const vtkIdType pair[2] = { e[0], e[1] };
+    edges->InsertNextCell(2, pair);
+  }
+  diagram->SetPoints(vertices);
+  diagram->SetLines(edges);
+  diagram->GetPointData()->AddArray(vertexRadius);
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+void vtkVoronoiCenterlines::AddTargetSeedId(vtkIdType id)
+{
+  this->TargetSeedIds.push_back(id);
+  this->Modified();
+}
+
+void vtkVoronoiCenterlines::RemoveAllTargetSeedIds()
+{
+  if (!this->TargetSeedIds.empty())
+  {
+    this->TargetSeedIds.clear();
+    this->Modified();
+  }
+}
+
+void vtkVoronoiCenterlines::AddTargetProfile(int profile)
+{
+  this->TargetProfiles.push_back(profile);
+  this->Modified();
+}
+
+void vtkVoronoiCenterlines::RemoveAllTargetProfiles()
+{
+  if (!this->TargetProfiles.empty())
+  {
+    this->TargetProfiles.clear();
+    this->Modified();
+  }
+}
+
+void vtkVoronoiCenterlines::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "SeedSelection: " << (this->SeedSelection == PROFILES ? "PROFILES" : "POINT_IDS")
+     << "\n"
+     << indent << "SourceSeedId: " << this->SourceSeedId << "\n"
+     << indent << "TargetSeedIds: " << this->TargetSeedIds.size() << "\n"
+     << indent << "SourceProfile: " << this->SourceProfile << "\n"
+     << indent << "TargetProfiles: " << this->TargetProfiles.size() << "\n"
+     << indent << "SmoothingIterations: " << this->SmoothingIterations << "\n"
+     << indent << "ResamplingStepLength: " << this->ResamplingStepLength << "\n"
+     << indent << "RadiusArrayName: " << (this->RadiusArrayName ? this->RadiusArrayName : "")
+     << "\n";
+}
