@@ -38,6 +38,17 @@ types = sorted(int(nodes.GetPointData().GetArray("NodeType").GetValue(i)) for i 
 check(types == [0, 1, 1, 2], "node types %s, expected one inlet, two outlets, one junction" % types)
 for name in ("EdgeId", "StartNodeId", "EndNodeId", "Length", "MeanRadius"):
     check(edges.GetCellData().GetArray(name) is not None, "graph cell array %s missing" % name)
+
+# VoronoiCenterlines on the open-ended carotid surface (STL), then the graph of its centerlines.
+surface = simple.STLReader(FileNames=[os.path.join(data, "surfaces", "aorta-surface-open-ends.stl")])
+voronoi = VoronoiCenterlines(Input=surface)  # noqa: F821
+voronoi.ResamplingStepLength = 1.0
+own_graph = CenterlineGraphBuilder(Input=voronoi)  # noqa: F821
+own_graph.UpdatePipeline()
+own_lines = servermanager.Fetch(voronoi)
+check(own_lines.GetNumberOfLines() == 2 and own_lines.GetPointData().GetArray("MaximumInscribedSphereRadius") is not None,
+      "VoronoiCenterlines made %d lines" % own_lines.GetNumberOfLines())
+check(servermanager.Fetch(own_graph, idx=0).GetNumberOfCells() == 3, "the graph of pamtk's centerlines has not 3 edges")
 for name in ("CenterlineIds", "TractIds", "GroupIds", "Blanking"):
     check(tracts.GetCellData().GetArray(name) is not None, "tract cell array %s missing" % name)
 
@@ -203,7 +214,7 @@ check(z_table.GetNumberOfRows() == 2 and z_table.GetColumnByName("R").GetValue(0
       "BioimpedanceSolver made no impedance table")
 
 print("pvbatch: pamtk plugin loaded; CenterlineGraphBuilder, CenterlineGraphMesher, NetworkHemodynamics and "
-      "LabelImageTetrahedralMesher, SurfaceLayerExtrusion, TetrahedralMeshQuality, ReferenceBodySource, CGALImageReader, AssignTissueNames, BioimpedanceSolver, AnthropometricScaling, PiecewiseAffineImageWarp applied: %d edges, %d mesh points, mean flows %.3g = %.3g + %.3g m^3/s, "
+      "LabelImageTetrahedralMesher, SurfaceLayerExtrusion, TetrahedralMeshQuality, ReferenceBodySource, CGALImageReader, AssignTissueNames, BioimpedanceSolver, AnthropometricScaling, PiecewiseAffineImageWarp, VoronoiCenterlines applied: %d edges, %d mesh points, mean flows %.3g = %.3g + %.3g m^3/s, "
       "%d tets, Z(10 kHz) = %.1f %+.1fj ohm" % (edges.GetNumberOfCells(), mesh.GetNumberOfPoints(), mean.GetValue(0), mean.GetValue(1),
                    mean.GetValue(2), grid.GetNumberOfCells(), z_table.GetColumnByName("R").GetValue(0),
                    z_table.GetColumnByName("X").GetValue(0)))

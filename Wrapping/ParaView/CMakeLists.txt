@@ -20,6 +20,7 @@ if(PAMTK_PARAVIEW_PLUGIN_PASS)
       BioimpedanceSolver.xml
       PiecewiseAffineImageWarp.xml
       AnthropometricScaling.xml
+      VoronoiCenterlines.xml
     XML_DOCUMENTATION OFF)
   return()
 endif()
