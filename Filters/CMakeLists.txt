@@ -43,6 +43,8 @@ set(pamtk_sources_classes
   Sources/vtkReferenceBodySource)
 set(pamtk_bioimpedance_classes
   Bioimpedance/vtkBioimpedanceSolver)
+set(pamtk_segmentation_classes
+  Segmentation/vtkVesselSegmentation)
 set(pamtk_personalization_classes
   Personalization/vtkPiecewiseAffineImageWarp
   Personalization/vtkAnthropometricScaling)
@@ -50,12 +52,14 @@ set(pamtk_personalization_classes
 vtk_module_add_module(pamtk::Filters
   CLASSES ${pamtk_graph_classes} ${pamtk_hemodynamics_classes} ${pamtk_meshing_classes}
     ${pamtk_sources_classes} ${pamtk_bioimpedance_classes} ${pamtk_personalization_classes}
+    ${pamtk_segmentation_classes}
   SOURCES ${pamtk_graph_core_sources} ${pamtk_hemodynamics_core_sources}
   PRIVATE_HEADERS ${pamtk_graph_core_headers} ${pamtk_hemodynamics_core_headers}
     Meshing/pamtkLabelArrays.h)
 # The meshing core (CGAL) is linked as its own static library: compiled once.
 vtk_module_link(pamtk::Filters PRIVATE yaml-cpp pamtkMeshingCore pamtkSourcesCore
-  pamtkBioimpedanceCore pamtkPersonalizationCore pamtkCenterlinesCore)
+  pamtkBioimpedanceCore pamtkPersonalizationCore pamtkCenterlinesCore
+  pamtkSegmentationCore)
 vtk_module_include(pamtk::Filters
   PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Graph>"
     "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Hemodynamics>"
@@ -63,9 +67,11 @@ vtk_module_include(pamtk::Filters
     "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Sources>"
     "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Bioimpedance>"
     "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Personalization>"
+    "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Segmentation>"
   PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/Graph/Core" "${CMAKE_CURRENT_SOURCE_DIR}/Hemodynamics/Core"
     "${CMAKE_CURRENT_SOURCE_DIR}/Meshing/Core" "${CMAKE_CURRENT_SOURCE_DIR}/Sources/Core"
-    "${CMAKE_CURRENT_SOURCE_DIR}/Bioimpedance/Core" "${CMAKE_CURRENT_SOURCE_DIR}/Personalization/Core")
+    "${CMAKE_CURRENT_SOURCE_DIR}/Bioimpedance/Core" "${CMAKE_CURRENT_SOURCE_DIR}/Personalization/Core"
+    "${CMAKE_CURRENT_SOURCE_DIR}/Segmentation/Core")
 vtk_module_set_properties(pamtk::Filters CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
 
 add_library(pamtkHemodynamicsCore STATIC ${pamtk_hemodynamics_core_sources})
@@ -148,6 +154,17 @@ target_include_directories(pamtkPersonalizationCore PUBLIC
 target_include_directories(pamtkPersonalizationCore PRIVATE "${LBFGSPP_INCLUDE_DIR}")
 target_link_libraries(pamtkPersonalizationCore PUBLIC TBB::tbb PRIVATE CGAL::CGAL Eigen3::Eigen)
 set_target_properties(pamtkPersonalizationCore PROPERTIES
+  CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON POSITION_INDEPENDENT_CODE ON)
+
+# Vessel segmentation (ITK: region growing, distance map, threshold level set), its own static
+# library (ITK's headers only here).
+find_package(ITK REQUIRED COMPONENTS ITKCommon ITKRegionGrowing ITKDistanceMap ITKLevelSets ITKFastMarching
+  ITKImageIntensity ITKThresholding)
+add_library(pamtkSegmentationCore STATIC Segmentation/Core/VesselSegmentation.cxx)
+target_include_directories(pamtkSegmentationCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/Segmentation/Core")
+target_include_directories(pamtkSegmentationCore PRIVATE ${ITK_INCLUDE_DIRS})
+target_link_libraries(pamtkSegmentationCore PRIVATE ${ITK_LIBRARIES})
+set_target_properties(pamtkSegmentationCore PROPERTIES
   CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON POSITION_INDEPENDENT_CODE ON)
 
 # Voronoi centerlines (Graph area): CGAL's 3D Delaunay tetrahedralization and point-in-surface

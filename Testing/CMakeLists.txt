@@ -47,10 +47,11 @@ gtest_discover_tests(pamtkPersonalizationCoreTests PROPERTIES LABELS core)
 add_executable(pamtkFilterTests Cxx/TestCenterlineGraphFilters.cxx Cxx/TestNetworkHemodynamicsFilter.cxx
   Cxx/TestLabelImageTetrahedralMesherFilter.cxx Cxx/TestReferenceBodySource.cxx
   Cxx/TestSurfaceLayerExtrusionFilter.cxx Cxx/TestBioimpedanceSolverFilter.cxx
-  Cxx/TestPersonalizationFilters.cxx Cxx/TestVoronoiCenterlinesFilter.cxx)
+  Cxx/TestPersonalizationFilters.cxx Cxx/TestVoronoiCenterlinesFilter.cxx
+  Cxx/TestVesselSegmentationFilter.cxx)
 target_link_libraries(pamtkFilterTests PRIVATE pamtk::Filters pamtkTestingSupport
   pamtkBioimpedanceCore VTK::IOXML VTK::CommonCore VTK::FiltersCore VTK::FiltersVerdict
-  VTK::FiltersGeometry VTK::FiltersGeneral VTK::ImagingMorphological VTK::IOGeometry GTest::gtest_main)
+  VTK::FiltersGeometry VTK::FiltersGeneral VTK::ImagingMorphological VTK::IOGeometry VTK::IOImage GTest::gtest_main)
 target_compile_definitions(pamtkFilterTests PRIVATE
   PAMTK_TEST_DATA_DIR="${PAMTK_TEST_DATA_DIR}" PAMTK_TEST_OUTPUT_DIR="${PAMTK_TEST_OUTPUT_DIR}"
   PAMTK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
