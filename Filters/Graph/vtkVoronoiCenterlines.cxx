@@ -112,6 +112,14 @@ int vtkVoronoiCenterlines::RequestData(
           targets.push_back(centres[std::size_t(p)]);
         }
     }
+    else if (this->SeedSelection == SEED_POINTS)
+    {
+      if (this->TargetSeedPoints.empty())
+        throw std::invalid_argument("SEED_POINTS seeding needs at least one target seed point");
+      source = int(surface->FindPoint(this->SourceSeedPoint));
+      for (std::size_t i = 0; i + 2 < this->TargetSeedPoints.size(); i += 3)
+        targets.push_back(int(surface->FindPoint(&this->TargetSeedPoints[i])));
+    }
     else
     {
       if (this->SourceSeedId < 0 || this->TargetSeedIds.empty())
@@ -217,6 +225,21 @@ void vtkVoronoiCenterlines::RemoveAllTargetSeedIds()
   }
 }
 
+void vtkVoronoiCenterlines::AddTargetSeedPoint(double x, double y, double z)
+{
+  this->TargetSeedPoints.insert(this->TargetSeedPoints.end(), { x, y, z });
+  this->Modified();
+}
+
+void vtkVoronoiCenterlines::RemoveAllTargetSeedPoints()
+{
+  if (!this->TargetSeedPoints.empty())
+  {
+    this->TargetSeedPoints.clear();
+    this->Modified();
+  }
+}
+
 void vtkVoronoiCenterlines::AddTargetProfile(int profile)
 {
   this->TargetProfiles.push_back(profile);
@@ -235,8 +258,12 @@ void vtkVoronoiCenterlines::RemoveAllTargetProfiles()
 void vtkVoronoiCenterlines::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "SeedSelection: " << (this->SeedSelection == PROFILES ? "PROFILES" : "POINT_IDS")
+  os << indent << "SeedSelection: "
+     << (this->SeedSelection == PROFILES         ? "PROFILES"
+            : this->SeedSelection == SEED_POINTS ? "SEED_POINTS"
+                                                 : "POINT_IDS")
      << "\n"
+     << indent << "TargetSeedPoints: " << this->TargetSeedPoints.size() / 3 << "\n"
      << indent << "SourceSeedId: " << this->SourceSeedId << "\n"
      << indent << "TargetSeedIds: " << this->TargetSeedIds.size() << "\n"
      << indent << "SourceProfile: " << this->SourceProfile << "\n"

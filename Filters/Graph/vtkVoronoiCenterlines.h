@@ -7,6 +7,8 @@
  * with open-ended profiles; every open profile is capped by a fan around its centre (as
  * vmtkcenterlines caps). Seeds (SeedSelection):
  * - POINT_IDS: SourceSeedId / TargetSeedIds, ids of the input's points (VMTK's idlist);
+ * - SEED_POINTS: SourceSeedPoint / TargetSeedPoints, positions (e.g. the seeds of
+ *   vtkVesselSegmentation): the surface points nearest to them, then as POINT_IDS;
  * - PROFILES (default): the centres of the open profiles: SourceProfile (-1: the largest, by
  *   mean radius) and TargetProfiles (empty: all others); the profiles are numbered in field
  *   data `ProfileCentres` / `ProfileRadii` of output 0.
@@ -15,8 +17,8 @@
  * maximum inscribed spheres), each seed's pole (the largest such sphere touching it), minimal
  * paths on the Voronoi edges from the source's pole to each target's with the cost 1/R
  * (Dijkstra, each edge its length times the mean 1/R of its ends), in PROFILES mode the profile
- * centres appended at both ends (as VMTK appends its cap centres; POINT_IDS lines run pole to
- * pole, as VMTK's), SmoothingIterations Laplacian passes, then
+ * centres appended at both ends (as VMTK appends its cap centres; POINT_IDS and SEED_POINTS
+ * lines run pole to pole, as VMTK's), SmoothingIterations Laplacian passes, then
  * optional uniform resampling (ResamplingStepLength > 0).
  *
  * Output 0: one polyline per target, from the source to the target, point data
@@ -26,7 +28,8 @@
  *
  * An open surface in POINT_IDS mode is capped first. Bad input (no surface; no profiles in
  * PROFILES mode; a seed id out of range; a non-manifold or inconsistently oriented surface; a
- * target unreachable from the source) is an error naming it, and RequestData returns 0.
+ * self-intersecting surface (CGAL::Polygon_mesh_processing::does_self_intersect); a target
+ * unreachable from the source) is an error naming it, and RequestData returns 0.
  *
  * @sa vtkCenterlineGraphBuilder
  */
@@ -48,12 +51,13 @@ public:
   enum SeedSelections
   {
     POINT_IDS = 0,
-    PROFILES = 1
+    PROFILES = 1,
+    SEED_POINTS = 2
   };
 
   ///@{
   /** How seeds are given. Default PROFILES. */
-  vtkSetClampMacro(SeedSelection, int, POINT_IDS, PROFILES);
+  vtkSetClampMacro(SeedSelection, int, POINT_IDS, SEED_POINTS);
   vtkGetMacro(SeedSelection, int);
   ///@}
 
@@ -63,6 +67,14 @@ public:
   vtkGetMacro(SourceSeedId, vtkIdType);
   void AddTargetSeedId(vtkIdType id);
   void RemoveAllTargetSeedIds();
+  ///@}
+
+  ///@{
+  /** SEED_POINTS: positions; each seed is the surface point nearest to it. */
+  vtkSetVector3Macro(SourceSeedPoint, double);
+  vtkGetVector3Macro(SourceSeedPoint, double);
+  void AddTargetSeedPoint(double x, double y, double z);
+  void RemoveAllTargetSeedPoints();
   ///@}
 
   ///@{
@@ -98,6 +110,8 @@ protected:
   std::vector<vtkIdType> TargetSeedIds;
   int SourceProfile = -1;
   std::vector<int> TargetProfiles;
+  double SourceSeedPoint[3] = { 0.0, 0.0, 0.0 };
+  std::vector<double> TargetSeedPoints;
   int SmoothingIterations = 10;
   double ResamplingStepLength = 0.0;
   char* RadiusArrayName = nullptr;

@@ -119,3 +119,26 @@ TEST(VoronoiCenterlines, BadInputIsAnError)
   }
   EXPECT_THROW(ComputeCenterlines(two, voronoi, -1, { centres[1] }, {}), std::invalid_argument);
 }
+
+TEST(VoronoiCenterlines, SelfIntersectingSurfaceIsAnError)
+{
+  // Two capped tubes overlapping in space (one surface): it intersects itself.
+  std::vector<int> centres;
+  const Surface tube = Tube(16, 11, 2.0, 10.0);
+  const Surface closed = CapProfiles(tube, BoundaryProfiles(tube), centres);
+  Surface two = closed;
+  const int offset = int(closed.Points.size());
+  for (auto p : closed.Points)
+    two.Points.push_back({ p[0] + 1.0, p[1], p[2] + 3.0 });
+  for (auto t : closed.Triangles)
+    two.Triangles.push_back({ t[0] + offset, t[1] + offset, t[2] + offset });
+  try
+  {
+    ComputeVoronoiDiagram(two);
+    ADD_FAILURE() << "a self-intersecting surface accepted";
+  }
+  catch (const std::invalid_argument& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("intersects itself"), std::string::npos) << e.what();
+  }
+}

@@ -23,6 +23,7 @@
         <EnumerationDomain name="enum">
           <Entry value="0" text="Point ids"/>
           <Entry value="1" text="Open profiles"/>
+          <Entry value="2" text="Seed points"/>
         </EnumerationDomain>
         <Documentation>Seeds from the open profiles' centres, or from surface point ids.</Documentation>
       </IntVectorProperty>
@@ -33,6 +34,13 @@
                             repeat_command="1" number_of_elements_per_command="1" number_of_elements="0" use_index="0">
         <Documentation>Point ids: the target points.</Documentation>
       </IdTypeVectorProperty>
+      <DoubleVectorProperty name="SourceSeedPoint" command="SetSourceSeedPoint" number_of_elements="3" default_values="0 0 0">
+        <Documentation>Seed points: the source position (the nearest surface point).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="TargetSeedPoints" command="AddTargetSeedPoint" clean_command="RemoveAllTargetSeedPoints"
+                            repeat_command="1" number_of_elements_per_command="3" number_of_elements="0" use_index="0">
+        <Documentation>Seed points: the target positions.</Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="SourceProfile" command="SetSourceProfile" number_of_elements="1" default_values="-1">
         <Documentation>Open profiles: the source profile (-1: the largest).</Documentation>
       </IntVectorProperty>

@@ -2,6 +2,7 @@
 
 #include <CGAL/Delaunay_triangulation_3.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/Side_of_triangle_mesh.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Triangulation_cell_base_with_info_3.h>
@@ -131,6 +132,7 @@ Surface CapProfiles(
       // The loop runs as the surface's triangles do; the cap runs the other way.
       const int a = p.Loop[i], b = p.Loop[(i + 1) % p.Loop.size()];
       closed.Triangles.push_back({ b, a, c });
+      ++closed.CapTriangles;
     }
   }
   return closed;
@@ -163,6 +165,19 @@ VoronoiDiagram ComputeVoronoiDiagram(const Surface& closed)
       throw std::invalid_argument("the surface's triangles are not consistently oriented or it "
                                   "self-touches (a triangle could not join the mesh); clean it "
                                   "(e.g. vtkPolyDataNormals with consistency on)");
+  // Self-intersections among the surface's own triangles (the caps' fans, on profiles that are
+  // not flat, may touch the wall near the rim: they are not checked).
+  {
+    std::vector<Mesh::Face_index> faces;
+    for (Mesh::Face_index f : mesh.faces())
+      if (std::size_t(f) < closed.Triangles.size() - closed.CapTriangles)
+        faces.push_back(f);
+    std::vector<std::pair<Mesh::Face_index, Mesh::Face_index>> pairs;
+    CGAL::Polygon_mesh_processing::self_intersections(faces, mesh, std::back_inserter(pairs));
+    if (!pairs.empty())
+      throw std::invalid_argument("the surface intersects itself (" + std::to_string(pairs.size()) +
+        " pairs of triangles): repair it (e.g. remesh) first");
+  }
   const CGAL::Side_of_triangle_mesh<Mesh, K> inside(mesh);
 
   std::vector<std::pair<K::Point_3, int>> input;

@@ -20,6 +20,7 @@ struct Surface
 {
   std::vector<Point> Points;
   std::vector<std::array<int, 3>> Triangles;
+  std::size_t CapTriangles = 0; ///< the last triangles, added by CapProfiles
 };
 
 /// The open boundary loops of a surface (point ids in order), each with its centre and mean
@@ -49,8 +50,8 @@ struct VoronoiDiagram
   /// incident to the point (-1 when none is internal).
   std::vector<int> Poles;
 };
-/// Throws std::invalid_argument for fewer than 4 points, a surface that is not closed, or no
-/// internal Voronoi vertex.
+/// Throws std::invalid_argument for fewer than 4 points, a surface that is not closed, not
+/// manifold, inconsistently oriented or self-intersecting, or no internal Voronoi vertex.
 VoronoiDiagram ComputeVoronoiDiagram(const Surface& closed);
 
 struct CenterlineOptions
