@@ -52,6 +52,27 @@ check(servermanager.Fetch(own_graph, idx=0).GetNumberOfCells() == 3, "the graph 
 for name in ("CenterlineIds", "TractIds", "GroupIds", "Blanking"):
     check(tracts.GetCellData().GetArray(name) is not None, "tract cell array %s missing" % name)
 
+# The image-to-hemodynamics chain: VMTK's carotid image -> VesselSegmentation (seeds in the
+# common, internal and external carotid) -> VoronoiCenterlines (the same seed points) ->
+# CenterlineGraphBuilder -> CenterlineGraphMesher -> NetworkHemodynamics, at their defaults.
+seeds = [(-90.79, 126.68, 21.7), (-78.49, 52.08, 29.0), (-102.69, 53.78, 31.7)]
+image_reader = simple.OpenDataFile(os.path.join(data, "images", "aorta.mha"))
+segmented = VesselSegmentation(Input=image_reader)  # noqa: F821
+segmented.Seeds = [c for seed in seeds for c in seed]
+chain_lines = VoronoiCenterlines(Input=segmented)  # noqa: F821
+chain_lines.SeedSelection = 2
+chain_lines.SourceSeedPoint = list(seeds[0])
+chain_lines.TargetSeedPoints = [c for seed in seeds[1:] for c in seed]
+chain_graph = CenterlineGraphBuilder(Input=chain_lines)  # noqa: F821
+chain_mesh = CenterlineGraphMesher(Input=chain_graph)  # noqa: F821
+chain_flow = NetworkHemodynamics(Input=chain_mesh)  # noqa: F821
+chain_flow.UpdatePipeline()
+check(servermanager.Fetch(chain_graph, idx=0).GetNumberOfCells() == 3, "the segmented carotid's graph has not 3 edges")
+chain_result = servermanager.Fetch(chain_flow)
+check(chain_result.GetPointData().GetArray("Pressure") is not None
+      and chain_result.GetFieldData().GetArray("PeakVelocity").GetNumberOfTuples() == 3,
+      "the image-to-hemodynamics chain gave no flow")
+
 mesher = CenterlineGraphMesher(  # noqa: F821
     Input=graph)
 mesher.MaximumSpacing = 2.0
@@ -214,7 +235,7 @@ check(z_table.GetNumberOfRows() == 2 and z_table.GetColumnByName("R").GetValue(0
       "BioimpedanceSolver made no impedance table")
 
 print("pvbatch: pamtk plugin loaded; CenterlineGraphBuilder, CenterlineGraphMesher, NetworkHemodynamics and "
-      "LabelImageTetrahedralMesher, SurfaceLayerExtrusion, TetrahedralMeshQuality, ReferenceBodySource, CGALImageReader, AssignTissueNames, BioimpedanceSolver, AnthropometricScaling, PiecewiseAffineImageWarp, VoronoiCenterlines applied: %d edges, %d mesh points, mean flows %.3g = %.3g + %.3g m^3/s, "
+      "LabelImageTetrahedralMesher, SurfaceLayerExtrusion, TetrahedralMeshQuality, ReferenceBodySource, CGALImageReader, AssignTissueNames, BioimpedanceSolver, AnthropometricScaling, PiecewiseAffineImageWarp, VoronoiCenterlines, VesselSegmentation (image -> hemodynamics chain) applied: %d edges, %d mesh points, mean flows %.3g = %.3g + %.3g m^3/s, "
       "%d tets, Z(10 kHz) = %.1f %+.1fj ohm" % (edges.GetNumberOfCells(), mesh.GetNumberOfPoints(), mean.GetValue(0), mean.GetValue(1),
                    mean.GetValue(2), grid.GetNumberOfCells(), z_table.GetColumnByName("R").GetValue(0),
                    z_table.GetColumnByName("X").GetValue(0)))

@@ -69,3 +69,45 @@ def test_point_id_seeds_and_errors():
     assert 1.0 < numpy.median(radius) < 8.0  # mm: a carotid
     centerlines.SetSourceSeedId(10 ** 7)
     assert not centerlines.GetExecutive().Update()
+
+
+# The carotid image's seeds (common, internal, external carotid) in the frame VTK reads the
+# MetaImage in (its direction diag(-1, -1, 1) is ignored: VMTK's RAS frame minus 2 x origin).
+CAROTID_SEEDS = ((-90.79, 126.68, 21.7), (-78.49, 52.08, 29.0), (-102.69, 53.78, 31.7))
+
+
+def test_image_to_hemodynamics_end_to_end():
+    """aorta.mha -> vtkVesselSegmentation -> vtkVoronoiCenterlines -> vtkCenterlineGraphBuilder ->
+    vtkCenterlineGraphMesher -> vtkNetworkHemodynamics, every filter at its defaults but the seeds."""
+    reader = vtk.vtkMetaImageReader()
+    reader.SetFileName(os.path.join(DATA, "images", "aorta.mha"))
+    segmentation = pamtk.vtkVesselSegmentation()
+    segmentation.SetInputConnection(reader.GetOutputPort())
+    for seed in CAROTID_SEEDS:
+        segmentation.AddSeed(*seed)
+    centerlines = pamtk.vtkVoronoiCenterlines()
+    centerlines.SetInputConnection(segmentation.GetOutputPort())
+    centerlines.SetSeedSelection(pamtk.vtkVoronoiCenterlines.SEED_POINTS)
+    centerlines.SetSourceSeedPoint(*CAROTID_SEEDS[0])
+    for seed in CAROTID_SEEDS[1:]:
+        centerlines.AddTargetSeedPoint(*seed)
+    graph = pamtk.vtkCenterlineGraphBuilder()
+    graph.SetInputConnection(centerlines.GetOutputPort())
+    mesher = pamtk.vtkCenterlineGraphMesher()
+    mesher.SetInputConnection(graph.GetOutputPort(0))
+    flow = pamtk.vtkNetworkHemodynamics()
+    flow.SetInputConnection(mesher.GetOutputPort())
+    flow.Update()
+    assert graph.GetOutput(0).GetNumberOfCells() == 3 and graph.GetOutput(1).GetNumberOfPoints() == 4
+    result = flow.GetOutput()
+    pressure = result.GetPointData().GetArray("Pressure")
+    peak = result.GetFieldData().GetArray("PeakVelocity")
+    assert pressure is not None and peak is not None and peak.GetNumberOfTuples() == 3
+    print("measured: image -> hemodynamics: %d 1D nodes, peak velocities %s m/s, pressure %.0f-%.0f Pa"
+          % (result.GetNumberOfPoints(), ", ".join("%.2f" % peak.GetValue(e) for e in range(3)),
+             *pressure.GetRange()))
+    assert all(0.0 < peak.GetValue(e) < 5.0 for e in range(3))
+    # Mass over the cycle: what enters leaves (the bifurcation's one inlet, two outlets).
+    fd = result.GetFieldData()
+    inflow, outflow = fd.GetArray("InflowVolume").GetValue(0), fd.GetArray("OutflowVolume").GetValue(0)
+    assert inflow > 0.0 and abs(outflow / inflow - 1.0) < 0.01, (inflow, outflow)

@@ -21,6 +21,7 @@ if(PAMTK_PARAVIEW_PLUGIN_PASS)
       PiecewiseAffineImageWarp.xml
       AnthropometricScaling.xml
       VoronoiCenterlines.xml
+      VesselSegmentation.xml
     XML_DOCUMENTATION OFF)
   return()
 endif()
