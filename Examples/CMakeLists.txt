@@ -45,6 +45,8 @@ if(BUILD_TESTING)
       --output "${example_out}/personalized_body" --spacing 8)
     pamtk_add_python_example(surface_to_graph surface_to_graph.py "edge 2: "
       "${CMAKE_SOURCE_DIR}/Testing/Data/surfaces/aorta-surface-open-ends.stl" --output "${example_out}/surface_to_graph")
+    pamtk_add_python_example(image_to_graph image_to_graph.py "edge 2: .*peak velocity"
+      --output "${example_out}/image_to_graph")
     pamtk_add_python_example(vascular_graph vascular_graph.py ""
       "${CMAKE_SOURCE_DIR}/Testing/Data/aneurisk_C0015mod_profiles_centerlines.vtp" "${example_out}/python")
   endif()

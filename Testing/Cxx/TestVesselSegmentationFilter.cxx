@@ -51,7 +51,7 @@ double MeanDistance(vtkPolyData* a, vtkPolyData* b)
 vtkSmartPointer<vtkImageData> CarotidImage()
 {
   vtkNew<vtkMetaImageReader> reader;
-  reader->SetFileName((Data + "/images/aorta.mha").c_str());
+  reader->SetFileName(PAMTK_SOURCE_DIR "/Wrapping/Python/pamtk/data/carotid.mha");
   reader->Update();
   auto image = vtkSmartPointer<vtkImageData>::New();
   image->ShallowCopy(reader->GetOutput());

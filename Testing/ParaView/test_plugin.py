@@ -56,7 +56,7 @@ for name in ("CenterlineIds", "TractIds", "GroupIds", "Blanking"):
 # common, internal and external carotid) -> VoronoiCenterlines (the same seed points) ->
 # CenterlineGraphBuilder -> CenterlineGraphMesher -> NetworkHemodynamics, at their defaults.
 seeds = [(-90.79, 126.68, 21.7), (-78.49, 52.08, 29.0), (-102.69, 53.78, 31.7)]
-image_reader = simple.OpenDataFile(os.path.join(data, "images", "aorta.mha"))
+image_reader = simple.OpenDataFile(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "Wrapping", "Python", "pamtk", "data", "carotid.mha"))
 segmented = VesselSegmentation(Input=image_reader)  # noqa: F821
 segmented.Seeds = [c for seed in seeds for c in seed]
 chain_lines = VoronoiCenterlines(Input=segmented)  # noqa: F821

@@ -8,6 +8,7 @@ import vtk
 from vtk.util import numpy_support
 
 import pamtk
+from pamtk import graphs
 
 DATA = os.path.join(os.path.dirname(__file__), "..", "Data")
 
@@ -77,10 +78,10 @@ CAROTID_SEEDS = ((-90.79, 126.68, 21.7), (-78.49, 52.08, 29.0), (-102.69, 53.78,
 
 
 def test_image_to_hemodynamics_end_to_end():
-    """aorta.mha -> vtkVesselSegmentation -> vtkVoronoiCenterlines -> vtkCenterlineGraphBuilder ->
+    """The carotid image (pamtk/data/carotid.mha) -> vtkVesselSegmentation -> vtkVoronoiCenterlines -> vtkCenterlineGraphBuilder ->
     vtkCenterlineGraphMesher -> vtkNetworkHemodynamics, every filter at its defaults but the seeds."""
     reader = vtk.vtkMetaImageReader()
-    reader.SetFileName(os.path.join(DATA, "images", "aorta.mha"))
+    reader.SetFileName(graphs.CAROTID_IMAGE)
     segmentation = pamtk.vtkVesselSegmentation()
     segmentation.SetInputConnection(reader.GetOutputPort())
     for seed in CAROTID_SEEDS:

@@ -120,6 +120,11 @@ def test_demo_runs_on_embedded_data(tmp_path):
     assert cli.main(["demo", "--output", str(tmp_path)]) == 0
     summary = json.loads((tmp_path / "vascular" / "graph.json").read_text())
     assert len(summary["edges"]) == 3 and len(summary["nodes"]) == 4
+    # Image to graph without VMTK: the carotid image's surface, centerlines, graph and flow.
+    for name in ("surface", "centerlines", "graph", "hemodynamics"):
+        assert (tmp_path / "image-to-graph" / (name + ".vtp")).stat().st_size > 1000, name
+    own = graphs.read_polydata(str(tmp_path / "image-to-graph" / "graph.vtp"))
+    assert own.GetNumberOfCells() == 3
     # Bioimpedance of the body mesh (hand -> foot current, wrist - ankle voltage): 3 frequencies;
     # at 50 kHz the phase is in the measured adults' range (issue: 3-8 deg, capacitive); R is
     # reported (the isotropic Gabriel muscle makes it higher than the measured 595 +- 63 ohm).

@@ -8,6 +8,7 @@ import vtk
 from vtk.util import numpy_support
 
 import pamtk
+from pamtk import graphs
 
 DATA = os.path.join(os.path.dirname(__file__), "..", "Data")
 SEEDS_RAS = ((222.1, 175.9, 21.7), (234.4, 101.3, 29.0), (210.2, 103.0, 31.7))
@@ -16,7 +17,7 @@ SEEDS_RAS = ((222.1, 175.9, 21.7), (234.4, 101.3, 29.0), (210.2, 103.0, 31.7))
 def carotid_image():
     """The carotid MetaImage in VMTK's RAS frame (direction diag(-1, -1, 1): origin x, y negated)."""
     reader = vtk.vtkMetaImageReader()
-    reader.SetFileName(os.path.join(DATA, "images", "aorta.mha"))
+    reader.SetFileName(graphs.CAROTID_IMAGE)
     reader.Update()
     image = vtk.vtkImageData()
     image.ShallowCopy(reader.GetOutput())

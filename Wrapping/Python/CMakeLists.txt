@@ -15,7 +15,7 @@ vtk_module_wrap_python(
 
 set(pamtk_python_files __init__.py __main__.py cli.py graphs.py render.py femoral.py meshing.py
   bioimpedance.py personalization.py data/carotid_centerlines.vtp data/example_control_planes.csv
-  data/README.md)
+  data/carotid.mha data/README.md)
 set(pamtk_python_outputs)
 foreach(f IN LISTS pamtk_python_files)
   set(out "${CMAKE_BINARY_DIR}/${PAMTK_PYTHON_SITE}/pamtk/${f}")

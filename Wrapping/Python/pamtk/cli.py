@@ -41,6 +41,43 @@ def run_graph(centerlines_path, output, radius_array, factor, spacing, quiet=Fal
     return summary
 
 
+def run_image_to_graph(output, image_path=None, seeds=None, quiet=False):
+    """The vascular chain from an image (default: VMTK's carotid image and seeds): segmentation,
+    Voronoi centerlines, graph, 1D mesh, hemodynamics at the filters' defaults. Writes
+    surface.vtp, centerlines.vtp, graph.vtp, nodes.vtp, hemodynamics.vtp and graph.png; prints
+    the graph and the peak velocities."""
+    from vtkmodules.vtkIOImage import vtkMetaImageReader
+
+    log = (lambda *a: None) if quiet else print
+    os.makedirs(output, exist_ok=True)
+    image_path = image_path or graphs.CAROTID_IMAGE
+    reader = vtkMetaImageReader() if image_path.endswith((".mha", ".mhd")) else None
+    if reader is None:
+        from . import meshing
+        image = meshing.read_label_image(image_path)
+    else:
+        reader.SetFileName(image_path)
+        reader.Update()
+        image = reader.GetOutput()
+    chain = graphs.image_to_hemodynamics(image, seeds or graphs.CAROTID_SEEDS)
+    for name, algorithm, port in (("surface", "segmentation", 0), ("centerlines", "centerlines", 0),
+                                  ("graph", "graph", 0), ("nodes", "graph", 1), ("hemodynamics", "flow", 0)):
+        graphs.write_polydata(chain[algorithm].GetOutputDataObject(port), os.path.join(output, name + ".vtp"))
+    render.plot_graph(chain["graph"].GetOutput(0), chain["graph"].GetOutput(1), os.path.join(output, "graph.png"),
+                      title="Graph of the segmented %s" % os.path.basename(image_path))
+    surface, fd = chain["segmentation"].GetOutput(), chain["flow"].GetOutput().GetFieldData()
+    log("image to graph: %s -> surface %d triangles (window %.0f-%.0f) -> %d centerlines -> %d edges"
+        % (os.path.basename(image_path), surface.GetNumberOfPolys(), surface.GetFieldData().GetArray("WindowLower").GetValue(0),
+           surface.GetFieldData().GetArray("WindowUpper").GetValue(0), chain["centerlines"].GetOutput().GetNumberOfLines(),
+           chain["graph"].GetOutput(0).GetNumberOfCells()))
+    for e in graphs.edge_table(chain["graph"].GetOutput(0)):
+        log("  edge %d: node %d -> %d, length %.1f mm, mean radius %.2f mm, peak velocity %.3f m/s (default inflow)"
+            % (e["EdgeId"], e["StartNodeId"], e["EndNodeId"], e["Length"], e["MeanRadius"],
+               fd.GetArray("PeakVelocity").GetValue(e["EdgeId"])))
+    log("  wrote surface.vtp, centerlines.vtp, graph.vtp, nodes.vtp, hemodynamics.vtp, graph.png in " + output)
+    return chain
+
+
 def write_table_csv(table, path):
     """Writes a vtkTable as CSV (the exporter of hemodynamics results)."""
     from vtkmodules.vtkIOCore import vtkDelimitedTextWriter
@@ -327,6 +364,11 @@ def main(argv=None):
     body.add_argument("--output", default="pamtk-body")
     body.add_argument("--spacing", type=float, default=4.0, help="voxel size [mm]")
     body.add_argument("--cell-size", type=float, default=16.0, help="largest tet circumradius [mm]")
+    i2g = sub.add_parser("image-to-graph", help="CT/MR image -> vessel surface -> centerlines -> graph -> flow")
+    i2g.add_argument("image", nargs="?", help="the image (.mha/.mhd, .nii, .nrrd, .vti; default: VMTK's carotid)")
+    i2g.add_argument("--seed", type=float, nargs=3, action="append", metavar=("X", "Y", "Z"),
+                     help="a seed in a vessel (repeatable; the first is the inlet)")
+    i2g.add_argument("--output", default="pamtk-image-to-graph")
     fem = sub.add_parser("femoral", help="femoral occlusion before and after stenting (Tables 9.1, 9.2)")
     fem.add_argument("--output", default="pamtk-femoral")
     bia = sub.add_parser("bioimpedance", help="body mesh with electrodes -> impedance at several frequencies")
@@ -351,8 +393,14 @@ def main(argv=None):
             print("pamtk demo: vascular chain (VMTK centerlines -> graph -> 1D mesh)")
             run_graph(graphs.DEFAULT_CENTERLINES, os.path.join(args.output, "vascular"),
                       "MaximumInscribedSphereRadius", 3.0, 1.0)
+            print("pamtk demo: image to graph without VMTK (segmentation, Voronoi centerlines, graph, flow)")
+            run_image_to_graph(os.path.join(args.output, "image-to-graph"))
             print("pamtk demo: network hemodynamics (femoral occlusion before and after stenting)")
             run_femoral(os.path.join(args.output, "femoral"))
+        elif args.command == "image-to-graph":
+            if args.image and not args.seed:
+                raise ValueError("give the seeds (--seed X Y Z, at least two) for your image")
+            run_image_to_graph(args.output, args.image, [tuple(s) for s in args.seed] if args.seed else None)
         elif args.command == "femoral":
             run_femoral(args.output)
         elif args.command == "bioimpedance":

@@ -7,6 +7,43 @@ from .pamtkFilters import vtkCenterlineGraphBuilder, vtkCenterlineGraphMesher
 
 DATA_DIR = os.path.join(os.path.dirname(__file__), "data")
 DEFAULT_CENTERLINES = os.path.join(DATA_DIR, "carotid_centerlines.vtp")
+# VMTK's carotid image and seeds in its common, internal and external carotid, in the frame VTK's
+# MetaImage reader gives it (its direction diag(-1, -1, 1) ignored).
+CAROTID_IMAGE = os.path.join(DATA_DIR, "carotid.mha")
+CAROTID_SEEDS = ((-90.79, 126.68, 21.7), (-78.49, 52.08, 29.0), (-102.69, 53.78, 31.7))
+
+
+def image_to_hemodynamics(image, seeds):
+    """The vascular chain from an image without VMTK: vtkVesselSegmentation (seeds: the first is
+    the inlet) -> vtkVoronoiCenterlines (the same seed points) -> vtkCenterlineGraphBuilder ->
+    vtkCenterlineGraphMesher -> vtkNetworkHemodynamics, all at their defaults. `image` is a
+    vtkImageData or an algorithm producing one. Returns the updated filters by name; raises
+    RuntimeError when one fails (its VTK error says why)."""
+    from .pamtkFilters import vtkNetworkHemodynamics, vtkVesselSegmentation, vtkVoronoiCenterlines
+
+    segmentation = vtkVesselSegmentation()
+    if hasattr(image, "GetOutputPort"):
+        segmentation.SetInputConnection(image.GetOutputPort())
+    else:
+        segmentation.SetInputData(image)
+    for seed in seeds:
+        segmentation.AddSeed(*seed)
+    centerlines = vtkVoronoiCenterlines()
+    centerlines.SetInputConnection(segmentation.GetOutputPort())
+    centerlines.SetSeedSelection(vtkVoronoiCenterlines.SEED_POINTS)
+    centerlines.SetSourceSeedPoint(*seeds[0])
+    for seed in seeds[1:]:
+        centerlines.AddTargetSeedPoint(*seed)
+    centerlines.SetResamplingStepLength(0.5)
+    graph = vtkCenterlineGraphBuilder()
+    graph.SetInputConnection(centerlines.GetOutputPort())
+    mesher = vtkCenterlineGraphMesher()
+    mesher.SetInputConnection(graph.GetOutputPort(0))
+    flow = vtkNetworkHemodynamics()
+    flow.SetInputConnection(mesher.GetOutputPort())
+    if not flow.GetExecutive().Update():
+        raise RuntimeError("the image-to-hemodynamics chain failed (see the VTK error above)")
+    return {"segmentation": segmentation, "centerlines": centerlines, "graph": graph, "mesh": mesher, "flow": flow}
 
 
 def read_polydata(path):
