@@ -15,6 +15,7 @@
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkStringArray.h"
 
+#include <algorithm>
 #include <initializer_list>
 #include <memory>
 #include <stdexcept>
@@ -24,11 +25,21 @@ vtkStandardNewMacro(vtkAnthropometricScaling);
 
 namespace pp = pamtk::personalization;
 
-vtkAnthropometricScaling::vtkAnthropometricScaling() = default;
+struct vtkAnthropometricScaling::vtkInternals
+{
+  std::unique_ptr<pp::PartScaling> Plan;
+  vtkMTimeType Built = 0; // the largest of the input's and the filter's MTime at the build
+};
+
+vtkAnthropometricScaling::vtkAnthropometricScaling()
+  : Internals(new vtkInternals)
+{
+}
 
 vtkAnthropometricScaling::~vtkAnthropometricScaling()
 {
   this->SetArrayName(nullptr);
+  delete this->Internals;
 }
 
 namespace
@@ -140,6 +151,26 @@ static std::unique_ptr<pp::PartScaling> Plan(vtkImageData* input, const char* ar
   return std::make_unique<pp::PartScaling>(parts, g, center, blend);
 }
 
+int vtkAnthropometricScaling::UpdatePlan(vtkImageData* input)
+{
+  const vtkMTimeType now = std::max(input ? input->GetMTime() : 0, this->GetMTime());
+  if (this->Internals->Plan && this->Internals->Built == now)
+    return 1;
+  this->Internals->Plan.reset();
+  try
+  {
+    this->Internals->Plan = Plan(input, this->ArrayName, this->PatientParts, this->Parts,
+      this->UseBodyCentroid, this->BodyAxis, this->BlendLength);
+  }
+  catch (const std::invalid_argument& e)
+  {
+    vtkErrorMacro("Anthropometric scaling: " << e.what() << ".");
+    return 0;
+  }
+  this->Internals->Built = now;
+  return 1;
+}
+
 int vtkAnthropometricScaling::RequestInformation(
   vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
@@ -148,19 +179,9 @@ int vtkAnthropometricScaling::RequestInformation(
   if (!upstream)
     return 0;
   upstream->UpdateWholeExtent();
-  vtkImageData* input = vtkImageData::SafeDownCast(this->GetInputDataObject(0, 0));
-  std::unique_ptr<pp::PartScaling> plan;
-  try
-  {
-    plan = Plan(input, this->ArrayName, this->PatientParts, this->Parts, this->UseBodyCentroid,
-      this->BodyAxis, this->BlendLength);
-  }
-  catch (const std::invalid_argument& e)
-  {
-    vtkErrorMacro("Anthropometric scaling: " << e.what() << ".");
+  if (!this->UpdatePlan(vtkImageData::SafeDownCast(this->GetInputDataObject(0, 0))))
     return 0;
-  }
-  const pp::VolumeGrid& o = plan->Output();
+  const pp::VolumeGrid& o = this->Internals->Plan->Output();
   int extent[6] = { 0, o.Dimensions[0] - 1, 0, o.Dimensions[1] - 1, 0, o.Dimensions[2] - 1 };
   vtkInformation* out = outputVector->GetInformationObject(0);
   out->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent, 6);
@@ -183,17 +204,9 @@ int vtkAnthropometricScaling::RequestData(
 {
   vtkImageData* input = vtkImageData::GetData(inputVector[0]);
   vtkImageData* output = vtkImageData::GetData(outputVector);
-  std::unique_ptr<pp::PartScaling> plan;
-  try
-  {
-    plan = Plan(input, this->ArrayName, this->PatientParts, this->Parts, this->UseBodyCentroid,
-      this->BodyAxis, this->BlendLength);
-  }
-  catch (const std::invalid_argument& e)
-  {
-    vtkErrorMacro("Anthropometric scaling: " << e.what() << ".");
+  if (!this->UpdatePlan(input))
     return 0;
-  }
+  const pp::PartScaling* plan = this->Internals->Plan.get();
   const pp::VolumeGrid& o = plan->Output();
   output->SetExtent(0, o.Dimensions[0] - 1, 0, o.Dimensions[1] - 1, 0, o.Dimensions[2] - 1);
   output->SetOrigin(o.Origin.data());

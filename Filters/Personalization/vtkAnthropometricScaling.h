@@ -38,6 +38,8 @@
 #include "pamtkFiltersModule.h"
 #include "vtkImageAlgorithm.h"
 
+class vtkImageData;
+
 #include <vector>
 
 class PAMTKFILTERS_EXPORT vtkAnthropometricScaling : public vtkImageAlgorithm
@@ -86,6 +88,12 @@ protected:
   int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  /// The scaling of `input` by the current settings, kept in Internals and rebuilt only when the
+  /// input or a setting changed (RequestInformation and RequestData share it); 0 on an error.
+  int UpdatePlan(vtkImageData* input);
+  struct vtkInternals;
+  vtkInternals* Internals;
 
   char* ArrayName = nullptr;
   std::vector<double> PatientParts; // height, widthX, widthY per default part

@@ -72,9 +72,7 @@ def test_point_id_seeds_and_errors():
     assert not centerlines.GetExecutive().Update()
 
 
-# The carotid image's seeds (common, internal, external carotid) in the frame VTK reads the
-# MetaImage in (its direction diag(-1, -1, 1) is ignored: VMTK's RAS frame minus 2 x origin).
-CAROTID_SEEDS = ((-90.79, 126.68, 21.7), (-78.49, 52.08, 29.0), (-102.69, 53.78, 31.7))
+CAROTID_SEEDS = graphs.CAROTID_SEEDS  # common, internal, external carotid
 
 
 def test_image_to_hemodynamics_end_to_end():
@@ -82,23 +80,8 @@ def test_image_to_hemodynamics_end_to_end():
     vtkCenterlineGraphMesher -> vtkNetworkHemodynamics, every filter at its defaults but the seeds."""
     reader = vtk.vtkMetaImageReader()
     reader.SetFileName(graphs.CAROTID_IMAGE)
-    segmentation = pamtk.vtkVesselSegmentation()
-    segmentation.SetInputConnection(reader.GetOutputPort())
-    for seed in CAROTID_SEEDS:
-        segmentation.AddSeed(*seed)
-    centerlines = pamtk.vtkVoronoiCenterlines()
-    centerlines.SetInputConnection(segmentation.GetOutputPort())
-    centerlines.SetSeedSelection(pamtk.vtkVoronoiCenterlines.SEED_POINTS)
-    centerlines.SetSourceSeedPoint(*CAROTID_SEEDS[0])
-    for seed in CAROTID_SEEDS[1:]:
-        centerlines.AddTargetSeedPoint(*seed)
-    graph = pamtk.vtkCenterlineGraphBuilder()
-    graph.SetInputConnection(centerlines.GetOutputPort())
-    mesher = pamtk.vtkCenterlineGraphMesher()
-    mesher.SetInputConnection(graph.GetOutputPort(0))
-    flow = pamtk.vtkNetworkHemodynamics()
-    flow.SetInputConnection(mesher.GetOutputPort())
-    flow.Update()
+    chain = graphs.image_to_hemodynamics(reader, CAROTID_SEEDS)
+    graph, flow = chain["graph"], chain["flow"]
     assert graph.GetOutput(0).GetNumberOfCells() == 3 and graph.GetOutput(1).GetNumberOfPoints() == 4
     result = flow.GetOutput()
     pressure = result.GetPointData().GetArray("Pressure")
