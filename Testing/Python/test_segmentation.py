@@ -4,6 +4,7 @@ errors."""
 import os
 
 import numpy
+import pytest
 import vtk
 from vtk.util import numpy_support
 
@@ -87,3 +88,18 @@ def test_errors():
     segmentation.RemoveAllSeeds()
     segmentation.AddSeed(*SEEDS_RAS[0])
     assert not segmentation.GetExecutive().Update()
+
+
+def test_read_image_formats(tmp_path):
+    """The readers the segmentation takes its images from: .mha, and .nii / .vti written back."""
+    from pamtk import meshing
+
+    image = meshing.read_image(graphs.CAROTID_IMAGE)
+    assert image.GetDimensions() == (157, 393, 34)
+    for writer, name in ((vtk.vtkNIFTIImageWriter(), "carotid.nii.gz"), (vtk.vtkXMLImageDataWriter(), "carotid.vti")):
+        writer.SetInputData(image)
+        writer.SetFileName(str(tmp_path / name))
+        writer.Write()
+        back = meshing.read_image(str(tmp_path / name))
+        assert back.GetDimensions() == image.GetDimensions(), name
+        assert back.GetPointData().GetScalars().GetRange() == pytest.approx(image.GetPointData().GetScalars().GetRange())

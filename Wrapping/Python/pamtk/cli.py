@@ -46,19 +46,12 @@ def run_image_to_graph(output, image_path=None, seeds=None, quiet=False):
     Voronoi centerlines, graph, 1D mesh, hemodynamics at the filters' defaults. Writes
     surface.vtp, centerlines.vtp, graph.vtp, nodes.vtp, hemodynamics.vtp and graph.png; prints
     the graph and the peak velocities."""
-    from vtkmodules.vtkIOImage import vtkMetaImageReader
+    from . import meshing
 
     log = (lambda *a: None) if quiet else print
     os.makedirs(output, exist_ok=True)
     image_path = image_path or graphs.CAROTID_IMAGE
-    reader = vtkMetaImageReader() if image_path.endswith((".mha", ".mhd")) else None
-    if reader is None:
-        from . import meshing
-        image = meshing.read_label_image(image_path)
-    else:
-        reader.SetFileName(image_path)
-        reader.Update()
-        image = reader.GetOutput()
+    image = meshing.read_image(image_path)
     chain = graphs.image_to_hemodynamics(image, seeds or graphs.CAROTID_SEEDS)
     for name, algorithm, port in (("surface", "segmentation", 0), ("centerlines", "centerlines", 0),
                                   ("graph", "graph", 0), ("nodes", "graph", 1), ("hemodynamics", "flow", 0)):
@@ -365,7 +358,8 @@ def main(argv=None):
     body.add_argument("--spacing", type=float, default=4.0, help="voxel size [mm]")
     body.add_argument("--cell-size", type=float, default=16.0, help="largest tet circumradius [mm]")
     i2g = sub.add_parser("image-to-graph", help="CT/MR image -> vessel surface -> centerlines -> graph -> flow")
-    i2g.add_argument("image", nargs="?", help="the image (.mha/.mhd, .nii, .nrrd, .vti; default: VMTK's carotid)")
+    i2g.add_argument("image", nargs="?",
+                     help="the image (.mha/.mhd, .nii, .nrrd, .vti, a DICOM folder; default: VMTK's carotid)")
     i2g.add_argument("--seed", type=float, nargs=3, action="append", metavar=("X", "Y", "Z"),
                      help="a seed in a vessel (repeatable; the first is the inlet)")
     i2g.add_argument("--output", default="pamtk-image-to-graph")

@@ -57,13 +57,17 @@ def set_tissue_names(image, table):
     return image
 
 
-def read_label_image(path, tissue_table=None):
-    """Reads a labeled image (.nii, .nii.gz, .nrrd, .nhdr, .mha, .mhd, .vti with VTK's readers;
-    .inr, .inr.gz with pamtk's vtkCGALImageReader); with tissue_table (a path, see
-    read_tissue_table, or a {label: name} dict) sets TissueNames. Returns the vtkImageData.
-    Raises ValueError for another extension, a failed read or a bad table."""
+def read_image(path):
+    """Reads an image by its extension with VTK's readers: .nii/.nii.gz, .nrrd/.nhdr, .mha/.mhd,
+    .vti, a folder of DICOM slices (vtkDICOMImageReader), and .inr/.inr.gz (CGAL's, with pamtk's
+    vtkCGALImageReader). Orientation: VTK 9.1's readers keep origin and spacing, not the
+    direction matrix. Returns the vtkImageData; raises ValueError for another extension or a
+    failed read."""
     name = path.lower()
-    if name.endswith((".inr", ".inr.gz")):
+    if os.path.isdir(path):
+        reader = vtk.vtkDICOMImageReader()
+        reader.SetDirectoryName(path)
+    elif name.endswith((".inr", ".inr.gz")):
         from .pamtkFilters import vtkCGALImageReader
         reader = vtkCGALImageReader()
     elif name.endswith((".nii", ".nii.gz")):
@@ -75,14 +79,23 @@ def read_label_image(path, tissue_table=None):
     elif name.endswith(".vti"):
         reader = vtk.vtkXMLImageDataReader()
     else:
-        raise ValueError("%s: read .nii/.nii.gz, .nrrd, .mha/.mhd, .vti or .inr/.inr.gz labeled images" % path)
+        raise ValueError("%s: read .nii/.nii.gz, .nrrd, .mha/.mhd, .vti, .inr/.inr.gz or a DICOM folder" % path)
     if not os.path.exists(path):
         raise ValueError("%s does not exist" % path)
-    reader.SetFileName(path)
+    if not os.path.isdir(path):
+        reader.SetFileName(path)
     reader.Update()
     image = reader.GetOutput()
     if image.GetNumberOfPoints() == 0:
         raise ValueError("%s: no voxels read" % path)
+    return image
+
+
+def read_label_image(path, tissue_table=None):
+    """Reads a labeled image (read_image's formats); with tissue_table (a path, see
+    read_tissue_table, or a {label: name} dict) sets TissueNames. Returns the vtkImageData.
+    Raises ValueError for another extension, a failed read or a bad table."""
+    image = read_image(path)
     if tissue_table is not None:
         table = tissue_table if isinstance(tissue_table, dict) else read_tissue_table(tissue_table)
         present = set(voxel_volumes(image))
