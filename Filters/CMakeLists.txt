@@ -159,6 +159,7 @@ set_target_properties(pamtkPersonalizationCore PROPERTIES
 # Vessel segmentation (ITK: region growing, distance map, threshold level set), its own static
 # library (ITK's headers only here).
 find_package(ITK REQUIRED COMPONENTS ITKCommon ITKRegionGrowing ITKDistanceMap ITKLevelSets ITKFastMarching
+  ITKConnectedComponents
   ITKImageIntensity ITKThresholding)
 add_library(pamtkSegmentationCore STATIC Segmentation/Core/VesselSegmentation.cxx)
 target_include_directories(pamtkSegmentationCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/Segmentation/Core")

@@ -127,7 +127,10 @@ int vtkVesselSegmentation::RequestData(
   // The pieces holding a seed (the vessels), not loose bits of the window elsewhere.
   vtkNew<vtkPolyDataConnectivityFilter> pieces;
   pieces->SetInputConnection(contour->GetOutputPort());
-  pieces->SetExtractionModeToPointSeededRegions();
+  if (options.Seeds.empty())
+    pieces->SetExtractionModeToLargestRegion(); // automatic seeding
+  else
+    pieces->SetExtractionModeToPointSeededRegions();
   for (auto s : options.Seeds)
     pieces->AddSeed(contour->GetOutput()->FindPoint(s.data()));
   vtkNew<vtkWindowedSincPolyDataFilter> smooth;

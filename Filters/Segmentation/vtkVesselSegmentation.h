@@ -5,7 +5,9 @@
  *
  * Input: a scalar vtkImageData (CT in HU or MR; the active scalars, converted to float),
  * axis-aligned. Seeds: AddSeed(x, y, z) in the image's world coordinates, inside the vessels
- * (e.g. in the common, internal and external carotid).
+ * (e.g. in the common, internal and external carotid); with no seed, automatic: the largest
+ * connected region of the window [Lower, Upper], which must then be given (e.g. a CTA's
+ * contrast HU range).
  *
  * Steps (pamtk::segmentation::SegmentVessels, ITK 5.2): the lumen's intensity window
  * [Lower, Upper] (given, or by default the seeds' 3 x 3 x 3 neighbourhoods' mean -/+
@@ -27,8 +29,8 @@
  * level-set image (point scalars `LevelSet`, negative inside). Field data on output 0:
  * WindowLower, WindowUpper, RegionVoxels, LevelSetIterations, LevelSetRMSChange.
  *
- * Bad input (an empty image, no seed, a seed outside the image or outside the window, NaN
- * intensities, a non-axis-aligned image) is an error naming it, and RequestData returns 0.
+ * Bad input (an empty image, no seed and no window, a seed outside the image or outside the window,
+ * NaN intensities, a non-axis-aligned image) is an error naming it, and RequestData returns 0.
  *
  * @sa vtkVoronoiCenterlines vtkCenterlineGraphBuilder
  */

@@ -67,10 +67,27 @@ def test_carotid_within_a_voxel_of_vmtk():
     assert unclipped[3] - unclipped[2] > clipped[3] - clipped[2] + 20.0
 
 
+def test_automatic_seeding_takes_the_largest_region_of_the_window():
+    """No seed, the window given: the largest connected region of it, which on this image is the
+    carotid tree (VMTK's surface lies on it: its points within a voxel of ours on average)."""
+    image = carotid_image()
+    segmentation = pamtk.vtkVesselSegmentation()
+    segmentation.SetInputData(image)
+    segmentation.SetLower(1166.0)
+    segmentation.SetUpper(2504.0)
+    segmentation.Update()
+    reader = vtk.vtkXMLPolyDataReader()
+    reader.SetFileName(os.path.join(DATA, "surfaces", "aorta-surface.vtp"))
+    reader.Update()
+    d = mean_distance(reader.GetOutput(), segmentation.GetOutput())
+    print("measured: automatic seeding: VMTK's surface %.3f mm from ours on average" % d)
+    assert d <= image.GetSpacing()[0]
+
+
 def test_errors():
     segmentation = pamtk.vtkVesselSegmentation()
     segmentation.SetInputData(carotid_image())
-    assert not segmentation.GetExecutive().Update()  # no seed
+    assert not segmentation.GetExecutive().Update()  # no seed and no window
     segmentation.AddSeed(0.0, 0.0, 0.0)  # outside the image
     assert not segmentation.GetExecutive().Update()
     # A seed in the dark corner of the image, outside the lumen's window.

@@ -1,9 +1,12 @@
 #include "VesselSegmentation.h"
 
+#include "itkBinaryThresholdImageFilter.h"
+#include "itkConnectedComponentImageFilter.h"
 #include "itkConnectedThresholdImageFilter.h"
 #include "itkFastMarchingImageFilter.h"
 #include "itkImage.h"
 #include "itkImportImageFilter.h"
+#include "itkRelabelComponentImageFilter.h"
 #include "itkSignedMaurerDistanceMapImageFilter.h"
 #include "itkThresholdSegmentationLevelSetImageFilter.h"
 
@@ -76,6 +79,35 @@ Image::Pointer GeodesicDistance(const Mask* mask, const std::array<int, 3>& seed
   return marching->GetOutput();
 }
 
+/// Automatic seeding: the largest connected region (26-connected) of the window.
+Mask::Pointer LargestComponent(const Image::Pointer& image, double lower, double upper)
+{
+  auto window = itk::BinaryThresholdImageFilter<Image, Mask>::New();
+  window->SetInput(image);
+  window->SetLowerThreshold(float(lower));
+  window->SetUpperThreshold(float(upper));
+  window->SetInsideValue(1);
+  window->SetOutsideValue(0);
+  using Labels = itk::Image<unsigned int, 3>;
+  auto components = itk::ConnectedComponentImageFilter<Mask, Labels>::New();
+  components->SetInput(window->GetOutput());
+  components->FullyConnectedOn();
+  auto relabel = itk::RelabelComponentImageFilter<Labels, Labels>::New(); // largest first
+  relabel->SetInput(components->GetOutput());
+  relabel->Update();
+  if (relabel->GetNumberOfObjects() == 0)
+    throw std::invalid_argument("no voxel lies in the intensity window [" + std::to_string(lower) +
+      ", " + std::to_string(upper) + "]");
+  auto largest = itk::BinaryThresholdImageFilter<Labels, Mask>::New();
+  largest->SetInput(relabel->GetOutput());
+  largest->SetLowerThreshold(1);
+  largest->SetUpperThreshold(1);
+  largest->SetInsideValue(1);
+  largest->SetOutsideValue(0);
+  largest->Update();
+  return largest->GetOutput();
+}
+
 /// The part of the region between the source (seed 0) and the targets (see the options).
 Mask::Pointer ClipBetweenSeeds(
   const Mask::Pointer& region, const std::vector<std::array<int, 3>>& seeds, double margin)
@@ -119,8 +151,9 @@ SegmentationResult SegmentVessels(const Volume& volume, const SegmentationOption
   for (float v : volume.Values)
     if (!std::isfinite(v))
       throw std::invalid_argument("the volume has non-finite intensities (NaN or infinite)");
-  if (options.Seeds.empty())
-    throw std::invalid_argument("no seed: give at least one point inside a vessel");
+  if (options.Seeds.empty() && !(options.Lower < options.Upper))
+    throw std::invalid_argument("no seed and no intensity window: give points inside the vessels, "
+                                "or the lumen's window (Lower < Upper) for automatic seeding");
   std::vector<std::array<int, 3>> seedIndex;
   for (std::size_t s = 0; s < options.Seeds.size(); ++s)
   {
@@ -170,15 +203,21 @@ SegmentationResult SegmentVessels(const Volume& volume, const SegmentationOption
 
   const Image::Pointer image = ToITK(volume);
   // Bone, air and tissue outside the window, and anything not connected to the seeds, go.
-  auto region = itk::ConnectedThresholdImageFilter<Image, Mask>::New();
-  region->SetInput(image);
-  region->SetLower(float(result.Lower));
-  region->SetUpper(float(result.Upper));
-  region->SetReplaceValue(1);
-  for (const auto& s : seedIndex)
-    region->AddSeed({ { s[0], s[1], s[2] } });
-  region->Update();
-  Mask::Pointer start = region->GetOutput();
+  Mask::Pointer start;
+  if (seedIndex.empty())
+    start = LargestComponent(image, result.Lower, result.Upper); // automatic seeding
+  else
+  {
+    auto region = itk::ConnectedThresholdImageFilter<Image, Mask>::New();
+    region->SetInput(image);
+    region->SetLower(float(result.Lower));
+    region->SetUpper(float(result.Upper));
+    region->SetReplaceValue(1);
+    for (const auto& s : seedIndex)
+      region->AddSeed({ { s[0], s[1], s[2] } });
+    region->Update();
+    start = region->GetOutput();
+  }
   if (options.ClipBetweenSeeds && seedIndex.size() >= 2)
     start = ClipBetweenSeeds(start, seedIndex, options.EndMargin);
   auto distance = itk::SignedMaurerDistanceMapImageFilter<Mask, Image>::New();

@@ -24,7 +24,8 @@ struct Volume
 
 struct SegmentationOptions
 {
-  /// Seed points in the vessels (world coordinates of the volume's grid).
+  /// Seed points in the vessels (world coordinates of the volume's grid). None: automatic, the
+  /// largest connected region of the window (Lower < Upper must then be given).
   std::vector<std::array<double, 3>> Seeds;
   /// The intensity window of the lumen (HU for CT); Lower >= Upper: from the seeds, their
   /// neighbourhoods' mean -/+ WindowSigmas standard deviations (over all seeds).
