@@ -167,6 +167,14 @@ target_include_directories(pamtkSegmentationCore PRIVATE ${ITK_INCLUDE_DIRS})
 target_link_libraries(pamtkSegmentationCore PRIVATE ${ITK_LIBRARIES})
 set_target_properties(pamtkSegmentationCore PROPERTIES
   CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON POSITION_INDEPENDENT_CODE ON)
+if(PAMTK_SANITIZE)
+  # ITK 5.2's ScanlineFilterCommon (under SignedMaurerDistanceMap's BinaryContourImageFilter and
+  # ConnectedComponentImageFilter) builds a neighbourhood iterator on an unallocated 2D image and
+  # offsets its null buffer (itkConstNeighborhoodIterator.hxx:705), which UBSan's pointer-overflow
+  # check reports (seen in CI); the pointer is never dereferenced. Off for this TU only.
+  set_source_files_properties(Segmentation/Core/VesselSegmentation.cxx PROPERTIES
+    COMPILE_OPTIONS "-fno-sanitize=pointer-overflow")
+endif()
 
 # Voronoi centerlines (Graph area): CGAL's 3D Delaunay tetrahedralization and point-in-surface
 # test, in their own static library so the graph core stays dependency-free.
