@@ -8,7 +8,7 @@
     PYTHONPATH=build/lib/python3/dist-packages /usr/bin/python3 Benchmarks/bioimpedance_body.py solve body.vtu \
         [TOLERANCE]
 
-Prints the mesh size, and per run the wall time, assembly, multigrid and COCG seconds,
+Prints the mesh size, and per run the wall time, assembly, multigrid and Krylov (GMRES-PRESB / COCG) seconds,
 iterations, Z of the tetrapolar pair, and the process's peak resident memory.
 """
 import resource
@@ -64,7 +64,7 @@ def run(grid, frequencies, label, tolerance):
     iterations = [fd.GetArray("SolverIterations").GetValue(k) for k in range(len(frequencies))]
     rows = bioimpedance.impedance_rows(solver)
     z50 = min(rows, key=lambda r: abs(r["frequency"] - 50e3))
-    print("%s: %.1f s wall (system setup %.1f s, assembly %.1f s, multigrid %.1f s, COCG %.1f s), iterations %s, "
+    print("%s: %.1f s wall (system setup %.1f s, assembly %.1f s, multigrid %.1f s, Krylov %.1f s), iterations %s, "
           "Z(%g kHz) = %.1f %+.1fj ohm, peak memory %.2f GB"
           % (label, wall, fd.GetArray("SystemSetupSeconds").GetValue(0), total["AssemblySeconds"],
              total["PreconditionerSeconds"], total["SolveSeconds"],
@@ -81,7 +81,7 @@ else:
     reader.Update()
     grid = reader.GetOutput()
     tolerance = float(sys.argv[3]) if len(sys.argv) > 3 else 1e-10
-    print("solve: %d points, %d tets, 2 cores, COCG tolerance %g"
+    print("solve: %d points, %d tets, 2 cores, tolerance %g"
           % (grid.GetNumberOfPoints(), grid.GetNumberOfCells(), tolerance))
     one = run(grid, (50e3,), "one frequency (50 kHz)", tolerance)
     sweep = run(grid, tuple(1e3 * 1e3 ** (k / 9.0) for k in range(10)), "sweep of 10 (1 kHz - 1 MHz)", tolerance)

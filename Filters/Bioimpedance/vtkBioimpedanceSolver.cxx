@@ -562,6 +562,9 @@ int vtkBioimpedanceSolver::RequestData(
   auto iterations = vtkSmartPointer<vtkIntArray>::New();
   iterations->SetName("SolverIterations");
   iterations->SetNumberOfTuples(nF);
+  auto method = vtkSmartPointer<vtkIntArray>::New();
+  method->SetName("SolverMethod"); // per frequency: 0 GMRES-PRESB, 1 COCG
+  method->SetNumberOfTuples(nF);
   auto residual = Array("SolverResidual", 1, nF);
   auto groundCurrent = Array("GroundCurrent", 1, nF);
   auto assembly = Array("AssemblySeconds", 1, nF);
@@ -578,6 +581,8 @@ int vtkBioimpedanceSolver::RequestData(
   bio::SolverOptions options;
   options.Tolerance = this->Tolerance;
   options.MaxIterations = this->MaxIterations;
+  options.Method =
+    this->SolverMethod == COCG ? bio::KrylovMethod::Cocg : bio::KrylovMethod::PresbGmres;
   // Warm starts: the previous frequency's potential, or the line in log f through the last
   // two (U changes smoothly with frequency).
   std::vector<Complex> previous, older, guess;
@@ -647,6 +652,7 @@ int vtkBioimpedanceSolver::RequestData(
     }
     frequency->SetValue(k, f);
     iterations->SetValue(k, s.Iterations);
+    method->SetValue(k, s.Method == bio::KrylovMethod::Cocg ? COCG : PRESB_GMRES);
     residual->SetValue(k, s.RelativeResidual);
     groundCurrent->SetValue(k, s.GroundCurrent);
     assembly->SetValue(k, s.AssemblySeconds);
@@ -711,7 +717,7 @@ int vtkBioimpedanceSolver::RequestData(
 
   vtkFieldData* fd = output->GetFieldData();
   for (vtkAbstractArray* a : std::initializer_list<vtkAbstractArray*>{ impedance, magnitude, phase,
-         frequency, iterations, residual, groundCurrent, assembly, setup, solve })
+         frequency, iterations, method, residual, groundCurrent, assembly, setup, solve })
     fd->AddArray(a);
   auto pairArray = vtkSmartPointer<vtkIntArray>::New();
   pairArray->SetName("MeasuringPairs");
@@ -754,6 +760,7 @@ void vtkBioimpedanceSolver::PrintSelf(ostream& os, vtkIndent indent)
      << indent << "GroundPointId: " << this->GroundPointId << "\n"
      << indent << "ContactImpedance: " << this->ContactImpedance << " ohm m^2 ("
      << this->ElectrodeContact.size() << " per-electrode values)\n"
+     << indent << "SolverMethod: " << (this->SolverMethod == COCG ? "COCG" : "PRESB_GMRES") << "\n"
      << indent << "Tolerance: " << this->Tolerance << ", MaxIterations: " << this->MaxIterations
      << "\n"
      << indent << "FieldFrequencyIndex: " << this->FieldFrequencyIndex << "\n";

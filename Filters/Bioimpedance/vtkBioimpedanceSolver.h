@@ -34,13 +34,18 @@
  * mean potential over each electrode's surface (weighted as the current is spread, so the
  * measurement is reciprocal).
  *
- * Solver: COCG on the complex symmetric system, preconditioned by an algebraic multigrid
- * V-cycle (hypre BoomerAMG) of the real SPD matrix K(Re C + |Im C|) (dry skin is almost purely
- * capacitive at 50 kHz, so Re C alone would see it as an insulator), built once and reused
- * across the frequencies of a sweep (rebuilt when the coefficients Re C + |Im C| have spread
- * tenfold since, or the iterations double), each frequency started from the Galerkin
- * projection on the earlier frequencies' potentials and the line through the last two in
- * log f. Tolerance (relative residual, default 1e-10)
+ * Solver: an algebraic multigrid V-cycle (hypre BoomerAMG) of the real SPD matrix
+ * K(Re C + |Im C|) (dry skin is almost purely capacitive at 50 kHz, so Re C alone would see it
+ * as an insulator), built once and reused across the frequencies of a sweep (rebuilt when the
+ * coefficients Re C + |Im C| have spread tenfold since, or the iterations double), preconditions
+ * the Krylov iteration. SolverMethod PRESB_GMRES (default): GMRES on the real block form
+ * [W -T; T W] of K = W + jT with the PRESB preconditioner [W -T; T W + 2T] (Axelsson et al.
+ * 2014; two V-cycles of W + T per iteration), whose spectrum lies in [1/2, 1] for any tissues;
+ * it is used when the multigrid was built for the frequency and Im C >= 0 everywhere (passive
+ * tissue), and COCG (the multigrid on the real and imaginary parts) otherwise, a reused
+ * multigrid included (COCG's iterations grow less with it). SolverMethod COCG: always COCG.
+ * Each frequency starts from the Galerkin projection on the earlier frequencies' potentials
+ * and the line through the last two in log f. Tolerance (relative residual, default 1e-10)
  * and MaxIterations (default 500) are properties; not converging is an error. Optionally the
  * complete electrode model with contact impedances (ContactImpedance).
  *
@@ -51,12 +56,12 @@
  * FieldFrequencyIndex (default 0); field data, per frequency f and measuring pair p (tuple
  * f * pairs + p): `Impedance` (R, X) [ohm], `ImpedanceMagnitude`, `ImpedancePhase` [deg];
  * `Frequency` [Hz], `MeasuringPairs` (plus, minus), and per frequency `SolverIterations`,
- * `SolverResidual`, `GroundCurrent` (current through the ground / I0: what the discrete
- * solution fails to conserve), `AssemblySeconds`, `PreconditionerSeconds`, `SolveSeconds`;
- * `SystemSetupSeconds` (checks, electrodes, matrix pattern: once per run), `GroundPointId`,
- * `ElectrodeArea` [m^2], `Units`.
- * Output 1: a vtkTable with one row per frequency and pair: Frequency, Plus, Minus, R, X,
- * ImpedanceMagnitude, Phase (the data of a Cole plot).
+ * `SolverMethod` (0 PRESB_GMRES, 1 COCG), `SolverResidual`, `GroundCurrent` (current through the
+ * ground / I0: what the discrete solution fails to conserve), `AssemblySeconds`,
+ * `PreconditionerSeconds`, `SolveSeconds`; `SystemSetupSeconds` (checks, electrodes, matrix
+ * pattern: once per run), `GroundPointId`, `ElectrodeArea` [m^2], `Units`. Output 1: a vtkTable
+ * with one row per frequency and pair: Frequency, Plus, Minus, R, X, ImpedanceMagnitude, Phase (the
+ * data of a Cole plot).
  *
  * Bad input (no tets or other cells, no Material, no ElectrodeId or fewer than two electrodes,
  * an electrode without boundary faces, electrodes sharing vertices, a material without
@@ -145,7 +150,19 @@ public:
   vtkGetMacro(GroundPointId, vtkIdType);
   ///@}
   ///@{
-  /** COCG's relative residual tolerance (default 1e-10) and iteration limit (default 500). */
+  /** The Krylov method (PRESB_GMRES, default, or COCG; see above). */
+  enum SolverMethods
+  {
+    PRESB_GMRES = 0,
+    COCG = 1
+  };
+  vtkSetClampMacro(SolverMethod, int, PRESB_GMRES, COCG);
+  vtkGetMacro(SolverMethod, int);
+  ///@}
+  ///@{
+  /** The relative residual tolerance (default 1e-10: the iteration's own residual estimate;
+   * the recomputed |f - K U| / |f| is reported and accepted within 100x of it, rounding
+   * bounding it at about 4e-10 on the reference body) and the iteration limit (default 500). */
   vtkSetClampMacro(Tolerance, double, 1e-16, 1e-2);
   vtkGetMacro(Tolerance, double);
   vtkSetClampMacro(MaxIterations, int, 1, 100000);
@@ -189,6 +206,7 @@ protected:
   std::vector<std::pair<int, double>> Anisotropy; // material, longitudinal / transverse
   double Tolerance = 1e-10;
   int MaxIterations = 500;
+  int SolverMethod = PRESB_GMRES;
   int FieldFrequencyIndex = 0;
 
 private:

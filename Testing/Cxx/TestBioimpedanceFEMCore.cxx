@@ -471,6 +471,46 @@ TEST(BioimpedanceFEM, SweepReusesTheMultigridWithWarmStarts)
   EXPECT_LT(iterations, 120);
 }
 
+TEST(BioimpedanceFEM, PresbGmresAgreesWithCocgAndFallsBackForNegativeImaginaryParts)
+{
+  // Muscle in dry skin at 50 kHz (the skin almost purely capacitive): GMRES with the PRESB
+  // preconditioner and COCG reach the same Z, both within 1.5% of the analytic one (measured
+  // here: 18 and 16 iterations; on the reference body 29 and 37). With Im C < 0 somewhere
+  // (T = Im K not semidefinite) the solve uses COCG.
+  const auto tissues =
+    ReadColeColeTable(PAMTK_SOURCE_DIR "/Filters/Bioimpedance/Data/gabriel1996_colecole.tsv");
+  const double a = 0.01, c = 0.02, b = 0.04, f = 5e4;
+  const Complex s1 = ComplexConductivity(tissues.at("Muscle"), f);
+  const Complex s2 = ComplexConductivity(tissues.at("Skin (Dry)"), f);
+  std::vector<Electrode> e;
+  const ConductorMesh m = Spheres(a, c, b, 3, 8, s1, s2, e);
+  const Injection in;
+  std::map<KrylovMethod, FieldSolution> solved;
+  for (KrylovMethod method : { KrylovMethod::PresbGmres, KrylovMethod::Cocg })
+  {
+    ConductorSystem system(m.Points, m.Tets, e);
+    SolverOptions options;
+    options.Method = method;
+    solved[method] = system.Solve(m.Conductivity, in, options);
+    EXPECT_EQ(solved[method].Method, method);
+    EXPECT_LT(solved[method].RelativeResidual, 100 * options.Tolerance);
+  }
+  const Complex zPresb = TransferImpedance(solved[KrylovMethod::PresbGmres], 0, 1, in);
+  const Complex zCocg = TransferImpedance(solved[KrylovMethod::Cocg], 0, 1, in);
+  const Complex exact = SpheresImpedance(a, c, b, s1, s2);
+  std::cout << "measured: Z " << zPresb << " (GMRES-PRESB, "
+            << solved[KrylovMethod::PresbGmres].Iterations << " iterations), " << zCocg
+            << " (COCG, " << solved[KrylovMethod::Cocg].Iterations << "), analytic " << exact
+            << "\n";
+  EXPECT_LT(std::abs(zPresb / zCocg - 1.0), 1e-8);
+  EXPECT_LT(std::abs(zPresb / exact - 1.0), 0.015);
+
+  std::vector<Complex> inductive = m.Conductivity;
+  inductive[0] = std::conj(inductive[0]);
+  ConductorSystem system(m.Points, m.Tets, e);
+  EXPECT_EQ(system.Solve(inductive, in).Method, KrylovMethod::Cocg);
+}
+
 TEST(BioimpedanceFEM, ReciprocityOfFourElectrodes)
 {
   // Four electrodes in a line on one side of a bar (one mesh cell apart): swapping the current

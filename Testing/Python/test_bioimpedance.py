@@ -89,6 +89,19 @@ def test_gabriel_muscle_sweep_in_a_pipeline(tmp_path):
     # 50 kHz muscle: phase about -4.6 deg in the muscle part (the plates are resistive).
     assert -5.0 < rows[1]["phase"] < -4.0
     out = solver.GetOutput()
+    # The first frequency builds the multigrid and solves by GMRES-PRESB; the others reuse it
+    # with COCG, or rebuild it (then GMRES-PRESB again); SolverMethod COCG forces COCG, same Z.
+    methods = out.GetFieldData().GetArray("SolverMethod")
+    assert methods.GetValue(0) == vtkBioimpedanceSolver.PRESB_GMRES
+    solver.SetSolverMethod(vtkBioimpedanceSolver.COCG)
+    solver.Update()
+    assert all(solver.GetOutput().GetFieldData().GetArray("SolverMethod").GetValue(k) == vtkBioimpedanceSolver.COCG
+               for k in range(3))
+    for a, b in zip(rows, bioimpedance.impedance_rows(solver)):
+        assert complex(a["R"], a["X"]) == pytest.approx(complex(b["R"], b["X"]), rel=1e-8)
+    solver.SetSolverMethod(vtkBioimpedanceSolver.PRESB_GMRES)
+    solver.Update()
+    out = solver.GetOutput()
     assert out.GetPointData().GetArray("Potential").GetNumberOfComponents() == 2
     assert out.GetCellData().GetArray("CurrentDensity").GetNumberOfComponents() == 3
     lines = render.plot_potential_cut(out, str(tmp_path / "cut.png"), normal=(0.0, 0.0, 1.0),

@@ -77,11 +77,18 @@
       <DoubleVectorProperty name="LengthUnit" command="SetLengthUnit" number_of_elements="1" default_values="0.001">
         <Documentation>Metres per mesh unit (0.001: millimetres).</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="SolverMethod" command="SetSolverMethod" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="GMRES with PRESB (COCG where it does not apply)"/>
+          <Entry value="1" text="COCG"/>
+        </EnumerationDomain>
+        <Documentation>The Krylov method: GMRES on the real block form with the PRESB preconditioner when the multigrid was built for the frequency and every Im C is >= 0, COCG otherwise; or always COCG.</Documentation>
+      </IntVectorProperty>
       <DoubleVectorProperty name="Tolerance" command="SetTolerance" number_of_elements="1" default_values="1e-10">
-        <Documentation>Relative residual at which COCG stops.</Documentation>
+        <Documentation>Relative residual at which the Krylov iteration stops.</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="MaxIterations" command="SetMaxIterations" number_of_elements="1" default_values="500">
-        <Documentation>COCG iteration limit (more is an error).</Documentation>
+        <Documentation>Krylov iteration limit (more is an error).</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="FieldFrequencyIndex" command="SetFieldFrequencyIndex" number_of_elements="1" default_values="0">
         <Documentation>Which frequency's potential and current density go to the mesh.</Documentation>

@@ -122,6 +122,167 @@ void Precondition(const AlgebraicMultigrid& amg, const std::vector<Complex>& r,
   amg.Apply(im.data(), re.data());
   ForEach(r.size(), [&](std::size_t i) { z[i] = Complex(out[i], re[i]); });
 }
+
+/// The real inner product of the block form: sum Re(conj(a) b) over both halves.
+double RealDot(const std::vector<Complex>& a, const std::vector<Complex>& b)
+{
+  return Sum<double>(
+    a.size(), [&](std::size_t i) { return a[i].real() * b[i].real() + a[i].imag() * b[i].imag(); });
+}
+
+/// The PRESB preconditioner of K = W + jT on a complex vector r = p + jq (the real block
+/// vector [p; q]): with H = W + T (the multigrid's matrix), t = H^-1 (p + q),
+/// s = H^-1 (p + T t), z = s + j (t - s). Two V-cycles and a product with T = Im K.
+void PresbPrecondition(const AlgebraicMultigrid& amg, const CsrMatrix<double>& pattern,
+  const std::vector<Complex>& k, const std::vector<Complex>& r, std::vector<Complex>& z,
+  std::vector<double>& a, std::vector<double>& t, std::vector<double>& s)
+{
+  ForEach(r.size(), [&](std::size_t i) { a[i] = r[i].real() + r[i].imag(); });
+  amg.Apply(a.data(), t.data());
+  ForEach(r.size(),
+    [&](std::size_t i)
+    {
+      double sum = 0.0;
+      for (int e = pattern.RowStart[i]; e < pattern.RowStart[i + 1]; ++e)
+        sum += k[std::size_t(e)].imag() * t[std::size_t(pattern.Column[std::size_t(e)])];
+      a[i] = r[i].real() + sum;
+    });
+  amg.Apply(a.data(), s.data());
+  ForEach(r.size(), [&](std::size_t i) { z[i] = Complex(s[i], t[i] - s[i]); });
+}
+
+/// The real inner products of the first `count` basis vectors with w, in one pass.
+Eigen::VectorXd Projections(
+  const std::vector<std::vector<Complex>>& V, int count, const std::vector<Complex>& w)
+{
+  return tbb::parallel_deterministic_reduce(
+    tbb::blocked_range<std::size_t>(0, w.size(), 4096),
+    Eigen::VectorXd(Eigen::VectorXd::Zero(count)),
+    [&](const tbb::blocked_range<std::size_t>& r, Eigen::VectorXd h)
+    {
+      for (int i = 0; i < count; ++i)
+      {
+        const auto& v = V[std::size_t(i)];
+        double sum = 0.0;
+        for (std::size_t q = r.begin(); q < r.end(); ++q)
+          sum += v[q].real() * w[q].real() + v[q].imag() * w[q].imag();
+        h[i] += sum;
+      }
+      return h;
+    },
+    [](const Eigen::VectorXd& a, const Eigen::VectorXd& b) -> Eigen::VectorXd { return a + b; });
+}
+
+struct KrylovResult
+{
+  int Iterations = 0;
+  double Residual = 0.0; ///< |f - K u| / |f|, recomputed at the end
+  bool Converged = false;
+};
+
+/// GMRES's residual estimate reaches Tolerance; the residual recomputed from u then carries
+/// rounding (on the reference body it stalls at about 4e-10 |f|, the entries of K spanning
+/// the tissues' conductivities): it is accepted within this factor of the tolerance, and
+/// otherwise GMRES restarts from it.
+constexpr double AttainableFactor = 100.0;
+
+/// Restarted GMRES (right preconditioned, flexible form: the preconditioned vectors are kept)
+/// on the real block form of K u = f, stored as complex vectors. u holds the initial guess.
+KrylovResult PresbGmres(const CsrMatrix<double>& pattern, const std::vector<Complex>& k,
+  const AlgebraicMultigrid& amg, const std::vector<Complex>& f, std::vector<Complex>& u,
+  double tolerance, int maxIterations, int restart)
+{
+  const std::size_t n = f.size();
+  const double fNorm = std::sqrt(RealDot(f, f));
+  std::vector<Complex> r(n), w(n);
+  std::vector<double> a(n), t(n), s(n);
+  auto trueResidual = [&]()
+  {
+    Multiply(pattern, k, u, w);
+    ForEach(n, [&](std::size_t i) { r[i] = f[i] - w[i]; });
+    return std::sqrt(RealDot(r, r));
+  };
+  KrylovResult result;
+  double beta = trueResidual();
+  result.Residual = beta / fNorm;
+  result.Converged = result.Residual <= tolerance;
+  double estimate = result.Residual;
+  const int m = std::max(1, restart);
+  std::vector<std::vector<Complex>> V, Z;
+  Eigen::MatrixXd H = Eigen::MatrixXd::Zero(m + 1, m);
+  std::vector<double> cs(static_cast<std::size_t>(m)), sn(static_cast<std::size_t>(m));
+  while (!result.Converged && result.Iterations < maxIterations)
+  {
+    V.assign(1, std::vector<Complex>(n));
+    ForEach(n, [&](std::size_t i) { V[0][i] = r[i] / beta; });
+    Z.clear();
+    Eigen::VectorXd g = Eigen::VectorXd::Zero(m + 1);
+    g[0] = beta;
+    int j = 0;
+    for (; j < m && result.Iterations < maxIterations; ++j)
+    {
+      Z.emplace_back(n);
+      PresbPrecondition(amg, pattern, k, V[std::size_t(j)], Z.back(), a, t, s);
+      Multiply(pattern, k, Z.back(), w);
+      ++result.Iterations;
+      // Classical Gram-Schmidt, a second pass only when the first cancelled most of w (the
+      // criterion of Daniel, Gragg, Kaufman & Stewart 1976).
+      double before = std::sqrt(RealDot(w, w));
+      for (int pass = 0; pass < 2; ++pass)
+      {
+        const Eigen::VectorXd h = Projections(V, j + 1, w);
+        H.col(j).head(j + 1) += h;
+        ForEach(n,
+          [&](std::size_t q)
+          {
+            Complex x = w[q];
+            for (int i = 0; i <= j; ++i)
+              x -= h[i] * V[std::size_t(i)][q];
+            w[q] = x;
+          });
+        const double after = std::sqrt(RealDot(w, w));
+        H(j + 1, j) = after;
+        if (after > before / std::sqrt(2.0))
+          break;
+        before = after;
+      }
+      for (int i = 0; i < j; ++i) // the earlier rotations
+      {
+        const double x = cs[std::size_t(i)] * H(i, j) + sn[std::size_t(i)] * H(i + 1, j);
+        H(i + 1, j) = -sn[std::size_t(i)] * H(i, j) + cs[std::size_t(i)] * H(i + 1, j);
+        H(i, j) = x;
+      }
+      const double d = std::hypot(H(j, j), H(j + 1, j));
+      if (!(d > 0.0) || !std::isfinite(d))
+        throw std::runtime_error("GMRES broke down at iteration " +
+          std::to_string(result.Iterations) + "; the conductivities may be far out of range");
+      cs[std::size_t(j)] = H(j, j) / d;
+      sn[std::size_t(j)] = H(j + 1, j) / d;
+      const double next = H(j + 1, j);
+      H(j, j) = d;
+      H(j + 1, j) = 0.0;
+      g[j + 1] = -sn[std::size_t(j)] * g[j];
+      g[j] = cs[std::size_t(j)] * g[j];
+      estimate = std::abs(g[j + 1]) / fNorm;
+      if (estimate <= tolerance || j + 1 == m)
+      {
+        ++j;
+        break;
+      }
+      V.emplace_back(n);
+      ForEach(n, [&](std::size_t q) { V.back()[q] = w[q] / next; });
+    }
+    // u += Z y with H y = g (upper triangular j x j).
+    const Eigen::VectorXd y = H.topLeftCorner(j, j).triangularView<Eigen::Upper>().solve(g.head(j));
+    for (int i = 0; i < j; ++i)
+      ForEach(n, [&](std::size_t q) { u[q] += y[i] * Z[std::size_t(i)][q]; });
+    H.setZero();
+    beta = trueResidual();
+    result.Residual = beta / fNorm;
+    result.Converged = estimate <= tolerance && result.Residual <= AttainableFactor * tolerance;
+  }
+  return result;
+}
 }
 
 ConductorSystem::ConductorSystem(std::vector<std::array<double, 3>> points,
@@ -323,6 +484,21 @@ ConductorSystem::ConductorSystem(std::vector<std::array<double, 3>> points,
         rows[i].begin(), rows[i].end(), this->Pattern.Column.begin() + this->Pattern.RowStart[i]);
       std::vector<int>().swap(rows[i]);
     });
+  // Where each tet's entry (its vertex a's row, vertex b's column) goes, found once for every
+  // assembly of a sweep (-1: the ground's column, dropped).
+  this->Slots.resize(4 * this->TetOfVertex.size());
+  ForEach(std::size_t(n),
+    [&](std::size_t i)
+    {
+      for (int e = this->TetStart[i]; e < this->TetStart[i + 1]; ++e)
+        for (int b = 0; b < 4; ++b)
+        {
+          const int column =
+            this->Tets[std::size_t(this->TetOfVertex[std::size_t(e)] / 4)][std::size_t(b)];
+          this->Slots[std::size_t(4 * e + b)] =
+            column == this->GroundVertex ? -1 : this->Slot(int(i), column);
+        }
+    });
 }
 
 ConductorSystem::~ConductorSystem() = default;
@@ -381,7 +557,7 @@ void ConductorSystem::Assemble(const std::vector<Complex>& c, const Fibres* fibr
         {
           if (T[std::size_t(b)] == g)
             continue;
-          const auto s = std::size_t(this->Slot(int(i), T[std::size_t(b)]));
+          const auto s = std::size_t(this->Slots[std::size_t(4 * e + b)]);
           const double local = this->Local[t][std::size_t(index[a][b])];
           const double fibre = along[std::size_t(a)] * along[std::size_t(b)];
           k[s] += c[t] * local + extra * fibre;
@@ -568,45 +744,70 @@ FieldSolution ConductorSystem::Solve(const std::vector<Complex>& conductivity,
       u = std::move(projected);
     }
   }
-  Multiply(this->Pattern, k, u, q);
-  for (std::size_t i = 0; i < size; ++i)
-    r[i] = f[i] - q[i];
-  const double fNorm = Norm(f);
-  double residual = Norm(r) / fNorm;
+  // PRESB needs T = Im K positive semidefinite: Im C >= 0 in every tet (and along fibres).
+  // It is used with a multigrid built for this solve's W + T: with one kept from other
+  // conductivities GMRES-PRESB's iterations grow faster than COCG's (on the body's sweep up to
+  // 88 against COCG's 45), so reused multigrids go with COCG.
+  bool presb = options.Method == KrylovMethod::PresbGmres && build;
+  for (std::size_t t = 0; presb && t < conductivity.size(); ++t)
+    presb = conductivity[t].imag() >= 0.0 &&
+      (!fibres || fibres->Direction[t] == std::array<double, 3>{} ||
+        fibres->Longitudinal[t].imag() >= 0.0);
+  s.Method = presb ? KrylovMethod::PresbGmres : KrylovMethod::Cocg;
   int it = 0;
-  if (residual > options.Tolerance)
+  double residual = 0.0;
+  if (presb)
   {
-    Precondition(*this->Multigrid, r, z, re, im, out);
-    p = z;
-    Complex rho = Dot(r, z);
-    for (it = 1; it <= options.MaxIterations; ++it)
+    const KrylovResult krylov = PresbGmres(this->Pattern, k, *this->Multigrid, f, u,
+      options.Tolerance, options.MaxIterations, options.Restart);
+    it = krylov.Iterations;
+    residual = krylov.Residual;
+    if (!krylov.Converged)
+      throw std::runtime_error("GMRES did not converge: relative residual " +
+        std::to_string(residual) + " after " + std::to_string(it) + " iterations (tolerance " +
+        std::to_string(options.Tolerance) + "); raise MaxIterations or the tolerance");
+  }
+  else
+  {
+    Multiply(this->Pattern, k, u, q);
+    for (std::size_t i = 0; i < size; ++i)
+      r[i] = f[i] - q[i];
+    const double fNorm = Norm(f);
+    residual = Norm(r) / fNorm;
+    if (residual > options.Tolerance)
     {
-      Multiply(this->Pattern, k, p, q);
-      const Complex pq = Dot(p, q);
-      if (std::abs(pq) == 0.0 || !std::isfinite(std::abs(pq)))
-        throw std::runtime_error("COCG broke down (p^T K p = 0) at iteration " +
-          std::to_string(it) + "; the conductivities may be far out of range");
-      const Complex alpha = rho / pq;
-      ForEach(size,
-        [&](std::size_t i)
-        {
-          u[i] += alpha * p[i];
-          r[i] -= alpha * q[i];
-        });
-      residual = Norm(r) / fNorm;
-      if (residual <= options.Tolerance)
-        break;
       Precondition(*this->Multigrid, r, z, re, im, out);
-      const Complex rhoNext = Dot(r, z);
-      const Complex beta = rhoNext / rho;
-      rho = rhoNext;
-      ForEach(size, [&](std::size_t i) { p[i] = z[i] + beta * p[i]; });
+      p = z;
+      Complex rho = Dot(r, z);
+      for (it = 1; it <= options.MaxIterations; ++it)
+      {
+        Multiply(this->Pattern, k, p, q);
+        const Complex pq = Dot(p, q);
+        if (std::abs(pq) == 0.0 || !std::isfinite(std::abs(pq)))
+          throw std::runtime_error("COCG broke down (p^T K p = 0) at iteration " +
+            std::to_string(it) + "; the conductivities may be far out of range");
+        const Complex alpha = rho / pq;
+        ForEach(size,
+          [&](std::size_t i)
+          {
+            u[i] += alpha * p[i];
+            r[i] -= alpha * q[i];
+          });
+        residual = Norm(r) / fNorm;
+        if (residual <= options.Tolerance)
+          break;
+        Precondition(*this->Multigrid, r, z, re, im, out);
+        const Complex rhoNext = Dot(r, z);
+        const Complex beta = rhoNext / rho;
+        rho = rhoNext;
+        ForEach(size, [&](std::size_t i) { p[i] = z[i] + beta * p[i]; });
+      }
+      if (it > options.MaxIterations)
+        throw std::runtime_error("COCG did not converge: relative residual " +
+          std::to_string(residual) + " after " + std::to_string(options.MaxIterations) +
+          " iterations (tolerance " + std::to_string(options.Tolerance) +
+          "); raise MaxIterations or the tolerance");
     }
-    if (it > options.MaxIterations)
-      throw std::runtime_error("COCG did not converge: relative residual " +
-        std::to_string(residual) + " after " + std::to_string(options.MaxIterations) +
-        " iterations (tolerance " + std::to_string(options.Tolerance) +
-        "); raise MaxIterations or the tolerance");
   }
   s.SolveSeconds = Since(start);
   s.Iterations = it;

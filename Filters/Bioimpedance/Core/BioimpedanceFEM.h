@@ -2,15 +2,17 @@
 // with a complex conductivity C per tet, (J, n) = +-I0 / S on the current electrodes, no flux
 // elsewhere, U = 0 at a ground vertex. Plain C++, SI units.
 //
-// The complex symmetric system K(C) U = f is solved by COCG (conjugate orthogonal conjugate
-// gradients: CG with the unconjugated bilinear form u^T v) preconditioned by an algebraic
-// multigrid V-cycle (hypre BoomerAMG) of the real SPD matrix K(Re C + |Im C|): dry skin at
-// 50 kHz is almost purely capacitive (sigma 7e-5 S/m), so a preconditioner of Re C alone would
-// see it as an insulator. ConductorSystem builds the geometry, electrodes and matrix pattern once
-// and keeps the multigrid across the solves of a frequency sweep while the conductivities stay
-// close to those it was built from (SolverOptions::RebuildSpread), and starts each solve from
-// the Galerkin projection on the earlier solutions of the same current pair (and the warm start
-// given), which a sweep of a few materials needs only a few iterations from.
+// The complex symmetric system K(C) U = f is solved with an algebraic multigrid V-cycle
+// (hypre BoomerAMG) of the real SPD matrix K(Re C + |Im C|) as the inner preconditioner (dry
+// skin at 50 kHz is almost purely capacitive, sigma 7e-5 S/m, so a preconditioner of Re C
+// alone would see it as an insulator): GMRES with PRESB on the real block form when the
+// multigrid was built for the solve (KrylovMethod::PresbGmres, for Im C >= 0), else COCG
+// (conjugate orthogonal conjugate gradients: CG with the unconjugated bilinear form u^T v).
+// ConductorSystem builds the geometry, electrodes and matrix pattern once and keeps the multigrid
+// across the solves of a frequency sweep while the conductivities stay close to those it was built
+// from (SolverOptions::RebuildSpread), and starts each solve from the Galerkin projection on the
+// earlier solutions of the same current pair (and the warm start given), which a sweep of a few
+// materials needs only a few iterations from.
 #ifndef pamtk_BioimpedanceFEM_h
 #define pamtk_BioimpedanceFEM_h
 
@@ -52,10 +54,26 @@ struct Injection
   double Current = 1.0; ///< I0 [A]
 };
 
+/// The Krylov iteration of the complex symmetric system K(C) U = f.
+enum class KrylovMethod
+{
+  /// GMRES on the real two-by-two block form [W -T; T W] of K = W + jT preconditioned by
+  /// PRESB [W -T; T W + 2T] (Axelsson, Neytcheva & Ahmad 2014), whose two inner solves with
+  /// W + T are multigrid V-cycles: for W, T positive semidefinite the preconditioned
+  /// spectrum lies in [1/2, 1] whatever the frequency and the tissues, where COCG's spreads
+  /// along both the real and the imaginary axis (the capacitive skin). Needs Im C >= 0 in
+  /// every tet (passive tissue); otherwise the solve falls back to COCG.
+  PresbGmres,
+  /// COCG (conjugate orthogonal CG) with the multigrid on the real and imaginary parts.
+  Cocg,
+};
+
 struct SolverOptions
 {
-  double Tolerance = 1e-10; ///< COCG stops at |f - K U| <= Tolerance |f|
+  double Tolerance = 1e-10; ///< the iteration stops at |f - K U| <= Tolerance |f|
   int MaxIterations = 500;  ///< more is an error (std::runtime_error)
+  KrylovMethod Method = KrylovMethod::PresbGmres;
+  int Restart = 60; ///< GMRES restart length (PresbGmres)
   /// The multigrid is rebuilt when the coefficients Re C + |Im C| of the tets have changed by
   /// ratios whose max / min exceeds this since it was built (a sweep over decades of frequency
   /// changes dry skin's |Im C| tenfold per decade), or when a solve took more than twice the
@@ -74,7 +92,8 @@ struct FieldSolution
   /// (9.5) with (J, n) = +I0 / S on the source is its negative).
   std::vector<std::array<Complex, 3>> Current;
   double RelativeResidual = 0.0; ///< |f - K U| / |f| reached
-  int Iterations = 0;            ///< COCG iterations
+  int Iterations = 0;            ///< Krylov iterations (one preconditioner application each)
+  KrylovMethod Method = KrylovMethod::PresbGmres; ///< the method the solve used
   /// |current through the ground vertex| / I0: what the discrete solution fails to conserve
   /// (the sum of the currents in and out of the mesh).
   double GroundCurrent = 0.0;
@@ -104,8 +123,8 @@ public:
 
   /// Solves for one conductivity per tet and one current pair, from `initial` when given (a
   /// warm start, e.g. the previous frequency's potential). Throws std::invalid_argument for a
-  /// conductivity that is zero or not finite or a bad pair, std::runtime_error when COCG does
-  /// not reach the tolerance.
+  /// conductivity that is zero or not finite or a bad pair, std::runtime_error when the Krylov
+  /// iteration does not reach the tolerance.
   /// `fibres` (optional) makes tets anisotropic.
   FieldSolution Solve(const std::vector<Complex>& conductivity, const Injection& injection,
     const SolverOptions& options = {}, const std::vector<Complex>* initial = nullptr,
@@ -137,10 +156,11 @@ private:
   std::vector<int> GroundTets;
   std::vector<std::array<double, 10>> Local; ///< V grad(phi_a) . grad(phi_b), a <= b, per tet
   std::vector<int> TetStart, TetOfVertex;    ///< vertex -> 4 x tet + its place in the tet
-  std::vector<double> BuiltFrom;             ///< Re C + |Im C| the multigrid was built from
-  std::vector<double> Contact;               ///< z_e [ohm m^2]; empty: no electrode unknowns
-  std::vector<std::vector<Complex>> Basis;   ///< earlier solutions, orthonormal
-  std::pair<int, int> BasisPair{ -1, -1 };   ///< their current pair
+  std::vector<int> Slots;        ///< per TetOfVertex entry, the 4 entries of K its row gets
+  std::vector<double> BuiltFrom; ///< Re C + |Im C| the multigrid was built from
+  std::vector<double> Contact;   ///< z_e [ohm m^2]; empty: no electrode unknowns
+  std::vector<std::vector<Complex>> Basis; ///< earlier solutions, orthonormal
+  std::pair<int, int> BasisPair{ -1, -1 }; ///< their current pair
   int GroundVertex = -1;
   CsrMatrix<double> Pattern; ///< structure of K (values unused)
   std::unique_ptr<AlgebraicMultigrid> Multigrid;

@@ -62,10 +62,12 @@ def solve(mesh, frequencies=(50e3,), current_pair=(0, 1), measuring_pairs=(), cu
 
 def impedance_rows(solver):
     """The impedance table as a list of dicts: frequency [Hz], plus, minus, R, X [ohm],
-    magnitude [ohm], phase [deg], and the solver's iterations at that frequency."""
+    magnitude [ohm], phase [deg], and the solver's iterations and method (GMRES-PRESB or COCG)
+    at that frequency."""
     table = solver.GetOutputDataObject(1)
     fd = solver.GetOutputDataObject(0).GetFieldData()
     iterations = fd.GetArray("SolverIterations")
+    methods = fd.GetArray("SolverMethod")
     pairs = fd.GetArray("MeasuringPairs").GetNumberOfTuples()
     column = table.GetColumnByName
     rows = []
@@ -73,16 +75,17 @@ def impedance_rows(solver):
         rows.append({"frequency": column("Frequency").GetValue(r), "plus": int(column("Plus").GetValue(r)),
                      "minus": int(column("Minus").GetValue(r)), "R": column("R").GetValue(r),
                      "X": column("X").GetValue(r), "magnitude": column("ImpedanceMagnitude").GetValue(r),
-                     "phase": column("Phase").GetValue(r), "iterations": iterations.GetValue(r // pairs)})
+                     "phase": column("Phase").GetValue(r), "iterations": iterations.GetValue(r // pairs),
+                     "method": "COCG" if methods.GetValue(r // pairs) == 1 else "GMRES-PRESB"})
     return rows
 
 
 def format_table(rows):
-    lines = ["frequency    pair    R [ohm]   X [ohm]  |Z| [ohm]  phase [deg]  COCG iterations"]
+    lines = ["frequency    pair    R [ohm]   X [ohm]  |Z| [ohm]  phase [deg]  iterations"]
     for r in rows:
-        lines.append("%7.0f kHz  %d-%d  %9.1f %9.1f  %9.1f  %10.2f  %8d"
+        lines.append("%7.0f kHz  %d-%d  %9.1f %9.1f  %9.1f  %10.2f  %5d %s"
                      % (r["frequency"] / 1e3, r["plus"], r["minus"], r["R"], r["X"], r["magnitude"], r["phase"],
-                        r["iterations"]))
+                        r["iterations"], r["method"]))
     return "\n".join(lines)
 
 

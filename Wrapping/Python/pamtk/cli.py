@@ -285,7 +285,7 @@ def run_bioimpedance(mesh_path, output, frequencies=(5e3, 50e3, 500e3), current_
     for line in bioimpedance.format_table(rows).splitlines():
         log("  " + line)
     seconds = [fd.GetArray(n) for n in ("AssemblySeconds", "PreconditionerSeconds", "SolveSeconds")]
-    log("  assembly %.1f s, multigrid %.1f s, COCG %.1f s in all"
+    log("  assembly %.1f s, multigrid %.1f s, Krylov solves %.1f s in all"
         % tuple(sum(a.GetValue(k) for k in range(a.GetNumberOfTuples())) for a in seconds))
     write_table_csv(solver.GetOutputDataObject(1), os.path.join(output, "impedance.csv"))
     writer = vtk.vtkXMLUnstructuredGridWriter()
