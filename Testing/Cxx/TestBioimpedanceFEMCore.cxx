@@ -467,7 +467,8 @@ TEST(BioimpedanceFEM, SweepReusesTheMultigridWithWarmStarts)
             << system.PreconditionerBuilds() << " multigrid builds\n";
   EXPECT_LT(system.PreconditionerBuilds(), 10);
   // Two materials: the solutions span few directions, so starting each frequency from the
-  // projection on the earlier ones pays (measured: 70 iterations in all; 172 without).
+  // projection on the earlier ones pays (measured: 67 iterations in all, GMRES-PRESB on the 3
+  // fresh multigrids and COCG on the reused ones; 70 with COCG alone, 172 without recycling).
   EXPECT_LT(iterations, 120);
 }
 

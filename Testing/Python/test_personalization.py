@@ -56,6 +56,20 @@ def test_identical_points_reproduce_the_input(body):
     assert numpy.array_equal(labels_of(w.GetOutput()), labels_of(body))
 
 
+def resliced(image, transform):
+    """vtkImageReslice of an image through a transform (output point -> input point), nearest
+    neighbour, on the image's own grid."""
+    reslice = vtk.vtkImageReslice()
+    reslice.SetInputData(image)
+    reslice.SetResliceTransform(transform)
+    reslice.SetInterpolationModeToNearestNeighbor()
+    reslice.SetOutputSpacing(image.GetSpacing())
+    reslice.SetOutputOrigin(image.GetOrigin())
+    reslice.SetOutputExtent(image.GetExtent())
+    reslice.Update()
+    return reslice.GetOutput()
+
+
 def test_one_affine_map_equals_vtkImageReslice(body):
     # Every point of every plane moved by x' = A x + b (in-plane): inside the points' hull the
     # warp is vtkImageReslice with that transform's inverse (nearest), except on exact ties.
@@ -70,15 +84,7 @@ def test_one_affine_map_equals_vtkImageReslice(body):
     matrix[:2, :2], matrix[:2, 3] = A, b
     transform.SetMatrix(matrix.ravel())
     transform.Inverse()  # reslice: output point -> input point
-    reslice = vtk.vtkImageReslice()
-    reslice.SetInputData(body)
-    reslice.SetResliceTransform(transform)
-    reslice.SetInterpolationModeToNearestNeighbor()
-    reslice.SetOutputSpacing(body.GetSpacing())
-    reslice.SetOutputOrigin(body.GetOrigin())
-    reslice.SetOutputExtent(body.GetExtent())
-    reslice.Update()
-    ours, theirs = labels_of(w.GetOutput()), labels_of(reslice.GetOutput())
+    ours, theirs = labels_of(w.GetOutput()), labels_of(resliced(body, transform))
     # Compare between the outer planes, inside each slice's patient hull (the hull of the
     # middle plane's outline shrunk by 2 voxels, inside every plane's hull here).
     from matplotlib.path import Path
@@ -190,15 +196,7 @@ def test_displacement_field_drives_vtkGridTransform(body):
     grid = vtk.vtkGridTransform()
     grid.SetDisplacementGridData(field)
     grid.SetInterpolationModeToLinear()
-    reslice = vtk.vtkImageReslice()
-    reslice.SetInputData(body)
-    reslice.SetResliceTransform(grid)
-    reslice.SetInterpolationModeToNearestNeighbor()
-    reslice.SetOutputSpacing(body.GetSpacing())
-    reslice.SetOutputOrigin(body.GetOrigin())
-    reslice.SetOutputExtent(body.GetExtent())
-    reslice.Update()
-    agreement = (labels_of(reslice.GetOutput()) == labels_of(w.GetOutput())).mean()
+    agreement = (labels_of(resliced(body, grid)) == labels_of(w.GetOutput())).mean()
     print("measured: vtkImageReslice through vtkGridTransform agrees on %.4f%% of voxels" % (100 * agreement))
     assert agreement > 0.999
 
