@@ -176,9 +176,56 @@ Eigen::VectorXd Projections(
 struct KrylovResult
 {
   int Iterations = 0;
-  double Residual = 0.0; ///< |f - K u| / |f|, recomputed at the end
+  double Residual = 0.0; ///< GMRES: |f - K u| / |f| recomputed; COCG: its recursive residual
   bool Converged = false;
 };
+
+/// COCG (van der Vorst & Melissen 1990) with the symmetric multigrid preconditioner on the
+/// real and imaginary parts; stops on its recursive residual. u holds the initial guess.
+KrylovResult Cocg(const CsrMatrix<double>& pattern, const std::vector<Complex>& k,
+  const AlgebraicMultigrid& amg, const std::vector<Complex>& f, std::vector<Complex>& u,
+  double tolerance, int maxIterations)
+{
+  const std::size_t size = f.size();
+  std::vector<Complex> r(size), z(size), p(size), q(size);
+  std::vector<double> re(size), im(size), out(size);
+  Multiply(pattern, k, u, q);
+  ForEach(size, [&](std::size_t i) { r[i] = f[i] - q[i]; });
+  const double fNorm = Norm(f);
+  KrylovResult result;
+  result.Residual = Norm(r) / fNorm;
+  result.Converged = result.Residual <= tolerance;
+  if (result.Converged)
+    return result;
+  Precondition(amg, r, z, re, im, out);
+  p = z;
+  Complex rho = Dot(r, z);
+  while (result.Iterations < maxIterations)
+  {
+    ++result.Iterations;
+    Multiply(pattern, k, p, q);
+    const Complex pq = Dot(p, q);
+    if (std::abs(pq) == 0.0 || !std::isfinite(std::abs(pq)))
+      throw std::runtime_error("COCG broke down (p^T K p = 0) at iteration " +
+        std::to_string(result.Iterations) + "; the conductivities may be far out of range");
+    const Complex alpha = rho / pq;
+    ForEach(size,
+      [&](std::size_t i)
+      {
+        u[i] += alpha * p[i];
+        r[i] -= alpha * q[i];
+      });
+    result.Residual = Norm(r) / fNorm;
+    if ((result.Converged = result.Residual <= tolerance))
+      break;
+    Precondition(amg, r, z, re, im, out);
+    const Complex rhoNext = Dot(r, z);
+    const Complex beta = rhoNext / rho;
+    rho = rhoNext;
+    ForEach(size, [&](std::size_t i) { p[i] = z[i] + beta * p[i]; });
+  }
+  return result;
+}
 
 /// GMRES's residual estimate reaches Tolerance; the residual recomputed from u then carries
 /// rounding (on the reference body it stalls at about 4e-10 |f|, the entries of K spanning
@@ -697,11 +744,9 @@ FieldSolution ConductorSystem::Solve(const std::vector<Complex>& conductivity,
     this->BuiltFrom = std::move(coefficient);
   }
 
-  // COCG (van der Vorst & Melissen 1990) with the symmetric multigrid preconditioner.
   start = Clock::now();
   const auto size = static_cast<std::size_t>(unknowns);
-  std::vector<Complex> u(size, 0.0), r(size), z(size), p(size), q(size);
-  std::vector<double> re(size), im(size), out(size);
+  std::vector<Complex> u(size, 0.0);
   if (initial)
   {
     std::copy(initial->begin(), initial->end(), u.begin());
@@ -754,61 +799,17 @@ FieldSolution ConductorSystem::Solve(const std::vector<Complex>& conductivity,
       (!fibres || fibres->Direction[t] == std::array<double, 3>{} ||
         fibres->Longitudinal[t].imag() >= 0.0);
   s.Method = presb ? KrylovMethod::PresbGmres : KrylovMethod::Cocg;
-  int it = 0;
-  double residual = 0.0;
-  if (presb)
-  {
-    const KrylovResult krylov = PresbGmres(this->Pattern, k, *this->Multigrid, f, u,
-      options.Tolerance, options.MaxIterations, options.Restart);
-    it = krylov.Iterations;
-    residual = krylov.Residual;
-    if (!krylov.Converged)
-      throw std::runtime_error("GMRES did not converge: relative residual " +
-        std::to_string(residual) + " after " + std::to_string(it) + " iterations (tolerance " +
-        std::to_string(options.Tolerance) + "); raise MaxIterations or the tolerance");
-  }
-  else
-  {
-    Multiply(this->Pattern, k, u, q);
-    for (std::size_t i = 0; i < size; ++i)
-      r[i] = f[i] - q[i];
-    const double fNorm = Norm(f);
-    residual = Norm(r) / fNorm;
-    if (residual > options.Tolerance)
-    {
-      Precondition(*this->Multigrid, r, z, re, im, out);
-      p = z;
-      Complex rho = Dot(r, z);
-      for (it = 1; it <= options.MaxIterations; ++it)
-      {
-        Multiply(this->Pattern, k, p, q);
-        const Complex pq = Dot(p, q);
-        if (std::abs(pq) == 0.0 || !std::isfinite(std::abs(pq)))
-          throw std::runtime_error("COCG broke down (p^T K p = 0) at iteration " +
-            std::to_string(it) + "; the conductivities may be far out of range");
-        const Complex alpha = rho / pq;
-        ForEach(size,
-          [&](std::size_t i)
-          {
-            u[i] += alpha * p[i];
-            r[i] -= alpha * q[i];
-          });
-        residual = Norm(r) / fNorm;
-        if (residual <= options.Tolerance)
-          break;
-        Precondition(*this->Multigrid, r, z, re, im, out);
-        const Complex rhoNext = Dot(r, z);
-        const Complex beta = rhoNext / rho;
-        rho = rhoNext;
-        ForEach(size, [&](std::size_t i) { p[i] = z[i] + beta * p[i]; });
-      }
-      if (it > options.MaxIterations)
-        throw std::runtime_error("COCG did not converge: relative residual " +
-          std::to_string(residual) + " after " + std::to_string(options.MaxIterations) +
-          " iterations (tolerance " + std::to_string(options.Tolerance) +
-          "); raise MaxIterations or the tolerance");
-    }
-  }
+  const KrylovResult krylov = presb
+    ? PresbGmres(this->Pattern, k, *this->Multigrid, f, u, options.Tolerance, options.MaxIterations,
+        options.Restart)
+    : Cocg(this->Pattern, k, *this->Multigrid, f, u, options.Tolerance, options.MaxIterations);
+  const int it = krylov.Iterations;
+  const double residual = krylov.Residual;
+  if (!krylov.Converged)
+    throw std::runtime_error(std::string(presb ? "GMRES" : "COCG") +
+      " did not converge: relative residual " + std::to_string(residual) + " after " +
+      std::to_string(it) + " iterations (tolerance " + std::to_string(options.Tolerance) +
+      "); raise MaxIterations or the tolerance");
   s.SolveSeconds = Since(start);
   s.Iterations = it;
   s.RelativeResidual = residual;
