@@ -70,8 +70,11 @@ enum class KrylovMethod
 
 struct SolverOptions
 {
-  double Tolerance = 1e-10; ///< the iteration stops at |f - K U| <= Tolerance |f|
-  int MaxIterations = 500;  ///< more is an error (std::runtime_error)
+  /// The iteration stops when its residual reaches Tolerance |f|: COCG's recursive residual;
+  /// GMRES's estimate, with the residual recomputed from U within 100 x Tolerance |f| (rounding
+  /// holds it at about 4e-10 |f| on the reference body).
+  double Tolerance = 1e-10;
+  int MaxIterations = 500; ///< more is an error (std::runtime_error)
   KrylovMethod Method = KrylovMethod::PresbGmres;
   int Restart = 60; ///< GMRES restart length (PresbGmres)
   /// The multigrid is rebuilt when the coefficients Re C + |Im C| of the tets have changed by
@@ -91,7 +94,7 @@ struct FieldSolution
   /// The physical current density -C grad U per tet [A/m^2] (the paper's J = C grad U of
   /// (9.5) with (J, n) = +I0 / S on the source is its negative).
   std::vector<std::array<Complex, 3>> Current;
-  double RelativeResidual = 0.0; ///< |f - K U| / |f| reached
+  double RelativeResidual = 0.0; ///< |f - K U| / |f| reached (COCG: its recursive residual)
   int Iterations = 0;            ///< Krylov iterations (one preconditioner application each)
   KrylovMethod Method = KrylovMethod::PresbGmres; ///< the method the solve used
   /// |current through the ground vertex| / I0: what the discrete solution fails to conserve
