@@ -813,13 +813,16 @@ FieldSolution ConductorSystem::Solve(const std::vector<Complex>& conductivity,
   s.SolveSeconds = Since(start);
   s.Iterations = it;
   s.RelativeResidual = residual;
-  // Keep the multigrid while it stays good: rebuild when the iterations double.
-  if (this->Fresh)
+  // Keep the multigrid while it stays good: rebuild when a solve's iterations double those of
+  // the first solve by the same method on it (GMRES-PRESB runs on a fresh multigrid, COCG on the
+  // reused one, and GMRES-PRESB needs fewer: 29 against 37 on the body at 50 kHz).
+  if (this->Fresh || s.Method != this->BaselineMethod)
   {
-    this->IterationsAfterBuild = std::max(it, 1);
+    this->BaselineIterations = std::max(it, 1);
+    this->BaselineMethod = s.Method;
     this->Fresh = false;
   }
-  else if (it > 2 * this->IterationsAfterBuild)
+  else if (it > 2 * this->BaselineIterations)
     this->Multigrid.reset();
 
   // Keep the solution for the next solves (orthonormalised; the oldest dropped when full).

@@ -168,7 +168,10 @@ private:
   CsrMatrix<double> Pattern; ///< structure of K (values unused)
   std::unique_ptr<AlgebraicMultigrid> Multigrid;
   int Builds = 0;
-  int IterationsAfterBuild = 0;
+  /// The iterations of the first solve by BaselineMethod on the current multigrid (the
+  /// rebuild rule compares later solves by the same method with it).
+  int BaselineIterations = 0;
+  KrylovMethod BaselineMethod = KrylovMethod::Cocg;
   bool Fresh = false;
 };
 

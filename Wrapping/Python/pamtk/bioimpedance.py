@@ -5,6 +5,9 @@ import vtk
 
 from .pamtkFilters import vtkBioimpedanceSolver
 
+# vtkBioimpedanceSolver's SolverMethod values (field data SolverMethod) by name.
+METHOD_NAMES = {vtkBioimpedanceSolver.PRESB_GMRES: "GMRES-PRESB", vtkBioimpedanceSolver.COCG: "COCG"}
+
 
 def material_table(values):
     """A vtkTable of user properties for input 1 of vtkBioimpedanceSolver from
@@ -76,7 +79,7 @@ def impedance_rows(solver):
                      "minus": int(column("Minus").GetValue(r)), "R": column("R").GetValue(r),
                      "X": column("X").GetValue(r), "magnitude": column("ImpedanceMagnitude").GetValue(r),
                      "phase": column("Phase").GetValue(r), "iterations": iterations.GetValue(r // pairs),
-                     "method": "COCG" if methods.GetValue(r // pairs) == 1 else "GMRES-PRESB"})
+                     "method": METHOD_NAMES[int(methods.GetValue(r // pairs))]})
     return rows
 
 
