@@ -467,7 +467,7 @@ TEST(BioimpedanceFEM, SweepReusesTheMultigridWithWarmStarts)
             << system.PreconditionerBuilds() << " multigrid builds\n";
   EXPECT_LT(system.PreconditionerBuilds(), 10);
   // Two materials: the solutions span few directions, so starting each frequency from the
-  // projection on the earlier ones pays (measured: 67 iterations in all, GMRES-PRESB on the 3
+  // projection on the earlier ones pays (measured: 68 iterations in all, GMRES-PRESB on the 3
   // fresh multigrids and COCG on the reused ones; 70 with COCG alone, 172 without recycling).
   EXPECT_LT(iterations, 120);
 }
@@ -475,9 +475,11 @@ TEST(BioimpedanceFEM, SweepReusesTheMultigridWithWarmStarts)
 TEST(BioimpedanceFEM, PresbGmresAgreesWithCocgAndFallsBackForNegativeImaginaryParts)
 {
   // Muscle in dry skin at 50 kHz (the skin almost purely capacitive): GMRES with the PRESB
-  // preconditioner and COCG reach the same Z, both within 1.5% of the analytic one (measured
-  // here: 18 and 16 iterations; on the reference body 29 and 37). With Im C < 0 somewhere
-  // (T = Im K not semidefinite) the solve uses COCG.
+  // preconditioner and COCG reach the same Z, both within 1.5% of the analytic one, with the
+  // multigrid as built for this size (measured here: 18 and 16 iterations; on the reference
+  // body 29 and 37) and with its first level coarsened aggressively, as for large meshes
+  // (measured: 54 and 39). With Im C < 0 somewhere (T = Im K not semidefinite) the solve uses
+  // COCG.
   const auto tissues =
     ReadColeColeTable(PAMTK_SOURCE_DIR "/Filters/Bioimpedance/Data/gabriel1996_colecole.tsv");
   const double a = 0.01, c = 0.02, b = 0.04, f = 5e4;
@@ -486,25 +488,28 @@ TEST(BioimpedanceFEM, PresbGmresAgreesWithCocgAndFallsBackForNegativeImaginaryPa
   std::vector<Electrode> e;
   const ConductorMesh m = Spheres(a, c, b, 3, 8, s1, s2, e);
   const Injection in;
-  std::map<KrylovMethod, FieldSolution> solved;
-  for (KrylovMethod method : { KrylovMethod::PresbGmres, KrylovMethod::Cocg })
-  {
-    ConductorSystem system(m.Points, m.Tets, e);
-    SolverOptions options;
-    options.Method = method;
-    solved[method] = system.Solve(m.Conductivity, in, options);
-    EXPECT_EQ(solved[method].Method, method);
-    EXPECT_LT(solved[method].RelativeResidual, 100 * options.Tolerance);
-  }
-  const Complex zPresb = TransferImpedance(solved[KrylovMethod::PresbGmres], 0, 1, in);
-  const Complex zCocg = TransferImpedance(solved[KrylovMethod::Cocg], 0, 1, in);
   const Complex exact = SpheresImpedance(a, c, b, s1, s2);
-  std::cout << "measured: Z " << zPresb << " (GMRES-PRESB, "
-            << solved[KrylovMethod::PresbGmres].Iterations << " iterations), " << zCocg
-            << " (COCG, " << solved[KrylovMethod::Cocg].Iterations << "), analytic " << exact
-            << "\n";
-  EXPECT_LT(std::abs(zPresb / zCocg - 1.0), 1e-8);
-  EXPECT_LT(std::abs(zPresb / exact - 1.0), 0.015);
+  Complex first;
+  for (int aggressiveRows : { SolverOptions{}.AggressiveCoarseningRows, 0 })
+    for (KrylovMethod method : { KrylovMethod::PresbGmres, KrylovMethod::Cocg })
+    {
+      ConductorSystem system(m.Points, m.Tets, e);
+      SolverOptions options;
+      options.Method = method;
+      options.AggressiveCoarseningRows = aggressiveRows;
+      const FieldSolution s = system.Solve(m.Conductivity, in, options);
+      EXPECT_EQ(s.Method, method);
+      EXPECT_LT(s.RelativeResidual, 100 * options.Tolerance);
+      const Complex z = TransferImpedance(s, 0, 1, in);
+      std::cout << "measured: Z " << z << " ("
+                << (method == KrylovMethod::Cocg ? "COCG" : "GMRES-PRESB")
+                << (aggressiveRows == 0 ? ", aggressive coarsening" : "") << ", " << s.Iterations
+                << " iterations), analytic " << exact << "\n";
+      if (first == Complex())
+        first = z;
+      EXPECT_LT(std::abs(z / first - 1.0), 1e-8);
+      EXPECT_LT(std::abs(z / exact - 1.0), 0.015);
+    }
 
   std::vector<Complex> inductive = m.Conductivity;
   inductive[0] = std::conj(inductive[0]);
@@ -572,6 +577,15 @@ TEST(BioimpedanceFEM, BadInputIsAnError)
   few.Tolerance = 1e-15;
   few.MaxIterations = 1;
   EXPECT_THROW(system.Solve(m.Conductivity, in, few), std::runtime_error);
+  try
+  {
+    system.Solve(m.Conductivity, in, few);
+  }
+  catch (const std::runtime_error& error) // the message names the tolerance as set
+  {
+    EXPECT_NE(std::string(error.what()).find("(tolerance 1e-15)"), std::string::npos)
+      << error.what();
+  }
   // NaN conductivity, zero current.
   ConductorMesh nan = m;
   nan.Conductivity[0] = Complex(std::nan(""), 0.0);

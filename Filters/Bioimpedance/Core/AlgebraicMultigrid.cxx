@@ -77,7 +77,7 @@ struct AlgebraicMultigrid::Hypre
   }
 };
 
-AlgebraicMultigrid::AlgebraicMultigrid(const CsrMatrix<double>& m)
+AlgebraicMultigrid::AlgebraicMultigrid(const CsrMatrix<double>& m, int aggressiveRows)
   : H(std::make_unique<Hypre>())
   , N(m.Size)
 {
@@ -119,7 +119,16 @@ AlgebraicMultigrid::AlgebraicMultigrid(const CsrMatrix<double>& m)
   HYPRE_BoomerAMGSetCoarsenType(h.Solver, 10); // HMIS
   HYPRE_BoomerAMGSetInterpType(h.Solver, 6);   // extended+i
   HYPRE_BoomerAMGSetPMaxElmts(h.Solver, 4);
-  HYPRE_BoomerAMGSetStrongThreshold(h.Solver, 0.5);
+  // Aggressive coarsening on the first level of a large matrix (multipass interpolation there):
+  // on the reference body at 620k points the operator complexity falls from 2.48 to 1.16 and a
+  // V-cycle costs about half, for 37 GMRES-PRESB iterations instead of 29: one frequency
+  // 29 s -> 22 s, the multigrid's setup 6.2 s -> 3.3 s; at 266k points 11.8 s -> 9.4 s, at
+  // 158k 5.8 s -> 5.6 s (Benchmarks/README.md). On a few thousand points it triples the
+  // iterations (the sphere tests), hence the threshold. With it the strength threshold 0.25
+  // beats 0.5 (37 against 46 iterations on the body).
+  const bool aggressive = m.Size >= aggressiveRows;
+  HYPRE_BoomerAMGSetAggNumLevels(h.Solver, aggressive ? 1 : 0);
+  HYPRE_BoomerAMGSetStrongThreshold(h.Solver, aggressive ? 0.25 : 0.5);
   HYPRE_BoomerAMGSetRelaxType(h.Solver, 6); // symmetric hybrid Gauss-Seidel
   HYPRE_BoomerAMGSetNumSweeps(h.Solver, 1);
   HYPRE_BoomerAMGSetMaxIter(h.Solver, 1);

@@ -24,10 +24,11 @@ class AlgebraicMultigrid
 {
 public:
   /// Builds the hierarchy (BoomerAMG: HMIS coarsening, extended+i interpolation truncated to
-  /// 4 entries, strength threshold 0.5 as hypre recommends in 3D, symmetric Gauss-Seidel
-  /// smoothing, so the V-cycle is a symmetric operator). Throws std::runtime_error when hypre
-  /// fails.
-  explicit AlgebraicMultigrid(const CsrMatrix<double>& matrix);
+  /// 4 entries, symmetric Gauss-Seidel smoothing, so the V-cycle is a symmetric operator). From
+  /// aggressiveRows rows on, the first level coarsens aggressively (multipass interpolation)
+  /// with strength threshold 0.25, below it the threshold is 0.5 (hypre's advice for 3D) and
+  /// no level is aggressive. Throws std::runtime_error when hypre fails.
+  explicit AlgebraicMultigrid(const CsrMatrix<double>& matrix, int aggressiveRows = 100000);
   ~AlgebraicMultigrid();
   AlgebraicMultigrid(const AlgebraicMultigrid&) = delete;
   AlgebraicMultigrid& operator=(const AlgebraicMultigrid&) = delete;

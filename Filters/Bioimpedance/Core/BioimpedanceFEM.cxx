@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdint>
 #include <numeric>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -737,7 +738,7 @@ FieldSolution ConductorSystem::Solve(const std::vector<Complex>& conductivity,
   {
     CsrMatrix<double> real{ this->Pattern.Size, this->Pattern.RowStart, this->Pattern.Column,
       std::move(kReal) };
-    this->Multigrid = std::make_unique<AlgebraicMultigrid>(real);
+    this->Multigrid = std::make_unique<AlgebraicMultigrid>(real, options.AggressiveCoarseningRows);
     s.PreconditionerSeconds = this->Multigrid->SetupSeconds();
     ++this->Builds;
     this->Fresh = true;
@@ -806,10 +807,13 @@ FieldSolution ConductorSystem::Solve(const std::vector<Complex>& conductivity,
   const int it = krylov.Iterations;
   const double residual = krylov.Residual;
   if (!krylov.Converged)
-    throw std::runtime_error(std::string(presb ? "GMRES" : "COCG") +
-      " did not converge: relative residual " + std::to_string(residual) + " after " +
-      std::to_string(it) + " iterations (tolerance " + std::to_string(options.Tolerance) +
-      "); raise MaxIterations or the tolerance");
+  {
+    std::ostringstream message; // %g-like: std::to_string would print 1e-10 as 0.000000
+    message << (presb ? "GMRES" : "COCG") << " did not converge: relative residual " << residual
+            << " after " << it << " iterations (tolerance " << options.Tolerance
+            << "); raise MaxIterations or the tolerance";
+    throw std::runtime_error(message.str());
+  }
   s.SolveSeconds = Since(start);
   s.Iterations = it;
   s.RelativeResidual = residual;

@@ -85,6 +85,9 @@ struct SolverOptions
   /// The solutions of earlier solves with the same current pair kept to start the next from
   /// the best combination of them (a Galerkin projection; 0: off).
   int RecycledSolutions = 8;
+  /// The multigrid coarsens its first level aggressively from this many unknowns on (see
+  /// AlgebraicMultigrid).
+  int AggressiveCoarseningRows = 100000;
 };
 
 struct FieldSolution
