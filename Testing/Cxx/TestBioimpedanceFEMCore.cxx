@@ -13,6 +13,7 @@
 #include <functional>
 #include <iostream>
 #include <map>
+#include <optional>
 
 using namespace pamtk::bioimpedance;
 
@@ -476,9 +477,9 @@ TEST(BioimpedanceFEM, PresbGmresAgreesWithCocgAndFallsBackForNegativeImaginaryPa
 {
   // Muscle in dry skin at 50 kHz (the skin almost purely capacitive): GMRES with the PRESB
   // preconditioner and COCG reach the same Z, both within 1.5% of the analytic one, with the
-  // multigrid as built for this size (measured here: 18 and 16 iterations; on the reference
-  // body 29 and 37) and with its first level coarsened aggressively, as for large meshes
-  // (measured: 54 and 39). With Im C < 0 somewhere (T = Im K not semidefinite) the solve uses
+  // multigrid as built for this size (measured here: 18 and 16 iterations) and with its first
+  // level coarsened aggressively, as for large meshes (measured: 54 and 39; on the reference
+  // body 37 and 48). With Im C < 0 somewhere (T = Im K not semidefinite) the solve uses
   // COCG.
   const auto tissues =
     ReadColeColeTable(PAMTK_SOURCE_DIR "/Filters/Bioimpedance/Data/gabriel1996_colecole.tsv");
@@ -489,7 +490,7 @@ TEST(BioimpedanceFEM, PresbGmresAgreesWithCocgAndFallsBackForNegativeImaginaryPa
   const ConductorMesh m = Spheres(a, c, b, 3, 8, s1, s2, e);
   const Injection in;
   const Complex exact = SpheresImpedance(a, c, b, s1, s2);
-  Complex first;
+  std::optional<Complex> first;
   for (int aggressiveRows : { SolverOptions{}.AggressiveCoarseningRows, 0 })
     for (KrylovMethod method : { KrylovMethod::PresbGmres, KrylovMethod::Cocg })
     {
@@ -505,9 +506,9 @@ TEST(BioimpedanceFEM, PresbGmresAgreesWithCocgAndFallsBackForNegativeImaginaryPa
                 << (method == KrylovMethod::Cocg ? "COCG" : "GMRES-PRESB")
                 << (aggressiveRows == 0 ? ", aggressive coarsening" : "") << ", " << s.Iterations
                 << " iterations), analytic " << exact << "\n";
-      if (first == Complex())
+      if (!first)
         first = z;
-      EXPECT_LT(std::abs(z / first - 1.0), 1e-8);
+      EXPECT_LT(std::abs(z / *first - 1.0), 1e-8);
       EXPECT_LT(std::abs(z / exact - 1.0), 0.015);
     }
 
@@ -576,10 +577,10 @@ TEST(BioimpedanceFEM, BadInputIsAnError)
   SolverOptions few;
   few.Tolerance = 1e-15;
   few.MaxIterations = 1;
-  EXPECT_THROW(system.Solve(m.Conductivity, in, few), std::runtime_error);
   try
   {
     system.Solve(m.Conductivity, in, few);
+    ADD_FAILURE() << "one iteration to 1e-15 did not throw";
   }
   catch (const std::runtime_error& error) // the message names the tolerance as set
   {

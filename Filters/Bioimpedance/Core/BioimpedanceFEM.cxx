@@ -819,7 +819,7 @@ FieldSolution ConductorSystem::Solve(const std::vector<Complex>& conductivity,
   s.RelativeResidual = residual;
   // Keep the multigrid while it stays good: rebuild when a solve's iterations double those of
   // the first solve by the same method on it (GMRES-PRESB runs on a fresh multigrid, COCG on the
-  // reused one, and GMRES-PRESB needs fewer: 29 against 37 on the body at 50 kHz).
+  // reused one, and GMRES-PRESB needs fewer: 37 against 48 on the body at 50 kHz).
   if (this->Fresh || s.Method != this->BaselineMethod)
   {
     this->BaselineIterations = std::max(it, 1);
