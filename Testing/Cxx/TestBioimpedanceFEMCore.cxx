@@ -491,6 +491,7 @@ TEST(BioimpedanceFEM, PresbGmresAgreesWithCocgAndFallsBackForNegativeImaginaryPa
   const Injection in;
   const Complex exact = SpheresImpedance(a, c, b, s1, s2);
   std::optional<Complex> first;
+  std::map<std::pair<int, KrylovMethod>, int> iterations;
   for (int aggressiveRows : { SolverOptions{}.AggressiveCoarseningRows, 0 })
     for (KrylovMethod method : { KrylovMethod::PresbGmres, KrylovMethod::Cocg })
     {
@@ -510,7 +511,16 @@ TEST(BioimpedanceFEM, PresbGmresAgreesWithCocgAndFallsBackForNegativeImaginaryPa
         first = z;
       EXPECT_LT(std::abs(z / *first - 1.0), 1e-8);
       EXPECT_LT(std::abs(z / exact - 1.0), 0.015);
+      iterations[{ aggressiveRows, method }] = s.Iterations;
     }
+  // The option reaches hypre: the aggressive hierarchy needs more iterations here.
+  const int usual = SolverOptions{}.AggressiveCoarseningRows;
+  for (KrylovMethod method : { KrylovMethod::PresbGmres, KrylovMethod::Cocg })
+  {
+    const int aggressive = iterations[std::make_pair(0, method)];
+    const int standard = iterations[std::make_pair(usual, method)];
+    EXPECT_GT(aggressive, standard);
+  }
 
   std::vector<Complex> inductive = m.Conductivity;
   inductive[0] = std::conj(inductive[0]);

@@ -28,7 +28,8 @@ public:
   /// aggressiveRows rows on, the first level coarsens aggressively (multipass interpolation)
   /// with strength threshold 0.25, below it the threshold is 0.5 (hypre's advice for 3D) and
   /// no level is aggressive. Throws std::runtime_error when hypre fails.
-  explicit AlgebraicMultigrid(const CsrMatrix<double>& matrix, int aggressiveRows = 100000);
+  /// (SolverOptions::AggressiveCoarseningRows holds the default.)
+  AlgebraicMultigrid(const CsrMatrix<double>& matrix, int aggressiveRows);
   ~AlgebraicMultigrid();
   AlgebraicMultigrid(const AlgebraicMultigrid&) = delete;
   AlgebraicMultigrid& operator=(const AlgebraicMultigrid&) = delete;
