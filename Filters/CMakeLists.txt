@@ -55,7 +55,7 @@ vtk_module_add_module(pamtk::Filters
     ${pamtk_segmentation_classes}
   SOURCES ${pamtk_graph_core_sources} ${pamtk_hemodynamics_core_sources}
   PRIVATE_HEADERS ${pamtk_graph_core_headers} ${pamtk_hemodynamics_core_headers}
-    Meshing/pamtkLabelArrays.h)
+    Meshing/pamtkLabelArrays.h Common/pamtkInputChecks.h)
 # The meshing core (CGAL) is linked as its own static library: compiled once.
 vtk_module_link(pamtk::Filters PRIVATE yaml-cpp pamtkMeshingCore pamtkSourcesCore
   pamtkBioimpedanceCore pamtkPersonalizationCore pamtkCenterlinesCore
@@ -68,7 +68,7 @@ vtk_module_include(pamtk::Filters
     "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Bioimpedance>"
     "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Personalization>"
     "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Segmentation>"
-  PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/Graph/Core" "${CMAKE_CURRENT_SOURCE_DIR}/Hemodynamics/Core"
+  PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/Common" "${CMAKE_CURRENT_SOURCE_DIR}/Graph/Core" "${CMAKE_CURRENT_SOURCE_DIR}/Hemodynamics/Core"
     "${CMAKE_CURRENT_SOURCE_DIR}/Meshing/Core" "${CMAKE_CURRENT_SOURCE_DIR}/Sources/Core"
     "${CMAKE_CURRENT_SOURCE_DIR}/Bioimpedance/Core" "${CMAKE_CURRENT_SOURCE_DIR}/Personalization/Core"
     "${CMAKE_CURRENT_SOURCE_DIR}/Segmentation/Core")

@@ -51,7 +51,8 @@ add_executable(pamtkFilterTests Cxx/TestCenterlineGraphFilters.cxx Cxx/TestNetwo
   Cxx/TestVesselSegmentationFilter.cxx)
 target_link_libraries(pamtkFilterTests PRIVATE pamtk::Filters pamtkTestingSupport
   pamtkBioimpedanceCore VTK::IOXML VTK::CommonCore VTK::FiltersCore VTK::FiltersVerdict
-  VTK::FiltersGeometry VTK::FiltersGeneral VTK::ImagingMorphological VTK::IOGeometry VTK::IOImage GTest::gtest_main)
+  VTK::FiltersGeometry VTK::FiltersGeneral VTK::FiltersSources VTK::ImagingMorphological VTK::IOGeometry
+  VTK::IOImage GTest::gtest_main)
 target_compile_definitions(pamtkFilterTests PRIVATE
   PAMTK_TEST_DATA_DIR="${PAMTK_TEST_DATA_DIR}" PAMTK_TEST_OUTPUT_DIR="${PAMTK_TEST_OUTPUT_DIR}"
   PAMTK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

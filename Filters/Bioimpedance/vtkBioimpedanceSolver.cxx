@@ -1,5 +1,7 @@
 #include "vtkBioimpedanceSolver.h"
 
+#include "pamtkInputChecks.h"
+
 #include "BioimpedanceFEM.h"
 #include "TissueProperties.h"
 
@@ -337,6 +339,25 @@ int vtkBioimpedanceSolver::RequestData(
                   "vtkSurfaceLayerExtrusion::AddElectrode (or mark the electrode cells).");
     return 0;
   }
+  if (const vtkIdType c = pamtk::FirstNonFiniteTuple(material); c >= 0)
+  {
+    vtkErrorMacro("Cell " << c << " has a NaN or infinite Material: give integer labels.");
+    return 0;
+  }
+  if (const vtkIdType c = pamtk::FirstNonFiniteTuple(electrodeIds); c >= 0)
+  {
+    vtkErrorMacro("Cell " << c
+                          << " has a NaN or infinite ElectrodeId: give integer ids "
+                             "(-1: no electrode).");
+    return 0;
+  }
+  if (const char* bad = pamtk::FirstNonFiniteParameter(
+        { { "Current", this->Current }, { "ContactImpedance", this->ContactImpedance },
+          { "LengthUnit", this->LengthUnit }, { "Tolerance", this->Tolerance } }))
+  {
+    vtkErrorMacro("The parameter " << bad << " is NaN or infinite: give a finite value.");
+    return 0;
+  }
   if (this->Frequencies.empty())
   {
     vtkErrorMacro("No frequency: AddFrequency (Hz).");
@@ -379,18 +400,32 @@ int vtkBioimpedanceSolver::RequestData(
     electrodes = std::max(electrodes, electrodeOfTet[std::size_t(c)] + 1);
     labelOfTet[std::size_t(c)] = int(material->GetComponent(c, 0));
   }
-  // VTK's tets may be negatively oriented (e.g. from other meshers): orient them.
-  for (auto& t : tets)
+  // VTK's tets may be negatively oriented (e.g. from other meshers): orient them. A tet flat
+  // to rounding has no orientation to trust: an error naming it (bio::MeasureTet).
+  for (vtkIdType c = 0; c < nCells; ++c)
   {
-    const auto& a = points[std::size_t(t[0])];
-    double e[3][3];
-    for (int r = 0; r < 3; ++r)
-      for (int d = 0; d < 3; ++d)
-        e[r][d] = points[std::size_t(t[std::size_t(r) + 1])][std::size_t(d)] - a[std::size_t(d)];
-    const double det = e[0][0] * (e[1][1] * e[2][2] - e[1][2] * e[2][1]) -
-      e[0][1] * (e[1][0] * e[2][2] - e[1][2] * e[2][0]) +
-      e[0][2] * (e[1][0] * e[2][1] - e[1][1] * e[2][0]);
-    if (det < 0.0)
+    auto& t = tets[std::size_t(c)];
+    const bio::TetMeasure m = bio::MeasureTet(points[std::size_t(t[0])], points[std::size_t(t[1])],
+      points[std::size_t(t[2])], points[std::size_t(t[3])]);
+    if (m.Flat())
+    {
+      auto* names =
+        vtkStringArray::SafeDownCast(input->GetFieldData()->GetAbstractArray("TissueNames"));
+      const int label = labelOfTet[std::size_t(c)];
+      const double unit3 = this->LengthUnit * this->LengthUnit * this->LengthUnit;
+      vtkErrorMacro("Cell " << c << " (Material " << label
+                            << (names && label >= 0 && label < names->GetNumberOfValues()
+                                   ? " '" + names->GetValue(label) + "'"
+                                   : std::string())
+                            << ") is flat: volume " << m.SixVolume / 6.0 / unit3
+                            << " (input units^3) for a longest edge of "
+                            << m.LongestEdge / this->LengthUnit
+                            << ", under the relative tolerance 6 V <= " << bio::FlatTetTolerance
+                            << " x edge^3. Remove or repair flat tets (e.g. re-mesh, or "
+                               "vtkTetrahedralMeshQuality to find them).");
+      return 0;
+    }
+    if (m.SixVolume < 0.0)
       std::swap(t[2], t[3]);
   }
   std::vector<bio::Electrode> surfaces;

@@ -88,6 +88,11 @@ std::vector<double> DistanceFromSources(vtkPolyData* mesh, const std::vector<vtk
 }
 }
 
+namespace
+{
+constexpr double MaximumNodes = 1e8; ///< 1D nodes in one output (several GB of arrays)
+}
+
 int vtkCenterlineGraphMesher::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -152,6 +157,26 @@ int vtkCenterlineGraphMesher::RequestData(
     nodeOfPoint.emplace(edge.Start, 0);
     nodeOfPoint.emplace(edge.End, 0);
     edges.push_back(std::move(edge));
+  }
+
+  // The node count the settings ask for, before allocating it (MinimumNodesPerEdge or
+  // MaximumSpacing can ask for more nodes than a machine holds).
+  double requested = 0.0;
+  for (const Edge& edge : edges)
+  {
+    double length = 0.0;
+    for (std::size_t i = 1; i < edge.Points.size(); ++i)
+      length += std::sqrt(
+        vtkMath::Distance2BetweenPoints(edge.Points[i - 1].data(), edge.Points[i].data()));
+    requested += std::max(double(this->MinimumNodesPerEdge), length / this->MaximumSpacing + 1.0);
+  }
+  if (!(requested <= MaximumNodes))
+  {
+    vtkErrorMacro("MaximumSpacing " << this->MaximumSpacing << " and MinimumNodesPerEdge "
+                                    << this->MinimumNodesPerEdge << " ask for " << requested
+                                    << " nodes, more than " << MaximumNodes
+                                    << ": raise the spacing or lower the node count.");
+    return 0;
   }
 
   // All input point data (radius included) is carried over: copied at the graph nodes,

@@ -21,7 +21,9 @@
  * `NumberOfSegments` (n).
  *
  * Bad input (no lines, a missing radius array, an edge with fewer than 2 points, non-finite
- * coordinates) gives an error and RequestData returns 0.
+ * coordinates or radii, settings asking for more than 1e8 nodes) gives an error and
+ * RequestData returns 0. Input cell data is passed through as it is (a NaN MeanRadius stays
+ * NaN; vtkNetworkHemodynamics rejects it).
  *
  * @sa vtkCenterlineGraphBuilder
  */

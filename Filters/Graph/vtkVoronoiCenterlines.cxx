@@ -16,6 +16,7 @@
 #include "vtkTriangleFilter.h"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -44,6 +45,26 @@ int vtkVoronoiCenterlines::RequestData(
   {
     vtkErrorMacro("The input has no surface: give a vessel surface (vtkPolyData of polygons).");
     return 0;
+  }
+  if (!std::isfinite(this->ResamplingStepLength))
+  {
+    vtkErrorMacro("ResamplingStepLength is NaN or infinite: give a step >= 0 (0: no resampling).");
+    return 0;
+  }
+  // Finite coordinates first: a NaN point would send CGAL's Delaunay insertion into an endless
+  // walk, or merge into a wrong surface silently.
+  for (vtkIdType i = 0; i < input->GetNumberOfPoints(); ++i)
+  {
+    double x[3];
+    input->GetPoint(i, x);
+    if (!std::isfinite(x[0]) || !std::isfinite(x[1]) || !std::isfinite(x[2]))
+    {
+      vtkErrorMacro("Point " << i << " of the input is not finite (" << x[0] << ", " << x[1] << ", "
+                             << x[2]
+                             << "): remove or repair it (e.g. vtkCleanPolyData after fixing "
+                                "the coordinates) before computing centerlines.");
+      return 0;
+    }
   }
   // Triangles with merged points (an STL repeats each point per triangle).
   vtkNew<vtkTriangleFilter> triangles;
@@ -156,6 +177,12 @@ int vtkVoronoiCenterlines::RequestData(
   catch (const std::invalid_argument& e)
   {
     vtkErrorMacro("Centerlines: " << e.what() << ".");
+    return 0;
+  }
+  catch (const std::exception& e) // e.g. a CGAL precondition on a degenerate surface
+  {
+    vtkErrorMacro(
+      "Centerlines failed inside CGAL: " << e.what() << ". Clean or remesh the surface.");
     return 0;
   }
 

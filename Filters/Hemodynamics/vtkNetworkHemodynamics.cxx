@@ -1,5 +1,7 @@
 #include "vtkNetworkHemodynamics.h"
 
+#include "pamtkInputChecks.h"
+
 #include "NetworkSolver.h"
 #include "PeriodicSimulation.h"
 
@@ -120,6 +122,26 @@ int vtkNetworkHemodynamics::RequestData(
   {
     vtkErrorMacro("The input has no vessels: connect a vascular graph or 1D mesh (one polyline per "
                   "vessel), e.g. vtkCenterlineGraphMesher's output.");
+    return 0;
+  }
+  if (const char* bad = pamtk::FirstNonFiniteParameter(
+        { { "LengthUnit", this->LengthUnit }, { "Density", this->Density },
+          { "Viscosity", this->Viscosity }, { "ReferencePressure", this->ReferencePressure },
+          { "DefaultWaveSpeed", this->DefaultWaveSpeed },
+          { "VelocityProfileGamma", this->VelocityProfileGamma }, { "InletFlow", this->InletFlow },
+          { "OutletResistance", this->OutletResistance }, { "WindkesselR1", this->WindkesselR1 },
+          { "WindkesselR2", this->WindkesselR2 }, { "WindkesselC", this->WindkesselC },
+          { "VenousPressure", this->VenousPressure },
+          { "OutletReflection", this->OutletReflection }, { "CellSize", this->CellSize },
+          { "Courant", this->Courant }, { "CardiacPeriod", this->CardiacPeriod },
+          { "ConvergenceTolerance", this->ConvergenceTolerance } }))
+  {
+    vtkErrorMacro("The parameter " << bad << " is NaN or infinite: give a finite value.");
+    return 0;
+  }
+  if (const vtkIdType p = pamtk::FirstNonFinitePoint(input->GetPoints()); p >= 0)
+  {
+    vtkErrorMacro("Point " << p << " has a NaN or infinite coordinate: fix the graph.");
     return 0;
   }
   vtkMTimeType key = std::max(this->GetMTime(), input->GetMTime());

@@ -8,6 +8,10 @@
  * per unit); everything inside and every output array is SI.
  * Input 1 (optional): a vtkTable of the inlet flow over one cardiac cycle, columns
  * InletTimeArrayName [s] and InletFlowArrayName [m^3/s]; without it a constant InletFlow.
+ * The table's times increase, start at t >= 0 and span at most CardiacPeriod (a table from 0
+ * to T, or one whose last sample precedes T: it is interpolated from the last sample back to
+ * the first across the period's end). Negative times or a longer span are errors naming the
+ * figures (the samples past t0 + T would otherwise be dropped silently).
  *
  * Model, per vessel k: mass dS/dt + d(S u)/dx = 0 (9.6); momentum du/dt + d(u^2/2 + p/rho)/dx =
  * f_fr (9.7); friction the paper's f_fr = -(4 pi nu u / (S S~))(S~ + 1/S~) (9.8) or the velocity
@@ -54,9 +58,10 @@
  * `Units`. Output 1: a vtkTable of the last cycle at the vessels' mid-points: `Time`, then
  * `Pressure_<k>`, `Velocity_<k>`, `Flow_<k>` per vessel k.
  *
- * Bad input (no lines, non-positive or NaN radius or length, c <= 0, no inlet, a bad inlet
- * table) and failures (negative area, Newton failure at a junction, no convergence) give an
- * error naming the vessel or node and the time, and RequestData returns 0.
+ * Bad input (no lines, non-positive or NaN radius or length, c <= 0, no inlet, a connected
+ * part of the network without an inlet (its vessels are named), a bad inlet table) and failures
+ * (negative area, Newton failure at a junction, no convergence) give an error naming the vessel or
+ * node and the time, and RequestData returns 0.
  *
  * @sa vtkCenterlineGraphBuilder vtkCenterlineGraphMesher
  */

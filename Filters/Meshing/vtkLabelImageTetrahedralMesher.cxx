@@ -1,5 +1,7 @@
 #include "vtkLabelImageTetrahedralMesher.h"
 
+#include "pamtkInputChecks.h"
+
 #include "LabelImageMesher.h"
 #include "pamtkLabelArrays.h"
 
@@ -57,6 +59,22 @@ int vtkLabelImageTetrahedralMesher::RequestData(
   if (!input || input->GetNumberOfPoints() == 0)
   {
     vtkErrorMacro("The input image is empty: give a labeled vtkImageData.");
+    return 0;
+  }
+  if (!pamtk::ImageGeometryIsValid(input, true))
+  {
+    vtkErrorMacro("The image's origin or spacing is NaN, infinite or zero: fix its "
+                  "geometry (vtkImageChangeInformation).");
+    return 0;
+  }
+  if (const char* bad = pamtk::FirstNonFiniteParameter({ { "FacetSize", this->FacetSize },
+        { "FacetDistance", this->FacetDistance }, { "DefaultCellSize", this->DefaultCellSize },
+        { "FacetAngle", this->FacetAngle }, { "CellRadiusEdgeRatio", this->CellRadiusEdgeRatio },
+        { "SliverBound", this->SliverBound }, { "LabelWeightSigma", this->LabelWeightSigma },
+        { "OptimizerTimeLimit", this->OptimizerTimeLimit },
+        { "FeatureEdgeSize", this->FeatureEdgeSize } }))
+  {
+    vtkErrorMacro("The parameter " << bad << " is NaN or infinite: give a finite value.");
     return 0;
   }
   std::string error;

@@ -16,8 +16,10 @@
  * (initialize_triangulation_from_labeled_image, InitializeFromImage) so that small parts are not
  * missed, refined to the criteria FacetAngle [deg], FacetSize, FacetDistance,
  * CellRadiusEdgeRatio and the cell size (per label, else DefaultCellSize), then improved by the
- * optimizers switched on: ODT, Lloyd, perturb, exude (each at most OptimizerTimeLimit seconds,
- * perturb and exude aiming at a minimum dihedral angle of SliverBound degrees). Sizes <= 0 mean
+ * optimizers switched on: ODT, Lloyd, perturb, exude (perturb and exude aiming at a minimum
+ * dihedral angle of SliverBound degrees; each unbounded in time by default, or at most
+ * OptimizerTimeLimit seconds when that is > 0, which makes the mesh depend on the machine's
+ * speed). Sizes <= 0 mean
  * the defaults: FacetSize 4 h, FacetDistance 1 h, DefaultCellSize 8 h with h the largest voxel
  * spacing.
  *
@@ -33,9 +35,9 @@
  * by the box keep their edges (measured: two labels filling a 24^3 box, each exactly half of the
  * box with protection, 3.5% short without).
  *
- * By default meshing is sequential with CGAL's random generator seeded by Seed: the same input
- * and settings give the same mesh. Parallel uses CGAL's TBB mode on all cores: faster, not
- * reproducible.
+ * By default meshing is sequential with CGAL's random generator seeded by Seed and no time
+ * limit: the same input and settings give the same mesh on any machine, loaded or not. Parallel
+ * uses CGAL's TBB mode on all cores: faster, not reproducible.
  *
  * Output: vtkUnstructuredGrid of positively oriented tetrahedra, cell data `Material` (the
  * label), no isolated points; the input's field data (e.g. `TissueNames`) passed on.
@@ -109,7 +111,11 @@ public:
   vtkSetMacro(Exude, bool);
   vtkGetMacro(Exude, bool);
   vtkBooleanMacro(Exude, bool);
-  /** Seconds per optimizer (0: no limit; an unbounded exude can take minutes). Default 30. */
+  /**
+   * Seconds per optimizer. 0 (default): no limit, the optimizers stop on their own criteria and
+   * the same Seed gives the same mesh on any machine. A limit > 0 stops them by the wall clock:
+   * faster on big meshes, but the mesh then depends on the machine's speed and load.
+   */
   vtkSetClampMacro(OptimizerTimeLimit, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(OptimizerTimeLimit, double);
   /** Minimum dihedral angle [deg] perturb and exude aim at. Default 12. */
@@ -160,7 +166,7 @@ protected:
   bool Lloyd = false;
   bool Perturb = true;
   bool Exude = true;
-  double OptimizerTimeLimit = 30.0;
+  double OptimizerTimeLimit = 0.0;
   double SliverBound = 12.0;
   double LabelWeightSigma = 0.0;
   bool ProtectBoxEdges = false;

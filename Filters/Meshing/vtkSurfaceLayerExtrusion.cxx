@@ -1,5 +1,7 @@
 #include "vtkSurfaceLayerExtrusion.h"
 
+#include "pamtkInputChecks.h"
+
 #include "SurfaceLayer.h"
 
 #include "vtkCellArray.h"
@@ -98,6 +100,29 @@ int vtkSurfaceLayerExtrusion::RequestData(
   if (!(this->Thickness > 0.0) || !std::isfinite(this->Thickness))
   {
     vtkErrorMacro("Thickness " << this->Thickness << " must be positive.");
+    return 0;
+  }
+  if (this->LayerMaterial == 0)
+  {
+    vtkErrorMacro("LayerMaterial 0 is the background's label: give the skin a label > 0 (or -1, "
+                  "the default: one above the input's largest).");
+    return 0;
+  }
+  if (const char* bad = pamtk::FirstNonFiniteParameter({ { "QualityTarget", this->QualityTarget },
+        { "ElectrodeGelThickness", this->ElectrodeGelThickness },
+        { "ElectrodeMetalThickness", this->ElectrodeMetalThickness } }))
+  {
+    vtkErrorMacro("The parameter " << bad << " is NaN or infinite: give a finite value.");
+    return 0;
+  }
+  if (const vtkIdType p = pamtk::FirstNonFinitePoint(input->GetPoints()); p >= 0)
+  {
+    vtkErrorMacro("Point " << p << " has a NaN or infinite coordinate: fix the mesh.");
+    return 0;
+  }
+  if (const vtkIdType c = pamtk::FirstNonFiniteTuple(material); c >= 0)
+  {
+    vtkErrorMacro("Cell " << c << " has a NaN or infinite Material: give integer labels.");
     return 0;
   }
 

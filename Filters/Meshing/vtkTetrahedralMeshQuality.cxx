@@ -1,5 +1,7 @@
 #include "vtkTetrahedralMeshQuality.h"
 
+#include "pamtkInputChecks.h"
+
 #include "LabelImageMesher.h" // TetVolume, TetDihedralRange
 
 #include "vtkCellData.h"
@@ -52,6 +54,21 @@ int vtkTetrahedralMeshQuality::RequestData(
       return 0;
     }
   vtkDataArray* material = input->GetCellData()->GetArray("Material");
+  if (const vtkIdType p = pamtk::FirstNonFinitePoint(input->GetPoints()); p >= 0)
+  {
+    vtkErrorMacro("Point " << p << " has a NaN or infinite coordinate: fix the mesh.");
+    return 0;
+  }
+  if (const vtkIdType c = pamtk::FirstNonFiniteTuple(material); c >= 0)
+  {
+    vtkErrorMacro("Cell " << c << " has a NaN or infinite Material: give integer labels.");
+    return 0;
+  }
+  if (!std::isfinite(this->HistogramBinWidth))
+  {
+    vtkErrorMacro("HistogramBinWidth is not finite: give a width in degrees (0.1 .. 90).");
+    return 0;
+  }
 
   // Radius ratio from vtkMeshQuality (the Verdict measure).
   vtkNew<vtkMeshQuality> verdict;

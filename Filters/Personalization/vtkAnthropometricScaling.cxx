@@ -1,5 +1,7 @@
 #include "vtkAnthropometricScaling.h"
 
+#include "pamtkInputChecks.h"
+
 #include "PartScaling.h"
 
 #include "vtkDataArray.h"
@@ -16,6 +18,7 @@
 #include "vtkStringArray.h"
 
 #include <algorithm>
+#include <cmath>
 #include <initializer_list>
 #include <memory>
 #include <stdexcept>
@@ -157,6 +160,18 @@ int vtkAnthropometricScaling::UpdatePlan(vtkImageData* input)
   if (this->Internals->Plan && this->Internals->Built == now)
     return 1;
   this->Internals->Plan.reset();
+  if (input && !pamtk::ImageGeometryIsValid(input))
+  {
+    vtkErrorMacro("The image's origin or spacing is NaN, infinite or not positive: fix its "
+                  "geometry (vtkImageChangeInformation).");
+    return 0;
+  }
+  if (!std::isfinite(this->BlendLength) || !std::isfinite(this->BodyAxis[0]) ||
+    !std::isfinite(this->BodyAxis[1]))
+  {
+    vtkErrorMacro("BlendLength or BodyAxis is NaN or infinite: give finite values.");
+    return 0;
+  }
   try
   {
     this->Internals->Plan = Plan(input, this->ArrayName, this->PatientParts, this->Parts,

@@ -320,6 +320,20 @@ int vtkPiecewiseAffineImageWarp::RequestData(
   outInfo->Get(vtkDataObject::ORIGIN(), origin);
   outInfo->Get(vtkDataObject::SPACING(), spacing);
   const pp::VolumeGrid grid = GridOf(extent, origin, spacing);
+  if (!std::isfinite(this->AuxiliaryGridSpacing))
+  {
+    vtkErrorMacro("AuxiliaryGridSpacing is NaN or infinite: give a spacing >= 0 (0: automatic).");
+    return 0;
+  }
+  if (!(this->OutsideValue >= values->GetDataTypeMin() &&
+        this->OutsideValue <= values->GetDataTypeMax()))
+  {
+    vtkErrorMacro("OutsideValue " << this->OutsideValue << " is not a value of the image's type "
+                                  << values->GetDataTypeAsString() << " ("
+                                  << values->GetDataTypeMin() << " .. " << values->GetDataTypeMax()
+                                  << "): give one in that range.");
+    return 0;
+  }
   pp::PlaneMapOptions options;
   options.AuxiliaryGridSpacing = this->AuxiliaryGridSpacing;
   std::unique_ptr<pp::PlaneWarp> warp;

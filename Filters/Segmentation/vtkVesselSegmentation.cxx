@@ -1,5 +1,7 @@
 #include "vtkVesselSegmentation.h"
 
+#include "pamtkInputChecks.h"
+
 #include "VesselSegmentation.h"
 
 #include "vtkDataArray.h"
@@ -20,6 +22,7 @@
 #include "vtkPolyDataNormals.h"
 #include "vtkWindowedSincPolyDataFilter.h"
 
+#include <cmath>
 #include <stdexcept>
 
 vtkStandardNewMacro(vtkVesselSegmentation);
@@ -63,6 +66,27 @@ int vtkVesselSegmentation::RequestData(
                       "axis-aligned first (vtkImageReslice).");
         return 0;
       }
+  if (!pamtk::ImageGeometryIsValid(input))
+  {
+    vtkErrorMacro("The image's origin or spacing is NaN, infinite or not positive: fix its "
+                  "geometry (vtkImageChangeInformation).");
+    return 0;
+  }
+  if (const char* bad = pamtk::FirstNonFiniteParameter({ { "Lower", this->Lower },
+        { "Upper", this->Upper }, { "WindowSigmas", this->WindowSigmas },
+        { "EndMargin", this->EndMargin }, { "PropagationScaling", this->PropagationScaling },
+        { "CurvatureScaling", this->CurvatureScaling },
+        { "MaximumRMSError", this->MaximumRMSError } }))
+  {
+    vtkErrorMacro("The parameter " << bad << " is NaN or infinite: give a finite value.");
+    return 0;
+  }
+  for (double x : this->Seeds)
+    if (!std::isfinite(x))
+    {
+      vtkErrorMacro("A seed has a NaN or infinite coordinate: give seeds inside the image.");
+      return 0;
+    }
   ps::Volume volume;
   int extent[6];
   input->GetExtent(extent);
@@ -133,6 +157,13 @@ int vtkVesselSegmentation::RequestData(
     pieces->SetExtractionModeToPointSeededRegions();
   for (auto s : options.Seeds)
     pieces->AddSeed(contour->GetOutput()->FindPoint(s.data()));
+  pieces->Update();
+  if (pieces->GetOutput()->GetNumberOfPolys() == 0)
+  {
+    vtkErrorMacro("No piece of the segmented surface holds a seed: the level set left the seeds "
+                  "outside (check the seeds, the window and the level-set scalings).");
+    return 0;
+  }
   vtkNew<vtkWindowedSincPolyDataFilter> smooth;
   smooth->SetInputConnection(pieces->GetOutputPort());
   smooth->SetNumberOfIterations(std::max(1, this->SmoothingIterations));

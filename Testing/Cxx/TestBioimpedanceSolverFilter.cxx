@@ -23,6 +23,7 @@
 #include "vtkTriangleFilter.h"
 #include "vtkUnstructuredGrid.h"
 
+#include "ErrorCapture.h"
 #include "TissueProperties.h"
 
 #include <gtest/gtest.h>
@@ -340,4 +341,46 @@ TEST(BioimpedanceSolver, BadInputIsAnError)
     }
   EXPECT_EQ(run(touching), 0);
   vtkObject::GlobalWarningDisplayOn();
+}
+
+TEST(BioimpedanceSolver, FlatTetIsAnErrorNamingItsCellAndMaterial)
+{
+  // A muscle tet flat to rounding: three points of an existing muscle tet's face and a new
+  // point 1e-15 mm off the face's centroid (volume ~1e-15 mm^3 beside 20 mm^3 neighbours).
+  // Oriented by the sign of its rounding-level determinant it used to pass the volume test and
+  // surface as a Krylov failure.
+  auto bar = Bar();
+  auto* material = bar->GetCellData()->GetArray("Material");
+  vtkIdType muscle = 0;
+  while (material->GetTuple1(muscle) != 1)
+    ++muscle;
+  vtkCell* cell = bar->GetCell(muscle);
+  double a[3], b[3], c[3], centre[3], n[3], ab[3], ac[3];
+  bar->GetPoint(cell->GetPointId(0), a);
+  bar->GetPoint(cell->GetPointId(1), b);
+  bar->GetPoint(cell->GetPointId(2), c);
+  for (int d = 0; d < 3; ++d)
+  {
+    centre[d] = (a[d] + b[d] + c[d]) / 3.0;
+    ab[d] = b[d] - a[d];
+    ac[d] = c[d] - a[d];
+  }
+  n[0] = ab[1] * ac[2] - ab[2] * ac[1];
+  n[1] = ab[2] * ac[0] - ab[0] * ac[2];
+  n[2] = ab[0] * ac[1] - ab[1] * ac[0];
+  const double norm = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+  for (int d = 0; d < 3; ++d)
+    centre[d] += 1e-15 * n[d] / norm;
+  const vtkIdType p = bar->GetPoints()->InsertNextPoint(centre);
+  const vtkIdType flat[4] = { cell->GetPointId(0), cell->GetPointId(1), cell->GetPointId(2), p };
+  const vtkIdType id = bar->InsertNextCell(VTK_TETRA, 4, flat);
+  bar->GetCellData()->GetArray("Material")->InsertNextTuple1(1);
+  bar->GetCellData()->GetArray("ElectrodeId")->InsertNextTuple1(-1);
+  vtkNew<vtkBioimpedanceSolver> solver;
+  solver->SetInputData(bar);
+  auto errors = pamtk::testing::ErrorCapture::On(solver);
+  EXPECT_EQ(solver->GetExecutive()->Update(), 0);
+  EXPECT_TRUE(
+    errors->ErrorContains("Cell " + std::to_string(id) + " (Material 1 'Muscle') is flat"))
+    << errors->Errors;
 }

@@ -6,11 +6,13 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <iostream>
 #include <map>
 #include <set>
+#include <thread>
 
 using namespace pamtk::meshing;
 
@@ -379,4 +381,38 @@ TEST(LabelImageMesher, ParallelMeshIsValid)
     EXPECT_NEAR(meshed.at(label), volume, 0.05 * volume) << "label " << label;
   for (std::size_t t = 0; t < mesh.Tets.size(); ++t)
     ASSERT_GT(TetVolume(mesh, t), 0.0);
+}
+
+TEST(LabelImageMesher, SameSeedSameMeshUnderLoad)
+{
+  // No wall-clock limit by default: perturb and exude stop on their own criteria, so the mesh
+  // does not depend on how fast the machine is at that moment (a 30 s limit made the liver's
+  // smallest dihedral 9.53 deg on a loaded machine, 10+ otherwise).
+  const MesherOptions defaults;
+  EXPECT_EQ(defaults.OptimizerTimeLimit, 0.0);
+  const LabelImage image = BallInBox(40, 1.0);
+  MesherOptions options;
+  options.DefaultCellSize = 3.0;
+  options.FacetSize = 2.0;
+  options.FacetDistance = 0.5;
+  const TetMesh quiet = MeshLabelImage(image, options);
+  // The second run with every core busy in spinning threads.
+  std::atomic<bool> stop{ false };
+  std::vector<std::thread> load;
+  for (unsigned k = 0; k < std::max(2u, std::thread::hardware_concurrency()); ++k)
+    load.emplace_back(
+      [&stop]
+      {
+        volatile double x = 1.0;
+        while (!stop.load(std::memory_order_relaxed))
+          x = x * 1.0000001 + 1e-9;
+      });
+  const TetMesh loaded = MeshLabelImage(image, options);
+  stop = true;
+  for (auto& t : load)
+    t.join();
+  ASSERT_GT(quiet.Tets.size(), 1000u);
+  EXPECT_EQ(quiet.Points, loaded.Points);
+  EXPECT_EQ(quiet.Tets, loaded.Tets);
+  EXPECT_EQ(quiet.Materials, loaded.Materials);
 }

@@ -503,7 +503,7 @@ TEST(LabelImageTetrahedralMesher, LiverBoundaryWithinOneAndAHalfVoxels)
   // background inside the vessels is 2.5 voxels from the mesh; with 4 mm / 1 mm 3.9).
   mesher->SetFacetSize(1.5);
   mesher->SetFacetDistance(0.3);
-  mesher->SetOptimizerTimeLimit(5.0);
+  mesher->PerturbOff(); // interfaces are checked, not angles: no wall-clock limit needed
   ASSERT_TRUE(mesher->GetExecutive()->Update());
   vtkImageData* image = reader->GetOutput();
   const double voxel = *std::max_element(image->GetSpacing(), image->GetSpacing() + 3);

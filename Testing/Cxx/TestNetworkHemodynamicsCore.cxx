@@ -335,6 +335,32 @@ TEST(NetworkHemodynamics, BadInputIsRejected)
   EXPECT_NE(message(bad).find("non-finite"), std::string::npos);
   EXPECT_EQ(message(net), "no error");
 
+  // An inlet table spanning more than its period (-0.3 .. 0.9 s, T = 1 s would be cut at
+  // t0 + T), or starting before t = 0: errors naming the figures.
+  bad = net;
+  bad.Nodes[0].Table.Times = { 0.0, 0.5, 1.2 };
+  bad.Nodes[0].Table.Values = { 1e-4, 2e-4, 1e-4 };
+  bad.Nodes[0].Table.Period = 1.0;
+  EXPECT_NE(message(bad).find("spans 1.2"), std::string::npos) << message(bad);
+  EXPECT_NE(message(bad).find("period of 1.0"), std::string::npos) << message(bad);
+  bad.Nodes[0].Table.Times = { -0.3, 0.3, 0.9 };
+  EXPECT_NE(message(bad).find("t = -0.3"), std::string::npos) << message(bad);
+  bad.Nodes[0].Table.Times = { 0.0, 0.5, 1.0 }; // exactly one period: accepted
+  EXPECT_EQ(message(bad), "no error");
+
+  // Two disconnected parts, the second without an inlet: an error naming its vessels.
+  bad = net;
+  bad.Vessels.push_back(StiffVessel(2, 3, 5.0, 1.0, 10));
+  bad.Vessels.back().Name = "left leg";
+  bad.Nodes.push_back(Resistance(1e7));
+  bad.Nodes.push_back(Resistance(1e7));
+  bad.Nodes[2].Kind = NodeKind::OutletResistance;
+  EXPECT_NE(message(bad).find("no inlet and would stay at rest"), std::string::npos)
+    << message(bad);
+  EXPECT_NE(message(bad).find("1 (left leg)"), std::string::npos) << message(bad);
+  bad.Nodes[2] = ConstantInflow(1e-5); // its own inlet: accepted
+  EXPECT_EQ(message(bad), "no error");
+
   // A flow the vessel cannot carry: an error naming the vessel and the time, no crash.
   Network violent = net;
   violent.Vessels[0].Wall.C0 = 0.5;

@@ -3,6 +3,8 @@
 #include "vtkCenterlineGraphMesher.h"
 #include "vtkNetworkHemodynamics.h"
 
+#include "ErrorCapture.h"
+
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkDoubleArray.h"
@@ -165,4 +167,66 @@ TEST(NetworkHemodynamicsFilter, BadInputFailsCleanly)
   c->InsertNextValue(-2.0);
   badSpeed->GetCellData()->AddArray(c);
   EXPECT_TRUE(fails(badSpeed));
+}
+
+TEST(NetworkHemodynamicsFilter, InletTableLongerThanThePeriodIsAnError)
+{
+  // -0.3 .. 0.9 s with T = 1 s: the span is 1.2 s; the filter used to cut it at t0 + T silently.
+  vtkNew<vtkTable> inflow;
+  vtkNew<vtkDoubleArray> t, q;
+  t->SetName("Time");
+  q->SetName("Flow");
+  for (int i = 0; i <= 12; ++i)
+  {
+    t->InsertNextValue(-0.3 + 0.1 * i);
+    q->InsertNextValue(5e-6 * (1.0 + 0.5 * std::sin(2.0 * M_PI * 0.1 * i)));
+  }
+  inflow->AddColumn(t);
+  inflow->AddColumn(q);
+  vtkNew<vtkNetworkHemodynamics> flow;
+  flow->SetInputData(StraightVessel(100, 3));
+  flow->SetInputData(1, inflow);
+  auto errors = pamtk::testing::ErrorCapture::On(flow);
+  EXPECT_EQ(flow->GetExecutive()->Update(), 0);
+  EXPECT_TRUE(errors->ErrorContains("starts at t = -0.3")) << errors->Errors;
+  // Shifted to 0 .. 1.2 s: now too long for the period.
+  for (int i = 0; i <= 12; ++i)
+    t->SetValue(i, 0.1 * i);
+  t->Modified();
+  inflow->Modified();
+  errors->Errors.clear();
+  EXPECT_EQ(flow->GetExecutive()->Update(), 0);
+  EXPECT_TRUE(errors->ErrorContains("spans 1.2")) << errors->Errors;
+  EXPECT_TRUE(errors->ErrorContains("period of 1.0")) << errors->Errors;
+}
+
+TEST(NetworkHemodynamicsFilter, PartWithoutInletIsAnError)
+{
+  // Part one: a vessel from an inlet to an outlet. Part two, disconnected: two vessels leaving
+  // one junction for two outlets, so that no vessel of it starts at a free end (no inlet).
+  vtkNew<vtkPolyData> graph;
+  vtkNew<vtkPoints> p;
+  vtkNew<vtkCellArray> lines;
+  const vtkIdType a[2] = { p->InsertNextPoint(0, 0, 0), p->InsertNextPoint(100, 0, 0) };
+  lines->InsertNextCell(2, a);
+  const vtkIdType j = p->InsertNextPoint(0, 50, 0);
+  const vtkIdType b[2] = { j, p->InsertNextPoint(100, 50, 0) };
+  const vtkIdType c[2] = { j, p->InsertNextPoint(100, 80, 0) };
+  lines->InsertNextCell(2, b);
+  lines->InsertNextCell(2, c);
+  graph->SetPoints(p);
+  graph->SetLines(lines);
+  vtkNew<vtkDoubleArray> radius;
+  radius->SetName("MeanRadius");
+  for (int i = 0; i < 3; ++i)
+    radius->InsertNextValue(3.0);
+  graph->GetCellData()->AddArray(radius);
+  vtkNew<vtkNetworkHemodynamics> flow;
+  flow->SetInputData(graph);
+  auto errors = pamtk::testing::ErrorCapture::On(flow);
+  EXPECT_EQ(flow->GetExecutive()->Update(), 0);
+  EXPECT_TRUE(errors->ErrorContains("no inlet and would stay at rest")) << errors->Errors;
+  EXPECT_TRUE(errors->ErrorContains("vessel 1, 2 (vessel 2)") ||
+    errors->ErrorContains("1 (vessel 1), 2 (vessel 2)"))
+    << errors->Errors;
 }

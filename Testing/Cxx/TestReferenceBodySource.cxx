@@ -185,7 +185,7 @@ TEST(ReferenceBodySource, MeshedAtTwoMillimetresEveryMaterialKeepsItsVolume)
   mesher->SetInputConnection(source->GetOutputPort());
   mesher->SetInputData(1, sizes);
   mesher->SetFacetDistance(1.0);
-  mesher->SetOptimizerTimeLimit(5.0);
+  mesher->PerturbOff(); // volumes are checked, not angles: no wall-clock limit needed
   ASSERT_TRUE(mesher->GetExecutive()->Update());
   source->Update();
   vtkImageData* image = source->GetOutput();

@@ -6,7 +6,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 #include <iostream>
+#include <string>
 
 using namespace pamtk::centerlines;
 
@@ -141,4 +143,34 @@ TEST(VoronoiCenterlines, SelfIntersectingSurfaceIsAnError)
   {
     EXPECT_NE(std::string(e.what()).find("intersects itself"), std::string::npos) << e.what();
   }
+}
+
+TEST(VoronoiCenterlines, NonFinitePointIsAnErrorNamingIt)
+{
+  const Surface tube = Tube(16, 11, 2.0, 10.0);
+  std::vector<int> centres;
+  Surface closed = CapProfiles(tube, BoundaryProfiles(tube), centres);
+  closed.Points[37][1] = std::nan(""); // CGAL's Delaunay insertion never returned on this
+  auto message = [](const std::function<void()>& f)
+  {
+    try
+    {
+      f();
+    }
+    catch (const std::invalid_argument& e)
+    {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(message([&] { ComputeVoronoiDiagram(closed); }).find("surface point 37 is not finite"),
+    std::string::npos);
+  Surface open = tube;
+  open.Points[5][2] = -HUGE_VAL;
+  EXPECT_NE(message([&] { BoundaryProfiles(open); }).find("surface point 5 is not finite"),
+    std::string::npos);
+  Surface outside = tube;
+  outside.Triangles[3][1] = 10000;
+  EXPECT_NE(message([&] { BoundaryProfiles(outside); }).find("triangle 3 has point id 10000"),
+    std::string::npos);
 }

@@ -5,15 +5,21 @@
 #include "vtkCenterlineGraphBuilder.h"
 #include "vtkVoronoiCenterlines.h"
 
+#include "ErrorCapture.h"
+
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
 #include "vtkExecutive.h"
 #include "vtkIdList.h"
+#include "vtkLineSource.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkSTLReader.h"
+#include "vtkSphereSource.h"
+#include "vtkTriangleFilter.h"
+#include "vtkTubeFilter.h"
 #include "vtkXMLPolyDataReader.h"
 
 #include <gtest/gtest.h>
@@ -221,4 +227,70 @@ TEST(VoronoiCenterlines, BadInputIsAnError)
   centerlines->SetSourceSeedId(10000000);
   centerlines->AddTargetSeedId(5561);
   EXPECT_EQ(centerlines->GetExecutive()->Update(), 0);
+}
+
+namespace
+{
+/// An open-ended tube along x (length 40, radius 3, 24 sides, 40 rings), triangulated.
+vtkSmartPointer<vtkPolyData> OpenTube()
+{
+  vtkNew<vtkLineSource> line;
+  line->SetPoint1(0, 0, 0);
+  line->SetPoint2(40, 0, 0);
+  line->SetResolution(40);
+  vtkNew<vtkTubeFilter> tube;
+  tube->SetInputConnection(line->GetOutputPort());
+  tube->SetRadius(3.0);
+  tube->SetNumberOfSides(24);
+  tube->CappingOff();
+  vtkNew<vtkTriangleFilter> triangles;
+  triangles->SetInputConnection(tube->GetOutputPort());
+  triangles->Update();
+  auto out = vtkSmartPointer<vtkPolyData>::New();
+  out->DeepCopy(triangles->GetOutput());
+  out->GetPointData()->Initialize(); // the tube's normals are not needed
+  return out;
+}
+}
+
+TEST(VoronoiCenterlines, NonFinitePointIsAnErrorNamingIt)
+{
+  // The tube itself: one centerline from end to end.
+  vtkNew<vtkVoronoiCenterlines> centerlines;
+  centerlines->SetInputData(OpenTube());
+  ASSERT_EQ(centerlines->GetExecutive()->Update(), 1);
+  ASSERT_EQ(centerlines->GetOutput()->GetNumberOfLines(), 1);
+
+  // One point NaN, PROFILES seeding: this used to spin in CGAL's Delaunay insertion forever.
+  auto tube = OpenTube();
+  tube->GetPoints()->SetPoint(500, std::nan(""), 0.0, 0.0);
+  centerlines->SetInputData(tube);
+  auto errors = pamtk::testing::ErrorCapture::On(centerlines);
+  EXPECT_EQ(centerlines->GetExecutive()->Update(), 0);
+  EXPECT_TRUE(errors->ErrorContains("Point 500 of the input is not finite")) << errors->Errors;
+  // An infinite coordinate, likewise.
+  tube->GetPoints()->SetPoint(500, 1.0, HUGE_VAL, 0.0);
+  tube->Modified();
+  errors->Errors.clear();
+  EXPECT_EQ(centerlines->GetExecutive()->Update(), 0);
+  EXPECT_TRUE(errors->ErrorContains("Point 500 of the input is not finite")) << errors->Errors;
+
+  // A closed sphere with one NaN point, POINT_IDS seeds: this used to return a 22-point line.
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetRadius(10.0);
+  sphere->SetThetaResolution(24);
+  sphere->SetPhiResolution(24);
+  sphere->Update();
+  vtkNew<vtkPolyData> ball;
+  ball->DeepCopy(sphere->GetOutput());
+  ball->GetPoints()->SetPoint(100, std::nan(""), std::nan(""), std::nan(""));
+  vtkNew<vtkVoronoiCenterlines> fromIds;
+  fromIds->SetInputData(ball);
+  fromIds->SetSeedSelection(vtkVoronoiCenterlines::POINT_IDS);
+  fromIds->SetSourceSeedId(0);
+  fromIds->AddTargetSeedId(1);
+  auto sphereErrors = pamtk::testing::ErrorCapture::On(fromIds);
+  EXPECT_EQ(fromIds->GetExecutive()->Update(), 0);
+  EXPECT_TRUE(sphereErrors->ErrorContains("Point 100 of the input is not finite"))
+    << sphereErrors->Errors;
 }

@@ -31,7 +31,7 @@ def test_body_meshes_with_its_materials():
     mesher = vtkLabelImageTetrahedralMesher()
     mesher.SetInputConnection(source.GetOutputPort())
     mesher.SetDefaultCellSize(30.0)
-    mesher.SetOptimizerTimeLimit(2.0)
+    mesher.PerturbOff()  # volumes are checked, not angles: no optimizer time limit needed
     mesher.Update()
     grid = mesher.GetOutput()
     assert grid.GetFieldData().GetAbstractArray("TissueNames") is not None

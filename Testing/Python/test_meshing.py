@@ -77,7 +77,9 @@ def test_per_material_facet_size_from_the_table():
         mesher.SetInputData(image)
         mesher.SetInputDataObject(1, size_table([(1, 3.0, 0.0, 0.0), (3, 3.0, inner_facet, 0.0)]))
         mesher.SetFacetSize(3.0)
-        mesher.SetOptimizerTimeLimit(1.0)  # the box's corners keep perturb busy otherwise
+        # No perturb (the box's corners keep it busy for long) and no wall-clock limit: the
+        # facets checked here come from the refinement, the same on any machine.
+        mesher.PerturbOff()
         mesher.Update()
         grids.append(mesher.GetOutput())
     coarse, fine = interface_faces(grids[0], 3), interface_faces(grids[1], 3)

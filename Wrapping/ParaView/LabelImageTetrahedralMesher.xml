@@ -77,8 +77,8 @@
         <BooleanDomain name="bool"/>
         <Documentation>Sliver exudation.</Documentation>
       </IntVectorProperty>
-      <DoubleVectorProperty name="OptimizerTimeLimit" command="SetOptimizerTimeLimit" number_of_elements="1" default_values="30">
-        <Documentation>Seconds per optimizer (0: no limit).</Documentation>
+      <DoubleVectorProperty name="OptimizerTimeLimit" command="SetOptimizerTimeLimit" number_of_elements="1" default_values="0">
+        <Documentation>Seconds per optimizer; 0 (default): no limit, so the same seed gives the same mesh on any machine. A limit makes the mesh depend on the machine's speed.</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="SliverBound" command="SetSliverBound" number_of_elements="1" default_values="12">
         <Documentation>The minimum dihedral angle [deg] perturb and exude aim at.</Documentation>

@@ -32,7 +32,7 @@
         <Hints>
           <Optional/>
         </Hints>
-        <Documentation>Optional inlet flow over one cycle: columns Time [s] and Flow [m^3/s].</Documentation>
+        <Documentation>Optional inlet flow over one cycle: columns Time [s] and Flow [m^3/s]. Times increase from t &gt;= 0 and span at most CardiacPeriod; negative times or a longer table are errors.</Documentation>
       </InputProperty>
       <DoubleVectorProperty name="LengthUnit" command="SetLengthUnit" number_of_elements="1" default_values="0.001">
         <Documentation>Metres per input unit (0.001: input in mm).</Documentation>
@@ -112,7 +112,7 @@
         <Documentation>Computational node spacing along each vessel [input units].</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="CardiacPeriod" command="SetCardiacPeriod" number_of_elements="1" default_values="1">
-        <Documentation>Period of the inlet flow [s].</Documentation>
+        <Documentation>Period of the inlet flow [s]; an inlet table spans at most one period.</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="MaximumCycles" command="SetMaximumCycles" number_of_elements="1" default_values="30">
         <Documentation>Most cardiac cycles to run before giving up on periodicity.</Documentation>

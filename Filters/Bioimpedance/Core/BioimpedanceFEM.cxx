@@ -51,6 +51,21 @@ double Gradients(const std::vector<std::array<double, 3>>& points, const std::ar
   return det / 6.0;
 }
 
+}
+
+TetMeasure MeasureTet(const std::array<double, 3>& a, const std::array<double, 3>& b,
+  const std::array<double, 3>& c, const std::array<double, 3>& d)
+{
+  const Vec pa(a[0], a[1], a[2]), pb(b[0], b[1], b[2]), pc(c[0], c[1], c[2]), pd(d[0], d[1], d[2]);
+  TetMeasure m;
+  m.SixVolume = (pb - pa).dot((pc - pa).cross(pd - pa));
+  m.LongestEdge = std::max({ (pb - pa).norm(), (pc - pa).norm(), (pd - pa).norm(), (pc - pb).norm(),
+    (pd - pb).norm(), (pd - pc).norm() });
+  return m;
+}
+
+namespace
+{
 double FaceArea(const std::vector<std::array<double, 3>>& points, const std::array<int, 3>& f)
 {
   return 0.5 *
@@ -356,8 +371,12 @@ ConductorSystem::ConductorSystem(std::vector<std::array<double, 3>> points,
     [&](std::size_t t)
     {
       Eigen::Matrix<double, 4, 3> grad;
-      const double volume = Gradients(this->Points, this->Tets[t], grad);
-      if (!(volume > 0.0))
+      const auto& T = this->Tets[t];
+      const TetMeasure m =
+        MeasureTet(this->Points[std::size_t(T[0])], this->Points[std::size_t(T[1])],
+          this->Points[std::size_t(T[2])], this->Points[std::size_t(T[3])]);
+      const double volume = Gradients(this->Points, T, grad);
+      if (!(volume > 0.0) || m.Flat())
       {
         bad[t] = 1;
         return;
@@ -369,7 +388,9 @@ ConductorSystem::ConductorSystem(std::vector<std::array<double, 3>> points,
     });
   if (const auto it = std::find(bad.begin(), bad.end(), 1); it != bad.end())
     throw std::invalid_argument("tet " + std::to_string(it - bad.begin()) +
-      " is degenerate or inverted (orient every tet positively)");
+      " is flat (6 V <= " + std::to_string(FlatTetTolerance) +
+      " x its longest edge cubed) or inverted: remove or repair flat tets, orient every tet "
+      "positively");
   const int ne = int(this->Electrodes.size());
   if (ne < 2)
     throw std::invalid_argument("at least two electrodes are needed (a current pair)");

@@ -19,6 +19,7 @@
 #include "AlgebraicMultigrid.h"
 
 #include <array>
+#include <cmath>
 #include <complex>
 #include <memory>
 #include <utility>
@@ -34,6 +35,27 @@ struct ConductorMesh
   std::vector<std::array<int, 4>> Tets;
   std::vector<Complex> Conductivity; ///< sigma* per tet [S/m]
 };
+
+/// A tet is flat (degenerate to rounding) when |6 V| <= FlatTetTolerance x (its longest edge)^3:
+/// a relative test, independent of the mesh's unit. A regular tet has 6 V / L^3 = 0.71 and a
+/// sliver of 0.1 deg dihedral angles about 1e-3; a tet flat to rounding (its det from
+/// differences of coordinates of size x) about 1e-16 x / L, flipped by orientation as easily
+/// as kept, so a test of V > 0 alone passes it half the time.
+constexpr double FlatTetTolerance = 1e-10;
+/// 6 V of the tet (a, b, c, d) (positive when (b - a, c - a, d - a) is right-handed) and its
+/// longest edge.
+struct TetMeasure
+{
+  double SixVolume = 0.0;
+  double LongestEdge = 0.0;
+  bool Flat() const
+  {
+    return !(std::abs(this->SixVolume) >
+      FlatTetTolerance * this->LongestEdge * this->LongestEdge * this->LongestEdge);
+  }
+};
+TetMeasure MeasureTet(const std::array<double, 3>& a, const std::array<double, 3>& b,
+  const std::array<double, 3>& c, const std::array<double, 3>& d);
 
 /// An electrode: boundary faces (triangles of point ids) it covers.
 using Electrode = std::vector<std::array<int, 3>>;
@@ -113,9 +135,9 @@ class ConductorSystem
 {
 public:
   /// Checks and prepares. Throws std::invalid_argument for an empty mesh, a point id outside
-  /// the mesh, a degenerate or inverted tet, fewer than two electrodes, an empty electrode,
-  /// electrodes sharing a vertex, a mesh in several pieces, or a ground outside the mesh.
-  /// ground < 0: the vertex farthest from its nearest electrode.
+  /// the mesh, an inverted tet or a flat one (MeasureTet), fewer than two electrodes, an empty
+  /// electrode, electrodes sharing a vertex, a mesh in several pieces, or a ground outside the
+  /// mesh. ground < 0: the vertex farthest from its nearest electrode.
   ///
   /// contactImpedance: empty for the paper's model (the current density +-I0 / S imposed on
   /// the current electrodes, the others ideal voltmeters over their surface), or one contact

@@ -79,6 +79,7 @@ Centerline Resample(const Centerline& line, double step)
 
 std::vector<Profile> BoundaryProfiles(const Surface& surface)
 {
+  CheckSurface(surface);
   const auto uses = EdgeUses(surface);
   std::map<int, int> next; // directed boundary edges a -> b as the triangles run them
   for (const auto& t : surface.Triangles)
@@ -138,8 +139,27 @@ Surface CapProfiles(
   return closed;
 }
 
+void CheckSurface(const Surface& surface)
+{
+  for (std::size_t i = 0; i < surface.Points.size(); ++i)
+  {
+    const Point& p = surface.Points[i];
+    if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
+      throw std::invalid_argument("surface point " + std::to_string(i) + " is not finite (" +
+        std::to_string(p[0]) + ", " + std::to_string(p[1]) + ", " + std::to_string(p[2]) +
+        "): remove or repair it");
+  }
+  const int n = int(surface.Points.size());
+  for (std::size_t t = 0; t < surface.Triangles.size(); ++t)
+    for (int v : surface.Triangles[t])
+      if (v < 0 || v >= n)
+        throw std::invalid_argument("triangle " + std::to_string(t) + " has point id " +
+          std::to_string(v) + ", outside the surface's " + std::to_string(n) + " points");
+}
+
 VoronoiDiagram ComputeVoronoiDiagram(const Surface& closed)
 {
+  CheckSurface(closed); // a NaN point sends CGAL's Delaunay insertion into an endless walk
   if (closed.Points.size() < 4 || closed.Triangles.empty())
     throw std::invalid_argument("the surface has fewer than 4 points or no triangle");
   int open = 0, nonManifold = 0;

@@ -31,6 +31,12 @@ struct Profile
   Point Centre{ 0.0, 0.0, 0.0 };
   double MeanRadius = 0.0;
 };
+/// Throws std::invalid_argument naming the first point with a NaN or infinite coordinate, or a
+/// triangle with a point id outside the surface. BoundaryProfiles and ComputeVoronoiDiagram
+/// call it first.
+void CheckSurface(const Surface& surface);
+
+/// Throws as CheckSurface, or for a non-manifold boundary.
 std::vector<Profile> BoundaryProfiles(const Surface& surface);
 
 /// Closes every open profile by a fan of triangles around a new point at its centre (appended
@@ -50,8 +56,9 @@ struct VoronoiDiagram
   /// incident to the point (-1 when none is internal).
   std::vector<int> Poles;
 };
-/// Throws std::invalid_argument for fewer than 4 points, a surface that is not closed, not
-/// manifold, inconsistently oriented or self-intersecting, or no internal Voronoi vertex.
+/// Throws std::invalid_argument as CheckSurface, for fewer than 4 points, a surface that is not
+/// closed, not manifold, inconsistently oriented or self-intersecting, or no internal Voronoi
+/// vertex.
 VoronoiDiagram ComputeVoronoiDiagram(const Surface& closed);
 
 struct CenterlineOptions

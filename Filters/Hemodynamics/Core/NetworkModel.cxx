@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
+#include <map>
 #include <stdexcept>
 
 namespace pamtk::hemo
@@ -45,6 +47,17 @@ void PeriodicTable::Validate(const std::string& what) const
   if (this->Values.size() > 1 && !(this->Period > 0.0) &&
     !(this->Times.back() > this->Times.front()))
     throw std::invalid_argument(what + ": the table has no period");
+  if (this->Values.size() > 1 && this->Times.front() < 0.0)
+    throw std::invalid_argument(what +
+      ": the table starts at t = " + std::to_string(this->Times.front()) +
+      " s: times must be >= 0 (one cycle from t = 0; shift a table that starts earlier)");
+  // One cycle at most: samples past t0 + Period would never be used (rounding allowed).
+  const double span = this->Times.back() - this->Times.front();
+  if (this->Values.size() > 1 && this->Period > 0.0 && span > this->Period * (1.0 + 1e-9))
+    throw std::invalid_argument(what + ": the table spans " + std::to_string(span) +
+      " s (t = " + std::to_string(this->Times.front()) + " .. " +
+      std::to_string(this->Times.back()) + " s), more than the period of " +
+      std::to_string(this->Period) + " s: give one cycle, or set the period to the cycle's length");
 }
 
 std::vector<WallLaw> ExpandNodeWalls(const Vessel& vessel, double rho)
@@ -55,6 +68,54 @@ std::vector<WallLaw> ExpandNodeWalls(const Vessel& vessel, double rho)
   for (WallLaw& w : walls)
     w.Rho = rho;
   return walls;
+}
+
+namespace
+{
+bool IsInlet(NodeKind kind)
+{
+  return kind == NodeKind::InletFlow || kind == NodeKind::InletPressure ||
+    kind == NodeKind::InletVelocity;
+}
+
+/// A connected part of the network with no inlet would stay at rest: an error naming its
+/// vessels (the first few) rather than a silent zero flow there.
+void ThrowOnComponentWithoutInlet(const Network& net)
+{
+  // Union-find over the nodes, joined by the vessels.
+  std::vector<int> parent(net.Nodes.size());
+  for (std::size_t n = 0; n < parent.size(); ++n)
+    parent[n] = int(n);
+  const std::function<int(int)> root = [&](int n) {
+    return parent[std::size_t(n)] == n ? n : parent[std::size_t(n)] = root(parent[std::size_t(n)]);
+  };
+  for (const Vessel& v : net.Vessels)
+    parent[std::size_t(root(v.StartNode))] = root(v.EndNode);
+  std::vector<bool> fed(net.Nodes.size(), false);
+  for (std::size_t n = 0; n < net.Nodes.size(); ++n)
+    if (IsInlet(net.Nodes[n].Kind))
+      fed[std::size_t(root(int(n)))] = true;
+  std::map<int, std::vector<std::size_t>> unfed; // component root -> its vessels
+  for (std::size_t k = 0; k < net.Vessels.size(); ++k)
+    if (!fed[std::size_t(root(net.Vessels[k].StartNode))])
+      unfed[root(net.Vessels[k].StartNode)].push_back(k);
+  if (unfed.empty())
+    return;
+  const std::vector<std::size_t>& vessels = unfed.begin()->second;
+  std::string names;
+  for (std::size_t i = 0; i < vessels.size() && i < 10; ++i)
+  {
+    const Vessel& v = net.Vessels[vessels[i]];
+    names +=
+      (i ? ", " : "") + std::to_string(vessels[i]) + (v.Name.empty() ? "" : " (" + v.Name + ")");
+  }
+  if (vessels.size() > 10)
+    names += ", ...";
+  throw std::invalid_argument(std::to_string(unfed.size()) +
+    " connected part(s) of the network have no inlet and would stay at rest; the first has " +
+    std::to_string(vessels.size()) + " vessel(s): " + names +
+    ". Connect them to the inlet's tree, give them an inlet, or remove them");
+}
 }
 
 void Network::Validate() const
@@ -138,5 +199,6 @@ void Network::Validate() const
   if (!inlet)
     throw std::invalid_argument(
       "the network has no inlet: give one node an inlet flow or pressure");
+  ThrowOnComponentWithoutInlet(*this);
 }
 }

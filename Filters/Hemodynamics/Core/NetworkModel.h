@@ -18,7 +18,8 @@ struct PeriodicTable
   std::vector<double> Values;
   double Period = 0.0;
   double operator()(double t) const;
-  /// Throws std::invalid_argument if empty, unsorted or not finite.
+  /// Throws std::invalid_argument if empty, unsorted, not finite, starting before t = 0 or
+  /// spanning more than Period (when Period > 0).
   void Validate(const std::string& what) const;
 };
 
@@ -82,7 +83,9 @@ struct Network
   Friction FrictionLaw;
   double Rho = 1050.0;
   /// Throws std::invalid_argument naming the vessel or node for L <= 0, non-positive areas or
-  /// wave speeds, bad node ids, a boundary condition on a junction or the reverse, no inlet.
+  /// wave speeds, bad node ids, a boundary condition on a junction or the reverse, no inlet,
+  /// a connected part without an inlet (naming its vessels), an inlet table with negative
+  /// times or spanning more than its period.
   void Validate() const;
 };
 }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 namespace pamtk::hemo
 {
@@ -51,6 +52,15 @@ CycleResult RunCycles(NetworkSolver& solver, const CycleOptions& o)
 {
   if (!(o.Period > 0.0) || o.SamplesPerCycle < 2 || o.MaximumCycles < 1)
     throw std::invalid_argument("RunCycles: Period > 0, SamplesPerCycle >= 2, MaximumCycles >= 1");
+  // The work asked for, before doing it.
+  const double dt0 = solver.StableTimeStep();
+  const double estimate = o.Period / dt0 * o.MaximumCycles;
+  if (!(estimate <= o.MaximumSteps))
+    throw std::invalid_argument("RunCycles: " + std::to_string(o.MaximumCycles) + " cycles of " +
+      std::to_string(o.Period) + " s at the stable time step of " + std::to_string(dt0) +
+      " s (CFL) need about " + std::to_string(estimate) + " steps, more than the limit of " +
+      std::to_string(o.MaximumSteps) +
+      ": check the period, the wave speed and the cell size (or shorten the run)");
   const std::size_t vessels = solver.Model().Vessels.size();
   CycleResult result;
   std::vector<std::vector<double>> previous; // mid-point pressure per vessel per sample
@@ -83,7 +93,10 @@ CycleResult RunCycles(NetworkSolver& solver, const CycleOptions& o)
       while (solver.Time() < target - 1e-12 * o.Period)
       {
         const double dt = solver.Step(target - solver.Time());
-        ++result.Steps;
+        if (double(++result.Steps) > o.MaximumSteps)
+          throw std::invalid_argument("RunCycles: more than " + std::to_string(o.MaximumSteps) +
+            " time steps (the CFL step fell to " + std::to_string(dt) +
+            " s): check the wave speed and the flow");
         double in1, out1;
         BoundaryFlows(solver, in1, out1);
         result.InflowVolume += 0.5 * dt * (in0 + in1);

@@ -18,6 +18,10 @@ struct CycleOptions
   /// the pressure when the flow is nearly steady and the pulse smaller).
   double Tolerance = 1e-3;
   int SamplesPerCycle = 100;
+  /// The most time steps the run may take (1e8: hours of work): a period or wave speed that
+  /// asks for more (the CFL step dt = CFL h / (|u| + c) estimated at the start) is an error
+  /// naming the figures rather than a run that does not end.
+  double MaximumSteps = 1e8;
 };
 
 struct CycleResult

@@ -66,9 +66,13 @@ struct MesherOptions
   bool Lloyd = false;
   bool Perturb = true;
   bool Exude = true;
-  double OptimizerTimeLimit = 30.0; ///< [s] per optimizer (0: none)
-  double SliverBound = 12.0;        ///< [deg] perturb and exude stop above this min dihedral
-  unsigned Seed = 0;                ///< CGAL's default random: the same seed, the same mesh
+  /// [s] per optimizer; 0 (default): none, so that the optimizers stop on their own criteria
+  /// (perturb and exude at SliverBound or when no move improves) and the same Seed gives the
+  /// same mesh on any machine. A limit > 0 stops them by the wall clock: the mesh then depends
+  /// on the machine's speed and load at that moment.
+  double OptimizerTimeLimit = 0.0;
+  double SliverBound = 12.0; ///< [deg] perturb and exude stop above this min dihedral
+  unsigned Seed = 0;         ///< CGAL's default random: the same seed, the same mesh
   /// Parallel refinement and optimization (CGAL's TBB mode, all cores): faster, but the mesh
   /// depends on thread scheduling, so Seed no longer makes it reproducible.
   bool Parallel = false;
