@@ -45,6 +45,9 @@ namespace
 {
 using pamtk::bioimpedance::Complex;
 namespace bio = pamtk::bioimpedance;
+/// The highest frequency accepted [Hz]: Gabriel et al.'s Cole-Cole fits span 10 Hz .. 20 GHz;
+/// 100 GHz leaves room for a sweep's end without inventing tissue properties far beyond it.
+constexpr double MaximumFrequency = 100e9;
 
 /// A material's properties: Cole-Cole by tissue name or fixed (sigma, eps_r) values.
 struct Property
@@ -364,11 +367,21 @@ int vtkBioimpedanceSolver::RequestData(
     return 0;
   }
   for (double f : this->Frequencies)
+  {
     if (!(f > 0.0) || !std::isfinite(f))
     {
       vtkErrorMacro("The frequency " << f << " Hz is not positive: give frequencies > 0.");
       return 0;
     }
+    if (f > MaximumFrequency)
+    {
+      vtkErrorMacro("The frequency " << f
+                                     << " Hz is beyond the tissue model (Gabriel et al. "
+                                        "1996 fit 10 Hz .. 20 GHz; at most "
+                                     << MaximumFrequency << " Hz here): give a lower one.");
+      return 0;
+    }
+  }
 
   // Geometry (SI) and electrodes.
   std::vector<std::array<double, 3>> points(static_cast<std::size_t>(nPoints));

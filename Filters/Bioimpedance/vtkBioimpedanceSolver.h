@@ -28,11 +28,11 @@
  * only make the system stiffer). A material with no properties is an error. Optionally
  * anisotropic materials along cell data FibreDirection (SetMaterialAnisotropy).
  *
- * Frequencies: AddFrequency (a list is a sweep; default 50 kHz). The current I0 (Current,
- * default 1 mA) enters by SourceElectrode and leaves by SinkElectrode; AddMeasuringPair(plus,
- * minus) adds voltage pairs (none: the current pair itself). Z = (U+ - U-) / I0 with U+- the
- * mean potential over each electrode's surface (weighted as the current is spread, so the
- * measurement is reciprocal).
+ * Frequencies: AddFrequency (a list is a sweep; default 50 kHz; 0 < f <= 100 GHz). The current I0
+ * (Current, default 1 mA) enters by SourceElectrode and leaves by SinkElectrode;
+ * AddMeasuringPair(plus, minus) adds voltage pairs (none: the current pair itself). Z = (U+ - U-) /
+ * I0 with U+- the mean potential over each electrode's surface (weighted as the current is spread,
+ * so the measurement is reciprocal).
  *
  * Solver: an algebraic multigrid V-cycle (hypre BoomerAMG) of the real SPD matrix
  * K(Re C + |Im C|) (dry skin is almost purely capacitive at 50 kHz, so Re C alone would see it

@@ -82,6 +82,12 @@ int vtkAssignTissueNames::RequestData(
     for (vtkIdType c = 0; c < table->GetNumberOfColumns() && !tissueColumn; ++c)
       if (vtkStringArray::SafeDownCast(table->GetColumn(c)))
         tissueColumn = table->GetColumn(c);
+  if (tissueColumn && !vtkStringArray::SafeDownCast(tissueColumn))
+  {
+    vtkErrorMacro("The tissue table's column `Tissue` is a " << tissueColumn->GetClassName()
+                                                             << ", not a string column of names.");
+    return 0;
+  }
   if (!labelColumn || !tissueColumn || labelColumn == tissueColumn)
   {
     vtkErrorMacro("The tissue table needs a label column and a tissue-name column (named "

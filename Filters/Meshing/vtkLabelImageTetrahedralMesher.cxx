@@ -77,6 +77,21 @@ int vtkLabelImageTetrahedralMesher::RequestData(
     vtkErrorMacro("The parameter " << bad << " is NaN or infinite: give a finite value.");
     return 0;
   }
+  {
+    int e[6];
+    input->GetExtent(e);
+    double size = 0.0; // the image's largest side [image units]
+    for (int d = 0; d < 3; ++d)
+      size = std::max(size, (e[2 * d + 1] - e[2 * d] + 1) * std::abs(input->GetSpacing()[d]));
+    if (this->LabelWeightSigma > size)
+    {
+      vtkErrorMacro("LabelWeightSigma " << this->LabelWeightSigma << " is larger than the image ("
+                                        << size
+                                        << "): a Gaussian that wide smooths every label away; "
+                                           "give about one voxel.");
+      return 0;
+    }
+  }
   std::string error;
   vtkDataArray* labels = pamtk::labels::Find(input, this->LabelArrayName, error);
   pamtk::meshing::LabelImage image;
