@@ -32,6 +32,9 @@ where = meshing.landmarks(body.GetOutputDataObject(1))
 mesher = vtkLabelImageTetrahedralMesher()
 mesher.SetInputConnection(body.GetOutputPort())
 mesher.SetDefaultCellSize(5.0 * spacing)
+# Exude alone: perturb without a time limit takes minutes on this body (measured: the whole mesh
+# 22.7 s without it), and a wall-clock limit would make the mesh depend on the machine's speed.
+mesher.PerturbOff()
 skin = vtkSurfaceLayerExtrusion()
 skin.SetInputConnection(mesher.GetOutputPort())
 skin.SetThickness(1.5)
