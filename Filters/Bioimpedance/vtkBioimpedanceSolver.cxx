@@ -342,23 +342,14 @@ int vtkBioimpedanceSolver::RequestData(
                   "vtkSurfaceLayerExtrusion::AddElectrode (or mark the electrode cells).");
     return 0;
   }
-  if (const vtkIdType c = pamtk::FirstNonFiniteTuple(material); c >= 0)
-  {
-    vtkErrorMacro("Cell " << c << " has a NaN or infinite Material: give integer labels.");
-    return 0;
-  }
-  if (const vtkIdType c = pamtk::FirstNonFiniteTuple(electrodeIds); c >= 0)
-  {
-    vtkErrorMacro("Cell " << c
-                          << " has a NaN or infinite ElectrodeId: give integer ids "
-                             "(-1: no electrode).");
-    return 0;
-  }
-  if (const char* bad = pamtk::FirstNonFiniteParameter(
+  if (std::string error; !pamtk::FiniteTuples(material, error) ||
+      !pamtk::FiniteTuples(electrodeIds, error) ||
+      !pamtk::FiniteParameters(
         { { "Current", this->Current }, { "ContactImpedance", this->ContactImpedance },
-          { "LengthUnit", this->LengthUnit }, { "Tolerance", this->Tolerance } }))
+          { "LengthUnit", this->LengthUnit }, { "Tolerance", this->Tolerance } },
+        error))
   {
-    vtkErrorMacro("The parameter " << bad << " is NaN or infinite: give a finite value.");
+    vtkErrorMacro(<< error);
     return 0;
   }
   if (this->Frequencies.empty())

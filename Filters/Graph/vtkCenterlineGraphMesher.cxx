@@ -88,11 +88,6 @@ std::vector<double> DistanceFromSources(vtkPolyData* mesh, const std::vector<vtk
 }
 }
 
-namespace
-{
-constexpr double MaximumNodes = 1e8; ///< 1D nodes in one output (several GB of arrays)
-}
-
 int vtkCenterlineGraphMesher::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -162,19 +157,23 @@ int vtkCenterlineGraphMesher::RequestData(
   // The node count the settings ask for, before allocating it (MinimumNodesPerEdge or
   // MaximumSpacing can ask for more nodes than a machine holds).
   double requested = 0.0;
-  for (const Edge& edge : edges)
+  try
   {
-    double length = 0.0;
-    for (std::size_t i = 1; i < edge.Points.size(); ++i)
-      length += std::sqrt(
-        vtkMath::Distance2BetweenPoints(edge.Points[i - 1].data(), edge.Points[i].data()));
-    requested += std::max(double(this->MinimumNodesPerEdge), length / this->MaximumSpacing + 1.0);
+    for (const Edge& edge : edges)
+      requested += pamtk::NumberOfSegments(pamtk::PolylineLength(edge.Points), this->MaximumSpacing,
+                     this->MinimumNodesPerEdge) +
+        1.0;
   }
-  if (!(requested <= MaximumNodes))
+  catch (const std::invalid_argument& e)
+  {
+    vtkErrorMacro("Graph mesh: " << e.what() << ".");
+    return 0;
+  }
+  if (!(requested <= pamtk::MaximumSegmentsPerEdge))
   {
     vtkErrorMacro("MaximumSpacing " << this->MaximumSpacing << " and MinimumNodesPerEdge "
                                     << this->MinimumNodesPerEdge << " ask for " << requested
-                                    << " nodes, more than " << MaximumNodes
+                                    << " nodes in all, more than " << pamtk::MaximumSegmentsPerEdge
                                     << ": raise the spacing or lower the node count.");
     return 0;
   }

@@ -1,5 +1,7 @@
 #include "vtkVoronoiCenterlines.h"
 
+#include "pamtkInputChecks.h"
+
 #include "VoronoiCenterlines.h"
 
 #include "vtkCellArray.h"
@@ -16,7 +18,6 @@
 #include "vtkTriangleFilter.h"
 
 #include <algorithm>
-#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -46,25 +47,13 @@ int vtkVoronoiCenterlines::RequestData(
     vtkErrorMacro("The input has no surface: give a vessel surface (vtkPolyData of polygons).");
     return 0;
   }
-  if (!std::isfinite(this->ResamplingStepLength))
-  {
-    vtkErrorMacro("ResamplingStepLength is NaN or infinite: give a step >= 0 (0: no resampling).");
-    return 0;
-  }
   // Finite coordinates first: a NaN point would send CGAL's Delaunay insertion into an endless
   // walk, or merge into a wrong surface silently.
-  for (vtkIdType i = 0; i < input->GetNumberOfPoints(); ++i)
+  if (std::string error; !pamtk::FinitePoints(input->GetPoints(), error) ||
+      !pamtk::FiniteParameters({ { "ResamplingStepLength", this->ResamplingStepLength } }, error))
   {
-    double x[3];
-    input->GetPoint(i, x);
-    if (!std::isfinite(x[0]) || !std::isfinite(x[1]) || !std::isfinite(x[2]))
-    {
-      vtkErrorMacro("Point " << i << " of the input is not finite (" << x[0] << ", " << x[1] << ", "
-                             << x[2]
-                             << "): remove or repair it (e.g. vtkCleanPolyData after fixing "
-                                "the coordinates) before computing centerlines.");
-      return 0;
-    }
+    vtkErrorMacro(<< error);
+    return 0;
   }
   // Triangles with merged points (an STL repeats each point per triangle).
   vtkNew<vtkTriangleFilter> triangles;

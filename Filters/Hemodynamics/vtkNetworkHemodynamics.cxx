@@ -124,7 +124,8 @@ int vtkNetworkHemodynamics::RequestData(
                   "vessel), e.g. vtkCenterlineGraphMesher's output.");
     return 0;
   }
-  if (const char* bad = pamtk::FirstNonFiniteParameter(
+  if (std::string error; !pamtk::FinitePoints(input->GetPoints(), error) ||
+      !pamtk::FiniteParameters(
         { { "LengthUnit", this->LengthUnit }, { "Density", this->Density },
           { "Viscosity", this->Viscosity }, { "ReferencePressure", this->ReferencePressure },
           { "DefaultWaveSpeed", this->DefaultWaveSpeed },
@@ -134,14 +135,10 @@ int vtkNetworkHemodynamics::RequestData(
           { "VenousPressure", this->VenousPressure },
           { "OutletReflection", this->OutletReflection }, { "CellSize", this->CellSize },
           { "Courant", this->Courant }, { "CardiacPeriod", this->CardiacPeriod },
-          { "ConvergenceTolerance", this->ConvergenceTolerance } }))
+          { "ConvergenceTolerance", this->ConvergenceTolerance } },
+        error))
   {
-    vtkErrorMacro("The parameter " << bad << " is NaN or infinite: give a finite value.");
-    return 0;
-  }
-  if (const vtkIdType p = pamtk::FirstNonFinitePoint(input->GetPoints()); p >= 0)
-  {
-    vtkErrorMacro("Point " << p << " has a NaN or infinite coordinate: fix the graph.");
+    vtkErrorMacro(<< error);
     return 0;
   }
   vtkMTimeType key = std::max(this->GetMTime(), input->GetMTime());

@@ -61,20 +61,17 @@ int vtkLabelImageTetrahedralMesher::RequestData(
     vtkErrorMacro("The input image is empty: give a labeled vtkImageData.");
     return 0;
   }
-  if (!pamtk::ImageGeometryIsValid(input, true))
+  if (std::string error; !pamtk::ValidImageGeometry(input, error, true) ||
+      !pamtk::FiniteParameters(
+        { { "FacetSize", this->FacetSize }, { "FacetDistance", this->FacetDistance },
+          { "DefaultCellSize", this->DefaultCellSize }, { "FacetAngle", this->FacetAngle },
+          { "CellRadiusEdgeRatio", this->CellRadiusEdgeRatio },
+          { "SliverBound", this->SliverBound }, { "LabelWeightSigma", this->LabelWeightSigma },
+          { "OptimizerTimeLimit", this->OptimizerTimeLimit },
+          { "FeatureEdgeSize", this->FeatureEdgeSize } },
+        error))
   {
-    vtkErrorMacro("The image's origin or spacing is NaN, infinite or zero: fix its "
-                  "geometry (vtkImageChangeInformation).");
-    return 0;
-  }
-  if (const char* bad = pamtk::FirstNonFiniteParameter({ { "FacetSize", this->FacetSize },
-        { "FacetDistance", this->FacetDistance }, { "DefaultCellSize", this->DefaultCellSize },
-        { "FacetAngle", this->FacetAngle }, { "CellRadiusEdgeRatio", this->CellRadiusEdgeRatio },
-        { "SliverBound", this->SliverBound }, { "LabelWeightSigma", this->LabelWeightSigma },
-        { "OptimizerTimeLimit", this->OptimizerTimeLimit },
-        { "FeatureEdgeSize", this->FeatureEdgeSize } }))
-  {
-    vtkErrorMacro("The parameter " << bad << " is NaN or infinite: give a finite value.");
+    vtkErrorMacro(<< error);
     return 0;
   }
   {

@@ -108,21 +108,14 @@ int vtkSurfaceLayerExtrusion::RequestData(
                   "the default: one above the input's largest).");
     return 0;
   }
-  if (const char* bad = pamtk::FirstNonFiniteParameter({ { "QualityTarget", this->QualityTarget },
-        { "ElectrodeGelThickness", this->ElectrodeGelThickness },
-        { "ElectrodeMetalThickness", this->ElectrodeMetalThickness } }))
+  if (std::string error; !pamtk::FinitePoints(input->GetPoints(), error) ||
+      !pamtk::FiniteTuples(material, error) ||
+      !pamtk::FiniteParameters({ { "QualityTarget", this->QualityTarget },
+                                 { "ElectrodeGelThickness", this->ElectrodeGelThickness },
+                                 { "ElectrodeMetalThickness", this->ElectrodeMetalThickness } },
+        error))
   {
-    vtkErrorMacro("The parameter " << bad << " is NaN or infinite: give a finite value.");
-    return 0;
-  }
-  if (const vtkIdType p = pamtk::FirstNonFinitePoint(input->GetPoints()); p >= 0)
-  {
-    vtkErrorMacro("Point " << p << " has a NaN or infinite coordinate: fix the mesh.");
-    return 0;
-  }
-  if (const vtkIdType c = pamtk::FirstNonFiniteTuple(material); c >= 0)
-  {
-    vtkErrorMacro("Cell " << c << " has a NaN or infinite Material: give integer labels.");
+    vtkErrorMacro(<< error);
     return 0;
   }
 

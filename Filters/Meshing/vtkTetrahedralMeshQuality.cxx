@@ -54,19 +54,11 @@ int vtkTetrahedralMeshQuality::RequestData(
       return 0;
     }
   vtkDataArray* material = input->GetCellData()->GetArray("Material");
-  if (const vtkIdType p = pamtk::FirstNonFinitePoint(input->GetPoints()); p >= 0)
+  if (std::string error; !pamtk::FinitePoints(input->GetPoints(), error) ||
+      !pamtk::FiniteTuples(material, error) ||
+      !pamtk::FiniteParameters({ { "HistogramBinWidth", this->HistogramBinWidth } }, error))
   {
-    vtkErrorMacro("Point " << p << " has a NaN or infinite coordinate: fix the mesh.");
-    return 0;
-  }
-  if (const vtkIdType c = pamtk::FirstNonFiniteTuple(material); c >= 0)
-  {
-    vtkErrorMacro("Cell " << c << " has a NaN or infinite Material: give integer labels.");
-    return 0;
-  }
-  if (!std::isfinite(this->HistogramBinWidth))
-  {
-    vtkErrorMacro("HistogramBinWidth is not finite: give a width in degrees (0.1 .. 90).");
+    vtkErrorMacro(<< error);
     return 0;
   }
 

@@ -18,7 +18,6 @@
 #include "vtkStringArray.h"
 
 #include <algorithm>
-#include <cmath>
 #include <initializer_list>
 #include <memory>
 #include <stdexcept>
@@ -160,16 +159,13 @@ int vtkAnthropometricScaling::UpdatePlan(vtkImageData* input)
   if (this->Internals->Plan && this->Internals->Built == now)
     return 1;
   this->Internals->Plan.reset();
-  if (input && !pamtk::ImageGeometryIsValid(input))
+  if (std::string error; (input && !pamtk::ValidImageGeometry(input, error)) ||
+      !pamtk::FiniteParameters(
+        { { "BlendLength", this->BlendLength }, { "BodyAxis[0]", this->BodyAxis[0] },
+          { "BodyAxis[1]", this->BodyAxis[1] } },
+        error))
   {
-    vtkErrorMacro("The image's origin or spacing is NaN, infinite or not positive: fix its "
-                  "geometry (vtkImageChangeInformation).");
-    return 0;
-  }
-  if (!std::isfinite(this->BlendLength) || !std::isfinite(this->BodyAxis[0]) ||
-    !std::isfinite(this->BodyAxis[1]))
-  {
-    vtkErrorMacro("BlendLength or BodyAxis is NaN or infinite: give finite values.");
+    vtkErrorMacro(<< error);
     return 0;
   }
   try

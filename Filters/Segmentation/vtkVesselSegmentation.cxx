@@ -66,19 +66,16 @@ int vtkVesselSegmentation::RequestData(
                       "axis-aligned first (vtkImageReslice).");
         return 0;
       }
-  if (!pamtk::ImageGeometryIsValid(input))
+  if (std::string error; !pamtk::ValidImageGeometry(input, error) ||
+      !pamtk::FiniteParameters(
+        { { "Lower", this->Lower }, { "Upper", this->Upper },
+          { "WindowSigmas", this->WindowSigmas }, { "EndMargin", this->EndMargin },
+          { "PropagationScaling", this->PropagationScaling },
+          { "CurvatureScaling", this->CurvatureScaling },
+          { "MaximumRMSError", this->MaximumRMSError } },
+        error))
   {
-    vtkErrorMacro("The image's origin or spacing is NaN, infinite or not positive: fix its "
-                  "geometry (vtkImageChangeInformation).");
-    return 0;
-  }
-  if (const char* bad = pamtk::FirstNonFiniteParameter({ { "Lower", this->Lower },
-        { "Upper", this->Upper }, { "WindowSigmas", this->WindowSigmas },
-        { "EndMargin", this->EndMargin }, { "PropagationScaling", this->PropagationScaling },
-        { "CurvatureScaling", this->CurvatureScaling },
-        { "MaximumRMSError", this->MaximumRMSError } }))
-  {
-    vtkErrorMacro("The parameter " << bad << " is NaN or infinite: give a finite value.");
+    vtkErrorMacro(<< error);
     return 0;
   }
   for (double x : this->Seeds)

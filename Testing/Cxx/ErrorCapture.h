@@ -15,19 +15,17 @@ class ErrorCapture : public vtkCommand
 {
 public:
   static ErrorCapture* New() { return new ErrorCapture; }
-  /// Observes `object`'s ErrorEvent (and its warnings) until the capture is deleted.
+  /// Observes `object`'s ErrorEvent until the capture is deleted.
   static vtkSmartPointer<ErrorCapture> On(vtkObject* object)
   {
     auto capture = vtkSmartPointer<ErrorCapture>::Take(New());
     object->AddObserver(vtkCommand::ErrorEvent, capture);
-    object->AddObserver(vtkCommand::WarningEvent, capture);
     return capture;
   }
-  void Execute(vtkObject*, unsigned long event, void* data) override
+  void Execute(vtkObject*, unsigned long, void* data) override
   {
-    std::string& text = event == vtkCommand::ErrorEvent ? this->Errors : this->Warnings;
-    text += data ? static_cast<const char*>(data) : "";
-    text += "\n";
+    this->Errors += data ? static_cast<const char*>(data) : "";
+    this->Errors += "\n";
   }
   /// True when one captured error contains `part`.
   bool ErrorContains(const std::string& part) const
@@ -35,7 +33,6 @@ public:
     return this->Errors.find(part) != std::string::npos;
   }
   std::string Errors;
-  std::string Warnings;
 };
 }
 

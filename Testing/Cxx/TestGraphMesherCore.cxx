@@ -14,6 +14,10 @@ TEST(GraphMesher, NumberOfSegmentsIsTheSmallestMeetingBothBounds)
   EXPECT_EQ(NumberOfSegments(0.3, 0.1, 7), 6);
   EXPECT_THROW(NumberOfSegments(1.0, 0.0, 3), std::invalid_argument);
   EXPECT_THROW(NumberOfSegments(1.0, 1.0, 1), std::invalid_argument);
+  // Counts past MaximumSegmentsPerEdge (they overflowed int and asked for 2^31 nodes before).
+  EXPECT_EQ(NumberOfSegments(1.0, 1e-8, 2), 100000000);
+  EXPECT_THROW(NumberOfSegments(1.0, 1e-12, 2), std::invalid_argument);
+  EXPECT_THROW(NumberOfSegments(1.0, 1.0, 2147483647), std::invalid_argument);
 }
 
 TEST(GraphMesher, UniformSpacingAlongABentPolyline)

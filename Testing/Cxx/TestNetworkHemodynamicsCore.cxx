@@ -354,7 +354,6 @@ TEST(NetworkHemodynamics, BadInputIsRejected)
   bad.Vessels.back().Name = "left leg";
   bad.Nodes.push_back(Resistance(1e7));
   bad.Nodes.push_back(Resistance(1e7));
-  bad.Nodes[2].Kind = NodeKind::OutletResistance;
   EXPECT_NE(message(bad).find("no inlet and would stay at rest"), std::string::npos)
     << message(bad);
   EXPECT_NE(message(bad).find("1 (left leg)"), std::string::npos) << message(bad);

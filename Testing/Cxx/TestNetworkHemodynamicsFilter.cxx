@@ -226,7 +226,5 @@ TEST(NetworkHemodynamicsFilter, PartWithoutInletIsAnError)
   auto errors = pamtk::testing::ErrorCapture::On(flow);
   EXPECT_EQ(flow->GetExecutive()->Update(), 0);
   EXPECT_TRUE(errors->ErrorContains("no inlet and would stay at rest")) << errors->Errors;
-  EXPECT_TRUE(errors->ErrorContains("vessel 1, 2 (vessel 2)") ||
-    errors->ErrorContains("1 (vessel 1), 2 (vessel 2)"))
-    << errors->Errors;
+  EXPECT_TRUE(errors->ErrorContains("2 vessel(s): 1 (vessel 1), 2 (vessel 2)")) << errors->Errors;
 }

@@ -14,7 +14,8 @@ parameters); the cases are derived from it by class:
 - absurd-parameters: each numeric parameter at 0, -1, 1e30 and NaN.
 
 Run as `python3 bad_input_cases.py FILTER` it runs FILTER's cases one after another in this
-process and prints one JSON line per case as it finishes (the driver, test_bad_input.py, kills
+process and prints the number of cases, then one JSON line per case as it starts and as it
+finishes (the driver, test_bad_input.py, kills
 the process when a case outlives its timeout and starts again after it). Outcomes: `error`
 (RequestData returned 0 and an error was reported), `ok` (no error and finite outputs),
 `clamped` (a parameter brought into its documented range by vtkSetClampMacro, finite outputs),
@@ -31,7 +32,6 @@ import sys
 
 import vtk
 
-import pamtk
 from pamtk.pamtkFilters import (
     vtkAnthropometricScaling,
     vtkAssignTissueNames,
@@ -48,6 +48,10 @@ from pamtk.pamtkFilters import (
     vtkVesselSegmentation,
     vtkVoronoiCenterlines,
 )
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from test_bioimpedance import bar  # noqa: E402 - the bar of muscle between metal plates
+from test_hemodynamics import straight_vessel  # noqa: E402 - one vessel along x with MeanRadius
 
 DATA = os.environ.get("PAMTK_TEST_DATA_DIR", os.path.join(os.path.dirname(__file__), "..", "Data"))
 OUT = os.environ.get("PAMTK_TEST_OUTPUT_DIR", "/tmp")
@@ -70,34 +74,6 @@ def label_box(n=12, spacing=2.0, inner=3):
         core = all(n // 2 - 2 <= c < n // 2 + 2 for c in (i, j, k))
         s.SetValue(p, inner if core else (1 if outer else 0))
     return image
-
-
-def tet_bar():
-    """The bioimpedance bar: 40 x 10 x 10 mm of 5 mm cubes as tets, muscle between metal plates,
-    electrodes 0 and 1 at the ends, TissueNames in field data."""
-    image = vtk.vtkImageData()
-    image.SetDimensions(9, 3, 3)
-    image.SetSpacing(5.0, 5.0, 5.0)
-    material, electrode = vtk.vtkIntArray(), vtk.vtkIntArray()
-    material.SetName("Material")
-    electrode.SetName("ElectrodeId")
-    for c in range(image.GetNumberOfCells()):
-        i = c % 8
-        material.InsertNextValue(2 if i in (0, 7) else 1)
-        electrode.InsertNextValue(1 if i == 0 else (0 if i == 7 else -1))
-    image.GetCellData().AddArray(material)
-    image.GetCellData().AddArray(electrode)
-    tets = vtk.vtkDataSetTriangleFilter()
-    tets.SetInputData(image)
-    tets.Update()
-    grid = vtk.vtkUnstructuredGrid()
-    grid.DeepCopy(tets.GetOutput())
-    names = vtk.vtkStringArray()
-    names.SetName("TissueNames")
-    for n in ("Background", "Muscle", "Electrode Metal"):
-        names.InsertNextValue(n)
-    grid.GetFieldData().AddArray(names)
-    return grid
 
 
 def open_tube():
@@ -126,26 +102,6 @@ def read_polydata(name):
     out = vtk.vtkPolyData()
     out.DeepCopy(r.GetOutput())
     return out
-
-
-def straight_vessels():
-    """Two vessels in series along x (mm) with MeanRadius, as a graph."""
-    data = vtk.vtkPolyData()
-    points, lines = vtk.vtkPoints(), vtk.vtkCellArray()
-    for x in (0, 50, 100):
-        points.InsertNextPoint(x, 0, 0)
-    for a, b in ((0, 1), (1, 2)):
-        lines.InsertNextCell(2)
-        lines.InsertCellPoint(a)
-        lines.InsertCellPoint(b)
-    radius = vtk.vtkDoubleArray()
-    radius.SetName("MeanRadius")
-    radius.InsertNextValue(3.0)
-    radius.InsertNextValue(2.5)
-    data.SetPoints(points)
-    data.SetLines(lines)
-    data.GetCellData().AddArray(radius)
-    return data
 
 
 def inflow_table():
@@ -322,7 +278,7 @@ def _hemodynamics():
     return h
 
 
-register("NetworkHemodynamics", _hemodynamics, lambda: [straight_vessels(), inflow_table()],
+register("NetworkHemodynamics", _hemodynamics, lambda: [straight_vessel(100.0, 3.0), inflow_table()],
          arrays=[(0, "cell", "MeanRadius"), (1, "row", "Time"), (1, "row", "Flow")],
          parameters=["LengthUnit", "Density", "Viscosity", "DefaultWaveSpeed", "CardiacPeriod",
                      "MaximumCycles", "ConvergenceTolerance", "NumberOfTimeSteps", "CellSize",
@@ -384,7 +340,7 @@ def _bio_bad_ids(a, i):
     a.SetSourceElectrode(7)
 
 
-register("BioimpedanceSolver", _bioimpedance, lambda: [tet_bar(), None],
+register("BioimpedanceSolver", _bioimpedance, lambda: [bar(), None],
          arrays=[(0, "cell", "Material"), (0, "cell", "ElectrodeId"), (0, "field", "TissueNames")],
          parameters=["LengthUnit", "Current", "Tolerance", "MaxIterations", "ContactImpedance",
                      "GroundPointId"],
@@ -493,11 +449,11 @@ def cases(name):
     """(case class, label, mutate(algorithm, inputs)) of the filter."""
     spec = FILTERS[name]
     out = []
-    n_ports = len(spec["inputs"]())
-    for port in range(n_ports):
+    valid_inputs = spec["inputs"]()
+    n_ports = len(valid_inputs)
+    for port, valid in enumerate(valid_inputs):
         out.append(("empty", "port %d empty" % port,
                     lambda a, i, port=port: i.__setitem__(port, empty_like(i[port]) or vtk.vtkPolyData())))
-        valid = spec["inputs"]()[port]
         for k, other in enumerate(other_types(valid) if valid is not None else []):
             out.append(("wrong-type", "port %d given %s" % (port, other.GetClassName()),
                         lambda a, i, port=port, k=k: i.__setitem__(
@@ -664,7 +620,9 @@ def main(name, start=0):
     # to std::cout) goes to stderr.
     records = os.fdopen(os.dup(1), "w")
     os.dup2(2, 1)
-    for index, (cls, label, mutate) in enumerate(cases(name)):
+    all_cases = cases(name)
+    print(json.dumps({"total": len(all_cases)}), file=records, flush=True)
+    for index, (cls, label, mutate) in enumerate(all_cases):
         if index < start:
             continue
         print(json.dumps({"index": index, "class": cls, "label": label, "started": True}),
@@ -675,7 +633,4 @@ def main(name, start=0):
 
 
 if __name__ == "__main__":
-    if sys.argv[1] == "--list":
-        print(json.dumps({n: len(cases(n)) for n in FILTERS}))
-    else:
-        main(sys.argv[1], int(sys.argv[2]) if len(sys.argv) > 2 else 0)
+    main(sys.argv[1], int(sys.argv[2]) if len(sys.argv) > 2 else 0)

@@ -102,8 +102,8 @@ def run_filter(name):
     starting after the case it was in. Returns the list of case records."""
     results = {}
     start = 0
-    total = bad_input_cases_count(name)
-    while start < total:
+    total = None  # the first child says how many cases there are
+    while total is None or start < total:
         child = subprocess.Popen([sys.executable, os.path.join(HERE, "bad_input_cases.py"), name,
                                   str(start)], stdout=subprocess.PIPE, stderr=subprocess.DEVNULL,
                                  text=True, bufsize=1)
@@ -127,10 +127,13 @@ def run_filter(name):
                                                      message="exit code %d" % code)
                     start = current["index"] + 1
                 else:
+                    assert total is not None, "%s: the cases could not be built (exit %d)" % (name, code)
                     start = total
                 break
             record = json.loads(line)
-            if record.get("started"):
+            if "total" in record:
+                total = record["total"]
+            elif record.get("started"):
                 current = record
                 deadline = time.monotonic() + CASE_TIMEOUT
             else:
@@ -139,10 +142,6 @@ def run_filter(name):
                 start = record["index"] + 1
                 deadline = time.monotonic() + CASE_TIMEOUT
     return [results[k] for k in sorted(results)]
-
-
-def bad_input_cases_count(name):
-    return len(bad_input_cases.cases(name))
 
 
 def matrix(all_results):

@@ -372,11 +372,15 @@ ConductorSystem::ConductorSystem(std::vector<std::array<double, 3>> points,
     {
       Eigen::Matrix<double, 4, 3> grad;
       const auto& T = this->Tets[t];
-      const TetMeasure m =
-        MeasureTet(this->Points[std::size_t(T[0])], this->Points[std::size_t(T[1])],
-          this->Points[std::size_t(T[2])], this->Points[std::size_t(T[3])]);
+      if (MeasureTet(this->Points[std::size_t(T[0])], this->Points[std::size_t(T[1])],
+            this->Points[std::size_t(T[2])], this->Points[std::size_t(T[3])])
+            .Flat())
+      {
+        bad[t] = 1;
+        return;
+      }
       const double volume = Gradients(this->Points, T, grad);
-      if (!(volume > 0.0) || m.Flat())
+      if (!(volume > 0.0))
       {
         bad[t] = 1;
         return;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 namespace pamtk
 {
@@ -17,9 +18,14 @@ int NumberOfSegments(double length, double maximumSpacing, int minimumNodes)
     throw std::invalid_argument("MinimumNodesPerEdge must be at least 2 (the edge's end points)");
   }
   // A relative slack so that L = 10 h gives exactly 10 segments despite rounding.
-  const double exact = length / maximumSpacing;
-  const int bySpacing = std::max(1, int(std::ceil(exact * (1.0 - 1e-12))));
-  return std::max(bySpacing, minimumNodes - 1);
+  const double exact = std::max(std::ceil(length / maximumSpacing * (1.0 - 1e-12)), 1.0);
+  const double n = std::max(exact, double(minimumNodes) - 1.0);
+  if (!(n <= MaximumSegmentsPerEdge))
+    throw std::invalid_argument("an edge of length " + std::to_string(length) +
+      " at MaximumSpacing " + std::to_string(maximumSpacing) + " and MinimumNodesPerEdge " +
+      std::to_string(minimumNodes) + " would have " + std::to_string(n) + " segments, more than " +
+      std::to_string(MaximumSegmentsPerEdge) + ": raise the spacing or lower the node count");
+  return int(n);
 }
 
 ResampledEdge ResampleEdge(const std::vector<Vec3>& points, const std::vector<double>& radii,

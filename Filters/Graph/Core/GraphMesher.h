@@ -23,8 +23,12 @@ struct ResampledEdge
   double Spacing = 0.0;
 };
 
+/// The most segments one edge may have (1e8 nodes are gigabytes of arrays).
+constexpr double MaximumSegmentsPerEdge = 1e8;
+
 /// Number of segments: the smallest n with Length / n <= maximumSpacing and n + 1 >=
-/// minimumNodes. Throws std::invalid_argument if maximumSpacing <= 0 or minimumNodes < 2.
+/// minimumNodes. Throws std::invalid_argument if maximumSpacing <= 0 or minimumNodes < 2, or
+/// if n would exceed MaximumSegmentsPerEdge.
 int NumberOfSegments(double length, double maximumSpacing, int minimumNodes);
 
 /// Resamples a polyline (at least 2 points) with a radius per point.

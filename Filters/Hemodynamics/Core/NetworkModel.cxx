@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <functional>
 #include <map>
 #include <stdexcept>
 
@@ -86,8 +85,11 @@ void ThrowOnComponentWithoutInlet(const Network& net)
   std::vector<int> parent(net.Nodes.size());
   for (std::size_t n = 0; n < parent.size(); ++n)
     parent[n] = int(n);
-  const std::function<int(int)> root = [&](int n) {
-    return parent[std::size_t(n)] == n ? n : parent[std::size_t(n)] = root(parent[std::size_t(n)]);
+  const auto root = [&parent](int n)
+  {
+    while (parent[std::size_t(n)] != n)
+      n = parent[std::size_t(n)] = parent[std::size_t(parent[std::size_t(n)])]; // path halving
+    return n;
   };
   for (const Vessel& v : net.Vessels)
     parent[std::size_t(root(v.StartNode))] = root(v.EndNode);
@@ -178,8 +180,7 @@ void Network::Validate() const
     if (degree[n] > 1 && c.Kind != NodeKind::Junction)
       throw std::invalid_argument(name + " joins " + std::to_string(degree[n]) +
         " vessels: a boundary condition needs a free vessel end");
-    if (c.Kind == NodeKind::InletFlow || c.Kind == NodeKind::InletPressure ||
-      c.Kind == NodeKind::InletVelocity)
+    if (IsInlet(c.Kind))
     {
       inlet = true;
       c.Table.Validate(name + " (inlet)");
