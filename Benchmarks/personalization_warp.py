@@ -10,6 +10,9 @@
 2. Untangling: a 100-point plane (10 x 10 grid) with patient points pushed across their
    neighbours so that about 20 reference triangles fold: the time of the filter on a one-slice
    image (triangulation, untangling, sampling), folded triangles before and after.
+3. A folding blend: the volume of 1 with two neighbouring outline points of the middle plane
+   swapped (its map untangled, the blends with both neighbours fold): the warp with RepairBlend
+   off and on, folded voxels and repaired slices.
 """
 import resource
 import sys
@@ -51,8 +54,9 @@ def planes_for(nx, ny, nz, count=30, seed=1):
     return planes
 
 
-def warp_seconds(image, planes):
+def warp_seconds(image, planes, repair=True):
     warp = vtkPiecewiseAffineImageWarp()
+    warp.SetRepairBlend(repair)
     warp.SetInputData(image)
     warp.SetInputData(1, personalization.control_points(planes))
     start = time.perf_counter()
@@ -102,6 +106,20 @@ def main():
           "min det J %.3g, %.3f s (the whole filter on a 512^2 slice)"
           % (fd.GetArray("InvertedTrianglesBefore").GetValue(0), fd.GetArray("InvertedTrianglesAfter").GetValue(0),
              fd.GetArray("AuxiliaryPoints").GetValue(0), fd.GetArray("MinimumDetJ").GetValue(0), seconds))
+
+    # A folding blend between planes.
+    swapped = [dict(p) for p in planes]
+    swapped[1]["patient"] = list(swapped[1]["patient"])
+    swapped[1]["patient"][3], swapped[1]["patient"][4] = swapped[1]["patient"][4], swapped[1]["patient"][3]
+    for repair in (False, True):
+        seconds, warp = warp_seconds(image, swapped, repair)
+        fd = warp.GetOutput().GetFieldData()
+        print("middle plane with a swapped pair, RepairBlend %s: %.2f s, %d folded voxels (min 3D det J "
+              "%.3g), linear blend folds on %d slices, %d slices repaired, peak RSS so far %.2f GB"
+              % ("on" if repair else "off", seconds, fd.GetArray("FoldedVoxels").GetValue(0),
+                 fd.GetArray("MinimumJacobian3D").GetValue(0), fd.GetArray("FoldedBlendSlices").GetValue(0),
+                 fd.GetArray("RepairedSlices").GetValue(0),
+                 resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0 ** 2))
 
 
 if __name__ == "__main__":

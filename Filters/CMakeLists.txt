@@ -145,9 +145,11 @@ set_target_properties(pamtkSourcesCore PROPERTIES
   CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON POSITION_INDEPENDENT_CODE ON)
 
 # Personalization core: per-plane piecewise affine maps on CGAL's 2D Delaunay triangulation,
-# untangled with LBFGS++ (Debian's liblbfgspp-dev, header-only, on Eigen), warps over TBB.
+# the blend between planes on their overlay (CGAL's constrained triangulation), untangled with
+# LBFGS++ (Debian's liblbfgspp-dev, header-only, on Eigen), warps over TBB.
 find_path(LBFGSPP_INCLUDE_DIR LBFGS.h REQUIRED)
 add_library(pamtkPersonalizationCore STATIC Personalization/Core/PlaneMap.cxx
+  Personalization/Core/Untangle.cxx Personalization/Core/PlaneBlend.cxx
   Personalization/Core/PlaneWarp.cxx Personalization/Core/PartScaling.cxx)
 target_include_directories(pamtkPersonalizationCore PUBLIC
   "${CMAKE_CURRENT_SOURCE_DIR}/Personalization/Core")

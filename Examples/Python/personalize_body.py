@@ -50,6 +50,7 @@ for k in range(fd.GetArray("MinimumDetJ").GetNumberOfTuples()):
     print("plane %d: %d folded triangles before untangling, %d after, min det J %.3f"
           % (k, fd.GetArray("InvertedTrianglesBefore").GetValue(k), fd.GetArray("InvertedTrianglesAfter").GetValue(k),
              fd.GetArray("MinimumDetJ").GetValue(k)))
-print("3D Jacobian >= %.3f, folded voxels: %d" % (fd.GetArray("MinimumJacobian3D").GetValue(0),
-                                                  fd.GetArray("FoldedVoxels").GetValue(0)))
+print("3D Jacobian >= %.3f, folded voxels: %d (the linear blend between planes folds on %d slices, "
+      "%d slices repaired)" % (fd.GetArray("MinimumJacobian3D").GetValue(0), fd.GetArray("FoldedVoxels").GetValue(0),
+                               fd.GetArray("FoldedBlendSlices").GetValue(0), fd.GetArray("RepairedSlices").GetValue(0)))
 print("wrote patient_labels.vti, displacement.vti, control_planes.png in " + args.output)

@@ -339,7 +339,7 @@ int vtkPiecewiseAffineImageWarp::RequestData(
   std::unique_ptr<pp::PlaneWarp> warp;
   try
   {
-    warp = std::make_unique<pp::PlaneWarp>(planes, grid, options);
+    warp = std::make_unique<pp::PlaneWarp>(planes, grid, options, this->RepairBlend);
   }
   catch (const std::invalid_argument& e)
   {
@@ -386,12 +386,24 @@ int vtkPiecewiseAffineImageWarp::RequestData(
   AddPerPlane(fd, "MinimumDetJ", minDet);
   AddPerPlane(fd, "MinimumJacobian3D", { report.MinJacobian3D });
   AddPerPlane(fd, "FoldedVoxels", { double(report.FoldedVoxels) });
+  AddPerPlane(fd, "LinearBlendMinimumDetJ", { warp->LinearBlendMinDetJ() });
+  double foldedSlices = 0.0, repairedSlices = 0.0;
+  for (const pp::PlaneWarp::PairRepair& pair : warp->Repairs())
+  {
+    foldedSlices += pair.FoldedSlices;
+    repairedSlices += pair.RepairedSlices;
+  }
+  AddPerPlane(fd, "FoldedBlendSlices", { foldedSlices });
+  AddPerPlane(fd, "RepairedSlices", { repairedSlices });
   if (report.FoldedVoxels > 0)
     vtkWarningMacro(<< report.FoldedVoxels
                     << " voxels fold between planes (3D Jacobian <= 0, smallest "
-                    << report.MinJacobian3D
-                    << "): the planes' local rotations differ too much there; add a plane "
-                       "between them or move their points.");
+                    << report.MinJacobian3D << ") "
+                    << (this->RepairBlend
+                           ? "after the repair of the blend"
+                           : "in the linear blend: turn RepairBlend on, add a plane between "
+                             "them or move their points")
+                    << ".");
 
   if (this->ProduceDisplacementField)
   {
@@ -437,7 +449,8 @@ int vtkPiecewiseAffineImageWarp::RequestData(
         first + map.Triangles[t][2] };
       triangles->InsertNextCell(3, ids);
       planeId->InsertNextValue(int(k));
-      detJ->InsertNextValue(map.DetJ(t));
+      // A triangle flat to rounding has no area and no meaningful det J.
+      detJ->InsertNextValue(map.IsFlat(t) ? std::nan("") : map.DetJ(t));
     }
   }
   triangulations->SetPoints(vertices);
@@ -459,6 +472,7 @@ void vtkPiecewiseAffineImageWarp::PrintSelf(ostream& os, vtkIndent indent)
      << indent << "OutsideValue: " << this->OutsideValue << "\n"
      << indent << "AuxiliaryGridSpacing: " << this->AuxiliaryGridSpacing << "\n"
      << indent << "ProduceDisplacementField: " << this->ProduceDisplacementField << "\n"
+     << indent << "RepairBlend: " << this->RepairBlend << "\n"
      << indent << "OutputOrigin: " << this->OutputOrigin[0] << " " << this->OutputOrigin[1] << " "
      << this->OutputOrigin[2] << "\n"
      << indent << "OutputSpacing: " << this->OutputSpacing[0] << " " << this->OutputSpacing[1]

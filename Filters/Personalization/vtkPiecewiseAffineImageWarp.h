@@ -23,26 +23,42 @@
  * themselves, so nothing outside the points' hull is lost), the same topology on the reference
  * points, one affine map per triangle. Where the reference triangulation folds (det J <= 0),
  * auxiliary points are inserted (edge midpoints between control points and a grid of
- * AuxiliaryGridSpacing away from them) and their reference positions placed by the
- * foldover-free barrier method of Garanzha et al. 2021 (ACM TOG 40(4), "Foldover-free maps in 50
- * lines of code"), the control points fixed, until every det J > 0; if that fails, an error names
- * the points. Between two planes the map is the linear combination of the two planes' maps by
- * the voxel's z; beyond the outer planes the outer plane's map holds (shifted along z by that
- * plane's displacement). Each output voxel takes the input at its reference position (inverse
- * mapping): nearest neighbour (default; labels stay the input's labels) or trilinear
- * (Interpolation LINEAR, for intensities); OutsideValue beyond the input. Multithreaded over
- * slices (TBB).
+ * AuxiliaryGridSpacing away from them) at the plain map's positions, and those within rings of
+ * the folded triangles (2, doubled while a fold stays) placed by the foldover-free barrier
+ * method of Garanzha et al. 2021 (ACM TOG 40(4), "Foldover-free maps in 50 lines of code"), the
+ * control points and the others fixed, until every det J > 0 (away from the folds the map stays
+ * the plain one); if that fails, an error names the points. Between two planes the map is the
+ * linear combination of the two planes' maps by the voxel's z; beyond the outer planes the outer
+ * plane's map holds (shifted along z by that plane's displacement). That combination of two
+ * fold-free maps can itself fold (where J_A^-1 J_B has a negative eigenvalue, e.g. a pair of points
+ * untangled differently in the two planes); with RepairBlend (default on) the combination is
+ * checked exactly on the common refinement of the two planes' triangulations (det J of a blend of
+ * two affine maps is a quadratic in z), and if it folds anywhere between them, then on every
+ * slice between the two planes the folding triangles and rings of their neighbours are placed by
+ * the same barrier method against targets that cannot fold (the planes' Jacobians interpolated
+ * by rotation angle and stretch), slice after slice from the lower plane (so the map changes
+ * smoothly along z and meets both planes' maps), the rest keeping the linear combination; a
+ * fold-free solution always exists (Tutte's theorem), the region grows until every slice is
+ * fold-free (pamtk::personalization::RepairedBlend, PlaneBlend.h). Every voxel's 3D Jacobian is
+ * then positive. Each output voxel takes the input at its reference position
+ * (inverse mapping): nearest neighbour (default; labels stay the input's labels) or trilinear
+ * (Interpolation LINEAR, for intensities); OutsideValue beyond the input. Multithreaded over slices
+ * (TBB).
  *
  * Outputs: 0 the warped image (the input's field data, e.g. TissueNames, passed on), with field
  * data InvertedTrianglesBefore, InvertedTrianglesAfter, AuxiliaryPoints, MinimumDetJ (one value
  * per plane, planes in patient z order), MinimumJacobian3D and FoldedVoxels (the 3D Jacobian of
- * the blended map: blending two valid planes can still fold where their rotations differ);
+ * the output -> reference map over the voxels: 0 folded with RepairBlend),
+ * LinearBlendMinimumDetJ (the smallest det J of the plain linear combination over the slices
+ * between planes; <= 0 where it folds), FoldedBlendSlices (slices where it folds) and
+ * RepairedSlices;
  * 1 the displacement field (3-component point scalars `Displacement` = reference position -
  * output position, on the output grid; a vtkGridTransform with it as displacement grid is the
  * output -> reference map, e.g. as vtkImageReslice's ResliceTransform), when
  * ProduceDisplacementField is on (else empty); 2 the planes' triangulations as vtkPolyData
  * (patient positions, point data ReferencePosition and VertexKind 0 control / 1 frame anchor /
- * 2 auxiliary, cell data PlaneId and DetJ).
+ * 2 auxiliary, cell data PlaneId and DetJ: NaN for a triangle flat to rounding, e.g. at an edge
+ * midpoint on the hull, which has no area and holds no voxel).
  *
  * Bad input (no control points, unequal counts, duplicate or collinear points, points outside
  * the output box, planes in the wrong order, a non-axis-aligned image, an empty image, NaN) is an
@@ -94,6 +110,17 @@ public:
   ///@}
 
   ///@{
+  /**
+   * Repair the slices between planes where the linear combination of the planes' maps folds
+   * (the 3D Jacobian stays positive). Default on; off: the paper's plain linear combination,
+   * folds reported in FoldedVoxels with a warning.
+   */
+  vtkSetMacro(RepairBlend, bool);
+  vtkGetMacro(RepairBlend, bool);
+  vtkBooleanMacro(RepairBlend, bool);
+  ///@}
+
+  ///@{
   /** Fill output 1 with the displacement field. Default off. */
   vtkSetMacro(ProduceDisplacementField, bool);
   vtkGetMacro(ProduceDisplacementField, bool);
@@ -135,6 +162,7 @@ protected:
   double OutsideValue = 0.0;
   double AuxiliaryGridSpacing = 0.0;
   bool ProduceDisplacementField = false;
+  bool RepairBlend = true;
   double OutputOrigin[3] = { 0.0, 0.0, 0.0 };
   double OutputSpacing[3] = { 1.0, 1.0, 1.0 };
   int OutputExtent[6] = { 0, -1, 0, -1, 0, -1 };

@@ -1,7 +1,9 @@
 // Personalization core: piecewise affine plane maps (identity, one affine map, untangling, the
-// impossible case), the warp between planes (halfway voxels, area ratios, labels kept) and the
-// scaling by parts (heights to a voxel, no gaps); bad input.
+// impossible case), the blend between planes (the overlay of two maps, folding triangles, the
+// repair: fold-free and continuous), the warp between planes (halfway voxels, area ratios, labels
+// kept) and the scaling by parts (heights to a voxel, no gaps); bad input.
 #include "PartScaling.h"
+#include "PlaneBlend.h"
 #include "PlaneMap.h"
 #include "PlaneWarp.h"
 
@@ -10,6 +12,7 @@
 #include <cmath>
 #include <cstdint>
 #include <iostream>
+#include <memory>
 #include <set>
 
 using namespace pamtk::personalization;
@@ -197,6 +200,238 @@ TEST(PlaneMap, AFoldIsUntangled)
     EXPECT_EQ(map.Patient[i], patient[i]);
     EXPECT_EQ(map.Reference[i], reference[i]);
   }
+}
+
+namespace
+{
+/// A 6 x 6 grid of control points 10 apart; with `fold`, one patient point pushed across its
+/// neighbour's edge while its reference point stays (the map folds, and is untangled).
+ControlPlane GridPlane(double z, bool fold)
+{
+  std::vector<Point2> reference, patient;
+  for (int j = 0; j < 6; ++j)
+    for (int i = 0; i < 6; ++i)
+    {
+      reference.push_back({ -25.0 + 10.0 * i, -25.0 + 10.0 * j });
+      patient.push_back(reference.back());
+    }
+  if (fold)
+    patient[14] = { patient[14][0] + 13.0, patient[14][1] + 1.0 };
+  return Plane(z, z, patient, reference);
+}
+
+double Area(const Point2& a, const Point2& b, const Point2& c)
+{
+  return 0.5 * ((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]));
+}
+
+double Det(const std::array<double, 4>& J)
+{
+  return J[0] * J[3] - J[1] * J[2];
+}
+}
+
+TEST(PlaneBlend, TheOverlayRefinesBothMaps)
+{
+  PlaneMapOptions options;
+  options.Frame = { -40.0, 40.0, -40.0, 40.0 };
+  const PlaneMap a = BuildPlaneMap(GridPlane(0.0, false), options);
+  const PlaneMap b = BuildPlaneMap(GridPlane(10.0, true), options);
+  ASSERT_GT(b.InvertedBefore, 0);
+  const PlaneOverlay overlay = OverlayPlaneMaps(a, b, options.Frame);
+  std::cout << "measured: overlay of " << a.Triangles.size() << " and " << b.Triangles.size()
+            << " triangles: " << overlay.Triangles.size() << " triangles, "
+            << overlay.Patient.size() << " vertices\n";
+  EXPECT_GE(overlay.Triangles.size(), std::max(a.Triangles.size(), b.Triangles.size()));
+  // It tiles the frame, counter-clockwise.
+  double total = 0.0;
+  int flat = 0;
+  for (std::size_t f = 0; f < overlay.Triangles.size(); ++f)
+  {
+    const auto& tri = overlay.Triangles[f];
+    const double area =
+      Area(overlay.Patient[tri[0]], overlay.Patient[tri[1]], overlay.Patient[tri[2]]);
+    ASSERT_GE(area, 0.0);
+    ASSERT_TRUE(area > 0.0 || overlay.Flat[f]);
+    total += area;
+    flat += overlay.Flat[f];
+  }
+  std::cout << "measured: " << flat << " of them flat to rounding\n";
+  EXPECT_NEAR(total, 80.0 * 80.0, 1e-9 * 6400.0);
+  // On each of its triangles both maps are affine: the vertices' images give the maps' Jacobians.
+  for (std::size_t f = 0; f < overlay.Triangles.size(); ++f)
+  {
+    if (overlay.Flat[f])
+      continue;
+    const auto& tri = overlay.Triangles[f];
+    PlaneMap one;
+    one.Patient = { overlay.Patient[tri[0]], overlay.Patient[tri[1]], overlay.Patient[tri[2]] };
+    one.Triangles = { { 0, 1, 2 } };
+    for (int m = 0; m < 2; ++m)
+    {
+      const auto& ref = m == 0 ? overlay.ReferenceA : overlay.ReferenceB;
+      const auto& J = m == 0 ? overlay.JacobianA[f] : overlay.JacobianB[f];
+      one.Reference = { ref[tri[0]], ref[tri[1]], ref[tri[2]] };
+      // det J from the images of the vertices equals det of the map's Jacobian there.
+      EXPECT_NEAR(one.DetJ(0), Det(J), 1e-6 * std::max(1.0, std::abs(Det(J)))) << f;
+    }
+  }
+  // The maps' own vertices keep their images.
+  for (std::size_t v = 0; v < a.Patient.size(); ++v)
+  {
+    std::size_t o = 0;
+    while (o < overlay.Patient.size() && overlay.Patient[o] != a.Patient[v])
+      ++o;
+    ASSERT_LT(o, overlay.Patient.size());
+    EXPECT_EQ(overlay.ReferenceA[o], a.Reference[v]);
+  }
+}
+
+TEST(PlaneMap, AFlatTriangleHoldsNoPixel)
+{
+  // The square [0, 2]^2 split along its diagonal, vertex 4 a rounding error off the diagonal:
+  // triangle (0, 4, 2) is flat, and its J (from images moved by 1e-12) is noise.
+  PlaneMap map;
+  map.Patient = { { 0, 0 }, { 2, 0 }, { 2, 2 }, { 0, 2 }, { 1, 1 - 1e-15 } };
+  map.Reference = map.Patient;
+  map.Reference[4][1] += 1e-12;
+  map.Triangles = { { 0, 1, 4 }, { 4, 1, 2 }, { 0, 2, 3 }, { 0, 4, 2 } };
+  EXPECT_TRUE(IsFlat(map.Patient[0], map.Patient[4], map.Patient[2]));
+  EXPECT_FALSE(IsFlat(map.Patient[0], map.Patient[1], map.Patient[4]));
+  std::cout << "measured: the flat triangle's det J " << map.DetJ(3) << "\n";
+  PlaneGrid grid;
+  grid.Nx = grid.Ny = 3;
+  const SampledPlaneMap sampled = SampleOnGrid(map, grid);
+  const auto& J = sampled.Jacobian[4]; // pixel (1, 1), on the diagonal
+  EXPECT_NEAR(J[0], 1.0, 1e-9);
+  EXPECT_NEAR(J[1], 0.0, 1e-9);
+  EXPECT_NEAR(J[2], 0.0, 1e-9);
+  EXPECT_NEAR(J[3], 1.0, 1e-9);
+}
+
+TEST(PlaneBlend, FoldingTrianglesAndTargets)
+{
+  PlaneMapOptions options;
+  options.Frame = { -40.0, 40.0, -40.0, 40.0 };
+  const PlaneOverlay overlay = OverlayPlaneMaps(BuildPlaneMap(GridPlane(0.0, false), options),
+    BuildPlaneMap(GridPlane(10.0, true), options), options.Frame);
+  const std::vector<char> folding = FoldingTriangles(overlay);
+  // Against det J sampled at 2001 values of t: every triangle that folds at a sample is found.
+  int found = 0, sampled = 0;
+  for (std::size_t f = 0; f < overlay.Triangles.size(); ++f)
+  {
+    bool folds = false;
+    for (int s = 0; s <= 2000 && !folds; ++s)
+    {
+      const double t = s / 2000.0;
+      std::array<double, 4> J;
+      for (int i = 0; i < 4; ++i)
+        J[std::size_t(i)] =
+          (1 - t) * overlay.JacobianA[f][std::size_t(i)] + t * overlay.JacobianB[f][std::size_t(i)];
+      folds = Det(J) <= 0.0;
+    }
+    sampled += folds;
+    found += folding[f];
+    if (folds)
+      EXPECT_TRUE(folding[f]) << "triangle " << f << " folds at a sample but is not found";
+  }
+  std::cout << "measured: " << found << " folding triangles (" << sampled
+            << " fold at a sampled t); linear blend min det J at t = 0.5: "
+            << MinBlendDetJ(overlay, 0.5) << "\n";
+  EXPECT_GT(sampled, 0);
+  EXPECT_LE(found, sampled + 2); // a fold between samples, at most a sliver of t
+  // The targets never fold, and are the planes' Jacobians at the planes.
+  for (int s = 0; s <= 20; ++s)
+  {
+    const auto targets = BlendTargets(overlay, s / 20.0);
+    for (std::size_t f = 0; f < targets.size(); ++f)
+    {
+      ASSERT_GT(Det(targets[f]), 0.0);
+      if (s == 0 || s == 20)
+        for (int i = 0; i < 4; ++i)
+          EXPECT_NEAR(targets[f][std::size_t(i)],
+            (s == 0 ? overlay.JacobianA : overlay.JacobianB)[f][std::size_t(i)], 1e-12);
+    }
+  }
+}
+
+namespace
+{
+/// The warp between the unfolded grid plane (z = 0) and the untangled one (z = 20) on a grid of
+/// nz slices: the warp, its report and displacement field.
+struct FoldingWarp
+{
+  std::unique_ptr<PlaneWarp> Warp;
+  WarpReport Report;
+  std::vector<double> Displacement;
+
+  FoldingWarp(int nz, bool repair)
+  {
+    VolumeGrid g = Grid(81, 81, nz);
+    g.Spacing[2] = 20.0 / (nz - 1);
+    this->Warp = std::make_unique<PlaneWarp>(
+      std::vector<ControlPlane>{ GridPlane(0.0, false), GridPlane(20.0, true) }, g,
+      PlaneMapOptions(), repair);
+    const std::vector<std::uint8_t> labels = Body(g);
+    std::vector<std::uint8_t> out(g.Count());
+    this->Displacement.assign(3 * g.Count(), 0.0);
+    this->Report = this->Warp->Warp(
+      labels.data(), g, out.data(), false, std::uint8_t(0), this->Displacement.data());
+  }
+};
+
+/// The largest change of the in-plane displacement between neighbouring slices.
+double LargestSliceStep(const std::vector<double>& d, int nz)
+{
+  const std::size_t slice = 81 * 81;
+  double m = 0.0;
+  for (int k = 0; k + 1 < nz; ++k)
+    for (std::size_t p = 0; p < slice; ++p)
+      for (int c = 0; c < 2; ++c)
+        m = std::max(m, std::abs(d[3 * ((k + 1) * slice + p) + c] - d[3 * (k * slice + p) + c]));
+  return m;
+}
+}
+
+TEST(PlaneWarp, AFoldingBlendIsRepairedLocallyAndContinuously)
+{
+  const FoldingWarp plain(21, false), fixed(21, true);
+  const WarpReport &before = plain.Report, &after = fixed.Report;
+  const std::vector<double>&linear = plain.Displacement, &repaired = fixed.Displacement;
+  ASSERT_EQ(fixed.Warp->Repairs().size(), 1u);
+  const PlaneWarp::PairRepair& pair = fixed.Warp->Repairs()[0];
+  std::cout << "measured: linear blend " << before.FoldedVoxels << " folded voxels (min det "
+            << before.MinJacobian3D << ", " << pair.FoldedSlices << " slices); repaired "
+            << after.FoldedVoxels << " (min det " << after.MinJacobian3D << "), "
+            << pair.FoldingTriangles << " folding triangles, " << pair.FreeVertices
+            << " free vertices (" << pair.Rings << " rings)\n";
+  EXPECT_GT(before.FoldedVoxels, 0u);
+  EXPECT_LT(fixed.Warp->LinearBlendMinDetJ(), 0.0);
+  EXPECT_EQ(after.FoldedVoxels, 0u);
+  EXPECT_GT(after.MinJacobian3D, 0.0);
+  EXPECT_EQ(pair.RepairedSlices, 19);
+  // The planes' own slices are the planes' maps; away from the folds the linear blend holds.
+  const std::size_t slice = 81 * 81;
+  std::size_t changed = 0;
+  for (std::size_t v = 0; v < 21 * slice; ++v)
+  {
+    const double d =
+      std::hypot(repaired[3 * v] - linear[3 * v], repaired[3 * v + 1] - linear[3 * v + 1]);
+    if (v < slice || v >= 20 * slice)
+      ASSERT_EQ(d, 0.0) << "a plane's own slice changed at voxel " << v;
+    changed += d > 1e-9;
+  }
+  std::cout << "measured: " << 100.0 * changed / (19.0 * slice)
+            << "% of the voxels between the planes moved\n";
+  EXPECT_LT(changed, 19 * slice / 4);
+  // Continuous in z: twice the slices, half the largest step between slices (a jump would not
+  // shrink).
+  const FoldingWarp fine(41, true);
+  const double coarse = LargestSliceStep(repaired, 21),
+               finer = LargestSliceStep(fine.Displacement, 41);
+  std::cout << "measured: largest in-plane step between slices " << coarse << " (21 slices), "
+            << finer << " (41 slices), linear blend " << LargestSliceStep(linear, 21) << "\n";
+  EXPECT_LT(finer, 0.6 * coarse);
 }
 
 TEST(PlaneMap, BadInputIsAnError)

@@ -204,6 +204,23 @@ check(warped_image.GetPointData().GetScalars() is not None
       and warped_image.GetFieldData().GetArray("MinimumJacobian3D").GetValue(0) > 0.0,
       "PiecewiseAffineImageWarp made no warped labels")
 check(triangulation.GetNumberOfCells() > 8, "PiecewiseAffineImageWarp made no triangulation")
+# A second plane 80 mm up with two patient points swapped: its own map is untangled, the blend
+# between the planes folds; RepairBlend (default on) repairs it, off reports the folded voxels.
+with open(points_path, "a") as f:
+    for a in range(8):
+        b = {1: 2, 2: 1}.get(a, a)
+        x, y = 60.0 * math.cos(a * math.pi / 4), 40.0 * math.sin(a * math.pi / 4)
+        px, py = 66.0 * math.cos(b * math.pi / 4), 44.0 * math.sin(b * math.pi / 4)
+        f.write("1,%g,%g,%g,%g,%g,%g\n" % (px, py, zc + 80.0, x, y, zc + 80.0))
+two_planes = CSVReader(FileName=[points_path])  # noqa: F821
+blend_folds = {}
+for repair in (0, 1):
+    repaired = PiecewiseAffineImageWarp(Input=body, ControlPoints=two_planes, RepairBlend=repair)  # noqa: F821
+    repaired.UpdatePipeline()
+    fd = servermanager.Fetch(repaired).GetFieldData()
+    blend_folds[repair] = (fd.GetArray("FoldedVoxels").GetValue(0), fd.GetArray("RepairedSlices").GetValue(0))
+check(blend_folds[0][0] > 0 and blend_folds[0][1] == 0 and blend_folds[1][0] == 0 and blend_folds[1][1] > 0,
+      "PiecewiseAffineImageWarp RepairBlend: folded voxels / repaired slices off %s, on %s" % (blend_folds[0], blend_folds[1]))
 
 # AssignTissueNames: a label -> tissue CSV (header Label,Tissue) read by ParaView's CSV reader.
 

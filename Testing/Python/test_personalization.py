@@ -113,8 +113,9 @@ def test_against_scikit_image_piecewise_affine(body):
     skimage_transform = pytest.importorskip("skimage.transform")
     from matplotlib.path import Path
 
-    # One axial slice (the trunk, 1 mm pixels) as a 2D image in pixel units; 30 points on a
-    # jittered grid over the body, moved by a smooth field (no fold: then both warps agree).
+    # One axial slice (the trunk, 1 mm pixels) as a 2D image in pixel units; 20 points on a
+    # jittered grid over the body inside 14 on an ellipse (a hull without slivers), moved by a
+    # smooth field: no triangle folds (checked below), so both warps are the same map.
     source = vtkReferenceBodySource()
     source.SetSpacing(1.0)
     source.Update()
@@ -123,9 +124,12 @@ def test_against_scikit_image_piecewise_affine(body):
     rng = numpy.random.default_rng(7)
     ny, nx = slice2d.shape
     js, is_ = numpy.nonzero(slice2d)
-    gx, gy = numpy.meshgrid(numpy.linspace(is_.min() + 5, is_.max() - 5, 6), numpy.linspace(js.min() + 5, js.max() - 5, 5))
-    reference = numpy.column_stack([gx.ravel(), gy.ravel()]) + rng.uniform(-3.0, 3.0, (30, 2))
-    cx, cy = reference.mean(axis=0)
+    cx, cy = 0.5 * (is_.min() + is_.max()), 0.5 * (js.min() + js.max())
+    ax, ay = 0.5 * (is_.max() - is_.min()) - 5, 0.5 * (js.max() - js.min()) - 5
+    gx, gy = numpy.meshgrid(numpy.linspace(-0.6, 0.6, 5), numpy.linspace(-0.55, 0.55, 4))
+    inner = numpy.column_stack([cx + ax * gx.ravel(), cy + ay * gy.ravel()]) + rng.uniform(-3.0, 3.0, (20, 2))
+    angles = 2 * numpy.pi * numpy.arange(14) / 14
+    reference = numpy.vstack([inner, numpy.column_stack([cx + ax * numpy.cos(angles), cy + ay * numpy.sin(angles)])])
     patient = reference + numpy.column_stack([8.0 * numpy.sin((reference[:, 1] - cy) / 60.0),
                                               6.0 * numpy.cos((reference[:, 0] - cx) / 80.0)])
     tform = skimage_transform.PiecewiseAffineTransform()
@@ -144,8 +148,8 @@ def test_against_scikit_image_piecewise_affine(body):
     agreement = (ours[inside] == theirs[inside]).mean()
     print("measured: %.4f%% of %d pixels in the hull equal to scikit-image's warp" % (100 * agreement, inside.sum()))
     assert inside.sum() > 1000
-    assert agreement >= 0.995
-    assert w.GetOutput().GetFieldData().GetArray("InvertedTrianglesAfter").GetValue(0) == 0
+    assert agreement >= 0.999
+    assert w.GetOutput().GetFieldData().GetArray("InvertedTrianglesBefore").GetValue(0) == 0
     # Outside the hull scikit-image has nothing (0); the frame anchors keep the body there.
     assert (ours[~inside] > 0).sum() > (theirs[~inside] > 0).sum()
     del Path
@@ -168,6 +172,64 @@ def test_a_tangled_plane_is_untangled_and_reported(body):
     assert det.min() > 0
     # Only the input's labels.
     assert set(numpy.unique(labels_of(w.GetOutput()))) <= set(numpy.unique(labels_of(body)))
+
+
+def in_plane_displacement(w, body):
+    nx, ny, nz = body.GetDimensions()
+    field = w.GetOutputDataObject(1).GetPointData().GetArray("Displacement")
+    return numpy_support.vtk_to_numpy(field).reshape(nz, ny, nx, 3)[..., :2]
+
+
+def test_a_folding_blend_between_planes_is_repaired(body):
+    """Planes 0 and 2 as drawn, plane 1 with two outline points swapped: each plane's map is
+    fold-free after untangling, their linear blend is not; the repaired blend is, it changes
+    only near the fold, and as smoothly along z as the linear blend elsewhere."""
+    planes = personalization.example_patient_planes(body)
+    p = planes[1]
+    p["patient"][3], p["patient"][4] = p["patient"][4], p["patient"][3]
+    plain, ok = warp(body, planes, RepairBlend=False, ProduceDisplacementField=True)
+    assert ok
+    fd = plain.GetOutput().GetFieldData()
+    assert fd.GetArray("FoldedVoxels").GetValue(0) > 0
+    assert fd.GetArray("MinimumJacobian3D").GetValue(0) < 0
+    assert fd.GetArray("FoldedBlendSlices").GetValue(0) > 0
+    assert fd.GetArray("RepairedSlices").GetValue(0) == 0
+    fixed, ok = warp(body, planes, ProduceDisplacementField=True)
+    assert ok
+    fd2 = fixed.GetOutput().GetFieldData()
+    print("measured: linear blend %d folded voxels (min det J %.3f) on %d slices; repaired: %d "
+          "(min det J %.4f), %d slices repaired" % (
+              fd.GetArray("FoldedVoxels").GetValue(0), fd.GetArray("MinimumJacobian3D").GetValue(0),
+              fd.GetArray("FoldedBlendSlices").GetValue(0), fd2.GetArray("FoldedVoxels").GetValue(0),
+              fd2.GetArray("MinimumJacobian3D").GetValue(0), fd2.GetArray("RepairedSlices").GetValue(0)))
+    assert fd2.GetArray("FoldedVoxels").GetValue(0) == 0
+    assert fd2.GetArray("MinimumJacobian3D").GetValue(0) > 0
+    assert fd2.GetArray("LinearBlendMinimumDetJ").GetValue(0) == fd.GetArray("LinearBlendMinimumDetJ").GetValue(0) < 0
+    assert fd2.GetArray("RepairedSlices").GetValue(0) >= fd.GetArray("FoldedBlendSlices").GetValue(0)
+    d0, d1 = in_plane_displacement(plain, body), in_plane_displacement(fixed, body)
+    moved = numpy.linalg.norm(d1 - d0, axis=-1) > 1e-9
+    # Local: the planes' own slices keep their maps, and most voxels between planes the blend.
+    z = body.GetOrigin()[2] + body.GetSpacing()[2] * numpy.arange(body.GetDimensions()[2])
+    for q in planes:
+        assert not moved[numpy.argmin(abs(z - q["patient_z"]))].any()
+    # ... and the voxels that moved by over 1 mm lie within two point spacings of the swapped
+    # points (the repair region's large outer triangles carry smaller changes further).
+    o, h = body.GetOrigin(), body.GetSpacing()
+    change = numpy.linalg.norm(d1 - d0, axis=-1)
+    ks, js, is_ = numpy.nonzero(change > 1.0)
+    xy = numpy.column_stack([o[0] + h[0] * is_, o[1] + h[1] * js])
+    swapped = numpy.array([p["patient"][3], p["patient"][4]])
+    near = numpy.min([numpy.linalg.norm(xy - s, axis=1) for s in swapped], axis=0)
+    spacing = numpy.linalg.norm(swapped[0] - swapped[1])
+    print("measured: %.2f%% of the voxels moved, up to %.1f mm; those over 1 mm within %.0f mm of the "
+          "swapped points (%.0f mm apart)" % (100 * moved.mean(), change.max(), near.max(), spacing))
+    assert near.max() < 2 * spacing
+    # Smooth along z: no step between slices larger than twice the linear blend's largest.
+    step0 = numpy.abs(numpy.diff(d0, axis=0)).max()
+    step1 = numpy.abs(numpy.diff(d1, axis=0)).max()
+    print("measured: largest in-plane step between slices %.2f mm (linear blend %.2f mm)" % (step1, step0))
+    assert step1 < 2 * step0
+    assert set(numpy.unique(labels_of(fixed.GetOutput()))) <= set(numpy.unique(labels_of(body)))
 
 
 def test_impossible_and_bad_input_are_errors(body):

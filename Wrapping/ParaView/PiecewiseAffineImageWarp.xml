@@ -60,6 +60,10 @@
       <DoubleVectorProperty name="AuxiliaryGridSpacing" command="SetAuxiliaryGridSpacing" number_of_elements="1" default_values="0">
         <Documentation>Spacing of the auxiliary points for untangling; 0: a twentieth of the image box.</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="RepairBlend" command="SetRepairBlend" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Repair the blend between two planes where the linear combination of their maps folds: checked exactly on the common refinement of their triangulations, the folding triangles and rings of neighbours placed on every slice between the planes by the same barrier method against targets that cannot fold, slice after slice (smooth along z), so that every voxel's 3D Jacobian is positive. Off: the plain linear combination (the paper's), folds reported in FoldedVoxels.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="ProduceDisplacementField" command="SetProduceDisplacementField" number_of_elements="1" default_values="0">
         <BooleanDomain name="bool"/>
         <Documentation>Fill output 1 with the displacement field (reference - output position).</Documentation>

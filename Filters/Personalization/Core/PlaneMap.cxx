@@ -1,11 +1,9 @@
 #include "PlaneMap.h"
+#include "Untangle.h"
 
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
-
-#include <Eigen/Core>
-#include <LBFGS.h>
 
 #include <algorithm>
 #include <cmath>
@@ -92,118 +90,14 @@ int CountInverted(const PlaneMap& map, double& minDet)
   minDet = std::numeric_limits<double>::infinity();
   for (std::size_t t = 0; t < map.Triangles.size(); ++t)
   {
+    if (map.IsFlat(t))
+      continue;
     const double d = map.DetJ(t);
     minDet = std::min(minDet, d);
     inverted += d <= 0.0;
   }
   return inverted;
 }
-
-/// Garanzha et al. 2021 ("Foldover-free maps in 50 lines of code", ACM TOG 40(4)): the
-/// regularized barrier energy sum_t A_t f_eps(J_t) with
-/// f = (1 - theta) tr(J^T J) / chi(det J, eps) + theta (det J^2 + 1) / chi(det J, eps),
-/// chi(D, eps) = (D + sqrt(eps^2 + D^2)) / 2, over the free vertices' reference positions.
-class UntangleEnergy
-{
-public:
-  UntangleEnergy(const PlaneMap& map, const std::vector<int>& freeIndex)
-    : Map(map)
-    , FreeIndex(freeIndex)
-  {
-    for (const auto& tri : map.Triangles)
-    {
-      const Point2 &p0 = map.Patient[tri[0]], &p1 = map.Patient[tri[1]], &p2 = map.Patient[tri[2]];
-      // The patient edge matrix P = [p1 - p0, p2 - p0] and its inverse.
-      const double a = p1[0] - p0[0], b = p2[0] - p0[0], c = p1[1] - p0[1], d = p2[1] - p0[1];
-      const double det = a * d - b * c;
-      this->Inverse.push_back({ d / det, -b / det, -c / det, a / det });
-      this->Area.push_back(0.5 * det);
-    }
-    double total = 0.0;
-    for (double a : this->Area)
-      total += a;
-    for (double& a : this->Area)
-      a /= total; // the energy of the identity is 1
-  }
-
-  double Eps = 1.0;
-  static constexpr double Theta = 1.0 / 128.0;
-
-  Point2 Position(const Eigen::VectorXd& x, int v) const
-  {
-    const int f = this->FreeIndex[v];
-    return f < 0 ? this->Map.Reference[v] : Point2{ x[2 * f], x[2 * f + 1] };
-  }
-
-  /// det J and J of triangle t at the free positions x.
-  std::array<double, 4> Jacobian(const Eigen::VectorXd& x, std::size_t t) const
-  {
-    const auto& tri = this->Map.Triangles[t];
-    const Point2 r0 = this->Position(x, tri[0]), r1 = this->Position(x, tri[1]),
-                 r2 = this->Position(x, tri[2]);
-    const double e[4] = { r1[0] - r0[0], r2[0] - r0[0], r1[1] - r0[1], r2[1] - r0[1] };
-    const auto& q = this->Inverse[t];
-    return { e[0] * q[0] + e[1] * q[2], e[0] * q[1] + e[1] * q[3], e[2] * q[0] + e[3] * q[2],
-      e[2] * q[1] + e[3] * q[3] };
-  }
-
-  double MinDet(const Eigen::VectorXd& x) const
-  {
-    double m = std::numeric_limits<double>::infinity();
-    for (std::size_t t = 0; t < this->Area.size(); ++t)
-    {
-      const auto J = this->Jacobian(x, t);
-      m = std::min(m, J[0] * J[3] - J[1] * J[2]);
-    }
-    return m;
-  }
-
-  double operator()(const Eigen::VectorXd& x, Eigen::VectorXd& grad) const
-  {
-    grad.setZero(x.size());
-    double energy = 0.0;
-    const double eps2 = this->Eps * this->Eps;
-    for (std::size_t t = 0; t < this->Area.size(); ++t)
-    {
-      const auto J = this->Jacobian(x, t);
-      const double det = J[0] * J[3] - J[1] * J[2];
-      const double root = std::sqrt(eps2 + det * det);
-      const double chi = 0.5 * (det + root), dchi = 0.5 * (1.0 + det / root);
-      const double trace = J[0] * J[0] + J[1] * J[1] + J[2] * J[2] + J[3] * J[3];
-      const double f = ((1.0 - Theta) * trace + Theta * (det * det + 1.0)) / chi;
-      energy += this->Area[t] * f;
-      // df/dJ = (1 - theta) 2 J / chi + [theta 2 det / chi - f dchi / chi] cof(J).
-      const double s = (Theta * 2.0 * det - f * dchi) / chi, u = (1.0 - Theta) * 2.0 / chi;
-      const double cof[4] = { J[3], -J[2], -J[1], J[0] };
-      double G[4];
-      for (int i = 0; i < 4; ++i)
-        G[i] = this->Area[t] * (u * J[i] + s * cof[i]);
-      // J = E P^-1, so dE = G P^-T; E's columns are r1 - r0 and r2 - r0.
-      const auto& q = this->Inverse[t];
-      const double dE[4] = { G[0] * q[0] + G[1] * q[1], G[0] * q[2] + G[1] * q[3],
-        G[2] * q[0] + G[3] * q[1], G[2] * q[2] + G[3] * q[3] };
-      const auto& tri = this->Map.Triangles[t];
-      const double g[3][2] = { { -dE[0] - dE[1], -dE[2] - dE[3] }, { dE[0], dE[2] },
-        { dE[1], dE[3] } };
-      for (int k = 0; k < 3; ++k)
-      {
-        const int f2 = this->FreeIndex[tri[k]];
-        if (f2 >= 0)
-        {
-          grad[2 * f2] += g[k][0];
-          grad[2 * f2 + 1] += g[k][1];
-        }
-      }
-    }
-    return energy;
-  }
-
-private:
-  const PlaneMap& Map;
-  const std::vector<int>& FreeIndex;
-  std::vector<std::array<double, 4>> Inverse;
-  std::vector<double> Area;
-};
 
 /// The piecewise affine map of `map` (before auxiliary points) at point p: the reference image
 /// of p through the triangle holding it (a start for the auxiliary points' positions).
@@ -239,8 +133,8 @@ std::string Name(const PlaneMap& map, int v)
   return s.str();
 }
 
-/// Inserts the auxiliary points and moves them (control points and anchors fixed) until every
-/// det J > 0.
+/// Inserts the auxiliary points at the plain map's positions and moves those near the folds
+/// (control points, anchors and the other auxiliary points fixed) until every det J > 0.
 void Untangle(PlaneMap& map, int controls, const PlaneMapOptions& options)
 {
   const auto& frame = options.Frame;
@@ -271,72 +165,56 @@ void Untangle(PlaneMap& map, int controls, const PlaneMapOptions& options)
       if (far)
         extra.push_back({ x, y });
     }
-  // Start positions: the folded map itself (any start works; the energy's barrier does the rest).
-  const PlaneMap folded = map;
+  // Start positions: the plain (folded) map itself (any start works; the barrier does the rest).
+  const PlaneMap plain = map;
   for (const Point2& p : extra)
   {
     map.Patient.push_back(p);
-    map.Reference.push_back(Evaluate(folded, p));
+    map.Reference.push_back(Evaluate(plain, p));
     map.Kinds.push_back(VertexKind::Auxiliary);
   }
   map.AuxiliaryPoints = int(extra.size());
   map.Triangles = Triangulate(map.Patient, controls);
 
-  std::vector<int> freeIndex(map.Patient.size(), -1);
-  int nFree = 0;
-  for (std::size_t v = 0; v < map.Patient.size(); ++v)
-    if (map.Kinds[v] == VertexKind::Auxiliary)
-      freeIndex[v] = nFree++;
-  Eigen::VectorXd x(2 * nFree);
-  for (std::size_t v = 0; v < map.Patient.size(); ++v)
-    if (freeIndex[v] >= 0)
-    {
-      x[2 * freeIndex[v]] = map.Reference[v][0];
-      x[2 * freeIndex[v] + 1] = map.Reference[v][1];
-    }
-
-  UntangleEnergy energy(map, freeIndex);
-  LBFGSpp::LBFGSParam<double> param;
-  param.epsilon = 1e-8;
-  param.max_iterations = 2000;
-  param.max_linesearch = 40;
-  LBFGSpp::LBFGSSolver<double> solver(param);
-  Eigen::VectorXd grad(x.size());
-  double E = energy(x, grad);
-  // The eps schedule of Garanzha et al. (their Listing 1).
-  energy.Eps = 1.0;
-  double minDet = energy.MinDet(x);
-  if (minDet < 0.0)
-    energy.Eps = std::sqrt(1e-12 + 0.04 * minDet * minDet);
-  for (int round = 0; round < options.MaxUntangleRounds; ++round)
+  // Rings around the folded triangles (2, doubled while a fold stays, up to all of them): the
+  // map away from the folds stays the plain one.
+  std::vector<char> folds(map.Triangles.size(), 0);
+  for (std::size_t t = 0; t < map.Triangles.size(); ++t)
+    folds[t] = !map.IsFlat(t) && map.DetJ(t) <= 0.0;
+  const std::vector<Point2> start = map.Reference;
+  for (int rings = 2, previous = -1;; rings *= 2)
   {
-    const double previous = energy(x, grad);
-    double fx = previous;
-    try
+    std::vector<char> free = Neighbourhood(map.Patient.size(), map.Triangles, folds, rings);
+    int count = 0;
+    for (std::size_t v = 0; v < map.Patient.size(); ++v)
     {
-      solver.minimize(energy, x, fx);
+      free[v] = free[v] && map.Kinds[v] == VertexKind::Auxiliary;
+      count += free[v];
     }
-    catch (const std::exception&)
-    {
-      fx = energy(x, grad); // a line search that stalls: keep the best point reached
-    }
-    E = fx;
-    minDet = energy.MinDet(x);
-    const double sigma = std::max(1.0 - E / previous, 0.1);
-    const double det = minDet;
-    const double chi = 0.5 * (det + std::sqrt(energy.Eps * energy.Eps + det * det));
-    const double mu = (1.0 - sigma) * chi;
-    if (det < mu)
-      energy.Eps = 2.0 * std::sqrt(mu * (mu - det));
-    else
-      energy.Eps = 1e-10;
-    if (minDet > 0.0 && std::abs(previous - E) / E < 1e-3)
-      break;
+    if (count == previous)
+      return; // every auxiliary point near the folds moved: BuildPlaneMap reports what stays
+    previous = count;
+    map.Reference = start;
+    if (UntangleFreeVertices(
+          map.Patient, map.Reference, map.Triangles, free, options.MaxUntangleRounds) > 0.0)
+      return;
   }
-  for (std::size_t v = 0; v < map.Patient.size(); ++v)
-    if (freeIndex[v] >= 0)
-      map.Reference[v] = { x[2 * freeIndex[v]], x[2 * freeIndex[v] + 1] };
 }
+}
+
+bool IsFlat(const Point2& a, const Point2& b, const Point2& c)
+{
+  const auto squared = [](const Point2& p, const Point2& q)
+  { return (p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]); };
+  const double longest = std::max({ squared(a, b), squared(b, c), squared(c, a) });
+  return !(std::abs(Cross(a, b, c)) > FlatTriangleTolerance * longest);
+}
+
+bool PlaneMap::IsFlat(std::size_t t) const
+{
+  const auto& tri = this->Triangles[t];
+  return personalization::IsFlat(
+    this->Patient[tri[0]], this->Patient[tri[1]], this->Patient[tri[2]]);
 }
 
 double PlaneMap::DetJ(std::size_t t) const
@@ -413,7 +291,7 @@ PlaneMap BuildPlaneMap(const ControlPlane& plane, const PlaneMapOptions& options
       s << map.InvertedAfter << " triangles stay folded after untangling (min det J " << map.MinDetJ
         << "); the first joins ";
       for (std::size_t t = 0; t < map.Triangles.size(); ++t)
-        if (map.DetJ(t) <= 0.0)
+        if (!map.IsFlat(t) && map.DetJ(t) <= 0.0)
         {
           const auto& tri = map.Triangles[t];
           s << Name(map, tri[0]) << ", " << Name(map, tri[1]) << " and " << Name(map, tri[2]);
@@ -427,51 +305,54 @@ PlaneMap BuildPlaneMap(const ControlPlane& plane, const PlaneMapOptions& options
   return map;
 }
 
-SampledPlaneMap SampleOnGrid(const PlaneMap& map, const PlaneGrid& grid)
+namespace
 {
-  SampledPlaneMap out;
-  const std::size_t count = std::size_t(grid.Nx) * std::size_t(grid.Ny);
-  out.Reference.assign(count, { 0.0, 0.0 });
-  out.Jacobian.assign(count, { 0.0, 0.0, 0.0, 0.0 });
-  std::vector<char> covered(count, 0);
+/// Triangle t's Jacobian J = [rb - ra, rc - ra] [b - a, c - a]^-1 (r = ra + J (p - a)).
+std::array<double, 4> TriangleJacobian(const PlaneMap& map, std::size_t t)
+{
+  const auto& tri = map.Triangles[t];
+  const Point2 &a = map.Patient[tri[0]], &b = map.Patient[tri[1]], &c = map.Patient[tri[2]];
+  const Point2 &ra = map.Reference[tri[0]], &rb = map.Reference[tri[1]],
+               &rc = map.Reference[tri[2]];
+  const double area = Cross(a, b, c);
+  const double p00 = b[0] - a[0], p01 = c[0] - a[0], p10 = b[1] - a[1], p11 = c[1] - a[1];
+  const double q[4] = { p11 / area, -p01 / area, -p10 / area, p00 / area };
+  const double e00 = rb[0] - ra[0], e01 = rc[0] - ra[0], e10 = rb[1] - ra[1], e11 = rc[1] - ra[1];
+  return { e00 * q[0] + e01 * q[2], e00 * q[1] + e01 * q[3], e10 * q[0] + e11 * q[2],
+    e10 * q[1] + e11 * q[3] };
+}
+
+/// The smallest barycentric coordinate of p in triangle t (>= 0 inside).
+double Barycentric(const PlaneMap& map, std::size_t t, const Point2& p)
+{
+  const auto& tri = map.Triangles[t];
+  const Point2 &a = map.Patient[tri[0]], &b = map.Patient[tri[1]], &c = map.Patient[tri[2]];
+  const double area = Cross(a, b, c);
+  const double l1 = Cross(a, p, c) / area, l2 = Cross(a, b, p) / area;
+  return std::min({ 1.0 - l1 - l2, l1, l2 });
+}
+
+Point2 ApplyTriangle(
+  const PlaneMap& map, std::size_t t, const std::array<double, 4>& J, const Point2& p)
+{
+  const Point2& a = map.Patient[map.Triangles[t][0]];
+  const Point2& ra = map.Reference[map.Triangles[t][0]];
+  return { ra[0] + J[0] * (p[0] - a[0]) + J[1] * (p[1] - a[1]),
+    ra[1] + J[2] * (p[0] - a[0]) + J[3] * (p[1] - a[1]) };
+}
+}
+
+void SampleInside(const PlaneMap& map, const PlaneGrid& grid, const PixelSink& set)
+{
   const double tolerance = 1e-9;
-  // Per triangle: its Jacobian J = [rb - ra, rc - ra] [b - a, c - a]^-1 (r = ra + J (p - a)).
-  std::vector<std::array<double, 4>> jacobians(map.Triangles.size());
-  for (std::size_t t = 0; t < map.Triangles.size(); ++t)
-  {
-    const auto& tri = map.Triangles[t];
-    const Point2 &a = map.Patient[tri[0]], &b = map.Patient[tri[1]], &c = map.Patient[tri[2]];
-    const Point2 &ra = map.Reference[tri[0]], &rb = map.Reference[tri[1]],
-                 &rc = map.Reference[tri[2]];
-    const double area = Cross(a, b, c);
-    const double p00 = b[0] - a[0], p01 = c[0] - a[0], p10 = b[1] - a[1], p11 = c[1] - a[1];
-    const double q[4] = { p11 / area, -p01 / area, -p10 / area, p00 / area };
-    const double e00 = rb[0] - ra[0], e01 = rc[0] - ra[0], e10 = rb[1] - ra[1], e11 = rc[1] - ra[1];
-    jacobians[t] = { e00 * q[0] + e01 * q[2], e00 * q[1] + e01 * q[3], e10 * q[0] + e11 * q[2],
-      e10 * q[1] + e11 * q[3] };
-  }
-  const auto apply = [&](std::size_t t, const Point2& p, std::size_t k)
-  {
-    const Point2& a = map.Patient[map.Triangles[t][0]];
-    const Point2& ra = map.Reference[map.Triangles[t][0]];
-    const auto& J = jacobians[t];
-    out.Reference[k] = { ra[0] + J[0] * (p[0] - a[0]) + J[1] * (p[1] - a[1]),
-      ra[1] + J[2] * (p[0] - a[0]) + J[3] * (p[1] - a[1]) };
-    out.Jacobian[k] = J;
-  };
-  const auto barycentric = [&](std::size_t t, const Point2& p)
-  {
-    const auto& tri = map.Triangles[t];
-    const Point2 &a = map.Patient[tri[0]], &b = map.Patient[tri[1]], &c = map.Patient[tri[2]];
-    const double area = Cross(a, b, c);
-    const double l1 = Cross(a, p, c) / area, l2 = Cross(a, b, p) / area;
-    return std::min({ 1.0 - l1 - l2, l1, l2 });
-  };
   // Scan each triangle's bounding box (pixels on shared edges get either side's equal value).
   for (std::size_t t = 0; t < map.Triangles.size(); ++t)
   {
     const auto& tri = map.Triangles[t];
     const Point2 &a = map.Patient[tri[0]], &b = map.Patient[tri[1]], &c = map.Patient[tri[2]];
+    if (IsFlat(a, b, c))
+      continue;
+    const std::array<double, 4> J = TriangleJacobian(map, t);
     const double xmin = std::min({ a[0], b[0], c[0] }), xmax = std::max({ a[0], b[0], c[0] });
     const double ymin = std::min({ a[1], b[1], c[1] }), ymax = std::max({ a[1], b[1], c[1] });
     const int i0 = std::max(0, int(std::floor((xmin - grid.X0) / grid.Dx)));
@@ -482,14 +363,26 @@ SampledPlaneMap SampleOnGrid(const PlaneMap& map, const PlaneGrid& grid)
       for (int i = i0; i <= i1; ++i)
       {
         const Point2 p{ grid.X0 + i * grid.Dx, grid.Y0 + j * grid.Dy };
-        const std::size_t k = std::size_t(j) * grid.Nx + i;
-        if (barycentric(t, p) >= -tolerance)
-        {
-          apply(t, p, k);
-          covered[k] = 1;
-        }
+        if (Barycentric(map, t, p) >= -tolerance)
+          set(std::size_t(j) * grid.Nx + i, ApplyTriangle(map, t, J, p), J);
       }
   }
+}
+
+SampledPlaneMap SampleOnGrid(const PlaneMap& map, const PlaneGrid& grid)
+{
+  SampledPlaneMap out;
+  const std::size_t count = std::size_t(grid.Nx) * std::size_t(grid.Ny);
+  out.Reference.assign(count, { 0.0, 0.0 });
+  out.Jacobian.assign(count, { 0.0, 0.0, 0.0, 0.0 });
+  std::vector<char> covered(count, 0);
+  SampleInside(map, grid,
+    [&](std::size_t k, const Point2& r, const std::array<double, 4>& J)
+    {
+      out.Reference[k] = r;
+      out.Jacobian[k] = J;
+      covered[k] = 1;
+    });
   for (int j = 0; j < grid.Ny; ++j)
     for (int i = 0; i < grid.Nx; ++i)
     {
@@ -502,11 +395,15 @@ SampledPlaneMap SampleOnGrid(const PlaneMap& map, const PlaneGrid& grid)
       double bestValue = -std::numeric_limits<double>::infinity();
       for (std::size_t t = 0; t < map.Triangles.size(); ++t)
       {
-        const double value = barycentric(t, p);
+        const auto& tri = map.Triangles[t];
+        if (IsFlat(map.Patient[tri[0]], map.Patient[tri[1]], map.Patient[tri[2]]))
+          continue;
+        const double value = Barycentric(map, t, p);
         if (value > bestValue)
           bestValue = value, best = t;
       }
-      apply(best, p, k);
+      out.Jacobian[k] = TriangleJacobian(map, best);
+      out.Reference[k] = ApplyTriangle(map, best, out.Jacobian[k], p);
     }
   return out;
 }

@@ -1,12 +1,14 @@
 // The piecewise affine map of one control plane (the paper's Sect. 9.3.2): the Delaunay
 // triangulation of the patient points plus frame anchors, the same topology on the reference
 // points, one affine map per triangle; auxiliary points placed by variational untangling
-// (Garanzha et al. 2021) where the reference triangulation folds. Plain C++, no VTK types.
+// (Garanzha et al. 2021, Untangle.h) where the reference triangulation folds, those away from
+// the folds left on the plain map. Plain C++, no VTK types.
 #ifndef pamtk_personalization_PlaneMap_h
 #define pamtk_personalization_PlaneMap_h
 
 #include <array>
 #include <cstddef>
+#include <functional>
 #include <vector>
 
 namespace pamtk
@@ -37,6 +39,12 @@ struct PlaneMapOptions
   int MaxUntangleRounds = 200; ///< rounds of the eps schedule
 };
 
+/// A triangle flat to rounding: |twice its area| <= FlatTriangleTolerance x its longest edge^2
+/// (e.g. where the overlay of two triangulations crosses an edge next to a vertex). Its det J
+/// is rounding noise: it carries no pixel and no energy.
+constexpr double FlatTriangleTolerance = 1e-12;
+bool IsFlat(const Point2& a, const Point2& b, const Point2& c);
+
 /// Vertex kinds, in the order of PlaneMap's vertices.
 enum class VertexKind : int
 {
@@ -51,13 +59,15 @@ struct PlaneMap
   std::vector<Point2> Reference; ///< their images in the reference plane
   std::vector<VertexKind> Kinds;
   std::vector<std::array<int, 3>> Triangles; ///< counter-clockwise in patient coordinates
-  int InvertedBefore = 0;  ///< reference triangles with det J <= 0 before untangling
+  int InvertedBefore = 0;  ///< reference triangles (not flat) with det J <= 0 before untangling
   int InvertedAfter = 0;   ///< and after (0 unless an error was thrown)
   int AuxiliaryPoints = 0; ///< added by untangling
-  double MinDetJ = 0.0;    ///< smallest det J (reference area / patient area) over triangles
+  double MinDetJ = 0.0;    ///< smallest det J (reference area / patient area), flat ones skipped
 
   /// det J of triangle t: its reference area over its patient area (signed).
   double DetJ(std::size_t t) const;
+  /// Whether triangle t is flat to rounding in the patient plane (IsFlat).
+  bool IsFlat(std::size_t t) const;
 };
 
 /// Builds the map of one plane. Throws std::invalid_argument naming the problem: unequal point
@@ -74,14 +84,20 @@ struct PlaneGrid
 };
 
 /// The map sampled at every pixel of the grid (row-major, i fastest): the reference position and
-/// the map's Jacobian (J00, J01, J10, J11) of the triangle holding the pixel. Pixels outside every
-/// triangle (outside the frame) take the nearest triangle's affine map.
+/// the map's Jacobian (J00, J01, J10, J11) of the triangle holding the pixel (flat triangles
+/// skipped: their neighbours hold the pixel). Pixels outside every triangle (outside the frame)
+/// take the nearest triangle's affine map.
 struct SampledPlaneMap
 {
   std::vector<Point2> Reference;
   std::vector<std::array<double, 4>> Jacobian;
 };
 SampledPlaneMap SampleOnGrid(const PlaneMap& map, const PlaneGrid& grid);
+
+/// The pixels inside the map's triangles (not flat) only, each passed to `set` with its
+/// row-major index, reference position and Jacobian; the others are left alone.
+using PixelSink = std::function<void(std::size_t, const Point2&, const std::array<double, 4>&)>;
+void SampleInside(const PlaneMap& map, const PlaneGrid& grid, const PixelSink& set);
 }
 }
 

@@ -1,12 +1,15 @@
 // The volume warp between control planes (the paper's Sect. 9.3.2): each output voxel's
 // reference position is the linear combination, by its position along the body axis (z), of the
-// two neighbouring planes' piecewise affine maps; the reference image is sampled there (nearest
-// neighbour for labels, trilinear for intensities). Plain C++, no VTK types; TBB over slices.
+// two neighbouring planes' piecewise affine maps, repaired on the slices where that combination
+// folds (PlaneBlend.h); the reference image is sampled there (nearest neighbour for labels,
+// trilinear for intensities). Plain C++, no VTK types; TBB over slices.
 #ifndef pamtk_personalization_PlaneWarp_h
 #define pamtk_personalization_PlaneWarp_h
 
+#include "PlaneBlend.h"
 #include "PlaneMap.h"
 
+#include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
@@ -34,8 +37,8 @@ struct VolumeGrid
 };
 
 /// What the warp measured: the smallest det of the 3D Jacobian (output -> reference) over the
-/// voxels and how many voxels fold (det <= 0), which blending two valid planes can cause where
-/// their local rotations differ.
+/// voxels and how many voxels fold (det <= 0): none when the blend is repaired (the default),
+/// else where the linear blend of two fold-free planes folds (PlaneBlend.h).
 struct WarpReport
 {
   double MinJacobian3D = std::numeric_limits<double>::infinity();
@@ -46,11 +49,16 @@ class PlaneWarp
 {
 public:
   /// Builds each plane's map on the output grid's in-plane box (PlaneMapOptions::Frame is set
-  /// from it) and samples it on the grid. Throws std::invalid_argument for no plane, two planes
-  /// at one patient position, planes whose reference positions are not in the patient
-  /// positions' order ("planes in the wrong order"), an empty grid, or a plane's own error
-  /// (prefixed by the plane's number).
-  PlaneWarp(std::vector<ControlPlane> planes, const VolumeGrid& output, PlaneMapOptions options);
+  /// from it) and samples it on the grid. Between two planes, the linear blend of their maps is
+  /// checked exactly on the maps' overlay (PlaneBlend.h); with repairBlend (the default), if it
+  /// folds for some t, every output slice between the two planes takes RepairedBlend's map on
+  /// one region around the folds (pairs of planes in parallel; the slices of a pair in z order,
+  /// each from the previous one's solution). Throws std::invalid_argument for no plane,
+  /// two planes at one patient position, planes whose reference positions are not in the patient
+  /// positions' order ("planes in the wrong order"), an empty grid, a plane's own error (prefixed
+  /// by the plane's number), or a blend the repair cannot unfold (naming the planes and the slice).
+  PlaneWarp(std::vector<ControlPlane> planes, const VolumeGrid& output, PlaneMapOptions options,
+    bool repairBlend = true);
 
   const std::vector<ControlPlane>& Planes() const { return this->Sorted; }
   const std::vector<PlaneMap>& Maps() const { return this->PlaneMaps; }
@@ -65,6 +73,24 @@ public:
   };
   SliceBlend Blend(int k) const;
 
+  /// The blend between planes A and A + 1 on the output slices between them: the linear blend's
+  /// folds, and the repair (PlaneBlend.h) when repairBlend and the blend folds for some t.
+  struct PairRepair
+  {
+    int A = 0;
+    int FoldedSlices = 0;     ///< output slices whose linear blend folds
+    int FoldingTriangles = 0; ///< overlay triangles whose linear blend folds for some t in (0, 1)
+    int RepairedSlices = 0;   ///< slices that take the repaired map (all between the planes)
+    int FreeVertices = 0;     ///< the repair region
+    int Rings = 0;            ///< rings of neighbours around the folding triangles in it
+    double MinDetJAfter = 0.0;
+  };
+  /// One per pair of neighbouring planes with output slices between them.
+  const std::vector<PairRepair>& Repairs() const { return this->PairRepairs; }
+  /// The smallest det J of the linear blend over the slices between planes, on the overlays
+  /// (infinity when no slice lies strictly between two planes).
+  double LinearBlendMinDetJ() const { return this->BlendMinDetJ; }
+
   /// The reference position of output voxel (i, j, k).
   std::array<double, 3> ReferencePosition(int i, int j, int k) const;
 
@@ -78,14 +104,25 @@ public:
 private:
   std::vector<ControlPlane> Sorted;
   std::vector<PlaneMap> PlaneMaps;
-  std::vector<SampledPlaneMap> Samples;
   /// The samples as separate arrays (the warp's inner loops vectorize over them).
   struct PlaneSamples
   {
     std::vector<double> X, Y, J0, J1, J2, J3;
   };
   std::vector<PlaneSamples> Soa;
+  /// Per output slice, the index into RepairedMaps (the slice), or -1; each repaired map holds
+  /// only the triangles that touch the repair region (the linear blend holds elsewhere).
+  std::vector<int> RepairedIndex;
+  std::vector<PlaneMap> RepairedMaps;
+  std::vector<PairRepair> PairRepairs;
+  double BlendMinDetJ = std::numeric_limits<double>::infinity();
+  PlaneGrid InPlane;
   VolumeGrid Grid;
+
+  /// The linear blend between planes a and a + 1 on `slices` checked, and repaired (filling
+  /// RepairedMaps) if `repair` and it folds; the linear blend's smallest det J into linearMinDet.
+  PairRepair BlendPair(std::size_t a, const std::vector<int>& slices,
+    const PlaneMapOptions& options, bool repair, double& linearMinDet);
 };
 
 template <class T>
@@ -100,12 +137,46 @@ WarpReport PlaneWarp::Warp(const T* input, const VolumeGrid& in, T* output, bool
   const double sx = 1.0 / in.Spacing[0], sy = 1.0 / in.Spacing[1];
   std::vector<double> sliceMin(std::size_t(nz), std::numeric_limits<double>::infinity());
   std::vector<std::size_t> sliceFolded(std::size_t(nz), 0);
+  tbb::enumerable_thread_specific<PlaneSamples> buffers;
   tbb::parallel_for(0, nz,
     [&](int k)
     {
       const SliceBlend b = this->Blend(k);
-      const PlaneSamples &pa = this->Soa[std::size_t(b.A)], &pb = this->Soa[std::size_t(b.B)];
-      const double t = b.T, u = 1.0 - b.T;
+      const PlaneSamples *sa = &this->Soa[std::size_t(b.A)], *sb = &this->Soa[std::size_t(b.B)];
+      double t = b.T;
+      const int repaired = this->RepairedIndex[std::size_t(k)];
+      if (repaired >= 0)
+      {
+        // The linear blend, overwritten inside the repair region by the repaired map.
+        PlaneSamples& local = buffers.local();
+        const std::size_t n = sa->X.size();
+        for (std::vector<double>* v :
+          { &local.X, &local.Y, &local.J0, &local.J1, &local.J2, &local.J3 })
+          v->resize(n);
+        for (std::size_t p = 0; p < n; ++p)
+        {
+          local.X[p] = (1.0 - t) * sa->X[p] + t * sb->X[p];
+          local.Y[p] = (1.0 - t) * sa->Y[p] + t * sb->Y[p];
+          local.J0[p] = (1.0 - t) * sa->J0[p] + t * sb->J0[p];
+          local.J1[p] = (1.0 - t) * sa->J1[p] + t * sb->J1[p];
+          local.J2[p] = (1.0 - t) * sa->J2[p] + t * sb->J2[p];
+          local.J3[p] = (1.0 - t) * sa->J3[p] + t * sb->J3[p];
+        }
+        SampleInside(this->RepairedMaps[std::size_t(repaired)], this->InPlane,
+          [&](std::size_t p, const Point2& r, const std::array<double, 4>& J)
+          {
+            local.X[p] = r[0];
+            local.Y[p] = r[1];
+            local.J0[p] = J[0];
+            local.J1[p] = J[1];
+            local.J2[p] = J[2];
+            local.J3[p] = J[3];
+          });
+        sa = sb = &local;
+        t = 0.0;
+      }
+      const PlaneSamples &pa = *sa, &pb = *sb;
+      const double u = 1.0 - t;
       const double fz = (b.ReferenceZ - in.Origin[2]) / in.Spacing[2];
       const double z = this->Grid.Origin[2] + k * this->Grid.Spacing[2];
       T* out = output + std::size_t(k) * slice;
