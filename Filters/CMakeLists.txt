@@ -45,6 +45,8 @@ set(pamtk_bioimpedance_classes
   Bioimpedance/vtkBioimpedanceSolver)
 set(pamtk_segmentation_classes
   Segmentation/vtkVesselSegmentation)
+set(pamtk_anatomy_classes
+  Anatomy/vtkICRPPhantomReader)
 set(pamtk_personalization_classes
   Personalization/vtkPiecewiseAffineImageWarp
   Personalization/vtkAnthropometricScaling)
@@ -52,14 +54,14 @@ set(pamtk_personalization_classes
 vtk_module_add_module(pamtk::Filters
   CLASSES ${pamtk_graph_classes} ${pamtk_hemodynamics_classes} ${pamtk_meshing_classes}
     ${pamtk_sources_classes} ${pamtk_bioimpedance_classes} ${pamtk_personalization_classes}
-    ${pamtk_segmentation_classes}
+    ${pamtk_segmentation_classes} ${pamtk_anatomy_classes}
   SOURCES ${pamtk_graph_core_sources} ${pamtk_hemodynamics_core_sources}
   PRIVATE_HEADERS ${pamtk_graph_core_headers} ${pamtk_hemodynamics_core_headers}
     Meshing/pamtkLabelArrays.h Common/pamtkInputChecks.h)
 # The meshing core (CGAL) is linked as its own static library: compiled once.
 vtk_module_link(pamtk::Filters PRIVATE yaml-cpp pamtkMeshingCore pamtkSourcesCore
   pamtkBioimpedanceCore pamtkPersonalizationCore pamtkCenterlinesCore
-  pamtkSegmentationCore)
+  pamtkSegmentationCore pamtkAnatomyCore)
 vtk_module_include(pamtk::Filters
   PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Graph>"
     "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Hemodynamics>"
@@ -68,10 +70,11 @@ vtk_module_include(pamtk::Filters
     "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Bioimpedance>"
     "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Personalization>"
     "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Segmentation>"
+    "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Anatomy>"
   PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/Common" "${CMAKE_CURRENT_SOURCE_DIR}/Graph/Core" "${CMAKE_CURRENT_SOURCE_DIR}/Hemodynamics/Core"
     "${CMAKE_CURRENT_SOURCE_DIR}/Meshing/Core" "${CMAKE_CURRENT_SOURCE_DIR}/Sources/Core"
     "${CMAKE_CURRENT_SOURCE_DIR}/Bioimpedance/Core" "${CMAKE_CURRENT_SOURCE_DIR}/Personalization/Core"
-    "${CMAKE_CURRENT_SOURCE_DIR}/Segmentation/Core")
+    "${CMAKE_CURRENT_SOURCE_DIR}/Segmentation/Core" "${CMAKE_CURRENT_SOURCE_DIR}/Anatomy/Core")
 vtk_module_set_properties(pamtk::Filters CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
 
 add_library(pamtkHemodynamicsCore STATIC ${pamtk_hemodynamics_core_sources})
@@ -113,6 +116,14 @@ if(PAMTK_SANITIZE)
     COMPILE_OPTIONS "-fno-sanitize=enum")
 endif()
 
+# A data file compiled into a library: `template` (a .cxx.in with @variable@) configured into
+# the build folder's `output` with the file's text, configured again when the file changes.
+function(pamtk_embed_text variable file template output)
+  file(READ "${CMAKE_CURRENT_SOURCE_DIR}/${file}" ${variable})
+  configure_file("${template}" "${CMAKE_CURRENT_BINARY_DIR}/${output}" @ONLY)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${file}")
+endfunction()
+
 # Bioimpedance core: tissue properties (Gabriel et al. 1996 Cole-Cole), the P1 FEM (Eigen for
 # the element algebra) and its COCG solver preconditioned by hypre's BoomerAMG (Debian's
 # libhypre-dev, built on MPI; one process here).
@@ -120,12 +131,8 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(MPI REQUIRED COMPONENTS C)
 find_path(HYPRE_INCLUDE_DIR HYPRE.h PATH_SUFFIXES hypre REQUIRED)
 find_library(HYPRE_LIBRARY HYPRE REQUIRED)
-file(READ "${CMAKE_CURRENT_SOURCE_DIR}/Bioimpedance/Data/gabriel1996_colecole.tsv"
-  PAMTK_COLECOLE_TABLE)
-configure_file(Bioimpedance/Core/ShippedTissueTable.cxx.in
-  "${CMAKE_CURRENT_BINARY_DIR}/ShippedTissueTable.cxx" @ONLY)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
-  "${CMAKE_CURRENT_SOURCE_DIR}/Bioimpedance/Data/gabriel1996_colecole.tsv")
+pamtk_embed_text(PAMTK_COLECOLE_TABLE Bioimpedance/Data/gabriel1996_colecole.tsv
+  Bioimpedance/Core/ShippedTissueTable.cxx.in ShippedTissueTable.cxx)
 add_library(pamtkBioimpedanceCore STATIC Bioimpedance/Core/TissueProperties.cxx
   "${CMAKE_CURRENT_BINARY_DIR}/ShippedTissueTable.cxx"
   Bioimpedance/Core/BioimpedanceFEM.cxx Bioimpedance/Core/AlgebraicMultigrid.cxx)
@@ -135,6 +142,16 @@ target_link_libraries(pamtkBioimpedanceCore PRIVATE Eigen3::Eigen TBB::tbb "${HY
 # The C API only (Open MPI's mpi.h would pull in its deprecated C++ bindings otherwise).
 target_compile_definitions(pamtkBioimpedanceCore PRIVATE OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX)
 set_target_properties(pamtkBioimpedanceCore PROPERTIES
+  CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON POSITION_INDEPENDENT_CODE ON)
+
+# Reference anatomy: the ICRP 110 phantoms' readers and the shipped organ -> tissue table
+# (embedded as the tissue table is; pamtk ships no phantom data).
+pamtk_embed_text(PAMTK_ICRP_TISSUE_TABLE Anatomy/Data/icrp110_organ_tissues.tsv
+  Anatomy/Core/ShippedOrganTissues.cxx.in ShippedOrganTissues.cxx)
+add_library(pamtkAnatomyCore STATIC Anatomy/Core/ICRPPhantom.cxx
+  "${CMAKE_CURRENT_BINARY_DIR}/ShippedOrganTissues.cxx")
+target_include_directories(pamtkAnatomyCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/Anatomy/Core")
+set_target_properties(pamtkAnatomyCore PROPERTIES
   CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON POSITION_INDEPENDENT_CODE ON)
 
 # The reference body (plain C++; it fills a meshing::LabelImage).

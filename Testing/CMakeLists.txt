@@ -43,34 +43,58 @@ add_executable(pamtkPersonalizationCoreTests Cxx/TestPersonalizationCore.cxx)
 target_link_libraries(pamtkPersonalizationCoreTests PRIVATE pamtkPersonalizationCore GTest::gtest_main)
 gtest_discover_tests(pamtkPersonalizationCoreTests PROPERTIES LABELS core)
 
+# The ICRP 110 phantoms: read from the shared copy (../shared, never copied into the
+# repository), unpacked into the test output folder by a fixture that runs first.
+set(PAMTK_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH
+  "The shared reference data (ICRP 110 phantoms in data/anatomy/icrp110)")
+set(PAMTK_ICRP_ARCHIVE "${PAMTK_SHARED_DIR}/data/anatomy/icrp110/ICRPdata.tar.gz")
+set(PAMTK_ICRP_UNPACKED "${PAMTK_TEST_OUTPUT_DIR}/icrp110")
+set(PAMTK_ICRP_DIR "${PAMTK_ICRP_UNPACKED}/ICRPdata/ICRP110_g4dat")
+set(PAMTK_ICRP_DIR "${PAMTK_ICRP_DIR}" PARENT_SCOPE) # for Examples/
+if(NOT EXISTS "${PAMTK_ICRP_ARCHIVE}")
+  message(WARNING "No ICRP 110 phantoms at ${PAMTK_ICRP_ARCHIVE}: the anatomy tests will fail; "
+    "set PAMTK_SHARED_DIR")
+endif()
+file(MAKE_DIRECTORY "${PAMTK_ICRP_UNPACKED}")
+add_test(NAME anatomy.unpack-icrp110
+  COMMAND "${CMAKE_COMMAND}" -E tar xzf "${PAMTK_ICRP_ARCHIVE}"
+  WORKING_DIRECTORY "${PAMTK_ICRP_UNPACKED}")
+set_tests_properties(anatomy.unpack-icrp110 PROPERTIES FIXTURES_SETUP icrp110 LABELS "core;vtk")
+
+add_executable(pamtkAnatomyCoreTests Cxx/TestAnatomyCore.cxx)
+target_link_libraries(pamtkAnatomyCoreTests PRIVATE pamtkAnatomyCore GTest::gtest_main)
+target_compile_definitions(pamtkAnatomyCoreTests PRIVATE PAMTK_ICRP_DIR="${PAMTK_ICRP_DIR}"
+  PAMTK_TEST_OUTPUT_DIR="${PAMTK_TEST_OUTPUT_DIR}" PAMTK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+gtest_discover_tests(pamtkAnatomyCoreTests PROPERTIES LABELS core FIXTURES_REQUIRED icrp110)
+
 # The VTK adapters on real data.
 add_executable(pamtkFilterTests Cxx/TestCenterlineGraphFilters.cxx Cxx/TestNetworkHemodynamicsFilter.cxx
   Cxx/TestLabelImageTetrahedralMesherFilter.cxx Cxx/TestReferenceBodySource.cxx
   Cxx/TestSurfaceLayerExtrusionFilter.cxx Cxx/TestBioimpedanceSolverFilter.cxx
   Cxx/TestPersonalizationFilters.cxx Cxx/TestVoronoiCenterlinesFilter.cxx
-  Cxx/TestVesselSegmentationFilter.cxx)
+  Cxx/TestVesselSegmentationFilter.cxx Cxx/TestICRPPhantomReader.cxx)
 target_link_libraries(pamtkFilterTests PRIVATE pamtk::Filters pamtkTestingSupport
   pamtkBioimpedanceCore VTK::IOXML VTK::CommonCore VTK::FiltersCore VTK::FiltersVerdict
   VTK::FiltersGeometry VTK::FiltersGeneral VTK::FiltersSources VTK::ImagingMorphological VTK::IOGeometry
   VTK::IOImage GTest::gtest_main)
 target_compile_definitions(pamtkFilterTests PRIVATE
   PAMTK_TEST_DATA_DIR="${PAMTK_TEST_DATA_DIR}" PAMTK_TEST_OUTPUT_DIR="${PAMTK_TEST_OUTPUT_DIR}"
-  PAMTK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-gtest_discover_tests(pamtkFilterTests PROPERTIES LABELS vtk)
+  PAMTK_SOURCE_DIR="${CMAKE_SOURCE_DIR}" PAMTK_ICRP_DIR="${PAMTK_ICRP_DIR}")
+gtest_discover_tests(pamtkFilterTests PROPERTIES LABELS vtk FIXTURES_REQUIRED icrp110)
 
 set(PAMTK_PYTHONPATH "${CMAKE_BINARY_DIR}/${PAMTK_PYTHON_SITE}")
 if(PAMTK_WRAP_PYTHON)
   add_test(NAME python.pytest
     COMMAND "${PAMTK_PYTHON_EXECUTABLE}" -m pytest -q -p no:cacheprovider "${CMAKE_CURRENT_SOURCE_DIR}/Python")
-  set_tests_properties(python.pytest PROPERTIES LABELS python
-    ENVIRONMENT "PYTHONPATH=${PAMTK_PYTHONPATH};PAMTK_TEST_DATA_DIR=${PAMTK_TEST_DATA_DIR};PAMTK_TEST_OUTPUT_DIR=${PAMTK_TEST_OUTPUT_DIR}")
+  set_tests_properties(python.pytest PROPERTIES LABELS python FIXTURES_REQUIRED icrp110
+    ENVIRONMENT "PYTHONPATH=${PAMTK_PYTHONPATH};PAMTK_TEST_DATA_DIR=${PAMTK_TEST_DATA_DIR};PAMTK_TEST_OUTPUT_DIR=${PAMTK_TEST_OUTPUT_DIR};PAMTK_ICRP_DIR=${PAMTK_ICRP_DIR}")
 endif()
 
 if(PAMTK_BUILD_PARAVIEW_PLUGIN)
   add_test(NAME paraview.pvbatch
     COMMAND "${PAMTK_PVBATCH}" --force-offscreen-rendering "${CMAKE_CURRENT_SOURCE_DIR}/ParaView/test_plugin.py"
-      "${PAMTK_PARAVIEW_PLUGIN_FILE}" "${PAMTK_TEST_DATA_DIR}")
-  set_tests_properties(paraview.pvbatch PROPERTIES LABELS paraview
+      "${PAMTK_PARAVIEW_PLUGIN_FILE}" "${PAMTK_TEST_DATA_DIR}" "${PAMTK_ICRP_DIR}")
+  set_tests_properties(paraview.pvbatch PROPERTIES LABELS paraview FIXTURES_REQUIRED icrp110
     ENVIRONMENT "PYTHONPATH=${PAMTK_PARAVIEW_PYTHONPATH}")
 endif()
 

@@ -18,6 +18,7 @@ def check(condition, message):
 
 
 plugin, data = sys.argv[1], sys.argv[2]
+icrp = sys.argv[3]  # the ICRP 110 phantoms unpacked from ../shared by the test fixture
 check(os.path.exists(plugin), "no plugin at " + plugin)
 simple.LoadPlugin(plugin, remote=False, ns=globals())
 
@@ -222,6 +223,14 @@ for repair in (0, 1):
 check(blend_folds[0][0] > 0 and blend_folds[0][1] == 0 and blend_folds[1][0] == 0 and blend_folds[1][1] > 0,
       "PiecewiseAffineImageWarp RepairBlend: folded voxels / repaired slices off %s, on %s" % (blend_folds[0], blend_folds[1]))
 
+# ICRPPhantomReader: AM from one of its slice files (the folder is read), tissues merged.
+phantom = ICRPPhantomReader(FileName=os.path.join(icrp, "AM", "AM_slice1.g4dat"), MergeTissues=1)  # noqa: F821
+phantom.UpdatePipeline()
+am = servermanager.Fetch(phantom)
+am_names = am.GetFieldData().GetAbstractArray("TissueNames")
+check(am.GetDimensions() == (254, 127, 222) and am_names is not None and am_names.GetValue(0) == "Background"
+      and am.GetPointData().GetScalars().GetName() == "Tissue", "ICRPPhantomReader did not read AM")
+
 # AssignTissueNames: a label -> tissue CSV (header Label,Tissue) read by ParaView's CSV reader.
 
 table_path = os.path.join(tempfile.mkdtemp(), "tissues.csv")
@@ -252,7 +261,7 @@ check(z_table.GetNumberOfRows() == 2 and z_table.GetColumnByName("R").GetValue(0
       "BioimpedanceSolver made no impedance table")
 
 print("pvbatch: pamtk plugin loaded; CenterlineGraphBuilder, CenterlineGraphMesher, NetworkHemodynamics and "
-      "LabelImageTetrahedralMesher, SurfaceLayerExtrusion, TetrahedralMeshQuality, ReferenceBodySource, CGALImageReader, AssignTissueNames, BioimpedanceSolver, AnthropometricScaling, PiecewiseAffineImageWarp, VoronoiCenterlines, VesselSegmentation (image -> hemodynamics chain) applied: %d edges, %d mesh points, mean flows %.3g = %.3g + %.3g m^3/s, "
+      "LabelImageTetrahedralMesher, SurfaceLayerExtrusion, TetrahedralMeshQuality, ReferenceBodySource, CGALImageReader, ICRPPhantomReader, AssignTissueNames, BioimpedanceSolver, AnthropometricScaling, PiecewiseAffineImageWarp, VoronoiCenterlines, VesselSegmentation (image -> hemodynamics chain) applied: %d edges, %d mesh points, mean flows %.3g = %.3g + %.3g m^3/s, "
       "%d tets, Z(10 kHz) = %.1f %+.1fj ohm" % (edges.GetNumberOfCells(), mesh.GetNumberOfPoints(), mean.GetValue(0), mean.GetValue(1),
                    mean.GetValue(2), grid.GetNumberOfCells(), z_table.GetColumnByName("R").GetValue(0),
                    z_table.GetColumnByName("X").GetValue(0)))

@@ -39,6 +39,7 @@ from pamtk.pamtkFilters import (
     vtkCenterlineGraphBuilder,
     vtkCenterlineGraphMesher,
     vtkCGALImageReader,
+    vtkICRPPhantomReader,
     vtkLabelImageTetrahedralMesher,
     vtkNetworkHemodynamics,
     vtkPiecewiseAffineImageWarp,
@@ -424,6 +425,51 @@ register("CGALImageReader", _reader, lambda: [], points=False,
                                              b"VDIM=1\nTYPE=unsigned fixed\nPIXSIZE=8 bits\n"
                                              b"##}\n" + b"\n" * 200 + b"\x01\x02")),
                 ("broken-file", "not an image", _reader_file(b"not an image at all" * 10))])
+
+
+def _icrp():
+    return vtkICRPPhantomReader()
+
+
+def _icrp_folder(name, slices):
+    """A folder of AM slice files: {slice number: text}."""
+    def set_folder(a, i):
+        folder = os.path.join(OUT, "bad_icrp_" + name)
+        os.makedirs(folder, exist_ok=True)
+        for k, text in slices.items():
+            with open(os.path.join(folder, "AM_slice%d.g4dat" % k), "w") as f:
+                f.write(text)
+        if slices:
+            with open(os.path.join(folder, "AM_organs.dat"), "w") as f:
+                f.write("header\n107 Muscle, trunk 29 1.050\n")
+        a.SetDirectoryName(folder)
+    return set_folder
+
+
+def _icrp_array(text):
+    def set_file(a, i):
+        path = os.path.join(OUT, "bad_icrp_%d" % len(text), "AM.dat")
+        os.makedirs(os.path.dirname(path), exist_ok=True)
+        with open(path, "w") as f:
+            f.write(text)
+        with open(os.path.join(os.path.dirname(path), "AM_organs.dat"), "w") as f:
+            f.write("header\n107 Muscle, trunk 29 1.050\n")
+        a.SetFileName(path)
+    return set_file
+
+
+_full_am_slice = "254\n127\n222\n" + "0 " * (254 * 127) + "\n"
+register("ICRPPhantomReader", _icrp, lambda: [], points=False,
+         parameters=[],
+         extra=[("empty", "no DirectoryName or FileName", lambda a, i: None),
+                ("empty", "an empty folder", _icrp_folder("empty", {})),
+                ("empty", "an empty AM.dat", _icrp_array("")),
+                ("broken-file", "a slice of 10 ids", _icrp_folder("short", {1: "254\n127\n222\n" + "0 " * 10})),
+                ("broken-file", "slice 2 missing", _icrp_folder("missing", {1: _full_am_slice})),
+                ("broken-file", "neither phantom's dimensions", _icrp_folder("dims", {1: "10\n10\n10\n" + "0 " * 100})),
+                ("broken-file", "a slice with text", _icrp_folder("text", {1: "254\n127\n222\nnot numbers at all"})),
+                ("broken-file", "a truncated AM.dat", _icrp_array("0 " * 1000)),
+                ("absurd-parameters", "Phantom 'XY'", lambda a, i: (a.SetPhantom("XY"), a.SetFileName("AM.dat")))])
 
 
 # ---------------------------------------------------------------------------------------------

@@ -22,6 +22,7 @@ if(PAMTK_PARAVIEW_PLUGIN_PASS)
       AnthropometricScaling.xml
       VoronoiCenterlines.xml
       VesselSegmentation.xml
+      ICRPPhantomReader.xml
     XML_DOCUMENTATION OFF)
   return()
 endif()

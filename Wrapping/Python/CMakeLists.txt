@@ -14,7 +14,7 @@ vtk_module_wrap_python(
   BUILD_STATIC OFF)
 
 set(pamtk_python_files __init__.py __main__.py cli.py graphs.py render.py femoral.py meshing.py
-  bioimpedance.py personalization.py data/carotid_centerlines.vtp data/example_control_planes.csv
+  bioimpedance.py personalization.py anatomy.py data/carotid_centerlines.vtp data/example_control_planes.csv
   data/carotid.mha data/README.md)
 set(pamtk_python_outputs)
 foreach(f IN LISTS pamtk_python_files)

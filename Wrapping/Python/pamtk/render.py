@@ -50,8 +50,9 @@ def plot_graph(graph, nodes, path, radius_array="MaximumInscribedSphereRadius", 
     return path
 
 
-def plot_label_slices(image, path, title="Reference body"):
-    """Writes a PNG of a labeled vtkImageData: a coronal and a sagittal slice through the middle,
+def plot_label_slices(image, path, title="Reference body", through=None):
+    """Writes a PNG of a labeled vtkImageData: a coronal and a sagittal slice through the point
+    `through` (x, y) [mm] (default: x = y = 0 where the image holds it, else the image's centre),
     tissues in colour with a legend from field data TissueNames (LPS: x left, y posterior, z up)."""
     import numpy as np
     from matplotlib.patches import Patch
@@ -68,10 +69,13 @@ def plot_label_slices(image, path, title="Reference body"):
     for value in present:
         rgb[labels == value] = colours(value % 20)[:3]
     fig, axes = plt.subplots(1, 2, figsize=(10, 9), dpi=100)
-    # Coronal through the trunk's middle (y = 0), sagittal through the midline (x = 0); viewed
-    # from the front, so the subject's right (x < 0) is on the left of the picture.
-    j = min(max(int(round(-oy / sy)), 0), ny - 1)
-    i = min(max(int(round(-ox / sx)), 0), nx - 1)
+    # Coronal and sagittal through `through`; viewed from the front, so the subject's right
+    # (smaller x) is on the left of the picture.
+    if through is None:
+        inside = ox <= 0.0 <= ox + (nx - 1) * sx and oy <= 0.0 <= oy + (ny - 1) * sy
+        through = (0.0, 0.0) if inside else (ox + 0.5 * (nx - 1) * sx, oy + 0.5 * (ny - 1) * sy)
+    j = min(max(int(round((through[1] - oy) / sy)), 0), ny - 1)
+    i = min(max(int(round((through[0] - ox) / sx)), 0), nx - 1)
     axes[0].imshow(rgb[:, j, :], origin="lower", extent=(ox, ox + (nx - 1) * sx, oz, oz + (nz - 1) * sz))
     axes[0].set_title("coronal, y = %.0f mm" % (oy + j * sy))
     axes[0].set_xlabel("x [mm] (subject's left)")

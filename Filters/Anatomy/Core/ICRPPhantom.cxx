@@ -1,0 +1,374 @@
+#include "ICRPPhantom.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+namespace pamtk
+{
+namespace anatomy
+{
+extern const char* const ShippedOrganTissuesText; // ShippedOrganTissues.cxx, made by CMake
+
+namespace
+{
+std::string Slurp(const std::string& path, bool& ok)
+{
+  std::ifstream in(path, std::ios::binary);
+  ok = bool(in);
+  if (!ok)
+    return {};
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+/// The whitespace-separated integers of a text from `begin`, appended to `out`; returns false
+/// (with the offending token) at the first token that is not an integer in 0..255.
+bool ParseIds(
+  const std::string& text, std::size_t begin, std::vector<std::uint8_t>& out, std::string& bad)
+{
+  const char* p = text.data() + begin;
+  const char* end = text.data() + text.size();
+  while (true)
+  {
+    while (p < end && (*p == ' ' || *p == '\n' || *p == '\r' || *p == '\t'))
+      ++p;
+    if (p == end)
+      return true;
+    const char* start = p;
+    unsigned value = 0;
+    while (p < end && *p >= '0' && *p <= '9' && value <= 255)
+      value = 10 * value + unsigned(*p++ - '0');
+    if (p == start || value > 255 ||
+      (p < end && *p != ' ' && *p != '\n' && *p != '\r' && *p != '\t'))
+    {
+      const char* stop = start;
+      while (stop < end && *stop != ' ' && *stop != '\n' && *stop != '\r' && *stop != '\t')
+        ++stop;
+      bad.assign(start, std::size_t(std::min<std::ptrdiff_t>(stop - start, 40)));
+      return false;
+    }
+    out.push_back(std::uint8_t(value));
+  }
+}
+
+std::string SlicePath(const std::string& directory, const std::string& prefix, int k)
+{
+  return directory + "/" + prefix + "_slice" + std::to_string(k) + ".g4dat";
+}
+
+std::string Thousands(std::size_t n)
+{
+  std::string s = std::to_string(n);
+  for (int i = int(s.size()) - 3; i > 0; i -= 3)
+    s.insert(std::size_t(i), ",");
+  return s;
+}
+}
+
+ICRPGeometry PublishedGeometry(const std::string& name)
+{
+  ICRPGeometry g;
+  g.Name = name;
+  if (name == "AM")
+  {
+    g.Dimensions = { 254, 127, 222 };
+    g.Spacing = { 2.137, 2.137, 8.0 };
+  }
+  else if (name == "AF")
+  {
+    g.Dimensions = { 299, 137, 348 };
+    g.Spacing = { 1.775, 1.775, 4.84 };
+  }
+  else
+    throw std::invalid_argument(
+      "unknown ICRP 110 phantom '" + name + "': AM (adult male) or AF (adult female)");
+  return g;
+}
+
+ICRPGeometry GeometryOfDimensions(const std::array<int, 3>& dimensions)
+{
+  for (const char* name : { "AM", "AF" })
+  {
+    const ICRPGeometry g = PublishedGeometry(name);
+    if (g.Dimensions == dimensions)
+      return g;
+  }
+  return {};
+}
+
+std::vector<ICRPOrgan> ReadOrganTable(const std::string& path)
+{
+  std::ifstream in(path);
+  if (!in)
+    throw std::runtime_error("cannot open the organ table " + path);
+  std::vector<ICRPOrgan> organs;
+  std::string line;
+  int number = 0;
+  while (std::getline(in, line))
+  {
+    ++number;
+    if (!line.empty() && line.back() == '\r')
+      line.pop_back();
+    std::istringstream s(line);
+    ICRPOrgan organ;
+    if (!(s >> organ.Id))
+      continue; // the header lines and blank lines
+    std::vector<std::string> words;
+    std::string word;
+    while (s >> word)
+      words.push_back(word);
+    if (words.size() < 3)
+      throw std::runtime_error(path + " line " + std::to_string(number) +
+        ": expected 'id name medium density', got '" + line + "'");
+    try
+    {
+      std::size_t used = 0;
+      organ.Density = std::stod(words.back(), &used);
+      if (used != words.back().size())
+        throw std::invalid_argument("density");
+      organ.Medium = std::stoi(words[words.size() - 2], &used);
+      if (used != words[words.size() - 2].size())
+        throw std::invalid_argument("medium");
+    }
+    catch (const std::exception&)
+    {
+      throw std::runtime_error(path + " line " + std::to_string(number) +
+        ": the last two columns (medium, density) are not numbers in '" + line + "'");
+    }
+    for (std::size_t w = 0; w + 2 < words.size(); ++w)
+      organ.Name += (w ? " " : "") + words[w];
+    if (organ.Id < 1 || organ.Id > 255)
+      throw std::runtime_error(path + " line " + std::to_string(number) + ": organ id " +
+        std::to_string(organ.Id) + " is outside 1..255");
+    for (const ICRPOrgan& other : organs)
+      if (other.Id == organ.Id)
+        throw std::runtime_error(path + " line " + std::to_string(number) + ": organ id " +
+          std::to_string(organ.Id) + " is listed twice");
+    organs.push_back(organ);
+  }
+  if (organs.empty())
+    throw std::runtime_error("the organ table " + path + " has no rows 'id name medium density'");
+  return organs;
+}
+
+ICRPPhantom ReadSlices(const std::string& directory, const std::string& requested)
+{
+  const std::string prefix = requested.empty() ? PhantomOfSlices(directory) : requested;
+  if (prefix.empty())
+    throw std::runtime_error(
+      "no AM_slice1.g4dat or AF_slice1.g4dat in " + directory + ": give the folder of the slices");
+  ICRPPhantom phantom;
+  std::array<int, 3> dims{ 0, 0, 0 };
+  std::size_t perSlice = 0;
+  for (int k = 1;; ++k)
+  {
+    const std::string path = SlicePath(directory, prefix, k);
+    bool ok = false;
+    const std::string text = Slurp(path, ok);
+    if (!ok)
+    {
+      if (k == 1)
+        throw std::runtime_error("cannot open " + path);
+      throw std::runtime_error(path + " is missing: slice " + std::to_string(k) + " of " +
+        std::to_string(dims[2]) + " (the header of slice 1 says " + std::to_string(dims[2]) +
+        " slices)");
+    }
+    // The header: the whole array's dimensions.
+    std::istringstream header(text);
+    std::array<int, 3> d{ 0, 0, 0 };
+    if (!(header >> d[0] >> d[1] >> d[2]))
+      throw std::runtime_error(path + ": no header of three dimensions");
+    if (k == 1)
+    {
+      dims = d;
+      phantom.Geometry = GeometryOfDimensions(dims);
+      if (phantom.Geometry.Name.empty())
+        throw std::runtime_error(path + ": dimensions " + std::to_string(d[0]) + " x " +
+          std::to_string(d[1]) + " x " + std::to_string(d[2]) +
+          " are neither AM's (254 x 127 x 222) nor AF's (299 x 137 x 348)");
+      if (phantom.Geometry.Name != prefix)
+        throw std::runtime_error(path + ": the dimensions are " + phantom.Geometry.Name +
+          "'s but the files are named " + prefix);
+      perSlice = std::size_t(dims[0]) * std::size_t(dims[1]);
+      phantom.Organs.reserve(phantom.Geometry.Count());
+    }
+    else if (d != dims)
+      throw std::runtime_error(path + ": its header's dimensions differ from slice 1's");
+    const std::size_t before = phantom.Organs.size();
+    std::string bad;
+    if (!ParseIds(text, std::size_t(header.tellg()), phantom.Organs, bad))
+      throw std::runtime_error(path + ": '" + bad + "' is not an organ id (0..255)");
+    const std::size_t got = phantom.Organs.size() - before;
+    if (got != perSlice)
+      throw std::runtime_error(path + " has " + Thousands(got) + " organ ids, expected " +
+        Thousands(perSlice) + " (" + std::to_string(dims[0]) + " x " + std::to_string(dims[1]) +
+        ")");
+    if (k == dims[2])
+      break;
+  }
+  // A slice beyond the header's count is a sign of a mixed folder.
+  if (std::ifstream(SlicePath(directory, prefix, dims[2] + 1)))
+    throw std::runtime_error(SlicePath(directory, prefix, dims[2] + 1) +
+      " exists, but the headers say " + std::to_string(dims[2]) + " slices");
+  return phantom;
+}
+
+ICRPPhantom ReadArray(const std::string& path, const ICRPGeometry& geometry)
+{
+  bool ok = false;
+  const std::string text = Slurp(path, ok);
+  if (!ok)
+    throw std::runtime_error("cannot open " + path);
+  ICRPPhantom phantom;
+  phantom.Geometry = geometry;
+  phantom.Organs.reserve(geometry.Count());
+  std::string bad;
+  if (!ParseIds(text, 0, phantom.Organs, bad))
+    throw std::runtime_error(path + ": '" + bad + "' after " + Thousands(phantom.Organs.size()) +
+      " ids is not an organ id (0..255)");
+  if (phantom.Organs.size() < geometry.Count())
+    throw std::runtime_error(path + " is truncated: it holds " + Thousands(phantom.Organs.size()) +
+      " organ ids of " + geometry.Name + "'s " + Thousands(geometry.Count()) + " (" +
+      std::to_string(geometry.Dimensions[0]) + " x " + std::to_string(geometry.Dimensions[1]) +
+      " x " + std::to_string(geometry.Dimensions[2]) + ")");
+  if (phantom.Organs.size() > geometry.Count())
+    throw std::runtime_error(path + " holds " + Thousands(phantom.Organs.size()) +
+      " organ ids, more than " + geometry.Name + "'s " + Thousands(geometry.Count()) +
+      ": is it the other phantom's file?");
+  return phantom;
+}
+
+std::string PhantomOfSlices(const std::string& directory)
+{
+  for (const char* name : { "AM", "AF" })
+    if (std::ifstream(SlicePath(directory, name, 1)))
+      return name;
+  return "";
+}
+
+std::string PhantomOfFileName(const std::string& path)
+{
+  const std::string base = std::filesystem::path(path).filename().string();
+  for (const char* name : { "AM", "AF" })
+    if (base.rfind(name, 0) == 0)
+      return name;
+  return "";
+}
+
+std::string FindOrganTable(const std::string& path, bool isDirectory, const std::string& name)
+{
+  namespace fs = std::filesystem;
+  const fs::path folder = isDirectory ? fs::path(path) : fs::path(path).parent_path();
+  const std::string file = name + "_organs.dat";
+  for (const fs::path& candidate :
+    { folder / file, folder / ".." / "P110_data_V1.2" / name / file })
+  {
+    std::error_code error;
+    if (fs::is_regular_file(candidate, error))
+      return candidate.lexically_normal().string();
+  }
+  return "";
+}
+
+void WriteArray(const ICRPPhantom& phantom, const std::string& path)
+{
+  std::ofstream out(path);
+  if (!out)
+    throw std::runtime_error("cannot write " + path);
+  for (std::size_t i = 0; i < phantom.Organs.size(); ++i)
+    out << int(phantom.Organs[i])
+        << ((i % 16 == 15 || i + 1 == phantom.Organs.size()) ? '\n' : ' ');
+  if (!out)
+    throw std::runtime_error("writing " + path + " failed");
+}
+
+namespace
+{
+OrganTissues ParseOrganTissues(std::istream& in, const std::string& name)
+{
+  OrganTissues table;
+  std::string line;
+  int number = 0;
+  bool header = false;
+  while (std::getline(in, line))
+  {
+    ++number;
+    if (!line.empty() && line.back() == '\r')
+      line.pop_back();
+    if (line.empty() || line[0] == '#')
+      continue;
+    std::vector<std::string> fields;
+    std::istringstream s(line);
+    std::string field;
+    while (std::getline(s, field, '\t'))
+      fields.push_back(field);
+    if (!header)
+    {
+      if (fields.size() < 2 || fields[0] != "OrganId" || fields[1] != "Tissue")
+        throw std::runtime_error(name + " line " + std::to_string(number) +
+          ": the header must start with OrganId<TAB>Tissue");
+      header = true;
+      continue;
+    }
+    int id = -1;
+    try
+    {
+      std::size_t used = 0;
+      id = fields.empty() ? -1 : std::stoi(fields[0], &used);
+      if (used != fields[0].size())
+        id = -1;
+    }
+    catch (const std::exception&)
+    {
+      id = -1;
+    }
+    if (id < 0 || id > 255 || fields.size() < 2 || fields[1].empty())
+      throw std::runtime_error(
+        name + " line " + std::to_string(number) + ": expected 'organ id (0..255) <TAB> tissue'");
+    if (!table.emplace(id, fields[1]).second)
+      throw std::runtime_error(name + " line " + std::to_string(number) + ": organ id " +
+        std::to_string(id) + " is mapped twice");
+  }
+  if (!header)
+    throw std::runtime_error(name + ": no header OrganId<TAB>Tissue");
+  return table;
+}
+}
+
+OrganTissues ReadOrganTissues(const std::string& path)
+{
+  std::ifstream in(path);
+  if (!in)
+    throw std::runtime_error("cannot open the organ -> tissue table " + path);
+  return ParseOrganTissues(in, path);
+}
+
+const OrganTissues& ShippedOrganTissues()
+{
+  static const OrganTissues table = []
+  {
+    std::istringstream in(ShippedOrganTissuesText);
+    return ParseOrganTissues(in, "the shipped icrp110_organ_tissues.tsv");
+  }();
+  return table;
+}
+
+std::vector<int> UnmappedOrgans(const ICRPPhantom& phantom, const OrganTissues& tissues)
+{
+  std::array<bool, 256> seen{};
+  for (std::uint8_t id : phantom.Organs)
+    seen[id] = true;
+  std::vector<int> missing;
+  for (int id = 0; id < 256; ++id)
+    if (seen[std::size_t(id)] && !tissues.count(id))
+      missing.push_back(id);
+  return missing;
+}
+}
+}
