@@ -2,6 +2,7 @@
 
 #include "ICRPPhantom.h"
 
+#include "vtkCellArray.h"
 #include "vtkFieldData.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
@@ -9,6 +10,8 @@
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkStringArray.h"
 #include "vtkUnsignedCharArray.h"
@@ -35,6 +38,13 @@ bool Given(const char* s)
 vtkICRPPhantomReader::vtkICRPPhantomReader()
 {
   this->SetNumberOfInputPorts(0);
+  this->SetNumberOfOutputPorts(2);
+}
+
+int vtkICRPPhantomReader::FillOutputPortInformation(int port, vtkInformation* info)
+{
+  info->Set(vtkDataObject::DATA_TYPE_NAME(), port == 0 ? "vtkImageData" : "vtkPolyData");
+  return 1;
 }
 
 vtkICRPPhantomReader::~vtkICRPPhantomReader()
@@ -111,7 +121,8 @@ int vtkICRPPhantomReader::RequestInformation(
 int vtkICRPPhantomReader::RequestData(
   vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
-  vtkImageData* output = vtkImageData::GetData(outputVector);
+  vtkImageData* output = vtkImageData::GetData(outputVector, 0);
+  vtkPolyData* landmarks = vtkPolyData::GetData(outputVector, 1);
   std::string error;
   const std::string name = PhantomName(this->DirectoryName, this->FileName, this->Phantom, error);
   if (name.empty())
@@ -246,6 +257,28 @@ int vtkICRPPhantomReader::RequestData(
   phantomName->SetName("Phantom");
   phantomName->InsertNextValue(g.Name);
   output->GetFieldData()->AddArray(phantomName);
+
+  // Output 1: the electrode landmarks.
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkCellArray> verts;
+  vtkNew<vtkStringArray> which;
+  which->SetName("Name");
+  try
+  {
+    for (const pa::ICRPLandmark& l : pa::FindLandmarks(phantom))
+    {
+      const vtkIdType id = points->InsertNextPoint(l.Position.data());
+      verts->InsertNextCell(1, &id);
+      which->InsertNextValue(l.Name);
+    }
+  }
+  catch (const std::exception& e)
+  {
+    vtkWarningMacro("No landmarks: " << e.what());
+  }
+  landmarks->SetPoints(points);
+  landmarks->SetVerts(verts);
+  landmarks->GetPointData()->AddArray(which);
   this->UpdateProgress(1.0);
   return 1;
 }

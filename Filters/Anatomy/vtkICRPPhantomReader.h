@@ -25,8 +25,12 @@
  * - MergeTissues on: `Tissue`, one label per tissue of the organ -> tissue table (0
  *   Background, then the table's tissues in alphabetical order, the same labels for AM and AF);
  *   field data `TissueNames` indexed by label.
- * Field data `Phantom` ("AM" or "AF"). The organ -> tissue table is OrganTissueFileName (a
- * tab-separated OrganId, Tissue table) or pamtk's shipped one
+ * Field data `Phantom` ("AM" or "AF"). Output 1: vtkPolyData of electrode landmarks (point data
+ * `Name`), named as vtkReferenceBodySource's: RightHand, RightWrist, RightFoot, RightAnkle
+ * (from the hand, forearm, foot and shank bones) and, on the surface, RightHandDorsum,
+ * RightWristDorsum (posterior), RightFootDorsum (top), RightAnkleFront (anterior), and the left
+ * ones (pamtk::anatomy::FindLandmarks says how each is found). The organ -> tissue table is
+ * OrganTissueFileName (a tab-separated OrganId, Tissue table) or pamtk's shipped one
  * (Filters/Anatomy/Data/icrp110_organ_tissues.tsv: tissues of Gabriel et al. 1996, each choice
  * that is not obvious documented there; air inside the body is Background, not conducting).
  *
@@ -91,6 +95,7 @@ public:
 protected:
   vtkICRPPhantomReader();
   ~vtkICRPPhantomReader() override;
+  int FillOutputPortInformation(int port, vtkInformation* info) override;
   int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 

@@ -21,6 +21,7 @@
 #include "vtkTable.h"
 
 #include <cmath>
+#include <exception>
 #include <map>
 #include <string>
 #include <vector>
@@ -344,6 +345,11 @@ int vtkPiecewiseAffineImageWarp::RequestData(
   catch (const std::invalid_argument& e)
   {
     vtkErrorMacro("Control points: " << e.what());
+    return 0;
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro("The warp's maps could not be built: " << e.what());
     return 0;
   }
   this->UpdateProgress(0.2);

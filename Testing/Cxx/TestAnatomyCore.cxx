@@ -11,6 +11,7 @@
 #include <fstream>
 #include <functional>
 #include <iostream>
+#include <map>
 #include <set>
 
 using namespace pamtk::anatomy;
@@ -112,6 +113,59 @@ TEST(ICRPPhantom, OrganVolumesOfAM)
   EXPECT_NEAR(brain, 1381.0, 1.0);
   EXPECT_NEAR(liver, 1714.0, 1.0);
   EXPECT_DOUBLE_EQ(am.Geometry.Dimensions[2] * am.Geometry.Spacing[2], 1776.0);
+}
+
+TEST(ICRPPhantom, LandmarksOnTheBonesAndTheSkin)
+{
+  for (const char* name : { "AM", "AF" })
+  {
+    const ICRPPhantom p = ReadSlices(Icrp + "/" + name);
+    const std::vector<ICRPLandmark> landmarks = FindLandmarks(p);
+    ASSERT_EQ(landmarks.size(), 16u);
+    std::map<std::string, std::array<double, 3>> at;
+    for (const ICRPLandmark& l : landmarks)
+      at[l.Name] = l.Position;
+    const ICRPGeometry& g = p.Geometry;
+    const auto organ = [&](const std::array<double, 3>& x)
+    {
+      const int i = int(x[0] / g.Spacing[0]), j = int(x[1] / g.Spacing[1]),
+                k = int(x[2] / g.Spacing[2]);
+      return int(p.Organs[(std::size_t(k) * g.Dimensions[1] + j) * g.Dimensions[0] + i]);
+    };
+    for (const char* side : { "Right", "Left" })
+    {
+      const std::string s = side;
+      std::cout << "measured: " << name << " " << s << "Hand (" << at[s + "Hand"][0] << ", "
+                << at[s + "Hand"][1] << ", " << at[s + "Hand"][2] << "), " << s << "Ankle ("
+                << at[s + "Ankle"][0] << ", " << at[s + "Ankle"][1] << ", " << at[s + "Ankle"][2]
+                << ") mm\n";
+      // The right side is at smaller x (LPS); hands below wrists, feet below ankles.
+      EXPECT_EQ(at[s + "Hand"][0] < at["LeftHand"][0] || s == "Left", true);
+      EXPECT_LT(at[s + "Hand"][2], at[s + "Wrist"][2]);
+      EXPECT_LT(at[s + "Foot"][2], at[s + "Ankle"][2]);
+      EXPECT_LT(at[s + "Foot"][1], at[s + "Ankle"][1]); // the mid-foot is anterior
+      // The electrode points are on the surface: a limb's voxel with the outside (0) next to it
+      // in the direction of the walk; the hand's and wrist's are the arm's skin (124).
+      const auto onSurface = [&](const std::string& landmark, int dj, int dk)
+      {
+        auto x = at[landmark];
+        const int before = organ(x);
+        x[1] += dj * g.Spacing[1];
+        x[2] += dk * g.Spacing[2];
+        std::cout << "  " << landmark << ": organ " << before << ", beyond it " << organ(x) << "\n";
+        return before != 0 && organ(x) == 0;
+      };
+      EXPECT_TRUE(onSurface(s + "HandDorsum", 1, 0));
+      EXPECT_TRUE(onSurface(s + "WristDorsum", 1, 0));
+      EXPECT_TRUE(onSurface(s + "FootDorsum", 0, 1));
+      EXPECT_TRUE(onSurface(s + "AnkleFront", -1, 0));
+      EXPECT_EQ(organ(at[s + "HandDorsum"]), 124);
+      EXPECT_EQ(organ(at[s + "WristDorsum"]), 124);
+      EXPECT_GT(at[s + "HandDorsum"][1], at[s + "Hand"][1]);
+      EXPECT_LT(at[s + "AnkleFront"][1], at[s + "Ankle"][1]);
+    }
+    EXPECT_LT(at["RightFoot"][0], at["LeftFoot"][0]);
+  }
 }
 
 TEST(ICRPPhantom, TheShippedTissueTableMapsEveryIdToAGabrielTissue)

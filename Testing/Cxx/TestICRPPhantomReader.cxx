@@ -9,6 +9,7 @@
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
+#include "vtkPolyData.h"
 #include "vtkStringArray.h"
 #include "vtkUnsignedCharArray.h"
 
@@ -82,6 +83,16 @@ TEST(ICRPPhantomReader, OrganIdsOnThePublishedGrid)
   std::cout << "measured: AM brain centroid (" << brain[0] / n << ", " << brain[1] / n << ", "
             << brain[2] / n << ") mm\n";
   EXPECT_GT(brain[2] / n, 1600.0);
+  // Output 1: the 16 electrode landmarks, named as the reference body's.
+  vtkPolyData* landmarks = vtkPolyData::SafeDownCast(reader->GetOutputDataObject(1));
+  ASSERT_NE(landmarks, nullptr);
+  ASSERT_EQ(landmarks->GetNumberOfPoints(), 16);
+  auto* names = vtkStringArray::SafeDownCast(landmarks->GetPointData()->GetAbstractArray("Name"));
+  ASSERT_NE(names, nullptr);
+  bool found = false;
+  for (vtkIdType i = 0; i < names->GetNumberOfValues(); ++i)
+    found = found || names->GetValue(i) == "RightHandDorsum";
+  EXPECT_TRUE(found);
 }
 
 TEST(ICRPPhantomReader, MergedTissuesKeepVolumesAndLabels)

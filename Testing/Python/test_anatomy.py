@@ -47,6 +47,21 @@ def test_merged_tissue_volumes():
     assert merged.GetFieldData().GetAbstractArray("Phantom").GetValue(0) == "AF"
 
 
+def test_electrode_landmarks():
+    from pamtk import meshing
+    from pamtk.pamtkFilters import vtkICRPPhantomReader
+    reader = vtkICRPPhantomReader()
+    reader.SetDirectoryName(os.path.join(ICRP, "AM"))
+    reader.Update()
+    points = meshing.landmarks(reader.GetOutputDataObject(1))
+    for name in ("RightHandDorsum", "RightFootDorsum", "RightWristDorsum", "RightAnkleFront"):
+        assert name in points
+    # The right hand is at the body's right (small x), below the wrist; the foot below the ankle.
+    assert points["RightHand"][0] < points["LeftHand"][0]
+    assert points["RightHand"][2] < points["RightWrist"][2]
+    assert points["RightFoot"][2] < points["RightAnkle"][2]
+
+
 def test_errors_carry_the_message(tmp_path):
     with pytest.raises(RuntimeError, match="No AM_slice1.g4dat or AF_slice1.g4dat"):
         anatomy.read_icrp_phantom(str(tmp_path))

@@ -1,6 +1,7 @@
 #include "ICRPPhantom.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -357,6 +358,122 @@ const OrganTissues& ShippedOrganTissues()
     return ParseOrganTissues(in, "the shipped icrp110_organ_tissues.tsv");
   }();
   return table;
+}
+
+namespace
+{
+/// Organ ids of ICRP 110's arms and legs (the tables split skin, muscle, residual tissue,
+/// vessels, cartilage and lymph nodes by region; the limb bones have their own ids).
+bool IsArm(int id)
+{
+  return (id >= 13 && id <= 23) || id == 11 || id == 59 || id == 104 || id == 108 || id == 118 ||
+    id == 124;
+}
+
+bool IsLeg(int id)
+{
+  return (id >= 28 && id <= 38) || id == 12 || id == 60 || id == 105 || id == 109 || id == 119 ||
+    id == 125;
+}
+}
+
+std::vector<ICRPLandmark> FindLandmarks(const ICRPPhantom& phantom)
+{
+  const ICRPGeometry& g = phantom.Geometry;
+  const int nx = g.Dimensions[0], ny = g.Dimensions[1], nz = g.Dimensions[2];
+  const auto at = [&](int i, int j, int k)
+  { return int(phantom.Organs[(std::size_t(k) * ny + std::size_t(j)) * nx + std::size_t(i)]); };
+  const auto position = [&](double i, double j, double k) -> std::array<double, 3> {
+    return { (i + 0.5) * g.Spacing[0], (j + 0.5) * g.Spacing[1], (k + 0.5) * g.Spacing[2] };
+  };
+  // The body's mean column splits right (smaller x) from left.
+  double sum = 0.0, count = 0.0;
+  for (int k = 0; k < nz; ++k)
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i)
+        if (at(i, j, k) != 0 && at(i, j, k) != 140)
+          sum += i, count += 1.0;
+  const double middle = count > 0.0 ? sum / count : 0.5 * nx;
+
+  struct Voxel
+  {
+    int I, J, K;
+  };
+  std::vector<ICRPLandmark> landmarks;
+  for (int side = 0; side < 2; ++side)
+  {
+    const std::string name = side == 0 ? "Right" : "Left";
+    const auto onSide = [&](int i) { return side == 0 ? i < middle : i >= middle; };
+    const auto collect = [&](std::initializer_list<int> ids)
+    {
+      std::vector<Voxel> voxels;
+      for (int k = 0; k < nz; ++k)
+        for (int j = 0; j < ny; ++j)
+          for (int i = 0; i < nx; ++i)
+            if (onSide(i) && std::find(ids.begin(), ids.end(), at(i, j, k)) != ids.end())
+              voxels.push_back({ i, j, k });
+      return voxels;
+    };
+    const auto centroid = [&](const std::vector<Voxel>& voxels, const std::string& what)
+    {
+      if (voxels.empty())
+        throw std::runtime_error(
+          "no " + what + " voxels on the " + name + " side: cannot place the landmarks there");
+      double c[3] = { 0.0, 0.0, 0.0 };
+      for (const Voxel& v : voxels)
+        c[0] += v.I, c[1] += v.J, c[2] += v.K;
+      const double n = double(voxels.size());
+      return std::array<double, 3>{ c[0] / n, c[1] / n, c[2] / n };
+    };
+    const auto lowest = [&](std::vector<Voxel> voxels, double millimetres)
+    {
+      int bottom = nz;
+      for (const Voxel& v : voxels)
+        bottom = std::min(bottom, v.K);
+      voxels.erase(std::remove_if(voxels.begin(), voxels.end(),
+                     [&](const Voxel& v) { return (v.K - bottom) * g.Spacing[2] > millimetres; }),
+        voxels.end());
+      return voxels;
+    };
+    // The last voxel of the limb from `start` (voxel indices) stepping by (di, dj, dk).
+    const auto surface =
+      [&](const std::array<double, 3>& start, int di, int dj, int dk, bool (*limb)(int))
+    {
+      int i = int(std::lround(start[0])), j = int(std::lround(start[1])),
+          k = int(std::lround(start[2]));
+      int li = i, lj = j, lk = k;
+      while (i >= 0 && j >= 0 && k >= 0 && i < nx && j < ny && k < nz && limb(at(i, j, k)))
+      {
+        li = i, lj = j, lk = k;
+        i += di, j += dj, k += dk;
+      }
+      return position(li, lj, lk);
+    };
+    const auto hand = centroid(collect({ 22, 23 }), "hand bone");
+    const auto wrist = centroid(lowest(collect({ 19, 20, 21 }), 12.0), "ulna or radius");
+    std::vector<Voxel> foot = collect({ 37, 38 });
+    if (!foot.empty())
+    {
+      int front = ny, back = -1;
+      for (const Voxel& v : foot)
+        front = std::min(front, v.J), back = std::max(back, v.J);
+      const double half = 0.5 * (front + back);
+      foot.erase(
+        std::remove_if(foot.begin(), foot.end(), [&](const Voxel& v) { return v.J > half; }),
+        foot.end());
+    }
+    const auto midfoot = centroid(foot, "foot bone");
+    const auto ankle = centroid(lowest(collect({ 34, 35, 36 }), 12.0), "tibia or fibula");
+    landmarks.push_back({ name + "Hand", position(hand[0], hand[1], hand[2]) });
+    landmarks.push_back({ name + "Wrist", position(wrist[0], wrist[1], wrist[2]) });
+    landmarks.push_back({ name + "Foot", position(midfoot[0], midfoot[1], midfoot[2]) });
+    landmarks.push_back({ name + "Ankle", position(ankle[0], ankle[1], ankle[2]) });
+    landmarks.push_back({ name + "HandDorsum", surface(hand, 0, 1, 0, IsArm) });
+    landmarks.push_back({ name + "WristDorsum", surface(wrist, 0, 1, 0, IsArm) });
+    landmarks.push_back({ name + "FootDorsum", surface(midfoot, 0, 0, 1, IsLeg) });
+    landmarks.push_back({ name + "AnkleFront", surface(ankle, 0, -1, 0, IsLeg) });
+  }
+  return landmarks;
 }
 
 std::vector<int> UnmappedOrgans(const ICRPPhantom& phantom, const OrganTissues& tissues)

@@ -97,6 +97,32 @@ OrganTissues ReadOrganTissues(const std::string& path);
 /// The table shipped with pamtk (Filters/Anatomy/Data/icrp110_organ_tissues.tsv, embedded).
 const OrganTissues& ShippedOrganTissues();
 
+/// A named point [mm] in the reader's frame (voxel (i, j, k) at ((i + 1/2) dx, (j + 1/2) dy,
+/// (k + 1/2) dz): LPS, the phantom's box from 0).
+struct ICRPLandmark
+{
+  std::string Name;
+  std::array<double, 3> Position{ 0.0, 0.0, 0.0 };
+};
+
+/// Electrode landmarks from the organ ids, named as vtkReferenceBodySource's, for each side
+/// ("Right": the columns right of the body's mean x):
+/// - "RightHand": the centroid of the wrist and hand bones (ids 22, 23);
+/// - "RightWrist": the centroid of the ulna and radius (19-21) within 12 mm of their lowest
+///   point (the arms hang: distal is down);
+/// - "RightFoot": the centroid of the anterior half (in y) of the ankle and foot bones (37, 38);
+/// - "RightAnkle": the centroid of the tibia and fibula (34-36) within 12 mm of their lowest
+///   point;
+/// - on the surface, for electrodes (the limb's last voxel before the outside: its skin, or the
+///   tissue under it where a slice's top has no skin voxel): "RightHandDorsum" and
+///   "RightWristDorsum", going posterior (+y) from the hand or wrist through the arm's organ ids
+///   (the backs of the hands face posterior, as in the reference body); "RightFootDorsum", going
+///   up (+z) from the foot through the leg's; "RightAnkleFront", going anterior (-y) from the
+///   ankle;
+/// and the same "Left...". Throws std::runtime_error naming the landmark if its bones are not
+/// in the phantom.
+std::vector<ICRPLandmark> FindLandmarks(const ICRPPhantom& phantom);
+
 /// The organ ids of `phantom` that `tissues` does not map (sorted); empty: all mapped.
 std::vector<int> UnmappedOrgans(const ICRPPhantom& phantom, const OrganTissues& tissues);
 }

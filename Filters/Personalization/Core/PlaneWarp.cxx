@@ -131,6 +131,11 @@ PlaneWarp::PlaneWarp(std::vector<ControlPlane> planes, const VolumeGrid& output,
       {
         errors[a] = e.what();
       }
+      catch (const std::exception& e) // e.g. CGAL's or out of memory: not out of a TBB task
+      {
+        errors[a] = "the blend between control planes " + std::to_string(a) + " and " +
+          std::to_string(a + 1) + " failed: " + e.what();
+      }
     });
   for (std::size_t a = 0; a + 1 < this->Sorted.size(); ++a)
   {
