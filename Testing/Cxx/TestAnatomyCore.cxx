@@ -139,8 +139,7 @@ TEST(ICRPPhantom, LandmarksOnTheBonesAndTheSkin)
                 << at[s + "Hand"][1] << ", " << at[s + "Hand"][2] << "), " << s << "Ankle ("
                 << at[s + "Ankle"][0] << ", " << at[s + "Ankle"][1] << ", " << at[s + "Ankle"][2]
                 << ") mm\n";
-      // The right side is at smaller x (LPS); hands below wrists, feet below ankles.
-      EXPECT_EQ(at[s + "Hand"][0] < at["LeftHand"][0] || s == "Left", true);
+      // Hands below wrists, feet below ankles (the right side at smaller x: checked below).
       EXPECT_LT(at[s + "Hand"][2], at[s + "Wrist"][2]);
       EXPECT_LT(at[s + "Foot"][2], at[s + "Ankle"][2]);
       EXPECT_LT(at[s + "Foot"][1], at[s + "Ankle"][1]); // the mid-foot is anterior
@@ -164,6 +163,7 @@ TEST(ICRPPhantom, LandmarksOnTheBonesAndTheSkin)
       EXPECT_GT(at[s + "HandDorsum"][1], at[s + "Hand"][1]);
       EXPECT_LT(at[s + "AnkleFront"][1], at[s + "Ankle"][1]);
     }
+    EXPECT_LT(at["RightHand"][0], at["LeftHand"][0]);
     EXPECT_LT(at["RightFoot"][0], at["LeftFoot"][0]);
   }
 }

@@ -67,15 +67,9 @@ public:
     if (this->Triangulation.is_infinite(f)) // off the frame by rounding: the finite neighbour
       f = f->neighbor(f->index(this->Triangulation.infinite_vertex()));
     const int i0 = f->vertex(0)->info(), i1 = f->vertex(1)->info(), i2 = f->vertex(2)->info();
-    const Point2 &a = this->Map.Patient[i0], &b = this->Map.Patient[i1], &c = this->Map.Patient[i2];
-    const Point2 &ra = this->Map.Reference[i0], &rb = this->Map.Reference[i1],
-                 &rc = this->Map.Reference[i2];
-    const double p00 = b[0] - a[0], p01 = c[0] - a[0], p10 = b[1] - a[1], p11 = c[1] - a[1];
-    const double area = p00 * p11 - p01 * p10;
-    const double q[4] = { p11 / area, -p01 / area, -p10 / area, p00 / area };
-    const double e00 = rb[0] - ra[0], e01 = rc[0] - ra[0], e10 = rb[1] - ra[1], e11 = rc[1] - ra[1];
-    J = { e00 * q[0] + e01 * q[2], e00 * q[1] + e01 * q[3], e10 * q[0] + e11 * q[2],
-      e10 * q[1] + e11 * q[3] };
+    const Point2 &a = this->Map.Patient[i0], &ra = this->Map.Reference[i0];
+    J = AffineJacobian(a, this->Map.Patient[i1], this->Map.Patient[i2], ra, this->Map.Reference[i1],
+      this->Map.Reference[i2]);
     P = a;
     R = ra;
   }

@@ -202,6 +202,17 @@ void Untangle(PlaneMap& map, int controls, const PlaneMapOptions& options)
 }
 }
 
+std::array<double, 4> AffineJacobian(const Point2& a, const Point2& b, const Point2& c,
+  const Point2& ra, const Point2& rb, const Point2& rc)
+{
+  const double area = Cross(a, b, c);
+  const double p00 = b[0] - a[0], p01 = c[0] - a[0], p10 = b[1] - a[1], p11 = c[1] - a[1];
+  const double q[4] = { p11 / area, -p01 / area, -p10 / area, p00 / area };
+  const double e00 = rb[0] - ra[0], e01 = rc[0] - ra[0], e10 = rb[1] - ra[1], e11 = rc[1] - ra[1];
+  return { e00 * q[0] + e01 * q[2], e00 * q[1] + e01 * q[3], e10 * q[0] + e11 * q[2],
+    e10 * q[1] + e11 * q[3] };
+}
+
 bool IsFlat(const Point2& a, const Point2& b, const Point2& c)
 {
   const auto squared = [](const Point2& p, const Point2& q)
@@ -307,19 +318,11 @@ PlaneMap BuildPlaneMap(const ControlPlane& plane, const PlaneMapOptions& options
 
 namespace
 {
-/// Triangle t's Jacobian J = [rb - ra, rc - ra] [b - a, c - a]^-1 (r = ra + J (p - a)).
 std::array<double, 4> TriangleJacobian(const PlaneMap& map, std::size_t t)
 {
   const auto& tri = map.Triangles[t];
-  const Point2 &a = map.Patient[tri[0]], &b = map.Patient[tri[1]], &c = map.Patient[tri[2]];
-  const Point2 &ra = map.Reference[tri[0]], &rb = map.Reference[tri[1]],
-               &rc = map.Reference[tri[2]];
-  const double area = Cross(a, b, c);
-  const double p00 = b[0] - a[0], p01 = c[0] - a[0], p10 = b[1] - a[1], p11 = c[1] - a[1];
-  const double q[4] = { p11 / area, -p01 / area, -p10 / area, p00 / area };
-  const double e00 = rb[0] - ra[0], e01 = rc[0] - ra[0], e10 = rb[1] - ra[1], e11 = rc[1] - ra[1];
-  return { e00 * q[0] + e01 * q[2], e00 * q[1] + e01 * q[3], e10 * q[0] + e11 * q[2],
-    e10 * q[1] + e11 * q[3] };
+  return AffineJacobian(map.Patient[tri[0]], map.Patient[tri[1]], map.Patient[tri[2]],
+    map.Reference[tri[0]], map.Reference[tri[1]], map.Reference[tri[2]]);
 }
 
 /// The smallest barycentric coordinate of p in triangle t (>= 0 inside).

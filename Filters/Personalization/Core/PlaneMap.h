@@ -39,6 +39,11 @@ struct PlaneMapOptions
   int MaxUntangleRounds = 200; ///< rounds of the eps schedule
 };
 
+/// The Jacobian (J00, J01, J10, J11) of the affine map taking triangle (a, b, c) to (ra, rb, rc):
+/// J = [rb - ra, rc - ra] [b - a, c - a]^-1, so r = ra + J (p - a).
+std::array<double, 4> AffineJacobian(const Point2& a, const Point2& b, const Point2& c,
+  const Point2& ra, const Point2& rb, const Point2& rc);
+
 /// A triangle flat to rounding: |twice its area| <= FlatTriangleTolerance x its longest edge^2
 /// (e.g. where the overlay of two triangulations crosses an edge next to a vertex). Its det J
 /// is rounding noise: it carries no pixel and no energy.
