@@ -91,12 +91,14 @@ include(CGAL_TBB_support)
 find_package(ITK REQUIRED COMPONENTS ITKCommon ITKSmoothing ITKThresholding ITKImageIntensity)
 include(CGAL_ITK_support)
 set(pamtk_meshing_core_sources
+  Meshing/Core/LabelComponents.cxx
   Meshing/Core/LabelImageMesher.cxx
   Meshing/Core/LabelImageMesherSequential.cxx
   Meshing/Core/LabelImageMesherParallel.cxx
   Meshing/Core/LabelImageWeights.cxx
   Meshing/Core/SurfaceLayer.cxx)
 set(pamtk_meshing_core_headers
+  Meshing/Core/LabelComponents.h
   Meshing/Core/LabelImageMesher.h
   Meshing/Core/LabelImageMesherImpl.h
   Meshing/Core/LabelImageMesherModes.h

@@ -23,7 +23,8 @@ target_link_libraries(pamtkOpenBFBenchmarkTests PRIVATE pamtkTestingSupport GTes
 target_compile_definitions(pamtkOpenBFBenchmarkTests PRIVATE PAMTK_TEST_DATA_DIR="${PAMTK_TEST_DATA_DIR}")
 gtest_discover_tests(pamtkOpenBFBenchmarkTests PROPERTIES LABELS core)
 
-add_executable(pamtkMeshingCoreTests Cxx/TestLabelImageMesherCore.cxx Cxx/TestSurfaceLayerCore.cxx)
+add_executable(pamtkMeshingCoreTests Cxx/TestLabelComponents.cxx Cxx/TestLabelImageMesherCore.cxx
+  Cxx/TestSurfaceLayerCore.cxx)
 target_link_libraries(pamtkMeshingCoreTests PRIVATE pamtkMeshingCore GTest::gtest_main)
 target_compile_definitions(pamtkMeshingCoreTests PRIVATE PAMTK_TEST_DATA_DIR="${PAMTK_TEST_DATA_DIR}")
 gtest_discover_tests(pamtkMeshingCoreTests PROPERTIES LABELS core DISCOVERY_TIMEOUT 60)

@@ -2,6 +2,7 @@
 
 #include "pamtkInputChecks.h"
 
+#include "LabelComponents.h"
 #include "LabelImageMesher.h"
 #include "pamtkLabelArrays.h"
 
@@ -112,7 +113,7 @@ int vtkLabelImageTetrahedralMesher::RequestData(
   options.FacetDistance = this->FacetDistance;
   options.CellRadiusEdgeRatio = this->CellRadiusEdgeRatio;
   options.DefaultCellSize = this->DefaultCellSize;
-  options.InitializeFromImage = this->InitializeFromImage;
+  options.Seeds = static_cast<pamtk::meshing::Seeding>(this->Seeding);
   options.Odt = this->Odt;
   options.Lloyd = this->Lloyd;
   options.Perturb = this->Perturb;
@@ -177,14 +178,35 @@ int vtkLabelImageTetrahedralMesher::RequestData(
   }
 
   pamtk::meshing::TetMesh mesh;
+  pamtk::meshing::AbsorptionReport absorption;
   try
   {
+    if (this->MinimumComponentSize > 1)
+    {
+      this->UpdateProgress(0.0);
+      absorption = pamtk::meshing::AbsorbSmallComponents(image, this->MinimumComponentSize);
+      if (absorption.RemainingComponents < 2 || absorption.SmallComponentsLeft > 0)
+      {
+        vtkErrorMacro("MinimumComponentSize "
+          << this->MinimumComponentSize
+          << " leaves nothing to mesh: give fewer "
+             "voxels than the structures to mesh (every component of the image is "
+             "smaller, or one label would be left).");
+        return 0;
+      }
+    }
     mesh = pamtk::meshing::MeshLabelImage(
       image, options, [this](double f, const char*) { this->UpdateProgress(0.95 * f); });
   }
   catch (const std::exception& e)
   {
     vtkErrorMacro("Meshing failed: " << e.what());
+    return 0;
+  }
+  if (mesh.Tets.empty())
+  {
+    vtkErrorMacro("Mesh_3 made no tetrahedra: no seed point reached a label's surface. Switch "
+                  "Seeding to components, or give labels thick enough for the facet criteria.");
     return 0;
   }
 
@@ -229,6 +251,18 @@ int vtkLabelImageTetrahedralMesher::RequestData(
   output->GetCellData()->AddArray(material);
   output->GetCellData()->SetActiveScalars("Material");
   output->GetFieldData()->PassData(input->GetFieldData());
+  if (this->MinimumComponentSize > 1)
+  {
+    for (const auto& [name, value] :
+      { std::make_pair("AbsorbedComponents", absorption.AbsorbedComponents),
+        std::make_pair("AbsorbedVoxels", absorption.AbsorbedVoxels) })
+    {
+      vtkNew<vtkIdTypeArray> a;
+      a->SetName(name);
+      a->InsertNextValue(vtkIdType(value));
+      output->GetFieldData()->AddArray(a);
+    }
+  }
   this->UpdateProgress(1.0);
   return 1;
 }
@@ -243,7 +277,8 @@ void vtkLabelImageTetrahedralMesher::PrintSelf(ostream& os, vtkIndent indent)
      << indent << "FacetDistance: " << this->FacetDistance << "\n"
      << indent << "CellRadiusEdgeRatio: " << this->CellRadiusEdgeRatio << "\n"
      << indent << "DefaultCellSize: " << this->DefaultCellSize << "\n"
-     << indent << "InitializeFromImage: " << this->InitializeFromImage << "\n"
+     << indent << "Seeding: " << this->Seeding << "\n"
+     << indent << "MinimumComponentSize: " << this->MinimumComponentSize << "\n"
      << indent << "Odt: " << this->Odt << "\n"
      << indent << "Lloyd: " << this->Lloyd << "\n"
      << indent << "Perturb: " << this->Perturb << "\n"

@@ -13,7 +13,7 @@
  *
  * The mesh is CGAL's Mesh_3 of the labeled-image domain (Labeled_mesh_domain_3), its
  * triangulation first seeded on every connected component of every label
- * (initialize_triangulation_from_labeled_image, InitializeFromImage) so that small parts are not
+ * (initialize_triangulation_from_labeled_image; Seeding) so that small parts are not
  * missed, refined to the criteria FacetAngle [deg], FacetSize, FacetDistance,
  * CellRadiusEdgeRatio and the cell size (per label, else DefaultCellSize), then improved by the
  * optimizers switched on: ODT, Lloyd, perturb, exude (perturb and exude aiming at a minimum
@@ -22,6 +22,16 @@
  * speed). Sizes <= 0 mean
  * the defaults: FacetSize 4 h, FacetDistance 1 h, DefaultCellSize 8 h with h the largest voxel
  * spacing.
+ *
+ * Small components: a segmented anatomy has many parts of a few voxels (ICRP 110's adult male
+ * has 34,727 face-connected components, 30,362 of them under 8 voxels: fragments of its
+ * one-voxel skin and thin cortical bone), and Mesh_3 seeds and meshes every one, which costs
+ * more than the body itself. MinimumComponentSize n > 1 first relabels every component (voxels
+ * of one label touching through faces, edges or corners: 2,914 in the adult male) of fewer than
+ * n voxels with the label it shares most faces with (counting faces with components that
+ * stay; repeated until none is small; LabelComponents.h), and reports AbsorbedComponents and
+ * AbsorbedVoxels in the output's field data. This changes the labels: choose n below the
+ * smallest structure that matters.
  *
  * Local refinement: AddRefinementSphere(x, y, z, radius, size) caps the facet size at `size`
  * within `radius` of the centre (e.g. at electrode sites, so that vtkSurfaceLayerExtrusion's
@@ -91,10 +101,35 @@ public:
   ///@}
 
   ///@{
-  /** Seed the triangulation on every connected component of every label. Default on. */
-  vtkSetMacro(InitializeFromImage, bool);
-  vtkGetMacro(InitializeFromImage, bool);
-  vtkBooleanMacro(InitializeFromImage, bool);
+  /**
+   * The initial points of the refinement: SEED_FROM_DOMAIN (random rays from the domain's
+   * centre, make_mesh_3's default; small parts may be missed), SEED_FACE_COMPONENTS (default:
+   * points on every face-connected component of every label, CGAL's
+   * initialize_triangulation_from_labeled_image) or SEED_COMPONENTS (points on every component
+   * connected through faces, edges or corners: the same parts, without seeding each diagonal
+   * fragment of a one-voxel layer on its own).
+   */
+  enum SeedingModes
+  {
+    SEED_FROM_DOMAIN = 0,
+    SEED_FACE_COMPONENTS = 1,
+    SEED_COMPONENTS = 2
+  };
+  vtkSetClampMacro(Seeding, int, SEED_FROM_DOMAIN, SEED_COMPONENTS);
+  vtkGetMacro(Seeding, int);
+  void SetSeedingToFromDomain() { this->SetSeeding(SEED_FROM_DOMAIN); }
+  void SetSeedingToFaceComponents() { this->SetSeeding(SEED_FACE_COMPONENTS); }
+  void SetSeedingToComponents() { this->SetSeeding(SEED_COMPONENTS); }
+  ///@}
+
+  ///@{
+  /**
+   * Connected components (face neighbours, of any label, background included) of fewer voxels
+   * than this take the label they share most faces with before meshing (see the class
+   * description). Default 0: off.
+   */
+  vtkSetClampMacro(MinimumComponentSize, vtkIdType, 0, VTK_ID_MAX);
+  vtkGetMacro(MinimumComponentSize, vtkIdType);
   ///@}
 
   ///@{
@@ -161,7 +196,8 @@ protected:
   double FacetDistance = 0.0;
   double CellRadiusEdgeRatio = 3.0;
   double DefaultCellSize = 0.0;
-  bool InitializeFromImage = true;
+  int Seeding = SEED_FACE_COMPONENTS;
+  vtkIdType MinimumComponentSize = 0;
   bool Odt = false;
   bool Lloyd = false;
   bool Perturb = true;

@@ -137,6 +137,56 @@ TEST(LabelImageMesher, LiverSegmentation)
   EXPECT_EQ(std::count(used.begin(), used.end(), false), 0);
 }
 
+TEST(LabelImageMesher, ComponentSeedingMeshesEveryLabelOfTheLiver)
+{
+  // Seeding per component through faces, edges and corners instead of CGAL's per face-connected
+  // component: every label still meshed, the same volumes.
+  const LabelImage image = ReadCGALImage(PAMTK_TEST_DATA_DIR "/images/liver.inr.gz");
+  MesherOptions options;
+  options.DefaultCellSize = 6.0;
+  options.FacetSize = 4.0;
+  options.FacetDistance = 1.0;
+  options.Seeds = Seeding::Components;
+  const TetMesh mesh = MeshLabelImage(image, options);
+  const auto voxels = VoxelVolumes(image);
+  const auto meshed = MeshVolumes(mesh);
+  const double voxel = image.Spacing[0] * image.Spacing[1] * image.Spacing[2];
+  std::cout << "measured: liver seeded per component " << mesh.Tets.size() << " tets\n";
+  for (const auto& [label, volume] : voxels)
+  {
+    ASSERT_TRUE(meshed.count(label)) << "label " << label << " not meshed";
+    std::cout << "  label " << label << ": " << volume << " mm^3, mesh " << meshed.at(label)
+              << " mm^3\n";
+    if (volume >= 1000.0 * voxel)
+    {
+      EXPECT_NEAR(meshed.at(label), volume, 0.03 * volume) << "label " << label;
+    }
+  }
+}
+
+TEST(LabelImageMesher, SeedingFromTheDomainMeshes)
+{
+  // No image seeding: the domain's random rays; before, refine_mesh_3 got no points at all and
+  // the mesh was empty.
+  // Criteria fine enough for the ball (r 8) to keep its volume (at the defaults, 4 and 1 voxels,
+  // it loses 12-15% whatever the seeding).
+  const LabelImage image = BallInBox(32, 1.0);
+  MesherOptions options;
+  options.FacetSize = 2.0;
+  options.FacetDistance = 0.5;
+  options.DefaultCellSize = 3.0;
+  options.Seeds = Seeding::Domain;
+  const TetMesh mesh = MeshLabelImage(image, options);
+  ASSERT_FALSE(mesh.Tets.empty());
+  const auto voxels = VoxelVolumes(image);
+  const auto meshed = MeshVolumes(mesh);
+  for (const auto& [label, volume] : voxels)
+  {
+    ASSERT_TRUE(meshed.count(label)) << "label " << label;
+    EXPECT_NEAR(meshed.at(label), volume, 0.05 * volume) << "label " << label;
+  }
+}
+
 TEST(LabelImageMesher, SameSeedSameMesh)
 {
   const LabelImage image = BallInBox(24, 1.0);

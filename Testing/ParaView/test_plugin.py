@@ -122,12 +122,17 @@ tets = LabelImageTetrahedralMesher(Input=producer)  # noqa: F821
 tets.DefaultCellSize = 6.0
 tets.LabelWeightSigma = 1.0  # smooth ball surfaces (CGAL label weights)
 tets.RefinementSpheres = [0.0, 0.0, 20.0, 12.0, 1.5]  # fine facets where the electrode goes
+tets.Seeding = 2  # one seed per component through faces, edges and corners
+tets.MinimumComponentSize = 2
 tets.UpdatePipeline()
 grid = servermanager.Fetch(tets)
 material = grid.GetCellData().GetArray("Material")
 check(grid.GetNumberOfCells() > 50 and material is not None, "LabelImageTetrahedralMesher made no tets")
 check(set(int(material.GetValue(c)) for c in range(material.GetNumberOfTuples())) == {1, 2},
       "the tets do not carry both materials")
+check(grid.GetFieldData().GetArray("AbsorbedComponents") is not None
+      and grid.GetFieldData().GetArray("AbsorbedComponents").GetValue(0) == 0,
+      "MinimumComponentSize reported no AbsorbedComponents (the balls have no small parts)")
 skin = SurfaceLayerExtrusion(Input=tets)  # noqa: F821
 skin.Thickness = 1.0
 skin.QualitySweeps = 5  # the layer quality step (the default)

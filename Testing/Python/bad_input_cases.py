@@ -301,7 +301,9 @@ register("LabelImageTetrahedralMesher", _mesher, lambda: [label_box(), None],
                      "CellRadiusEdgeRatio", "SliverBound", "LabelWeightSigma",
                      "OptimizerTimeLimit"],
          extra=[("out-of-range-ids", "refinement sphere at 1e30, radius -1, size 0",
-                 lambda a, i: a.AddRefinementSphere(1e30, 0, 0, -1, 0))])
+                 lambda a, i: a.AddRefinementSphere(1e30, 0, 0, -1, 0)),
+                ("out-of-range-ids", "MinimumComponentSize larger than the image: one label left",
+                 lambda a, i: a.SetMinimumComponentSize(10 ** 9))])
 
 
 def _layer():

@@ -42,6 +42,34 @@ def test_mesher_in_a_pipeline_keeps_material_volumes(tmp_path):
         assert abs(meshed[label] / volume - 1.0) < 0.03, (label, meshed[label], volume)
 
 
+def test_small_components_absorbed_and_component_seeding():
+    """Specks (single voxels of label 2 inside label 1, two voxels of label 3 touching only by a
+    corner in the background: one component) go to the label around them; seeding per component (faces, edges, corners)
+    meshes the boxes to the same volumes."""
+    image = nested_boxes()
+    labels = image.GetPointData().GetScalars()
+    specks = [((-15.5, 0.5, 0.5), 2), ((15.5, -10.5, 5.5), 2), ((-21.5, -16.5, -11.5), 3),
+              ((-20.5, -15.5, -10.5), 3)]
+    for point, label in specks:
+        labels.SetValue(image.FindPoint(point), label)
+    mesher = vtkLabelImageTetrahedralMesher()
+    mesher.SetInputData(image)
+    mesher.SetFacetDistance(0.3)
+    mesher.SetFacetSize(2.0)
+    mesher.SetDefaultCellSize(3.0)
+    mesher.SetMinimumComponentSize(3)
+    mesher.SetSeedingToComponents()
+    mesher.Update()
+    grid = mesher.GetOutput()
+    field = grid.GetFieldData()
+    assert field.GetArray("AbsorbedComponents").GetValue(0) == 3
+    assert field.GetArray("AbsorbedVoxels").GetValue(0) == 4
+    meshed, voxels = meshing.material_volumes(grid), meshing.voxel_volumes(nested_boxes())
+    assert set(meshed) == {1, 3}
+    for label, volume in voxels.items():
+        assert abs(meshed[label] / volume - 1.0) < 0.03, (label, meshed[label], volume)
+
+
 def interface_faces(grid, label):
     """The number of faces of material `label`'s tets not shared with another of its tets."""
     material = grid.GetCellData().GetArray("Material")

@@ -57,9 +57,17 @@
       <DoubleVectorProperty name="DefaultCellSize" command="SetDefaultCellSize" number_of_elements="1" default_values="0">
         <Documentation>Upper bound of the tetrahedra's circumradii for labels without a row in the size table (0: 8 voxels).</Documentation>
       </DoubleVectorProperty>
-      <IntVectorProperty name="InitializeFromImage" command="SetInitializeFromImage" number_of_elements="1" default_values="1">
-        <BooleanDomain name="bool"/>
-        <Documentation>Seed the triangulation on every connected component of every label.</Documentation>
+      <IntVectorProperty name="Seeding" command="SetSeeding" number_of_elements="1" default_values="1">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="From the domain (random rays)"/>
+          <Entry value="1" text="Face-connected components"/>
+          <Entry value="2" text="Components (faces, edges, corners)"/>
+        </EnumerationDomain>
+        <Documentation>The refinement's initial points: random rays from the domain's centre (small parts may be missed), points on every face-connected component of every label (CGAL's image initialization), or on every component connected through faces, edges or corners (one seed per one-voxel layer instead of one per diagonal fragment).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="MinimumComponentSize" command="SetMinimumComponentSize" number_of_elements="1" default_values="0">
+        <IntRangeDomain name="range" min="0"/>
+        <Documentation>Components (faces, edges, corners) of fewer voxels take the label they share most faces with before meshing; 0: off.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="Odt" command="SetOdt" number_of_elements="1" default_values="0">
         <BooleanDomain name="bool"/>

@@ -27,6 +27,21 @@ struct LabelImage
   }
 };
 
+/// The initial points of Mesh_3's refinement.
+enum class Seeding
+{
+  /// Points the domain finds by random rays from its centre (CGAL::make_mesh_3's default): small
+  /// parts away from the rays may be missed.
+  Domain,
+  /// Points on every face-connected component of every label
+  /// (CGAL::Mesh_3::initialize_triangulation_from_labeled_image).
+  FaceComponents,
+  /// Points on every component connected through faces, edges or corners (pamtk's
+  /// SeedComponents): the same parts, without seeding each diagonal fragment of a one-voxel
+  /// layer on its own.
+  Components
+};
+
 /// Mesh_3 criteria and optimizers. Sizes <= 0 take the documented defaults, in multiples of the
 /// largest voxel spacing h.
 struct MesherOptions
@@ -59,9 +74,8 @@ struct MesherOptions
   /// labels meet the image box (CGAL::polylines_to_protect), for labels cut by the box.
   bool ProtectBoxEdges = false;
   double FeatureEdgeSize = 0.0;
-  /// Seeds the triangulation with points on every connected component of every label
-  /// (CGAL::Mesh_3::initialize_triangulation_from_labeled_image), so small parts are not missed.
-  bool InitializeFromImage = true;
+  /// How the triangulation is seeded before refinement (see Seeding).
+  Seeding Seeds = Seeding::FaceComponents;
   bool Odt = false;
   bool Lloyd = false;
   bool Perturb = true;

@@ -4,6 +4,7 @@
 #ifndef pamtk_LabelImageMesherImpl_h
 #define pamtk_LabelImageMesherImpl_h
 
+#include "LabelComponents.h"
 #include "LabelImageMesherModes.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -25,7 +26,10 @@
 #include <CGAL/refine_mesh_3.h>
 
 #include <algorithm>
+#include <climits>
+#include <cmath>
 #include <cstring>
+#include <limits>
 #include <set>
 #include <unordered_map>
 
@@ -107,6 +111,142 @@ inline CGAL::Image_3 ToCGAL(const LabelImage& image)
   return CGAL::Image_3(im);
 }
 
+/// A seed per connected component of the image (LabelComponents.h: voxels of one label
+/// touching through faces, edges or corners): its deepest voxel, the one farthest (in face
+/// steps within its label) from any other label or the image's box, and that depth in voxels.
+struct ComponentSeed
+{
+  std::array<double, 3> Point;
+  int Depth = -1;
+  double Extent = 0.0; ///< the diagonal of the component's bounding box
+};
+inline std::vector<ComponentSeed> ComponentSeeds(const LabelImage& image)
+{
+  const LabelComponentMap map = FindLabelComponents(image);
+  const auto& d = image.Dimensions;
+  const std::size_t n = image.Labels.size();
+  const std::ptrdiff_t step[3] = { 1, d[0], std::ptrdiff_t(d[0]) * d[1] };
+  // Breadth-first depth from the voxels on a label change or on the box.
+  std::vector<int> depth(n, -1);
+  std::vector<std::size_t> front;
+  for (int k = 0; k < d[2]; ++k)
+    for (int j = 0; j < d[1]; ++j)
+      for (int i = 0; i < d[0]; ++i)
+      {
+        const std::size_t v = image.Index(i, j, k);
+        const int ijk[3] = { i, j, k };
+        bool border = false;
+        for (int a = 0; a < 3 && !border; ++a)
+          border = ijk[a] == 0 || ijk[a] == d[a] - 1 ||
+            image.Labels[v - step[a]] != image.Labels[v] ||
+            image.Labels[v + step[a]] != image.Labels[v];
+        if (border)
+        {
+          depth[v] = 0;
+          front.push_back(v);
+        }
+      }
+  for (std::size_t head = 0; head < front.size(); ++head)
+  {
+    const std::size_t v = front[head];
+    for (int a = 0; a < 3; ++a)
+      for (const std::ptrdiff_t o : { -step[a], step[a] })
+      {
+        const std::size_t w = std::size_t(std::ptrdiff_t(v) + o); // interior: never off the box
+        if (depth[w] < 0 && image.Labels[w] == image.Labels[v])
+        {
+          depth[w] = depth[v] + 1;
+          front.push_back(w);
+        }
+      }
+  }
+  std::vector<ComponentSeed> seeds(map.Sizes.size());
+  std::vector<std::array<int, 6>> box(
+    seeds.size(), { INT_MAX, INT_MIN, INT_MAX, INT_MIN, INT_MAX, INT_MIN });
+  for (int k = 0; k < d[2]; ++k)
+    for (int j = 0; j < d[1]; ++j)
+      for (int i = 0; i < d[0]; ++i)
+      {
+        const std::size_t v = image.Index(i, j, k);
+        ComponentSeed& seed = seeds[map.Component[v]];
+        auto& b = box[map.Component[v]];
+        b = { std::min(b[0], i), std::max(b[1], i), std::min(b[2], j), std::max(b[3], j),
+          std::min(b[4], k), std::max(b[5], k) };
+        if (depth[v] > seed.Depth)
+        {
+          seed.Depth = depth[v];
+          seed.Point = { image.Origin[0] + i * image.Spacing[0],
+            image.Origin[1] + j * image.Spacing[1], image.Origin[2] + k * image.Spacing[2] };
+        }
+      }
+  for (std::size_t c = 0; c < seeds.size(); ++c)
+  {
+    double e2 = 0.0;
+    for (int a = 0; a < 3; ++a)
+      e2 += std::pow((box[c][2 * a + 1] - box[c][2 * a] + 1) * image.Spacing[a], 2);
+    seeds[c].Extent = std::sqrt(e2);
+  }
+  return seeds;
+}
+
+/// Seeds the triangulation with surface points of every connected component (through faces,
+/// edges or corners): from each component's deepest voxel, segments just long enough to leave
+/// it ((depth + 1) voxels of the largest spacing, doubled while no label changes on it) in 20
+/// random directions, and the label change on
+/// each (the domain's bisection) inserted as a surface vertex. Points inside a protecting ball of
+/// the features already placed are left out. CGAL's own image initialization does the same per
+/// face-connected component, which on ICRP 110's adult male means 31,724 components and 446,070
+/// initial points, mostly diagonal fragments of the one-voxel skin and cortex.
+template <class C3t3>
+std::size_t SeedComponents(
+  C3t3& c3t3, const Domain& domain, const LabelImage& image, CGAL::Random& random)
+{
+  using Tr = typename C3t3::Triangulation;
+  using Point = typename Tr::Bare_point;
+  Tr& tr = c3t3.triangulation();
+  auto cwp = tr.geom_traits().construct_weighted_point_3_object();
+  std::vector<std::pair<Point, double>> balls; // protecting balls: centre, squared radius
+  for (auto v = tr.finite_vertices_begin(); v != tr.finite_vertices_end(); ++v)
+    if (tr.point(v).weight() > 0.0)
+      balls.emplace_back(tr.point(v).point(), tr.point(v).weight());
+  const auto intersect = domain.construct_intersection_object();
+  std::size_t inserted = 0;
+  const double h = std::max({ image.Spacing[0], image.Spacing[1], image.Spacing[2] });
+  for (const ComponentSeed& seed : ComponentSeeds(image))
+  {
+    const Point a(seed.Point[0], seed.Point[1], seed.Point[2]);
+    const double r = (seed.Depth + 1) * h;
+    // Random directions also for the thinnest components: rays along the voxel lattice put
+    // seeds on the lines where the refinement's own bisections land, and Mesh_3 then asserts
+    // that a refinement point "is already inserted on surface" (met on ICRP 110's adult male).
+    std::vector<K::Vector_3> directions;
+    CGAL::Random_points_on_sphere_3<Point> sphere(r, random);
+    for (int i = 0; i < 20; ++i, ++sphere)
+      directions.push_back(*sphere - CGAL::ORIGIN);
+    for (const K::Vector_3& direction : directions)
+    {
+      // Doubled while the segment stays in the component (a box-like one is deeper in some
+      // directions than its depth), up to its bounding box's diagonal.
+      auto hit = intersect(K::Segment_3(a, a + direction));
+      for (double f = 2.0; std::get<2>(hit) == 0 && f * r < 2.0 * seed.Extent; f *= 2.0)
+        hit = intersect(K::Segment_3(a, a + f * direction));
+      if (std::get<2>(hit) == 0)
+        continue;
+      const Point& p = std::get<0>(hit);
+      if (std::any_of(balls.begin(), balls.end(),
+            [&](const auto& ball) { return CGAL::squared_distance(p, ball.first) < ball.second; }))
+        continue;
+      const typename Tr::Vertex_handle v = tr.insert(cwp(p));
+      if (v == typename Tr::Vertex_handle())
+        continue;
+      c3t3.set_dimension(v, 2);
+      c3t3.set_index(v, std::get<1>(hit));
+      ++inserted;
+    }
+  }
+  return inserted;
+}
+
 /// The mesher for one concurrency mode (CGAL::Sequential_tag or CGAL::Parallel_tag).
 template <class Concurrency>
 TetMesh Mesh(const LabelImage& image, const MesherOptions& options, const std::set<int>& labels,
@@ -154,11 +294,26 @@ TetMesh Mesh(const LabelImage& image, const MesherOptions& options, const std::s
 
   C3t3 c3t3;
   report(0.05, "initialization");
-  if (options.InitializeFromImage)
+  if (options.Seeds == Seeding::FaceComponents)
     initialize_triangulation_from_labeled_image(
       c3t3, domain, cgalImage, criteria, static_cast<unsigned char>(0), options.ProtectBoxEdges);
-  else if (options.ProtectBoxEdges)
-    CGAL::Mesh_3::internal::init_c3t3_with_features(c3t3, domain, criteria);
+  else if (options.Seeds == Seeding::Components)
+  {
+    if (options.ProtectBoxEdges)
+      CGAL::Mesh_3::internal::init_c3t3_with_features(c3t3, domain, criteria);
+    SeedComponents(c3t3, domain, image, random);
+    if (c3t3.triangulation().dimension() != 3) // too few surface points for a 3D start
+      CGAL::Mesh_3::internal::init_c3t3(c3t3, domain, criteria, -1);
+  }
+  else
+  {
+    // As make_mesh_3 seeds: the protected features, then, if they do not span a 3D
+    // triangulation, points the domain finds on its surfaces by shooting random rays.
+    if (options.ProtectBoxEdges)
+      CGAL::Mesh_3::internal::init_c3t3_with_features(c3t3, domain, criteria);
+    if (c3t3.triangulation().dimension() != 3)
+      CGAL::Mesh_3::internal::init_c3t3(c3t3, domain, criteria, -1);
+  }
   report(0.1, "refinement");
   CGAL::refine_mesh_3(c3t3, domain, criteria, params::no_perturb(), params::no_exude());
   const double limit = std::max(0.0, options.OptimizerTimeLimit);
