@@ -4,6 +4,7 @@
 
 #include "vtkCellArray.h"
 #include "vtkFieldData.h"
+#include "vtkIdTypeArray.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
@@ -199,6 +200,21 @@ int vtkICRPPhantomReader::RequestData(
     return 0;
   }
 
+  // The landmarks on the phantom as published (on its skin, where a skin layer's outer surface
+  // comes when RemoveSkin takes the skin voxels out).
+  std::vector<pa::ICRPLandmark> found;
+  std::string landmarkError;
+  try
+  {
+    found = pa::FindLandmarks(phantom);
+  }
+  catch (const std::exception& e)
+  {
+    landmarkError = e.what();
+  }
+  const std::size_t removedSkin =
+    this->RemoveSkin ? pa::ClearTissue(phantom, tissues, "Skin (Dry)") : 0;
+
   const pa::ICRPGeometry& g = phantom.Geometry;
   output->SetExtent(0, g.Dimensions[0] - 1, 0, g.Dimensions[1] - 1, 0, g.Dimensions[2] - 1);
   output->SetSpacing(g.Spacing.data());
@@ -257,25 +273,27 @@ int vtkICRPPhantomReader::RequestData(
   phantomName->SetName("Phantom");
   phantomName->InsertNextValue(g.Name);
   output->GetFieldData()->AddArray(phantomName);
+  if (this->RemoveSkin)
+  {
+    vtkNew<vtkIdTypeArray> removed;
+    removed->SetName("RemovedSkinVoxels");
+    removed->InsertNextValue(vtkIdType(removedSkin));
+    output->GetFieldData()->AddArray(removed);
+  }
 
   // Output 1: the electrode landmarks.
   vtkNew<vtkPoints> points;
   vtkNew<vtkCellArray> verts;
   vtkNew<vtkStringArray> which;
   which->SetName("Name");
-  try
+  for (const pa::ICRPLandmark& l : found)
   {
-    for (const pa::ICRPLandmark& l : pa::FindLandmarks(phantom))
-    {
-      const vtkIdType id = points->InsertNextPoint(l.Position.data());
-      verts->InsertNextCell(1, &id);
-      which->InsertNextValue(l.Name);
-    }
+    const vtkIdType id = points->InsertNextPoint(l.Position.data());
+    verts->InsertNextCell(1, &id);
+    which->InsertNextValue(l.Name);
   }
-  catch (const std::exception& e)
-  {
-    vtkWarningMacro("No landmarks: " << e.what());
-  }
+  if (!landmarkError.empty())
+    vtkWarningMacro("No landmarks: " << landmarkError);
   landmarks->SetPoints(points);
   landmarks->SetVerts(verts);
   landmarks->GetPointData()->AddArray(which);
@@ -294,5 +312,6 @@ void vtkICRPPhantomReader::PrintSelf(ostream& os, vtkIndent indent)
      << "\n"
      << indent << "OrganTissueFileName: "
      << (this->OrganTissueFileName ? this->OrganTissueFileName : "(shipped)") << "\n"
-     << indent << "MergeTissues: " << this->MergeTissues << "\n";
+     << indent << "MergeTissues: " << this->MergeTissues << "\n"
+     << indent << "RemoveSkin: " << this->RemoveSkin << "\n";
 }

@@ -92,6 +92,20 @@ public:
   vtkBooleanMacro(MergeTissues, bool);
   ///@}
 
+  ///@{
+  /**
+   * Remove the phantom's skin (the organs the tissue table maps to "Skin (Dry)": one voxel,
+   * 2.1 x 2.1 x 8 mm in AM, cut into diagonal fragments by the slices) so that the body ends at
+   * the tissue under it, for a chain that puts the paper's prism skin layer on the body
+   * (vtkSurfaceLayerExtrusion). The landmarks stay those of the phantom with its skin (on the
+   * skin voxels, about where the layer's outer surface comes). Field data
+   * `RemovedSkinVoxels`. Default off.
+   */
+  vtkSetMacro(RemoveSkin, bool);
+  vtkGetMacro(RemoveSkin, bool);
+  vtkBooleanMacro(RemoveSkin, bool);
+  ///@}
+
 protected:
   vtkICRPPhantomReader();
   ~vtkICRPPhantomReader() override;
@@ -105,6 +119,7 @@ protected:
   char* OrganFileName = nullptr;
   char* OrganTissueFileName = nullptr;
   bool MergeTissues = false;
+  bool RemoveSkin = false;
 
 private:
   vtkICRPPhantomReader(const vtkICRPPhantomReader&) = delete;

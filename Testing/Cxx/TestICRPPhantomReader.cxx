@@ -127,6 +127,36 @@ TEST(ICRPPhantomReader, MergedTissuesKeepVolumesAndLabels)
   EXPECT_EQ(names(male->GetOutput())->GetValue(0), "Background");
 }
 
+TEST(ICRPPhantomReader, RemoveSkinLeavesTheTissueUnderIt)
+{
+  vtkNew<vtkICRPPhantomReader> with, without;
+  with->SetDirectoryName((Icrp + "/AM").c_str());
+  with->MergeTissuesOn();
+  without->SetDirectoryName((Icrp + "/AM").c_str());
+  without->MergeTissuesOn();
+  without->RemoveSkinOn();
+  ASSERT_TRUE(with->GetExecutive()->Update());
+  ASSERT_TRUE(without->GetExecutive()->Update());
+  auto a = VoxelsPerTissue(with->GetOutput()), b = VoxelsPerTissue(without->GetOutput());
+  EXPECT_EQ(b.count("Skin (Dry)"), 0u);
+  auto* removed = without->GetOutput()->GetFieldData()->GetArray("RemovedSkinVoxels");
+  ASSERT_NE(removed, nullptr);
+  EXPECT_EQ(std::size_t(removed->GetTuple1(0)), a.at("Skin (Dry)"));
+  EXPECT_EQ(b.at("Background"), a.at("Background") + a.at("Skin (Dry)"));
+  for (const auto& [tissue, n] : b)
+    if (tissue != "Background")
+    {
+      EXPECT_EQ(n, a.at(tissue)) << tissue;
+    }
+  // The landmarks are those of the phantom with its skin.
+  auto* l0 = vtkPolyData::SafeDownCast(with->GetOutputDataObject(1));
+  auto* l1 = vtkPolyData::SafeDownCast(without->GetOutputDataObject(1));
+  ASSERT_EQ(l1->GetNumberOfPoints(), 16);
+  for (vtkIdType p = 0; p < l0->GetNumberOfPoints(); ++p)
+    for (int d = 0; d < 3; ++d)
+      EXPECT_EQ(l0->GetPoint(p)[d], l1->GetPoint(p)[d]);
+}
+
 TEST(ICRPPhantomReader, BadSettingsAndFilesAreErrors)
 {
   auto expectError = [](vtkICRPPhantomReader* reader, const std::string& words)

@@ -235,6 +235,10 @@ am = servermanager.Fetch(phantom)
 am_names = am.GetFieldData().GetAbstractArray("TissueNames")
 check(am.GetDimensions() == (254, 127, 222) and am_names is not None and am_names.GetValue(0) == "Background"
       and am.GetPointData().GetScalars().GetName() == "Tissue", "ICRPPhantomReader did not read AM")
+phantom.RemoveSkin = 1
+phantom.UpdatePipeline()
+removed = servermanager.Fetch(phantom).GetFieldData().GetArray("RemovedSkinVoxels")
+check(removed is not None and removed.GetValue(0) > 90000, "ICRPPhantomReader RemoveSkin removed no skin")
 
 # AssignTissueNames: a label -> tissue CSV (header Label,Tissue) read by ParaView's CSV reader.
 

@@ -69,3 +69,64 @@ def test_errors_carry_the_message(tmp_path):
     with pytest.raises(RuntimeError, match="is truncated: it holds 3 organ ids of AF's"):
         anatomy.read_icrp_phantom(str(tmp_path / "AF.dat"),
                                   organ_table=os.path.join(ICRP, "P110_data_V1.2", "AF", "AF_organs.dat"))
+
+
+def test_adult_male_body_chain_at_ci_size():
+    """The body chain on ICRP AM at a CI-sized density: the phantom's one-voxel skin out, small
+    components absorbed, one seed per component, then the paper's 1.5 mm prism skin layer with
+    the four hand-to-foot electrodes at the reader's landmarks (today's chain failed there:
+    "layer tets are inverted where the surface folds"). Every tissue thick enough to mesh at this
+    size is there, no tet is inverted, and the body's volume is the phantom's without its skin."""
+    import vtk
+    from pamtk import meshing
+    from pamtk.pamtkFilters import (vtkICRPPhantomReader, vtkLabelImageTetrahedralMesher,
+                                    vtkSurfaceLayerExtrusion)
+    reader = vtkICRPPhantomReader()
+    reader.SetDirectoryName(os.path.join(ICRP, "AM"))
+    reader.MergeTissuesOn()
+    reader.RemoveSkinOn()
+    reader.Update()
+    image = reader.GetOutput()
+    assert image.GetFieldData().GetArray("RemovedSkinVoxels").GetValue(0) > 90000
+    where = meshing.landmarks(reader.GetOutputDataObject(1))
+    mesher = vtkLabelImageTetrahedralMesher()
+    mesher.SetInputConnection(reader.GetOutputPort())
+    mesher.SetMinimumComponentSize(8)
+    mesher.SetSeedingToComponents()
+    mesher.SetDefaultCellSize(16.0)
+    mesher.SetFacetSize(12.0)
+    mesher.SetFacetDistance(3.0)
+    mesher.SetOptimizerTimeLimit(10.0)
+    mesher.ParallelOn()
+    skin = vtkSurfaceLayerExtrusion()
+    skin.SetInputConnection(mesher.GetOutputPort())
+    skin.SetThickness(1.5)
+    names = image.GetFieldData().GetAbstractArray("TissueNames")
+    skin.SetLayerMaterial([names.GetValue(k) for k in range(names.GetNumberOfValues())].index("Skin (Dry)"))
+    for name in ("RightHandDorsum", "RightFootDorsum", "RightWristDorsum", "RightAnkleFront"):
+        skin.AddElectrode(*(tuple(where[name]) + (10.0,)))
+    assert skin.GetExecutive().Update() == 1
+    body = mesher.GetOutput()
+    field = body.GetFieldData()
+    print("measured: AM at CI size %d tets, %d components absorbed (%d voxels); layered %d cells"
+          % (body.GetNumberOfCells(), field.GetArray("AbsorbedComponents").GetValue(0),
+             field.GetArray("AbsorbedVoxels").GetValue(0), skin.GetOutput().GetNumberOfCells()))
+    quality = vtk.vtkMeshQuality()
+    quality.SetInputConnection(skin.GetOutputPort())
+    quality.SetTetQualityMeasureToVolume()
+    quality.Update()
+    volumes = numpy_support.vtk_to_numpy(quality.GetOutput().GetCellData().GetArray("Quality"))
+    assert volumes.min() > 0.0
+    meshed = meshing.material_volumes(body)
+    labels = ids_of(image)
+    voxel = numpy.prod(image.GetSpacing())
+    body_voxels = numpy.count_nonzero(labels) * voxel
+    print("measured: body %.0f cm^3 meshed, %.0f cm^3 of voxels" % (sum(meshed.values()) / 1e3, body_voxels / 1e3))
+    # Measured -1.2% at this facet distance (3 mm: the outline's staircase cut at its corners).
+    assert abs(sum(meshed.values()) / body_voxels - 1.0) < 0.02
+    for tissue in ("Muscle", "Fat (Not Infiltrated)", "Lung (Inflated)", "Liver", "Brain (Grey Matter)",
+                   "Bone (Cancellous)", "Blood", "Kidney", "Heart"):
+        label = [names.GetValue(k) for k in range(names.GetNumberOfValues())].index(tissue)
+        print("  %s: %.0f cm^3 meshed, %.0f of voxels" % (tissue, meshed.get(label, 0.0) / 1e3,
+                                                      numpy.count_nonzero(labels == label) * voxel / 1e3))
+        assert meshed.get(label, 0.0) > 0.5 * numpy.count_nonzero(labels == label) * voxel, tissue

@@ -24,6 +24,10 @@
         <BooleanDomain name="bool"/>
         <Documentation>Label voxels by tissue (organs merged) instead of organ id.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="RemoveSkin" command="SetRemoveSkin" number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>Take the phantom's one-voxel skin out (the body ends at the tissue under it), for a chain that puts the paper's prism skin layer on the body with SurfaceLayerExtrusion.</Documentation>
+      </IntVectorProperty>
       <Hints>
         <ReaderFactory extensions="g4dat dat" file_description="ICRP 110 phantom"/>
       </Hints>

@@ -474,6 +474,23 @@ std::vector<ICRPLandmark> FindLandmarks(const ICRPPhantom& phantom)
   return landmarks;
 }
 
+std::size_t ClearTissue(
+  ICRPPhantom& phantom, const OrganTissues& tissues, const std::string& tissue)
+{
+  std::array<bool, 256> clear{};
+  for (const auto& [id, name] : tissues)
+    if (name == tissue && id > 0 && id < 256)
+      clear[std::size_t(id)] = true;
+  std::size_t cleared = 0;
+  for (std::uint8_t& id : phantom.Organs)
+    if (clear[id])
+    {
+      id = 0;
+      ++cleared;
+    }
+  return cleared;
+}
+
 std::vector<int> UnmappedOrgans(const ICRPPhantom& phantom, const OrganTissues& tissues)
 {
   std::array<bool, 256> seen{};

@@ -123,6 +123,12 @@ struct ICRPLandmark
 /// in the phantom.
 std::vector<ICRPLandmark> FindLandmarks(const ICRPPhantom& phantom);
 
+/// Sets to 0 (outside) every voxel whose organ `tissues` maps to `tissue`; returns how many.
+/// For "Skin (Dry)": the phantom's one-voxel skin removed, for a chain that puts the paper's
+/// prism skin layer on the body instead (vtkSurfaceLayerExtrusion).
+std::size_t ClearTissue(
+  ICRPPhantom& phantom, const OrganTissues& tissues, const std::string& tissue);
+
 /// The organ ids of `phantom` that `tissues` does not map (sorted); empty: all mapped.
 std::vector<int> UnmappedOrgans(const ICRPPhantom& phantom, const OrganTissues& tissues);
 }

@@ -11,12 +11,13 @@ from vtkmodules.vtkCommonCore import vtkCommand
 from .pamtkFilters import vtkICRPPhantomReader
 
 
-def read_icrp_phantom(path, phantom=None, merge_tissues=False, organ_table=None, tissue_table=None):
+def read_icrp_phantom(path, phantom=None, merge_tissues=False, organ_table=None, tissue_table=None, remove_skin=False):
     """Reads an ICRP 110 phantom: `path` is the folder of the AM_slice*.g4dat / AF_slice*.g4dat
     files, one of them, or the single-file array AM.dat / AF.dat. phantom: "AM" or "AF" (default:
     told by the file names); merge_tissues: label by tissue instead of organ id; organ_table:
     the AM_organs.dat / AF_organs.dat (default: found beside the data or in ICRP's layout);
-    tissue_table: an OrganId<TAB>Tissue table (default: pamtk's shipped one). Returns the
+    tissue_table: an OrganId<TAB>Tissue table (default: pamtk's shipped one); remove_skin: the
+    phantom's one-voxel skin taken out, for a prism skin layer instead. Returns the
     vtkImageData (LPS, mm; field data TissueNames, OrganNames without merging, Phantom).
     Raises RuntimeError with the reader's message on failure."""
     reader = vtkICRPPhantomReader()
@@ -31,6 +32,7 @@ def read_icrp_phantom(path, phantom=None, merge_tissues=False, organ_table=None,
     if tissue_table:
         reader.SetOrganTissueFileName(tissue_table)
     reader.SetMergeTissues(bool(merge_tissues))
+    reader.SetRemoveSkin(bool(remove_skin))
     messages = []
 
     @calldata_type(VTK_STRING)
