@@ -455,9 +455,11 @@ std::vector<ICRPLandmark> FindLandmarks(const ICRPPhantom& phantom)
       int front = ny, back = -1;
       for (const Voxel& v : foot)
         front = std::min(front, v.J), back = std::max(back, v.J);
-      const double half = 0.5 * (front + back);
+      // The front third: the metatarsals, where a BIA current electrode goes (the front half
+      // put AF's foot electrode 18 mm from the ankle's, so that 10 mm electrodes touched).
+      const double third = front + (back - front) / 3.0;
       foot.erase(
-        std::remove_if(foot.begin(), foot.end(), [&](const Voxel& v) { return v.J > half; }),
+        std::remove_if(foot.begin(), foot.end(), [&](const Voxel& v) { return v.J > third; }),
         foot.end());
     }
     const auto midfoot = centroid(foot, "foot bone");

@@ -110,7 +110,8 @@ struct ICRPLandmark
 /// - "RightHand": the centroid of the wrist and hand bones (ids 22, 23);
 /// - "RightWrist": the centroid of the ulna and radius (19-21) within 12 mm of their lowest
 ///   point (the arms hang: distal is down);
-/// - "RightFoot": the centroid of the anterior half (in y) of the ankle and foot bones (37, 38);
+/// - "RightFoot": the centroid of the anterior third (in y) of the ankle and foot bones (37,
+///   38): the metatarsals, where a BIA current electrode goes;
 /// - "RightAnkle": the centroid of the tibia and fibula (34-36) within 12 mm of their lowest
 ///   point;
 /// - on the surface, for electrodes (the limb's last voxel before the outside: its skin, or the
