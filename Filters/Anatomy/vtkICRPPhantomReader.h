@@ -27,7 +27,8 @@
  *   field data `TissueNames` indexed by label.
  * Field data `Phantom` ("AM" or "AF"). Output 1: vtkPolyData of electrode landmarks (point data
  * `Name`), named as vtkReferenceBodySource's: RightHand, RightWrist, RightFoot, RightAnkle
- * (from the hand, forearm, foot and shank bones) and, on the surface, RightHandDorsum,
+ * (from the hand, forearm, foot and shank bones), RightShoulder, HipJointRight, RightKnee
+ * (from the humerus and femur: the limb axes' joints) and, on the surface, RightHandDorsum,
  * RightWristDorsum (posterior), RightFootDorsum (top), RightAnkleFront (anterior), and the left
  * ones (pamtk::anatomy::FindLandmarks says how each is found). The organ -> tissue table is
  * OrganTissueFileName (a tab-separated OrganId, Tissue table) or pamtk's shipped one

@@ -121,7 +121,7 @@ TEST(ICRPPhantom, LandmarksOnTheBonesAndTheSkin)
   {
     const ICRPPhantom p = ReadSlices(Icrp + "/" + name);
     const std::vector<ICRPLandmark> landmarks = FindLandmarks(p);
-    ASSERT_EQ(landmarks.size(), 16u);
+    ASSERT_EQ(landmarks.size(), 22u);
     std::map<std::string, std::array<double, 3>> at;
     for (const ICRPLandmark& l : landmarks)
       at[l.Name] = l.Position;
@@ -143,6 +143,13 @@ TEST(ICRPPhantom, LandmarksOnTheBonesAndTheSkin)
       EXPECT_LT(at[s + "Hand"][2], at[s + "Wrist"][2]);
       EXPECT_LT(at[s + "Foot"][2], at[s + "Ankle"][2]);
       EXPECT_LT(at[s + "Foot"][1], at[s + "Ankle"][1]); // the mid-foot is anterior
+      // The limb axes' joints, top to bottom: shoulder above wrist, hip above knee above ankle,
+      // each inside its bone (the shoulder's and hip's centroids of a rounded head).
+      EXPECT_GT(at[s + "Shoulder"][2], at[s + "Wrist"][2] + 400.0);
+      EXPECT_GT(at["HipJoint" + s][2], at[s + "Knee"][2] + 300.0);
+      EXPECT_GT(at[s + "Knee"][2], at[s + "Ankle"][2] + 300.0);
+      EXPECT_TRUE(organ(at[s + "Knee"]) >= 31 && organ(at[s + "Knee"]) <= 33)
+        << organ(at[s + "Knee"]);
       // The electrode points are on the surface: a limb's voxel with the outside (0) next to it
       // in the direction of the walk; the hand's and wrist's are the arm's skin (124).
       const auto onSurface = [&](const std::string& landmark, int dj, int dk)

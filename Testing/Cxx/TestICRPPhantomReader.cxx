@@ -83,10 +83,10 @@ TEST(ICRPPhantomReader, OrganIdsOnThePublishedGrid)
   std::cout << "measured: AM brain centroid (" << brain[0] / n << ", " << brain[1] / n << ", "
             << brain[2] / n << ") mm\n";
   EXPECT_GT(brain[2] / n, 1600.0);
-  // Output 1: the 16 electrode landmarks, named as the reference body's.
+  // Output 1: the 22 landmarks, named as the reference body's.
   vtkPolyData* landmarks = vtkPolyData::SafeDownCast(reader->GetOutputDataObject(1));
   ASSERT_NE(landmarks, nullptr);
-  ASSERT_EQ(landmarks->GetNumberOfPoints(), 16);
+  ASSERT_EQ(landmarks->GetNumberOfPoints(), 22);
   auto* names = vtkStringArray::SafeDownCast(landmarks->GetPointData()->GetAbstractArray("Name"));
   ASSERT_NE(names, nullptr);
   bool found = false;
@@ -151,7 +151,7 @@ TEST(ICRPPhantomReader, RemoveSkinLeavesTheTissueUnderIt)
   // The landmarks are those of the phantom with its skin.
   auto* l0 = vtkPolyData::SafeDownCast(with->GetOutputDataObject(1));
   auto* l1 = vtkPolyData::SafeDownCast(without->GetOutputDataObject(1));
-  ASSERT_EQ(l1->GetNumberOfPoints(), 16);
+  ASSERT_EQ(l1->GetNumberOfPoints(), 22);
   for (vtkIdType p = 0; p < l0->GetNumberOfPoints(); ++p)
     for (int d = 0; d < 3; ++d)
       EXPECT_EQ(l0->GetPoint(p)[d], l1->GetPoint(p)[d]);

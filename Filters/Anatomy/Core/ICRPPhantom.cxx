@@ -433,6 +433,16 @@ std::vector<ICRPLandmark> FindLandmarks(const ICRPPhantom& phantom)
         voxels.end());
       return voxels;
     };
+    const auto highest = [&](std::vector<Voxel> voxels, double millimetres)
+    {
+      int top = -1;
+      for (const Voxel& v : voxels)
+        top = std::max(top, v.K);
+      voxels.erase(std::remove_if(voxels.begin(), voxels.end(),
+                     [&](const Voxel& v) { return (top - v.K) * g.Spacing[2] > millimetres; }),
+        voxels.end());
+      return voxels;
+    };
     // The last voxel of the limb from `start` (voxel indices) stepping by (di, dj, dk).
     const auto surface =
       [&](const std::array<double, 3>& start, int di, int dj, int dk, bool (*limb)(int))
@@ -468,6 +478,13 @@ std::vector<ICRPLandmark> FindLandmarks(const ICRPPhantom& phantom)
     landmarks.push_back({ name + "Wrist", position(wrist[0], wrist[1], wrist[2]) });
     landmarks.push_back({ name + "Foot", position(midfoot[0], midfoot[1], midfoot[2]) });
     landmarks.push_back({ name + "Ankle", position(ankle[0], ankle[1], ankle[2]) });
+    // The joints of the limb axes (vtkReferenceBodySource's names), for limb fibre directions.
+    const auto shoulder = centroid(highest(collect({ 13, 14, 15 }), 16.0), "upper humerus");
+    const auto hip = centroid(highest(collect({ 28, 29, 30 }), 16.0), "upper femur");
+    const auto knee = centroid(lowest(collect({ 31, 32, 33 }), 16.0), "lower femur");
+    landmarks.push_back({ name + "Shoulder", position(shoulder[0], shoulder[1], shoulder[2]) });
+    landmarks.push_back({ "HipJoint" + name, position(hip[0], hip[1], hip[2]) });
+    landmarks.push_back({ name + "Knee", position(knee[0], knee[1], knee[2]) });
     landmarks.push_back({ name + "HandDorsum", surface(hand, 0, 1, 0, IsArm) });
     landmarks.push_back({ name + "WristDorsum", surface(wrist, 0, 1, 0, IsArm) });
     landmarks.push_back({ name + "FootDorsum", surface(midfoot, 0, 0, 1, IsLeg) });

@@ -114,6 +114,9 @@ struct ICRPLandmark
 ///   38): the metatarsals, where a BIA current electrode goes;
 /// - "RightAnkle": the centroid of the tibia and fibula (34-36) within 12 mm of their lowest
 ///   point;
+/// - "RightShoulder", "HipJointRight", "RightKnee": the centroids of the top 16 mm of the
+///   upper humerus (13-15), of the top 16 mm of the upper femur (28-30: the femoral head) and
+///   of the bottom 16 mm of the lower femur (31-33), the joints of the limb axes;
 /// - on the surface, for electrodes (the limb's last voxel before the outside: its skin, or the
 ///   tissue under it where a slice's top has no skin voxel): "RightHandDorsum" and
 ///   "RightWristDorsum", going posterior (+y) from the hand or wrist through the arm's organ ids

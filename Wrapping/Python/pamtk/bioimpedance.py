@@ -93,7 +93,8 @@ def format_table(rows):
 
 
 def limb_fibres(grid, landmarks, materials):
-    """Adds cell data FibreDirection to a mesh of pamtk's reference body: for the cells of
+    """Adds cell data FibreDirection to a mesh of pamtk's reference body or an ICRP phantom (the
+    landmarks of vtkReferenceBodySource or vtkICRPPhantomReader): for the cells of
     `materials` (e.g. the muscle label), the axis of the nearest limb segment (shoulder -> wrist,
     wrist -> hand, hip -> knee, knee -> ankle, ankle -> foot, both sides; from the body source's
     landmarks, a vtkPolyData with point data Name) or the body's long axis (z) in the trunk,
@@ -117,12 +118,14 @@ def limb_fibres(grid, landmarks, materials):
     x = numpy_support.vtk_to_numpy(centres.GetOutput().GetPoints().GetData()).astype(float)
     best = np.full(len(x), np.inf)
     direction = np.tile(np.array([0.0, 0.0, 1.0]), (len(x), 1))
-    trunk_half_width = abs(where["RightShoulder"][0]) * 0.75
+    # The midline between the shoulders (x = 0 on the reference body; ICRP's box starts at 0).
+    middle = 0.5 * (where["RightShoulder"][0] + where["LeftShoulder"][0])
+    trunk_half_width = abs(where["RightShoulder"][0] - middle) * 0.75
     for a, b in segments:
         axis = (b - a) / np.linalg.norm(b - a)
         s = np.clip((x - a) @ axis, 0.0, np.linalg.norm(b - a))
         distance = np.linalg.norm(x - (a + s[:, None] * axis), axis=1)
-        closer = (distance < best) & (np.abs(x[:, 0]) > trunk_half_width * (x[:, 2] > where["HipJointRight"][2]))
+        closer = (distance < best) & (np.abs(x[:, 0] - middle) > trunk_half_width * (x[:, 2] > where["HipJointRight"][2]))
         best = np.where(closer, distance, best)
         direction[closer] = axis
     material = numpy_support.vtk_to_numpy(grid.GetCellData().GetArray("Material"))
