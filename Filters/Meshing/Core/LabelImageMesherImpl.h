@@ -149,10 +149,15 @@ inline std::vector<ComponentSeed> ComponentSeeds(const LabelImage& image)
   for (std::size_t head = 0; head < front.size(); ++head)
   {
     const std::size_t v = front[head];
+    const int ijk[3] = { int(v % std::size_t(d[0])),
+      int((v / std::size_t(d[0])) % std::size_t(d[1])),
+      int(v / (std::size_t(d[0]) * std::size_t(d[1]))) };
     for (int a = 0; a < 3; ++a)
-      for (const std::ptrdiff_t o : { -step[a], step[a] })
+      for (const int sign : { -1, 1 })
       {
-        const std::size_t w = std::size_t(std::ptrdiff_t(v) + o); // interior: never off the box
+        if (ijk[a] + sign < 0 || ijk[a] + sign >= d[a]) // voxels on the box start the front
+          continue;
+        const std::size_t w = std::size_t(std::ptrdiff_t(v) + sign * step[a]);
         if (depth[w] < 0 && image.Labels[w] == image.Labels[v])
         {
           depth[w] = depth[v] + 1;
