@@ -27,7 +27,7 @@
  * has 34,727 face-connected components, 30,362 of them under 8 voxels: fragments of its
  * one-voxel skin and thin cortical bone), and Mesh_3 seeds and meshes every one, which costs
  * more than the body itself. MinimumComponentSize n > 1 first relabels every component (voxels
- * of one label touching through faces, edges or corners: 2,914 in the adult male) of fewer than
+ * of one label touching through faces, edges or corners: 2,899 in the adult male) of fewer than
  * n voxels with the label it shares most faces with (counting faces with components that
  * stay; repeated until none is small; LabelComponents.h), and reports AbsorbedComponents and
  * AbsorbedVoxels in the output's field data. This changes the labels: choose n below the
