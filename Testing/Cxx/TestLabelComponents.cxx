@@ -62,10 +62,8 @@ TEST(LabelComponents, SmallComponentsJoinTheTissueAroundThem)
   EXPECT_EQ(image.Labels[image.Index(2, 2, 2)], 1); // the cluster joins label 1, not 4
   EXPECT_EQ(image.Labels[image.Index(2, 3, 2)], 1);
   EXPECT_EQ(image.Labels[image.Index(5, 1, 1)], 1); // 8 faces with 1, 2 with 2
-  EXPECT_EQ(report.VoxelsBefore[1], 6 * 6 * 6 - 5);
-  EXPECT_EQ(report.VoxelsAfter[1], 6 * 6 * 6);
-  EXPECT_EQ(report.VoxelsAfter[2], 6 * 6 * 6);
-  EXPECT_EQ(report.VoxelsAfter[5], 0);
+  EXPECT_EQ(std::count(image.Labels.begin(), image.Labels.end(), 1), 6 * 6 * 6);
+  EXPECT_EQ(std::count(image.Labels.begin(), image.Labels.end(), 2), 6 * 6 * 6);
 }
 
 TEST(LabelComponents, ComponentsAtTheLimitStay)

@@ -1,6 +1,8 @@
 #include "LabelComponents.h"
 
 #include <algorithm>
+#include <climits>
+#include <cmath>
 #include <numeric>
 #include <stdexcept>
 
@@ -112,12 +114,83 @@ LabelComponentMap FindLabelComponents(const LabelImage& image)
   return map;
 }
 
+std::vector<ComponentSeed> ComponentSeeds(const LabelImage& image)
+{
+  const LabelComponentMap map = FindLabelComponents(image);
+  const auto& d = image.Dimensions;
+  const std::size_t n = image.Labels.size();
+  const std::ptrdiff_t step[3] = { 1, d[0], std::ptrdiff_t(d[0]) * d[1] };
+  // Breadth-first depth from the voxels on a label change or on the box.
+  std::vector<int> depth(n, -1);
+  std::vector<std::size_t> front;
+  for (int k = 0; k < d[2]; ++k)
+    for (int j = 0; j < d[1]; ++j)
+      for (int i = 0; i < d[0]; ++i)
+      {
+        const std::size_t v = image.Index(i, j, k);
+        const int ijk[3] = { i, j, k };
+        bool border = false;
+        for (int a = 0; a < 3 && !border; ++a)
+          border = ijk[a] == 0 || ijk[a] == d[a] - 1 ||
+            image.Labels[v - step[a]] != image.Labels[v] ||
+            image.Labels[v + step[a]] != image.Labels[v];
+        if (border)
+        {
+          depth[v] = 0;
+          front.push_back(v);
+        }
+      }
+  for (std::size_t head = 0; head < front.size(); ++head)
+  {
+    const std::size_t v = front[head];
+    const int ijk[3] = { int(v % std::size_t(d[0])),
+      int((v / std::size_t(d[0])) % std::size_t(d[1])),
+      int(v / (std::size_t(d[0]) * std::size_t(d[1]))) };
+    for (int a = 0; a < 3; ++a)
+      for (const int sign : { -1, 1 })
+      {
+        if (ijk[a] + sign < 0 || ijk[a] + sign >= d[a]) // voxels on the box start the front
+          continue;
+        const std::size_t w = std::size_t(std::ptrdiff_t(v) + sign * step[a]);
+        if (depth[w] < 0 && image.Labels[w] == image.Labels[v])
+        {
+          depth[w] = depth[v] + 1;
+          front.push_back(w);
+        }
+      }
+  }
+  std::vector<ComponentSeed> seeds(map.Sizes.size());
+  std::vector<std::array<int, 6>> box(
+    seeds.size(), { INT_MAX, INT_MIN, INT_MAX, INT_MIN, INT_MAX, INT_MIN });
+  for (int k = 0; k < d[2]; ++k)
+    for (int j = 0; j < d[1]; ++j)
+      for (int i = 0; i < d[0]; ++i)
+      {
+        const std::size_t v = image.Index(i, j, k);
+        ComponentSeed& seed = seeds[map.Component[v]];
+        auto& b = box[map.Component[v]];
+        b = { std::min(b[0], i), std::max(b[1], i), std::min(b[2], j), std::max(b[3], j),
+          std::min(b[4], k), std::max(b[5], k) };
+        if (depth[v] > seed.Depth)
+        {
+          seed.Depth = depth[v];
+          seed.Point = { image.Origin[0] + i * image.Spacing[0],
+            image.Origin[1] + j * image.Spacing[1], image.Origin[2] + k * image.Spacing[2] };
+        }
+      }
+  for (std::size_t c = 0; c < seeds.size(); ++c)
+  {
+    double e2 = 0.0;
+    for (int a = 0; a < 3; ++a)
+      e2 += std::pow((box[c][2 * a + 1] - box[c][2 * a] + 1) * image.Spacing[a], 2);
+    seeds[c].Extent = std::sqrt(e2);
+  }
+  return seeds;
+}
+
 AbsorptionReport AbsorbSmallComponents(LabelImage& image, std::int64_t minimumVoxels)
 {
   AbsorptionReport report;
-  report.VoxelsBefore.assign(256, 0);
-  for (std::uint8_t l : image.Labels)
-    ++report.VoxelsBefore[l];
   for (;;)
   {
     const LabelComponentMap map = FindLabelComponents(image);
@@ -175,9 +248,6 @@ AbsorptionReport AbsorbSmallComponents(LabelImage& image, std::int64_t minimumVo
     report.AbsorbedComponents += absorbed;
     ++report.Passes;
   }
-  report.VoxelsAfter.assign(256, 0);
-  for (std::uint8_t l : image.Labels)
-    ++report.VoxelsAfter[l];
   return report;
 }
 }

@@ -7,6 +7,7 @@
 
 #include "LabelImageMesher.h"
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -23,6 +24,17 @@ struct LabelComponentMap
 };
 LabelComponentMap FindLabelComponents(const LabelImage& image);
 
+/// A seed per connected component of the image (voxels of one label
+/// touching through faces, edges or corners): its deepest voxel, the one farthest (in face
+/// steps within its label) from any other label or the image's box, and that depth in voxels.
+struct ComponentSeed
+{
+  std::array<double, 3> Point;
+  int Depth = -1;
+  double Extent = 0.0; ///< the diagonal of the component's bounding box
+};
+std::vector<ComponentSeed> ComponentSeeds(const LabelImage& image);
+
 /// What AbsorbSmallComponents did.
 struct AbsorptionReport
 {
@@ -33,8 +45,6 @@ struct AbsorptionReport
   /// Small components left because every component is small (none stays to absorb them).
   std::int64_t SmallComponentsLeft = 0;
   int Passes = 0;
-  /// Voxels per label before and after (256 entries each).
-  std::vector<std::int64_t> VoxelsBefore, VoxelsAfter;
 };
 
 /// Relabels every component of fewer than minimumVoxels voxels (of any label,
