@@ -33,6 +33,8 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <complex>
+#include <limits>
 #include <map>
 #include <memory>
 #include <sstream>
@@ -279,6 +281,32 @@ void vtkBioimpedanceSolver::RemoveAllMaterialAnisotropies()
 {
   this->Anisotropy.clear();
   this->Modified();
+}
+
+namespace
+{
+// sigma* = sigma + j w eps0 eps_r of a shipped tissue at f; NaN for an unknown name or f <= 0.
+std::complex<double> ShippedAdmittivity(const char* tissue, double frequency)
+{
+  static const std::map<std::string, bio::ColeCole> gabriel = bio::ShippedColeColeTable();
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  if (!tissue || !(frequency > 0.0) || !std::isfinite(frequency))
+    return { nan, nan };
+  const auto it = gabriel.find(tissue);
+  return it == gabriel.end() ? std::complex<double>(nan, nan)
+                             : bio::ComplexConductivity(it->second, frequency);
+}
+}
+
+double vtkBioimpedanceSolver::GetTissueConductivity(const char* tissue, double frequency)
+{
+  return ShippedAdmittivity(tissue, frequency).real();
+}
+
+double vtkBioimpedanceSolver::GetTissueRelativePermittivity(const char* tissue, double frequency)
+{
+  return ShippedAdmittivity(tissue, frequency).imag() /
+    (2.0 * vtkMath::Pi() * frequency * bio::VacuumPermittivity);
 }
 
 vtkTable* vtkBioimpedanceSolver::GetImpedanceTable()

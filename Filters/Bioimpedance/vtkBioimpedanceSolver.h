@@ -145,6 +145,17 @@ public:
   void RemoveAllMaterialAnisotropies();
   ///@}
   ///@{
+  /**
+   * The shipped tissue values (Gabriel et al. 1996's four-pole Cole-Cole model, the table the
+   * solver uses for materials without user values): a tissue's conductivity [S/m] and relative
+   * permittivity at a frequency [Hz] > 0, by its name in the table (e.g. "Muscle"); NaN for a
+   * name the table does not hold or a frequency that is not positive. For user tables built
+   * from the shipped values (e.g. one tissue replaced, the others as shipped).
+   */
+  static double GetTissueConductivity(const char* tissue, double frequency);
+  static double GetTissueRelativePermittivity(const char* tissue, double frequency);
+  ///@}
+  ///@{
   /** The point held at U = 0; < 0 (default): the vertex farthest from its nearest electrode. */
   vtkSetMacro(GroundPointId, vtkIdType);
   vtkGetMacro(GroundPointId, vtkIdType);

@@ -23,6 +23,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
+#include <utility>
 
 vtkStandardNewMacro(vtkSurfaceLayerExtrusion);
 
@@ -161,9 +163,32 @@ int vtkSurfaceLayerExtrusion::RequestData(
   // Electrodes: disjoint patches of the skin's outer surface, each extruded by gel and metal.
   std::vector<int> electrodeOfTet(r.Mesh.Tets.size(), -1);
   std::vector<double> areas;
-  const int gel = this->ElectrodeGelMaterial >= 0 ? this->ElectrodeGelMaterial : layerMaterial + 1;
+  // The electrodes' materials: labels no input tet has (by default past both the input's
+  // largest and the layer's, so that a layer material given inside the input's range, e.g. the
+  // skin's label among a phantom's tissues, does not hand its neighbours' labels to the gel).
+  const int firstFree = std::max(largest, layerMaterial) + 1;
+  const int gel = this->ElectrodeGelMaterial >= 0 ? this->ElectrodeGelMaterial : firstFree;
   const int metal =
-    this->ElectrodeMetalMaterial >= 0 ? this->ElectrodeMetalMaterial : layerMaterial + 2;
+    this->ElectrodeMetalMaterial >= 0 ? this->ElectrodeMetalMaterial : std::max(firstFree, gel) + 1;
+  if (anyElectrode)
+  {
+    for (const auto& [label, what] : { std::pair<int, const char*>(gel, "ElectrodeGelMaterial"),
+           { metal, "ElectrodeMetalMaterial" } })
+    {
+      const auto used = std::count(mesh.Materials.begin(), mesh.Materials.end(), label);
+      if (used > 0 || label == layerMaterial || gel == metal)
+      {
+        vtkErrorMacro(<< what << " " << label << " is already "
+                      << (gel == metal  ? "the other electrode material"
+                             : used > 0 ? "a material of the input mesh"
+                                        : "the layer's material")
+                      << (used > 0 ? " (" + std::to_string(used) + " tets)" : std::string())
+                      << ": give the electrode gel and metal labels that no tet has (or leave "
+                         "them at -1 for the first free labels).");
+        return 0;
+      }
+    }
+  }
   if (anyElectrode)
   {
     try

@@ -96,8 +96,10 @@ public:
    * (x, y, z) (e.g. a landmark of vtkReferenceBodySource), made of a gel layer then a metal
    * layer over the skin faces whose centroid lies in the disc. Their tets get ElectrodeId k
    * (in the order added) and the materials ElectrodeGelMaterial, ElectrodeMetalMaterial
-   * (default: the skin's + 1, + 2; named "Electrode Gel", "Electrode Metal", which are not in
-   * Gabriel's table: give them their own conductivities). Field data `ElectrodeArea` is each
+   * (default -1: the first two labels past both the input's largest material and the layer's,
+   * i.e. the skin's + 1, + 2 when the layer takes a new label; labels a tet of the input has
+   * are an error; named "Electrode Gel", "Electrode Metal", which are not in Gabriel's table:
+   * give them their own conductivities). Field data `ElectrodeArea` is each
    * electrode's contact area with the skin (the S of I0 / S). A centre farther from the skin
    * than its radius, or two electrodes sharing a vertex, is an error. The patch is whole skin
    * faces: for a contact area close to pi r^2, mesh with facets well below r there

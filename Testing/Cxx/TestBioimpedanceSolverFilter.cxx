@@ -384,3 +384,22 @@ TEST(BioimpedanceSolver, FlatTetIsAnErrorNamingItsCellAndMaterial)
     errors->ErrorContains("Cell " + std::to_string(id) + " (Material 1 'Muscle') is flat"))
     << errors->Errors;
 }
+
+TEST(BioimpedanceSolver, ShippedTissueValues)
+{
+  // Gabriel et al. 1996's muscle (the shipped table's four Cole-Cole poles and 0.2 S/m ionic
+  // conductivity), evaluated independently of pamtk in Python from the table's parameters:
+  // sigma 0.3367 / 0.3518 / 0.5027 S/m and eps_r 52,349 / 10,094 / 1,836 at 5 kHz, 50 kHz, 1 MHz.
+  const double f[3] = { 5e3, 50e3, 1e6 };
+  const double sigma[3] = { 0.33669, 0.35183, 0.50269 };
+  const double epsR[3] = { 52349.2, 10093.7, 1836.42 };
+  for (int k = 0; k < 3; ++k)
+  {
+    EXPECT_NEAR(vtkBioimpedanceSolver::GetTissueConductivity("Muscle", f[k]), sigma[k], 1e-4);
+    EXPECT_NEAR(
+      vtkBioimpedanceSolver::GetTissueRelativePermittivity("Muscle", f[k]) / epsR[k], 1.0, 1e-4);
+  }
+  EXPECT_TRUE(std::isnan(vtkBioimpedanceSolver::GetTissueConductivity("No Such Tissue", 5e3)));
+  EXPECT_TRUE(std::isnan(vtkBioimpedanceSolver::GetTissueConductivity(nullptr, 5e3)));
+  EXPECT_TRUE(std::isnan(vtkBioimpedanceSolver::GetTissueRelativePermittivity("Muscle", 0.0)));
+}

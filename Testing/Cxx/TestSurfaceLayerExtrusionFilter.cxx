@@ -201,6 +201,71 @@ TEST(SurfaceLayerExtrusion, BadInputIsAnError)
   EXPECT_EQ(skin->GetOutput()->GetNumberOfCells(), 13);
 }
 
+TEST(SurfaceLayerExtrusion, ElectrodeMaterialsAreFreeLabels)
+{
+  // A layer material given inside the input's labels (as the ICRP chain gives the skin's label
+  // among the phantom's tissues): the electrodes take the first labels past the input's
+  // largest, and no tissue's tets change label. Before, they took the layer's + 1 and + 2, and
+  // on ICRP AM the small intestine (label 24) conducted as electrode metal.
+  vtkNew<vtkImageData> image;
+  image->SetDimensions(60, 60, 60);
+  image->SetSpacing(1.5, 1.5, 1.5);
+  image->SetOrigin(-44.25, -44.25, -44.25);
+  image->AllocateScalars(VTK_UNSIGNED_CHAR, 1);
+  for (vtkIdType p = 0; p < image->GetNumberOfPoints(); ++p)
+  {
+    double x[3];
+    image->GetPoint(p, x);
+    const double r2 = x[0] * x[0] + x[1] * x[1] + x[2] * x[2];
+    image->GetPointData()->GetScalars()->SetTuple1(p, r2 < 400.0 ? 3 : r2 < 1600.0 ? 1 : 0);
+  }
+  vtkNew<vtkLabelImageTetrahedralMesher> mesher;
+  mesher->SetInputData(image);
+  mesher->SetFacetSize(3.0);
+  mesher->SetFacetDistance(0.75);
+  mesher->SetDefaultCellSize(8.0);
+  mesher->SetPerturb(false);
+  mesher->SetExude(false);
+  mesher->Update();
+  std::map<int, int> before;
+  auto* input = vtkIntArray::SafeDownCast(mesher->GetOutput()->GetCellData()->GetArray("Material"));
+  ASSERT_NE(input, nullptr);
+  for (vtkIdType c = 0; c < input->GetNumberOfTuples(); ++c)
+    ++before[input->GetValue(c)];
+  ASSERT_GT(before[3], 0);
+  vtkNew<vtkSurfaceLayerExtrusion> skin;
+  skin->SetInputConnection(mesher->GetOutputPort());
+  skin->SetThickness(1.0);
+  skin->SetLayerMaterial(2); // between the input's labels 1 and 3
+  skin->AddElectrode(0.0, 0.0, 41.0, 12.0);
+  ASSERT_EQ(skin->GetExecutive()->Update(), 1);
+  std::map<int, int> after;
+  auto* material =
+    vtkIntArray::SafeDownCast(skin->GetOutput()->GetCellData()->GetArray("Material"));
+  auto* electrode =
+    vtkIntArray::SafeDownCast(skin->GetOutput()->GetCellData()->GetArray("ElectrodeId"));
+  for (vtkIdType c = 0; c < material->GetNumberOfTuples(); ++c)
+  {
+    ++after[material->GetValue(c)];
+    if (electrode->GetValue(c) >= 0)
+      EXPECT_TRUE(material->GetValue(c) == 4 || material->GetValue(c) == 5)
+        << material->GetValue(c);
+  }
+  EXPECT_EQ(after[1], before[1]);
+  EXPECT_EQ(after[3], before[3]);
+  EXPECT_GT(after[2], 0);
+  EXPECT_GT(after[4], 0);
+  EXPECT_GT(after[5], 0);
+  // An electrode label that a tissue has is an error.
+  skin->SetElectrodeGelMaterial(3);
+  EXPECT_EQ(skin->GetExecutive()->Update(), 0);
+  skin->SetElectrodeGelMaterial(6);
+  skin->SetElectrodeMetalMaterial(6);
+  EXPECT_EQ(skin->GetExecutive()->Update(), 0);
+  skin->SetElectrodeMetalMaterial(7);
+  EXPECT_EQ(skin->GetExecutive()->Update(), 1);
+}
+
 TEST(SurfaceLayerExtrusion, ElectrodesOnABall)
 {
   // A ball of radius 40 mm (1.5 mm voxels), 1 mm of skin, two electrodes of radius 12 mm at

@@ -71,62 +71,69 @@ def test_errors_carry_the_message(tmp_path):
                                   organ_table=os.path.join(ICRP, "P110_data_V1.2", "AF", "AF_organs.dat"))
 
 
-def test_adult_male_body_chain_at_ci_size():
-    """The body chain on ICRP AM at a CI-sized density: the phantom's one-voxel skin out, small
-    components absorbed, one seed per component, then the paper's 1.5 mm prism skin layer with
-    the four hand-to-foot electrodes at the reader's landmarks (today's chain failed there:
-    "layer tets are inverted where the surface folds"). Every tissue thick enough to mesh at this
-    size is there, no tet is inverted, and the body's volume is the phantom's without its skin."""
+def test_find_phantom_in_the_layouts_users_have(tmp_path):
+    # ICRPdata/ as unpacked, ICRP110_g4dat/, the phantom's folder, a single-file array.
+    icrpdata = os.path.dirname(ICRP.rstrip("/"))  # ICRP = ICRPdata/ICRP110_g4dat
+    for path in (icrpdata, ICRP, os.path.join(ICRP, "AF")):
+        assert anatomy.find_phantom(path, "AF") == os.path.join(ICRP, "AF")
+    (tmp_path / "AM").mkdir()
+    (tmp_path / "AM" / "AM.dat").write_text("")
+    assert anatomy.find_phantom(str(tmp_path), "AM") == str(tmp_path / "AM" / "AM.dat")
+    with pytest.raises(OSError, match="no ICRP 110 phantom AF under"):
+        anatomy.find_phantom(str(tmp_path), "AF")
+
+
+def test_demo_on_the_adult_male_at_ci_size(tmp_path):
+    """`pamtk demo --icrp` on ICRP AM at a CI-sized density (the paper's density is the
+    benchmark's): the phantom's one-voxel skin out, small components absorbed, one seed per
+    component, the paper's 1.5 mm prism skin layer with the four hand-to-foot electrodes at the
+    reader's landmarks (today's chain failed there: "layer tets are inverted where the surface
+    folds"), then the hand-to-foot impedance with Gabriel's tissues and with the in vivo
+    muscle. No tet is inverted, the body's volume is the phantom's without its skin, every
+    tissue thick enough to mesh at this size is there, the electrodes have labels of their own
+    and Z is finite and capacitive."""
+    import csv
+
     import vtk
-    from pamtk import meshing
-    from pamtk.pamtkFilters import (vtkICRPPhantomReader, vtkLabelImageTetrahedralMesher,
-                                    vtkSurfaceLayerExtrusion)
-    reader = vtkICRPPhantomReader()
-    reader.SetDirectoryName(os.path.join(ICRP, "AM"))
-    reader.MergeTissuesOn()
-    reader.RemoveSkinOn()
-    reader.Update()
-    image = reader.GetOutput()
-    assert image.GetFieldData().GetArray("RemovedSkinVoxels").GetValue(0) > 90000
-    where = meshing.landmarks(reader.GetOutputDataObject(1))
-    mesher = vtkLabelImageTetrahedralMesher()
-    mesher.SetInputConnection(reader.GetOutputPort())
-    mesher.SetMinimumComponentSize(8)
-    mesher.SetSeedingToComponents()
-    mesher.SetDefaultCellSize(16.0)
-    mesher.SetFacetSize(12.0)
-    mesher.SetFacetDistance(3.0)
-    mesher.SetOptimizerTimeLimit(10.0)
-    mesher.ParallelOn()
-    skin = vtkSurfaceLayerExtrusion()
-    skin.SetInputConnection(mesher.GetOutputPort())
-    skin.SetThickness(1.5)
-    names = image.GetFieldData().GetAbstractArray("TissueNames")
-    skin.SetLayerMaterial([names.GetValue(k) for k in range(names.GetNumberOfValues())].index("Skin (Dry)"))
-    for name in ("RightHandDorsum", "RightFootDorsum", "RightWristDorsum", "RightAnkleFront"):
-        skin.AddElectrode(*(tuple(where[name]) + (10.0,)))
-    assert skin.GetExecutive().Update() == 1
-    body = mesher.GetOutput()
-    field = body.GetFieldData()
-    print("measured: AM at CI size %d tets, %d components absorbed (%d voxels); layered %d cells"
-          % (body.GetNumberOfCells(), field.GetArray("AbsorbedComponents").GetValue(0),
-             field.GetArray("AbsorbedVoxels").GetValue(0), skin.GetOutput().GetNumberOfCells()))
-    quality = vtk.vtkMeshQuality()
-    quality.SetInputConnection(skin.GetOutputPort())
-    quality.SetTetQualityMeasureToVolume()
-    quality.Update()
-    volumes = numpy_support.vtk_to_numpy(quality.GetOutput().GetCellData().GetArray("Quality"))
-    assert volumes.min() > 0.0
-    meshed = meshing.material_volumes(body)
-    labels = ids_of(image)
-    voxel = numpy.prod(image.GetSpacing())
-    body_voxels = numpy.count_nonzero(labels) * voxel
-    print("measured: body %.0f cm^3 meshed, %.0f cm^3 of voxels" % (sum(meshed.values()) / 1e3, body_voxels / 1e3))
+    from pamtk import cli
+
+    out = tmp_path / "demo"
+    assert cli.main(["demo", "--icrp", ICRP, "--cell-size", "16", "--facet-size", "12", "--facet-distance", "3",
+                     "--frequencies", "50e3", "--output", str(out)]) == 0
+    for name in ("body/AM.vti", "body/AM.png", "body/body_mesh_cut.png", "body/landmarks.vtp",
+                 "bioimpedance/potential_cut.png", "bioimpedance/bioimpedance.vtu"):
+        assert (out / name).stat().st_size > 1000, name
+    with open(out / "body" / "mesh_quality.csv") as f:
+        quality = list(csv.DictReader(f))
+    assert sum(int(float(r["Inverted"])) for r in quality) == 0
+    with open(out / "body" / "tissue_volumes.csv") as f:
+        volumes = {r["Tissue"]: (float(r["VoxelVolume"]), float(r["MeshVolume"])) for r in csv.DictReader(f)}
+    body = [v for name, v in volumes.items() if not name.startswith(("Electrode", "Skin"))]
+    voxels, meshed = sum(v[0] for v in body), sum(v[1] for v in body)
+    print("measured: body %.0f cm^3 meshed, %.0f cm^3 of voxels" % (meshed, voxels))
     # Measured -1.2% at this facet distance (3 mm: the outline's staircase cut at its corners).
-    assert abs(sum(meshed.values()) / body_voxels - 1.0) < 0.02
+    assert abs(meshed / voxels - 1.0) < 0.02
     for tissue in ("Muscle", "Fat (Not Infiltrated)", "Lung (Inflated)", "Liver", "Brain (Grey Matter)",
-                   "Bone (Cancellous)", "Blood", "Kidney", "Heart"):
-        label = [names.GetValue(k) for k in range(names.GetNumberOfValues())].index(tissue)
-        print("  %s: %.0f cm^3 meshed, %.0f of voxels" % (tissue, meshed.get(label, 0.0) / 1e3,
-                                                      numpy.count_nonzero(labels == label) * voxel / 1e3))
-        assert meshed.get(label, 0.0) > 0.5 * numpy.count_nonzero(labels == label) * voxel, tissue
+                   "Bone (Cancellous)", "Blood", "Kidney", "Heart", "Small Intestine"):
+        print("  %s: %.0f cm^3 meshed, %.0f of voxels" % (tissue, volumes[tissue][1], volumes[tissue][0]))
+        assert volumes[tissue][1] > 0.5 * volumes[tissue][0], tissue
+    reader = vtk.vtkXMLUnstructuredGridReader()
+    reader.SetFileName(str(out / "body" / "body_mesh.vtu"))
+    reader.Update()
+    grid = reader.GetOutput()
+    names = grid.GetFieldData().GetAbstractArray("TissueNames")
+    material = numpy_support.vtk_to_numpy(grid.GetCellData().GetArray("Material"))
+    electrode = numpy_support.vtk_to_numpy(grid.GetCellData().GetArray("ElectrodeId"))
+    tissue_labels = set(numpy.unique(material[electrode < 0]))
+    electrode_labels = set(numpy.unique(material[electrode >= 0]))
+    assert {names.GetValue(int(m)) for m in electrode_labels} == {"Electrode Gel", "Electrode Metal"}
+    assert not tissue_labels & electrode_labels
+    with open(out / "bioimpedance" / "impedance.csv") as f:
+        isotropic = list(csv.DictReader(f))
+    with open(out / "bioimpedance" / "impedance_in_vivo_muscle.csv") as f:
+        in_vivo = list(csv.DictReader(f))
+    for rows in (isotropic, in_vivo):
+        assert len(rows) == 1 and float(rows[0]["Frequency"]) == 50e3
+        assert 100.0 < float(rows[0]["R"]) < 5000.0 and float(rows[0]["X"]) < 0.0
+    print("measured: AM at CI size, 50 kHz: R %.1f ohm isotropic, %.1f ohm with the in vivo muscle"
+          % (float(isotropic[0]["R"]), float(in_vivo[0]["R"])))

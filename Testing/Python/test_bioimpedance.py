@@ -63,6 +63,35 @@ def test_user_values_give_the_series_impedance():
     assert "kHz" in bioimpedance.format_table(rows)
 
 
+def test_in_vivo_muscle_along_the_bar():
+    # Kangasmaa et al. 2025's values at their two frequencies (below 10 kHz, 1 MHz), held beyond
+    # them, each interpolated linearly in log f between (100 kHz: halfway).
+    assert bioimpedance.in_vivo_muscle(5e3) == pytest.approx((0.56, 0.13))
+    assert bioimpedance.in_vivo_muscle(2e6) == pytest.approx((0.78, 0.65))
+    assert bioimpedance.in_vivo_muscle(100e3) == pytest.approx((0.67, 0.39))
+    # The bar with its fibres along it: Z is the series of the muscle's admittivity along the
+    # fibres (the published value, the permittivity Gabriel's times the same ratio) and the plates.
+    f = 50e3
+    properties, anisotropy, (along, across) = bioimpedance.in_vivo_muscle_model(f, [1])
+    assert anisotropy == {1: pytest.approx(along / across)}
+    properties[2] = (1e4, 1.0)
+    grid = bar()
+    fibres = vtk.vtkDoubleArray()
+    fibres.SetName("FibreDirection")
+    fibres.SetNumberOfComponents(3)
+    for c in range(grid.GetNumberOfCells()):
+        fibres.InsertNextTuple3(1.0, 0.0, 0.0)
+    grid.GetCellData().AddArray(fibres)
+    rows = bioimpedance.impedance_rows(bioimpedance.solve(grid, frequencies=(f,), properties=properties,
+                                                          anisotropy=anisotropy))
+    w = 2 * math.pi * f * EPS0
+    eps_r = vtkBioimpedanceSolver.GetTissueRelativePermittivity("Muscle", f)
+    exact = series(complex(along, w * eps_r * along / across), complex(1e4, w))
+    z = complex(rows[0]["R"], rows[0]["X"])
+    print("measured: in vivo muscle along the bar Z = %s ohm for %s" % (z, exact))
+    assert abs(z / exact - 1) < 1e-3
+
+
 def test_complete_electrode_model_adds_the_contact_impedance():
     # z on both plates, whose boundary (end face and rims) is twice the cross-section A.
     plain = bioimpedance.impedance_rows(bioimpedance.solve(bar()))[0]

@@ -11,6 +11,97 @@ from vtkmodules.vtkCommonCore import vtkCommand
 from .pamtkFilters import vtkICRPPhantomReader
 
 
+def find_phantom(path, phantom="AM"):
+    """The data of `phantom` (AM or AF) under `path`, as a user has it: the phantom's folder of
+    slices, its single-file array (AM.dat), or a folder holding either, e.g. ICRP110_g4dat/ or
+    the ICRPdata/ that `tar xzf ICRPdata.tar.gz` unpacks (ICRPdata/ICRP110_g4dat/AM), or
+    ICRP's own download (AM/AM.dat). Returns the folder or file for read_icrp_phantom; raises
+    OSError naming the places looked at."""
+    if os.path.isfile(path):
+        return path
+    looked = []
+    for folder in (path, os.path.join(path, phantom), os.path.join(path, "ICRP110_g4dat", phantom)):
+        looked.append(folder)
+        if os.path.isfile(os.path.join(folder, phantom + "_slice1.g4dat")):
+            return folder
+        if os.path.isfile(os.path.join(folder, phantom + ".dat")):
+            return os.path.join(folder, phantom + ".dat")
+    raise OSError("no ICRP 110 phantom %s under %s: looked for %s_slice1.g4dat or %s.dat in %s"
+                  % (phantom, path, phantom, phantom, ", ".join(looked)))
+
+
+def _update(algorithm, what):
+    """Updates `algorithm`; on failure raises RuntimeError with its VTK error message."""
+    messages = []
+
+    @calldata_type(VTK_STRING)
+    def keep(obj, event, text):
+        messages.append(text.strip())
+    tag = algorithm.AddObserver(vtkCommand.ErrorEvent, keep)
+    try:
+        if not algorithm.GetExecutive().Update():
+            raise RuntimeError("%s: %s" % (what, messages[-1] if messages else "the filter failed"))
+    finally:
+        algorithm.RemoveObserver(tag)
+
+
+# The electrodes of the hand-to-foot tetrapolar scheme, in vtkSurfaceLayerExtrusion's order:
+# 0 current on the right hand, 1 current on the right foot, 2 voltage at the right wrist,
+# 3 voltage at the right ankle (the reader's landmarks, as vtkReferenceBodySource's).
+HAND_TO_FOOT_ELECTRODES = ("RightHandDorsum", "RightFootDorsum", "RightWristDorsum", "RightAnkleFront")
+
+
+def body_chain(path, phantom="AM", cell_size=10.0, facet_size=10.0, facet_distance=1.2, time_limit=20.0,
+               minimum_component_size=8, skin_thickness=1.5, electrode_radius=10.0, keep_skin=False,
+               parallel=True):
+    """pamtk's body chain on an ICRP 110 phantom (`path` as find_phantom takes it):
+    vtkICRPPhantomReader (tissues merged; the phantom's one-voxel skin out unless keep_skin),
+    vtkLabelImageTetrahedralMesher (components under `minimum_component_size` voxels absorbed,
+    one seed per component, cells, facets and facet distance in mm, perturb and exude limited to
+    `time_limit` s each, CGAL's parallel mode), vtkSurfaceLayerExtrusion (`skin_thickness` mm
+    of dry skin with the four HAND_TO_FOOT_ELECTRODES of `electrode_radius` mm). The defaults
+    are the paper's density (about 3.4M tets for AM; Benchmarks/README.md). Returns a dict:
+    reader, image, landmarks (the reader's vtkPolyData), mesher, mesh (the volume mesh), skin,
+    layered (the mesh with skin and electrodes), names (the tissue names by label). Raises
+    OSError / RuntimeError with the filters' messages."""
+    from .pamtkFilters import vtkLabelImageTetrahedralMesher, vtkSurfaceLayerExtrusion
+    from . import meshing
+
+    reader = vtkICRPPhantomReader()
+    found = find_phantom(path, phantom)
+    if os.path.isdir(found):
+        reader.SetDirectoryName(found)
+    else:
+        reader.SetFileName(found)
+    reader.SetPhantom(phantom)
+    reader.MergeTissuesOn()
+    reader.SetRemoveSkin(not keep_skin)
+    _update(reader, "ICRP phantom %s" % found)
+    image = reader.GetOutput()
+    names = image.GetFieldData().GetAbstractArray("TissueNames")
+    names = [names.GetValue(k) for k in range(names.GetNumberOfValues())]
+    mesher = vtkLabelImageTetrahedralMesher()
+    mesher.SetInputConnection(reader.GetOutputPort())
+    mesher.SetMinimumComponentSize(int(minimum_component_size))
+    mesher.SetSeedingToComponents()
+    mesher.SetDefaultCellSize(float(cell_size))
+    mesher.SetFacetSize(float(facet_size))
+    mesher.SetFacetDistance(float(facet_distance))
+    mesher.SetOptimizerTimeLimit(float(time_limit))
+    mesher.SetParallel(bool(parallel))
+    _update(mesher, "meshing %s" % phantom)
+    where = meshing.landmarks(reader.GetOutputDataObject(1))
+    skin = vtkSurfaceLayerExtrusion()
+    skin.SetInputConnection(mesher.GetOutputPort())
+    skin.SetThickness(float(skin_thickness))
+    skin.SetLayerMaterial(names.index("Skin (Dry)"))
+    for name in HAND_TO_FOOT_ELECTRODES:
+        skin.AddElectrode(*(tuple(where[name]) + (float(electrode_radius),)))
+    _update(skin, "the skin layer of %s" % phantom)
+    return {"reader": reader, "image": image, "landmarks": reader.GetOutputDataObject(1), "mesher": mesher,
+            "mesh": mesher.GetOutput(), "skin": skin, "layered": skin.GetOutput(), "names": names}
+
+
 def read_icrp_phantom(path, phantom=None, merge_tissues=False, organ_table=None, tissue_table=None, remove_skin=False):
     """Reads an ICRP 110 phantom: `path` is the folder of the AM_slice*.g4dat / AF_slice*.g4dat
     files, one of them, or the single-file array AM.dat / AF.dat. phantom: "AM" or "AF" (default:
@@ -33,14 +124,7 @@ def read_icrp_phantom(path, phantom=None, merge_tissues=False, organ_table=None,
         reader.SetOrganTissueFileName(tissue_table)
     reader.SetMergeTissues(bool(merge_tissues))
     reader.SetRemoveSkin(bool(remove_skin))
-    messages = []
-
-    @calldata_type(VTK_STRING)
-    def keep(obj, event, text):
-        messages.append(text.strip())
-    reader.AddObserver(vtkCommand.ErrorEvent, keep)
-    if not reader.GetExecutive().Update():
-        raise RuntimeError("ICRP phantom %s: %s" % (path, messages[-1] if messages else "the reader failed"))
+    _update(reader, "ICRP phantom %s" % path)
     return reader.GetOutput()
 
 

@@ -92,6 +92,36 @@ def format_table(rows):
     return "\n".join(lines)
 
 
+# Skeletal muscle in vivo, along and across its fibres: Kangasmaa, Laakso & Schmid (2025),
+# "Estimating human fat and muscle conductivity from 100 Hz to 1 MHz using measurements and
+# modelling", Bioelectromagnetics (ten volunteers' forearms: impedance measurements, subject
+# models from imaging, a probabilistic inversion; posterior medians): below 10 kHz 0.56 S/m
+# along and 0.13 S/m across; at 1 MHz 0.78 and 0.65 S/m. Rows: frequency [Hz], along, across.
+IN_VIVO_MUSCLE = ((10e3, 0.56, 0.13), (1e6, 0.78, 0.65))
+
+
+def in_vivo_muscle(frequency):
+    """(along, across) [S/m]: the in vivo muscle of IN_VIVO_MUSCLE at `frequency` [Hz]. The
+    publication gives the two frequencies only; between them each conductivity is interpolated
+    linearly in log f (pamtk's assumption, not the authors'), beyond them the end value holds."""
+    import math
+    (f0, along0, across0), (f1, along1, across1) = IN_VIVO_MUSCLE
+    t = min(1.0, max(0.0, math.log(frequency / f0) / math.log(f1 / f0)))
+    return along0 + t * (along1 - along0), across0 + t * (across1 - across0)
+
+
+def in_vivo_muscle_model(frequency, muscle_labels):
+    """The properties and anisotropy arguments of solve() for the in vivo muscle at one
+    frequency: the muscle labels across the fibres at in_vivo_muscle's value (input 1's user
+    properties; relative permittivity Gabriel's muscle at that frequency), along them `ratio`
+    times it (SetMaterialAnisotropy: the whole complex conductivity scales, the permittivity
+    too). Returns (properties, anisotropy, (along, across)); the other tissues stay Gabriel's."""
+    along, across = in_vivo_muscle(frequency)
+    eps_r = vtkBioimpedanceSolver.GetTissueRelativePermittivity("Muscle", float(frequency))
+    properties = {int(m): (across, eps_r) for m in muscle_labels}
+    return properties, {int(m): along / across for m in muscle_labels}, (along, across)
+
+
 def limb_fibres(grid, landmarks, materials):
     """Adds cell data FibreDirection to a mesh of pamtk's reference body or an ICRP phantom (the
     landmarks of vtkReferenceBodySource or vtkICRPPhantomReader): for the cells of

@@ -1,10 +1,15 @@
 """The pamtk command line.
 
   pamtk demo [--output DIR]                     the main job on the embedded default data
+  pamtk demo --icrp DIR [--phantom AM|AF]       the body chain and bioimpedance on an ICRP 110 phantom
   pamtk graph CENTERLINES.vtp [--output DIR]    VMTK centerlines -> graph, 1D mesh, picture
+  pamtk image-to-graph [IMAGE --seed X Y Z ...] image -> vessel surface -> centerlines -> graph -> flow
   pamtk femoral [--output DIR]                  the femoral occlusion before and after stenting
   pamtk body [--output DIR] [--spacing MM] [--cell-size MM]
                                                 reference body -> tetrahedral mesh + skin, pictures
+  pamtk body --icrp DIR [--phantom AM|AF]       the same on an ICRP 110 phantom from your copy
+  pamtk bioimpedance MESH.vtu [--frequencies F ...] [--in-vivo-muscle]
+                                                hand-to-foot impedance of a body mesh with electrodes
 """
 import argparse
 import json
@@ -107,39 +112,62 @@ def run_body(output, spacing=4.0, cell_size=16.0, quiet=False):
     # half a voxel around them (whole faces then match the disc: 16 mm facets gave 78-115%).
     source.Update()
     where = meshing.landmarks(source.GetOutputDataObject(1))
-    electrodes = ("RightHandDorsum", "RightFootDorsum", "RightWristDorsum", "RightAnkleFront")
     radius = 2.5 * spacing
-    for name in electrodes:
+    for name in ELECTRODES:
         mesher.AddRefinementSphere(*(where[name] + (2.0 * radius, 0.5 * spacing)))
         skin.AddElectrode(*(where[name] + (radius,)))
-    writer = vtk.vtkXMLUnstructuredGridWriter()
-    writer.SetInputConnection(skin.GetOutputPort())
-    writer.SetFileName(os.path.join(output, "body_mesh.vtu"))
-    if not writer.Write():
+    if not skin.GetExecutive().Update():
         raise RuntimeError("meshing the reference body failed (see the VTK error above)")
     image, grid = source.GetOutput(), skin.GetOutput()
-    image_writer = vtk.vtkXMLImageDataWriter()
-    image_writer.SetInputData(image)
-    image_writer.SetFileName(os.path.join(output, "reference_body.vti"))
-    image_writer.Write()
-    names = grid.GetFieldData().GetAbstractArray("TissueNames")
-    render.plot_label_slices(image, os.path.join(output, "reference_body.png"))
-    render.plot_mesh_cut(grid, os.path.join(output, "body_mesh_cut.png"), names=names,
-                         title="Reference body mesh")
-    voxels, meshed = meshing.voxel_volumes(image), meshing.material_volumes(grid)
     log("reference body: %d x %d x %d voxels of %g mm -> %d points, %d tets (cell size %g mm) with 1.5 mm of skin"
         % (image.GetDimensions() + (spacing, grid.GetNumberOfPoints(), grid.GetNumberOfCells(), cell_size)))
+    return _write_body(output, "reference_body", image, grid, source.GetOutputDataObject(1), radius,
+                       "Reference body", log)
+
+
+# The hand-to-foot tetrapolar electrodes, in the order of the meshes' ElectrodeId: 0 current on
+# the right hand, 1 current on the right foot, 2 voltage at the right wrist, 3 at the right ankle.
+ELECTRODES = ("RightHandDorsum", "RightFootDorsum", "RightWristDorsum", "RightAnkleFront")
+
+
+def _write_body(output, stem, image, grid, landmarks, radius, title, log, through=None):
+    """Writes a body chain's results: STEM.vti (the labels), body_mesh.vtu (the mesh with skin
+    and electrodes), landmarks.vtp, STEM.png (slices), body_mesh_cut.png (a coronal cut at y =
+    through[1]), mesh_quality.csv, dihedral_histogram.csv and tissue_volumes.csv (each
+    material's mesh volume against its voxels); logs the table. Returns the rows (label, name,
+    voxel mL, mesh mL)."""
+    import vtk
+
+    from . import meshing
+    from .pamtkFilters import vtkTetrahedralMeshQuality
+
+    for data, name, writer in ((image, stem + ".vti", vtk.vtkXMLImageDataWriter()),
+                               (grid, "body_mesh.vtu", vtk.vtkXMLUnstructuredGridWriter()),
+                               (landmarks, "landmarks.vtp", vtk.vtkXMLPolyDataWriter())):
+        writer.SetInputData(data)
+        writer.SetFileName(os.path.join(output, name))
+        if not writer.Write():
+            raise OSError("cannot write " + os.path.join(output, name))
+    names = grid.GetFieldData().GetAbstractArray("TissueNames")
+    render.plot_label_slices(image, os.path.join(output, stem + ".png"), title=title, through=through)
+    origin = (0.0, through[1], 0.0) if through else (0.0, 0.0, 0.0)
+    render.plot_mesh_cut(grid, os.path.join(output, "body_mesh_cut.png"), names=names, origin=origin,
+                         title=title + " mesh")
+    voxels, meshed = meshing.voxel_volumes(image), meshing.material_volumes(grid)
     rows = []
     for label in sorted(voxels):
         rows.append((label, names.GetValue(label), voxels[label] / 1000.0, meshed.get(label, 0.0) / 1000.0))
-        log("  %2d %-30s voxels %8.1f mL, mesh %8.1f mL (%+.1f%%)"
+        log("  %2d %-34s voxels %8.1f mL, mesh %8.1f mL (%+.1f%%)"
             % (rows[-1] + (100.0 * (rows[-1][3] / rows[-1][2] - 1.0),)))
     skin_label = max(m for m in meshed if names.GetValue(m).startswith("Skin"))
-    log("  %2d %-30s layer    %8.1f mL (%d vertices clamped, %d pinched)"
+    log("  %2d %-34s layer    %8.1f mL (%d vertices clamped, %d pinched)"
         % (skin_label, names.GetValue(skin_label), meshed[skin_label] / 1000.0,
            grid.GetFieldData().GetArray("ClampedVertices").GetValue(0),
            grid.GetFieldData().GetArray("CollapsedVertices").GetValue(0)))
-    from .pamtkFilters import vtkTetrahedralMeshQuality
+    with open(os.path.join(output, "tissue_volumes.csv"), "w") as f:
+        f.write("Material,Tissue,VoxelVolume,MeshVolume\n")
+        for label, name, v0, v1 in rows:
+            f.write('%d,"%s",%.3f,%.3f\n' % (label, name, v0, v1))
     quality = vtkTetrahedralMeshQuality()
     quality.SetInputData(grid)
     quality.Update()
@@ -147,17 +175,48 @@ def run_body(output, spacing=4.0, cell_size=16.0, quiet=False):
     write_table_csv(summary, os.path.join(output, "mesh_quality.csv"))
     write_table_csv(quality.GetOutputDataObject(2), os.path.join(output, "dihedral_histogram.csv"))
     column = summary.GetColumnByName
-    rows = range(summary.GetNumberOfRows())
+    table_rows = range(summary.GetNumberOfRows())
     log("  quality: %d inverted tets; smallest dihedral angle %.1f deg, largest %.1f deg (mesh_quality.csv)"
-        % (sum(column("Inverted").GetValue(r) for r in rows), min(column("MinDihedralAngle").GetValue(r) for r in rows),
-           max(column("MaxDihedralAngle").GetValue(r) for r in rows)))
+        % (sum(column("Inverted").GetValue(r) for r in table_rows),
+           min(column("MinDihedralAngle").GetValue(r) for r in table_rows),
+           max(column("MaxDihedralAngle").GetValue(r) for r in table_rows)))
     areas = grid.GetFieldData().GetArray("ElectrodeArea")
-    for e, name in enumerate(electrodes):
+    for e, name in enumerate(ELECTRODES):
         log("  electrode %d at %s: contact area %.0f mm^2 (pi r^2 = %.0f)"
-            % (e, name, areas.GetValue(e), 3.14159265 * radius ** 2))
-    log("  wrote reference_body.vti, body_mesh.vtu, reference_body.png, body_mesh_cut.png, mesh_quality.csv, "
-        "dihedral_histogram.csv in " + output)
+            % (e, name, areas.GetValue(e), math.pi * radius ** 2))
+    log("  wrote %s.vti, body_mesh.vtu, landmarks.vtp, %s.png, body_mesh_cut.png, tissue_volumes.csv, "
+        "mesh_quality.csv, dihedral_histogram.csv in %s" % (stem, stem, output))
     return rows
+
+
+def run_icrp_body(output, icrp, phantom="AM", cell_size=10.0, facet_size=10.0, facet_distance=1.2,
+                  keep_skin=False, quiet=False):
+    """The body chain on an ICRP 110 phantom from the user's copy (pamtk.anatomy.body_chain:
+    the phantom's skin out and the 1.5 mm prism layer with the four hand-to-foot electrodes;
+    the defaults are the paper's density), written as run_body's outputs (PHANTOM.vti, ...)."""
+    import time
+
+    from . import anatomy, meshing
+
+    os.makedirs(output, exist_ok=True)
+    log = (lambda *a: None) if quiet else print
+    start = time.time()
+    chain = anatomy.body_chain(icrp, phantom, cell_size=cell_size, facet_size=facet_size,
+                               facet_distance=facet_distance, keep_skin=keep_skin,
+                               skin_thickness=0.1 if keep_skin else 1.5)
+    image, grid, fd = chain["image"], chain["layered"], chain["mesh"].GetFieldData()
+    log("ICRP 110 %s: %d x %d x %d voxels -> %d points, %d tets (cells %g mm, facets %g mm, facet distance %g mm; "
+        "%d specks absorbed), %s in %.0f s"
+        % ((phantom,) + image.GetDimensions() + (grid.GetNumberOfPoints(), grid.GetNumberOfCells(), cell_size,
+                                                  facet_size, facet_distance, fd.GetArray("AbsorbedComponents").GetValue(0),
+                                                  "its own skin kept, 0.1 mm under the electrodes" if keep_skin
+                                                  else "its skin replaced by 1.5 mm of prism skin", time.time() - start)))
+    # The cut through the right wrist and ankle (the current's path).
+    where = meshing.landmarks(chain["landmarks"])
+    through = (0.5 * (where["RightWrist"][0] + where["RightAnkle"][0]),
+               0.5 * (where["RightWrist"][1] + where["RightAnkle"][1]))
+    return _write_body(output, phantom, image, grid, chain["landmarks"], 10.0, "ICRP 110 " + phantom, log,
+                       through=through)
 
 
 # The demo patient: 4% longer legs, a 10% wider pelvis and trunk (Drillis-Contini parts, feet
@@ -255,17 +314,45 @@ def run_personalization(output, spacing=8.0, quiet=False):
     return z_ref, z_pat
 
 
-def run_bioimpedance(mesh_path, output, frequencies=(5e3, 50e3, 500e3), current_pair=(0, 1),
-                     measuring_pairs=((2, 3),), muscle_anisotropy=0.0, quiet=False):
-    """Bioimpedance on a body mesh with electrodes (the body chain's body_mesh.vtu: electrodes
-    0 right hand, 1 right foot, 2 right wrist, 3 right ankle): the impedance of the tetrapolar
-    scheme at each frequency (printed, impedance.csv), the fields at 50 kHz (or the first
-    frequency) as bioimpedance.vtu and the paper's Fig. 9.1 view as potential_cut.png. With
-    muscle_anisotropy > 0 (a mesh of pamtk's reference body), also Z with muscle that many times
-    more conductive along schematic limb-axis fibres (impedance_anisotropic_muscle.csv)."""
+def _read_landmarks(mesh_path, landmarks):
+    """The landmarks for the fibres and the cut: `landmarks` (a .vtp of named points, as the body
+    chain writes), else landmarks.vtp beside the mesh, else the reference body's."""
     import vtk
 
-    from . import bioimpedance
+    path = landmarks or os.path.join(os.path.dirname(os.path.abspath(mesh_path)), "landmarks.vtp")
+    if os.path.exists(path):
+        reader = vtk.vtkXMLPolyDataReader()
+        reader.SetFileName(path)
+        reader.Update()
+        if not reader.GetOutput().GetPointData().GetAbstractArray("Name"):
+            raise OSError("%s holds no named landmarks (point data Name)" % path)
+        return reader.GetOutput()
+    if landmarks:
+        raise OSError("no landmarks file " + landmarks)
+    from .pamtkFilters import vtkReferenceBodySource
+    body = vtkReferenceBodySource()
+    body.SetSpacing(8.0)  # the landmarks do not depend on the voxel size
+    body.Update()
+    return body.GetOutputDataObject(1)
+
+
+def run_bioimpedance(mesh_path, output, frequencies=(5e3, 50e3, 500e3), current_pair=(0, 1),
+                     measuring_pairs=((2, 3),), muscle_anisotropy=0.0, in_vivo_muscle=False, landmarks=None,
+                     quiet=False):
+    """Bioimpedance on a body mesh with electrodes (the body chain's body_mesh.vtu: electrodes
+    0 right hand, 1 right foot, 2 right wrist, 3 right ankle): the impedance of the tetrapolar
+    scheme at each frequency with Gabriel's isotropic tissues (printed, impedance.csv), the
+    fields at 50 kHz (or the nearest frequency) as bioimpedance.vtu and the paper's Fig. 9.1
+    view as potential_cut.png (a coronal cut through the right wrist and ankle). Muscle along
+    schematic limb fibres (bioimpedance.limb_fibres from the body's landmarks: `landmarks`, else
+    landmarks.vtp beside the mesh, else the reference body's): with muscle_anisotropy > 0 also Z
+    with muscle that many times more conductive along them than Gabriel's value, taken across
+    (impedance_anisotropic_muscle.csv, at the field's frequency); with in_vivo_muscle, Z at every
+    frequency with the in vivo muscle of Kangasmaa et al. 2025 (bioimpedance.in_vivo_muscle;
+    impedance_in_vivo_muscle.csv). Returns the isotropic rows."""
+    import vtk
+
+    from . import bioimpedance, meshing
 
     os.makedirs(output, exist_ok=True)
     log = (lambda *a: None) if quiet else print
@@ -274,13 +361,14 @@ def run_bioimpedance(mesh_path, output, frequencies=(5e3, 50e3, 500e3), current_
     reader.Update()
     if reader.GetOutput().GetNumberOfCells() == 0:
         raise OSError("cannot read a tetrahedral mesh from " + mesh_path)
+    grid = reader.GetOutput()
     field = min(range(len(frequencies)), key=lambda k: abs(frequencies[k] - 50e3))
-    solver = bioimpedance.solve(reader.GetOutput(), frequencies=frequencies, current_pair=current_pair,
+    solver = bioimpedance.solve(grid, frequencies=frequencies, current_pair=current_pair,
                                 measuring_pairs=measuring_pairs, field_frequency=field)
     rows = bioimpedance.impedance_rows(solver)
     fd = solver.GetOutput().GetFieldData()
     log("bioimpedance: %d points, %d tets; current %d -> %d, voltage %s"
-        % (reader.GetOutput().GetNumberOfPoints(), reader.GetOutput().GetNumberOfCells(), current_pair[0],
+        % (grid.GetNumberOfPoints(), grid.GetNumberOfCells(), current_pair[0],
            current_pair[1], ", ".join("%d-%d" % p for p in measuring_pairs)))
     for line in bioimpedance.format_table(rows).splitlines():
         log("  " + line)
@@ -292,19 +380,21 @@ def run_bioimpedance(mesh_path, output, frequencies=(5e3, 50e3, 500e3), current_
     writer.SetInputData(solver.GetOutput())
     writer.SetFileName(os.path.join(output, "bioimpedance.vtu"))
     writer.Write()
+    points = _read_landmarks(mesh_path, landmarks) if (muscle_anisotropy or in_vivo_muscle or landmarks) else None
+    where = meshing.landmarks(points) if points else {}
+    y = 0.5 * (where["RightWrist"][1] + where["RightAnkle"][1]) if "RightWrist" in where else 0.0
     render.plot_potential_cut(solver.GetOutput(), os.path.join(output, "potential_cut.png"), source=current_pair[0],
-                              title="%g kHz" % (frequencies[field] / 1e3))
+                              origin=(0.0, y, 0.0), title="%g kHz" % (frequencies[field] / 1e3))
+    del solver
+    names = grid.GetFieldData().GetAbstractArray("TissueNames")
+    muscle = [m for m in range(names.GetNumberOfValues()) if names.GetValue(m) == "Muscle"] if names else []
+    if (muscle_anisotropy or in_vivo_muscle) and not muscle:
+        raise ValueError("the mesh has no material named Muscle (field data TissueNames) for the fibres")
+    if muscle_anisotropy or in_vivo_muscle:
+        bioimpedance.limb_fibres(grid, points, muscle)
     if muscle_anisotropy:
         # Muscle conducting `muscle_anisotropy` times better along schematic fibres (the limb
         # axes, vertical in the trunk) than Gabriel's isotropic value, which is taken across them.
-        from .pamtkFilters import vtkReferenceBodySource
-        body = vtkReferenceBodySource()
-        body.SetSpacing(8.0)  # the landmarks do not depend on the voxel size
-        body.Update()
-        grid = reader.GetOutput()
-        names = grid.GetFieldData().GetAbstractArray("TissueNames")
-        muscle = [m for m in range(names.GetNumberOfValues()) if names.GetValue(m) == "Muscle"]
-        bioimpedance.limb_fibres(grid, body.GetOutputDataObject(1), muscle)
         anisotropic = bioimpedance.solve(grid, frequencies=(frequencies[field],), current_pair=current_pair,
                                          measuring_pairs=measuring_pairs,
                                          anisotropy={m: muscle_anisotropy for m in muscle})
@@ -312,8 +402,21 @@ def run_bioimpedance(mesh_path, output, frequencies=(5e3, 50e3, 500e3), current_
         log("  muscle %g x more conductive along the limbs (fibres): at %g kHz R %.1f ohm, X %.1f ohm, phase %.2f deg"
             % (muscle_anisotropy, row["frequency"] / 1e3, row["R"], row["X"], row["phase"]))
         write_table_csv(anisotropic.GetOutputDataObject(1), os.path.join(output, "impedance_anisotropic_muscle.csv"))
-    log("  wrote impedance.csv, bioimpedance.vtu (fields at %g kHz), potential_cut.png in %s"
-        % (frequencies[field] / 1e3, output))
+    if in_vivo_muscle:
+        log("  in vivo muscle (Kangasmaa et al. 2025; along / across the limb fibres), the other tissues Gabriel's:")
+        with open(os.path.join(output, "impedance_in_vivo_muscle.csv"), "w") as f:
+            f.write("Frequency,Plus,Minus,R,X,ImpedanceMagnitude,Phase,MuscleAlong,MuscleAcross\n")
+            for frequency in frequencies:
+                properties, anisotropy, (along, across) = bioimpedance.in_vivo_muscle_model(frequency, muscle)
+                solved = bioimpedance.solve(grid, frequencies=(frequency,), current_pair=current_pair,
+                                            measuring_pairs=measuring_pairs, properties=properties, anisotropy=anisotropy)
+                for r in bioimpedance.impedance_rows(solved):
+                    f.write("%g,%d,%d,%.6g,%.6g,%.6g,%.6g,%.4g,%.4g\n" % (r["frequency"], r["plus"], r["minus"], r["R"],
+                                                                        r["X"], r["magnitude"], r["phase"], along, across))
+                    log("  %7.0f kHz  %d-%d  muscle %.3f / %.3f S/m: R %.1f ohm, X %.1f ohm, phase %.2f deg"
+                        % (r["frequency"] / 1e3, r["plus"], r["minus"], along, across, r["R"], r["X"], r["phase"]))
+    log("  wrote impedance.csv, bioimpedance.vtu (fields at %g kHz), potential_cut.png%s in %s"
+        % (frequencies[field] / 1e3, ", impedance_in_vivo_muscle.csv" if in_vivo_muscle else "", output))
     return rows
 
 
@@ -342,21 +445,48 @@ def run_femoral(output, quiet=False):
     return rows
 
 
+def _icrp_arguments(parser):
+    parser.add_argument("--icrp", metavar="DIR",
+                        help="an ICRP 110 phantom instead of pamtk's reference body: your copy of the ICRP data "
+                        "(e.g. ICRPdata/ as unpacked, ICRP110_g4dat/, a phantom's folder or AM.dat)")
+    parser.add_argument("--phantom", choices=("AM", "AF"), default="AM", help="with --icrp: the phantom (default AM)")
+    parser.add_argument("--cell-size", type=float, default=None,
+                        help="largest tet circumradius [mm] (default 16 for the reference body, 10 for ICRP)")
+    parser.add_argument("--facet-size", type=float, default=None, help="with --icrp: largest facet [mm] (default 10)")
+    parser.add_argument("--facet-distance", type=float, default=None,
+                        help="with --icrp: facet distance to the labels' surfaces [mm] (default 1.2)")
+    parser.add_argument("--keep-skin", action="store_true",
+                        help="with --icrp: keep the phantom's own one-voxel skin (0.1 mm of layer under the "
+                        "electrodes) instead of the 1.5 mm prism skin layer")
+
+
+def _icrp_given(args):
+    return (args.cell_size, args.facet_size, args.facet_distance)
+
+
+def _icrp_sizes(args):
+    """Cell size, facet size, facet distance for an ICRP phantom: the paper's density unless given."""
+    return tuple(d if v is None else v for v, d in zip(_icrp_given(args), (10.0, 10.0, 1.2)))
+
+
 def main(argv=None):
     parser = argparse.ArgumentParser(prog="pamtk", description="Personalized Anatomical Modeling Toolkit")
     sub = parser.add_subparsers(dest="command", required=True)
-    demo = sub.add_parser("demo", help="run the main job on the embedded default data")
+    demo = sub.add_parser("demo", help="run the main job on the embedded default data (or on an ICRP 110 phantom)")
     demo.add_argument("--output", default="pamtk-demo", help="output folder (default: pamtk-demo)")
+    _icrp_arguments(demo)
+    demo.add_argument("--frequencies", type=float, nargs="+", default=None,
+                      help="with --icrp: the frequencies [Hz] (default 5e3 50e3 1e6)")
     graph = sub.add_parser("graph", help="VMTK centerlines -> vascular graph and 1D mesh")
     graph.add_argument("centerlines", help="VMTK centerlines (.vtp)")
     graph.add_argument("--output", default="pamtk-graph")
     graph.add_argument("--radius-array", default="MaximumInscribedSphereRadius")
     graph.add_argument("--branch-length-factor", type=float, default=3.0)
     graph.add_argument("--spacing", type=float, default=1.0, help="1D mesh spacing [mm]")
-    body = sub.add_parser("body", help="reference body -> tetrahedral mesh (CGAL), pictures")
+    body = sub.add_parser("body", help="reference body or an ICRP 110 phantom -> tetrahedral mesh (CGAL), pictures")
     body.add_argument("--output", default="pamtk-body")
-    body.add_argument("--spacing", type=float, default=4.0, help="voxel size [mm]")
-    body.add_argument("--cell-size", type=float, default=16.0, help="largest tet circumradius [mm]")
+    body.add_argument("--spacing", type=float, default=4.0, help="voxel size of the reference body [mm]")
+    _icrp_arguments(body)
     i2g = sub.add_parser("image-to-graph", help="CT/MR image -> vessel surface -> centerlines -> graph -> flow")
     i2g.add_argument("image", nargs="?",
                      help="the image (.mha/.mhd, .nii, .nrrd, .vti, a DICOM folder; default: VMTK's carotid)")
@@ -373,10 +503,23 @@ def main(argv=None):
     bia.add_argument("--voltage", type=int, nargs=2, action="append", metavar=("PLUS", "MINUS"),
                      help="a measuring pair (repeatable; default 2 3)")
     bia.add_argument("--muscle-anisotropy", type=float, default=0.0,
-                     help="also solve with muscle this many times more conductive along the limbs (reference body)")
+                     help="also solve with muscle this many times more conductive along the limbs than Gabriel's value")
+    bia.add_argument("--in-vivo-muscle", action="store_true",
+                     help="also solve with the in vivo anisotropic muscle of Kangasmaa et al. 2025 along the limbs")
+    bia.add_argument("--landmarks", help="the body's landmarks (.vtp; default: landmarks.vtp beside the mesh, "
+                     "else the reference body's)")
     args = parser.parse_args(argv)
     try:
-        if args.command == "demo":
+        if args.command == "demo" and args.icrp:
+            print("pamtk demo --icrp: body chain on ICRP 110 %s (phantom -> tetrahedral mesh + skin layer)" % args.phantom)
+            body_dir, bia_dir = os.path.join(args.output, "body"), os.path.join(args.output, "bioimpedance")
+            run_icrp_body(body_dir, args.icrp, args.phantom, *_icrp_sizes(args), keep_skin=args.keep_skin)
+            print("pamtk demo --icrp: bioimpedance (right hand and foot current, wrist and ankle voltage)")
+            run_bioimpedance(os.path.join(body_dir, "body_mesh.vtu"), bia_dir,
+                             tuple(args.frequencies or (5e3, 50e3, 1e6)), in_vivo_muscle=True)
+        elif args.command == "demo":
+            if args.frequencies or args.keep_skin or args.phantom != "AM" or any(_icrp_given(args)):
+                raise ValueError("--phantom, --keep-skin, --frequencies and the mesh sizes go with --icrp DIR")
             print("pamtk demo: body chain (reference body -> tetrahedral mesh)")
             run_body(os.path.join(args.output, "body"))
             print("pamtk demo: bioimpedance (right hand and foot current, wrist and ankle voltage)")
@@ -399,9 +542,14 @@ def main(argv=None):
             run_femoral(args.output)
         elif args.command == "bioimpedance":
             run_bioimpedance(args.mesh, args.output, tuple(args.frequencies), tuple(args.current),
-                             tuple(tuple(p) for p in (args.voltage or [(2, 3)])), args.muscle_anisotropy)
+                             tuple(tuple(p) for p in (args.voltage or [(2, 3)])), args.muscle_anisotropy,
+                             args.in_vivo_muscle, args.landmarks)
+        elif args.command == "body" and args.icrp:
+            run_icrp_body(args.output, args.icrp, args.phantom, *_icrp_sizes(args), keep_skin=args.keep_skin)
         elif args.command == "body":
-            run_body(args.output, args.spacing, args.cell_size)
+            if args.keep_skin or args.phantom != "AM" or args.facet_size or args.facet_distance:
+                raise ValueError("--phantom, --keep-skin, --facet-size and --facet-distance go with --icrp DIR")
+            run_body(args.output, args.spacing, args.cell_size or 16.0)
         else:
             run_graph(args.centerlines, args.output, args.radius_array, args.branch_length_factor, args.spacing)
     except (OSError, ValueError, RuntimeError) as error:
