@@ -13,19 +13,18 @@ reader's RightWrist, RightShoulder, HipJointRight and RightAnkle landmarks (arm:
 shoulder, trunk: shoulder - hip, leg: hip - ankle).
 
     PYTHONPATH=build/lib/python3/dist-packages /usr/bin/python3 Benchmarks/icrp_bioimpedance.py \\
-        ICRP_DIR AM|AF [--mesh FILE.vtu] [--frequencies F ...] [--tolerance T]
+        ICRP_DIR AM|AF [--mesh FILE.vtu] [--frequencies F ...] [--tolerance T] [--keep-skin]
 
 ICRP_DIR: as `pamtk body --icrp` takes it (e.g. build/Testing/Temporary/icrp110/ICRPdata).
 --mesh: write the layered mesh there, or read it when it exists (the landmarks are re-read from
-the phantom, which takes a second).
+the phantom, which takes a second). --keep-skin: ICRP's own one-voxel skin meshed instead of the
+prism layer (a 0.1 mm layer carries the electrodes).
 """
-import math
 import os
 import resource
 import sys
 import time
 
-import numpy
 import vtk
 from vtk.util import numpy_support
 
@@ -76,6 +75,8 @@ def main():
     frequencies = tuple(float(f) for f in option("--frequencies", FREQUENCIES, count=len(FREQUENCIES)))
     tolerance = float(option("--tolerance", 1e-8))
     path = option("--mesh")
+    if "--keep-skin" in sys.argv and path and os.path.exists(path):
+        sys.exit("--keep-skin meshes the phantom: give a --mesh file that does not exist yet")
     start = time.time()
     if path and os.path.exists(path):
         reader = vtk.vtkXMLUnstructuredGridReader()
@@ -94,7 +95,8 @@ def main():
         names = [names.GetValue(k) for k in range(names.GetNumberOfValues())]
         print("%s: read %s, %d cells" % (phantom, path, grid.GetNumberOfCells()))
     else:
-        chain = anatomy.body_chain(folder, phantom)
+        keep = "--keep-skin" in sys.argv
+        chain = anatomy.body_chain(folder, phantom, keep_skin=keep, skin_thickness=0.1 if keep else 1.5)
         grid, landmarks, names = chain["layered"], chain["landmarks"], chain["names"]
         print("%s: body chain (paper's density) %.0f s: %d tets in the volume mesh, %d cells with the layer"
               % (phantom, time.time() - start, chain["mesh"].GetNumberOfCells(), grid.GetNumberOfCells()))

@@ -44,6 +44,9 @@ if(BUILD_TESTING)
     pamtk_add_python_example(icrp_phantom icrp_phantom.py "Muscle +[0-9]+ cm"
       "${PAMTK_ICRP_DIR}" --phantom AF --output "${example_out}/icrp_phantom")
     set_tests_properties(example.python.icrp_phantom PROPERTIES FIXTURES_REQUIRED icrp110)
+    pamtk_add_python_example(icrp_personalize icrp_personalize.py "Dice with AF, AM personalized: +body 0[.]9"
+      "${PAMTK_ICRP_DIR}" --output "${example_out}/icrp_personalize")
+    set_tests_properties(example.python.icrp_personalize PROPERTIES FIXTURES_REQUIRED icrp110)
     pamtk_add_python_example(personalize_body personalize_body.py "folded voxels: 0"
       --output "${example_out}/personalized_body" --spacing 8)
     pamtk_add_python_example(surface_to_graph surface_to_graph.py "edge 2: "

@@ -137,3 +137,56 @@ def test_demo_on_the_adult_male_at_ci_size(tmp_path):
         assert 100.0 < float(rows[0]["R"]) < 5000.0 and float(rows[0]["X"]) < 0.0
     print("measured: AM at CI size, 50 kHz: R %.1f ohm isotropic, %.1f ohm with the in vivo muscle"
           % (float(isotropic[0]["R"]), float(in_vivo[0]["R"])))
+
+
+def test_personalize_adult_male_to_female():
+    """Issue 15 item 5 at full size (it is quick; the impedance of the personalized body is the
+    benchmark's, Benchmarks/icrp_personalization.py): AM scaled to AF's part heights and widths
+    and warped on control planes found automatically on both bodies. No voxel folds, at least
+    five planes are used, and on AF's grid the overlap with AF's own labels grows step by step:
+    Dice of the body outline measured 0.784 (AM as is), 0.831 (scaled), 0.912 (warped) between
+    the planes; fat, muscle and bone overlaps grow too."""
+    from pamtk import meshing, personalization
+
+    bodies = {}
+    for phantom in ("AM", "AF"):
+        reader = anatomy.vtkICRPPhantomReader()
+        reader.SetDirectoryName(os.path.join(ICRP, phantom))
+        reader.MergeTissuesOn()
+        reader.RemoveSkinOn()
+        reader.Update()
+        image = reader.GetOutput().NewInstance()
+        image.DeepCopy(reader.GetOutput())
+        bodies[phantom] = (image, meshing.landmarks(reader.GetOutputDataObject(1)))
+    names = bodies["AM"][0].GetFieldData().GetAbstractArray("TissueNames")
+    names = [names.GetValue(k) for k in range(names.GetNumberOfValues())]
+    bones = [names.index(n) for n in ("Bone (Cancellous)", "Bone (Cortical)", "Bone Marrow (Not Infiltrated)")]
+    result = personalization.personalize_body(*bodies["AM"], *bodies["AF"], bones)
+    assert result["warp"].GetOutput().GetFieldData().GetArray("FoldedVoxels").GetValue(0) == 0
+    assert len(result["planes"]) >= 5
+    af = bodies["AF"][0]
+    target = ids_of(af).reshape(af.GetDimensions()[::-1])
+    oz, dz = af.GetOrigin()[2], af.GetSpacing()[2]
+    on_planes = {int(round((s["patient_z"] - oz) / dz)) for s in result["summary"]}
+    between = [k for k in range(target.shape[0]) if k not in on_planes]
+    groups = {"body": None, "fat": [names.index("Fat (Not Infiltrated)")], "muscle": [names.index("Muscle")],
+              "bone": bones}
+    dice = {}
+    for step, image in (("as is", personalization.resample_labels(bodies["AM"][0], af)),
+                        ("scaled", personalization.resample_labels(result["scaled"], af)),
+                        ("warped", result["warped"])):
+        labels = ids_of(image).reshape(af.GetDimensions()[::-1])
+        dice[step] = personalization.dice(labels[between], target[between], groups)
+        print("measured: Dice with AF between the planes, AM %s: %s"
+              % (step, ", ".join("%s %.3f" % item for item in dice[step].items())))
+    assert dice["as is"]["body"] < dice["scaled"]["body"] < dice["warped"]["body"]
+    assert dice["warped"]["body"] > 0.85
+    for tissue in ("fat", "muscle", "bone"):
+        assert dice["warped"][tissue] > dice["as is"][tissue] + 0.1, tissue
+    # The landmarks mapped through both steps stay inside the personalized body (the electrodes
+    # of its chain): the right wrist and ankle, bone centroids, land on body voxels.
+    warped = result["warped"]
+    for name in ("RightWrist", "RightAnkle"):
+        x = result["landmarks"][name]
+        ijk = [int(round((x[d] - warped.GetOrigin()[d]) / warped.GetSpacing()[d])) for d in range(3)]
+        assert warped.GetScalarComponentAsDouble(*ijk, 0) > 0, name

@@ -64,7 +64,6 @@ def body_chain(path, phantom="AM", cell_size=10.0, facet_size=10.0, facet_distan
     reader, image, landmarks (the reader's vtkPolyData), mesher, mesh (the volume mesh), skin,
     layered (the mesh with skin and electrodes), names (the tissue names by label). Raises
     OSError / RuntimeError with the filters' messages."""
-    from .pamtkFilters import vtkLabelImageTetrahedralMesher, vtkSurfaceLayerExtrusion
     from . import meshing
 
     reader = vtkICRPPhantomReader()
@@ -78,10 +77,26 @@ def body_chain(path, phantom="AM", cell_size=10.0, facet_size=10.0, facet_distan
     reader.SetRemoveSkin(not keep_skin)
     _update(reader, "ICRP phantom %s" % found)
     image = reader.GetOutput()
+    where = meshing.landmarks(reader.GetOutputDataObject(1))
+    result = mesh_body(image, where, cell_size, facet_size, facet_distance, time_limit, minimum_component_size,
+                       skin_thickness, electrode_radius, parallel, label=phantom)
+    result.update(reader=reader, image=image, landmarks=reader.GetOutputDataObject(1))
+    return result
+
+
+def mesh_body(image, where, cell_size=10.0, facet_size=10.0, facet_distance=1.2, time_limit=20.0,
+              minimum_component_size=8, skin_thickness=1.5, electrode_radius=10.0, parallel=True, label="the body"):
+    """The meshing half of body_chain on any labeled body with tissue names (e.g. a phantom
+    personalized to another): `where` {name: (x, y, z)} holds HAND_TO_FOOT_ELECTRODES. Returns
+    a dict: mesher, mesh, skin, layered, names."""
+    from .pamtkFilters import vtkLabelImageTetrahedralMesher, vtkSurfaceLayerExtrusion
+
     names = image.GetFieldData().GetAbstractArray("TissueNames")
+    if names is None:
+        raise ValueError("%s has no field data TissueNames (the skin layer needs the name Skin (Dry))" % label)
     names = [names.GetValue(k) for k in range(names.GetNumberOfValues())]
     mesher = vtkLabelImageTetrahedralMesher()
-    mesher.SetInputConnection(reader.GetOutputPort())
+    mesher.SetInputData(image)
     mesher.SetMinimumComponentSize(int(minimum_component_size))
     mesher.SetSeedingToComponents()
     mesher.SetDefaultCellSize(float(cell_size))
@@ -89,17 +104,15 @@ def body_chain(path, phantom="AM", cell_size=10.0, facet_size=10.0, facet_distan
     mesher.SetFacetDistance(float(facet_distance))
     mesher.SetOptimizerTimeLimit(float(time_limit))
     mesher.SetParallel(bool(parallel))
-    _update(mesher, "meshing %s" % phantom)
-    where = meshing.landmarks(reader.GetOutputDataObject(1))
+    _update(mesher, "meshing %s" % label)
     skin = vtkSurfaceLayerExtrusion()
     skin.SetInputConnection(mesher.GetOutputPort())
     skin.SetThickness(float(skin_thickness))
-    skin.SetLayerMaterial(names.index("Skin (Dry)"))
+    skin.SetLayerMaterial(names.index("Skin (Dry)") if "Skin (Dry)" in names else -1)
     for name in HAND_TO_FOOT_ELECTRODES:
         skin.AddElectrode(*(tuple(where[name]) + (float(electrode_radius),)))
-    _update(skin, "the skin layer of %s" % phantom)
-    return {"reader": reader, "image": image, "landmarks": reader.GetOutputDataObject(1), "mesher": mesher,
-            "mesh": mesher.GetOutput(), "skin": skin, "layered": skin.GetOutput(), "names": names}
+    _update(skin, "the skin layer of %s" % label)
+    return {"mesher": mesher, "mesh": mesher.GetOutput(), "skin": skin, "layered": skin.GetOutput(), "names": names}
 
 
 def read_icrp_phantom(path, phantom=None, merge_tissues=False, organ_table=None, tissue_table=None, remove_skin=False):

@@ -92,8 +92,6 @@ def run_body(output, spacing=4.0, cell_size=16.0, quiet=False):
     vtkSurfaceLayerExtrusion), written as .vti
     and .vtu with pictures of a slice and of a cut through the mesh, and each material's volume
     against its voxels."""
-    import vtk
-
     from . import meshing
     from .pamtkFilters import vtkLabelImageTetrahedralMesher, vtkReferenceBodySource, vtkSurfaceLayerExtrusion
 
