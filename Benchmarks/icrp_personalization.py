@@ -29,6 +29,7 @@ import time
 
 import vtk
 
+from icrp_bioimpedance import segment_drops  # noqa: E402 (beside this script)
 from pamtk import anatomy, bioimpedance, meshing, personalization
 
 def read(folder, phantom):
@@ -59,12 +60,15 @@ def impedance(image, where, names, label):
     landmarks.SetPoints(points)
     landmarks.GetPointData().AddArray(named)
     bioimpedance.limb_fibres(grid, landmarks, muscle)
-    iso = bioimpedance.impedance_rows(bioimpedance.solve(grid, frequencies=(50e3,), measuring_pairs=((2, 3),),
-                                                         tolerance=1e-8))[0]
+    solver = bioimpedance.solve(grid, frequencies=(50e3,), measuring_pairs=((2, 3),), tolerance=1e-8)
+    iso = bioimpedance.impedance_rows(solver)[0]
+    iso["segments"] = segment_drops(solver, where, 1e-3)
+    del solver
     properties, anisotropy, _ = bioimpedance.in_vivo_muscle_model(50e3, muscle)
-    vivo = bioimpedance.impedance_rows(bioimpedance.solve(grid, frequencies=(50e3,), measuring_pairs=((2, 3),),
-                                                          tolerance=1e-8, properties=properties,
-                                                          anisotropy=anisotropy))[0]
+    solver = bioimpedance.solve(grid, frequencies=(50e3,), measuring_pairs=((2, 3),), tolerance=1e-8,
+                                properties=properties, anisotropy=anisotropy)
+    vivo = bioimpedance.impedance_rows(solver)[0]
+    vivo["segments"] = segment_drops(solver, where, 1e-3)
     return grid.GetNumberOfCells(), iso, vivo
 
 
@@ -138,6 +142,8 @@ def main():
         print("personalized AM: %d cells, meshed and solved in %.0f s; 50 kHz R %.1f, Xc %.1f ohm, %.2f deg "
               "(isotropic); R %.1f, Xc %.1f ohm, %.2f deg (in vivo muscle)"
               % (cells, time.time() - start, iso["R"], -iso["X"], -iso["phase"], vivo["R"], -vivo["X"], -vivo["phase"]))
+        for label, row in (("isotropic", iso), ("in vivo", vivo)):
+            print("  50 kHz segments, %s: arm %.1f, trunk %.1f, leg %.1f ohm" % ((label,) + tuple(row["segments"])))
 
 
 if __name__ == "__main__":
