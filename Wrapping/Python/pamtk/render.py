@@ -50,6 +50,13 @@ def plot_graph(graph, nodes, path, radius_array="MaximumInscribedSphereRadius", 
     return path
 
 
+def label_colour(label):
+    """The RGB colour of a label in pamtk's pictures: matplotlib's tab20, tab20b and tab20c in
+    turn (60 distinct colours: an ICRP phantom has 33 tissue labels), then again."""
+    k = int(label) % 60
+    return plt.get_cmap(("tab20", "tab20b", "tab20c")[k // 20], 20)(k % 20)[:3]
+
+
 def plot_label_slices(image, path, title="Reference body", through=None):
     """Writes a PNG of a labeled vtkImageData: a coronal and a sagittal slice through the point
     `through` (x, y) [mm] (default: x = y = 0 where the image holds it, else the image's centre),
@@ -64,10 +71,9 @@ def plot_label_slices(image, path, title="Reference body", through=None):
     sx, sy, sz = image.GetSpacing()
     ox, oy, oz = image.GetOrigin()
     present = sorted(int(v) for v in np.unique(labels) if v > 0)
-    colours = plt.get_cmap("tab20", 20)
     rgb = np.ones(labels.shape + (3,))
     for value in present:
-        rgb[labels == value] = colours(value % 20)[:3]
+        rgb[labels == value] = label_colour(value)
     fig, axes = plt.subplots(1, 2, figsize=(10, 9), dpi=100)
     # Coronal and sagittal through `through`; viewed from the front, so the subject's right
     # (smaller x) is on the left of the picture.
@@ -84,7 +90,7 @@ def plot_label_slices(image, path, title="Reference body", through=None):
     axes[1].set_xlabel("y [mm] (posterior)")
     for ax in axes:
         ax.set_ylabel("z [mm]")
-    handles = [Patch(color=colours(v % 20)[:3], label=names.GetValue(v) if names else str(v)) for v in present]
+    handles = [Patch(color=label_colour(v), label=names.GetValue(v) if names else str(v)) for v in present]
     fig.legend(handles=handles, loc="center right", fontsize=8)
     fig.suptitle(title)
     fig.subplots_adjust(right=0.75)
@@ -128,16 +134,15 @@ def plot_mesh_cut(grid, path, names=None, normal=(0.0, 1.0, 0.0), origin=(0.0, 0
         pts = [cut.GetPoint(ids.GetId(i)) for i in range(ids.GetNumberOfIds())]
         polygons.append([(p[u], p[v]) for p in pts])
         values.append(int(material.GetValue(c)) if material else 0)
-    colours = plt.get_cmap("tab20", 20)
     fig, ax = plt.subplots(figsize=(7, 9), dpi=110)
-    ax.add_collection(PolyCollection(polygons, facecolors=[colours(m % 20) for m in values],
+    ax.add_collection(PolyCollection(polygons, facecolors=[label_colour(m) for m in values],
                                      edgecolors="k", linewidths=0.1))
     ax.autoscale()
     ax.set_aspect("equal")
     ax.set_xlabel("xyz"[u] + " [mm]")
     ax.set_ylabel("xyz"[v] + " [mm]")
     present = sorted(set(values))
-    handles = [Patch(color=colours(m % 20), label=names.GetValue(m) if names else str(m)) for m in present]
+    handles = [Patch(color=label_colour(m), label=names.GetValue(m) if names else str(m)) for m in present]
     ax.legend(handles=handles, loc="center left", bbox_to_anchor=(1.0, 0.5), fontsize=7)
     ax.set_title("%s: %d tets, cut %s = %g mm" % (title, grid.GetNumberOfCells(), "xyz"[axis], origin[axis]))
     fig.tight_layout()
