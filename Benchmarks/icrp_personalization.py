@@ -30,18 +30,7 @@ import time
 import vtk
 
 from icrp_bioimpedance import segment_drops  # noqa: E402 (beside this script)
-from pamtk import anatomy, bioimpedance, meshing, personalization
-
-def read(folder, phantom):
-    reader = anatomy.vtkICRPPhantomReader()
-    reader.SetDirectoryName(anatomy.find_phantom(folder, phantom))
-    reader.MergeTissuesOn()
-    reader.RemoveSkinOn()
-    reader.Update()
-    image = vtk.vtkImageData()
-    image.DeepCopy(reader.GetOutput())
-    return image, meshing.landmarks(reader.GetOutputDataObject(1))
-
+from pamtk import anatomy, bioimpedance, personalization
 
 def labels_of(image):
     return personalization._labels(image)
@@ -76,8 +65,8 @@ def main():
     folder = [a for a in sys.argv[1:] if not a.startswith("--")][0]
     out = sys.argv[sys.argv.index("--write") + 1] if "--write" in sys.argv else None
     start = time.time()
-    am, am_where = read(folder, "AM")
-    af, af_where = read(folder, "AF")
+    am, am_where = anatomy.read_body(folder, "AM")
+    af, af_where = anatomy.read_body(folder, "AF")
     names = am.GetFieldData().GetAbstractArray("TissueNames")
     names = [names.GetValue(k) for k in range(names.GetNumberOfValues())]
     af_names = af.GetFieldData().GetAbstractArray("TissueNames")

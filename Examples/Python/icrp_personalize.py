@@ -15,7 +15,7 @@ import os
 
 import vtk
 
-from pamtk import anatomy, meshing, personalization, render
+from pamtk import anatomy, personalization, render
 
 parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
 parser.add_argument("icrp", help="the ICRP data folder")
@@ -23,16 +23,8 @@ parser.add_argument("--output", default="icrp-personalize", help="output folder"
 args = parser.parse_args()
 os.makedirs(args.output, exist_ok=True)
 
-bodies = {}
-for phantom in ("AM", "AF"):
-    reader = anatomy.vtkICRPPhantomReader()
-    reader.SetDirectoryName(anatomy.find_phantom(args.icrp, phantom))
-    reader.MergeTissuesOn()
-    reader.RemoveSkinOn()  # as the body chain meshes them
-    reader.Update()
-    image = vtk.vtkImageData()
-    image.DeepCopy(reader.GetOutput())
-    bodies[phantom] = (image, meshing.landmarks(reader.GetOutputDataObject(1)))
+# Both phantoms as the body chain reads them (tissues merged, their skin out), with landmarks.
+bodies = {phantom: anatomy.read_body(args.icrp, phantom) for phantom in ("AM", "AF")}
 names = bodies["AM"][0].GetFieldData().GetAbstractArray("TissueNames")
 names = [names.GetValue(k) for k in range(names.GetNumberOfValues())]
 bones = [names.index(n) for n in ("Bone (Cancellous)", "Bone (Cortical)", "Bone Marrow (Not Infiltrated)")]

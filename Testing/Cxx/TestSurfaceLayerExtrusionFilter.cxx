@@ -18,6 +18,7 @@
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
 #include "vtkStringArray.h"
 #include "vtkTetra.h"
 #include "vtkTriangleFilter.h"
@@ -54,6 +55,25 @@ double SurfaceArea(vtkUnstructuredGrid* grid)
   mass->SetInputConnection(triangles->GetOutputPort());
   mass->Update();
   return mass->GetSurfaceArea();
+}
+
+/// 60^3 voxels of 1.5 mm centred at the origin: label `outer` within 40 mm of it, `inner`
+/// within 20 mm, 0 outside.
+vtkSmartPointer<vtkImageData> BallImage(int outer, int inner)
+{
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(60, 60, 60);
+  image->SetSpacing(1.5, 1.5, 1.5);
+  image->SetOrigin(-44.25, -44.25, -44.25);
+  image->AllocateScalars(VTK_UNSIGNED_CHAR, 1);
+  for (vtkIdType p = 0; p < image->GetNumberOfPoints(); ++p)
+  {
+    double x[3];
+    image->GetPoint(p, x);
+    const double r2 = x[0] * x[0] + x[1] * x[1] + x[2] * x[2];
+    image->GetPointData()->GetScalars()->SetTuple1(p, r2 < 400.0 ? inner : r2 < 1600.0 ? outer : 0);
+  }
+  return image;
 }
 }
 
@@ -207,18 +227,7 @@ TEST(SurfaceLayerExtrusion, ElectrodeMaterialsAreFreeLabels)
   // among the phantom's tissues): the electrodes take the first labels past the input's
   // largest, and no tissue's tets change label. Before, they took the layer's + 1 and + 2, and
   // on ICRP AM the small intestine (label 24) conducted as electrode metal.
-  vtkNew<vtkImageData> image;
-  image->SetDimensions(60, 60, 60);
-  image->SetSpacing(1.5, 1.5, 1.5);
-  image->SetOrigin(-44.25, -44.25, -44.25);
-  image->AllocateScalars(VTK_UNSIGNED_CHAR, 1);
-  for (vtkIdType p = 0; p < image->GetNumberOfPoints(); ++p)
-  {
-    double x[3];
-    image->GetPoint(p, x);
-    const double r2 = x[0] * x[0] + x[1] * x[1] + x[2] * x[2];
-    image->GetPointData()->GetScalars()->SetTuple1(p, r2 < 400.0 ? 3 : r2 < 1600.0 ? 1 : 0);
-  }
+  vtkSmartPointer<vtkImageData> image = BallImage(1, 3);
   vtkNew<vtkLabelImageTetrahedralMesher> mesher;
   mesher->SetInputData(image);
   mesher->SetFacetSize(3.0);
@@ -270,18 +279,7 @@ TEST(SurfaceLayerExtrusion, ElectrodesOnABall)
 {
   // A ball of radius 40 mm (1.5 mm voxels), 1 mm of skin, two electrodes of radius 12 mm at
   // its poles: contact area pi r^2 within 5%, gel and metal tets tagged by ElectrodeId.
-  vtkNew<vtkImageData> image;
-  image->SetDimensions(60, 60, 60);
-  image->SetSpacing(1.5, 1.5, 1.5);
-  image->SetOrigin(-44.25, -44.25, -44.25);
-  image->AllocateScalars(VTK_UNSIGNED_CHAR, 1);
-  for (vtkIdType p = 0; p < image->GetNumberOfPoints(); ++p)
-  {
-    double x[3];
-    image->GetPoint(p, x);
-    image->GetPointData()->GetScalars()->SetTuple1(
-      p, x[0] * x[0] + x[1] * x[1] + x[2] * x[2] < 1600.0 ? 1 : 0);
-  }
+  vtkSmartPointer<vtkImageData> image = BallImage(1, 1);
   vtkNew<vtkLabelImageTetrahedralMesher> mesher;
   mesher->SetInputData(image);
   mesher->SetFacetSize(2.5);

@@ -146,18 +146,9 @@ def test_personalize_adult_male_to_female():
     five planes are used, and on AF's grid the overlap with AF's own labels grows step by step:
     Dice of the body outline measured 0.784 (AM as is), 0.831 (scaled), 0.912 (warped) between
     the planes; fat, muscle and bone overlaps grow too."""
-    from pamtk import meshing, personalization
+    from pamtk import personalization
 
-    bodies = {}
-    for phantom in ("AM", "AF"):
-        reader = anatomy.vtkICRPPhantomReader()
-        reader.SetDirectoryName(os.path.join(ICRP, phantom))
-        reader.MergeTissuesOn()
-        reader.RemoveSkinOn()
-        reader.Update()
-        image = reader.GetOutput().NewInstance()
-        image.DeepCopy(reader.GetOutput())
-        bodies[phantom] = (image, meshing.landmarks(reader.GetOutputDataObject(1)))
+    bodies = {phantom: anatomy.read_body(ICRP, phantom) for phantom in ("AM", "AF")}
     names = bodies["AM"][0].GetFieldData().GetAbstractArray("TissueNames")
     names = [names.GetValue(k) for k in range(names.GetNumberOfValues())]
     bones = [names.index(n) for n in ("Bone (Cancellous)", "Bone (Cortical)", "Bone Marrow (Not Infiltrated)")]

@@ -51,6 +51,33 @@ def _update(algorithm, what):
 HAND_TO_FOOT_ELECTRODES = ("RightHandDorsum", "RightFootDorsum", "RightWristDorsum", "RightAnkleFront")
 
 
+def read_body(path, phantom="AM", keep_skin=False):
+    """A phantom as the body chain reads it (`path` as find_phantom takes it): tissues merged,
+    its one-voxel skin out unless keep_skin. Returns (the vtkImageData, a copy the reader no
+    longer holds; {landmark name: (x, y, z)}, the reader's output 1)."""
+    from . import meshing
+
+    reader = _chain_reader(path, phantom, keep_skin)
+    image = reader.GetOutput().NewInstance()
+    image.DeepCopy(reader.GetOutput())
+    return image, meshing.landmarks(reader.GetOutputDataObject(1))
+
+
+def _chain_reader(path, phantom, keep_skin):
+    """The updated vtkICRPPhantomReader of read_body and body_chain."""
+    reader = vtkICRPPhantomReader()
+    found = find_phantom(path, phantom)
+    if os.path.isdir(found):
+        reader.SetDirectoryName(found)
+    else:
+        reader.SetFileName(found)
+    reader.SetPhantom(phantom)
+    reader.MergeTissuesOn()
+    reader.SetRemoveSkin(not keep_skin)
+    _update(reader, "ICRP phantom %s" % found)
+    return reader
+
+
 def body_chain(path, phantom="AM", cell_size=10.0, facet_size=10.0, facet_distance=1.2, time_limit=20.0,
                minimum_component_size=8, skin_thickness=1.5, electrode_radius=10.0, keep_skin=False,
                parallel=True):
@@ -66,16 +93,7 @@ def body_chain(path, phantom="AM", cell_size=10.0, facet_size=10.0, facet_distan
     OSError / RuntimeError with the filters' messages."""
     from . import meshing
 
-    reader = vtkICRPPhantomReader()
-    found = find_phantom(path, phantom)
-    if os.path.isdir(found):
-        reader.SetDirectoryName(found)
-    else:
-        reader.SetFileName(found)
-    reader.SetPhantom(phantom)
-    reader.MergeTissuesOn()
-    reader.SetRemoveSkin(not keep_skin)
-    _update(reader, "ICRP phantom %s" % found)
+    reader = _chain_reader(path, phantom, keep_skin)
     image = reader.GetOutput()
     where = meshing.landmarks(reader.GetOutputDataObject(1))
     result = mesh_body(image, where, cell_size, facet_size, facet_distance, time_limit, minimum_component_size,
