@@ -44,7 +44,11 @@ if(BUILD_TESTING)
     pamtk_add_python_example(icrp_phantom icrp_phantom.py "Muscle +[0-9]+ cm"
       "${PAMTK_ICRP_DIR}" --phantom AF --output "${example_out}/icrp_phantom")
     set_tests_properties(example.python.icrp_phantom PROPERTIES FIXTURES_REQUIRED icrp110)
-    pamtk_add_python_example(icrp_personalize icrp_personalize.py "Dice with AF, AM personalized: +body 0[.]9"
+    pamtk_add_python_example(icrp_bioimpedance icrp_bioimpedance.py "in vivo muscle .*: R [0-9.]+ ohm, X -[0-9.]+ ohm.*wrote AF_bioimpedance.vtu"
+      "${PAMTK_ICRP_DIR}" --phantom AF --cell-size 16 --facet-size 12 --facet-distance 3
+      --output "${example_out}/icrp_bioimpedance")
+    set_tests_properties(example.python.icrp_bioimpedance PROPERTIES FIXTURES_REQUIRED icrp110)
+    pamtk_add_python_example(icrp_personalize icrp_personalize.py "Dice with AF, AM personalized: +body 0[.]9.*wrote AM_personalized_to_AF.vti"
       "${PAMTK_ICRP_DIR}" --output "${example_out}/icrp_personalize")
     set_tests_properties(example.python.icrp_personalize PROPERTIES FIXTURES_REQUIRED icrp110)
     pamtk_add_python_example(personalize_body personalize_body.py "folded voxels: 0"
