@@ -18,6 +18,7 @@ import os
 import sys
 
 from . import graphs, render
+from .anatomy import HAND_TO_FOOT_ELECTRODES
 
 
 def run_graph(centerlines_path, output, radius_array, factor, spacing, quiet=False):
@@ -123,9 +124,9 @@ def run_body(output, spacing=4.0, cell_size=16.0, quiet=False):
                        "Reference body", log)
 
 
-# The hand-to-foot tetrapolar electrodes, in the order of the meshes' ElectrodeId: 0 current on
-# the right hand, 1 current on the right foot, 2 voltage at the right wrist, 3 at the right ankle.
-ELECTRODES = ("RightHandDorsum", "RightFootDorsum", "RightWristDorsum", "RightAnkleFront")
+# The hand-to-foot tetrapolar electrodes, in the order of the meshes' ElectrodeId (the landmark
+# names of vtkReferenceBodySource and vtkICRPPhantomReader alike).
+ELECTRODES = HAND_TO_FOOT_ELECTRODES
 
 
 def _write_body(output, stem, image, grid, landmarks, radius, title, log, through=None):
