@@ -83,21 +83,15 @@ def main():
         reader.SetFileName(path)
         reader.Update()
         grid = reader.GetOutput()
-        image_reader = anatomy.vtkICRPPhantomReader()
-        found = anatomy.find_phantom(folder, phantom)
-        if os.path.isdir(found):
-            image_reader.SetDirectoryName(found)
-        else:
-            image_reader.SetFileName(found)
-        image_reader.Update()
-        landmarks = image_reader.GetOutputDataObject(1)
+        where = anatomy.read_body(folder, phantom)[1]
         names = grid.GetFieldData().GetAbstractArray("TissueNames")
         names = [names.GetValue(k) for k in range(names.GetNumberOfValues())]
         print("%s: read %s, %d cells" % (phantom, path, grid.GetNumberOfCells()))
     else:
         keep = "--keep-skin" in sys.argv
         chain = anatomy.body_chain(folder, phantom, keep_skin=keep, skin_thickness=0.1 if keep else 1.5)
-        grid, landmarks, names = chain["layered"], chain["landmarks"], chain["names"]
+        grid, names = chain["layered"], chain["names"]
+        where = meshing.landmarks(chain["landmarks"])
         print("%s: body chain (paper's density) %.0f s: %d tets in the volume mesh, %d cells with the layer"
               % (phantom, time.time() - start, chain["mesh"].GetNumberOfCells(), grid.GetNumberOfCells()))
         if path:
@@ -107,9 +101,8 @@ def main():
             writer.SetDataModeToAppended()
             writer.SetCompressorTypeToNone()
             writer.Write()
-    where = meshing.landmarks(landmarks)
     muscle = [names.index("Muscle")]
-    bioimpedance.limb_fibres(grid, landmarks, muscle)
+    bioimpedance.limb_fibres(grid, where, muscle)
     current = 1e-3
     pairs = ((2, 3),)
 
@@ -122,11 +115,9 @@ def main():
     del solver
 
     in_vivo, vivo_drops, vivo_seconds = [], None, 0.0
-    for f in frequencies:
-        properties, anisotropy, (along, across) = bioimpedance.in_vivo_muscle_model(f, muscle)
-        start = time.time()
-        s = bioimpedance.solve(grid, frequencies=(f,), measuring_pairs=pairs, tolerance=tolerance,
-                               properties=properties, anisotropy=anisotropy)
+    start = time.time()
+    for f, s, (along, across) in bioimpedance.in_vivo_solves(grid, frequencies, muscle, measuring_pairs=pairs,
+                                                             tolerance=tolerance):
         vivo_seconds += time.time() - start
         row = bioimpedance.impedance_rows(s)[0]
         row.update(along=along, across=across)
@@ -134,6 +125,7 @@ def main():
         if f == 50e3:
             vivo_drops = segment_drops(s, where, current)
         del s
+        start = time.time()
 
     print("%s hand -> foot, wrist - ankle; tolerance %g; isotropic sweep %.0f s, in vivo solves %.0f s; peak %.2f GB"
           % (phantom, tolerance, iso_seconds, vivo_seconds, peak_gb()))

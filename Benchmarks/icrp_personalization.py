@@ -40,22 +40,12 @@ def impedance(image, where, names, label):
     """The body chain's meshing, layer and 50 kHz solve on a labeled image with landmarks."""
     grid = anatomy.mesh_body(image, where, label=label)["layered"]
     muscle = [names.index("Muscle")]
-    landmarks = vtk.vtkPolyData()
-    points, named = vtk.vtkPoints(), vtk.vtkStringArray()
-    named.SetName("Name")
-    for name, x in where.items():
-        points.InsertNextPoint(x)
-        named.InsertNextValue(name)
-    landmarks.SetPoints(points)
-    landmarks.GetPointData().AddArray(named)
-    bioimpedance.limb_fibres(grid, landmarks, muscle)
+    bioimpedance.limb_fibres(grid, where, muscle)
     solver = bioimpedance.solve(grid, frequencies=(50e3,), measuring_pairs=((2, 3),), tolerance=1e-8)
     iso = bioimpedance.impedance_rows(solver)[0]
     iso["segments"] = segment_drops(solver, where, 1e-3)
     del solver
-    properties, anisotropy, _ = bioimpedance.in_vivo_muscle_model(50e3, muscle)
-    solver = bioimpedance.solve(grid, frequencies=(50e3,), measuring_pairs=((2, 3),), tolerance=1e-8,
-                                properties=properties, anisotropy=anisotropy)
+    _, solver, _ = next(bioimpedance.in_vivo_solves(grid, (50e3,), muscle, measuring_pairs=((2, 3),), tolerance=1e-8))
     vivo = bioimpedance.impedance_rows(solver)[0]
     vivo["segments"] = segment_drops(solver, where, 1e-3)
     return grid.GetNumberOfCells(), iso, vivo

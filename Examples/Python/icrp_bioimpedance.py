@@ -44,9 +44,8 @@ print("isotropic tissues:     R %.1f ohm, X %.1f ohm, phase %.2f deg" % (row["R"
 # Then muscle along and across fibres that follow the limbs (from the reader's joint landmarks).
 muscle = [chain["names"].index("Muscle")]
 bioimpedance.limb_fibres(mesh, chain["landmarks"], muscle)
-properties, anisotropy, (along, across) = bioimpedance.in_vivo_muscle_model(args.frequency, muscle)
-solved = bioimpedance.solve(mesh, frequencies=(args.frequency,), current_pair=(0, 1), measuring_pairs=((2, 3),),
-                            properties=properties, anisotropy=anisotropy)
+_, solved, (along, across) = next(bioimpedance.in_vivo_solves(mesh, (args.frequency,), muscle, current_pair=(0, 1),
+                                                               measuring_pairs=((2, 3),)))
 row = bioimpedance.impedance_rows(solved)[0]
 print("in vivo muscle (%.3f S/m along, %.3f across): R %.1f ohm, X %.1f ohm, phase %.2f deg"
       % (along, across, row["R"], row["X"], row["phase"]))

@@ -143,29 +143,10 @@ int vtkSurfaceLayerExtrusion::RequestData(
     largest = std::max(largest, mesh.Materials.back());
   }
   const int layerMaterial = this->LayerMaterial >= 0 ? this->LayerMaterial : largest + 1;
-  pamtk::meshing::LayerOptions options;
-  for (int k = 0; k < this->NumberOfSubLayers; ++k)
-    options.Layers.push_back({ this->Thickness / this->NumberOfSubLayers, layerMaterial });
-  pamtk::meshing::LayerResult r;
-  options.QualitySweeps = this->QualitySweeps;
-  options.QualityTarget = this->QualityTarget;
-  try
-  {
-    this->UpdateProgress(0.1);
-    r = pamtk::meshing::ExtrudeBoundaryLayers(mesh, options);
-  }
-  catch (const std::exception& e)
-  {
-    vtkErrorMacro("The layer failed: " << e.what());
-    return 0;
-  }
-
-  // Electrodes: disjoint patches of the skin's outer surface, each extruded by gel and metal.
-  std::vector<int> electrodeOfTet(r.Mesh.Tets.size(), -1);
-  std::vector<double> areas;
-  // The electrodes' materials: labels no input tet has (by default past both the input's
-  // largest and the layer's, so that a layer material given inside the input's range, e.g. the
-  // skin's label among a phantom's tissues, does not hand its neighbours' labels to the gel).
+  // The electrodes' materials, checked before the layer is made: labels no input tet has (by
+  // default past both the input's largest and the layer's, so that a layer material given inside
+  // the input's range, e.g. the skin's label among a phantom's tissues, does not hand its
+  // neighbours' labels to the gel).
   const int firstFree = std::max(largest, layerMaterial) + 1;
   const int gel = this->ElectrodeGelMaterial >= 0 ? this->ElectrodeGelMaterial : firstFree;
   const int metal =
@@ -189,6 +170,26 @@ int vtkSurfaceLayerExtrusion::RequestData(
       }
     }
   }
+  pamtk::meshing::LayerOptions options;
+  for (int k = 0; k < this->NumberOfSubLayers; ++k)
+    options.Layers.push_back({ this->Thickness / this->NumberOfSubLayers, layerMaterial });
+  pamtk::meshing::LayerResult r;
+  options.QualitySweeps = this->QualitySweeps;
+  options.QualityTarget = this->QualityTarget;
+  try
+  {
+    this->UpdateProgress(0.1);
+    r = pamtk::meshing::ExtrudeBoundaryLayers(mesh, options);
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro("The layer failed: " << e.what());
+    return 0;
+  }
+
+  // Electrodes: disjoint patches of the skin's outer surface, each extruded by gel and metal.
+  std::vector<int> electrodeOfTet(r.Mesh.Tets.size(), -1);
+  std::vector<double> areas;
   if (anyElectrode)
   {
     try

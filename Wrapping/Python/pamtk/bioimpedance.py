@@ -122,9 +122,20 @@ def in_vivo_muscle_model(frequency, muscle_labels):
     return properties, {int(m): along / across for m in muscle_labels}, (along, across)
 
 
+def in_vivo_solves(mesh, frequencies, muscle_labels, **options):
+    """Solves `mesh` (with cell data FibreDirection, e.g. from limb_fibres) once per frequency
+    with the in vivo muscle of in_vivo_muscle_model (its anisotropy changes with f, so each
+    frequency is its own solve); `options` as solve() takes them. Yields (frequency, the
+    updated solver, (along, across) [S/m])."""
+    for f in frequencies:
+        properties, anisotropy, conductivities = in_vivo_muscle_model(f, muscle_labels)
+        yield f, solve(mesh, frequencies=(f,), properties=properties, anisotropy=anisotropy, **options), conductivities
+
+
 def limb_fibres(grid, landmarks, materials):
     """Adds cell data FibreDirection to a mesh of pamtk's reference body or an ICRP phantom (the
-    landmarks of vtkReferenceBodySource or vtkICRPPhantomReader): for the cells of
+    landmarks of vtkReferenceBodySource or vtkICRPPhantomReader, their vtkPolyData or a
+    {name: (x, y, z)}): for the cells of
     `materials` (e.g. the muscle label), the axis of the nearest limb segment (shoulder -> wrist,
     wrist -> hand, hip -> knee, knee -> ankle, ankle -> foot, both sides; from the body source's
     landmarks, a vtkPolyData with point data Name) or the body's long axis (z) in the trunk,
@@ -134,7 +145,7 @@ def limb_fibres(grid, landmarks, materials):
 
     from .meshing import landmarks as named
 
-    where = {name: np.array(x) for name, x in named(landmarks).items()}
+    where = {name: np.array(x) for name, x in (landmarks if isinstance(landmarks, dict) else named(landmarks)).items()}
     segments = []
     for side in ("Right", "Left"):
         chain = [side + "Shoulder", side + "Wrist", side + "Hand"], ["HipJoint" + side, side + "Knee", side + "Ankle",

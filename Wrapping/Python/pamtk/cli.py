@@ -379,9 +379,10 @@ def run_bioimpedance(mesh_path, output, frequencies=(5e3, 50e3, 500e3), current_
     writer.SetInputData(solver.GetOutput())
     writer.SetFileName(os.path.join(output, "bioimpedance.vtu"))
     writer.Write()
-    points = _read_landmarks(mesh_path, landmarks) if (muscle_anisotropy or in_vivo_muscle or landmarks) else None
-    where = meshing.landmarks(points) if points else {}
-    y = 0.5 * (where["RightWrist"][1] + where["RightAnkle"][1]) if "RightWrist" in where else 0.0
+    # The body's landmarks (for the fibres and for the cut through the right wrist and ankle).
+    points = _read_landmarks(mesh_path, landmarks)
+    where = meshing.landmarks(points)
+    y = 0.5 * (where["RightWrist"][1] + where["RightAnkle"][1])
     render.plot_potential_cut(solver.GetOutput(), os.path.join(output, "potential_cut.png"), source=current_pair[0],
                               origin=(0.0, y, 0.0), title="%g kHz" % (frequencies[field] / 1e3))
     del solver
@@ -405,10 +406,9 @@ def run_bioimpedance(mesh_path, output, frequencies=(5e3, 50e3, 500e3), current_
         log("  in vivo muscle (Kangasmaa et al. 2025; along / across the limb fibres), the other tissues Gabriel's:")
         with open(os.path.join(output, "impedance_in_vivo_muscle.csv"), "w") as f:
             f.write("Frequency,Plus,Minus,R,X,ImpedanceMagnitude,Phase,MuscleAlong,MuscleAcross\n")
-            for frequency in frequencies:
-                properties, anisotropy, (along, across) = bioimpedance.in_vivo_muscle_model(frequency, muscle)
-                solved = bioimpedance.solve(grid, frequencies=(frequency,), current_pair=current_pair,
-                                            measuring_pairs=measuring_pairs, properties=properties, anisotropy=anisotropy)
+            for _, solved, (along, across) in bioimpedance.in_vivo_solves(grid, frequencies, muscle,
+                                                                        current_pair=current_pair,
+                                                                        measuring_pairs=measuring_pairs):
                 for r in bioimpedance.impedance_rows(solved):
                     f.write("%g,%d,%d,%.6g,%.6g,%.6g,%.6g,%.4g,%.4g\n" % (r["frequency"], r["plus"], r["minus"], r["R"],
                                                                         r["X"], r["magnitude"], r["phase"], along, across))

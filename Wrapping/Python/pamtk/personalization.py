@@ -119,25 +119,8 @@ def outline_points(image, z, count=16, centre=None):
     if len(is_) == 0:
         raise ValueError("no body at z = %g" % z)
     cx, cy = centre if centre else (ox + dx * is_.mean(), oy + dy * js.mean())
-    result = []
-    step = 0.25 * min(dx, dy)
-    for a in range(count):
-        angle = 2.0 * math.pi * a / count
-        ux, uy = math.cos(angle), math.sin(angle)
-        r, last = 0.0, None
-        while True:
-            x, y = cx + r * ux, cy + r * uy
-            i, j = int(round((x - ox) / dx)), int(round((y - oy) / dy))
-            if not (0 <= i < nx and 0 <= j < ny):
-                break
-            if labels[j, i]:
-                last = r
-            elif last is not None:
-                break  # the first exit: the outline around the centre, not a limb beyond it
-            r += step
-        if last:
-            result.append((cx + last * ux, cy + last * uy))
-    return result
+    # Rays that meet no body, or leave it at once, give no point.
+    return [p for p in _region_outline(labels != 0, (cx, cy), ox, oy, dx, dy, count) if p not in (None, (cx, cy))]
 
 
 def example_patient_planes(image, fractions=(0.55, 0.62, 0.72), widening=(1.04, 1.12, 1.06), count=16):
@@ -229,6 +212,8 @@ def warp_points(points, displacement):
 # Personalizing one labeled body to another (e.g. ICRP AM to AF): the parts both bodies are
 # cut into, from the joint landmarks of vtkICRPPhantomReader / vtkReferenceBodySource.
 PART_NAMES = ("Feet", "Shanks", "Thighs", "Trunk", "HeadAndNeck")
+# The smallest body region of a slice that gets control points [mm^2] (trunk, arms, legs).
+MIN_REGION_AREA = 400.0
 
 
 def _labels(image):
@@ -378,7 +363,7 @@ def _regions_of_slice(image, z, min_area, bone_labels):
     return regions, (ox, oy, dx, dy), oz + dz * k
 
 
-def matched_control_planes(reference, patient, planes_z, bone_labels, count=16, min_area=400.0,
+def matched_control_planes(reference, patient, planes_z, bone_labels, count=16, min_area=MIN_REGION_AREA,
                            bone_distance=30.0, min_gap=10.0):
     """Control planes for vtkPiecewiseAffineImageWarp found automatically on two labeled bodies
     (the reference, e.g. after vtkAnthropometricScaling, and the patient), one per (reference z,
@@ -545,8 +530,8 @@ def personalize_body(reference, reference_landmarks, patient, patient_landmarks,
             f = fraction + delta
             z = (scaled_borders[k] + f * (scaled_borders[k + 1] - scaled_borders[k]),
                  patient_borders[k] + f * (patient_borders[k + 1] - patient_borders[k]))
-            if len(_regions_of_slice(scaled, z[0], 400.0, bone_labels)[0]) == \
-                    len(_regions_of_slice(patient, z[1], 400.0, bone_labels)[0]):
+            if len(_regions_of_slice(scaled, z[0], MIN_REGION_AREA, bone_labels)[0]) == \
+                    len(_regions_of_slice(patient, z[1], MIN_REGION_AREA, bone_labels)[0]):
                 planes_z.append(z)
                 used.append((part, f))
                 break
