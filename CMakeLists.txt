@@ -1,7 +1,7 @@
 cmake_minimum_required(VERSION 3.16)
 project(pamtk VERSION 0.1.0 LANGUAGES C CXX)
 
-# Build pitfalls measured on Debian 12 (DESIGN.md): GNUInstallDirs before the module system,
+# Build pitfalls measured on Debian 12 (ARCHITECTURE.md): GNUInstallDirs before the module system,
 # shared libraries, CTest at top level.
 include(GNUInstallDirs)
 include(CTest)
@@ -13,11 +13,14 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
+# The ParaView pamtk's plugin is built for (Debian 12's), named once.
+set(PAMTK_PARAVIEW_VERSION 5.11)
+
 # Second pass: the ParaView plugin, compiled against ParaView's own VTK (Wrapping/ParaView).
 if(PAMTK_PARAVIEW_PLUGIN_PASS)
   # No errno from the math functions: sqrt, exp, log inline to instructions in the hot loops.
 add_compile_options(-Wall -Wextra -fno-math-errno)
-  find_package(ParaView 5.11 REQUIRED COMPONENTS RemotingCore RemotingServerManager VTKExtensionsCore)
+  find_package(ParaView ${PAMTK_PARAVIEW_VERSION} REQUIRED COMPONENTS RemotingCore RemotingServerManager VTKExtensionsCore)
   paraview_plugin_scan(
     PLUGIN_FILES "${CMAKE_CURRENT_SOURCE_DIR}/Wrapping/ParaView/paraview.plugin"
     PROVIDES_PLUGINS pamtk_plugins
@@ -26,7 +29,7 @@ add_compile_options(-Wall -Wextra -fno-math-errno)
     PLUGINS ${pamtk_plugins}
     RUNTIME_DESTINATION "${CMAKE_INSTALL_BINDIR}"
     LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
-    LIBRARY_SUBDIRECTORY "paraview-5.11/plugins")
+    LIBRARY_SUBDIRECTORY "paraview-${PAMTK_PARAVIEW_VERSION}/plugins")
   return()
 endif()
 
@@ -35,7 +38,7 @@ option(PAMTK_BUILD_PARAVIEW_PLUGIN "Build the ParaView plugin (a second compile 
 option(PAMTK_BUILD_BENCHMARKS "Build the benchmarks (Google Benchmark)" ON)
 option(PAMTK_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 set(PAMTK_PARAVIEW_PREFIX "${CMAKE_CURRENT_SOURCE_DIR}/.deps/paraview-prefix" CACHE PATH
-  "Prefix with a complete ParaView 5.11 development install (scripts/paraview-prefix.sh makes it)")
+  "Prefix with a complete ParaView ${PAMTK_PARAVIEW_VERSION} development install (scripts/paraview-prefix.sh makes it)")
 
 # No errno from the math functions: sqrt, exp, log inline to instructions in the hot loops.
 add_compile_options(-Wall -Wextra -fno-math-errno)
@@ -76,6 +79,20 @@ vtk_module_build(
 if(PAMTK_WRAP_PYTHON)
   add_subdirectory(Wrapping/Python)
 endif()
+
+# find_package(pamtk): the package and version files beside the module's targets.
+include(CMakePackageConfigHelpers)
+set(PAMTK_PYTHON_SITE_ABSOLUTE "${CMAKE_INSTALL_LIBDIR}/python3/dist-packages")
+configure_package_config_file(CMake/pamtk-config.cmake.in
+  "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/cmake/pamtk/pamtk-config.cmake"
+  INSTALL_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/pamtk"
+  PATH_VARS CMAKE_INSTALL_INCLUDEDIR PAMTK_PYTHON_SITE_ABSOLUTE)
+write_basic_package_version_file(
+  "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/cmake/pamtk/pamtk-config-version.cmake"
+  VERSION "${PROJECT_VERSION}" COMPATIBILITY SameMinorVersion)
+install(FILES "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/cmake/pamtk/pamtk-config.cmake"
+  "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/cmake/pamtk/pamtk-config-version.cmake"
+  DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/pamtk")
 if(PAMTK_BUILD_PARAVIEW_PLUGIN)
   add_subdirectory(Wrapping/ParaView)
 endif()

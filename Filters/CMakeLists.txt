@@ -1,8 +1,26 @@
-# The pamtk::Filters module, declared by the top-level vtk.module (Filters/vtk.module links to
-# it: vtk_module_build adds the folder of a module file as a subdirectory, so the module file is
-# scanned here, beside the sources, as vtk-dicom does).
+# The pamtk::Filters module (Filters/vtk.module: vtk_module_build adds the folder of a module
+# file as a subdirectory, so the module file lives here, beside the sources, as vtk-dicom's).
 #
-# Each area lists its VTK adapters (CLASSES) and its plain C++ core (Core/, no VTK types).
+# Each area lists its VTK adapters (CLASSES) and its plain C++ core (Core/, no VTK types), a
+# static library of its own compiled once and linked into the module, the unit tests and the
+# benchmarks. Common/Core is the cores' shared header layer (grid, tet mesh, vec3, physical
+# constants, body parts, electrode tissues); Common/ the adapters' conversion layer.
+
+# pamtk_add_core(NAME SOURCES ... [PUBLIC_LINK ...] [PRIVATE_LINK ...] [INCLUDE_DIRS ...]): a
+# core's static library, position independent (it goes into the shared module), C++17, with its
+# own folder and Common/Core on its public include path.
+function(pamtk_add_core name)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "SOURCES;PUBLIC_LINK;PRIVATE_LINK;INCLUDE_DIRS")
+  add_library(${name} STATIC ${arg_SOURCES})
+  target_link_libraries(${name} PUBLIC pamtkCommonCore ${arg_PUBLIC_LINK} PRIVATE ${arg_PRIVATE_LINK})
+  target_include_directories(${name} PUBLIC ${arg_INCLUDE_DIRS})
+  set_target_properties(${name} PROPERTIES
+    CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON POSITION_INDEPENDENT_CODE ON)
+endfunction()
+
+add_library(pamtkCommonCore INTERFACE)
+target_include_directories(pamtkCommonCore INTERFACE
+  "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Common/Core>")
 set(pamtk_graph_classes
   Graph/vtkCenterlineGraphBuilder
   Graph/vtkCenterlineGraphMesher
@@ -12,24 +30,14 @@ set(pamtk_graph_core_sources
   Graph/Core/TubeIndex.cxx
   Graph/Core/CenterlineGraph.cxx
   Graph/Core/GraphMesher.cxx)
-set(pamtk_graph_core_headers
-  Graph/Core/Geometry.h
-  Graph/Core/TubeIndex.h
-  Graph/Core/CenterlineGraph.h
-  Graph/Core/GraphMesher.h)
 
 find_package(yaml-cpp REQUIRED) # openBF models
 set(pamtk_hemodynamics_core_sources
   Hemodynamics/Core/NetworkModel.cxx
   Hemodynamics/Core/NetworkSolver.cxx
   Hemodynamics/Core/PeriodicSimulation.cxx
-  Hemodynamics/Core/OpenBFModel.cxx)
-set(pamtk_hemodynamics_core_headers
-  Hemodynamics/Core/WallLaw.h
-  Hemodynamics/Core/NetworkModel.h
-  Hemodynamics/Core/NetworkSolver.h
-  Hemodynamics/Core/PeriodicSimulation.h
-  Hemodynamics/Core/OpenBFModel.h)
+  Hemodynamics/Core/OpenBFModel.cxx
+  Hemodynamics/Core/GraphNetwork.cxx)
 
 set(pamtk_hemodynamics_classes
   Hemodynamics/vtkNetworkHemodynamics)
@@ -55,11 +63,12 @@ vtk_module_add_module(pamtk::Filters
   CLASSES ${pamtk_graph_classes} ${pamtk_hemodynamics_classes} ${pamtk_meshing_classes}
     ${pamtk_sources_classes} ${pamtk_bioimpedance_classes} ${pamtk_personalization_classes}
     ${pamtk_segmentation_classes} ${pamtk_anatomy_classes}
-  SOURCES ${pamtk_graph_core_sources} ${pamtk_hemodynamics_core_sources}
-  PRIVATE_HEADERS ${pamtk_graph_core_headers} ${pamtk_hemodynamics_core_headers}
-    Meshing/pamtkLabelArrays.h Common/pamtkInputChecks.h)
+  SOURCES Common/pamtkTetMeshConversion.cxx Common/pamtkImageConversion.cxx
+  PRIVATE_HEADERS Common/pamtkLabelArrays.h Common/pamtkInputChecks.h
+    Common/pamtkTetMeshConversion.h Common/pamtkImageConversion.h)
 # The meshing core (CGAL) is linked as its own static library: compiled once.
-vtk_module_link(pamtk::Filters PRIVATE yaml-cpp pamtkMeshingCore pamtkSourcesCore
+vtk_module_link(pamtk::Filters PRIVATE pamtkCommonCore pamtkGraphCore pamtkHemodynamicsCore
+  pamtkMeshingCore pamtkSourcesCore
   pamtkBioimpedanceCore pamtkPersonalizationCore pamtkCenterlinesCore
   pamtkSegmentationCore pamtkAnatomyCore)
 vtk_module_include(pamtk::Filters
@@ -71,17 +80,11 @@ vtk_module_include(pamtk::Filters
     "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Personalization>"
     "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Segmentation>"
     "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Anatomy>"
-  PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/Common" "${CMAKE_CURRENT_SOURCE_DIR}/Graph/Core" "${CMAKE_CURRENT_SOURCE_DIR}/Hemodynamics/Core"
-    "${CMAKE_CURRENT_SOURCE_DIR}/Meshing/Core" "${CMAKE_CURRENT_SOURCE_DIR}/Sources/Core"
-    "${CMAKE_CURRENT_SOURCE_DIR}/Bioimpedance/Core" "${CMAKE_CURRENT_SOURCE_DIR}/Personalization/Core"
-    "${CMAKE_CURRENT_SOURCE_DIR}/Segmentation/Core" "${CMAKE_CURRENT_SOURCE_DIR}/Anatomy/Core")
+  PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/Common")
 vtk_module_set_properties(pamtk::Filters CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
 
-add_library(pamtkHemodynamicsCore STATIC ${pamtk_hemodynamics_core_sources})
-target_include_directories(pamtkHemodynamicsCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/Hemodynamics/Core")
-target_link_libraries(pamtkHemodynamicsCore PRIVATE yaml-cpp)
-set_target_properties(pamtkHemodynamicsCore PROPERTIES
-  CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON POSITION_INDEPENDENT_CODE ON)
+pamtk_add_core(pamtkHemodynamicsCore SOURCES ${pamtk_hemodynamics_core_sources}
+  INCLUDE_DIRS "${CMAKE_CURRENT_SOURCE_DIR}/Hemodynamics/Core" PRIVATE_LINK yaml-cpp)
 
 # Body meshing core: CGAL Mesh_3 on labeled images (header-only CGAL; ImageIO brings zlib),
 # TBB for the parallel mesher, ITK for CGAL's label weights (a Gaussian of each label).
@@ -97,18 +100,9 @@ set(pamtk_meshing_core_sources
   Meshing/Core/LabelImageMesherParallel.cxx
   Meshing/Core/LabelImageWeights.cxx
   Meshing/Core/SurfaceLayer.cxx)
-set(pamtk_meshing_core_headers
-  Meshing/Core/LabelComponents.h
-  Meshing/Core/LabelImageMesher.h
-  Meshing/Core/LabelImageMesherImpl.h
-  Meshing/Core/LabelImageMesherModes.h
-  Meshing/Core/SurfaceLayer.h)
-add_library(pamtkMeshingCore STATIC ${pamtk_meshing_core_sources})
-target_include_directories(pamtkMeshingCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/Meshing/Core")
-target_link_libraries(pamtkMeshingCore PRIVATE CGAL::CGAL CGAL::CGAL_ImageIO CGAL::TBB_support
-  CGAL::ITK_support)
-set_target_properties(pamtkMeshingCore PROPERTIES
-  CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON POSITION_INDEPENDENT_CODE ON)
+pamtk_add_core(pamtkMeshingCore SOURCES ${pamtk_meshing_core_sources}
+  INCLUDE_DIRS "${CMAKE_CURRENT_SOURCE_DIR}/Meshing/Core"
+  PRIVATE_LINK CGAL::CGAL CGAL::CGAL_ImageIO CGAL::TBB_support CGAL::ITK_support)
 if(PAMTK_SANITIZE)
   # CGAL 5.5's parallel refinement copies a Mesher_level Zone whose locate_type it leaves
   # uninitialized when a cell lock fails (Triangulation_mesher_level_traits_3.h:62), which
@@ -135,59 +129,47 @@ find_path(HYPRE_INCLUDE_DIR HYPRE.h PATH_SUFFIXES hypre REQUIRED)
 find_library(HYPRE_LIBRARY HYPRE REQUIRED)
 pamtk_embed_text(PAMTK_COLECOLE_TABLE Bioimpedance/Data/gabriel1996_colecole.tsv
   Bioimpedance/Core/ShippedTissueTable.cxx.in ShippedTissueTable.cxx)
-add_library(pamtkBioimpedanceCore STATIC Bioimpedance/Core/TissueProperties.cxx
+pamtk_add_core(pamtkBioimpedanceCore SOURCES Bioimpedance/Core/TissueProperties.cxx
   "${CMAKE_CURRENT_BINARY_DIR}/ShippedTissueTable.cxx"
-  Bioimpedance/Core/BioimpedanceFEM.cxx Bioimpedance/Core/AlgebraicMultigrid.cxx)
-target_include_directories(pamtkBioimpedanceCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/Bioimpedance/Core")
+  Bioimpedance/Core/BioimpedanceFEM.cxx Bioimpedance/Core/AlgebraicMultigrid.cxx
+  Bioimpedance/Core/ImpedanceSweep.cxx
+  INCLUDE_DIRS "${CMAKE_CURRENT_SOURCE_DIR}/Bioimpedance/Core"
+  PRIVATE_LINK Eigen3::Eigen TBB::tbb "${HYPRE_LIBRARY}" MPI::MPI_C)
 target_include_directories(pamtkBioimpedanceCore PRIVATE "${HYPRE_INCLUDE_DIR}")
-target_link_libraries(pamtkBioimpedanceCore PRIVATE Eigen3::Eigen TBB::tbb "${HYPRE_LIBRARY}" MPI::MPI_C)
 # The C API only (Open MPI's mpi.h would pull in its deprecated C++ bindings otherwise).
 target_compile_definitions(pamtkBioimpedanceCore PRIVATE OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX)
-set_target_properties(pamtkBioimpedanceCore PROPERTIES
-  CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON POSITION_INDEPENDENT_CODE ON)
 
 # Reference anatomy: the ICRP 110 phantoms' readers and the shipped organ -> tissue table
 # (embedded as the tissue table is; pamtk ships no phantom data).
 pamtk_embed_text(PAMTK_ICRP_TISSUE_TABLE Anatomy/Data/icrp110_organ_tissues.tsv
   Anatomy/Core/ShippedOrganTissues.cxx.in ShippedOrganTissues.cxx)
-add_library(pamtkAnatomyCore STATIC Anatomy/Core/ICRPPhantom.cxx
-  "${CMAKE_CURRENT_BINARY_DIR}/ShippedOrganTissues.cxx")
-target_include_directories(pamtkAnatomyCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/Anatomy/Core")
-set_target_properties(pamtkAnatomyCore PROPERTIES
-  CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON POSITION_INDEPENDENT_CODE ON)
+pamtk_add_core(pamtkAnatomyCore SOURCES Anatomy/Core/ICRPPhantom.cxx
+  "${CMAKE_CURRENT_BINARY_DIR}/ShippedOrganTissues.cxx"
+  INCLUDE_DIRS "${CMAKE_CURRENT_SOURCE_DIR}/Anatomy/Core")
 
 # The reference body (plain C++; it fills a meshing::LabelImage).
-add_library(pamtkSourcesCore STATIC Sources/Core/ReferenceBody.cxx)
-target_include_directories(pamtkSourcesCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/Sources/Core"
-  "${CMAKE_CURRENT_SOURCE_DIR}/Meshing/Core")
-set_target_properties(pamtkSourcesCore PROPERTIES
-  CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON POSITION_INDEPENDENT_CODE ON)
+pamtk_add_core(pamtkSourcesCore SOURCES Sources/Core/ReferenceBody.cxx
+  INCLUDE_DIRS "${CMAKE_CURRENT_SOURCE_DIR}/Sources/Core" "${CMAKE_CURRENT_SOURCE_DIR}/Meshing/Core")
 
 # Personalization core: per-plane piecewise affine maps on CGAL's 2D Delaunay triangulation,
 # the blend between planes on their overlay (CGAL's constrained triangulation), untangled with
 # LBFGS++ (Debian's liblbfgspp-dev, header-only, on Eigen), warps over TBB.
 find_path(LBFGSPP_INCLUDE_DIR LBFGS.h REQUIRED)
-add_library(pamtkPersonalizationCore STATIC Personalization/Core/PlaneMap.cxx
+pamtk_add_core(pamtkPersonalizationCore SOURCES Personalization/Core/PlaneMap.cxx
   Personalization/Core/Untangle.cxx Personalization/Core/PlaneBlend.cxx
-  Personalization/Core/PlaneWarp.cxx Personalization/Core/PartScaling.cxx)
-target_include_directories(pamtkPersonalizationCore PUBLIC
-  "${CMAKE_CURRENT_SOURCE_DIR}/Personalization/Core")
+  Personalization/Core/PlaneWarp.cxx Personalization/Core/PartScaling.cxx
+  INCLUDE_DIRS "${CMAKE_CURRENT_SOURCE_DIR}/Personalization/Core"
+  PUBLIC_LINK TBB::tbb PRIVATE_LINK CGAL::CGAL Eigen3::Eigen)
 target_include_directories(pamtkPersonalizationCore PRIVATE "${LBFGSPP_INCLUDE_DIR}")
-target_link_libraries(pamtkPersonalizationCore PUBLIC TBB::tbb PRIVATE CGAL::CGAL Eigen3::Eigen)
-set_target_properties(pamtkPersonalizationCore PROPERTIES
-  CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON POSITION_INDEPENDENT_CODE ON)
 
 # Vessel segmentation (ITK: region growing, distance map, threshold level set), its own static
 # library (ITK's headers only here).
 find_package(ITK REQUIRED COMPONENTS ITKCommon ITKRegionGrowing ITKDistanceMap ITKLevelSets ITKFastMarching
   ITKConnectedComponents
   ITKImageIntensity ITKThresholding)
-add_library(pamtkSegmentationCore STATIC Segmentation/Core/VesselSegmentation.cxx)
-target_include_directories(pamtkSegmentationCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/Segmentation/Core")
+pamtk_add_core(pamtkSegmentationCore SOURCES Segmentation/Core/VesselSegmentation.cxx
+  INCLUDE_DIRS "${CMAKE_CURRENT_SOURCE_DIR}/Segmentation/Core" PRIVATE_LINK ${ITK_LIBRARIES})
 target_include_directories(pamtkSegmentationCore PRIVATE ${ITK_INCLUDE_DIRS})
-target_link_libraries(pamtkSegmentationCore PRIVATE ${ITK_LIBRARIES})
-set_target_properties(pamtkSegmentationCore PROPERTIES
-  CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON POSITION_INDEPENDENT_CODE ON)
 if(PAMTK_SANITIZE)
   # ITK 5.2's ScanlineFilterCommon (under SignedMaurerDistanceMap's BinaryContourImageFilter and
   # ConnectedComponentImageFilter) builds a neighbourhood iterator on an unallocated 2D image and
@@ -199,14 +181,9 @@ endif()
 
 # Voronoi centerlines (Graph area): CGAL's 3D Delaunay tetrahedralization and point-in-surface
 # test, in their own static library so the graph core stays dependency-free.
-add_library(pamtkCenterlinesCore STATIC Graph/Core/VoronoiCenterlines.cxx)
-target_include_directories(pamtkCenterlinesCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/Graph/Core")
-target_link_libraries(pamtkCenterlinesCore PRIVATE CGAL::CGAL)
-set_target_properties(pamtkCenterlinesCore PROPERTIES
-  CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON POSITION_INDEPENDENT_CODE ON)
+pamtk_add_core(pamtkCenterlinesCore SOURCES Graph/Core/VoronoiCenterlines.cxx
+  INCLUDE_DIRS "${CMAKE_CURRENT_SOURCE_DIR}/Graph/Core" PRIVATE_LINK CGAL::CGAL)
 
-# The core as a plain C++ library as well, for unit tests without VTK (and the sanitizers).
-add_library(pamtkGraphCore STATIC ${pamtk_graph_core_sources})
-target_include_directories(pamtkGraphCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/Graph/Core")
-set_target_properties(pamtkGraphCore PROPERTIES
-  CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON POSITION_INDEPENDENT_CODE ON)
+# The vascular graph core (plain C++, no dependency).
+pamtk_add_core(pamtkGraphCore SOURCES ${pamtk_graph_core_sources}
+  INCLUDE_DIRS "${CMAKE_CURRENT_SOURCE_DIR}/Graph/Core")

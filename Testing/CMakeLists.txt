@@ -36,6 +36,11 @@ target_compile_definitions(pamtkBioimpedanceCoreTests PRIVATE PAMTK_SOURCE_DIR="
   PAMTK_TEST_OUTPUT_DIR="${PAMTK_TEST_OUTPUT_DIR}")
 gtest_discover_tests(pamtkBioimpedanceCoreTests PROPERTIES LABELS core)
 
+add_executable(pamtkCommonCoreTests Cxx/TestCommonCores.cxx)
+target_link_libraries(pamtkCommonCoreTests PRIVATE pamtkBioimpedanceCore pamtkHemodynamicsCore
+  GTest::gtest_main)
+gtest_discover_tests(pamtkCommonCoreTests PROPERTIES LABELS core)
+
 add_executable(pamtkCenterlinesCoreTests Cxx/TestVoronoiCenterlinesCore.cxx)
 target_link_libraries(pamtkCenterlinesCoreTests PRIVATE pamtkCenterlinesCore GTest::gtest_main)
 gtest_discover_tests(pamtkCenterlinesCoreTests PROPERTIES LABELS core)
@@ -73,11 +78,14 @@ add_executable(pamtkFilterTests Cxx/TestCenterlineGraphFilters.cxx Cxx/TestNetwo
   Cxx/TestLabelImageTetrahedralMesherFilter.cxx Cxx/TestReferenceBodySource.cxx
   Cxx/TestSurfaceLayerExtrusionFilter.cxx Cxx/TestBioimpedanceSolverFilter.cxx
   Cxx/TestPersonalizationFilters.cxx Cxx/TestVoronoiCenterlinesFilter.cxx
-  Cxx/TestVesselSegmentationFilter.cxx Cxx/TestICRPPhantomReader.cxx)
+  Cxx/TestVesselSegmentationFilter.cxx Cxx/TestICRPPhantomReader.cxx Cxx/TestCommonConversion.cxx)
 target_link_libraries(pamtkFilterTests PRIVATE pamtk::Filters pamtkTestingSupport
   pamtkBioimpedanceCore VTK::IOXML VTK::CommonCore VTK::FiltersCore VTK::FiltersVerdict
   VTK::FiltersGeometry VTK::FiltersGeneral VTK::FiltersSources VTK::ImagingMorphological VTK::IOGeometry
   VTK::IOImage GTest::gtest_main)
+# The adapters' conversion layer (Filters/Common, private headers of the module) is tested too.
+target_include_directories(pamtkFilterTests PRIVATE "${CMAKE_SOURCE_DIR}/Filters/Common")
+target_link_libraries(pamtkFilterTests PRIVATE pamtkCommonCore)
 target_compile_definitions(pamtkFilterTests PRIVATE
   PAMTK_TEST_DATA_DIR="${PAMTK_TEST_DATA_DIR}" PAMTK_TEST_OUTPUT_DIR="${PAMTK_TEST_OUTPUT_DIR}"
   PAMTK_SOURCE_DIR="${CMAKE_SOURCE_DIR}" PAMTK_ICRP_DIR="${PAMTK_ICRP_DIR}")
@@ -89,6 +97,18 @@ if(PAMTK_WRAP_PYTHON)
     COMMAND "${PAMTK_PYTHON_EXECUTABLE}" -m pytest -q -p no:cacheprovider "${CMAKE_CURRENT_SOURCE_DIR}/Python")
   set_tests_properties(python.pytest PROPERTIES LABELS python FIXTURES_REQUIRED icrp110
     ENVIRONMENT "PYTHONPATH=${PAMTK_PYTHONPATH};PAMTK_TEST_DATA_DIR=${PAMTK_TEST_DATA_DIR};PAMTK_TEST_OUTPUT_DIR=${PAMTK_TEST_OUTPUT_DIR};PAMTK_ICRP_DIR=${PAMTK_ICRP_DIR}")
+endif()
+
+# Downstream use: pamtk installed into a prefix, a C++ project built on it by find_package(pamtk)
+# and a Python script on the installed package alone (Testing/Consumer).
+if(PAMTK_WRAP_PYTHON)
+  add_test(NAME install.consumer
+    COMMAND "${CMAKE_COMMAND}" -DBUILD_DIR=${CMAKE_BINARY_DIR}
+      -DPREFIX=${PAMTK_TEST_OUTPUT_DIR}/install -DWORK_DIR=${PAMTK_TEST_OUTPUT_DIR}/consumer
+      -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/Consumer -DPYTHON=${PAMTK_PYTHON_EXECUTABLE}
+      -DPYTHON_SITE=${PAMTK_PYTHON_SITE} -DVERSION=${PROJECT_VERSION}
+      -P "${CMAKE_CURRENT_SOURCE_DIR}/Consumer/run.cmake")
+  set_tests_properties(install.consumer PROPERTIES LABELS install)
 endif()
 
 if(PAMTK_BUILD_PARAVIEW_PLUGIN)

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs every Debian package pamtk needs and prepares the ParaView build prefix.
 # Safe to run twice. Never removes python3-vtk9 or libvtk9-dev: python3-paraview (which
-# conflicts with them) is only unpacked into .deps/, never installed (see DESIGN.md).
+# conflicts with them) is only unpacked into .deps/, never installed (see ARCHITECTURE.md).
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 deps="$here/.deps"

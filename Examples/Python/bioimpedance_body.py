@@ -13,7 +13,8 @@ import os
 
 import vtk
 
-from pamtk import bioimpedance, cli, meshing, render
+from pamtk import bioimpedance, meshing, render
+from pamtk.io import write_table_csv
 from pamtk.pamtkFilters import (vtkBioimpedanceSolver, vtkLabelImageTetrahedralMesher, vtkReferenceBodySource,
                                 vtkSurfaceLayerExtrusion)
 
@@ -55,6 +56,6 @@ if not writer.Write():
 grid = solver.GetOutput()
 print("%d points, %d tets (%g mm voxels)" % (grid.GetNumberOfPoints(), grid.GetNumberOfCells(), args.voxel_mm))
 print(bioimpedance.format_table(bioimpedance.impedance_rows(solver)))
-cli.write_table_csv(solver.GetOutputDataObject(1), os.path.join(args.output, "impedance.csv"))
+write_table_csv(solver.GetOutputDataObject(1), os.path.join(args.output, "impedance.csv"))
 render.plot_potential_cut(grid, os.path.join(args.output, "potential_cut.png"), title="50 kHz")
 print("wrote bioimpedance.vtu, impedance.csv, potential_cut.png in " + args.output)

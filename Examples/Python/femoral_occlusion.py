@@ -11,7 +11,8 @@ results as .vtp; with wave speeds given, only those are tried in the calibration
 import argparse
 import os
 
-from pamtk import cli, femoral
+from pamtk import femoral
+from pamtk.io import write_table_csv
 
 parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
 parser.add_argument("output", nargs="?", default="femoral-example", help="output folder")
@@ -26,6 +27,6 @@ print(femoral.format_table(rows))
 with open(os.path.join(output, "peak_velocities.txt"), "w") as f:
     f.write(femoral.format_table(rows) + "\n")
 for (flow, _), name in ((pre, "presurgical"), (post, "postsurgical")):
-    cli.write_table_csv(flow.GetOutputDataObject(1), os.path.join(output, name + "_waveforms.csv"))
+    write_table_csv(flow.GetOutputDataObject(1), os.path.join(output, name + "_waveforms.csv"))
 femoral.plot_waveforms(pre, post, os.path.join(output, "waveforms.png"))
 print("c_k = %g m/s; results in %s" % (params.wave_speed, output))

@@ -13,7 +13,8 @@ import os
 
 import vtk
 
-from pamtk import cli, meshing, render
+from pamtk import meshing, render
+from pamtk.io import write_table_csv
 from pamtk.pamtkFilters import (vtkLabelImageTetrahedralMesher, vtkReferenceBodySource, vtkSurfaceLayerExtrusion,
                                 vtkTetrahedralMeshQuality)
 
@@ -52,7 +53,7 @@ if not writer.Write():
 grid = skin.GetOutput()
 render.plot_mesh_cut(grid, os.path.join(output, "cut.png"), names=grid.GetFieldData().GetAbstractArray("TissueNames"),
                      title="Body with skin and electrodes")
-cli.write_table_csv(quality.GetOutputDataObject(1), os.path.join(output, "quality.csv"))
+write_table_csv(quality.GetOutputDataObject(1), os.path.join(output, "quality.csv"))
 areas = grid.GetFieldData().GetArray("ElectrodeArea")
 electrode_id = grid.GetCellData().GetArray("ElectrodeId")
 print("%d tets; skin and electrodes added, %d vertices clamped, %d pinched"

@@ -1,5 +1,7 @@
 #include "vtkICRPPhantomReader.h"
 
+#include "pamtkImageConversion.h"
+
 #include "ICRPPhantom.h"
 
 #include "vtkCellArray.h"
@@ -216,9 +218,7 @@ int vtkICRPPhantomReader::RequestData(
     this->RemoveSkin ? pa::ClearTissue(phantom, tissues, "Skin (Dry)") : 0;
 
   const pa::ICRPGeometry& g = phantom.Geometry;
-  output->SetExtent(0, g.Dimensions[0] - 1, 0, g.Dimensions[1] - 1, 0, g.Dimensions[2] - 1);
-  output->SetSpacing(g.Spacing.data());
-  output->SetOrigin(0.5 * g.Spacing[0], 0.5 * g.Spacing[1], 0.5 * g.Spacing[2]);
+  pamtk::SetImageGrid(output, g);
   vtkNew<vtkUnsignedCharArray> labels;
   labels->SetNumberOfTuples(vtkIdType(phantom.Organs.size()));
   vtkNew<vtkStringArray> tissueNames;

@@ -2,8 +2,9 @@
 
 #include "pamtkInputChecks.h"
 
-#include "BioimpedanceFEM.h"
+#include "ImpedanceSweep.h"
 #include "TissueProperties.h"
+#include "pamtkTetMeshConversion.h"
 
 #include "vtkCell.h"
 #include "vtkCellArray.h"
@@ -45,26 +46,8 @@ vtkStandardNewMacro(vtkBioimpedanceSolver);
 
 namespace
 {
-using pamtk::bioimpedance::Complex;
 namespace bio = pamtk::bioimpedance;
-/// The highest frequency accepted [Hz]: Gabriel et al.'s Cole-Cole fits span 10 Hz .. 20 GHz;
-/// 100 GHz leaves room for a sweep's end without inventing tissue properties far beyond it.
-constexpr double MaximumFrequency = 100e9;
-
-/// A material's properties: Cole-Cole by tissue name or fixed (sigma, eps_r) values.
-struct Property
-{
-  bool Fixed = false;
-  double Sigma = 0.0;
-  double EpsR = 0.0;
-  bio::ColeCole Tissue;
-
-  Complex At(double f) const
-  {
-    return this->Fixed ? Complex(this->Sigma, 2.0 * M_PI * f * bio::VacuumPermittivity * this->EpsR)
-                       : bio::ComplexConductivity(this->Tissue, f);
-  }
-};
+using bio::Complex;
 
 vtkSmartPointer<vtkDoubleArray> Array(const char* name, int components, vtkIdType tuples)
 {
@@ -75,69 +58,10 @@ vtkSmartPointer<vtkDoubleArray> Array(const char* name, int components, vtkIdTyp
   return a;
 }
 
-/// A tet face (sorted point ids) and its tet.
-struct Face
-{
-  std::array<int, 3> V;
-  int Tet;
-};
-
-/// The faces of the tets whose three points are all marked, sorted by their point ids (a face
-/// that appears once is on the boundary).
-std::vector<Face> FacesOfMarkedPoints(
-  const std::vector<std::array<int, 4>>& tets, const std::vector<bool>& marked)
-{
-  std::vector<Face> faces;
-  for (std::size_t t = 0; t < tets.size(); ++t)
-    for (int skip = 0; skip < 4; ++skip)
-    {
-      Face face{ {}, int(t) };
-      int c = 0;
-      bool all = true;
-      for (int a = 0; a < 4; ++a)
-        if (a != skip)
-        {
-          face.V[std::size_t(c++)] = tets[t][std::size_t(a)];
-          all = all && marked[std::size_t(tets[t][std::size_t(a)])];
-        }
-      if (all)
-      {
-        std::sort(face.V.begin(), face.V.end());
-        faces.push_back(face);
-      }
-    }
-  std::sort(faces.begin(), faces.end(), [](const Face& a, const Face& b) { return a.V < b.V; });
-  return faces;
-}
-
-/// The boundary faces (faces of one tet only) of the cells of each electrode.
-std::vector<bio::Electrode> ElectrodeSurfaces(const std::vector<std::array<int, 4>>& tets,
-  const std::vector<int>& electrodeOfTet, int electrodes, std::size_t points)
-{
-  std::vector<bool> near(points, false);
-  for (std::size_t t = 0; t < tets.size(); ++t)
-    if (electrodeOfTet[t] >= 0)
-      for (int v : tets[t])
-        near[std::size_t(v)] = true;
-  const std::vector<Face> faces = FacesOfMarkedPoints(tets, near);
-  std::vector<bio::Electrode> out(static_cast<std::size_t>(electrodes));
-  for (std::size_t i = 0; i < faces.size();)
-  {
-    std::size_t j = i + 1;
-    while (j < faces.size() && faces[j].V == faces[i].V)
-      ++j;
-    const int e = electrodeOfTet[std::size_t(faces[i].Tet)];
-    if (j == i + 1 && e >= 0)
-      out[std::size_t(e)].push_back(faces[i].V);
-    i = j;
-  }
-  return out;
-}
-
-/// Electrodes from a face selection: its triangles (cell data ElectrodeId) matched to mesh
-/// points by position, each a boundary face of the mesh. False with `error` otherwise.
+/// The triangles of a face selection (cell data ElectrodeId) as mesh point ids, matched by
+/// position. False with `error` otherwise.
 bool SelectedFaces(vtkPointSet* selection, vtkUnstructuredGrid* mesh,
-  const std::vector<std::array<int, 4>>& tets, std::vector<bio::Electrode>& out, std::string& error)
+  std::vector<std::pair<std::array<int, 3>, int>>& faces, std::string& error)
 {
   vtkDataArray* ids = selection->GetCellData()->GetArray("ElectrodeId");
   if (!ids || selection->GetNumberOfCells() == 0)
@@ -166,8 +90,6 @@ bool SelectedFaces(vtkPointSet* selection, vtkUnstructuredGrid* mesh,
     }
     match[std::size_t(p)] = q;
   }
-  std::vector<std::pair<std::array<int, 3>, int>> faces; // sorted ids, electrode
-  int electrodes = 0;
   for (vtkIdType c = 0; c < selection->GetNumberOfCells(); ++c)
   {
     if (selection->GetCellType(c) != VTK_TRIANGLE)
@@ -181,36 +103,148 @@ bool SelectedFaces(vtkPointSet* selection, vtkUnstructuredGrid* mesh,
     std::array<int, 3> f;
     for (int a = 0; a < 3; ++a)
       f[std::size_t(a)] = int(match[std::size_t(pts->GetId(a))]);
-    std::sort(f.begin(), f.end());
-    const int e = int(ids->GetComponent(c, 0));
-    if (e < 0)
-      continue;
-    faces.emplace_back(f, e);
-    electrodes = std::max(electrodes, e + 1);
-  }
-  // Each selected face must be the face of exactly one tet (on the boundary).
-  std::vector<bool> near(std::size_t(mesh->GetNumberOfPoints()), false);
-  for (const auto& f : faces)
-    for (int v : f.first)
-      near[std::size_t(v)] = true;
-  std::vector<std::array<int, 3>> candidates;
-  for (const Face& f : FacesOfMarkedPoints(tets, near))
-    candidates.push_back(f.V);
-  out.assign(std::size_t(electrodes), {});
-  for (std::size_t k = 0; k < faces.size(); ++k)
-  {
-    const auto range = std::equal_range(candidates.begin(), candidates.end(), faces[k].first);
-    if (range.second - range.first != 1)
-    {
-      error = "Face " + std::to_string(k) + " of the face selection is " +
-        (range.first == range.second ? "not a face of the mesh"
-                                     : "inside the mesh, not on its boundary") +
-        ": electrodes are boundary faces.";
-      return false;
-    }
-    out[std::size_t(faces[k].second)].push_back(faces[k].first);
+    faces.emplace_back(f, int(ids->GetComponent(c, 0)));
   }
   return true;
+}
+
+/// The material table's rows (input 1); false with `error` for missing columns.
+bool TableMaterials(vtkTable* table, std::vector<bio::FixedMaterial>& rows, std::string& error)
+{
+  vtkAbstractArray* m = table->GetColumnByName("Material");
+  vtkAbstractArray* s = table->GetColumnByName("Conductivity");
+  vtkAbstractArray* e = table->GetColumnByName("RelativePermittivity");
+  if (!m || !s || !e)
+  {
+    error = "The material table (input 1) needs the columns Material, Conductivity [S/m] and "
+            "RelativePermittivity.";
+    return false;
+  }
+  for (vtkIdType r = 0; r < table->GetNumberOfRows(); ++r)
+    rows.push_back({ m->GetVariantValue(r).ToInt(), s->GetVariantValue(r).ToDouble(),
+      e->GetVariantValue(r).ToDouble() });
+  return true;
+}
+
+/// The field data TissueNames as a vector indexed by label (empty without it).
+std::vector<std::string> TissueNames(vtkDataSet* data)
+{
+  std::vector<std::string> names;
+  if (auto* a = vtkStringArray::SafeDownCast(data->GetFieldData()->GetAbstractArray("TissueNames")))
+    for (vtkIdType i = 0; i < a->GetNumberOfValues(); ++i)
+      names.push_back(a->GetValue(i));
+  return names;
+}
+
+/// The sweep's rows as the output's field data and the impedance table, the field frequency's
+/// potential and current density as point and cell data.
+void WriteSweep(
+  const bio::SweepResult& r, int presb, int cocg, vtkUnstructuredGrid* output, vtkTable* table)
+{
+  const vtkIdType nF = vtkIdType(r.Rows.size()), nP = vtkIdType(r.Pairs.size());
+  auto impedance = Array("Impedance", 2, nF * nP);
+  impedance->SetComponentName(0, "R");
+  impedance->SetComponentName(1, "X");
+  auto magnitude = Array("ImpedanceMagnitude", 1, nF * nP);
+  auto phase = Array("ImpedancePhase", 1, nF * nP);
+  auto frequency = Array("Frequency", 1, nF);
+  vtkNew<vtkIntArray> iterations, method;
+  iterations->SetName("SolverIterations");
+  iterations->SetNumberOfTuples(nF);
+  method->SetName("SolverMethod"); // per frequency: 0 GMRES-PRESB, 1 COCG
+  method->SetNumberOfTuples(nF);
+  auto residual = Array("SolverResidual", 1, nF);
+  auto groundCurrent = Array("GroundCurrent", 1, nF);
+  auto assembly = Array("AssemblySeconds", 1, nF);
+  auto setup = Array("PreconditionerSeconds", 1, nF);
+  auto solve = Array("SolveSeconds", 1, nF);
+  const char* columns[] = { "Frequency", "Plus", "Minus", "R", "X", "ImpedanceMagnitude", "Phase" };
+  for (const char* name : columns)
+    table->AddColumn(Array(name, 1, nF * nP));
+  for (vtkIdType k = 0; k < nF; ++k)
+  {
+    const bio::FrequencyResult& row = r.Rows[std::size_t(k)];
+    frequency->SetValue(k, row.Frequency);
+    iterations->SetValue(k, row.Iterations);
+    method->SetValue(k, row.Method == bio::KrylovMethod::Cocg ? cocg : presb);
+    residual->SetValue(k, row.Residual);
+    groundCurrent->SetValue(k, row.GroundCurrent);
+    assembly->SetValue(k, row.AssemblySeconds);
+    setup->SetValue(k, row.PreconditionerSeconds);
+    solve->SetValue(k, row.SolveSeconds);
+    for (vtkIdType p = 0; p < nP; ++p)
+    {
+      const Complex z = row.Impedance[std::size_t(p)];
+      const vtkIdType at = k * nP + p;
+      const double deg = std::arg(z) * 180.0 / M_PI;
+      impedance->SetTuple2(at, z.real(), z.imag());
+      magnitude->SetValue(at, std::abs(z));
+      phase->SetValue(at, deg);
+      const double values[7] = { row.Frequency, double(r.Pairs[std::size_t(p)].first),
+        double(r.Pairs[std::size_t(p)].second), z.real(), z.imag(), std::abs(z), deg };
+      for (int c = 0; c < 7; ++c)
+        vtkDoubleArray::SafeDownCast(table->GetColumn(c))->SetValue(at, values[c]);
+    }
+  }
+
+  const vtkIdType nPoints = output->GetNumberOfPoints(), nCells = output->GetNumberOfCells();
+  auto potential = Array("Potential", 2, nPoints);
+  potential->SetComponentName(0, "Real");
+  potential->SetComponentName(1, "Imaginary");
+  auto potentialMagnitude = Array("PotentialMagnitude", 1, nPoints);
+  for (vtkIdType i = 0; i < nPoints; ++i)
+  {
+    const Complex u = r.Field.Potential[std::size_t(i)];
+    potential->SetTuple2(i, u.real(), u.imag());
+    potentialMagnitude->SetValue(i, std::abs(u));
+  }
+  auto jRe = Array("CurrentDensity", 3, nCells);
+  auto jIm = Array("CurrentDensityImaginary", 3, nCells);
+  auto jAbs = Array("CurrentDensityMagnitude", 1, nCells);
+  auto sigma = Array("Conductivity", 2, nCells);
+  sigma->SetComponentName(0, "Real");
+  sigma->SetComponentName(1, "Imaginary");
+  for (vtkIdType c = 0; c < nCells; ++c)
+  {
+    const auto& J = r.Field.Current[std::size_t(c)];
+    jRe->SetTuple3(c, J[0].real(), J[1].real(), J[2].real());
+    jIm->SetTuple3(c, J[0].imag(), J[1].imag(), J[2].imag());
+    jAbs->SetValue(c, std::sqrt(std::norm(J[0]) + std::norm(J[1]) + std::norm(J[2])));
+    const Complex s = r.FieldConductivity[std::size_t(c)];
+    sigma->SetTuple2(c, s.real(), s.imag());
+  }
+  for (vtkDataArray* a : { potential.Get(), potentialMagnitude.Get() })
+    output->GetPointData()->AddArray(a);
+  for (vtkDataArray* a : { jRe.Get(), jIm.Get(), jAbs.Get(), sigma.Get() })
+    output->GetCellData()->AddArray(a);
+  output->GetCellData()->SetActiveVectors("CurrentDensity");
+  output->GetPointData()->SetActiveScalars("PotentialMagnitude");
+
+  vtkFieldData* fd = output->GetFieldData();
+  for (vtkAbstractArray* a : std::initializer_list<vtkAbstractArray*>{ impedance, magnitude, phase,
+         frequency, iterations, method, residual, groundCurrent, assembly, setup, solve })
+    fd->AddArray(a);
+  vtkNew<vtkIntArray> pairs, ground;
+  pairs->SetName("MeasuringPairs");
+  pairs->SetNumberOfComponents(2);
+  for (const auto& [plus, minus] : r.Pairs)
+    pairs->InsertNextTuple2(plus, minus);
+  ground->SetName("GroundPointId");
+  ground->InsertNextValue(r.Ground);
+  auto systemSetup = Array("SystemSetupSeconds", 1, 1);
+  systemSetup->SetValue(0, r.SetupSeconds);
+  auto area = Array("ElectrodeArea", 1, vtkIdType(r.ElectrodeArea.size()));
+  for (std::size_t e = 0; e < r.ElectrodeArea.size(); ++e)
+    area->SetValue(vtkIdType(e), r.ElectrodeArea[e]);
+  vtkNew<vtkStringArray> units;
+  units->SetName("Units");
+  for (const char* u : { "Potential: V", "CurrentDensity: A/m^2", "Conductivity: S/m",
+         "Impedance: ohm", "ImpedancePhase: deg", "Frequency: Hz", "ElectrodeArea: m^2",
+         "GroundCurrent: fraction of I0" })
+    units->InsertNextValue(u);
+  for (vtkAbstractArray* a :
+    std::initializer_list<vtkAbstractArray*>{ pairs, ground, systemSetup, area, units })
+    fd->AddArray(a);
 }
 }
 
@@ -340,476 +374,89 @@ int vtkBioimpedanceSolver::RequestData(
   vtkPointSet* selection = vtkPointSet::GetData(inputVector[2], 0);
   vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector, 0);
   vtkTable* table = vtkTable::GetData(outputVector, 1);
-  if (!input || input->GetNumberOfCells() == 0 || !input->GetPoints())
+  std::string error;
+  auto fail = [&](const std::string& message)
   {
-    vtkErrorMacro("The input has no cells: give a tetrahedral mesh (e.g. from "
-                  "vtkLabelImageTetrahedralMesher and vtkSurfaceLayerExtrusion).");
+    vtkErrorMacro(<< message);
     return 0;
-  }
-  const vtkIdType nCells = input->GetNumberOfCells();
-  const vtkIdType nPoints = input->GetNumberOfPoints();
-  for (vtkIdType c = 0; c < nCells; ++c)
-    if (input->GetCellType(c) != VTK_TETRA)
-    {
-      vtkErrorMacro(
-        "Cell " << c << " is not a tetrahedron (type " << input->GetCellType(c)
-                << "): the solver takes linear tetrahedra only (vtkDataSetTriangleFilter "
-                   "or mesh with vtkLabelImageTetrahedralMesher).");
-      return 0;
-    }
-  vtkDataArray* material = input->GetCellData()->GetArray("Material");
-  if (!material || material->GetNumberOfComponents() != 1)
-  {
-    vtkErrorMacro("The input has no cell data Material: give each tet its material label.");
-    return 0;
-  }
-  vtkDataArray* electrodeIds = input->GetCellData()->GetArray("ElectrodeId");
-  if (!electrodeIds && !selection)
-  {
-    vtkErrorMacro("The input has no cell data ElectrodeId, so no electrodes: add them with "
-                  "vtkSurfaceLayerExtrusion::AddElectrode (or mark the electrode cells).");
-    return 0;
-  }
-  if (std::string error; !pamtk::FiniteTuples(material, error) ||
-      !pamtk::FiniteTuples(electrodeIds, error) ||
-      !pamtk::FiniteParameters(
+  };
+
+  // 1. The mesh [m]: linear tets, positively oriented, none flat, a material each.
+  pamtk::TetMesh mesh;
+  pamtk::TetReadOptions read;
+  read.LengthUnit = this->LengthUnit;
+  vtkDataArray* electrodeIds = input ? input->GetCellData()->GetArray("ElectrodeId") : nullptr;
+  if (!pamtk::FiniteParameters(
         { { "Current", this->Current }, { "ContactImpedance", this->ContactImpedance },
           { "LengthUnit", this->LengthUnit }, { "Tolerance", this->Tolerance } },
-        error))
-  {
-    vtkErrorMacro(<< error);
-    return 0;
-  }
-  if (this->Frequencies.empty())
-  {
-    vtkErrorMacro("No frequency: AddFrequency (Hz).");
-    return 0;
-  }
-  for (double f : this->Frequencies)
-  {
-    if (!(f > 0.0) || !std::isfinite(f))
-    {
-      vtkErrorMacro("The frequency " << f << " Hz is not positive: give frequencies > 0.");
-      return 0;
-    }
-    if (f > MaximumFrequency)
-    {
-      vtkErrorMacro("The frequency " << f
-                                     << " Hz is beyond the tissue model (Gabriel et al. "
-                                        "1996 fit 10 Hz .. 20 GHz; at most "
-                                     << MaximumFrequency << " Hz here): give a lower one.");
-      return 0;
-    }
-  }
+        error) ||
+    !pamtk::ReadTetMesh(input, mesh, error, read) || !pamtk::FiniteTuples(electrodeIds, error))
+    return fail(error);
+  if (!electrodeIds && !selection)
+    return fail("The input has no cell data ElectrodeId, so no electrodes: add them with "
+                "vtkSurfaceLayerExtrusion::AddElectrode (or mark the electrode cells).");
 
-  // Geometry (SI) and electrodes.
-  std::vector<std::array<double, 3>> points(static_cast<std::size_t>(nPoints));
-  for (vtkIdType p = 0; p < nPoints; ++p)
-  {
-    double x[3];
-    input->GetPoint(p, x);
-    for (int d = 0; d < 3; ++d)
-    {
-      if (!std::isfinite(x[d]))
-      {
-        vtkErrorMacro("Point " << p << " has a non-finite coordinate: fix the mesh.");
-        return 0;
-      }
-      points[std::size_t(p)][std::size_t(d)] = x[d] * this->LengthUnit;
-    }
-  }
-  std::vector<std::array<int, 4>> tets(static_cast<std::size_t>(nCells));
-  std::vector<int> electrodeOfTet(static_cast<std::size_t>(nCells));
-  std::vector<int> labelOfTet(static_cast<std::size_t>(nCells));
-  int electrodes = 0;
-  vtkNew<vtkIdList> ids;
-  for (vtkIdType c = 0; c < nCells; ++c)
-  {
-    input->GetCellPoints(c, ids);
-    for (int a = 0; a < 4; ++a)
-      tets[std::size_t(c)][std::size_t(a)] = int(ids->GetId(a));
-    electrodeOfTet[std::size_t(c)] = electrodeIds ? int(electrodeIds->GetComponent(c, 0)) : -1;
-    electrodes = std::max(electrodes, electrodeOfTet[std::size_t(c)] + 1);
-    labelOfTet[std::size_t(c)] = int(material->GetComponent(c, 0));
-  }
-  // VTK's tets may be negatively oriented (e.g. from other meshers): orient them. A tet flat
-  // to rounding has no orientation to trust: an error naming it (bio::MeasureTet).
-  for (vtkIdType c = 0; c < nCells; ++c)
-  {
-    auto& t = tets[std::size_t(c)];
-    const bio::TetMeasure m = bio::MeasureTet(points[std::size_t(t[0])], points[std::size_t(t[1])],
-      points[std::size_t(t[2])], points[std::size_t(t[3])]);
-    if (m.Flat())
-    {
-      auto* names =
-        vtkStringArray::SafeDownCast(input->GetFieldData()->GetAbstractArray("TissueNames"));
-      const int label = labelOfTet[std::size_t(c)];
-      const double unit3 = this->LengthUnit * this->LengthUnit * this->LengthUnit;
-      vtkErrorMacro("Cell " << c << " (Material " << label
-                            << (names && label >= 0 && label < names->GetNumberOfValues()
-                                   ? " '" + names->GetValue(label) + "'"
-                                   : std::string())
-                            << ") is flat: volume " << m.SixVolume / 6.0 / unit3
-                            << " (input units^3) for a longest edge of "
-                            << m.LongestEdge / this->LengthUnit
-                            << ", under the relative tolerance 6 V <= " << bio::FlatTetTolerance
-                            << " x edge^3. Remove or repair flat tets (e.g. re-mesh, or "
-                               "vtkTetrahedralMeshQuality to find them).");
-      return 0;
-    }
-    if (m.SixVolume < 0.0)
-      std::swap(t[2], t[3]);
-  }
-  std::vector<bio::Electrode> surfaces;
-  if (selection)
-  {
-    std::string error;
-    if (!SelectedFaces(selection, input, tets, surfaces, error))
-    {
-      vtkErrorMacro(<< error);
-      return 0;
-    }
-    electrodes = int(surfaces.size());
-  }
-  else
-    surfaces = ElectrodeSurfaces(tets, electrodeOfTet, electrodes, points.size());
-  if (electrodes < 2)
-  {
-    vtkErrorMacro("The mesh has " << electrodes
-                                  << " electrode(s) (cell data ElectrodeId or the face "
-                                     "selection): at least two are needed for a current pair.");
-    return 0;
-  }
-  std::vector<int> pairs = this->Pairs;
-  if (pairs.empty())
-    pairs = { this->SourceElectrode, this->SinkElectrode };
-  for (int e : pairs)
-    if (e < 0 || e >= electrodes)
-    {
-      vtkErrorMacro("Measuring electrode " << e << " does not exist (the mesh has electrodes 0.."
-                                           << electrodes - 1 << ").");
-      return 0;
-    }
-  for (std::size_t k = 0; k < pairs.size(); k += 2)
-    if (pairs[k] == pairs[k + 1])
-    {
-      vtkErrorMacro("The measuring pair (" << pairs[k] << ", " << pairs[k + 1]
-                                           << ") uses one electrode twice.");
-      return 0;
-    }
-  if (this->SourceElectrode < 0 || this->SinkElectrode < 0 || this->SourceElectrode >= electrodes ||
-    this->SinkElectrode >= electrodes || this->SourceElectrode == this->SinkElectrode)
-  {
-    vtkErrorMacro("The current pair (" << this->SourceElectrode << ", " << this->SinkElectrode
-                                       << ") must be two different electrodes of 0.."
-                                       << electrodes - 1 << ".");
-    return 0;
-  }
-
-  // Material properties: the user's table, then tissue names, then the electrode defaults.
-  std::map<int, Property> properties;
-  {
-    static const std::map<std::string, bio::ColeCole> gabriel = bio::ShippedColeColeTable();
-    auto* names =
-      vtkStringArray::SafeDownCast(input->GetFieldData()->GetAbstractArray("TissueNames"));
-    std::vector<int> labels(labelOfTet);
-    std::sort(labels.begin(), labels.end());
-    labels.erase(std::unique(labels.begin(), labels.end()), labels.end());
-    for (int label : labels)
-    {
-      const std::string name =
-        names && label >= 0 && label < names->GetNumberOfValues() ? names->GetValue(label) : "";
-      Property p;
-      if (auto it = gabriel.find(name); it != gabriel.end())
-      {
-        p.Tissue = it->second;
-        properties[label] = p;
-      }
-      else if (name == "Electrode Gel" || name == "Electrode Metal")
-      {
-        p.Fixed = true;
-        p.Sigma = name == "Electrode Gel" ? 1.0 : 1e3;
-        p.EpsR = name == "Electrode Gel" ? 80.0 : 1.0;
-        properties[label] = p;
-      }
-    }
-    if (userTable)
-    {
-      vtkAbstractArray* m = userTable->GetColumnByName("Material");
-      vtkAbstractArray* s = userTable->GetColumnByName("Conductivity");
-      vtkAbstractArray* e = userTable->GetColumnByName("RelativePermittivity");
-      if (!m || !s || !e)
-      {
-        vtkErrorMacro("The material table (input 1) needs the columns Material, Conductivity "
-                      "[S/m] and RelativePermittivity.");
-        return 0;
-      }
-      for (vtkIdType r = 0; r < userTable->GetNumberOfRows(); ++r)
-      {
-        Property p;
-        p.Fixed = true;
-        p.Sigma = s->GetVariantValue(r).ToDouble();
-        p.EpsR = e->GetVariantValue(r).ToDouble();
-        if (!std::isfinite(p.Sigma) || !std::isfinite(p.EpsR) || p.Sigma < 0.0 || p.EpsR < 0.0 ||
-          (p.Sigma == 0.0 && p.EpsR == 0.0))
-        {
-          vtkErrorMacro("Row " << r << " of the material table has Conductivity " << p.Sigma
-                               << " and RelativePermittivity " << p.EpsR
-                               << ": give finite, non-negative values, not both zero.");
-          return 0;
-        }
-        properties[m->GetVariantValue(r).ToInt()] = p;
-      }
-    }
-    std::ostringstream missing;
-    for (int label : labels)
-      if (!properties.count(label))
-        missing << " " << label
-                << (names && label >= 0 && label < names->GetNumberOfValues()
-                       ? " (\"" + names->GetValue(label) + "\")"
-                       : std::string());
-    if (!missing.str().empty())
-    {
-      vtkErrorMacro("No electrical properties for material(s)"
-        << missing.str()
-        << ": name them after Gabriel et al.'s tissues (field data TissueNames, e.g. with "
-           "vtkAssignTissueNames) or give Conductivity and RelativePermittivity in the "
-           "material table (input 1).");
-      return 0;
-    }
-  }
-
-  std::vector<double> contact;
-  if (this->ContactImpedance > 0.0 || !this->ElectrodeContact.empty())
-  {
-    contact.assign(std::size_t(electrodes), this->ContactImpedance);
-    for (const auto& [e, z] : this->ElectrodeContact)
-    {
-      if (e < 0 || e >= electrodes)
-      {
-        vtkErrorMacro("A contact impedance is given for electrode "
-          << e << ", which does not exist (electrodes 0.." << electrodes - 1 << ").");
-        return 0;
-      }
-      contact[std::size_t(e)] = z;
-    }
-    for (int e = 0; e < electrodes; ++e)
-      if (!(contact[std::size_t(e)] > 0.0) || !std::isfinite(contact[std::size_t(e)]))
-      {
-        vtkErrorMacro("Electrode " << e << " has the contact impedance " << contact[std::size_t(e)]
-                                   << " ohm m^2: with the complete electrode model every "
-                                      "electrode needs one > 0 (set ContactImpedance).");
-        return 0;
-      }
-  }
-  std::unique_ptr<bio::ConductorSystem> system;
-  const auto setupStart = std::chrono::steady_clock::now();
-  try
-  {
-    system = std::make_unique<bio::ConductorSystem>(
-      points, tets, surfaces, int(this->GroundPointId), contact);
-  }
-  catch (const std::exception& e)
-  {
-    vtkErrorMacro("Cannot set up the problem: " << e.what() << ".");
-    return 0;
-  }
-
-  const double setupSeconds =
-    std::chrono::duration<double>(std::chrono::steady_clock::now() - setupStart).count();
-  const int nF = int(this->Frequencies.size());
-  const int nP = int(pairs.size() / 2);
-  const int fieldFrequency = std::min(this->FieldFrequencyIndex, nF - 1);
-  auto impedance = Array("Impedance", 2, vtkIdType(nF) * nP);
-  impedance->SetComponentName(0, "R");
-  impedance->SetComponentName(1, "X");
-  auto magnitude = Array("ImpedanceMagnitude", 1, vtkIdType(nF) * nP);
-  auto phase = Array("ImpedancePhase", 1, vtkIdType(nF) * nP);
-  auto frequency = Array("Frequency", 1, nF);
-  auto iterations = vtkSmartPointer<vtkIntArray>::New();
-  iterations->SetName("SolverIterations");
-  iterations->SetNumberOfTuples(nF);
-  auto method = vtkSmartPointer<vtkIntArray>::New();
-  method->SetName("SolverMethod"); // per frequency: 0 GMRES-PRESB, 1 COCG
-  method->SetNumberOfTuples(nF);
-  auto residual = Array("SolverResidual", 1, nF);
-  auto groundCurrent = Array("GroundCurrent", 1, nF);
-  auto assembly = Array("AssemblySeconds", 1, nF);
-  auto setup = Array("PreconditionerSeconds", 1, nF);
-  auto solve = Array("SolveSeconds", 1, nF);
-  for (const char* name : { "Frequency", "Plus", "Minus", "R", "X", "ImpedanceMagnitude", "Phase" })
-    table->AddColumn(Array(name, 1, vtkIdType(nF) * nP));
-
-  output->ShallowCopy(input);
-  bio::Injection injection;
-  injection.Source = this->SourceElectrode;
-  injection.Sink = this->SinkElectrode;
-  injection.Current = this->Current;
-  bio::SolverOptions options;
-  options.Tolerance = this->Tolerance;
-  options.MaxIterations = this->MaxIterations;
-  options.Method =
-    this->SolverMethod == COCG ? bio::KrylovMethod::Cocg : bio::KrylovMethod::PresbGmres;
-  // Warm starts: the previous frequency's potential, or the line in log f through the last
-  // two (U changes smoothly with frequency).
-  std::vector<Complex> previous, older, guess;
-  std::vector<Complex> conductivity(tets.size());
-  // Anisotropic materials: longitudinal = ratio x the material's conductivity along the
-  // cells' FibreDirection.
-  std::unique_ptr<bio::Fibres> fibres;
-  std::vector<double> ratioOfTet;
+  // 2. Electrodes (the face selection or the marked tets), materials and the sweep's options.
+  std::vector<bio::FixedMaterial> rows;
+  if (userTable && !TableMaterials(userTable, rows, error))
+    return fail(error);
+  bio::SweepOptions options;
+  std::vector<std::pair<std::array<int, 3>, int>> faces;
+  if (selection && !SelectedFaces(selection, input, faces, error))
+    return fail(error);
   if (!this->Anisotropy.empty())
   {
     vtkDataArray* direction = input->GetCellData()->GetArray("FibreDirection");
-    if (!direction || direction->GetNumberOfComponents() != 3)
+    if (direction && direction->GetNumberOfComponents() == 3)
     {
-      vtkErrorMacro("Anisotropic materials need cell data FibreDirection (3 components): give "
-                    "the fibre direction of their cells, or RemoveAllMaterialAnisotropies.");
-      return 0;
+      options.Fibres.resize(mesh.Tets.size());
+      for (vtkIdType c = 0; c < input->GetNumberOfCells(); ++c)
+        direction->GetTuple(c, options.Fibres[std::size_t(c)].data());
     }
-    fibres = std::make_unique<bio::Fibres>();
-    fibres->Direction.assign(tets.size(), { 0.0, 0.0, 0.0 });
-    fibres->Longitudinal.assign(tets.size(), 0.0);
-    ratioOfTet.assign(tets.size(), 1.0);
-    std::map<int, double> ratio(this->Anisotropy.begin(), this->Anisotropy.end());
-    for (vtkIdType c = 0; c < nCells; ++c)
-    {
-      const auto it = ratio.find(labelOfTet[std::size_t(c)]);
-      double d[3];
-      direction->GetTuple(c, d);
-      const double length = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
-      if (it == ratio.end() || !(length > 0.0) || !std::isfinite(length))
-        continue;
-      fibres->Direction[std::size_t(c)] = { d[0] / length, d[1] / length, d[2] / length };
-      ratioOfTet[std::size_t(c)] = it->second;
-    }
+    options.Anisotropy.insert(this->Anisotropy.begin(), this->Anisotropy.end());
   }
-  for (int k = 0; k < nF; ++k)
+  options.Frequencies = this->Frequencies;
+  options.Current = { this->SourceElectrode, this->SinkElectrode, this->Current };
+  for (std::size_t k = 0; k + 1 < this->Pairs.size(); k += 2)
+    options.Pairs.emplace_back(this->Pairs[k], this->Pairs[k + 1]);
+  options.Solver.Tolerance = this->Tolerance;
+  options.Solver.MaxIterations = this->MaxIterations;
+  options.Solver.Method =
+    this->SolverMethod == COCG ? bio::KrylovMethod::Cocg : bio::KrylovMethod::PresbGmres;
+  options.FieldFrequency = this->FieldFrequencyIndex;
+  options.Ground = int(this->GroundPointId);
+
+  // 3. The sweep.
+  bio::SweepResult result;
+  try
   {
-    const double f = this->Frequencies[std::size_t(k)];
-    std::map<int, Complex> byLabel;
-    for (const auto& [label, p] : properties)
-      byLabel[label] = p.At(f);
-    for (std::size_t t = 0; t < tets.size(); ++t)
+    std::vector<bio::Electrode> electrodes;
+    if (selection)
+      electrodes = bio::ElectrodesOfFaces(mesh.Tets, mesh.Points.size(), faces);
+    else
     {
-      conductivity[t] = byLabel[labelOfTet[t]];
-      if (fibres)
-        fibres->Longitudinal[t] = ratioOfTet[t] * conductivity[t];
+      std::vector<int> electrodeOfTet(mesh.Tets.size());
+      for (vtkIdType c = 0; c < input->GetNumberOfCells(); ++c)
+        electrodeOfTet[std::size_t(c)] = int(electrodeIds->GetComponent(c, 0));
+      electrodes = bio::ElectrodeSurfaces(mesh.Tets, electrodeOfTet, mesh.Points.size());
     }
-    bio::FieldSolution s;
-    try
-    {
-      if (!older.empty())
-      {
-        const double step = std::log(f / this->Frequencies[std::size_t(k - 1)]) /
-          std::log(this->Frequencies[std::size_t(k - 1)] / this->Frequencies[std::size_t(k - 2)]);
-        guess.resize(previous.size());
-        for (std::size_t i = 0; i < guess.size(); ++i)
-          guess[i] = previous[i] + step * (previous[i] - older[i]);
-      }
-      else
-        guess = previous;
-      s = system->Solve(
-        conductivity, injection, options, guess.empty() ? nullptr : &guess, fibres.get());
-    }
-    catch (const std::exception& e)
-    {
-      vtkErrorMacro("At " << f << " Hz: " << e.what() << ".");
-      return 0;
-    }
-    frequency->SetValue(k, f);
-    iterations->SetValue(k, s.Iterations);
-    method->SetValue(k, s.Method == bio::KrylovMethod::Cocg ? COCG : PRESB_GMRES);
-    residual->SetValue(k, s.RelativeResidual);
-    groundCurrent->SetValue(k, s.GroundCurrent);
-    assembly->SetValue(k, s.AssemblySeconds);
-    setup->SetValue(k, s.PreconditionerSeconds);
-    solve->SetValue(k, s.SolveSeconds);
-    for (int p = 0; p < nP; ++p)
-    {
-      const Complex z = bio::TransferImpedance(
-        s, pairs[std::size_t(2 * p)], pairs[std::size_t(2 * p + 1)], injection);
-      const vtkIdType row = vtkIdType(k) * nP + p;
-      const double deg = std::arg(z) * 180.0 / M_PI;
-      impedance->SetTuple2(row, z.real(), z.imag());
-      magnitude->SetValue(row, std::abs(z));
-      phase->SetValue(row, deg);
-      const double values[7] = { f, double(pairs[std::size_t(2 * p)]),
-        double(pairs[std::size_t(2 * p + 1)]), z.real(), z.imag(), std::abs(z), deg };
-      for (int c = 0; c < 7; ++c)
-        vtkDoubleArray::SafeDownCast(table->GetColumn(c))->SetValue(row, values[c]);
-    }
-    if (k == fieldFrequency)
-    {
-      auto potential = Array("Potential", 2, nPoints);
-      potential->SetComponentName(0, "Real");
-      potential->SetComponentName(1, "Imaginary");
-      auto potentialMagnitude = Array("PotentialMagnitude", 1, nPoints);
-      for (vtkIdType i = 0; i < nPoints; ++i)
-      {
-        const Complex u = s.Potential[std::size_t(i)];
-        potential->SetTuple2(i, u.real(), u.imag());
-        potentialMagnitude->SetValue(i, std::abs(u));
-      }
-      auto jRe = Array("CurrentDensity", 3, nCells);
-      auto jIm = Array("CurrentDensityImaginary", 3, nCells);
-      auto jAbs = Array("CurrentDensityMagnitude", 1, nCells);
-      auto sigma = Array("Conductivity", 2, nCells);
-      sigma->SetComponentName(0, "Real");
-      sigma->SetComponentName(1, "Imaginary");
-      for (vtkIdType c = 0; c < nCells; ++c)
-      {
-        const auto& J = s.Current[std::size_t(c)];
-        jRe->SetTuple3(c, J[0].real(), J[1].real(), J[2].real());
-        jIm->SetTuple3(c, J[0].imag(), J[1].imag(), J[2].imag());
-        jAbs->SetValue(c, std::sqrt(std::norm(J[0]) + std::norm(J[1]) + std::norm(J[2])));
-        sigma->SetTuple2(
-          c, conductivity[std::size_t(c)].real(), conductivity[std::size_t(c)].imag());
-      }
-      output->GetPointData()->AddArray(potential);
-      output->GetPointData()->AddArray(potentialMagnitude);
-      output->GetCellData()->AddArray(jRe);
-      output->GetCellData()->AddArray(jIm);
-      output->GetCellData()->AddArray(jAbs);
-      output->GetCellData()->AddArray(sigma);
-      output->GetCellData()->SetActiveVectors("CurrentDensity");
-      output->GetPointData()->SetActiveScalars("PotentialMagnitude");
-    }
-    older = std::move(previous);
-    previous = std::move(s.Potential);
-    if (k > 0 && f == this->Frequencies[std::size_t(k - 1)])
-      older.clear(); // a repeated frequency: no line through the two (frequencies are > 0)
-    this->UpdateProgress(double(k + 1) / nF);
+    std::vector<int> labels(mesh.Materials);
+    std::sort(labels.begin(), labels.end());
+    labels.erase(std::unique(labels.begin(), labels.end()), labels.end());
+    const auto materials = bio::ResolveMaterials(labels, TissueNames(input), rows);
+    options.Contact = bio::ContactImpedances(
+      int(electrodes.size()), this->ContactImpedance, this->ElectrodeContact);
+    result = bio::RunSweep(
+      mesh, electrodes, materials, options, [this](double f) { this->UpdateProgress(f); });
+  }
+  catch (const std::exception& e)
+  {
+    return fail(e.what());
   }
 
-  vtkFieldData* fd = output->GetFieldData();
-  for (vtkAbstractArray* a : std::initializer_list<vtkAbstractArray*>{ impedance, magnitude, phase,
-         frequency, iterations, method, residual, groundCurrent, assembly, setup, solve })
-    fd->AddArray(a);
-  auto pairArray = vtkSmartPointer<vtkIntArray>::New();
-  pairArray->SetName("MeasuringPairs");
-  pairArray->SetNumberOfComponents(2);
-  for (int p = 0; p < nP; ++p)
-    pairArray->InsertNextTuple2(pairs[std::size_t(2 * p)], pairs[std::size_t(2 * p + 1)]);
-  fd->AddArray(pairArray);
-  auto ground = vtkSmartPointer<vtkIntArray>::New();
-  ground->SetName("GroundPointId");
-  ground->InsertNextValue(system->Ground());
-  fd->AddArray(ground);
-  auto systemSetup = Array("SystemSetupSeconds", 1, 1);
-  systemSetup->SetValue(0, setupSeconds);
-  fd->AddArray(systemSetup);
-  auto area = Array("ElectrodeArea", 1, electrodes);
-  for (int e = 0; e < electrodes; ++e)
-    area->SetValue(e, system->ElectrodeArea(e));
-  fd->AddArray(area);
-  auto units = vtkSmartPointer<vtkStringArray>::New();
-  units->SetName("Units");
-  for (const char* u : { "Potential: V", "CurrentDensity: A/m^2", "Conductivity: S/m",
-         "Impedance: ohm", "ImpedancePhase: deg", "Frequency: Hz", "ElectrodeArea: m^2",
-         "GroundCurrent: fraction of I0" })
-    units->InsertNextValue(u);
-  fd->AddArray(units);
+  // 4. The outputs: the input with the fields, the impedance table.
+  output->ShallowCopy(input);
+  WriteSweep(result, PRESB_GMRES, COCG, output, table);
   return 1;
 }
 

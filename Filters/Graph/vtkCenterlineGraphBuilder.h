@@ -28,9 +28,9 @@
  * centerline out of a tube and back (shorter than Delta) is treated as inside, and a passage
  * through another tube shorter than Delta as outside, so noise does not create loops.
  *
- * Output port 0, the graph (DESIGN.md contract): one polyline cell per edge along the merged
- * centerline geometry, oriented from inlet to outlet as the centerline that created it; node k
- * is point id k, shared by all its edges. Cell data `EdgeId`, `StartNodeId`, `EndNodeId`,
+ * Output port 0, the graph (ARCHITECTURE.md's data contract): one polyline cell per edge along the
+ * merged centerline geometry, oriented from inlet to outlet as the centerline that created it; node
+ * k is point id k, shared by all its edges. Cell data `EdgeId`, `StartNodeId`, `EndNodeId`,
  * `Length` (arc length, input units), `MeanRadius` (length-weighted); point data radius (named
  * as the input array).
  * Output port 1, the nodes: one vertex per node, point data `NodeId`, `Degree`, `NodeType`

@@ -2,8 +2,10 @@
 
 #include "pamtkInputChecks.h"
 
+#include "GraphNetwork.h"
 #include "NetworkSolver.h"
 #include "PeriodicSimulation.h"
+#include "PhysicalConstants.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
@@ -43,6 +45,8 @@ struct vtkNetworkHemodynamics::Simulation
 };
 
 vtkNetworkHemodynamics::vtkNetworkHemodynamics()
+  : Density(pamtk::BloodDensity)
+  , Viscosity(pamtk::BloodViscosity)
 {
   this->SetNumberOfInputPorts(2);
   this->SetNumberOfOutputPorts(2);
@@ -111,6 +115,94 @@ vtkSmartPointer<vtkDoubleArray> Named(const std::string& name, vtkIdType n)
 }
 }
 
+bool vtkNetworkHemodynamics::NetworkOptions(vtkTable* inletTable, GraphNetworkOptions& o)
+{
+  o.Density = this->Density;
+  o.FrictionLaw.Type =
+    this->FrictionModel == PROFILE_FRICTION ? FrictionType::Profile : FrictionType::Paper;
+  o.FrictionLaw.Nu = this->Viscosity / this->Density;
+  o.FrictionLaw.Gamma = this->VelocityProfileGamma;
+  o.Wall = this->WallLaw == BETA ? WallLawType::Beta : WallLawType::ExpLn;
+  o.ReferencePressure = this->ReferencePressure;
+  o.DefaultWaveSpeed = this->DefaultWaveSpeed;
+  o.CellSize = this->CellSize * this->LengthUnit;
+  o.Inlet = this->InletQuantity == VELOCITY ? InletQuantity::Velocity
+    : this->InletQuantity == PRESSURE       ? InletQuantity::Pressure
+                                            : InletQuantity::Flow;
+  if (inletTable)
+  {
+    vtkDataArray* t =
+      vtkArrayDownCast<vtkDataArray>(inletTable->GetColumnByName(this->InletTimeArrayName));
+    vtkDataArray* q =
+      vtkArrayDownCast<vtkDataArray>(inletTable->GetColumnByName(this->InletFlowArrayName));
+    if (!t || !q)
+    {
+      vtkErrorMacro("The inlet table has no numeric columns '"
+        << this->InletTimeArrayName << "' and '" << this->InletFlowArrayName << "'.");
+      return false;
+    }
+    for (vtkIdType i = 0; i < t->GetNumberOfTuples(); ++i)
+    {
+      o.InletTable.Times.push_back(t->GetTuple1(i));
+      o.InletTable.Values.push_back(q->GetTuple1(i));
+    }
+  }
+  else
+  {
+    o.InletTable.Times = { 0.0 };
+    o.InletTable.Values = { this->InletFlow };
+  }
+  o.InletTable.Period = this->CardiacPeriod;
+  o.Outlet = this->OutletModel == REFLECTION ? OutletModel::Reflection
+    : this->OutletModel == WINDKESSEL        ? OutletModel::Windkessel
+                                             : OutletModel::Resistance;
+  o.OutletResistance = this->OutletResistance;
+  o.WindkesselR1 = this->WindkesselR1;
+  o.WindkesselR2 = this->WindkesselR2;
+  o.WindkesselC = this->WindkesselC;
+  o.OutletReflection = this->OutletReflection;
+  o.VenousPressure = this->VenousPressure;
+  o.TotalPressureJunctions = this->JunctionPressure == TOTAL_PRESSURE;
+  vtkPolyData* input = vtkPolyData::SafeDownCast(this->GetInputDataObject(0, 0));
+  o.OutletValue = [input](long long p, const std::string& name, double fallback)
+  { return PointValue(input, name.c_str(), vtkIdType(p), fallback); };
+  return true;
+}
+
+void vtkNetworkHemodynamics::GraphVessels(vtkPolyData* input, vtkDataArray* radius,
+  std::vector<GraphVessel>& vessels, std::vector<std::vector<vtkIdType>>& edgePoints)
+{
+  // Lengths are scaled by LengthUnit, the rest is SI.
+  const std::pair<const char*, double> arrays[] = { { "Length", this->LengthUnit },
+    { "StenosisDiameterFactor", 1.0 }, { "StenosisResistanceFactor", 1.0 }, { "YoungModulus", 1.0 },
+    { "WallThickness", this->LengthUnit }, { "WaveSpeed", 1.0 }, { "Beta", 1.0 },
+    { "StartResistance", 1.0 }, { "EndResistance", 1.0 }, { "StenosisExpansionCoefficient", 1.0 } };
+  vtkNew<vtkIdList> ids;
+  vtkCellArray* lines = input->GetLines();
+  lines->InitTraversal();
+  for (vtkIdType cell = 0; lines->GetNextCell(ids); ++cell)
+  {
+    // Line cells come after vertex cells in vtkPolyData's cell ids.
+    const vtkIdType cellId = input->GetNumberOfVerts() + cell;
+    GraphVessel v;
+    for (vtkIdType i = 0; i < ids->GetNumberOfIds(); ++i)
+    {
+      std::array<double, 3> x;
+      input->GetPoint(ids->GetId(i), x.data());
+      for (double& c : x)
+        c *= this->LengthUnit;
+      v.Points.push_back(ids->GetId(i));
+      v.Positions.push_back(x);
+    }
+    v.Values["Radius"] = radius->GetTuple1(cellId) * this->LengthUnit;
+    for (const auto& [name, unit] : arrays)
+      if (vtkDataArray* a = input->GetCellData()->GetArray(name))
+        v.Values[name] = a->GetTuple1(cellId) * unit;
+    vessels.push_back(std::move(v));
+    edgePoints.emplace_back(ids->begin(), ids->end());
+  }
+}
+
 int vtkNetworkHemodynamics::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -148,25 +240,6 @@ int vtkNetworkHemodynamics::RequestData(
   if (!this->Result || this->ResultTime != key)
   {
     auto sim = std::make_unique<Simulation>();
-    Network& net = sim->Net;
-    net.Rho = this->Density;
-    net.FrictionLaw.Type =
-      this->FrictionModel == PROFILE_FRICTION ? FrictionType::Profile : FrictionType::Paper;
-    net.FrictionLaw.Nu = this->Viscosity / this->Density;
-    net.FrictionLaw.Gamma = this->VelocityProfileGamma;
-
-    // Vessels from the polylines; nodes from their end points.
-    std::map<vtkIdType, int> nodeOfPoint;
-    std::vector<vtkIdType> pointOfNode;
-    auto node = [&](vtkIdType p)
-    {
-      auto it = nodeOfPoint.find(p);
-      if (it != nodeOfPoint.end())
-        return it->second;
-      nodeOfPoint[p] = int(pointOfNode.size());
-      pointOfNode.push_back(p);
-      return int(pointOfNode.size()) - 1;
-    };
     vtkDataArray* radius = input->GetCellData()->GetArray("ReferenceRadius");
     if (!radius)
       radius = input->GetCellData()->GetArray("MeanRadius");
@@ -177,142 +250,23 @@ int vtkNetworkHemodynamics::RequestData(
         "its radius (vtkCenterlineGraphBuilder writes MeanRadius).");
       return 0;
     }
-    vtkNew<vtkIdList> ids;
-    vtkCellArray* lines = input->GetLines();
-    lines->InitTraversal();
-    for (vtkIdType cell = 0; lines->GetNextCell(ids); ++cell)
+    GraphNetworkOptions options;
+    if (!this->NetworkOptions(inletTable, options))
+      return 0;
+    std::vector<GraphVessel> vessels;
+    this->GraphVessels(input, radius, vessels, sim->EdgePoints);
+    try
     {
-      // Line cells come after vertex cells in vtkPolyData's cell ids.
-      const vtkIdType cellId = input->GetNumberOfVerts() + cell;
-      if (ids->GetNumberOfIds() < 2)
-      {
-        vtkErrorMacro("Vessel " << cell << " has fewer than 2 points.");
-        return 0;
-      }
-      std::vector<vtkIdType> points(ids->begin(), ids->end());
-      std::vector<double> s(1, 0.0);
-      for (std::size_t i = 1; i < points.size(); ++i)
-      {
-        double a[3], b[3];
-        input->GetPoint(points[i - 1], a);
-        input->GetPoint(points[i], b);
-        s.push_back(s.back() + std::sqrt(vtkMath::Distance2BetweenPoints(a, b)) * this->LengthUnit);
-      }
-      Vessel v;
-      v.Name = "vessel " + std::to_string(cell);
-      v.StartNode = node(points.front());
-      v.EndNode = node(points.back());
-      v.Length = CellValue(input, "Length", cellId, s.back() / this->LengthUnit) * this->LengthUnit;
-      const double r = radius->GetTuple1(cellId) * this->LengthUnit;
-      if (!(r > 0.0) || !std::isfinite(r) || !(v.Length > 0.0) || !std::isfinite(v.Length))
-      {
-        vtkErrorMacro("Vessel " << cell << " has radius " << r << " m and length " << v.Length
-                                << " m: both must be positive and finite.");
-        return 0;
-      }
-      const double diameterFactor = CellValue(input, "StenosisDiameterFactor", cellId, 1.0);
-      v.Wall.S0 = M_PI * r * r * diameterFactor * diameterFactor;
-      v.FrictionFactor = CellValue(input, "StenosisResistanceFactor", cellId, 1.0);
-      double c0 = this->DefaultWaveSpeed;
-      if (input->GetCellData()->GetArray("YoungModulus") &&
-        input->GetCellData()->GetArray("WallThickness"))
-      {
-        // Moens-Korteweg: c = sqrt(E h / (rho d))
-        const double E = CellValue(input, "YoungModulus", cellId, 0.0);
-        const double h = CellValue(input, "WallThickness", cellId, 0.0) * this->LengthUnit;
-        c0 = std::sqrt(E * h / (2.0 * this->Density * r));
-      }
-      v.Wall.C0 = CellValue(input, "WaveSpeed", cellId, c0);
-      v.Wall.Rho = this->Density;
-      v.Wall.P0 = this->ReferencePressure;
-      v.Wall.Type = this->WallLaw == BETA ? WallLawType::Beta : WallLawType::ExpLn;
-      v.Wall.BetaPa = CellValue(input, "Beta", cellId, 2.0 * this->Density * v.Wall.C0 * v.Wall.C0);
-      v.StartResistance = CellValue(input, "StartResistance", cellId, 0.0);
-      v.EndResistance = CellValue(input, "EndResistance", cellId, 0.0);
-      if (diameterFactor < 1.0)
-      {
-        // The stenosis's expansion loss at its distal end (Young and Tsai 1973): flow leaving
-        // the lumen S_s for the normal S_0 loses Kt rho / 2 (Q / S_s - Q / S_0)^2.
-        const double kt = CellValue(input, "StenosisExpansionCoefficient", cellId, 1.52);
-        const double s0 = M_PI * r * r;
-        v.EndLoss = 0.5 * kt * this->Density * std::pow(1.0 / v.Wall.S0 - 1.0 / s0, 2);
-      }
-      v.Cells = std::max(2, int(std::ceil(v.Length / (this->CellSize * this->LengthUnit) - 1e-9)));
-      for (double& x : s) // the polyline's abscissa scaled to the vessel's length
-        x *= s.back() > 0.0 ? v.Length / s.back() : 0.0;
-      net.Vessels.push_back(v);
-      sim->EdgePoints.push_back(points);
-      sim->EdgeAbscissa.push_back(s);
+      GraphNetwork graph = BuildGraphNetwork(vessels, options);
+      sim->Net = std::move(graph.Net);
+      sim->EdgeAbscissa = std::move(graph.Abscissa);
     }
-
-    // Boundary conditions: inlets where vessels start, outlets where they end.
-    std::vector<int> starts(pointOfNode.size(), 0), ends(pointOfNode.size(), 0);
-    for (const Vessel& v : net.Vessels)
+    catch (const std::exception& e)
     {
-      ++starts[v.StartNode];
-      ++ends[v.EndNode];
+      vtkErrorMacro(<< e.what());
+      return 0;
     }
-    PeriodicTable inflow;
-    if (inletTable)
-    {
-      vtkDataArray* t =
-        vtkArrayDownCast<vtkDataArray>(inletTable->GetColumnByName(this->InletTimeArrayName));
-      vtkDataArray* q =
-        vtkArrayDownCast<vtkDataArray>(inletTable->GetColumnByName(this->InletFlowArrayName));
-      if (!t || !q)
-      {
-        vtkErrorMacro("The inlet table has no numeric columns '"
-          << this->InletTimeArrayName << "' and '" << this->InletFlowArrayName << "'.");
-        return 0;
-      }
-      for (vtkIdType i = 0; i < t->GetNumberOfTuples(); ++i)
-      {
-        inflow.Times.push_back(t->GetTuple1(i));
-        inflow.Values.push_back(q->GetTuple1(i));
-      }
-    }
-    else
-    {
-      inflow.Times = { 0.0 };
-      inflow.Values = { this->InletFlow };
-    }
-    inflow.Period = this->CardiacPeriod;
-    net.Nodes.resize(pointOfNode.size());
-    for (std::size_t n = 0; n < pointOfNode.size(); ++n)
-    {
-      NodeCondition& c = net.Nodes[n];
-      if (starts[n] + ends[n] != 1)
-      {
-        c.TotalPressure = this->JunctionPressure == TOTAL_PRESSURE;
-        continue; // a junction
-      }
-      const vtkIdType p = pointOfNode[n];
-      if (starts[n] == 1)
-      {
-        c.Kind = this->InletQuantity == VELOCITY ? NodeKind::InletVelocity
-          : this->InletQuantity == PRESSURE      ? NodeKind::InletPressure
-                                                 : NodeKind::InletFlow;
-        c.Table = inflow;
-      }
-      else if (this->OutletModel == REFLECTION)
-      {
-        c.Kind = NodeKind::OutletReflection;
-        c.Reflection = PointValue(input, "ReflectionCoefficient", p, this->OutletReflection);
-      }
-      else if (this->OutletModel == WINDKESSEL)
-      {
-        c.Kind = NodeKind::OutletWindkessel;
-        c.R1 = PointValue(input, "WindkesselR1", p, this->WindkesselR1);
-        c.R2 = PointValue(input, "WindkesselR2", p, this->WindkesselR2);
-        c.C = PointValue(input, "WindkesselC", p, this->WindkesselC);
-      }
-      else
-      {
-        c.Kind = NodeKind::OutletResistance;
-        c.R1 = PointValue(input, "OutletResistance", p, this->OutletResistance);
-      }
-      c.VenousPressure = this->VenousPressure;
-    }
+    Network& net = sim->Net;
 
     try
     {
@@ -324,7 +278,7 @@ int vtkNetworkHemodynamics::RequestData(
       cycles.MaximumCycles = this->MaximumCycles;
       cycles.Tolerance = this->ConvergenceTolerance;
       cycles.SamplesPerCycle = this->NumberOfTimeSteps;
-      this->UpdateProgress(0.05);
+      cycles.Progress = [this](int done, int most) { this->UpdateProgress(double(done) / most); };
       sim->Cycle = RunCycles(solver, cycles);
     }
     catch (const std::exception& e)

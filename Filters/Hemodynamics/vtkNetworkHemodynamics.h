@@ -72,6 +72,18 @@
 #include "vtkPolyDataAlgorithm.h"
 
 #include <memory>
+#include <vector>
+
+class vtkDataArray;
+class vtkTable;
+namespace pamtk
+{
+namespace hemo
+{
+struct GraphNetworkOptions;
+struct GraphVessel;
+}
+}
 
 class PAMTKFILTERS_EXPORT vtkNetworkHemodynamics : public vtkPolyDataAlgorithm
 {
@@ -214,8 +226,8 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   double LengthUnit = 1e-3;
-  double Density = 1050.0;
-  double Viscosity = 0.004;
+  double Density;   // pamtk::BloodDensity (the constructor)
+  double Viscosity; // pamtk::BloodViscosity
   int WallLaw = EXP_LN;
   double ReferencePressure = 0.0;
   double DefaultWaveSpeed = 8.0;
@@ -244,6 +256,12 @@ private:
   vtkNetworkHemodynamics(const vtkNetworkHemodynamics&) = delete;
   void operator=(const vtkNetworkHemodynamics&) = delete;
   struct Simulation;
+  // The filter's settings as the core's options (false, with an error, for a bad inlet table)
+  // and the graph's polylines as the core's vessels.
+  bool NetworkOptions(vtkTable* inletTable, pamtk::hemo::GraphNetworkOptions& options);
+  void GraphVessels(vtkPolyData* input, vtkDataArray* radius,
+    std::vector<pamtk::hemo::GraphVessel>& vessels,
+    std::vector<std::vector<vtkIdType>>& edgePoints);
   std::unique_ptr<Simulation> Result; // the last run, reused for other time steps
   vtkMTimeType ResultTime = 0;
 };

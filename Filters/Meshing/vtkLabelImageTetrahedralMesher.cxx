@@ -1,5 +1,7 @@
 #include "vtkLabelImageTetrahedralMesher.h"
 
+#include "pamtkTetMeshConversion.h"
+
 #include "pamtkInputChecks.h"
 
 #include "LabelComponents.h"
@@ -215,9 +217,6 @@ int vtkLabelImageTetrahedralMesher::RequestData(
   input->GetOrigin(origin);
   input->GetSpacing(spacing);
   const double* direction = input->GetDirectionMatrix()->GetData();
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  points->SetNumberOfPoints(vtkIdType(mesh.Points.size()));
   double flip = 1.0; // a negative spacing or a mirroring direction reverses orientation
   for (int d = 0; d < 3; ++d)
     flip *= spacing[d] < 0.0 ? -1.0 : 1.0;
@@ -227,29 +226,14 @@ int vtkLabelImageTetrahedralMesher::RequestData(
     double local[3];
     for (int d = 0; d < 3; ++d)
       local[d] = (mesh.Points[p][d] / image.Spacing[d] + extent[2 * d]) * spacing[d];
-    double x[3];
     for (int r = 0; r < 3; ++r)
-      x[r] = origin[r] + direction[3 * r] * local[0] + direction[3 * r + 1] * local[1] +
-        direction[3 * r + 2] * local[2];
-    points->SetPoint(vtkIdType(p), x);
+      mesh.Points[p][r] = origin[r] + direction[3 * r] * local[0] +
+        direction[3 * r + 1] * local[1] + direction[3 * r + 2] * local[2];
   }
-  vtkNew<vtkCellArray> cells;
-  cells->AllocateExact(vtkIdType(mesh.Tets.size()), vtkIdType(4 * mesh.Tets.size()));
-  vtkNew<vtkIntArray> material;
-  material->SetName("Material");
-  material->SetNumberOfTuples(vtkIdType(mesh.Tets.size()));
-  for (std::size_t t = 0; t < mesh.Tets.size(); ++t)
-  {
-    vtkIdType ids[4] = { mesh.Tets[t][0], mesh.Tets[t][1], mesh.Tets[t][2], mesh.Tets[t][3] };
-    if (flip < 0.0)
-      std::swap(ids[2], ids[3]);
-    cells->InsertNextCell(4, ids);
-    material->SetValue(vtkIdType(t), mesh.Materials[t]);
-  }
-  output->SetPoints(points);
-  output->SetCells(VTK_TETRA, cells);
-  output->GetCellData()->AddArray(material);
-  output->GetCellData()->SetActiveScalars("Material");
+  if (flip < 0.0)
+    for (auto& t : mesh.Tets)
+      std::swap(t[2], t[3]);
+  pamtk::WriteTetMesh(mesh, output);
   output->GetFieldData()->PassData(input->GetFieldData());
   if (this->MinimumComponentSize > 1)
   {

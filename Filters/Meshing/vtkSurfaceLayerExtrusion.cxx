@@ -1,5 +1,8 @@
 #include "vtkSurfaceLayerExtrusion.h"
 
+#include "ElectrodeTissues.h"
+#include "pamtkTetMeshConversion.h"
+
 #include "pamtkInputChecks.h"
 
 #include "SurfaceLayer.h"
@@ -121,27 +124,15 @@ int vtkSurfaceLayerExtrusion::RequestData(
     return 0;
   }
 
-  pamtk::meshing::TetMesh mesh;
-  mesh.Points.resize(std::size_t(input->GetNumberOfPoints()));
-  for (vtkIdType p = 0; p < input->GetNumberOfPoints(); ++p)
-    input->GetPoint(p, mesh.Points[std::size_t(p)].data());
-  int largest = 0;
-  vtkNew<vtkIdList> ids;
-  for (vtkIdType c = 0; c < input->GetNumberOfCells(); ++c)
+  pamtk::TetMesh mesh;
+  pamtk::TetReadOptions read;
+  read.FlatIsError = false; // the layer's quality step reports its slivers
+  if (std::string error; !pamtk::ReadTetMesh(input, mesh, error, read))
   {
-    if (input->GetCellType(c) != VTK_TETRA)
-    {
-      vtkErrorMacro("Cell " << c << " is not a tetrahedron: the layer needs a tetrahedral mesh.");
-      return 0;
-    }
-    input->GetCellPoints(c, ids);
-    mesh.Tets.push_back(
-      { int(ids->GetId(0)), int(ids->GetId(1)), int(ids->GetId(2)), int(ids->GetId(3)) });
-    if (pamtk::meshing::TetVolume(mesh, mesh.Tets.size() - 1) < 0.0)
-      std::swap(mesh.Tets.back()[2], mesh.Tets.back()[3]);
-    mesh.Materials.push_back(int(material->GetTuple1(c)));
-    largest = std::max(largest, mesh.Materials.back());
+    vtkErrorMacro(<< error);
+    return 0;
   }
+  const int largest = std::max(0, *std::max_element(mesh.Materials.begin(), mesh.Materials.end()));
   const int layerMaterial = this->LayerMaterial >= 0 ? this->LayerMaterial : largest + 1;
   // The electrodes' materials, checked before the layer is made: labels no input tet has (by
   // default past both the input's largest and the layer's, so that a layer material given inside
@@ -259,34 +250,19 @@ int vtkSurfaceLayerExtrusion::RequestData(
     }
   }
 
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  points->SetNumberOfPoints(vtkIdType(r.Mesh.Points.size()));
-  for (std::size_t p = 0; p < r.Mesh.Points.size(); ++p)
-    points->SetPoint(vtkIdType(p), r.Mesh.Points[p].data());
-  vtkNew<vtkCellArray> cells;
-  cells->AllocateExact(vtkIdType(r.Mesh.Tets.size()), vtkIdType(4 * r.Mesh.Tets.size()));
-  vtkNew<vtkIntArray> materials, layers, electrodes;
-  materials->SetName("Material");
+  pamtk::WriteTetMesh(r.Mesh, output);
+  vtkNew<vtkIntArray> layers, electrodes;
   layers->SetName("LayerId");
   electrodes->SetName("ElectrodeId");
-  for (vtkIntArray* a : { materials.Get(), layers.Get(), electrodes.Get() })
+  for (vtkIntArray* a : { layers.Get(), electrodes.Get() })
     a->SetNumberOfTuples(vtkIdType(r.Mesh.Tets.size()));
   for (std::size_t t = 0; t < r.Mesh.Tets.size(); ++t)
   {
-    const vtkIdType tet[4] = { r.Mesh.Tets[t][0], r.Mesh.Tets[t][1], r.Mesh.Tets[t][2],
-      r.Mesh.Tets[t][3] };
-    cells->InsertNextCell(4, tet);
-    materials->SetValue(vtkIdType(t), r.Mesh.Materials[t]);
     layers->SetValue(vtkIdType(t), r.LayerOfTet[t]);
     electrodes->SetValue(vtkIdType(t), electrodeOfTet[t]);
   }
-  output->SetPoints(points);
-  output->SetCells(VTK_TETRA, cells);
-  output->GetCellData()->AddArray(materials);
   output->GetCellData()->AddArray(layers);
   output->GetCellData()->AddArray(electrodes);
-  output->GetCellData()->SetActiveScalars("Material");
 
   vtkFieldData* fd = output->GetFieldData();
   fd->PassData(input->GetFieldData());
@@ -301,8 +277,8 @@ int vtkSurfaceLayerExtrusion::RequestData(
     {
       while (extended->GetNumberOfValues() <= std::max(gel, metal))
         extended->InsertNextValue("");
-      extended->SetValue(gel, "Electrode Gel");
-      extended->SetValue(metal, "Electrode Metal");
+      extended->SetValue(gel, pamtk::ElectrodeGel.Name);
+      extended->SetValue(metal, pamtk::ElectrodeMetal.Name);
     }
     fd->RemoveArray("TissueNames");
     fd->AddArray(extended);

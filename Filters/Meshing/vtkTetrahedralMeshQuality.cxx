@@ -1,5 +1,7 @@
 #include "vtkTetrahedralMeshQuality.h"
 
+#include "pamtkTetMeshConversion.h"
+
 #include "pamtkInputChecks.h"
 
 #include "LabelImageMesher.h" // TetVolume, TetDihedralRange
@@ -47,15 +49,13 @@ int vtkTetrahedralMeshQuality::RequestData(
     return 0;
   }
   const vtkIdType n = input->GetNumberOfCells();
-  for (vtkIdType c = 0; c < n; ++c)
-    if (input->GetCellType(c) != VTK_TETRA)
-    {
-      vtkErrorMacro("Cell " << c << " is not a tetrahedron.");
-      return 0;
-    }
   vtkDataArray* material = input->GetCellData()->GetArray("Material");
-  if (std::string error; !pamtk::FinitePoints(input->GetPoints(), error) ||
-      !pamtk::FiniteTuples(material, error) ||
+  // The mesh as it is (inverted and flat tets are what the report counts), materials if any.
+  pamtk::TetMesh mesh;
+  pamtk::TetReadOptions read;
+  read.MaterialArray = material ? "Material" : nullptr;
+  read.Orient = read.FlatIsError = false;
+  if (std::string error; !pamtk::ReadTetMesh(input, mesh, error, read) ||
       !pamtk::FiniteParameters({ { "HistogramBinWidth", this->HistogramBinWidth } }, error))
   {
     vtkErrorMacro(<< error);
@@ -87,24 +87,16 @@ int vtkTetrahedralMeshQuality::RequestData(
   std::map<int, Stats> stats;
   const int bins = int(std::ceil(90.0 / this->HistogramBinWidth));
   std::map<int, std::vector<long>> counts;
-  pamtk::meshing::TetMesh tet;
-  tet.Points.resize(4);
-  tet.Tets = { { 0, 1, 2, 3 } };
   for (vtkIdType c = 0; c < n; ++c)
   {
-    vtkIdType np;
-    const vtkIdType* ids;
-    input->GetCellPoints(c, np, ids);
-    for (int i = 0; i < 4; ++i)
-      input->GetPoint(ids[i], tet.Points[i].data());
-    const auto range = pamtk::meshing::TetDihedralRange(tet, 0);
-    const double v = pamtk::meshing::TetVolume(tet, 0);
+    const auto range = pamtk::meshing::TetDihedralRange(mesh, std::size_t(c));
+    const double v = pamtk::meshing::TetVolume(mesh, std::size_t(c));
     const double rr = radiusRatio ? radiusRatio->GetTuple1(c) : 0.0;
     minAngle->SetValue(c, range[0]);
     maxAngle->SetValue(c, range[1]);
     ratio->SetValue(c, rr);
     volume->SetValue(c, v);
-    const int m = material ? int(material->GetTuple1(c)) : 0;
+    const int m = material ? mesh.Materials[std::size_t(c)] : 0;
     Stats& s = stats[m];
     ++s.Tets;
     s.Inverted += v <= 0.0;

@@ -1,5 +1,8 @@
 #include "vtkAnthropometricScaling.h"
 
+#include "BodyParts.h"
+#include "pamtkImageConversion.h"
+
 #include "pamtkInputChecks.h"
 
 #include "PartScaling.h"
@@ -24,6 +27,23 @@
 #include <string>
 
 vtkStandardNewMacro(vtkAnthropometricScaling);
+
+int vtkAnthropometricScaling::GetNumberOfDefaultParts()
+{
+  return pamtk::DefaultBodyPartCount;
+}
+
+double vtkAnthropometricScaling::GetDefaultPartBorder(int i)
+{
+  return i >= 0 && i <= pamtk::DefaultBodyPartCount ? pamtk::DefaultBodyPartBorders[std::size_t(i)]
+                                                    : -1.0;
+}
+
+const char* vtkAnthropometricScaling::GetDefaultPartName(int i)
+{
+  return i >= 0 && i < pamtk::DefaultBodyPartCount ? pamtk::DefaultBodyPartNames[std::size_t(i)]
+                                                   : "";
+}
 
 namespace pp = pamtk::personalization;
 
@@ -52,20 +72,6 @@ vtkDataArray* LabelArray(vtkImageData* image, const char* name)
   vtkDataArray* a =
     named ? image->GetPointData()->GetArray(name) : image->GetPointData()->GetScalars();
   return a && a->GetNumberOfComponents() == 1 ? a : nullptr;
-}
-
-pp::VolumeGrid GridOf(vtkImageData* image)
-{
-  pp::VolumeGrid g;
-  int extent[6];
-  image->GetExtent(extent);
-  for (int d = 0; d < 3; ++d)
-  {
-    g.Dimensions[d] = extent[2 * d + 1] - extent[2 * d] + 1;
-    g.Origin[d] = image->GetOrigin()[d] + extent[2 * d] * image->GetSpacing()[d];
-    g.Spacing[d] = image->GetSpacing()[d];
-  }
-  return g;
 }
 
 template <class T>
@@ -104,7 +110,7 @@ static std::unique_ptr<pp::PartScaling> Plan(vtkImageData* input, const char* ar
   if (!labels)
     throw std::invalid_argument("the input has no one-component label array: set ArrayName or "
                                 "the active point scalars");
-  const pp::VolumeGrid g = GridOf(input);
+  const pp::VolumeGrid g = pamtk::GridOfImage(input);
   std::array<double, 2> extent{ 0.0, 0.0 }, bodyCentroid{ 0.0, 0.0 };
   switch (labels->GetDataType())
   {
@@ -219,9 +225,7 @@ int vtkAnthropometricScaling::RequestData(
     return 0;
   const pp::PartScaling* plan = this->Internals->Plan.get();
   const pp::VolumeGrid& o = plan->Output();
-  output->SetExtent(0, o.Dimensions[0] - 1, 0, o.Dimensions[1] - 1, 0, o.Dimensions[2] - 1);
-  output->SetOrigin(o.Origin.data());
-  output->SetSpacing(o.Spacing.data());
+  pamtk::SetImageGrid(output, o);
   vtkDataArray* labels = LabelArray(input, this->ArrayName);
   vtkSmartPointer<vtkDataArray> scaled = vtk::TakeSmartPointer(labels->NewInstance());
   scaled->SetName(labels->GetName());

@@ -58,6 +58,16 @@ public:
   ///@{
   /** The patient's values of the default parts, feet first (see the class description). */
   void AddPatientPart(double height, double widthX, double widthY);
+
+  /**
+   * The default parts (Drillis & Contini 1966): their number (7) and, for i in 0..7, the height
+   * of border i as a fraction of the body's height from its sole (0: the sole, 7: the vertex;
+   * -1 outside), and the name of part i ("" outside), so that scripts size AddPatientPart from
+   * the same proportions the filter cuts by.
+   */
+  static int GetNumberOfDefaultParts();
+  static double GetDefaultPartBorder(int i);
+  static const char* GetDefaultPartName(int i);
   void RemoveAllPatientParts();
   ///@}
 

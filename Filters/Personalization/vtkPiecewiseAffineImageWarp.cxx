@@ -1,5 +1,7 @@
 #include "vtkPiecewiseAffineImageWarp.h"
 
+#include "pamtkImageConversion.h"
+
 #include "PlaneWarp.h"
 
 #include "vtkCellArray.h"
@@ -227,18 +229,6 @@ bool GroupIntoPlanes(const std::vector<ControlPoint>& points, std::vector<pp::Co
   return true;
 }
 
-pp::VolumeGrid GridOf(const int extent[6], const double origin[3], const double spacing[3])
-{
-  pp::VolumeGrid g;
-  for (int d = 0; d < 3; ++d)
-  {
-    g.Dimensions[d] = extent[2 * d + 1] - extent[2 * d] + 1;
-    g.Origin[d] = origin[d] + extent[2 * d] * spacing[d];
-    g.Spacing[d] = spacing[d];
-  }
-  return g;
-}
-
 bool Axial(vtkImageData* image)
 {
   vtkMatrix3x3* m = image->GetDirectionMatrix();
@@ -313,14 +303,14 @@ int vtkPiecewiseAffineImageWarp::RequestData(
 
   int inExtent[6];
   input->GetExtent(inExtent);
-  const pp::VolumeGrid in = GridOf(inExtent, input->GetOrigin(), input->GetSpacing());
+  const pp::VolumeGrid in = pamtk::GridOfExtent(inExtent, input->GetOrigin(), input->GetSpacing());
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
   int extent[6];
   double origin[3], spacing[3];
   outInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent);
   outInfo->Get(vtkDataObject::ORIGIN(), origin);
   outInfo->Get(vtkDataObject::SPACING(), spacing);
-  const pp::VolumeGrid grid = GridOf(extent, origin, spacing);
+  const pp::VolumeGrid grid = pamtk::GridOfExtent(extent, origin, spacing);
   if (!std::isfinite(this->AuxiliaryGridSpacing))
   {
     vtkErrorMacro("AuxiliaryGridSpacing is NaN or infinite: give a spacing >= 0 (0: automatic).");

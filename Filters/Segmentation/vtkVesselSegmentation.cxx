@@ -1,5 +1,7 @@
 #include "vtkVesselSegmentation.h"
 
+#include "pamtkImageConversion.h"
+
 #include "pamtkInputChecks.h"
 
 #include "VesselSegmentation.h"
@@ -85,14 +87,7 @@ int vtkVesselSegmentation::RequestData(
       return 0;
     }
   ps::Volume volume;
-  int extent[6];
-  input->GetExtent(extent);
-  for (int d = 0; d < 3; ++d)
-  {
-    volume.Dimensions[d] = extent[2 * d + 1] - extent[2 * d] + 1;
-    volume.Spacing[d] = input->GetSpacing()[d];
-    volume.Origin[d] = input->GetOrigin()[d] + extent[2 * d] * volume.Spacing[d];
-  }
+  static_cast<pamtk::GridGeometry&>(volume) = pamtk::GridOfImage(input);
   vtkDataArray* scalars = input->GetPointData()->GetScalars();
   volume.Values.resize(std::size_t(scalars->GetNumberOfTuples()));
   for (vtkIdType i = 0; i < scalars->GetNumberOfTuples(); ++i)
@@ -121,7 +116,7 @@ int vtkVesselSegmentation::RequestData(
   }
   this->UpdateProgress(0.7);
 
-  levelSetImage->SetExtent(extent);
+  levelSetImage->SetExtent(input->GetExtent());
   levelSetImage->SetOrigin(input->GetOrigin());
   levelSetImage->SetSpacing(input->GetSpacing());
   vtkNew<vtkFloatArray> phi;

@@ -1,5 +1,7 @@
 #include "vtkReferenceBodySource.h"
 
+#include "pamtkImageConversion.h"
+
 #include "ReferenceBody.h"
 
 #include "vtkCellArray.h"
@@ -71,9 +73,7 @@ int vtkReferenceBodySource::RequestData(
     return 0;
   }
   const pamtk::meshing::LabelImage& im = body.Image;
-  image->SetExtent(0, im.Dimensions[0] - 1, 0, im.Dimensions[1] - 1, 0, im.Dimensions[2] - 1);
-  image->SetSpacing(im.Spacing[0], im.Spacing[1], im.Spacing[2]);
-  image->SetOrigin(im.Origin[0], im.Origin[1], im.Origin[2]);
+  pamtk::SetImageGrid(image, im);
   vtkNew<vtkUnsignedCharArray> labels;
   labels->SetName("Tissue");
   labels->SetNumberOfTuples(vtkIdType(im.Labels.size()));

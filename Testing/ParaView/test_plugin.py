@@ -269,6 +269,39 @@ check(solved.GetPointData().GetArray("Potential") is not None, "BioimpedanceSolv
 check(z_table.GetNumberOfRows() == 2 and z_table.GetColumnByName("R").GetValue(0) > 0.0,
       "BioimpedanceSolver made no impedance table")
 
+# The proxies as a ParaView user meets them: every one in the pamtk menu, the label array chosen
+# from the input's arrays, expert settings advanced, outlet values shown only for their model.
+pxm = servermanager.ProxyManager()
+names = ("CenterlineGraphBuilder", "CenterlineGraphMesher", "NetworkHemodynamics", "LabelImageTetrahedralMesher",
+         "ReferenceBodySource", "SurfaceLayerExtrusion", "TetrahedralMeshQuality", "CGALImageReader",
+         "AssignTissueNames", "BioimpedanceSolver", "PiecewiseAffineImageWarp", "AnthropometricScaling",
+         "VoronoiCenterlines", "VesselSegmentation", "ICRPPhantomReader")
+for name in names:
+    group = "sources" if name in ("ReferenceBodySource", "CGALImageReader", "ICRPPhantomReader") else "filters"
+    prototype = pxm.SMProxyManager.GetPrototypeProxy(group, name)
+    check(prototype is not None, "no %s proxy in %s" % (name, group))
+    hints = prototype.GetHints()
+    menu = hints.FindNestedElementByName("ShowInMenu") if hints else None
+    check(menu is not None and menu.GetAttribute("category") == "pamtk", "%s is not in the pamtk menu" % name)
+
+
+def decorator(proxy, prop):
+    hints = proxy.GetProperty(prop).SMProperty.GetHints()
+    d = hints.FindNestedElementByName("PropertyWidgetDecorator") if hints else None
+    return (d.GetAttribute("property"), d.GetAttribute("value")) if d else None
+
+
+check(decorator(flow, "WindkesselR1") == ("OutletModel", "1") and decorator(flow, "OutletResistance") == ("OutletModel", "0"),
+      "NetworkHemodynamics' outlet values are not shown by OutletModel")
+check(tets.GetProperty("FacetAngle").SMProperty.GetPanelVisibility() == "advanced"
+      and tets.GetProperty("FacetSize").SMProperty.GetPanelVisibility() == "default",
+      "LabelImageTetrahedralMesher's advanced properties")
+arrays = tets.GetProperty("LabelArrayName").SMProperty.GetDomain("array_list")
+arrays.Update(None)
+listed = [arrays.GetString(i) for i in range(arrays.GetNumberOfStrings())]
+check(listed == ["labels"], "LabelArrayName does not list the input's point arrays: %r" % listed)
+check(tets.LabelArrayName in ("labels", ""), "LabelImageTetrahedralMesher's label array: %r" % tets.LabelArrayName)
+
 print("pvbatch: pamtk plugin loaded; CenterlineGraphBuilder, CenterlineGraphMesher, NetworkHemodynamics and "
       "LabelImageTetrahedralMesher, SurfaceLayerExtrusion, TetrahedralMeshQuality, ReferenceBodySource, CGALImageReader, ICRPPhantomReader, AssignTissueNames, BioimpedanceSolver, AnthropometricScaling, PiecewiseAffineImageWarp, VoronoiCenterlines, VesselSegmentation (image -> hemodynamics chain) applied: %d edges, %d mesh points, mean flows %.3g = %.3g + %.3g m^3/s, "
       "%d tets, Z(10 kHz) = %.1f %+.1fj ohm" % (edges.GetNumberOfCells(), mesh.GetNumberOfPoints(), mean.GetValue(0), mean.GetValue(1),

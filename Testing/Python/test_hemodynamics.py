@@ -6,7 +6,8 @@ import os
 import vtk
 
 import pamtk
-from pamtk import cli, femoral
+import pamtk.io
+from pamtk import femoral
 
 DATA = os.environ.get("PAMTK_TEST_DATA_DIR", os.path.join(os.path.dirname(__file__), "..", "Data"))
 
@@ -129,7 +130,7 @@ def test_csv_export_of_the_probe_table(tmp_path):
     flow.SetInputData(straight_vessel(50.0, 2.0))
     flow.SetNumberOfTimeSteps(10)
     flow.Update()
-    path = cli.write_table_csv(flow.GetOutputDataObject(1), str(tmp_path / "probes.csv"))
+    path = pamtk.io.write_table_csv(flow.GetOutputDataObject(1), str(tmp_path / "probes.csv"))
     lines = open(path).read().splitlines()
     assert lines[0].replace('"', "").split(",")[:2] == ["Time", "Pressure_0"]
     assert len(lines) == 11

@@ -19,8 +19,13 @@
         <InputArrayDomain name="input_array" attribute_type="point" number_of_components="1"/>
         <Documentation>The labeled reference body (z the body axis, feet low).</Documentation>
       </InputProperty>
-      <StringVectorProperty name="ArrayName" command="SetArrayName" number_of_elements="1" default_values="">
-        <Documentation>The label array (empty: the active scalars).</Documentation>
+      <StringVectorProperty name="ArrayName" panel_visibility="advanced" command="SetArrayName" number_of_elements="1" default_values="">
+        <ArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="input_array">
+          <RequiredProperties>
+            <Property name="Input" function="Input"/>
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>The label array (the point arrays of the input).</Documentation>
       </StringVectorProperty>
       <DoubleVectorProperty name="PatientParts" command="AddPatientPart" clean_command="RemoveAllPatientParts"
                             repeat_command="1" number_of_elements_per_command="3" number_of_elements="0" use_index="0">
@@ -30,16 +35,28 @@
                             repeat_command="1" number_of_elements_per_command="5" number_of_elements="0" use_index="0">
         <Documentation>User parts: reference bottom and top z, patient height, width factors x and y.</Documentation>
       </DoubleVectorProperty>
-      <IntVectorProperty name="UseBodyCentroid" command="SetUseBodyCentroid" number_of_elements="1" default_values="1">
+      <IntVectorProperty name="UseBodyCentroid" panel_visibility="advanced" command="SetUseBodyCentroid" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>
         <Documentation>Scale widths about the body's centroid (x, y); off: about BodyAxis.</Documentation>
       </IntVectorProperty>
-      <DoubleVectorProperty name="BodyAxis" command="SetBodyAxis" number_of_elements="2" default_values="0 0">
+      <DoubleVectorProperty name="BodyAxis" panel_visibility="advanced" command="SetBodyAxis" number_of_elements="2" default_values="0 0">
         <Documentation>The axis (x, y) widths scale about when UseBodyCentroid is off.</Documentation>
       </DoubleVectorProperty>
-      <DoubleVectorProperty name="BlendLength" command="SetBlendLength" number_of_elements="1" default_values="20">
+      <DoubleVectorProperty name="BlendLength" panel_visibility="advanced" command="SetBlendLength" number_of_elements="1" default_values="20">
         <Documentation>Length over which width factors change at a part border (image units).</Documentation>
       </DoubleVectorProperty>
+      <PropertyGroup label="Patient">
+        <Property name="PatientParts"/>
+        <Property name="Parts"/>
+      </PropertyGroup>
+      <PropertyGroup label="Body axis">
+        <Property name="UseBodyCentroid"/>
+        <Property name="BodyAxis"/>
+        <Property name="BlendLength"/>
+      </PropertyGroup>
+      <Hints>
+        <ShowInMenu category="pamtk"/>
+      </Hints>
     </SourceProxy>
   </ProxyGroup>
 </ServerManagerConfiguration>

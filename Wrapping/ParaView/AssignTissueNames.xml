@@ -30,8 +30,16 @@
       </InputProperty>
       <StringVectorProperty name="LabelArrayName" command="SetLabelArrayName" number_of_elements="1"
                             default_values="">
-        <Documentation>The point array of labels (empty: the active scalars).</Documentation>
+        <ArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="input_array">
+          <RequiredProperties>
+            <Property name="Input" function="Input"/>
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>The point array of labels (the point arrays of the input).</Documentation>
       </StringVectorProperty>
+      <Hints>
+        <ShowInMenu category="pamtk"/>
+      </Hints>
     </SourceProxy>
   </ProxyGroup>
 </ServerManagerConfiguration>

@@ -6,8 +6,9 @@
         long_help="Solves the bioimpedance problem (the paper's eqs 9.1-9.5) on a tetrahedral mesh with cell data Material and ElectrodeId: current I0 in and out by two electrodes, the impedance Z = (U+ - U-)/I0 of measuring pairs at each frequency.">
         Tissue properties by name (field data TissueNames) from Gabriel et al. 1996, or the
         optional material table (columns Material, Conductivity [S/m], RelativePermittivity).
-        COCG preconditioned by an algebraic multigrid (hypre BoomerAMG) kept across the
-        frequencies. Output 0: the mesh with Potential, CurrentDensity and field data
+        GMRES on the real block form with the PRESB preconditioner (COCG where it does not
+        apply, or always COCG: SolverMethod), both on an algebraic multigrid (hypre BoomerAMG)
+        kept across the frequencies of a sweep. Output 0: the mesh with Potential, CurrentDensity and field data
         Impedance; output 1: the impedance table (Frequency, Plus, Minus, R, X, |Z|, Phase).
       </Documentation>
       <OutputPort name="Mesh" index="0"/>
@@ -71,28 +72,47 @@
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>Contact impedance of every electrode [ohm m^2] for the complete electrode model (0: off, the paper's imposed current density).</Documentation>
       </DoubleVectorProperty>
-      <IdTypeVectorProperty name="GroundPointId" command="SetGroundPointId" number_of_elements="1" default_values="-1">
+      <IdTypeVectorProperty name="GroundPointId" panel_visibility="advanced" command="SetGroundPointId" number_of_elements="1" default_values="-1">
         <Documentation>The point held at U = 0 (-1: the vertex farthest from the electrodes).</Documentation>
       </IdTypeVectorProperty>
-      <DoubleVectorProperty name="LengthUnit" command="SetLengthUnit" number_of_elements="1" default_values="0.001">
+      <DoubleVectorProperty name="LengthUnit" panel_visibility="advanced" command="SetLengthUnit" number_of_elements="1" default_values="0.001">
         <Documentation>Metres per mesh unit (0.001: millimetres).</Documentation>
       </DoubleVectorProperty>
-      <IntVectorProperty name="SolverMethod" command="SetSolverMethod" number_of_elements="1" default_values="0">
+      <IntVectorProperty name="SolverMethod" panel_visibility="advanced" command="SetSolverMethod" number_of_elements="1" default_values="0">
         <EnumerationDomain name="enum">
           <Entry value="0" text="GMRES with PRESB (COCG where it does not apply)"/>
           <Entry value="1" text="COCG"/>
         </EnumerationDomain>
         <Documentation>The Krylov method: GMRES on the real block form with the PRESB preconditioner when the multigrid was built for the frequency and every Im C is >= 0, COCG otherwise; or always COCG.</Documentation>
       </IntVectorProperty>
-      <DoubleVectorProperty name="Tolerance" command="SetTolerance" number_of_elements="1" default_values="1e-10">
+      <DoubleVectorProperty name="Tolerance" panel_visibility="advanced" command="SetTolerance" number_of_elements="1" default_values="1e-10">
         <Documentation>Relative residual at which the Krylov iteration stops.</Documentation>
       </DoubleVectorProperty>
-      <IntVectorProperty name="MaxIterations" command="SetMaxIterations" number_of_elements="1" default_values="500">
+      <IntVectorProperty name="MaxIterations" panel_visibility="advanced" command="SetMaxIterations" number_of_elements="1" default_values="500">
         <Documentation>Krylov iteration limit (more is an error).</Documentation>
       </IntVectorProperty>
-      <IntVectorProperty name="FieldFrequencyIndex" command="SetFieldFrequencyIndex" number_of_elements="1" default_values="0">
+      <IntVectorProperty name="FieldFrequencyIndex" panel_visibility="advanced" command="SetFieldFrequencyIndex" number_of_elements="1" default_values="0">
         <Documentation>Which frequency's potential and current density go to the mesh.</Documentation>
       </IntVectorProperty>
+      <PropertyGroup label="Measurement">
+        <Property name="Frequencies"/>
+        <Property name="SourceElectrode"/>
+        <Property name="SinkElectrode"/>
+        <Property name="Current"/>
+        <Property name="MeasuringPairs"/>
+        <Property name="ContactImpedance"/>
+      </PropertyGroup>
+      <PropertyGroup label="Solver">
+        <Property name="GroundPointId"/>
+        <Property name="LengthUnit"/>
+        <Property name="SolverMethod"/>
+        <Property name="Tolerance"/>
+        <Property name="MaxIterations"/>
+        <Property name="FieldFrequencyIndex"/>
+      </PropertyGroup>
+      <Hints>
+        <ShowInMenu category="pamtk"/>
+      </Hints>
     </SourceProxy>
   </ProxyGroup>
 </ServerManagerConfiguration>

@@ -11,6 +11,7 @@
       </StringVectorProperty>
       <Hints>
         <ReaderFactory extensions="inr inr.gz" file_description="INRIA labeled image (CGAL)"/>
+        <ShowInMenu category="pamtk"/>
       </Hints>
     </SourceProxy>
   </ProxyGroup>

@@ -35,7 +35,7 @@
         </ArrayListDomain>
         <Documentation>Point array of radii (VMTK: MaximumInscribedSphereRadius).</Documentation>
       </StringVectorProperty>
-      <IntVectorProperty name="RootCenterlineId" command="SetRootCenterlineId"
+      <IntVectorProperty name="RootCenterlineId" panel_visibility="advanced" command="SetRootCenterlineId"
                          number_of_elements="1" default_values="-1">
         <Documentation>Root centerline (index among the input lines); -1 takes the line whose first point has the largest radius.</Documentation>
       </IntVectorProperty>
@@ -49,7 +49,7 @@
         <BooleanDomain name="bool"/>
         <Documentation>Keep short stubs that end at a distinct inlet or outlet; off removes every stub shorter than Delta.</Documentation>
       </IntVectorProperty>
-      <IntVectorProperty name="BlankJunctions" command="SetBlankJunctions"
+      <IntVectorProperty name="BlankJunctions" panel_visibility="advanced" command="SetBlankJunctions"
                          number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>
         <Documentation>Tracts output: blank the points within each junction's sphere, as vmtkbranchextractor does.</Documentation>

@@ -30,7 +30,14 @@
       </IntVectorProperty>
       <Hints>
         <ReaderFactory extensions="g4dat dat" file_description="ICRP 110 phantom"/>
+        <ShowInMenu category="pamtk"/>
       </Hints>
+      <PropertyGroup label="Tables">
+        <Property name="OrganFileName"/>
+        <Property name="OrganTissueFileName"/>
+        <Property name="MergeTissues"/>
+        <Property name="RemoveSkin"/>
+      </PropertyGroup>
     </SourceProxy>
   </ProxyGroup>
 </ServerManagerConfiguration>

@@ -38,9 +38,14 @@
       </InputProperty>
       <StringVectorProperty name="LabelArrayName" command="SetLabelArrayName" number_of_elements="1"
                             default_values="">
-        <Documentation>The point array of labels (empty: the active scalars).</Documentation>
+        <ArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="input_array">
+          <RequiredProperties>
+            <Property name="Input" function="Input"/>
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>The point array of labels (the point arrays of the input).</Documentation>
       </StringVectorProperty>
-      <DoubleVectorProperty name="FacetAngle" command="SetFacetAngle" number_of_elements="1" default_values="30">
+      <DoubleVectorProperty name="FacetAngle" panel_visibility="advanced" command="SetFacetAngle" number_of_elements="1" default_values="30">
         <DoubleRangeDomain name="range" min="1" max="30"/>
         <Documentation>Lower bound of the surface facets' angles [deg].</Documentation>
       </DoubleVectorProperty>
@@ -50,14 +55,14 @@
       <DoubleVectorProperty name="FacetDistance" command="SetFacetDistance" number_of_elements="1" default_values="0">
         <Documentation>Largest distance of the surface from the label interfaces (0: 1 voxel).</Documentation>
       </DoubleVectorProperty>
-      <DoubleVectorProperty name="CellRadiusEdgeRatio" command="SetCellRadiusEdgeRatio" number_of_elements="1" default_values="3">
+      <DoubleVectorProperty name="CellRadiusEdgeRatio" panel_visibility="advanced" command="SetCellRadiusEdgeRatio" number_of_elements="1" default_values="3">
         <DoubleRangeDomain name="range" min="2" max="100"/>
         <Documentation>Upper bound of a tetrahedron's circumradius over its shortest edge.</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="DefaultCellSize" command="SetDefaultCellSize" number_of_elements="1" default_values="0">
         <Documentation>Upper bound of the tetrahedra's circumradii for labels without a row in the size table (0: 8 voxels).</Documentation>
       </DoubleVectorProperty>
-      <IntVectorProperty name="Seeding" command="SetSeeding" number_of_elements="1" default_values="1">
+      <IntVectorProperty name="Seeding" panel_visibility="advanced" command="SetSeeding" number_of_elements="1" default_values="1">
         <EnumerationDomain name="enum">
           <Entry value="0" text="From the domain (random rays)"/>
           <Entry value="1" text="Face-connected components"/>
@@ -65,55 +70,87 @@
         </EnumerationDomain>
         <Documentation>The refinement's initial points: random rays from the domain's centre (small parts may be missed), points on every face-connected component of every label (CGAL's image initialization), or on every component connected through faces, edges or corners (one seed per one-voxel layer instead of one per diagonal fragment).</Documentation>
       </IntVectorProperty>
-      <IntVectorProperty name="MinimumComponentSize" command="SetMinimumComponentSize" number_of_elements="1" default_values="0">
+      <IntVectorProperty name="MinimumComponentSize" panel_visibility="advanced" command="SetMinimumComponentSize" number_of_elements="1" default_values="0">
         <IntRangeDomain name="range" min="0"/>
         <Documentation>Components (faces, edges, corners) of fewer voxels take the label they share most faces with before meshing; 0: off.</Documentation>
       </IntVectorProperty>
-      <IntVectorProperty name="Odt" command="SetOdt" number_of_elements="1" default_values="0">
+      <IntVectorProperty name="Odt" panel_visibility="advanced" command="SetOdt" number_of_elements="1" default_values="0">
         <BooleanDomain name="bool"/>
         <Documentation>Optimal Delaunay triangulation smoothing.</Documentation>
       </IntVectorProperty>
-      <IntVectorProperty name="Lloyd" command="SetLloyd" number_of_elements="1" default_values="0">
+      <IntVectorProperty name="Lloyd" panel_visibility="advanced" command="SetLloyd" number_of_elements="1" default_values="0">
         <BooleanDomain name="bool"/>
         <Documentation>Lloyd smoothing.</Documentation>
       </IntVectorProperty>
-      <IntVectorProperty name="Perturb" command="SetPerturb" number_of_elements="1" default_values="1">
+      <IntVectorProperty name="Perturb" panel_visibility="advanced" command="SetPerturb" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>
         <Documentation>Sliver perturbation.</Documentation>
       </IntVectorProperty>
-      <IntVectorProperty name="Exude" command="SetExude" number_of_elements="1" default_values="1">
+      <IntVectorProperty name="Exude" panel_visibility="advanced" command="SetExude" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>
         <Documentation>Sliver exudation.</Documentation>
       </IntVectorProperty>
-      <DoubleVectorProperty name="OptimizerTimeLimit" command="SetOptimizerTimeLimit" number_of_elements="1" default_values="0">
+      <DoubleVectorProperty name="OptimizerTimeLimit" panel_visibility="advanced" command="SetOptimizerTimeLimit" number_of_elements="1" default_values="0">
         <Documentation>Seconds per optimizer; 0 (default): no limit, so the same seed gives the same mesh on any machine. A limit makes the mesh depend on the machine's speed.</Documentation>
       </DoubleVectorProperty>
-      <DoubleVectorProperty name="SliverBound" command="SetSliverBound" number_of_elements="1" default_values="12">
+      <DoubleVectorProperty name="SliverBound" panel_visibility="advanced" command="SetSliverBound" number_of_elements="1" default_values="12">
         <Documentation>The minimum dihedral angle [deg] perturb and exude aim at.</Documentation>
       </DoubleVectorProperty>
-      <DoubleVectorProperty name="LabelWeightSigma" command="SetLabelWeightSigma" number_of_elements="1" default_values="0">
+      <DoubleVectorProperty name="LabelWeightSigma" panel_visibility="advanced" command="SetLabelWeightSigma" number_of_elements="1" default_values="0">
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>Label weights for smooth surfaces: the Gaussian's standard deviation in image units (about one voxel); 0: off.</Documentation>
       </DoubleVectorProperty>
-      <IntVectorProperty name="ProtectBoxEdges" command="SetProtectBoxEdges" number_of_elements="1" default_values="0">
+      <IntVectorProperty name="ProtectBoxEdges" panel_visibility="advanced" command="SetProtectBoxEdges" number_of_elements="1" default_values="0">
         <BooleanDomain name="bool"/>
         <Documentation>Protect the lines where labels meet the image box (for labels cut by the box).</Documentation>
       </IntVectorProperty>
-      <DoubleVectorProperty name="FeatureEdgeSize" command="SetFeatureEdgeSize" number_of_elements="1" default_values="0">
+      <DoubleVectorProperty name="FeatureEdgeSize" panel_visibility="advanced" command="SetFeatureEdgeSize" number_of_elements="1" default_values="0">
         <Documentation>Sampling of the protected lines; 0: FacetSize.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="ProtectBoxEdges" value="1"/>
+        </Hints>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="RefinementSpheres" command="AddRefinementSphere" clean_command="RemoveAllRefinementSpheres"
                             repeat_command="1" number_of_elements_per_command="5" number_of_elements="0"
                             use_index="0">
         <Documentation>Local refinement: centre x, y, z, radius and the facet size cap within it, per sphere (e.g. at electrode sites).</Documentation>
       </DoubleVectorProperty>
-      <IntVectorProperty name="Seed" command="SetSeed" number_of_elements="1" default_values="0">
+      <IntVectorProperty name="Seed" panel_visibility="advanced" command="SetSeed" number_of_elements="1" default_values="0">
         <Documentation>Seed of CGAL's random generator (the same seed, the same mesh).</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="Parallel" command="SetParallel" number_of_elements="1" default_values="0">
         <BooleanDomain name="bool"/>
         <Documentation>CGAL's parallel (TBB) meshing: faster, not reproducible.</Documentation>
       </IntVectorProperty>
+      <PropertyGroup label="Sizes">
+        <Property name="FacetSize"/>
+        <Property name="FacetDistance"/>
+        <Property name="DefaultCellSize"/>
+        <Property name="RefinementSpheres"/>
+        <Property name="FacetAngle"/>
+        <Property name="CellRadiusEdgeRatio"/>
+      </PropertyGroup>
+      <PropertyGroup label="Image">
+        <Property name="LabelArrayName"/>
+        <Property name="Seeding"/>
+        <Property name="MinimumComponentSize"/>
+        <Property name="LabelWeightSigma"/>
+        <Property name="ProtectBoxEdges"/>
+        <Property name="FeatureEdgeSize"/>
+      </PropertyGroup>
+      <PropertyGroup label="Optimization">
+        <Property name="Odt"/>
+        <Property name="Lloyd"/>
+        <Property name="Perturb"/>
+        <Property name="Exude"/>
+        <Property name="OptimizerTimeLimit"/>
+        <Property name="SliverBound"/>
+        <Property name="Seed"/>
+        <Property name="Parallel"/>
+      </PropertyGroup>
+      <Hints>
+        <ShowInMenu category="pamtk"/>
+      </Hints>
     </SourceProxy>
   </ProxyGroup>
 </ServerManagerConfiguration>

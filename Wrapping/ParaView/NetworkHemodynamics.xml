@@ -34,13 +34,13 @@
         </Hints>
         <Documentation>Optional inlet flow over one cycle: columns Time [s] and Flow [m^3/s]. Times increase from t &gt;= 0 and span at most CardiacPeriod; negative times or a longer table are errors.</Documentation>
       </InputProperty>
-      <DoubleVectorProperty name="LengthUnit" command="SetLengthUnit" number_of_elements="1" default_values="0.001">
+      <DoubleVectorProperty name="LengthUnit" panel_visibility="advanced" command="SetLengthUnit" number_of_elements="1" default_values="0.001">
         <Documentation>Metres per input unit (0.001: input in mm).</Documentation>
       </DoubleVectorProperty>
-      <DoubleVectorProperty name="Density" command="SetDensity" number_of_elements="1" default_values="1050">
+      <DoubleVectorProperty name="Density" panel_visibility="advanced" command="SetDensity" number_of_elements="1" default_values="1050">
         <Documentation>Blood density [kg/m^3].</Documentation>
       </DoubleVectorProperty>
-      <DoubleVectorProperty name="Viscosity" command="SetViscosity" number_of_elements="1" default_values="0.004">
+      <DoubleVectorProperty name="Viscosity" panel_visibility="advanced" command="SetViscosity" number_of_elements="1" default_values="0.004">
         <Documentation>Blood dynamic viscosity [Pa s].</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="WallLaw" command="SetWallLaw" number_of_elements="1" default_values="0">
@@ -60,13 +60,16 @@
         </EnumerationDomain>
         <Documentation>Friction law.</Documentation>
       </IntVectorProperty>
-      <DoubleVectorProperty name="VelocityProfileGamma" command="SetVelocityProfileGamma" number_of_elements="1" default_values="2">
+      <DoubleVectorProperty name="VelocityProfileGamma" panel_visibility="advanced" command="SetVelocityProfileGamma" number_of_elements="1" default_values="2">
         <Documentation>Velocity profile order gamma (2: Poiseuille) of the profile friction law.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="FrictionModel" value="1"/>
+        </Hints>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="InletFlow" command="SetInletFlow" number_of_elements="1" default_values="5e-6">
         <Documentation>Constant inlet flow [m^3/s] when no inlet table is given.</Documentation>
       </DoubleVectorProperty>
-      <IntVectorProperty name="JunctionPressure" command="SetJunctionPressure" number_of_elements="1" default_values="0">
+      <IntVectorProperty name="JunctionPressure" panel_visibility="advanced" command="SetJunctionPressure" number_of_elements="1" default_values="0">
         <EnumerationDomain name="enum">
           <Entry value="0" text="static (the paper's 9.9)"/>
           <Entry value="1" text="total (p + rho u^2 / 2)"/>
@@ -83,19 +86,34 @@
       </IntVectorProperty>
       <DoubleVectorProperty name="OutletResistance" command="SetOutletResistance" number_of_elements="1" default_values="1e9">
         <Documentation>Outlet resistance [Pa s/m^3].</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="OutletModel" value="0"/>
+        </Hints>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="WindkesselR1" command="SetWindkesselR1" number_of_elements="1" default_values="1e8">
         <Documentation>Windkessel proximal resistance [Pa s/m^3].</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="OutletModel" value="1"/>
+        </Hints>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="WindkesselR2" command="SetWindkesselR2" number_of_elements="1" default_values="1e9">
         <Documentation>Windkessel distal resistance [Pa s/m^3].</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="OutletModel" value="1"/>
+        </Hints>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="WindkesselC" command="SetWindkesselC" number_of_elements="1" default_values="1e-10">
         <Documentation>Windkessel compliance [m^3/Pa].</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="OutletModel" value="1"/>
+        </Hints>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="OutletReflection" command="SetOutletReflection" number_of_elements="1" default_values="0">
         <DoubleRangeDomain name="range" min="-1" max="1"/>
         <Documentation>Reflection coefficient of the outlets (0: non-reflecting).</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="OutletModel" value="2"/>
+        </Hints>
       </DoubleVectorProperty>
       <IntVectorProperty name="InletQuantity" command="SetInletQuantity" number_of_elements="1" default_values="0">
         <EnumerationDomain name="enum">
@@ -108,16 +126,16 @@
       <DoubleVectorProperty name="VenousPressure" command="SetVenousPressure" number_of_elements="1" default_values="0">
         <Documentation>Pressure downstream of the outlets [Pa].</Documentation>
       </DoubleVectorProperty>
-      <DoubleVectorProperty name="CellSize" command="SetCellSize" number_of_elements="1" default_values="1">
+      <DoubleVectorProperty name="CellSize" panel_visibility="advanced" command="SetCellSize" number_of_elements="1" default_values="1">
         <Documentation>Computational node spacing along each vessel [input units].</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="CardiacPeriod" command="SetCardiacPeriod" number_of_elements="1" default_values="1">
         <Documentation>Period of the inlet flow [s]; an inlet table spans at most one period.</Documentation>
       </DoubleVectorProperty>
-      <IntVectorProperty name="MaximumCycles" command="SetMaximumCycles" number_of_elements="1" default_values="30">
+      <IntVectorProperty name="MaximumCycles" panel_visibility="advanced" command="SetMaximumCycles" number_of_elements="1" default_values="30">
         <Documentation>Most cardiac cycles to run before giving up on periodicity.</Documentation>
       </IntVectorProperty>
-      <DoubleVectorProperty name="ConvergenceTolerance" command="SetConvergenceTolerance" number_of_elements="1" default_values="0.001">
+      <DoubleVectorProperty name="ConvergenceTolerance" panel_visibility="advanced" command="SetConvergenceTolerance" number_of_elements="1" default_values="0.001">
         <Documentation>Largest cycle-to-cycle pressure change, relative to the pulse pressure.</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="NumberOfTimeSteps" command="SetNumberOfTimeSteps" number_of_elements="1" default_values="50">
@@ -131,6 +149,36 @@
       <Hints>
         <ShowInMenu category="pamtk"/>
       </Hints>
+      <PropertyGroup label="Blood and wall">
+        <Property name="LengthUnit"/>
+        <Property name="Density"/>
+        <Property name="Viscosity"/>
+        <Property name="WallLaw"/>
+        <Property name="DefaultWaveSpeed"/>
+        <Property name="FrictionModel"/>
+        <Property name="VelocityProfileGamma"/>
+      </PropertyGroup>
+      <PropertyGroup label="Inlet">
+        <Property name="InletQuantity"/>
+        <Property name="InletFlow"/>
+        <Property name="CardiacPeriod"/>
+      </PropertyGroup>
+      <PropertyGroup label="Outlets and junctions">
+        <Property name="OutletModel"/>
+        <Property name="OutletResistance"/>
+        <Property name="WindkesselR1"/>
+        <Property name="WindkesselR2"/>
+        <Property name="WindkesselC"/>
+        <Property name="OutletReflection"/>
+        <Property name="VenousPressure"/>
+        <Property name="JunctionPressure"/>
+      </PropertyGroup>
+      <PropertyGroup label="Time stepping">
+        <Property name="CellSize"/>
+        <Property name="MaximumCycles"/>
+        <Property name="ConvergenceTolerance"/>
+        <Property name="NumberOfTimeSteps"/>
+      </PropertyGroup>
     </SourceProxy>
   </ProxyGroup>
 </ServerManagerConfiguration>

@@ -45,7 +45,12 @@
         <Documentation>Optional: an image (e.g. the patient's) whose grid the output takes.</Documentation>
       </InputProperty>
       <StringVectorProperty name="ArrayName" command="SetArrayName" number_of_elements="1" default_values="">
-        <Documentation>The point array to warp (empty: the active scalars).</Documentation>
+        <ArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="input_array">
+          <RequiredProperties>
+            <Property name="Input" function="Input"/>
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>The point array to warp (the point arrays of the input).</Documentation>
       </StringVectorProperty>
       <IntVectorProperty name="Interpolation" command="SetInterpolation" number_of_elements="1" default_values="0">
         <EnumerationDomain name="enum">
@@ -54,13 +59,13 @@
         </EnumerationDomain>
         <Documentation>Nearest neighbour for labels, trilinear for intensities.</Documentation>
       </IntVectorProperty>
-      <DoubleVectorProperty name="OutsideValue" command="SetOutsideValue" number_of_elements="1" default_values="0">
+      <DoubleVectorProperty name="OutsideValue" panel_visibility="advanced" command="SetOutsideValue" number_of_elements="1" default_values="0">
         <Documentation>The value where the reference position leaves the input.</Documentation>
       </DoubleVectorProperty>
-      <DoubleVectorProperty name="AuxiliaryGridSpacing" command="SetAuxiliaryGridSpacing" number_of_elements="1" default_values="0">
+      <DoubleVectorProperty name="AuxiliaryGridSpacing" panel_visibility="advanced" command="SetAuxiliaryGridSpacing" number_of_elements="1" default_values="0">
         <Documentation>Spacing of the auxiliary points for untangling; 0: a twentieth of the image box.</Documentation>
       </DoubleVectorProperty>
-      <IntVectorProperty name="RepairBlend" command="SetRepairBlend" number_of_elements="1" default_values="1">
+      <IntVectorProperty name="RepairBlend" panel_visibility="advanced" command="SetRepairBlend" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>
         <Documentation>Repair the blend between two planes where the linear combination of their maps folds: checked exactly on the common refinement of their triangulations, the folding triangles and rings of neighbours placed on every slice between the planes by the same barrier method against targets that cannot fold, slice after slice (smooth along z), so that every voxel's 3D Jacobian is positive. Off: the plain linear combination (the paper's), folds reported in FoldedVoxels.</Documentation>
       </IntVectorProperty>
@@ -71,6 +76,20 @@
       <OutputPort name="Warped" index="0"/>
       <OutputPort name="DisplacementField" index="1"/>
       <OutputPort name="Triangulations" index="2"/>
+      <PropertyGroup label="Output">
+        <Property name="OutputGeometry"/>
+        <Property name="ArrayName"/>
+        <Property name="Interpolation"/>
+        <Property name="OutsideValue"/>
+        <Property name="ProduceDisplacementField"/>
+      </PropertyGroup>
+      <PropertyGroup label="Blend">
+        <Property name="AuxiliaryGridSpacing"/>
+        <Property name="RepairBlend"/>
+      </PropertyGroup>
+      <Hints>
+        <ShowInMenu category="pamtk"/>
+      </Hints>
     </SourceProxy>
   </ProxyGroup>
 </ServerManagerConfiguration>

@@ -21,6 +21,9 @@
         <DoubleRangeDomain name="range" min="0.5" max="20"/>
         <Documentation>Voxel size [mm].</Documentation>
       </DoubleVectorProperty>
+      <Hints>
+        <ShowInMenu category="pamtk"/>
+      </Hints>
     </SourceProxy>
   </ProxyGroup>
 </ServerManagerConfiguration>

@@ -35,22 +35,22 @@
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>Layer thickness in mesh units (mm).</Documentation>
       </DoubleVectorProperty>
-      <IntVectorProperty name="QualitySweeps" command="SetQualitySweeps" number_of_elements="1" default_values="5">
+      <IntVectorProperty name="QualitySweeps" panel_visibility="advanced" command="SetQualitySweeps" number_of_elements="1" default_values="5">
         <IntRangeDomain name="range" min="0" max="100"/>
         <Documentation>Sweeps of the layer quality improvement (0: off).</Documentation>
       </IntVectorProperty>
-      <DoubleVectorProperty name="QualityTarget" command="SetQualityTarget" number_of_elements="1" default_values="5">
+      <DoubleVectorProperty name="QualityTarget" panel_visibility="advanced" command="SetQualityTarget" number_of_elements="1" default_values="5">
         <DoubleRangeDomain name="range" min="0" max="70"/>
         <Documentation>Layer tets with a smallest dihedral angle under this [deg] are improved.</Documentation>
       </DoubleVectorProperty>
-      <IntVectorProperty name="NumberOfSubLayers" command="SetNumberOfSubLayers" number_of_elements="1" default_values="1">
+      <IntVectorProperty name="NumberOfSubLayers" panel_visibility="advanced" command="SetNumberOfSubLayers" number_of_elements="1" default_values="1">
         <IntRangeDomain name="range" min="1" max="100"/>
         <Documentation>Prism layers the thickness is split into.</Documentation>
       </IntVectorProperty>
-      <IntVectorProperty name="LayerMaterial" command="SetLayerMaterial" number_of_elements="1" default_values="-1">
+      <IntVectorProperty name="LayerMaterial" panel_visibility="advanced" command="SetLayerMaterial" number_of_elements="1" default_values="-1">
         <Documentation>Material of the layer (-1: one above the input's largest).</Documentation>
       </IntVectorProperty>
-      <StringVectorProperty name="SkinTissueName" command="SetSkinTissueName" number_of_elements="1" default_values="Skin (Dry)">
+      <StringVectorProperty name="SkinTissueName" panel_visibility="advanced" command="SetSkinTissueName" number_of_elements="1" default_values="Skin (Dry)">
         <Documentation>The layer's name in TissueNames.</Documentation>
       </StringVectorProperty>
       <DoubleVectorProperty name="Electrodes" command="AddElectrode" clean_command="RemoveAllElectrodes"
@@ -64,6 +64,24 @@
       <DoubleVectorProperty name="ElectrodeMetalThickness" command="SetElectrodeMetalThickness" number_of_elements="1" default_values="0.5">
         <Documentation>Metal layer thickness of every electrode (mesh units).</Documentation>
       </DoubleVectorProperty>
+      <PropertyGroup label="Skin layer">
+        <Property name="Thickness"/>
+        <Property name="NumberOfSubLayers"/>
+        <Property name="LayerMaterial"/>
+        <Property name="SkinTissueName"/>
+      </PropertyGroup>
+      <PropertyGroup label="Electrodes">
+        <Property name="Electrodes"/>
+        <Property name="ElectrodeGelThickness"/>
+        <Property name="ElectrodeMetalThickness"/>
+      </PropertyGroup>
+      <PropertyGroup label="Quality">
+        <Property name="QualitySweeps"/>
+        <Property name="QualityTarget"/>
+      </PropertyGroup>
+      <Hints>
+        <ShowInMenu category="pamtk"/>
+      </Hints>
     </SourceProxy>
   </ProxyGroup>
 </ServerManagerConfiguration>

@@ -25,6 +25,9 @@
         <DoubleRangeDomain name="range" min="0.1" max="90"/>
         <Documentation>Histogram bin width [deg].</Documentation>
       </DoubleVectorProperty>
+      <Hints>
+        <ShowInMenu category="pamtk"/>
+      </Hints>
     </SourceProxy>
   </ProxyGroup>
 </ServerManagerConfiguration>

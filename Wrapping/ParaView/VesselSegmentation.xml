@@ -27,23 +27,23 @@
       <DoubleVectorProperty name="Upper" command="SetUpper" number_of_elements="1" default_values="0">
         <Documentation>The lumen's highest intensity.</Documentation>
       </DoubleVectorProperty>
-      <DoubleVectorProperty name="WindowSigmas" command="SetWindowSigmas" number_of_elements="1" default_values="8">
+      <DoubleVectorProperty name="WindowSigmas" panel_visibility="advanced" command="SetWindowSigmas" number_of_elements="1" default_values="8">
         <Documentation>The automatic window: the seeds' mean -/+ this many standard deviations.</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="ClipBetweenSeeds" command="SetClipBetweenSeeds" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>
         <Documentation>Keep only the vessel between the first seed and the others.</Documentation>
       </IntVectorProperty>
-      <DoubleVectorProperty name="EndMargin" command="SetEndMargin" number_of_elements="1" default_values="10">
+      <DoubleVectorProperty name="EndMargin" panel_visibility="advanced" command="SetEndMargin" number_of_elements="1" default_values="10">
         <Documentation>The geodesic detour allowed between seeds (branches end about half of it beyond the seeds).</Documentation>
       </DoubleVectorProperty>
-      <DoubleVectorProperty name="PropagationScaling" command="SetPropagationScaling" number_of_elements="1" default_values="1">
+      <DoubleVectorProperty name="PropagationScaling" panel_visibility="advanced" command="SetPropagationScaling" number_of_elements="1" default_values="1">
         <Documentation>Level set: propagation weight.</Documentation>
       </DoubleVectorProperty>
-      <DoubleVectorProperty name="CurvatureScaling" command="SetCurvatureScaling" number_of_elements="1" default_values="1">
+      <DoubleVectorProperty name="CurvatureScaling" panel_visibility="advanced" command="SetCurvatureScaling" number_of_elements="1" default_values="1">
         <Documentation>Level set: curvature (smoothing) weight.</Documentation>
       </DoubleVectorProperty>
-      <IntVectorProperty name="MaximumIterations" command="SetMaximumIterations" number_of_elements="1" default_values="300">
+      <IntVectorProperty name="MaximumIterations" panel_visibility="advanced" command="SetMaximumIterations" number_of_elements="1" default_values="300">
         <Documentation>Level set: iteration limit.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="SmoothingIterations" command="SetSmoothingIterations" number_of_elements="1" default_values="20">
@@ -51,6 +51,23 @@
       </IntVectorProperty>
       <OutputPort name="Surface" index="0"/>
       <OutputPort name="LevelSet" index="1"/>
+      <PropertyGroup label="Seeds and window">
+        <Property name="Seeds"/>
+        <Property name="Lower"/>
+        <Property name="Upper"/>
+        <Property name="WindowSigmas"/>
+        <Property name="ClipBetweenSeeds"/>
+        <Property name="EndMargin"/>
+      </PropertyGroup>
+      <PropertyGroup label="Level set">
+        <Property name="PropagationScaling"/>
+        <Property name="CurvatureScaling"/>
+        <Property name="MaximumIterations"/>
+        <Property name="SmoothingIterations"/>
+      </PropertyGroup>
+      <Hints>
+        <ShowInMenu category="pamtk"/>
+      </Hints>
     </SourceProxy>
   </ProxyGroup>
 </ServerManagerConfiguration>

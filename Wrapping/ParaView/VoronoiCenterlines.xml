@@ -48,18 +48,35 @@
                          repeat_command="1" number_of_elements_per_command="1" number_of_elements="0" use_index="0">
         <Documentation>Open profiles: the targets (none: all others).</Documentation>
       </IntVectorProperty>
-      <IntVectorProperty name="SmoothingIterations" command="SetSmoothingIterations" number_of_elements="1" default_values="10">
+      <IntVectorProperty name="SmoothingIterations" panel_visibility="advanced" command="SetSmoothingIterations" number_of_elements="1" default_values="10">
         <Documentation>Laplacian smoothing passes of each line.</Documentation>
       </IntVectorProperty>
-      <DoubleVectorProperty name="ResamplingStepLength" command="SetResamplingStepLength" number_of_elements="1" default_values="0">
+      <DoubleVectorProperty name="ResamplingStepLength" panel_visibility="advanced" command="SetResamplingStepLength" number_of_elements="1" default_values="0">
         <Documentation>Uniform resampling step (input units); 0: none.</Documentation>
       </DoubleVectorProperty>
-      <StringVectorProperty name="RadiusArrayName" command="SetRadiusArrayName" number_of_elements="1"
+      <StringVectorProperty name="RadiusArrayName" panel_visibility="advanced" command="SetRadiusArrayName" number_of_elements="1"
                             default_values="MaximumInscribedSphereRadius">
         <Documentation>The radius array's name.</Documentation>
       </StringVectorProperty>
       <OutputPort name="Centerlines" index="0"/>
       <OutputPort name="VoronoiDiagram" index="1"/>
+      <PropertyGroup label="Seeds">
+        <Property name="SeedSelection"/>
+        <Property name="SourceSeedId"/>
+        <Property name="TargetSeedIds"/>
+        <Property name="SourceSeedPoint"/>
+        <Property name="TargetSeedPoints"/>
+        <Property name="SourceProfile"/>
+        <Property name="TargetProfiles"/>
+      </PropertyGroup>
+      <PropertyGroup label="Output">
+        <Property name="SmoothingIterations"/>
+        <Property name="ResamplingStepLength"/>
+        <Property name="RadiusArrayName"/>
+      </PropertyGroup>
+      <Hints>
+        <ShowInMenu category="pamtk"/>
+      </Hints>
     </SourceProxy>
   </ProxyGroup>
 </ServerManagerConfiguration>

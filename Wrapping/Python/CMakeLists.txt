@@ -14,7 +14,7 @@ vtk_module_wrap_python(
   BUILD_STATIC OFF)
 
 set(pamtk_python_files __init__.py __main__.py cli.py graphs.py render.py femoral.py meshing.py
-  bioimpedance.py personalization.py anatomy.py data/carotid_centerlines.vtp data/example_control_planes.csv
+  bioimpedance.py personalization.py anatomy.py io.py pipeline.py data/carotid_centerlines.vtp data/example_control_planes.csv
   data/carotid.mha data/README.md)
 set(pamtk_python_outputs)
 foreach(f IN LISTS pamtk_python_files)
@@ -26,6 +26,11 @@ foreach(f IN LISTS pamtk_python_files)
   get_filename_component(subdir "${f}" DIRECTORY)
   install(FILES "pamtk/${f}" DESTINATION "${PAMTK_PYTHON_SITE}/pamtk/${subdir}")
 endforeach()
+# __version__ from the project's version.
+set(pamtk_version_py "${CMAKE_BINARY_DIR}/${PAMTK_PYTHON_SITE}/pamtk/_version.py")
+file(CONFIGURE OUTPUT "${pamtk_version_py}" CONTENT
+  "__version__ = \"${PROJECT_VERSION}\"  # written by CMake from project(pamtk VERSION ...)\n")
+install(FILES "${pamtk_version_py}" DESTINATION "${PAMTK_PYTHON_SITE}/pamtk")
 add_custom_target(pamtk_python_package ALL DEPENDS ${pamtk_python_outputs})
 
 # The `pamtk` command: Debian's python3 (the one with VTK) on the package.

@@ -87,6 +87,8 @@ ICRPGeometry PublishedGeometry(const std::string& name)
   else
     throw std::invalid_argument(
       "unknown ICRP 110 phantom '" + name + "': AM (adult male) or AF (adult female)");
+  for (std::size_t d = 0; d < 3; ++d) // voxel centres: the box's corner at the origin
+    g.Origin[d] = 0.5 * g.Spacing[d];
   return g;
 }
 

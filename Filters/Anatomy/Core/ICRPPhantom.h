@@ -5,6 +5,8 @@
 #ifndef pamtk_anatomy_ICRPPhantom_h
 #define pamtk_anatomy_ICRPPhantom_h
 
+#include "Grid.h"
+
 #include <array>
 #include <cstdint>
 #include <map>
@@ -16,16 +18,11 @@ namespace pamtk
 namespace anatomy
 {
 /// A phantom's voxel grid as Publication 110 (Table 3) gives it: columns (x, the body's right to
-/// its left), rows (y, front to back), slices (z, toes up): LPS axes, spacing in mm.
-struct ICRPGeometry
+/// its left), rows (y, front to back), slices (z, toes up): LPS axes, spacing in mm; the origin
+/// is the first voxel's centre, so that the phantom's box starts at 0.
+struct ICRPGeometry : pamtk::GridGeometry
 {
   std::string Name; ///< "AM" or "AF"
-  std::array<int, 3> Dimensions{ 0, 0, 0 };
-  std::array<double, 3> Spacing{ 1.0, 1.0, 1.0 };
-  std::size_t Count() const
-  {
-    return std::size_t(this->Dimensions[0]) * this->Dimensions[1] * this->Dimensions[2];
-  }
 };
 
 /// AM: 254 x 127 x 222 voxels of 2.137 x 2.137 x 8.0 mm; AF: 299 x 137 x 348 of

@@ -53,17 +53,6 @@ double Gradients(const std::vector<std::array<double, 3>>& points, const std::ar
 
 }
 
-TetMeasure MeasureTet(const std::array<double, 3>& a, const std::array<double, 3>& b,
-  const std::array<double, 3>& c, const std::array<double, 3>& d)
-{
-  const Vec pa(a[0], a[1], a[2]), pb(b[0], b[1], b[2]), pc(c[0], c[1], c[2]), pd(d[0], d[1], d[2]);
-  TetMeasure m;
-  m.SixVolume = (pb - pa).dot((pc - pa).cross(pd - pa));
-  m.LongestEdge = std::max({ (pb - pa).norm(), (pc - pa).norm(), (pd - pa).norm(), (pc - pb).norm(),
-    (pd - pb).norm(), (pd - pc).norm() });
-  return m;
-}
-
 namespace
 {
 double FaceArea(const std::vector<std::array<double, 3>>& points, const std::array<int, 3>& f)
@@ -575,11 +564,6 @@ ConductorSystem::ConductorSystem(std::vector<std::array<double, 3>> points,
 }
 
 ConductorSystem::~ConductorSystem() = default;
-
-void ConductorSystem::ResetPreconditioner()
-{
-  this->Multigrid.reset();
-}
 
 int ConductorSystem::Slot(int row, int column) const
 {

@@ -17,6 +17,7 @@
 #define pamtk_BioimpedanceFEM_h
 
 #include "AlgebraicMultigrid.h"
+#include "TetMesh.h"
 
 #include <array>
 #include <cmath>
@@ -29,33 +30,15 @@ namespace pamtk::bioimpedance
 {
 using Complex = std::complex<double>;
 
-struct ConductorMesh
+/// A tet mesh [m] with a conductivity per tet (Materials unused).
+struct ConductorMesh : pamtk::TetMesh
 {
-  std::vector<std::array<double, 3>> Points; ///< [m]
-  std::vector<std::array<int, 4>> Tets;
   std::vector<Complex> Conductivity; ///< sigma* per tet [S/m]
 };
 
-/// A tet is flat (degenerate to rounding) when |6 V| <= FlatTetTolerance x (its longest edge)^3:
-/// a relative test, independent of the mesh's unit. A regular tet has 6 V / L^3 = 0.71 and a
-/// sliver of 0.1 deg dihedral angles about 1e-3; a tet flat to rounding (its det from
-/// differences of coordinates of size x) about 1e-16 x / L, flipped by orientation as easily
-/// as kept, so a test of V > 0 alone passes it half the time.
-constexpr double FlatTetTolerance = 1e-10;
-/// 6 V of the tet (a, b, c, d) (positive when (b - a, c - a, d - a) is right-handed) and its
-/// longest edge.
-struct TetMeasure
-{
-  double SixVolume = 0.0;
-  double LongestEdge = 0.0;
-  bool Flat() const
-  {
-    return !(std::abs(this->SixVolume) >
-      FlatTetTolerance * this->LongestEdge * this->LongestEdge * this->LongestEdge);
-  }
-};
-TetMeasure MeasureTet(const std::array<double, 3>& a, const std::array<double, 3>& b,
-  const std::array<double, 3>& c, const std::array<double, 3>& d);
+using pamtk::FlatTetTolerance; // TetMesh.h
+using pamtk::MeasureTet;
+using pamtk::TetMeasure;
 
 /// An electrode: boundary faces (triangles of point ids) it covers.
 using Electrode = std::vector<std::array<int, 3>>;
@@ -157,9 +140,6 @@ public:
   FieldSolution Solve(const std::vector<Complex>& conductivity, const Injection& injection,
     const SolverOptions& options = {}, const std::vector<Complex>* initial = nullptr,
     const Fibres* fibres = nullptr);
-
-  /// The next solve builds the multigrid anew (e.g. after a large change of conductivity).
-  void ResetPreconditioner();
 
   int Ground() const { return this->GroundVertex; }
   int NumberOfElectrodes() const { return int(this->Electrodes.size()); }

@@ -11,9 +11,11 @@
 #include <map>
 #include <string>
 
+#include "PhysicalConstants.h"
+
 namespace pamtk::bioimpedance
 {
-constexpr double VacuumPermittivity = 8.8541878128e-12; ///< eps0 [F/m]
+using pamtk::VacuumPermittivity; ///< eps0 [F/m] (PhysicalConstants.h)
 
 /// One tissue's Cole-Cole parameters: eps*(w) = EpsInfinity + sum_n Delta_n / (1 + (j w
 /// tau_n)^(1 - alpha_n)) + SigmaIonic / (j w eps0); tau in seconds.

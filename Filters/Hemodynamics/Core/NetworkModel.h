@@ -81,7 +81,7 @@ struct Network
   std::vector<Vessel> Vessels;
   std::vector<NodeCondition> Nodes;
   Friction FrictionLaw;
-  double Rho = 1050.0;
+  double Rho = pamtk::BloodDensity;
   /// Throws std::invalid_argument naming the vessel or node for L <= 0, non-positive areas or
   /// wave speeds, bad node ids, a boundary condition on a junction or the reverse, no inlet,
   /// a connected part without an inlet (naming its vessels), an inlet table with negative

@@ -146,6 +146,8 @@ CycleResult RunCycles(NetworkSolver& solver, const CycleOptions& o)
       result.Converged = result.Norm < o.Tolerance;
     }
     previous = std::move(pressure);
+    if (o.Progress)
+      o.Progress(result.Cycles, o.MaximumCycles);
   }
   return result;
 }

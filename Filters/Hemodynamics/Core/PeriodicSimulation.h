@@ -5,6 +5,7 @@
 
 #include "NetworkSolver.h"
 
+#include <functional>
 #include <vector>
 
 namespace pamtk::hemo
@@ -22,6 +23,9 @@ struct CycleOptions
   /// asks for more (the CFL step dt = CFL h / (|u| + c) estimated at the start) is an error
   /// naming the figures rather than a run that does not end.
   double MaximumSteps = 1e8;
+  /// Called after each cycle with the cycles run and MaximumCycles (a bound: the run stops
+  /// when the flow is periodic).
+  std::function<void(int cycles, int maximumCycles)> Progress;
 };
 
 struct CycleResult

@@ -2,6 +2,8 @@
 #ifndef pamtk_WallLaw_h
 #define pamtk_WallLaw_h
 
+#include "PhysicalConstants.h"
+
 #include <cmath>
 
 namespace pamtk::hemo
@@ -19,11 +21,11 @@ enum class WallLawType
 struct WallLaw
 {
   WallLawType Type = WallLawType::ExpLn;
-  double S0 = 1.0;     // reference area [m^2] (for Beta: at zero transmural pressure)
-  double P0 = 0.0;     // p* (ExpLn) or p_ext (Beta) [Pa]
-  double C0 = 5.0;     // c_k [m/s] (ExpLn)
-  double BetaPa = 0.0; // beta [Pa] (Beta)
-  double Rho = 1050.0; // blood density [kg/m^3]
+  double S0 = 1.0;                  // reference area [m^2] (for Beta: at zero transmural pressure)
+  double P0 = 0.0;                  // p* (ExpLn) or p_ext (Beta) [Pa]
+  double C0 = 5.0;                  // c_k [m/s] (ExpLn)
+  double BetaPa = 0.0;              // beta [Pa] (Beta)
+  double Rho = pamtk::BloodDensity; // [kg/m^3]
 
   double Pressure(double S) const
   {
@@ -93,7 +95,7 @@ enum class FrictionType
 struct Friction
 {
   FrictionType Type = FrictionType::Paper;
-  double Nu = 0.004 / 1050.0; // kinematic viscosity [m^2/s]
+  double Nu = pamtk::BloodViscosity / pamtk::BloodDensity; // kinematic viscosity [m^2/s]
   double Gamma = 2.0;
 
   /// The momentum source f_fr(S, u) of (9.7) [m/s^2].

@@ -3,6 +3,9 @@
 #ifndef pamtk_LabelImageMesher_h
 #define pamtk_LabelImageMesher_h
 
+#include "Grid.h"
+#include "TetMesh.h"
+
 #include <array>
 #include <cstdint>
 #include <functional>
@@ -15,16 +18,9 @@ namespace pamtk::meshing
 {
 /// A labeled image: Dimensions[0] x [1] x [2] voxels, x fastest; label 0 is the background
 /// (outside the mesh). Voxel (i, j, k) is centred at Origin + (i, j, k) * Spacing.
-struct LabelImage
+struct LabelImage : pamtk::GridGeometry
 {
-  std::array<int, 3> Dimensions{ 0, 0, 0 };
-  std::array<double, 3> Spacing{ 1.0, 1.0, 1.0 };
-  std::array<double, 3> Origin{ 0.0, 0.0, 0.0 };
   std::vector<std::uint8_t> Labels;
-  std::size_t Index(int i, int j, int k) const
-  {
-    return (std::size_t(k) * this->Dimensions[1] + j) * this->Dimensions[0] + i;
-  }
 };
 
 /// The initial points of Mesh_3's refinement.
@@ -92,12 +88,7 @@ struct MesherOptions
   bool Parallel = false;
 };
 
-struct TetMesh
-{
-  std::vector<std::array<double, 3>> Points;
-  std::vector<std::array<int, 4>> Tets; ///< positively oriented
-  std::vector<int> Materials;           ///< the label of each tet
-};
+using TetMesh = pamtk::TetMesh;
 
 /// Meshes every label > 0 (a label without an entry in CellSizes takes DefaultCellSize):
 /// initialization, Delaunay refinement, then ODT, Lloyd, perturb, exude as enabled. Sequential

@@ -1,5 +1,7 @@
 #include "SurfaceLayer.h"
 
+#include "Vec3.h"
+
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -10,29 +12,7 @@ namespace pamtk::meshing
 {
 namespace
 {
-using Vec = std::array<double, 3>;
-
-Vec Sub(const Vec& a, const Vec& b)
-{
-  return { a[0] - b[0], a[1] - b[1], a[2] - b[2] };
-}
-Vec Cross(const Vec& a, const Vec& b)
-{
-  return { a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0] };
-}
-double Dot(const Vec& a, const Vec& b)
-{
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-double Norm(const Vec& a)
-{
-  return std::sqrt(Dot(a, a));
-}
-Vec Normalized(const Vec& a)
-{
-  const double n = Norm(a);
-  return n > 0.0 ? Vec{ a[0] / n, a[1] / n, a[2] / n } : Vec{ 0.0, 0.0, 0.0 };
-}
+using Vec = pamtk::Vec3;
 
 struct KeyHash
 {
@@ -49,7 +29,7 @@ struct KeyHash
 
 double SignedVolume(const Vec& a, const Vec& b, const Vec& c, const Vec& d)
 {
-  return Dot(Cross(Sub(b, a), Sub(c, a)), Sub(d, a)) / 6.0;
+  return SixSignedVolume(a, b, c, d) / 6.0;
 }
 
 /// Union-find over the faces around one vertex.
@@ -87,8 +67,7 @@ std::vector<std::array<int, 3>> OuterBoundary(const TetMesh& mesh)
 double TriangleArea(const TetMesh& mesh, const std::array<int, 3>& f)
 {
   return 0.5 *
-    Norm(
-      Cross(Sub(mesh.Points[f[1]], mesh.Points[f[0]]), Sub(mesh.Points[f[2]], mesh.Points[f[0]])));
+    Norm(Cross((mesh.Points[f[1]] - mesh.Points[f[0]]), (mesh.Points[f[2]] - mesh.Points[f[0]])));
 }
 
 std::vector<std::array<int, 3>> SelectPatch(const TetMesh& mesh,
@@ -108,14 +87,14 @@ std::vector<std::array<int, 3>> SelectPatch(const TetMesh& mesh,
     {
       for (int d = 0; d < 3; ++d)
         c[d] += mesh.Points[v][d] / 3.0;
-      const double dv = Norm(Sub(mesh.Points[v], centre));
+      const double dv = Norm((mesh.Points[v] - centre));
       if (dv < best)
       {
         best = dv;
         foot = mesh.Points[v];
       }
     }
-    const double dc = Norm(Sub(c, centre));
+    const double dc = Norm((c - centre));
     if (dc < best)
     {
       best = dc;
@@ -134,7 +113,7 @@ std::vector<std::array<int, 3>> SelectPatch(const TetMesh& mesh,
     for (int v : f)
       for (int d = 0; d < 3; ++d)
         c[d] += mesh.Points[v][d] / 3.0;
-    if (Norm(Sub(c, foot)) <= radius)
+    if (Norm((c - foot)) <= radius)
       patch.push_back(f);
   }
   if (patch.empty())
@@ -167,7 +146,7 @@ std::vector<std::array<int, 3>> SelectPolygonPatch(const TetMesh& mesh,
   }
   double size = 0.0;
   for (const Vec& p : polygon)
-    size = std::max(size, Norm(Sub(p, centre)));
+    size = std::max(size, Norm((p - centre)));
   if (!(Norm(normal) > 1e-12 * size * size))
     throw std::invalid_argument("an electrode polygon is degenerate (no area): give its corners "
                                 "in order around it");
@@ -181,16 +160,14 @@ std::vector<std::array<int, 3>> SelectPolygonPatch(const TetMesh& mesh,
         c[d] += mesh.Points[v][d] / 3.0;
     return c;
   };
-  auto faceNormal = [&](const std::array<int, 3>& f)
-  {
-    return Cross(
-      Sub(mesh.Points[f[1]], mesh.Points[f[0]]), Sub(mesh.Points[f[2]], mesh.Points[f[0]]));
+  auto faceNormal = [&](const std::array<int, 3>& f) {
+    return Cross((mesh.Points[f[1]] - mesh.Points[f[0]]), (mesh.Points[f[2]] - mesh.Points[f[0]]));
   };
   std::size_t nearest = 0;
   double best = 1e300;
   for (std::size_t f = 0; f < boundary.size(); ++f)
   {
-    const double d = Norm(Sub(centroid(boundary[f]), centre));
+    const double d = Norm((centroid(boundary[f]) - centre));
     if (d < best)
     {
       best = d;
@@ -210,10 +187,10 @@ std::vector<std::array<int, 3>> SelectPolygonPatch(const TetMesh& mesh,
   const Vec w = Cross(normal, u);
   std::vector<std::array<double, 2>> ring;
   for (const Vec& p : polygon)
-    ring.push_back({ Dot(Sub(p, centre), u), Dot(Sub(p, centre), w) });
+    ring.push_back({ Dot((p - centre), u), Dot((p - centre), w) });
   auto inside = [&](const Vec& p)
   {
-    const double x = Dot(Sub(p, centre), u), y = Dot(Sub(p, centre), w);
+    const double x = Dot((p - centre), u), y = Dot((p - centre), w);
     bool in = false;
     for (std::size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++)
       if ((ring[i][1] > y) != (ring[j][1] > y) &&
@@ -226,15 +203,15 @@ std::vector<std::array<int, 3>> SelectPolygonPatch(const TetMesh& mesh,
   {
     const Vec c = centroid(boundary[f]);
     candidate[f] = Dot(faceNormal(boundary[f]), normal) > 0.0 &&
-      std::abs(Dot(Sub(c, centre), normal)) <= size && inside(c);
+      std::abs(Dot((c - centre), normal)) <= size && inside(c);
   }
   // The candidates connected (through shared edges) to the one nearest the centre.
   std::size_t seed = boundary.size();
   best = 1e300;
   for (std::size_t f = 0; f < boundary.size(); ++f)
-    if (candidate[f] && Norm(Sub(centroid(boundary[f]), centre)) < best)
+    if (candidate[f] && Norm((centroid(boundary[f]) - centre)) < best)
     {
-      best = Norm(Sub(centroid(boundary[f]), centre));
+      best = Norm((centroid(boundary[f]) - centre));
       seed = f;
     }
   if (seed == boundary.size())
@@ -351,11 +328,11 @@ LayerResult ExtrudeBoundaryLayers(const TetMesh& mesh, const LayerOptions& optio
   {
     const auto& t = boundary[f];
     const Vec n = Normalized(
-      Cross(Sub(mesh.Points[t[1]], mesh.Points[t[0]]), Sub(mesh.Points[t[2]], mesh.Points[t[0]])));
+      Cross((mesh.Points[t[1]] - mesh.Points[t[0]]), (mesh.Points[t[2]] - mesh.Points[t[0]])));
     for (int c = 0; c < 3; ++c)
     {
-      const Vec e1 = Normalized(Sub(mesh.Points[t[(c + 1) % 3]], mesh.Points[t[c]]));
-      const Vec e2 = Normalized(Sub(mesh.Points[t[(c + 2) % 3]], mesh.Points[t[c]]));
+      const Vec e1 = Normalized((mesh.Points[t[(c + 1) % 3]] - mesh.Points[t[c]]));
+      const Vec e2 = Normalized((mesh.Points[t[(c + 2) % 3]] - mesh.Points[t[c]]));
       const double angle = std::acos(std::clamp(Dot(e1, e2), -1.0, 1.0));
       const int s = sheetOf[f][c];
       for (int d = 0; d < 3; ++d)
@@ -452,8 +429,8 @@ LayerResult ExtrudeBoundaryLayers(const TetMesh& mesh, const LayerOptions& optio
       p.Sheets = sheetOf[f];
       const auto& b = boundary[f];
       const double area = 0.5 *
-        Norm(Cross(
-          Sub(mesh.Points[b[1]], mesh.Points[b[0]]), Sub(mesh.Points[b[2]], mesh.Points[b[0]])));
+        Norm(
+          Cross((mesh.Points[b[1]] - mesh.Points[b[0]]), (mesh.Points[b[2]] - mesh.Points[b[0]])));
       p.Scale = options.InversionTolerance * options.Layers[k].Thickness * area / 3.0;
       prisms.push_back(p);
     }
@@ -599,7 +576,7 @@ void ImproveLayerQuality(LayerResult& result, const LayerOptions& options)
   { return mesh.Points[std::size_t(result.BaseOfPoint[std::size_t(v - first)])]; };
   for (int v = first; v < nPoints; ++v)
   {
-    const Vec offset = Sub(mesh.Points[std::size_t(v)], below(v));
+    const Vec offset = (mesh.Points[std::size_t(v)] - below(v));
     direction[std::size_t(v - first)] = Normalized(offset);
     height[std::size_t(v - first)] = Norm(offset);
   }
@@ -674,8 +651,8 @@ void ImproveLayerQuality(LayerResult& result, const LayerOptions& options)
           base[2] + height[i] * dir[2] };
         if (!(std::abs(along) > 1e-12))
           continue;
-        const double lambda = -Dot(gradient, Sub(p, original)) / along;
-        if (Dot(Sub(p, base), n) + lambda < 0.5 * height[i])
+        const double lambda = -Dot(gradient, (p - original)) / along;
+        if (Dot((p - base), n) + lambda < 0.5 * height[i])
           continue; // would thin the layer too much
         for (int d = 0; d < 3; ++d)
           p[d] += lambda * n[d];

@@ -1,5 +1,7 @@
 #include "PartScaling.h"
 
+#include "BodyParts.h"
+
 #include <algorithm>
 #include <stdexcept>
 
@@ -10,13 +12,12 @@ namespace personalization
 std::vector<BodyPart> DefaultParts(double bottom, double top)
 {
   const double H = top - bottom;
-  const double borders[] = { 0.0, 0.039, 0.285, 0.530, 0.620, 0.815, 0.885, 1.0 };
-  const char* names[] = { "Feet", "Shanks", "Thighs", "Pelvis", "Trunk", "Neck", "Head" };
+  const auto& borders = DefaultBodyPartBorders;
   std::vector<BodyPart> parts;
-  for (int i = 0; i < 7; ++i)
+  for (std::size_t i = 0; i < std::size_t(DefaultBodyPartCount); ++i)
   {
     BodyPart p;
-    p.Name = names[i];
+    p.Name = DefaultBodyPartNames[i];
     p.ReferenceBottom = bottom + borders[i] * H;
     p.ReferenceTop = bottom + borders[i + 1] * H;
     p.PatientHeight = p.ReferenceTop - p.ReferenceBottom;

@@ -27,8 +27,7 @@ struct BodyPart
 };
 
 /// The default parts of a standing body from its sole (bottom) to its vertex (top) by the
-/// segment proportions of Drillis & Contini 1966 (as fractions of the height H: ankle 0.039,
-/// knee 0.285, hip 0.530, iliac crest 0.620, shoulder 0.815, chin 0.885), which
+/// segment proportions of Drillis & Contini 1966 (Common/Core/BodyParts.h), which
 /// vtkReferenceBodySource is built on: Feet, Shanks, Thighs, Pelvis, Trunk, Neck, Head, each
 /// with its reference height as the patient height and factors 1.
 std::vector<BodyPart> DefaultParts(double bottom, double top);

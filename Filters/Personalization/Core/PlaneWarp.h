@@ -6,6 +6,7 @@
 #ifndef pamtk_personalization_PlaneWarp_h
 #define pamtk_personalization_PlaneWarp_h
 
+#include "Grid.h"
 #include "PlaneBlend.h"
 #include "PlaneMap.h"
 
@@ -25,16 +26,7 @@ namespace pamtk
 namespace personalization
 {
 /// An axis-aligned image grid; z is the body axis, control planes are z = const.
-struct VolumeGrid
-{
-  std::array<int, 3> Dimensions{ 0, 0, 0 };
-  std::array<double, 3> Origin{ 0.0, 0.0, 0.0 };
-  std::array<double, 3> Spacing{ 1.0, 1.0, 1.0 };
-  std::size_t Count() const
-  {
-    return std::size_t(this->Dimensions[0]) * this->Dimensions[1] * this->Dimensions[2];
-  }
-};
+using VolumeGrid = pamtk::GridGeometry;
 
 /// What the warp measured: the smallest det of the 3D Jacobian (output -> reference) over the
 /// voxels and how many voxels fold (det <= 0): none when the blend is repaired (the default),

@@ -5,6 +5,8 @@
 #ifndef pamtk_VesselSegmentation_h
 #define pamtk_VesselSegmentation_h
 
+#include "Grid.h"
+
 #include <array>
 #include <cstddef>
 #include <vector>
@@ -14,13 +16,7 @@ namespace pamtk
 namespace segmentation
 {
 /// A scalar volume on an axis-aligned grid (x fastest).
-struct Volume
-{
-  std::array<int, 3> Dimensions{ 0, 0, 0 };
-  std::array<double, 3> Origin{ 0.0, 0.0, 0.0 };
-  std::array<double, 3> Spacing{ 1.0, 1.0, 1.0 };
-  std::vector<float> Values;
-};
+using Volume = pamtk::Grid<float>;
 
 struct SegmentationOptions
 {

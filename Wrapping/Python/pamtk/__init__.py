@@ -3,10 +3,17 @@
 VTK pipeline filters that turn medical images and reference anatomy into simulation-ready
 models. Every class is a vtkAlgorithm and connects to VTK's own classes::
 
-    import vtk, pamtk
-    reader = vtk.vtkXMLPolyDataReader(FileName="centerlines.vtp")
+    from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
+    import pamtk
+    from pamtk.pipeline import update
+    reader = vtkXMLPolyDataReader(FileName="centerlines.vtp")
     graph = pamtk.vtkCenterlineGraphBuilder()
     graph.SetInputConnection(reader.GetOutputPort())
+    update(graph)  # raises pamtk.pipeline.PipelineError with VTK's message if a filter fails
+
+pamtk.io reads and writes images, meshes and tables; pamtk.meshing, pamtk.bioimpedance,
+pamtk.personalization, pamtk.anatomy, pamtk.graphs and pamtk.femoral hold the chains of the
+paper; `python3 -m pamtk` is the command line.
 """
 # VTK's core first, so the wrapped pamtk classes find their base classes (as vtk-dicom does).
 import vtkmodules.vtkCommonCore  # noqa: F401
@@ -15,4 +22,4 @@ import vtkmodules.vtkCommonExecutionModel  # noqa: F401
 
 from .pamtkFilters import *  # noqa: F401,F403
 
-__version__ = "0.1.0"
+from ._version import __version__  # noqa: F401 - the project's version (CMakeLists.txt)

@@ -4,11 +4,9 @@ import os
 
 import numpy
 from vtkmodules.util import numpy_support
-from vtkmodules.util.misc import calldata_type
-from vtkmodules.util.vtkConstants import VTK_STRING
-from vtkmodules.vtkCommonCore import vtkCommand
 
 from .pamtkFilters import vtkICRPPhantomReader
+from .pipeline import update
 
 
 def find_phantom(path, phantom="AM"):
@@ -28,21 +26,6 @@ def find_phantom(path, phantom="AM"):
             return os.path.join(folder, phantom + ".dat")
     raise OSError("no ICRP 110 phantom %s under %s: looked for %s_slice1.g4dat or %s.dat in %s"
                   % (phantom, path, phantom, phantom, ", ".join(looked)))
-
-
-def _update(algorithm, what):
-    """Updates `algorithm`; on failure raises RuntimeError with its VTK error message."""
-    messages = []
-
-    @calldata_type(VTK_STRING)
-    def keep(obj, event, text):
-        messages.append(text.strip())
-    tag = algorithm.AddObserver(vtkCommand.ErrorEvent, keep)
-    try:
-        if not algorithm.GetExecutive().Update():
-            raise RuntimeError("%s: %s" % (what, messages[-1] if messages else "the filter failed"))
-    finally:
-        algorithm.RemoveObserver(tag)
 
 
 # The electrodes of the hand-to-foot tetrapolar scheme, in vtkSurfaceLayerExtrusion's order:
@@ -74,7 +57,7 @@ def _chain_reader(path, phantom, keep_skin):
     reader.SetPhantom(phantom)
     reader.MergeTissuesOn()
     reader.SetRemoveSkin(not keep_skin)
-    _update(reader, "ICRP phantom %s" % found)
+    update(reader, "ICRP phantom %s" % found)
     return reader
 
 
@@ -122,14 +105,14 @@ def mesh_body(image, where, cell_size=10.0, facet_size=10.0, facet_distance=1.2,
     mesher.SetFacetDistance(float(facet_distance))
     mesher.SetOptimizerTimeLimit(float(time_limit))
     mesher.SetParallel(bool(parallel))
-    _update(mesher, "meshing %s" % label)
+    update(mesher, "meshing %s" % label)
     skin = vtkSurfaceLayerExtrusion()
     skin.SetInputConnection(mesher.GetOutputPort())
     skin.SetThickness(float(skin_thickness))
     skin.SetLayerMaterial(names.index("Skin (Dry)") if "Skin (Dry)" in names else -1)
     for name in HAND_TO_FOOT_ELECTRODES:
         skin.AddElectrode(*(tuple(where[name]) + (float(electrode_radius),)))
-    _update(skin, "the skin layer of %s" % label)
+    update(skin, "the skin layer of %s" % label)
     return {"mesher": mesher, "mesh": mesher.GetOutput(), "skin": skin, "layered": skin.GetOutput(), "names": names}
 
 
@@ -155,7 +138,7 @@ def read_icrp_phantom(path, phantom=None, merge_tissues=False, organ_table=None,
         reader.SetOrganTissueFileName(tissue_table)
     reader.SetMergeTissues(bool(merge_tissues))
     reader.SetRemoveSkin(bool(remove_skin))
-    _update(reader, "ICRP phantom %s" % path)
+    update(reader, "ICRP phantom %s" % path)
     return reader.GetOutput()
 
 

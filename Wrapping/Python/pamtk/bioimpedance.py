@@ -1,9 +1,13 @@
 """Bioimpedance on a tetrahedral body mesh with electrodes (vtkBioimpedanceSolver): the
 measured impedance of a current pair and voltage pairs over a list of frequencies, and the
 fields of one of them."""
-import vtk
+from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkIntArray
+from vtkmodules.vtkCommonDataModel import vtkTable
+from vtkmodules.vtkCommonExecutionModel import vtkAlgorithm
+from vtkmodules.vtkFiltersCore import vtkCellCenters
 
 from .pamtkFilters import vtkBioimpedanceSolver
+from .pipeline import update
 
 # vtkBioimpedanceSolver's SolverMethod values (field data SolverMethod) by name.
 METHOD_NAMES = {vtkBioimpedanceSolver.PRESB_GMRES: "GMRES-PRESB", vtkBioimpedanceSolver.COCG: "COCG"}
@@ -12,8 +16,8 @@ METHOD_NAMES = {vtkBioimpedanceSolver.PRESB_GMRES: "GMRES-PRESB", vtkBioimpedanc
 def material_table(values):
     """A vtkTable of user properties for input 1 of vtkBioimpedanceSolver from
     {material: (conductivity [S/m], relative permittivity)}."""
-    table = vtk.vtkTable()
-    columns = [vtk.vtkIntArray(), vtk.vtkDoubleArray(), vtk.vtkDoubleArray()]
+    table = vtkTable()
+    columns = [vtkIntArray(), vtkDoubleArray(), vtkDoubleArray()]
     for array, name in zip(columns, ("Material", "Conductivity", "RelativePermittivity")):
         array.SetName(name)
         table.AddColumn(array)
@@ -32,9 +36,9 @@ def solve(mesh, frequencies=(50e3,), current_pair=(0, 1), measuring_pairs=(), cu
     CurrentDensity, output 1 the impedance table. contact_impedance [ohm m^2] > 0 (one value,
     or {electrode: value} for all of them) switches on the complete electrode model;
     anisotropy {material: longitudinal / transverse} uses cell data FibreDirection. Raises
-    RuntimeError when the solver fails (its VTK error says why)."""
+    pamtk.pipeline.PipelineError (a RuntimeError carrying VTK's message) when the solver fails."""
     solver = vtkBioimpedanceSolver()
-    if isinstance(mesh, vtk.vtkAlgorithm):
+    if isinstance(mesh, vtkAlgorithm):
         solver.SetInputConnection(mesh.GetOutputPort())
     else:
         solver.SetInputData(mesh)
@@ -58,8 +62,7 @@ def solve(mesh, frequencies=(50e3,), current_pair=(0, 1), measuring_pairs=(), cu
     solver.SetFieldFrequencyIndex(field_frequency)
     solver.SetTolerance(tolerance)
     solver.SetLengthUnit(length_unit)
-    if not solver.GetExecutive().Update():
-        raise RuntimeError("the bioimpedance solve failed (see the VTK error above)")
+    update(solver, "the bioimpedance solve")
     return solver
 
 
@@ -153,7 +156,7 @@ def limb_fibres(grid, landmarks, materials):
         for names_in_chain in chain:
             for a, b in zip(names_in_chain[:-1], names_in_chain[1:]):
                 segments.append((where[a], where[b]))
-    centres = vtk.vtkCellCenters()
+    centres = vtkCellCenters()
     centres.SetInputData(grid)
     centres.Update()
     x = numpy_support.vtk_to_numpy(centres.GetOutput().GetPoints().GetData()).astype(float)

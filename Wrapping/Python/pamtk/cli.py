@@ -17,8 +17,13 @@ import math
 import os
 import sys
 
+from vtkmodules.vtkIOXML import (vtkXMLImageDataWriter, vtkXMLPolyDataReader, vtkXMLPolyDataWriter,
+                                 vtkXMLUnstructuredGridReader, vtkXMLUnstructuredGridWriter)
+
 from . import graphs, render
 from .anatomy import HAND_TO_FOOT_ELECTRODES
+from .io import write_table_csv
+from .pipeline import show_progress, update
 
 
 def run_graph(centerlines_path, output, radius_array, factor, spacing, quiet=False):
@@ -77,16 +82,6 @@ def run_image_to_graph(output, image_path=None, seeds=None, quiet=False):
     return chain
 
 
-def write_table_csv(table, path):
-    """Writes a vtkTable as CSV (the exporter of hemodynamics results)."""
-    from vtkmodules.vtkIOCore import vtkDelimitedTextWriter
-    writer = vtkDelimitedTextWriter()
-    writer.SetFileName(path)
-    writer.SetInputData(table)
-    writer.Write()
-    return path
-
-
 def run_body(output, spacing=4.0, cell_size=16.0, quiet=False):
     """The body chain on the embedded reference body: labeled image -> CGAL tetrahedral mesh
     (vtkLabelImageTetrahedralMesher) -> 1.5 mm skin and four electrodes (right hand and foot;
@@ -115,8 +110,7 @@ def run_body(output, spacing=4.0, cell_size=16.0, quiet=False):
     for name in ELECTRODES:
         mesher.AddRefinementSphere(*(where[name] + (2.0 * radius, 0.5 * spacing)))
         skin.AddElectrode(*(where[name] + (radius,)))
-    if not skin.GetExecutive().Update():
-        raise RuntimeError("meshing the reference body failed (see the VTK error above)")
+    update(skin, "meshing the reference body")
     image, grid = source.GetOutput(), skin.GetOutput()
     log("reference body: %d x %d x %d voxels of %g mm -> %d points, %d tets (cell size %g mm) with 1.5 mm of skin"
         % (image.GetDimensions() + (spacing, grid.GetNumberOfPoints(), grid.GetNumberOfCells(), cell_size)))
@@ -135,14 +129,12 @@ def _write_body(output, stem, image, grid, landmarks, radius, title, log, throug
     through[1]), mesh_quality.csv, dihedral_histogram.csv and tissue_volumes.csv (each
     material's mesh volume against its voxels); logs the table. Returns the rows (label, name,
     voxel mL, mesh mL)."""
-    import vtk
-
     from . import meshing
     from .pamtkFilters import vtkTetrahedralMeshQuality
 
-    for data, name, writer in ((image, stem + ".vti", vtk.vtkXMLImageDataWriter()),
-                               (grid, "body_mesh.vtu", vtk.vtkXMLUnstructuredGridWriter()),
-                               (landmarks, "landmarks.vtp", vtk.vtkXMLPolyDataWriter())):
+    for data, name, writer in ((image, stem + ".vti", vtkXMLImageDataWriter()),
+                               (grid, "body_mesh.vtu", vtkXMLUnstructuredGridWriter()),
+                               (landmarks, "landmarks.vtp", vtkXMLPolyDataWriter())):
         writer.SetInputData(data)
         writer.SetFileName(os.path.join(output, name))
         if not writer.Write():
@@ -237,8 +229,7 @@ def _body_impedance(image, landmarks, spacing, label):
     skin.SetThickness(1.5)
     for name in ("RightHandDorsum", "RightFootDorsum", "RightWristDorsum", "RightAnkleFront"):
         skin.AddElectrode(*(tuple(landmarks[name]) + (2.5 * spacing,)))
-    if not skin.GetExecutive().Update():
-        raise RuntimeError("meshing the %s body failed (see the VTK error above)" % label)
+    update(skin, "meshing the %s body" % label)
     solver = bioimpedance.solve(skin.GetOutput(), frequencies=(50e3,), measuring_pairs=((2, 3),))
     r, x = solver.GetOutput().GetFieldData().GetArray("Impedance").GetTuple2(0)
     return skin.GetOutput(), complex(r, x)
@@ -252,8 +243,6 @@ def run_personalization(output, spacing=8.0, quiet=False):
     electrode landmarks mapped forward through both steps). Writes patient_labels.vti,
     patient_mesh.vtu, control_planes.png (the planes' triangulations, reference and patient) and
     impedance_change.csv; returns (Z_reference, Z_patient)."""
-    import vtk
-
     from . import meshing, personalization
     from .pamtkFilters import vtkAnthropometricScaling, vtkPiecewiseAffineImageWarp, vtkReferenceBodySource
 
@@ -266,7 +255,8 @@ def run_personalization(output, spacing=8.0, quiet=False):
     landmarks = meshing.landmarks(source.GetOutputDataObject(1))
     scaling = vtkAnthropometricScaling()
     scaling.SetInputConnection(source.GetOutputPort())
-    borders = [0.0, 0.039, 0.285, 0.530, 0.620, 0.815, 0.885, 1.0]  # the filter's default parts
+    borders = [vtkAnthropometricScaling.GetDefaultPartBorder(k)  # the filter's default parts
+               for k in range(vtkAnthropometricScaling.GetNumberOfDefaultParts() + 1)]
     bounds = reference.GetBounds()
     height = bounds[5] - bounds[4]
     for k, (h, w) in enumerate(DEMO_PATIENT_PARTS):
@@ -278,13 +268,12 @@ def run_personalization(output, spacing=8.0, quiet=False):
     warp.SetInputConnection(scaling.GetOutputPort())
     warp.SetInputData(1, personalization.control_points(planes))
     warp.ProduceDisplacementFieldOn()
-    if not warp.GetExecutive().Update():
-        raise RuntimeError("the warp failed (see the VTK error above)")
+    update(warp, "the warp")
     patient = warp.GetOutput()
     fd = patient.GetFieldData()
     patient_landmarks = personalization.warp_points(personalization.scale_points(landmarks, scaled),
                                                     warp.GetOutputDataObject(1))
-    writer = vtk.vtkXMLImageDataWriter()
+    writer = vtkXMLImageDataWriter()
     writer.SetInputData(patient)
     writer.SetFileName(os.path.join(output, "patient_labels.vti"))
     writer.Write()
@@ -299,7 +288,7 @@ def run_personalization(output, spacing=8.0, quiet=False):
     log("  body volume %.1f L -> %.1f L" % (sum(voxels_ref.values()) / 1e6, sum(voxels_pat.values()) / 1e6))
     _, z_ref = _body_impedance(reference, landmarks, spacing, "reference")
     mesh, z_pat = _body_impedance(patient, patient_landmarks, spacing, "patient")
-    mesh_writer = vtk.vtkXMLUnstructuredGridWriter()
+    mesh_writer = vtkXMLUnstructuredGridWriter()
     mesh_writer.SetInputData(mesh)
     mesh_writer.SetFileName(os.path.join(output, "patient_mesh.vtu"))
     mesh_writer.Write()
@@ -316,11 +305,9 @@ def run_personalization(output, spacing=8.0, quiet=False):
 def _read_landmarks(mesh_path, landmarks):
     """The landmarks for the fibres and the cut: `landmarks` (a .vtp of named points, as the body
     chain writes), else landmarks.vtp beside the mesh, else the reference body's."""
-    import vtk
-
     path = landmarks or os.path.join(os.path.dirname(os.path.abspath(mesh_path)), "landmarks.vtp")
     if os.path.exists(path):
-        reader = vtk.vtkXMLPolyDataReader()
+        reader = vtkXMLPolyDataReader()
         reader.SetFileName(path)
         reader.Update()
         if not reader.GetOutput().GetPointData().GetAbstractArray("Name"):
@@ -349,13 +336,11 @@ def run_bioimpedance(mesh_path, output, frequencies=(5e3, 50e3, 500e3), current_
     (impedance_anisotropic_muscle.csv, at the field's frequency); with in_vivo_muscle, Z at every
     frequency with the in vivo muscle of Kangasmaa et al. 2025 (bioimpedance.in_vivo_muscle;
     impedance_in_vivo_muscle.csv). Returns the isotropic rows."""
-    import vtk
-
     from . import bioimpedance, meshing
 
     os.makedirs(output, exist_ok=True)
     log = (lambda *a: None) if quiet else print
-    reader = vtk.vtkXMLUnstructuredGridReader()
+    reader = vtkXMLUnstructuredGridReader()
     reader.SetFileName(mesh_path)
     reader.Update()
     if reader.GetOutput().GetNumberOfCells() == 0:
@@ -375,7 +360,7 @@ def run_bioimpedance(mesh_path, output, frequencies=(5e3, 50e3, 500e3), current_
     log("  assembly %.1f s, multigrid %.1f s, Krylov solves %.1f s in all"
         % tuple(sum(a.GetValue(k) for k in range(a.GetNumberOfTuples())) for a in seconds))
     write_table_csv(solver.GetOutputDataObject(1), os.path.join(output, "impedance.csv"))
-    writer = vtk.vtkXMLUnstructuredGridWriter()
+    writer = vtkXMLUnstructuredGridWriter()
     writer.SetInputData(solver.GetOutput())
     writer.SetFileName(os.path.join(output, "bioimpedance.vtu"))
     writer.Write()
@@ -508,6 +493,7 @@ def main(argv=None):
     bia.add_argument("--landmarks", help="the body's landmarks (.vtp; default: landmarks.vtp beside the mesh, "
                      "else the reference body's)")
     args = parser.parse_args(argv)
+    show_progress(True)  # a bar on long steps when standard error is a terminal
     try:
         if args.command == "demo" and args.icrp:
             print("pamtk demo --icrp: body chain on ICRP 110 %s (phantom -> tetrahedral mesh + skin layer)" % args.phantom)

@@ -9,9 +9,11 @@ terminals 2, 6, 8, 9, 11, 13, 14. Vessel 5 is the occlusion: presurgical diamete
 """
 import math
 
-import vtk
+from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkIdList, vtkIntArray, vtkPoints
+from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData, vtkTable
 
 from .pamtkFilters import vtkCenterlineGraphMesher, vtkNetworkHemodynamics
+from .pipeline import update
 
 # Table 9.1: length [cm] and diameter [cm] of vessels 1..14.
 LENGTH_CM = [4.63, 6.51, 14.09, 1.0, 0.79, 4.11, 2.08, 8.07, 38.75, 1.67, 4.5, 8.17, 3.55, 12.7]
@@ -42,12 +44,12 @@ def femoral_graph(occluded, collateral=None):
     collateral: None (Table 9.1's tree) or (diameter [cm], length [cm]) of a vessel 15 from the
     deep femoral's distal node (12 -> {13, 14}) to the popliteal node (7 -> {8, 9}), the
     genicular collateral path an SFA occlusion recruits; it makes the graph a loop."""
-    points, lines = vtk.vtkPoints(), vtk.vtkCellArray()
-    radius_pt = vtk.vtkDoubleArray()
+    points, lines = vtkPoints(), vtkCellArray()
+    radius_pt = vtkDoubleArray()
     radius_pt.SetName("MaximumInscribedSphereRadius")
-    cells = {n: vtk.vtkDoubleArray() for n in ("MeanRadius", "Length", "StenosisDiameterFactor",
+    cells = {n: vtkDoubleArray() for n in ("MeanRadius", "Length", "StenosisDiameterFactor",
                                                "StenosisResistanceFactor")}
-    number = vtk.vtkIntArray()
+    number = vtkIntArray()
     number.SetName("VesselNumber")
     for name, a in cells.items():
         a.SetName(name)
@@ -77,7 +79,7 @@ def femoral_graph(occluded, collateral=None):
     if collateral is not None:
         ends = {}
         for cell in range(lines.GetNumberOfCells()):
-            ids = vtk.vtkIdList()
+            ids = vtkIdList()
             lines.GetCellAtId(cell, ids)
             ends[number.GetValue(cell)] = ids.GetId(1)
         lines.InsertNextCell(2)
@@ -88,7 +90,7 @@ def femoral_graph(occluded, collateral=None):
         cells["StenosisDiameterFactor"].InsertNextValue(1.0)
         cells["StenosisResistanceFactor"].InsertNextValue(1.0)
         number.InsertNextValue(COLLATERAL)
-    graph = vtk.vtkPolyData()
+    graph = vtkPolyData()
     graph.SetPoints(points)
     graph.SetLines(lines)
     graph.GetPointData().AddArray(radius_pt)
@@ -99,7 +101,7 @@ def femoral_graph(occluded, collateral=None):
 
 def inflow_table(peak_flow, period=1.0):
     """The inlet flow over one cycle [m^3/s] as a vtkTable (Time, Flow)."""
-    table, t, q = vtk.vtkTable(), vtk.vtkDoubleArray(), vtk.vtkDoubleArray()
+    table, t, q = vtkTable(), vtkDoubleArray(), vtkDoubleArray()
     t.SetName("Time")
     q.SetName("Flow")
     for phase, value in INFLOW_SHAPE:
@@ -110,7 +112,7 @@ def inflow_table(peak_flow, period=1.0):
     return table
 
 
-DENSITY = 1050.0  # [kg/m^3], vtkNetworkHemodynamics' default
+DENSITY = vtkNetworkHemodynamics().GetDensity()  # [kg/m^3], the filter's default (pamtk::BloodDensity)
 MEAN_PRESSURE = 12000.0  # [Pa] ~90 mmHg above venous: the mean arterial pressure the fit keeps
 
 
@@ -144,7 +146,7 @@ def simulate(params, occluded, cell_size=2.0, steps=50, cycles=40):
     # Windkessel outlets on the terminals' end points.
     arrays = {}
     for name in ("WindkesselR1", "WindkesselR2", "WindkesselC"):
-        a = vtk.vtkDoubleArray()
+        a = vtkDoubleArray()
         a.SetName(name)
         a.SetNumberOfTuples(graph.GetNumberOfPoints())
         a.Fill(0.0)
@@ -170,8 +172,7 @@ def simulate(params, occluded, cell_size=2.0, steps=50, cycles=40):
     flow.SetCellSize(cell_size)
     flow.SetNumberOfTimeSteps(steps)
     flow.SetMaximumCycles(cycles)
-    if not flow.GetExecutive().Update():
-        raise RuntimeError("the femoral simulation failed (see the VTK error above)")
+    update(flow, "the femoral simulation")
     fields = flow.GetOutput().GetFieldData()
     peak = fields.GetArray("PeakVelocity")
     mesh_numbers = mesher.GetOutput().GetCellData().GetArray("VesselNumber")

@@ -1,7 +1,8 @@
 """The vascular-graph pipeline in Python: read centerlines, build the graph and its 1D mesh."""
 import os
 
-from vtkmodules.vtkIOXML import vtkXMLPolyDataReader, vtkXMLPolyDataWriter
+from .io import read_polydata, write_polydata  # noqa: F401 - pamtk.graphs' readers, as before
+from .pipeline import update
 
 from .pamtkFilters import vtkCenterlineGraphBuilder, vtkCenterlineGraphMesher
 
@@ -18,7 +19,7 @@ def image_to_hemodynamics(image, seeds):
     the inlet) -> vtkVoronoiCenterlines (the same seed points) -> vtkCenterlineGraphBuilder ->
     vtkCenterlineGraphMesher -> vtkNetworkHemodynamics, all at their defaults. `image` is a
     vtkImageData or an algorithm producing one. Returns the updated filters by name; raises
-    RuntimeError when one fails (its VTK error says why)."""
+    pamtk.pipeline.PipelineError (a RuntimeError carrying VTK's message) when one fails."""
     from .pamtkFilters import vtkNetworkHemodynamics, vtkVesselSegmentation, vtkVoronoiCenterlines
 
     segmentation = vtkVesselSegmentation()
@@ -41,31 +42,8 @@ def image_to_hemodynamics(image, seeds):
     mesher.SetInputConnection(graph.GetOutputPort(0))
     flow = vtkNetworkHemodynamics()
     flow.SetInputConnection(mesher.GetOutputPort())
-    if not flow.GetExecutive().Update():
-        raise RuntimeError("the image-to-hemodynamics chain failed (see the VTK error above)")
+    update(flow, "the image-to-hemodynamics chain")
     return {"segmentation": segmentation, "centerlines": centerlines, "graph": graph, "mesh": mesher, "flow": flow}
-
-
-def read_polydata(path):
-    """Reads a .vtp file; raises FileNotFoundError or ValueError with the reason."""
-    if not os.path.exists(path):
-        raise FileNotFoundError("no such file: %s" % path)
-    reader = vtkXMLPolyDataReader()
-    reader.SetFileName(path)
-    reader.Update()
-    data = reader.GetOutput()
-    if data.GetNumberOfPoints() == 0:
-        raise ValueError("%s holds no points (is it a VTK XML PolyData file?)" % path)
-    return data
-
-
-def write_polydata(data, path):
-    writer = vtkXMLPolyDataWriter()
-    writer.SetFileName(path)
-    writer.SetInputData(data)
-    if not writer.Write():
-        raise OSError("cannot write %s" % path)
-    return path
 
 
 def build_graph(centerlines, radius_array="MaximumInscribedSphereRadius", branch_length_factor=3.0,
@@ -84,8 +62,7 @@ def build_graph(centerlines, radius_array="MaximumInscribedSphereRadius", branch
     mesher.SetRadiusArrayName(radius_array)
     mesher.SetMaximumSpacing(maximum_spacing)
     mesher.SetMinimumNodesPerEdge(minimum_nodes_per_edge)
-    if not mesher.GetExecutive().Update():
-        raise RuntimeError("the vascular graph could not be built (see the VTK error above)")
+    update(mesher, "building the vascular graph")
     return {
         "graph": builder.GetOutput(0),
         "nodes": builder.GetOutput(1),

@@ -1,8 +1,10 @@
 """Body meshing helpers: read a labeled image by its file extension, per-material statistics
 of a tetrahedral mesh."""
-import os
+from vtkmodules.vtkCommonCore import vtkIntArray, vtkStringArray
+from vtkmodules.vtkCommonDataModel import vtkTable
+from vtkmodules.vtkFiltersVerdict import vtkMeshQuality
 
-import vtk
+from .io import read_image  # noqa: F401 - pamtk.meshing's reader, as before
 
 
 def landmarks(points):
@@ -31,7 +33,7 @@ def read_tissue_table(path):
 
 def tissue_table(table):
     """A {label: name} dict as the vtkTable (columns Label, Tissue) vtkAssignTissueNames takes."""
-    result, labels, names = vtk.vtkTable(), vtk.vtkIntArray(), vtk.vtkStringArray()
+    result, labels, names = vtkTable(), vtkIntArray(), vtkStringArray()
     labels.SetName("Label")
     names.SetName("Tissue")
     for label in sorted(table):
@@ -57,40 +59,6 @@ def set_tissue_names(image, table):
     return image
 
 
-def read_image(path):
-    """Reads an image by its extension with VTK's readers: .nii/.nii.gz, .nrrd/.nhdr, .mha/.mhd,
-    .vti, a folder of DICOM slices (vtkDICOMImageReader), and .inr/.inr.gz (CGAL's, with pamtk's
-    vtkCGALImageReader). Orientation: VTK 9.1's readers keep origin and spacing, not the
-    direction matrix. Returns the vtkImageData; raises ValueError for another extension or a
-    failed read."""
-    name = path.lower()
-    if os.path.isdir(path):
-        reader = vtk.vtkDICOMImageReader()
-        reader.SetDirectoryName(path)
-    elif name.endswith((".inr", ".inr.gz")):
-        from .pamtkFilters import vtkCGALImageReader
-        reader = vtkCGALImageReader()
-    elif name.endswith((".nii", ".nii.gz")):
-        reader = vtk.vtkNIFTIImageReader()
-    elif name.endswith((".nrrd", ".nhdr")):
-        reader = vtk.vtkNrrdReader()
-    elif name.endswith((".mha", ".mhd")):
-        reader = vtk.vtkMetaImageReader()
-    elif name.endswith(".vti"):
-        reader = vtk.vtkXMLImageDataReader()
-    else:
-        raise ValueError("%s: read .nii/.nii.gz, .nrrd, .mha/.mhd, .vti, .inr/.inr.gz or a DICOM folder" % path)
-    if not os.path.exists(path):
-        raise ValueError("%s does not exist" % path)
-    if not os.path.isdir(path):
-        reader.SetFileName(path)
-    reader.Update()
-    image = reader.GetOutput()
-    if image.GetNumberOfPoints() == 0:
-        raise ValueError("%s: no voxels read" % path)
-    return image
-
-
 def read_label_image(path, tissue_table=None):
     """Reads a labeled image (read_image's formats); with tissue_table (a path, see
     read_tissue_table, or a {label: name} dict) sets TissueNames. Returns the vtkImageData.
@@ -110,7 +78,7 @@ def tet_quality(grid, measure="MinAngle"):
     """A vtkMeshQuality tet measure of every cell of a tetrahedral grid ("MinAngle": the
     smallest dihedral angle [deg], "Volume", or any SetTetQualityMeasureTo... name): the
     vtkDataArray, one value per cell."""
-    quality = vtk.vtkMeshQuality()
+    quality = vtkMeshQuality()
     quality.SetInputData(grid)
     getattr(quality, "SetTetQualityMeasureTo" + measure)()
     quality.Update()

@@ -6,7 +6,11 @@ import json
 import math
 import os
 
-import vtk
+from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkIntArray, vtkPoints
+from vtkmodules.vtkCommonDataModel import vtkImageData, vtkPolyData
+from vtkmodules.vtkImagingCore import vtkExtractVOI, vtkImageReslice
+
+from .pipeline import update
 
 CSV_COLUMNS = ("PlaneId", "PatientX", "PatientY", "PatientZ", "ReferenceX", "ReferenceY", "ReferenceZ")
 
@@ -15,8 +19,8 @@ def control_points(planes):
     """A vtkPolyData of control points from a list of planes, each a dict with patient_z,
     reference_z and equal-length lists patient and reference of (x, y): points at the patient
     positions, point data ReferencePosition and PlaneId (vtkPiecewiseAffineImageWarp input 1)."""
-    poly, points = vtk.vtkPolyData(), vtk.vtkPoints()
-    reference, plane_id = vtk.vtkDoubleArray(), vtk.vtkIntArray()
+    poly, points = vtkPolyData(), vtkPoints()
+    reference, plane_id = vtkDoubleArray(), vtkIntArray()
     reference.SetName("ReferencePosition")
     reference.SetNumberOfComponents(3)
     plane_id.SetName("PlaneId")
@@ -107,7 +111,7 @@ def outline_points(image, z, count=16, centre=None):
     rays from the slice's centroid (or `centre`) at equal angles, the last body voxel of each
     ray before it first leaves the body (rays that meet no body give no point). Returns
     [(x, y)]."""
-    from vtk.util import numpy_support
+    from vtkmodules.util import numpy_support
     import numpy
 
     nx, ny, nz = image.GetDimensions()
@@ -129,7 +133,7 @@ def example_patient_planes(image, fractions=(0.55, 0.62, 0.72), widening=(1.04, 
     the same points moved outwards by the given factors about the slice's centroid (patient: a
     fuller waist), plus the centroid itself, fixed. Planes at the same z in patient and reference
     (the scaling step has already matched the heights)."""
-    from vtk.util import numpy_support
+    from vtkmodules.util import numpy_support
     import numpy
 
     nx, ny, nz = image.GetDimensions()
@@ -187,7 +191,7 @@ def warp_points(points, displacement):
     field (output 1: reference position - output position per voxel): each point goes to the
     voxel whose reference position is nearest to it (to half a voxel where the map is smooth).
     Returns {name: (x, y, z)} for a dict, else a list."""
-    from vtk.util import numpy_support
+    from vtkmodules.util import numpy_support
     import numpy
 
     nx, ny, nz = displacement.GetDimensions()
@@ -217,7 +221,7 @@ MIN_REGION_AREA = 400.0
 
 
 def _labels(image):
-    from vtk.util import numpy_support
+    from vtkmodules.util import numpy_support
 
     nx, ny, nz = image.GetDimensions()
     return numpy_support.vtk_to_numpy(image.GetPointData().GetScalars()).reshape(nz, ny, nx)
@@ -463,13 +467,13 @@ def matched_control_planes(reference, patient, planes_z, bone_labels, count=16, 
 def resample_labels(image, grid):
     """`image` resampled by nearest neighbour onto the grid (origin, spacing, extent) of `grid`,
     0 outside it; field data passed on."""
-    reslice = vtk.vtkImageReslice()
+    reslice = vtkImageReslice()
     reslice.SetInputData(image)
     reslice.SetInformationInput(grid)
     reslice.SetInterpolationModeToNearestNeighbor()
     reslice.SetBackgroundLevel(0.0)
     reslice.Update()
-    out = vtk.vtkImageData()
+    out = vtkImageData()
     out.DeepCopy(reslice.GetOutput())
     out.GetFieldData().PassData(image.GetFieldData())
     return out
@@ -513,11 +517,9 @@ def personalize_body(reference, reference_landmarks, patient, patient_landmarks,
     from .pamtkFilters import vtkPiecewiseAffineImageWarp
     import numpy
 
-    from . import anatomy
-
     scaling, parts = scaling_to(reference, reference_landmarks, patient, patient_landmarks)
-    anatomy._update(scaling, "the anthropometric scaling")
-    scaled = vtk.vtkImageData()
+    update(scaling, "the anthropometric scaling")
+    scaled = vtkImageData()
     scaled.DeepCopy(scaling.GetOutput())
     fd = scaled.GetFieldData()
     scaled_borders = [fd.GetArray("PatientBorders").GetValue(k) for k in range(len(parts) + 1)]
@@ -553,12 +555,12 @@ def personalize_body(reference, reference_landmarks, patient, patient_landmarks,
     warp.SetOutputExtent(0, dims[0] - 1 + low_grow[0] + high_grow[0], 0, dims[1] - 1 + low_grow[1] + high_grow[1],
                          0, dims[2] - 1)
     warp.ProduceDisplacementFieldOn()
-    anatomy._update(warp, "the piecewise affine warp")
-    crop = vtk.vtkExtractVOI()
+    update(warp, "the piecewise affine warp")
+    crop = vtkExtractVOI()
     crop.SetInputConnection(warp.GetOutputPort())
     crop.SetVOI(low_grow[0], low_grow[0] + dims[0] - 1, low_grow[1], low_grow[1] + dims[1] - 1, 0, dims[2] - 1)
     crop.Update()
-    warped = vtk.vtkImageData()
+    warped = vtkImageData()
     warped.DeepCopy(crop.GetOutput())
     warped.SetOrigin(origin)
     warped.SetExtent(0, dims[0] - 1, 0, dims[1] - 1, 0, dims[2] - 1)

@@ -7,6 +7,12 @@ from matplotlib import cm  # noqa: E402
 from matplotlib.colors import Normalize  # noqa: E402
 from mpl_toolkits.mplot3d.art3d import Line3DCollection  # noqa: E402
 
+from vtkmodules.vtkCommonCore import vtkMinimalStandardRandomSequence
+from vtkmodules.vtkCommonDataModel import vtkDataObject, vtkPlane
+from vtkmodules.vtkFiltersCore import vtkCellDataToPointData, vtkCutter, vtkTriangleFilter
+from vtkmodules.vtkFiltersFlowPaths import vtkStreamTracer
+from vtkmodules.vtkFiltersSources import vtkPointSource
+
 NODE_STYLE = {0: ("inlet", "tab:blue", "^"), 1: ("outlet", "tab:red", "v"), 2: ("junction", "black", "o")}
 
 
@@ -102,17 +108,15 @@ def plot_label_slices(image, path, title="Reference body", through=None):
 def _cut(grid, normal, origin, triangles=False):
     """The cut of a mesh by a plane (as triangles if asked), the index of the plane's normal
     axis and the two in-plane axes (for a y-normal cut x and z)."""
-    import vtk
-
-    plane = vtk.vtkPlane()
+    plane = vtkPlane()
     plane.SetOrigin(origin)
     plane.SetNormal(normal)
-    cutter = vtk.vtkCutter()
+    cutter = vtkCutter()
     cutter.SetInputData(grid)
     cutter.SetCutFunction(plane)
     last = cutter
     if triangles:
-        last = vtk.vtkTriangleFilter()
+        last = vtkTriangleFilter()
         last.SetInputConnection(cutter.GetOutputPort())
     last.Update()
     axis = max(range(3), key=lambda d: abs(normal[d]))
@@ -173,7 +177,6 @@ def plot_potential_cut(solved, path, source=0, normal=(0.0, 1.0, 0.0), origin=(0
     potential (Re U) on a cut plane (default coronal, y = 0) and streamlines of the in-phase
     current density from the source electrode (traced in 3D, drawn projected on the plane)."""
     import numpy as np
-    import vtk
     from matplotlib.tri import Triangulation
 
     cut, axis, (u, v) = _cut(solved, normal, origin, triangles=True)
@@ -183,20 +186,20 @@ def plot_potential_cut(solved, path, source=0, normal=(0.0, 1.0, 0.0), origin=(0
     cells = np.array([[cut.GetCell(c).GetPointId(k) for k in range(3)] for c in range(cut.GetNumberOfCells())])
 
     # Streamlines of Re J from seeds in a ball around the source electrode.
-    to_points = vtk.vtkCellDataToPointData()
+    to_points = vtkCellDataToPointData()
     to_points.SetInputData(solved)
-    seed = vtk.vtkPointSource()
+    seed = vtkPointSource()
     seed.SetCenter(electrode_centre(solved, source))
     seed.SetRadius(12.0)
     seed.SetNumberOfPoints(seeds)
-    seed.SetRandomSequence(vtk.vtkMinimalStandardRandomSequence())
-    tracer = vtk.vtkStreamTracer()
+    seed.SetRandomSequence(vtkMinimalStandardRandomSequence())
+    tracer = vtkStreamTracer()
     tracer.SetInputConnection(to_points.GetOutputPort())
     tracer.SetSourceConnection(seed.GetOutputPort())
-    tracer.SetInputArrayToProcess(0, 0, 0, vtk.vtkDataObject.FIELD_ASSOCIATION_POINTS, "CurrentDensity")
+    tracer.SetInputArrayToProcess(0, 0, 0, vtkDataObject.FIELD_ASSOCIATION_POINTS, "CurrentDensity")
     tracer.SetIntegrationDirectionToForward()
     tracer.SetIntegratorTypeToRungeKutta45()
-    tracer.SetIntegrationStepUnit(vtk.vtkStreamTracer.LENGTH_UNIT)
+    tracer.SetIntegrationStepUnit(vtkStreamTracer.LENGTH_UNIT)
     tracer.SetInitialIntegrationStep(1.0)
     tracer.SetMinimumIntegrationStep(0.1)
     tracer.SetMaximumIntegrationStep(5.0)
@@ -233,7 +236,7 @@ def plot_control_planes(triangulations, path):
     """The control planes of vtkPiecewiseAffineImageWarp (its output 2): per plane, the
     triangulation on the reference points (left) and on the patient points (right), control
     points dotted, triangles coloured by det J."""
-    from vtk.util import numpy_support
+    from vtkmodules.util import numpy_support
     import numpy
 
     points = numpy_support.vtk_to_numpy(triangulations.GetPoints().GetData())
