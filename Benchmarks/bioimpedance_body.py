@@ -15,7 +15,7 @@ import resource
 import sys
 import time
 
-import vtk
+from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridReader, vtkXMLUnstructuredGridWriter
 
 from pamtk import bioimpedance, meshing
 from pamtk.pamtkFilters import vtkLabelImageTetrahedralMesher, vtkReferenceBodySource, vtkSurfaceLayerExtrusion
@@ -41,7 +41,7 @@ def make_mesh(path, spacing, cell, facet, parallel):
     for name in ("RightHandDorsum", "RightFootDorsum", "RightWristDorsum", "RightAnkleFront"):
         skin.AddElectrode(*(where[name] + (10.0,)))
     start = time.time()
-    writer = vtk.vtkXMLUnstructuredGridWriter()
+    writer = vtkXMLUnstructuredGridWriter()
     writer.SetInputConnection(skin.GetOutputPort())
     writer.SetFileName(path)
     writer.SetDataModeToAppended()
@@ -76,7 +76,7 @@ if sys.argv[1] == "mesh":
     args = [float(a) for a in sys.argv[3:6]] or [2.0, 5.0, 1.0]
     make_mesh(sys.argv[2], *args, parallel="parallel" in sys.argv)
 else:
-    reader = vtk.vtkXMLUnstructuredGridReader()
+    reader = vtkXMLUnstructuredGridReader()
     reader.SetFileName(sys.argv[2])
     reader.Update()
     grid = reader.GetOutput()

@@ -25,8 +25,11 @@ import resource
 import sys
 import time
 
-import vtk
-from vtk.util import numpy_support
+from vtkmodules.vtkCommonCore import vtkPoints
+from vtkmodules.vtkCommonDataModel import vtkPolyData
+from vtkmodules.vtkFiltersCore import vtkProbeFilter
+from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridReader, vtkXMLUnstructuredGridWriter
+from vtkmodules.util import numpy_support
 
 from pamtk import anatomy, bioimpedance, meshing
 
@@ -52,12 +55,12 @@ def option(name, default=None, count=1):
 def segment_drops(solver, landmarks, current):
     """R of arm, trunk and leg [ohm] from the potential (real part) at the joint landmarks."""
     names = ("RightWrist", "RightShoulder", "HipJointRight", "RightAnkle")
-    points = vtk.vtkPoints()
+    points = vtkPoints()
     for name in names:
         points.InsertNextPoint(landmarks[name])
-    probe_input = vtk.vtkPolyData()
+    probe_input = vtkPolyData()
     probe_input.SetPoints(points)
-    probe = vtk.vtkProbeFilter()
+    probe = vtkProbeFilter()
     probe.SetInputData(probe_input)
     probe.SetSourceData(solver.GetOutput())
     probe.Update()
@@ -79,7 +82,7 @@ def main():
         sys.exit("--keep-skin meshes the phantom: give a --mesh file that does not exist yet")
     start = time.time()
     if path and os.path.exists(path):
-        reader = vtk.vtkXMLUnstructuredGridReader()
+        reader = vtkXMLUnstructuredGridReader()
         reader.SetFileName(path)
         reader.Update()
         grid = reader.GetOutput()
@@ -95,7 +98,7 @@ def main():
         print("%s: body chain (paper's density) %.0f s: %d tets in the volume mesh, %d cells with the layer"
               % (phantom, time.time() - start, chain["mesh"].GetNumberOfCells(), grid.GetNumberOfCells()))
         if path:
-            writer = vtk.vtkXMLUnstructuredGridWriter()
+            writer = vtkXMLUnstructuredGridWriter()
             writer.SetInputData(grid)
             writer.SetFileName(path)
             writer.SetDataModeToAppended()

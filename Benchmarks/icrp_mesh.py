@@ -16,8 +16,9 @@ import sys
 import time
 
 import numpy
-import vtk
-from vtk.util import numpy_support
+from vtkmodules.vtkFiltersVerdict import vtkMeshQuality
+from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridWriter
+from vtkmodules.util import numpy_support
 
 from pamtk import meshing
 from pamtk.pamtkFilters import vtkICRPPhantomReader, vtkLabelImageTetrahedralMesher, vtkSurfaceLayerExtrusion
@@ -68,7 +69,7 @@ def main():
     meshed_in = time.time() - start
     grid = mesher.GetOutput()
     field = grid.GetFieldData()
-    quality = vtk.vtkMeshQuality()
+    quality = vtkMeshQuality()
     quality.SetInputData(grid)
     quality.SetTetQualityMeasureToVolume()
     quality.Update()
@@ -109,7 +110,7 @@ def main():
     print("skin layer (1.5 mm, 4 electrodes): %s in %.1f s, %d cells, peak %.2f GB"
           % ("made" if ok else "FAILED", time.time() - start, skin.GetOutput().GetNumberOfCells(), peak_gb()))
     if ok and out:
-        writer = vtk.vtkXMLUnstructuredGridWriter()
+        writer = vtkXMLUnstructuredGridWriter()
         writer.SetInputConnection(skin.GetOutputPort())
         writer.SetFileName(out)
         writer.SetDataModeToAppended()

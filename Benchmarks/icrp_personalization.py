@@ -27,7 +27,7 @@ import os
 import sys
 import time
 
-import vtk
+from vtkmodules.vtkIOXML import vtkXMLImageDataWriter
 
 from icrp_bioimpedance import segment_drops  # noqa: E402 (beside this script)
 from pamtk import anatomy, bioimpedance, personalization
@@ -103,7 +103,7 @@ def main():
     if out:
         os.makedirs(out, exist_ok=True)
         for image, name in ((warped, "AM_personalized_to_AF.vti"), (scaled, "AM_scaled_to_AF.vti")):
-            writer = vtk.vtkXMLImageDataWriter()
+            writer = vtkXMLImageDataWriter()
             writer.SetInputData(image)
             writer.SetFileName(os.path.join(out, name))
             writer.Write()

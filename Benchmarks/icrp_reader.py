@@ -15,7 +15,7 @@ import tempfile
 import time
 
 import numpy
-from vtk.util import numpy_support
+from vtkmodules.util import numpy_support
 
 from pamtk.pamtkFilters import vtkICRPPhantomReader
 

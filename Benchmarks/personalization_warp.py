@@ -19,8 +19,9 @@ import sys
 import time
 
 import numpy
-import vtk
-from vtk.util import numpy_support
+from vtkmodules.util.vtkConstants import VTK_UNSIGNED_CHAR
+from vtkmodules.vtkCommonDataModel import vtkImageData
+from vtkmodules.util import numpy_support
 
 from pamtk import personalization
 from pamtk.pamtkFilters import vtkPiecewiseAffineImageWarp
@@ -32,9 +33,9 @@ def labels_volume(nx, ny, nz):
     organ = ((x - 0.4 * nx) / (0.08 * nx)) ** 2 + ((y - ny / 2) / (0.1 * ny)) ** 2 < 1.0
     slab = (body.astype(numpy.uint8) + organ.astype(numpy.uint8))
     volume = numpy.broadcast_to(slab, (nz, ny, nx)).copy()
-    image = vtk.vtkImageData()
+    image = vtkImageData()
     image.SetDimensions(nx, ny, nz)
-    values = numpy_support.numpy_to_vtk(volume.ravel(), deep=True, array_type=vtk.VTK_UNSIGNED_CHAR)
+    values = numpy_support.numpy_to_vtk(volume.ravel(), deep=True, array_type=VTK_UNSIGNED_CHAR)
     values.SetName("labels")
     image.GetPointData().SetScalars(values)
     return image, slab
@@ -95,9 +96,9 @@ def main():
     for k in (22, 26, 44, 48, 63, 67, 75):
         x, y = patient[k]
         patient[k] = (x + 45.0, y + 3.0)
-    one = vtk.vtkImageData()
+    one = vtkImageData()
     one.SetDimensions(512, 512, 1)
-    one.AllocateScalars(vtk.VTK_UNSIGNED_CHAR, 1)
+    one.AllocateScalars(VTK_UNSIGNED_CHAR, 1)
     one.GetPointData().GetScalars().Fill(1)
     plane = [{"patient_z": 0.0, "reference_z": 0.0, "patient": patient, "reference": reference}]
     seconds, warp = warp_seconds(one, plane)

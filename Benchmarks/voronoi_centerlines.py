@@ -12,7 +12,12 @@ import os
 import sys
 import time
 
-import vtk
+from vtkmodules.vtkCommonDataModel import vtkDataObject
+from vtkmodules.vtkFiltersCore import vtkThreshold
+from vtkmodules.vtkFiltersGeometry import vtkGeometryFilter
+from vtkmodules.vtkIOGeometry import vtkSTLReader
+from vtkmodules.vtkIOImage import vtkMetaImageReader
+from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
 
 import pamtk
 from pamtk import graphs
@@ -27,18 +32,18 @@ CASES = (("carotid closed (point ids)", "aorta-surface.vtp", "ids", 2.10),
 
 
 def read(path):
-    reader = vtk.vtkSTLReader() if path.endswith(".stl") else vtk.vtkXMLPolyDataReader()
+    reader = vtkSTLReader() if path.endswith(".stl") else vtkXMLPolyDataReader()
     reader.SetFileName(path)
     reader.Update()
     surface = reader.GetOutput()
     faces = surface.GetCellData().GetArray("ModelFaceID")
     if faces:  # SimVascular: drop the cap faces (ids 3-5) so the profiles are open
-        walls = vtk.vtkThreshold()
+        walls = vtkThreshold()
         walls.SetInputData(surface)
-        walls.SetInputArrayToProcess(0, 0, 0, vtk.vtkDataObject.FIELD_ASSOCIATION_CELLS, "ModelFaceID")
+        walls.SetInputArrayToProcess(0, 0, 0, vtkDataObject.FIELD_ASSOCIATION_CELLS, "ModelFaceID")
         walls.SetLowerThreshold(1)
         walls.SetUpperThreshold(2)
-        geometry = vtk.vtkGeometryFilter()
+        geometry = vtkGeometryFilter()
         geometry.SetInputConnection(walls.GetOutputPort())
         geometry.Update()
         surface = geometry.GetOutput()
@@ -66,7 +71,7 @@ def main():
               % (name, surface.GetNumberOfPoints(), surface.GetNumberOfCells(), min(times),
                  ", ".join("%.3f" % t for t in times), centerlines.GetOutputDataObject(1).GetNumberOfPoints(),
                  vmtk, vmtk / min(times)))
-    reader = vtk.vtkMetaImageReader()
+    reader = vtkMetaImageReader()
     reader.SetFileName(graphs.CAROTID_IMAGE)
     reader.Update()
     times = []

@@ -6,21 +6,34 @@
 # benchmarks. Common/Core is the cores' shared header layer (grid, tet mesh, vec3, physical
 # constants, body parts, electrode tissues); Common/ the adapters' conversion layer.
 
-# pamtk_add_core(NAME SOURCES ... [PUBLIC_LINK ...] [PRIVATE_LINK ...] [INCLUDE_DIRS ...]): a
-# core's static library, position independent (it goes into the shared module), C++17, with its
-# own folder and Common/Core on its public include path.
+# pamtk_add_core(NAME SOURCES ... [PUBLIC_LINK ...] [PRIVATE_LINK ...] [INCLUDE_DIRS ...]
+#   [PRIVATE_INCLUDE_DIRS ...] [DEFINITIONS ...]): a core's static library, position independent
+# (it goes into the shared module), C++17, with its own folder and Common/Core on its public
+# include path. The cores have no VTK, so the ParaView plugin's pass (a second compile of the
+# module against ParaView's VTK) links the main build's cores, imported from the file
+# PAMTK_PREBUILT_CORES, instead of compiling them again.
 function(pamtk_add_core name)
-  cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "SOURCES;PUBLIC_LINK;PRIVATE_LINK;INCLUDE_DIRS")
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" ""
+    "SOURCES;PUBLIC_LINK;PRIVATE_LINK;INCLUDE_DIRS;PRIVATE_INCLUDE_DIRS;DEFINITIONS")
+  set_property(GLOBAL APPEND PROPERTY PAMTK_CORES ${name})
+  if(PAMTK_PREBUILT_CORES)
+    return()
+  endif()
   add_library(${name} STATIC ${arg_SOURCES})
   target_link_libraries(${name} PUBLIC pamtkCommonCore ${arg_PUBLIC_LINK} PRIVATE ${arg_PRIVATE_LINK})
-  target_include_directories(${name} PUBLIC ${arg_INCLUDE_DIRS})
+  target_include_directories(${name} PUBLIC ${arg_INCLUDE_DIRS} PRIVATE ${arg_PRIVATE_INCLUDE_DIRS})
+  target_compile_definitions(${name} PRIVATE ${arg_DEFINITIONS})
   set_target_properties(${name} PROPERTIES
     CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON POSITION_INDEPENDENT_CODE ON)
 endfunction()
 
-add_library(pamtkCommonCore INTERFACE)
-target_include_directories(pamtkCommonCore INTERFACE
-  "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Common/Core>")
+if(PAMTK_PREBUILT_CORES)
+  include("${PAMTK_PREBUILT_CORES}")
+else()
+  add_library(pamtkCommonCore INTERFACE)
+  target_include_directories(pamtkCommonCore INTERFACE
+    "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/Common/Core>")
+endif()
 set(pamtk_graph_classes
   Graph/vtkCenterlineGraphBuilder
   Graph/vtkCenterlineGraphMesher
@@ -64,8 +77,9 @@ vtk_module_add_module(pamtk::Filters
     ${pamtk_sources_classes} ${pamtk_bioimpedance_classes} ${pamtk_personalization_classes}
     ${pamtk_segmentation_classes} ${pamtk_anatomy_classes}
   SOURCES Common/pamtkTetMeshConversion.cxx Common/pamtkImageConversion.cxx
+    Common/pamtkLandmarkConversion.cxx
   PRIVATE_HEADERS Common/pamtkLabelArrays.h Common/pamtkInputChecks.h
-    Common/pamtkTetMeshConversion.h Common/pamtkImageConversion.h)
+    Common/pamtkTetMeshConversion.h Common/pamtkImageConversion.h Common/pamtkLandmarkConversion.h)
 # The meshing core (CGAL) is linked as its own static library: compiled once.
 vtk_module_link(pamtk::Filters PRIVATE pamtkCommonCore pamtkGraphCore pamtkHemodynamicsCore
   pamtkMeshingCore pamtkSourcesCore
@@ -134,10 +148,10 @@ pamtk_add_core(pamtkBioimpedanceCore SOURCES Bioimpedance/Core/TissueProperties.
   Bioimpedance/Core/BioimpedanceFEM.cxx Bioimpedance/Core/AlgebraicMultigrid.cxx
   Bioimpedance/Core/ImpedanceSweep.cxx
   INCLUDE_DIRS "${CMAKE_CURRENT_SOURCE_DIR}/Bioimpedance/Core"
-  PRIVATE_LINK Eigen3::Eigen TBB::tbb "${HYPRE_LIBRARY}" MPI::MPI_C)
-target_include_directories(pamtkBioimpedanceCore PRIVATE "${HYPRE_INCLUDE_DIR}")
-# The C API only (Open MPI's mpi.h would pull in its deprecated C++ bindings otherwise).
-target_compile_definitions(pamtkBioimpedanceCore PRIVATE OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX)
+  PRIVATE_LINK Eigen3::Eigen TBB::tbb "${HYPRE_LIBRARY}" MPI::MPI_C
+  PRIVATE_INCLUDE_DIRS "${HYPRE_INCLUDE_DIR}"
+  # The C API only (Open MPI's mpi.h would pull in its deprecated C++ bindings otherwise).
+  DEFINITIONS OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX)
 
 # Reference anatomy: the ICRP 110 phantoms' readers and the shipped organ -> tissue table
 # (embedded as the tissue table is; pamtk ships no phantom data).
@@ -159,8 +173,8 @@ pamtk_add_core(pamtkPersonalizationCore SOURCES Personalization/Core/PlaneMap.cx
   Personalization/Core/Untangle.cxx Personalization/Core/PlaneBlend.cxx
   Personalization/Core/PlaneWarp.cxx Personalization/Core/PartScaling.cxx
   INCLUDE_DIRS "${CMAKE_CURRENT_SOURCE_DIR}/Personalization/Core"
-  PUBLIC_LINK TBB::tbb PRIVATE_LINK CGAL::CGAL Eigen3::Eigen)
-target_include_directories(pamtkPersonalizationCore PRIVATE "${LBFGSPP_INCLUDE_DIR}")
+  PUBLIC_LINK TBB::tbb PRIVATE_LINK CGAL::CGAL Eigen3::Eigen
+  PRIVATE_INCLUDE_DIRS "${LBFGSPP_INCLUDE_DIR}")
 
 # Vessel segmentation (ITK: region growing, distance map, threshold level set), its own static
 # library (ITK's headers only here).
@@ -168,8 +182,8 @@ find_package(ITK REQUIRED COMPONENTS ITKCommon ITKRegionGrowing ITKDistanceMap I
   ITKConnectedComponents
   ITKImageIntensity ITKThresholding)
 pamtk_add_core(pamtkSegmentationCore SOURCES Segmentation/Core/VesselSegmentation.cxx
-  INCLUDE_DIRS "${CMAKE_CURRENT_SOURCE_DIR}/Segmentation/Core" PRIVATE_LINK ${ITK_LIBRARIES})
-target_include_directories(pamtkSegmentationCore PRIVATE ${ITK_INCLUDE_DIRS})
+  INCLUDE_DIRS "${CMAKE_CURRENT_SOURCE_DIR}/Segmentation/Core" PRIVATE_LINK ${ITK_LIBRARIES}
+  PRIVATE_INCLUDE_DIRS ${ITK_INCLUDE_DIRS})
 if(PAMTK_SANITIZE)
   # ITK 5.2's ScanlineFilterCommon (under SignedMaurerDistanceMap's BinaryContourImageFilter and
   # ConnectedComponentImageFilter) builds a neighbourhood iterator on an unallocated 2D image and
@@ -187,3 +201,10 @@ pamtk_add_core(pamtkCenterlinesCore SOURCES Graph/Core/VoronoiCenterlines.cxx
 # The vascular graph core (plain C++, no dependency).
 pamtk_add_core(pamtkGraphCore SOURCES ${pamtk_graph_core_sources}
   INCLUDE_DIRS "${CMAKE_CURRENT_SOURCE_DIR}/Graph/Core")
+
+# The cores for the plugin's pass (Wrapping/ParaView): exported from the main build's tree.
+get_property(pamtk_cores GLOBAL PROPERTY PAMTK_CORES)
+set(PAMTK_CORE_TARGETS ${pamtk_cores} CACHE INTERNAL "pamtk's core libraries")
+if(NOT PAMTK_PREBUILT_CORES AND NOT PAMTK_PARAVIEW_PLUGIN_PASS)
+  export(TARGETS pamtkCommonCore ${pamtk_cores} FILE "${CMAKE_BINARY_DIR}/pamtk-cores.cmake")
+endif()

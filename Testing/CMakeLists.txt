@@ -92,11 +92,24 @@ target_compile_definitions(pamtkFilterTests PRIVATE
 gtest_discover_tests(pamtkFilterTests PROPERTIES LABELS vtk FIXTURES_REQUIRED icrp110)
 
 set(PAMTK_PYTHONPATH "${CMAKE_BINARY_DIR}/${PAMTK_PYTHON_SITE}")
+# One ctest per pytest file, so that ctest -j runs them side by side (one pytest of them all
+# kept a core busy for 9 minutes while the other idled).
 if(PAMTK_WRAP_PYTHON)
-  add_test(NAME python.pytest
-    COMMAND "${PAMTK_PYTHON_EXECUTABLE}" -m pytest -q -p no:cacheprovider "${CMAKE_CURRENT_SOURCE_DIR}/Python")
-  set_tests_properties(python.pytest PROPERTIES LABELS python FIXTURES_REQUIRED icrp110
-    ENVIRONMENT "PYTHONPATH=${PAMTK_PYTHONPATH};PAMTK_TEST_DATA_DIR=${PAMTK_TEST_DATA_DIR};PAMTK_TEST_OUTPUT_DIR=${PAMTK_TEST_OUTPUT_DIR};PAMTK_ICRP_DIR=${PAMTK_ICRP_DIR}")
+  file(GLOB pamtk_pytest_files CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_*.py")
+  foreach(file IN LISTS pamtk_pytest_files)
+    get_filename_component(name "${file}" NAME_WE)
+    add_test(NAME python.${name}
+      COMMAND "${PAMTK_PYTHON_EXECUTABLE}" -m pytest -q -p no:cacheprovider
+        "--basetemp=${PAMTK_TEST_OUTPUT_DIR}/${name}/tmp" "${file}")
+    set_tests_properties(python.${name} PROPERTIES LABELS python FIXTURES_REQUIRED icrp110
+      ENVIRONMENT "PYTHONPATH=${PAMTK_PYTHONPATH};PAMTK_TEST_DATA_DIR=${PAMTK_TEST_DATA_DIR};PAMTK_TEST_OUTPUT_DIR=${PAMTK_TEST_OUTPUT_DIR}/${name};PAMTK_ICRP_DIR=${PAMTK_ICRP_DIR}")
+    file(MAKE_DIRECTORY "${PAMTK_TEST_OUTPUT_DIR}/${name}")
+  endforeach()
+  # The long ones first on a fresh machine (no ctest cost data yet) [s measured on 2 cores].
+  set_tests_properties(python.test_graph PROPERTIES COST 150)
+  set_tests_properties(python.test_anatomy PROPERTIES COST 120)
+  set_tests_properties(python.test_meshing PROPERTIES COST 110)
+  set_tests_properties(python.test_bad_input PROPERTIES COST 75)
 endif()
 
 # Downstream use: pamtk installed into a prefix, a C++ project built on it by find_package(pamtk)

@@ -11,10 +11,10 @@ current streamlines (PNG, like the paper's Fig. 9.1).
 import argparse
 import os
 
-import vtk
 
 from pamtk import bioimpedance, meshing, render
-from pamtk.io import write_table_csv
+from pamtk.io import write, write_table_csv
+from pamtk.pipeline import PipelineError, update
 from pamtk.pamtkFilters import (vtkBioimpedanceSolver, vtkLabelImageTetrahedralMesher, vtkReferenceBodySource,
                                 vtkSurfaceLayerExtrusion)
 
@@ -47,11 +47,11 @@ solver.SetSourceElectrode(0)  # right hand
 solver.SetSinkElectrode(1)  # right foot
 solver.AddMeasuringPair(2, 3)  # right wrist - right ankle
 solver.SetFieldFrequencyIndex(1)
-writer = vtk.vtkXMLUnstructuredGridWriter()
-writer.SetInputConnection(solver.GetOutputPort(0))
-writer.SetFileName(os.path.join(args.output, "bioimpedance.vtu"))
-if not writer.Write():
-    raise SystemExit("the chain failed (see the VTK error above)")
+try:
+    update(solver, "the body chain")  # a failure carries the filter's message
+except PipelineError as error:
+    raise SystemExit(str(error))
+write(solver.GetOutput(), os.path.join(args.output, "bioimpedance.vtu"))
 
 grid = solver.GetOutput()
 print("%d points, %d tets (%g mm voxels)" % (grid.GetNumberOfPoints(), grid.GetNumberOfCells(), args.voxel_mm))

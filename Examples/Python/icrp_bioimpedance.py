@@ -15,7 +15,7 @@ minutes on 2 cores); 16, 12, 3 is a quick look.
 import argparse
 import os
 
-import vtk
+from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridWriter
 
 from pamtk import anatomy, bioimpedance
 
@@ -50,7 +50,7 @@ row = bioimpedance.impedance_rows(solved)[0]
 print("in vivo muscle (%.3f S/m along, %.3f across): R %.1f ohm, X %.1f ohm, phase %.2f deg"
       % (along, across, row["R"], row["X"], row["phase"]))
 
-writer = vtk.vtkXMLUnstructuredGridWriter()
+writer = vtkXMLUnstructuredGridWriter()
 writer.SetInputData(solved.GetOutput())
 writer.SetFileName(os.path.join(args.output, args.phantom + "_bioimpedance.vtu"))
 writer.Write()

@@ -13,7 +13,7 @@ ICRP_DIR: the unpacked ICRPdata/ (or ICRP110_g4dat/, or a folder with AM/ and AF
 import argparse
 import os
 
-import vtk
+from vtkmodules.vtkIOXML import vtkXMLImageDataWriter
 
 from pamtk import anatomy, personalization, render
 
@@ -47,7 +47,7 @@ for step, image in (("AM as is", personalization.resample_labels(bodies["AM"][0]
     d = personalization.dice(personalization._labels(image), target, groups)
     print("Dice with AF, %-15s %s" % (step + ":", ", ".join("%s %.3f" % item for item in d.items())))
 
-writer = vtk.vtkXMLImageDataWriter()
+writer = vtkXMLImageDataWriter()
 writer.SetInputData(result["warped"])
 writer.SetFileName(os.path.join(args.output, "AM_personalized_to_AF.vti"))
 writer.Write()

@@ -13,7 +13,7 @@ slices, or its single-file array AM.dat / AF.dat.
 import argparse
 import os
 
-import vtk
+from vtkmodules.vtkIOXML import vtkXMLImageDataWriter
 
 from pamtk import anatomy, render
 
@@ -35,7 +35,7 @@ print("%s: %d x %d x %d voxels of %.3f x %.3f x %.2f mm, %.0f mm tall" % (
 for name, volume in sorted(anatomy.tissue_volumes(image).items(), key=lambda item: -item[1]):
     if name != "Background":
         print("  %-32s %8.0f cm^3" % (name, volume))
-writer = vtk.vtkXMLImageDataWriter()
+writer = vtkXMLImageDataWriter()
 writer.SetInputData(image)
 writer.SetFileName(os.path.join(args.output, args.phantom + ".vti"))
 writer.Write()

@@ -11,10 +11,12 @@ Writes surface.vtp, levelset.vti, centerlines.vtp, graph.vtp and hemodynamics.vt
 import argparse
 import os
 
-import vtk
+from vtkmodules.vtkIOImage import vtkMetaImageReader
+from vtkmodules.vtkIOXML import vtkXMLImageDataWriter
 
 import pamtk
 from pamtk import graphs
+from pamtk.pipeline import PipelineError, update
 
 parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
 parser.add_argument("image", nargs="?", default=graphs.CAROTID_IMAGE, help="the image (.mha/.mhd)")
@@ -24,7 +26,7 @@ args = parser.parse_args()
 seeds = [tuple(s) for s in args.seed] if args.seed else graphs.CAROTID_SEEDS
 os.makedirs(args.output, exist_ok=True)
 
-reader = vtk.vtkMetaImageReader()
+reader = vtkMetaImageReader()
 reader.SetFileName(args.image)
 segmentation = pamtk.vtkVesselSegmentation()
 segmentation.SetInputConnection(reader.GetOutputPort())
@@ -42,10 +44,12 @@ mesher = pamtk.vtkCenterlineGraphMesher()
 mesher.SetInputConnection(graph.GetOutputPort(0))
 flow = pamtk.vtkNetworkHemodynamics()
 flow.SetInputConnection(mesher.GetOutputPort())
-if not flow.GetExecutive().Update():
-    raise SystemExit("the chain failed (see the VTK error above)")
+try:
+    update(flow, "the image-to-flow chain")  # a failure carries the failing filter's message
+except PipelineError as error:
+    raise SystemExit(str(error))
 
-levelset = vtk.vtkXMLImageDataWriter()
+levelset = vtkXMLImageDataWriter()
 levelset.SetInputConnection(segmentation.GetOutputPort(1))
 levelset.SetFileName(os.path.join(args.output, "levelset.vti"))
 levelset.Write()

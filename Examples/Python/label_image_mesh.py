@@ -12,7 +12,11 @@ Without an image it meshes two nested balls (labels 1 and 2) made here.
 import argparse
 import sys
 
-import vtk
+from vtkmodules.util.vtkConstants import VTK_UNSIGNED_CHAR
+from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkIntArray
+from vtkmodules.vtkCommonDataModel import vtkImageData, vtkTable
+from vtkmodules.vtkIOInfovis import vtkDelimitedTextReader
+from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridWriter
 
 from pamtk import meshing
 from pamtk.pamtkFilters import vtkAssignTissueNames, vtkCGALImageReader, vtkLabelImageTetrahedralMesher
@@ -32,11 +36,11 @@ if args.labels and args.labels.endswith((".inr", ".inr.gz")):
 elif args.labels:
     image = meshing.read_label_image(args.labels)  # .nii/.nii.gz, .nrrd, .mha/.mhd, .vti
 else:
-    image = vtk.vtkImageData()
+    image = vtkImageData()
     image.SetDimensions(32, 32, 32)
     image.SetSpacing(1.5, 1.5, 1.5)
     image.SetOrigin(-23.25, -23.25, -23.25)
-    image.AllocateScalars(vtk.VTK_UNSIGNED_CHAR, 1)
+    image.AllocateScalars(VTK_UNSIGNED_CHAR, 1)
     labels = image.GetPointData().GetScalars()
     for p in range(image.GetNumberOfPoints()):
         x, y, z = image.GetPoint(p)
@@ -44,8 +48,8 @@ else:
         labels.SetValue(p, 2 if r2 < 144.0 else (1 if r2 < 400.0 else 0))
 
 # Cell size per label: fine inside (label 2), coarse outside; other labels the default.
-sizes = vtk.vtkTable()
-label, size = vtk.vtkIntArray(), vtk.vtkDoubleArray()
+sizes = vtkTable()
+label, size = vtkIntArray(), vtkDoubleArray()
 label.SetName("Label")
 size.SetName("CellSize")
 voxels = meshing.voxel_volumes(image)
@@ -58,7 +62,7 @@ sizes.AddColumn(size)
 mesher = vtkLabelImageTetrahedralMesher()
 mesher.SetInputData(0, image)
 if args.tissues:
-    table = vtk.vtkDelimitedTextReader()
+    table = vtkDelimitedTextReader()
     table.SetFileName(args.tissues)
     table.SetHaveHeaders(True)
     table.SetDetectNumericColumns(True)
@@ -69,7 +73,7 @@ if args.tissues:
 mesher.SetInputData(1, sizes)
 mesher.SetFacetDistance(0.5)
 mesher.SetFacetSize(3.0)
-writer = vtk.vtkXMLUnstructuredGridWriter()
+writer = vtkXMLUnstructuredGridWriter()
 writer.SetInputConnection(mesher.GetOutputPort())
 writer.SetFileName(output)
 if not writer.Write():

@@ -9,7 +9,7 @@ writes the patient's labels (.vti), the displacement field and a picture of the 
 import argparse
 import os
 
-import vtk
+from vtkmodules.vtkIOXML import vtkXMLImageDataWriter
 
 from pamtk import personalization, render
 from pamtk.pamtkFilters import vtkAnthropometricScaling, vtkPiecewiseAffineImageWarp, vtkReferenceBodySource
@@ -37,7 +37,7 @@ warp.SetInputData(1, personalization.control_points(planes))
 warp.ProduceDisplacementFieldOn()
 warp.Update()
 for port, name in ((0, "patient_labels.vti"), (1, "displacement.vti")):
-    writer = vtk.vtkXMLImageDataWriter()
+    writer = vtkXMLImageDataWriter()
     writer.SetInputConnection(warp.GetOutputPort(port))
     writer.SetFileName(os.path.join(args.output, name))
     writer.Write()

@@ -7,7 +7,7 @@ landmarks as .vtp and a PNG of a coronal and a sagittal slice with the tissues n
 import argparse
 import os
 
-import vtk
+from vtkmodules.vtkIOXML import vtkXMLImageDataWriter, vtkXMLPolyDataWriter
 
 from pamtk import meshing, render
 from pamtk.pamtkFilters import vtkReferenceBodySource
@@ -24,11 +24,11 @@ if args.height is not None:
     source.SetHeight(args.height)
 if args.girth_scale is not None:
     source.SetGirthScale(args.girth_scale)
-writer = vtk.vtkXMLImageDataWriter()
+writer = vtkXMLImageDataWriter()
 writer.SetInputConnection(source.GetOutputPort(0))
 writer.SetFileName(os.path.join(output, "reference_body.vti"))
 writer.Write()
-landmarks = vtk.vtkXMLPolyDataWriter()
+landmarks = vtkXMLPolyDataWriter()
 landmarks.SetInputConnection(source.GetOutputPort(1))
 landmarks.SetFileName(os.path.join(output, "landmarks.vtp"))
 landmarks.Write()

@@ -11,12 +11,12 @@ import argparse
 import sys
 import os
 
-import vtk
 
 from pamtk import meshing, render
-from pamtk.io import write_table_csv
+from pamtk.io import write, write_table_csv
 from pamtk.pamtkFilters import (vtkLabelImageTetrahedralMesher, vtkReferenceBodySource, vtkSurfaceLayerExtrusion,
                                 vtkTetrahedralMeshQuality)
+from pamtk.pipeline import PipelineError, update
 
 parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
 parser.add_argument("output", nargs="?", default="skin-and-electrodes", help="output folder")
@@ -44,11 +44,11 @@ for name in electrodes:
     skin.AddElectrode(*(where[name] + (3.0 * spacing,)))
 quality = vtkTetrahedralMeshQuality()
 quality.SetInputConnection(skin.GetOutputPort())
-writer = vtk.vtkXMLUnstructuredGridWriter()
-writer.SetInputConnection(quality.GetOutputPort(0))
-writer.SetFileName(os.path.join(output, "body_skin_electrodes.vtu"))
-if not writer.Write():
-    sys.exit("the chain failed (see the VTK error above)")
+try:
+    update(quality, "the body chain")  # a failure carries the failing filter's message
+except PipelineError as error:
+    sys.exit(str(error))
+write(quality.GetOutput(), os.path.join(output, "body_skin_electrodes.vtu"))
 
 grid = skin.GetOutput()
 render.plot_mesh_cut(grid, os.path.join(output, "cut.png"), names=grid.GetFieldData().GetAbstractArray("TissueNames"),

@@ -11,10 +11,12 @@ mesh.vtp and graph.png; prints the edges.
 import argparse
 import os
 
-import vtk
+from vtkmodules.vtkIOGeometry import vtkSTLReader
+from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
 
 import pamtk
 from pamtk import graphs, render
+from pamtk.pipeline import PipelineError, update
 
 parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
 parser.add_argument("surface", help="vessel surface with open ends (.vtp or .stl)")
@@ -23,7 +25,7 @@ parser.add_argument("--source-profile", type=int, default=-1, help="the inlet pr
 args = parser.parse_args()
 os.makedirs(args.output, exist_ok=True)
 
-reader = vtk.vtkSTLReader() if args.surface.endswith(".stl") else vtk.vtkXMLPolyDataReader()
+reader = vtkSTLReader() if args.surface.endswith(".stl") else vtkXMLPolyDataReader()
 reader.SetFileName(args.surface)
 centerlines = pamtk.vtkVoronoiCenterlines()
 centerlines.SetInputConnection(reader.GetOutputPort())
@@ -34,9 +36,10 @@ builder.SetInputConnection(centerlines.GetOutputPort(0))
 mesher = pamtk.vtkCenterlineGraphMesher()
 mesher.SetInputConnection(builder.GetOutputPort(0))
 mesher.SetMaximumSpacing(1.0)
-mesher.Update()
-if centerlines.GetOutput().GetNumberOfLines() == 0:
-    raise SystemExit("no centerlines (see the VTK error above)")
+try:
+    update(mesher, "the surface-to-graph chain")  # a failure carries the failing filter's message
+except PipelineError as error:
+    raise SystemExit(str(error))
 
 for algorithm, port, name in ((centerlines, 0, "centerlines"), (centerlines, 1, "voronoi"), (builder, 0, "graph"),
                               (builder, 1, "nodes"), (mesher, 0, "mesh")):

@@ -8,7 +8,7 @@ Writes graph.vtp, nodes.vtp, mesh.vtp and graph.png; prints the edges.
 import argparse
 import os
 
-import vtk
+from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
 
 import pamtk
 from pamtk import graphs, render
@@ -20,7 +20,7 @@ args = parser.parse_args()
 path, output = args.centerlines, args.output
 os.makedirs(output, exist_ok=True)
 
-reader = vtk.vtkXMLPolyDataReader()
+reader = vtkXMLPolyDataReader()
 reader.SetFileName(path)
 builder = pamtk.vtkCenterlineGraphBuilder()
 builder.SetInputConnection(reader.GetOutputPort())

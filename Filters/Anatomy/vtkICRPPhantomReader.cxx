@@ -1,6 +1,7 @@
 #include "vtkICRPPhantomReader.h"
 
 #include "pamtkImageConversion.h"
+#include "pamtkLandmarkConversion.h"
 
 #include "ICRPPhantom.h"
 
@@ -167,40 +168,16 @@ int vtkICRPPhantomReader::RequestData(
   this->UpdateProgress(0.8);
 
   // Every organ id in the data: in the organ table (or the end slices' skin), and mapped.
-  std::vector<std::string> organNames(256);
-  std::set<int> known{ 0, pa::EndSlicesSkinId };
-  organNames[pa::EndSlicesSkinId] = "Skin, first and last slices";
-  for (const pa::ICRPOrgan& organ : organs)
+  try
   {
-    known.insert(organ.Id);
-    organNames[std::size_t(organ.Id)] = organ.Name;
+    pa::CheckOrganIds(phantom, organs, tissues);
   }
-  std::array<std::size_t, 256> count{};
-  for (std::uint8_t id : phantom.Organs)
-    ++count[id];
-  for (int id = 0; id < 256; ++id)
-    if (count[std::size_t(id)] && !known.count(id))
-    {
-      const auto at =
-        std::size_t(std::find(phantom.Organs.begin(), phantom.Organs.end(), std::uint8_t(id)) -
-          phantom.Organs.begin());
-      const int nx = phantom.Geometry.Dimensions[0], ny = phantom.Geometry.Dimensions[1];
-      vtkErrorMacro("Organ id " << id << " (" << count[std::size_t(id)] << " voxels, the first at "
-                                << "column " << at % nx << ", row " << (at / nx) % ny << ", slice "
-                                << at / (std::size_t(nx) * ny)
-                                << ") is not in the organ table: is it the other phantom's?");
-      return 0;
-    }
-  const std::vector<int> unmapped = pa::UnmappedOrgans(phantom, tissues);
-  if (!unmapped.empty())
+  catch (const std::exception& e)
   {
-    std::ostringstream s;
-    for (std::size_t k = 0; k < unmapped.size(); ++k)
-      s << (k ? ", " : "") << unmapped[k] << " (" << organNames[std::size_t(unmapped[k])] << ")";
-    vtkErrorMacro(
-      "The organ -> tissue table maps no tissue to organ id(s) " << s.str() << ": add them.");
+    vtkErrorMacro(<< e.what());
     return 0;
   }
+  const std::vector<std::string> organNames = pa::OrganNames(organs);
 
   // The landmarks on the phantom as published (on its skin, where a skin layer's outer surface
   // comes when RemoveSkin takes the skin voxels out).
@@ -225,26 +202,17 @@ int vtkICRPPhantomReader::RequestData(
   tissueNames->SetName("TissueNames");
   if (this->MergeTissues)
   {
-    // Labels: Background 0, then every tissue of the table in alphabetical order.
-    std::set<std::string> names;
-    for (const auto& row : tissues)
-      if (row.second != "Background")
-        names.insert(row.second);
-    std::vector<std::string> byLabel{ "Background" };
-    byLabel.insert(byLabel.end(), names.begin(), names.end());
-    if (byLabel.size() > 256)
+    std::vector<std::string> byLabel;
+    try
     {
-      vtkErrorMacro(
-        "The organ -> tissue table names " << byLabel.size() - 1 << " tissues; labels hold 255.");
+      const std::vector<std::uint8_t> merged = pa::MergeTissues(phantom, tissues, byLabel);
+      std::copy(merged.begin(), merged.end(), labels->GetPointer(0));
+    }
+    catch (const std::exception& e)
+    {
+      vtkErrorMacro(<< e.what());
       return 0;
     }
-    std::array<std::uint8_t, 256> labelOf{};
-    for (const auto& row : tissues)
-      labelOf[std::size_t(row.first)] =
-        std::uint8_t(std::find(byLabel.begin(), byLabel.end(), row.second) - byLabel.begin());
-    std::uint8_t* out = labels->GetPointer(0);
-    for (std::size_t v = 0; v < phantom.Organs.size(); ++v)
-      out[v] = labelOf[phantom.Organs[v]];
     labels->SetName("Tissue");
     for (const std::string& n : byLabel)
       tissueNames->InsertNextValue(n);
@@ -282,21 +250,9 @@ int vtkICRPPhantomReader::RequestData(
   }
 
   // Output 1: the electrode landmarks.
-  vtkNew<vtkPoints> points;
-  vtkNew<vtkCellArray> verts;
-  vtkNew<vtkStringArray> which;
-  which->SetName("Name");
-  for (const pa::ICRPLandmark& l : found)
-  {
-    const vtkIdType id = points->InsertNextPoint(l.Position.data());
-    verts->InsertNextCell(1, &id);
-    which->InsertNextValue(l.Name);
-  }
+  pamtk::WriteLandmarks(found, landmarks);
   if (!landmarkError.empty())
     vtkWarningMacro("No landmarks: " << landmarkError);
-  landmarks->SetPoints(points);
-  landmarks->SetVerts(verts);
-  landmarks->GetPointData()->AddArray(which);
   this->UpdateProgress(1.0);
   return 1;
 }

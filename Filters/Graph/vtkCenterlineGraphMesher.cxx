@@ -88,6 +88,84 @@ std::vector<double> DistanceFromSources(vtkPolyData* mesh, const std::vector<vtk
 }
 }
 
+namespace
+{
+/// A graph edge: its polyline, radii and input point ids, its end points (the nodes).
+struct Edge
+{
+  std::vector<pamtk::Vec3> Points;
+  std::vector<double> Radii;
+  std::vector<vtkIdType> Ids;
+  vtkIdType Start, End;
+};
+
+/// The graph's edges (false, with `error`, for an edge of fewer than 2 points or a non-finite
+/// point or radius); each end point gets an entry in nodeOfPoint.
+bool ReadEdges(vtkPolyData* input, vtkDataArray* radius, std::vector<Edge>& edges,
+  std::map<vtkIdType, vtkIdType>& nodeOfPoint, std::string& error)
+{
+  vtkCellArray* lines = input->GetLines();
+  vtkNew<vtkIdList> ids;
+  lines->InitTraversal();
+  while (lines->GetNextCell(ids))
+  {
+    const vtkIdType cell = static_cast<vtkIdType>(edges.size());
+    if (ids->GetNumberOfIds() < 2)
+    {
+      error = "Edge " + std::to_string(cell) + " has " + std::to_string(ids->GetNumberOfIds()) +
+        " point(s): every graph edge needs at least 2.";
+      return false;
+    }
+    Edge edge;
+    for (vtkIdType i = 0; i < ids->GetNumberOfIds(); ++i)
+    {
+      pamtk::Vec3 a;
+      input->GetPoint(ids->GetId(i), a.data());
+      const double r = radius->GetTuple1(ids->GetId(i));
+      if (!std::isfinite(a[0] + a[1] + a[2]) || !std::isfinite(r))
+      {
+        error = "Edge " + std::to_string(cell) + " has a non-finite point or radius (point id " +
+          std::to_string(ids->GetId(i)) + "): clean the graph first.";
+        return false;
+      }
+      edge.Points.push_back(a);
+      edge.Radii.push_back(r);
+      edge.Ids.push_back(ids->GetId(i));
+    }
+    edge.Start = ids->GetId(0);
+    edge.End = ids->GetId(ids->GetNumberOfIds() - 1);
+    nodeOfPoint.emplace(edge.Start, 0);
+    nodeOfPoint.emplace(edge.End, 0);
+    edges.push_back(std::move(edge));
+  }
+
+  return true;
+}
+
+/// Point data Abscissa: the distance along the mesh from the nearest inlet (a degree-1 start
+/// node; none: node 0).
+void WriteAbscissa(const std::vector<Edge>& edges, std::map<vtkIdType, int>& degree,
+  std::map<vtkIdType, vtkIdType>& nodeOfPoint, vtkPolyData* output)
+{
+  std::vector<vtkIdType> inlets;
+  for (const Edge& edge : edges)
+  {
+    if (degree[edge.Start] == 1)
+      inlets.push_back(nodeOfPoint[edge.Start]);
+  }
+  if (inlets.empty())
+    inlets.push_back(0);
+  const std::vector<double> distance = DistanceFromSources(output, inlets);
+  vtkNew<vtkDoubleArray> abscissa;
+  abscissa->SetName("Abscissa");
+  abscissa->SetNumberOfTuples(static_cast<vtkIdType>(distance.size()));
+  for (std::size_t i = 0; i < distance.size(); ++i)
+    abscissa->SetValue(static_cast<vtkIdType>(i), distance[i]);
+  output->GetPointData()->AddArray(abscissa);
+}
+
+}
+
 int vtkCenterlineGraphMesher::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -109,49 +187,13 @@ int vtkCenterlineGraphMesher::RequestData(
     return 0;
   }
 
-  // Read the edges; the end points of the cells are the graph nodes.
-  struct Edge
-  {
-    std::vector<pamtk::Vec3> Points;
-    std::vector<double> Radii;
-    std::vector<vtkIdType> Ids;
-    vtkIdType Start, End;
-  };
+  // 1. The edges; the end points of the cells are the graph nodes.
   std::vector<Edge> edges;
   std::map<vtkIdType, vtkIdType> nodeOfPoint; // input point id -> output point id
-  vtkCellArray* lines = input->GetLines();
-  vtkNew<vtkIdList> ids;
-  lines->InitTraversal();
-  while (lines->GetNextCell(ids))
+  if (std::string error; !ReadEdges(input, radius, edges, nodeOfPoint, error))
   {
-    const vtkIdType cell = static_cast<vtkIdType>(edges.size());
-    if (ids->GetNumberOfIds() < 2)
-    {
-      vtkErrorMacro("Edge " << cell << " has " << ids->GetNumberOfIds()
-                            << " point(s): every graph edge needs at least 2.");
-      return 0;
-    }
-    Edge edge;
-    for (vtkIdType i = 0; i < ids->GetNumberOfIds(); ++i)
-    {
-      pamtk::Vec3 a;
-      input->GetPoint(ids->GetId(i), a.data());
-      const double r = radius->GetTuple1(ids->GetId(i));
-      if (!std::isfinite(a[0] + a[1] + a[2]) || !std::isfinite(r))
-      {
-        vtkErrorMacro("Edge " << cell << " has a non-finite point or radius (point id "
-                              << ids->GetId(i) << "): clean the graph first.");
-        return 0;
-      }
-      edge.Points.push_back(a);
-      edge.Radii.push_back(r);
-      edge.Ids.push_back(ids->GetId(i));
-    }
-    edge.Start = ids->GetId(0);
-    edge.End = ids->GetId(ids->GetNumberOfIds() - 1);
-    nodeOfPoint.emplace(edge.Start, 0);
-    nodeOfPoint.emplace(edge.End, 0);
-    edges.push_back(std::move(edge));
+    vtkErrorMacro(<< error);
+    return 0;
   }
 
   // The node count the settings ask for, before allocating it (MinimumNodesPerEdge or
@@ -240,21 +282,7 @@ int vtkCenterlineGraphMesher::RequestData(
   output->GetPointData()->AddArray(nodeIds);
   output->GetPointData()->SetActiveScalars(this->RadiusArrayName);
 
-  std::vector<vtkIdType> inlets;
-  for (const Edge& edge : edges)
-  {
-    if (degree[edge.Start] == 1)
-      inlets.push_back(nodeOfPoint[edge.Start]);
-  }
-  if (inlets.empty())
-    inlets.push_back(0);
-  const std::vector<double> distance = DistanceFromSources(output, inlets);
-  vtkNew<vtkDoubleArray> abscissa;
-  abscissa->SetName("Abscissa");
-  abscissa->SetNumberOfTuples(static_cast<vtkIdType>(distance.size()));
-  for (std::size_t i = 0; i < distance.size(); ++i)
-    abscissa->SetValue(static_cast<vtkIdType>(i), distance[i]);
-  output->GetPointData()->AddArray(abscissa);
+  WriteAbscissa(edges, degree, nodeOfPoint, output);
   this->UpdateProgress(1.0);
   return 1;
 }

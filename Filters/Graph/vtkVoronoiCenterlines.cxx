@@ -15,6 +15,7 @@
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
 #include "vtkTriangleFilter.h"
 
 #include <algorithm>
@@ -36,6 +37,99 @@ vtkVoronoiCenterlines::~vtkVoronoiCenterlines()
   this->SetRadiusArrayName(nullptr);
 }
 
+namespace
+{
+/// The input's polygons as the core's surface: triangles with merged points (an STL repeats each
+/// point per triangle), degenerate ones dropped; `surface` keeps the cleaned polydata (seed
+/// points are found on it).
+pc::Surface CleanSurface(vtkPolyData* input, vtkSmartPointer<vtkPolyData>& surface)
+{
+  vtkNew<vtkTriangleFilter> triangles;
+  triangles->SetInputData(input);
+  triangles->PassLinesOff();
+  triangles->PassVertsOff();
+  vtkNew<vtkCleanPolyData> clean;
+  clean->SetInputConnection(triangles->GetOutputPort());
+  clean->PointMergingOn();
+  clean->SetTolerance(0.0);
+  clean->Update();
+  surface = clean->GetOutput();
+  pc::Surface s;
+  for (vtkIdType i = 0; i < surface->GetNumberOfPoints(); ++i)
+  {
+    double x[3];
+    surface->GetPoint(i, x);
+    s.Points.push_back({ x[0], x[1], x[2] });
+  }
+  vtkCellArray* polys = surface->GetPolys();
+  polys->InitTraversal();
+  vtkIdType n;
+  const vtkIdType* ids;
+  while (polys->GetNextCell(n, ids))
+    if (n == 3 && ids[0] != ids[1] && ids[1] != ids[2] && ids[0] != ids[2])
+      s.Triangles.push_back({ int(ids[0]), int(ids[1]), int(ids[2]) });
+
+  return s;
+}
+
+/// The centerlines (one polyline each, the radius array) and the profiles in field data.
+void WriteCenterlines(const std::vector<pc::Centerline>& lines,
+  const std::vector<pc::Profile>& profiles, const char* radiusName, vtkPolyData* output)
+{
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkCellArray> cells;
+  vtkNew<vtkDoubleArray> radius;
+  radius->SetName(radiusName);
+  for (const pc::Centerline& line : lines)
+  {
+    cells->InsertNextCell(vtkIdType(line.Points.size()));
+    for (std::size_t i = 0; i < line.Points.size(); ++i)
+    {
+      cells->InsertCellPoint(points->InsertNextPoint(line.Points[i].data()));
+      radius->InsertNextValue(line.Radius[i]);
+    }
+  }
+  output->SetPoints(points);
+  output->SetLines(cells);
+  output->GetPointData()->AddArray(radius);
+  output->GetPointData()->SetActiveScalars(radiusName);
+  vtkNew<vtkDoubleArray> centres;
+  centres->SetName("ProfileCentres");
+  centres->SetNumberOfComponents(3);
+  vtkNew<vtkDoubleArray> radii;
+  radii->SetName("ProfileRadii");
+  for (const pc::Profile& p : profiles)
+  {
+    centres->InsertNextTuple(p.Centre.data());
+    radii->InsertNextValue(p.MeanRadius);
+  }
+  output->GetFieldData()->AddArray(centres);
+  output->GetFieldData()->AddArray(radii);
+}
+
+/// The internal Voronoi diagram (output 1): its vertices with their radii, its edges.
+void WriteDiagram(const pc::VoronoiDiagram& voronoi, const char* radiusName, vtkPolyData* diagram)
+{
+  vtkNew<vtkPoints> vertices;
+  vtkNew<vtkDoubleArray> vertexRadius;
+  vertexRadius->SetName(radiusName);
+  for (std::size_t v = 0; v < voronoi.Vertices.size(); ++v)
+  {
+    vertices->InsertNextPoint(voronoi.Vertices[v].data());
+    vertexRadius->InsertNextValue(voronoi.Radius[v]);
+  }
+  vtkNew<vtkCellArray> edges;
+  for (const auto& e : voronoi.Edges)
+  {
+    const vtkIdType pair[2] = { e[0], e[1] };
+    edges->InsertNextCell(2, pair);
+  }
+  diagram->SetPoints(vertices);
+  diagram->SetLines(edges);
+  diagram->GetPointData()->AddArray(vertexRadius);
+}
+}
+
 int vtkVoronoiCenterlines::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -55,31 +149,8 @@ int vtkVoronoiCenterlines::RequestData(
     vtkErrorMacro(<< error);
     return 0;
   }
-  // Triangles with merged points (an STL repeats each point per triangle).
-  vtkNew<vtkTriangleFilter> triangles;
-  triangles->SetInputData(input);
-  triangles->PassLinesOff();
-  triangles->PassVertsOff();
-  vtkNew<vtkCleanPolyData> clean;
-  clean->SetInputConnection(triangles->GetOutputPort());
-  clean->PointMergingOn();
-  clean->SetTolerance(0.0);
-  clean->Update();
-  vtkPolyData* surface = clean->GetOutput();
-  pc::Surface s;
-  for (vtkIdType i = 0; i < surface->GetNumberOfPoints(); ++i)
-  {
-    double x[3];
-    surface->GetPoint(i, x);
-    s.Points.push_back({ x[0], x[1], x[2] });
-  }
-  vtkCellArray* polys = surface->GetPolys();
-  polys->InitTraversal();
-  vtkIdType n;
-  const vtkIdType* ids;
-  while (polys->GetNextCell(n, ids))
-    if (n == 3 && ids[0] != ids[1] && ids[1] != ids[2] && ids[0] != ids[2])
-      s.Triangles.push_back({ int(ids[0]), int(ids[1]), int(ids[2]) });
+  vtkSmartPointer<vtkPolyData> surface;
+  const pc::Surface s = CleanSurface(input, surface);
 
   std::vector<pc::Centerline> lines;
   pc::VoronoiDiagram voronoi;
@@ -92,36 +163,8 @@ int vtkVoronoiCenterlines::RequestData(
     int source = -1;
     std::vector<int> targets;
     if (this->SeedSelection == PROFILES)
-    {
-      if (profiles.size() < 2)
-        throw std::invalid_argument("the surface has " + std::to_string(profiles.size()) +
-          " open profiles: PROFILES seeding needs at least 2 (open the vessel ends, or use "
-          "POINT_IDS with source and target point ids)");
-      int sourceProfile = this->SourceProfile;
-      if (sourceProfile < 0)
-        sourceProfile = int(std::max_element(profiles.begin(), profiles.end(),
-                              [](const pc::Profile& a, const pc::Profile& b)
-                              { return a.MeanRadius < b.MeanRadius; }) -
-          profiles.begin());
-      if (sourceProfile >= int(profiles.size()))
-        throw std::invalid_argument("source profile " + std::to_string(sourceProfile) +
-          " does not exist (the surface has " + std::to_string(profiles.size()) + ")");
-      source = centres[std::size_t(sourceProfile)];
-      if (this->TargetProfiles.empty())
-      {
-        for (std::size_t p = 0; p < profiles.size(); ++p)
-          if (int(p) != sourceProfile)
-            targets.push_back(centres[p]);
-      }
-      else
-        for (int p : this->TargetProfiles)
-        {
-          if (p < 0 || p >= int(profiles.size()) || p == sourceProfile)
-            throw std::invalid_argument(
-              "target profile " + std::to_string(p) + " does not exist or is the source");
-          targets.push_back(centres[std::size_t(p)]);
-        }
-    }
+      pc::ProfileSeeds(
+        profiles, centres, this->SourceProfile, this->TargetProfiles, source, targets);
     else if (this->SeedSelection == SEED_POINTS)
     {
       if (this->TargetSeedPoints.empty())
@@ -175,53 +218,8 @@ int vtkVoronoiCenterlines::RequestData(
     return 0;
   }
 
-  vtkNew<vtkPoints> points;
-  vtkNew<vtkCellArray> cells;
-  vtkNew<vtkDoubleArray> radius;
-  radius->SetName(this->RadiusArrayName);
-  for (const pc::Centerline& line : lines)
-  {
-    cells->InsertNextCell(vtkIdType(line.Points.size()));
-    for (std::size_t i = 0; i < line.Points.size(); ++i)
-    {
-      cells->InsertCellPoint(points->InsertNextPoint(line.Points[i].data()));
-      radius->InsertNextValue(line.Radius[i]);
-    }
-  }
-  output->SetPoints(points);
-  output->SetLines(cells);
-  output->GetPointData()->AddArray(radius);
-  output->GetPointData()->SetActiveScalars(this->RadiusArrayName);
-  vtkNew<vtkDoubleArray> centres;
-  centres->SetName("ProfileCentres");
-  centres->SetNumberOfComponents(3);
-  vtkNew<vtkDoubleArray> radii;
-  radii->SetName("ProfileRadii");
-  for (const pc::Profile& p : profiles)
-  {
-    centres->InsertNextTuple(p.Centre.data());
-    radii->InsertNextValue(p.MeanRadius);
-  }
-  output->GetFieldData()->AddArray(centres);
-  output->GetFieldData()->AddArray(radii);
-
-  vtkNew<vtkPoints> vertices;
-  vtkNew<vtkDoubleArray> vertexRadius;
-  vertexRadius->SetName(this->RadiusArrayName);
-  for (std::size_t v = 0; v < voronoi.Vertices.size(); ++v)
-  {
-    vertices->InsertNextPoint(voronoi.Vertices[v].data());
-    vertexRadius->InsertNextValue(voronoi.Radius[v]);
-  }
-  vtkNew<vtkCellArray> edges;
-  for (const auto& e : voronoi.Edges)
-  {
-    const vtkIdType pair[2] = { e[0], e[1] };
-    edges->InsertNextCell(2, pair);
-  }
-  diagram->SetPoints(vertices);
-  diagram->SetLines(edges);
-  diagram->GetPointData()->AddArray(vertexRadius);
+  WriteCenterlines(lines, profiles, this->RadiusArrayName, output);
+  WriteDiagram(voronoi, this->RadiusArrayName, diagram);
   this->UpdateProgress(1.0);
   return 1;
 }

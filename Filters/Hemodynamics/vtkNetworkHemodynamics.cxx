@@ -203,117 +203,69 @@ void vtkNetworkHemodynamics::GraphVessels(vtkPolyData* input, vtkDataArray* radi
   }
 }
 
-int vtkNetworkHemodynamics::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+std::unique_ptr<vtkNetworkHemodynamics::Simulation> vtkNetworkHemodynamics::Simulate(
+  vtkPolyData* input, vtkTable* inletTable)
 {
-  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
-  vtkTable* inletTable = vtkTable::GetData(inputVector[1], 0);
-  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
-  vtkTable* table = vtkTable::GetData(outputVector, 1);
-  if (!input || input->GetNumberOfLines() == 0)
+  auto sim = std::make_unique<Simulation>();
+  vtkDataArray* radius = input->GetCellData()->GetArray("ReferenceRadius");
+  if (!radius)
+    radius = input->GetCellData()->GetArray("MeanRadius");
+  if (!radius)
   {
-    vtkErrorMacro("The input has no vessels: connect a vascular graph or 1D mesh (one polyline per "
-                  "vessel), e.g. vtkCenterlineGraphMesher's output.");
-    return 0;
+    vtkErrorMacro("The input has no cell array `ReferenceRadius` or `MeanRadius`: give each vessel "
+                  "its radius (vtkCenterlineGraphBuilder writes MeanRadius).");
+    return nullptr;
   }
-  if (std::string error; !pamtk::FinitePoints(input->GetPoints(), error) ||
-      !pamtk::FiniteParameters(
-        { { "LengthUnit", this->LengthUnit }, { "Density", this->Density },
-          { "Viscosity", this->Viscosity }, { "ReferencePressure", this->ReferencePressure },
-          { "DefaultWaveSpeed", this->DefaultWaveSpeed },
-          { "VelocityProfileGamma", this->VelocityProfileGamma }, { "InletFlow", this->InletFlow },
-          { "OutletResistance", this->OutletResistance }, { "WindkesselR1", this->WindkesselR1 },
-          { "WindkesselR2", this->WindkesselR2 }, { "WindkesselC", this->WindkesselC },
-          { "VenousPressure", this->VenousPressure },
-          { "OutletReflection", this->OutletReflection }, { "CellSize", this->CellSize },
-          { "Courant", this->Courant }, { "CardiacPeriod", this->CardiacPeriod },
-          { "ConvergenceTolerance", this->ConvergenceTolerance } },
-        error))
+  GraphNetworkOptions options;
+  if (!this->NetworkOptions(inletTable, options))
+    return nullptr;
+  std::vector<GraphVessel> vessels;
+  this->GraphVessels(input, radius, vessels, sim->EdgePoints);
+  try
   {
-    vtkErrorMacro(<< error);
-    return 0;
+    GraphNetwork graph = BuildGraphNetwork(vessels, options);
+    sim->Net = std::move(graph.Net);
+    sim->EdgeAbscissa = std::move(graph.Abscissa);
   }
-  vtkMTimeType key = std::max(this->GetMTime(), input->GetMTime());
-  if (inletTable)
-    key = std::max(key, inletTable->GetMTime());
-
-  if (!this->Result || this->ResultTime != key)
+  catch (const std::exception& e)
   {
-    auto sim = std::make_unique<Simulation>();
-    vtkDataArray* radius = input->GetCellData()->GetArray("ReferenceRadius");
-    if (!radius)
-      radius = input->GetCellData()->GetArray("MeanRadius");
-    if (!radius)
-    {
-      vtkErrorMacro(
-        "The input has no cell array `ReferenceRadius` or `MeanRadius`: give each vessel "
-        "its radius (vtkCenterlineGraphBuilder writes MeanRadius).");
-      return 0;
-    }
-    GraphNetworkOptions options;
-    if (!this->NetworkOptions(inletTable, options))
-      return 0;
-    std::vector<GraphVessel> vessels;
-    this->GraphVessels(input, radius, vessels, sim->EdgePoints);
-    try
-    {
-      GraphNetwork graph = BuildGraphNetwork(vessels, options);
-      sim->Net = std::move(graph.Net);
-      sim->EdgeAbscissa = std::move(graph.Abscissa);
-    }
-    catch (const std::exception& e)
-    {
-      vtkErrorMacro(<< e.what());
-      return 0;
-    }
-    Network& net = sim->Net;
-
-    try
-    {
-      SolverOptions solverOptions;
-      solverOptions.Courant = this->Courant;
-      NetworkSolver solver(net, solverOptions, this->ReferencePressure);
-      CycleOptions cycles;
-      cycles.Period = this->CardiacPeriod;
-      cycles.MaximumCycles = this->MaximumCycles;
-      cycles.Tolerance = this->ConvergenceTolerance;
-      cycles.SamplesPerCycle = this->NumberOfTimeSteps;
-      cycles.Progress = [this](int done, int most) { this->UpdateProgress(double(done) / most); };
-      sim->Cycle = RunCycles(solver, cycles);
-    }
-    catch (const std::exception& e)
-    {
-      vtkErrorMacro("Hemodynamics failed: " << e.what());
-      return 0;
-    }
-    if (!sim->Cycle.Converged)
-    {
-      vtkErrorMacro("The flow did not become periodic in "
-        << sim->Cycle.Cycles << " cycles: the largest cycle-to-cycle pressure change is "
-        << sim->Cycle.Norm << " of the pulse pressure, in vessel " << sim->Cycle.WorstVessel
-        << ". Raise MaximumCycles or ConvergenceTolerance, or check the outlets.");
-      return 0;
-    }
-    this->Result = std::move(sim);
-    this->ResultTime = key;
+    vtkErrorMacro(<< e.what());
+    return nullptr;
   }
-  const Simulation& sim = *this->Result;
-  const CycleResult& cycle = sim.Cycle;
-  const int samples = int(cycle.Snapshots.size());
+  Network& net = sim->Net;
 
-  // The requested time within the cycle -> a snapshot (the last one is phase 0).
-  vtkInformation* outInfo = outputVector->GetInformationObject(0);
-  double t = 0.0;
-  if (outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()))
-    t = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
-  double phase = std::fmod(t, this->CardiacPeriod);
-  if (phase < 0.0)
-    phase += this->CardiacPeriod;
-  const int j = int(std::lround(phase / this->CardiacPeriod * samples)) % samples;
-  const std::vector<VesselState>& state = cycle.Snapshots[(j + samples - 1) % samples];
-  output->ShallowCopy(input);
-  output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), this->CardiacPeriod * j / samples);
+  try
+  {
+    SolverOptions solverOptions;
+    solverOptions.Courant = this->Courant;
+    NetworkSolver solver(net, solverOptions, this->ReferencePressure);
+    CycleOptions cycles;
+    cycles.Period = this->CardiacPeriod;
+    cycles.MaximumCycles = this->MaximumCycles;
+    cycles.Tolerance = this->ConvergenceTolerance;
+    cycles.SamplesPerCycle = this->NumberOfTimeSteps;
+    cycles.Progress = [this](int done, int most) { this->UpdateProgress(double(done) / most); };
+    sim->Cycle = RunCycles(solver, cycles);
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro("Hemodynamics failed: " << e.what());
+    return nullptr;
+  }
+  if (!sim->Cycle.Converged)
+  {
+    vtkErrorMacro("The flow did not become periodic in "
+      << sim->Cycle.Cycles << " cycles: the largest cycle-to-cycle pressure change is "
+      << sim->Cycle.Norm << " of the pulse pressure, in vessel " << sim->Cycle.WorstVessel
+      << ". Raise MaximumCycles or ConvergenceTolerance, or check the outlets.");
+    return nullptr;
+  }
+  return sim;
+}
 
+void vtkNetworkHemodynamics::WriteState(const Simulation& sim,
+  const std::vector<VesselState>& state, vtkPolyData* input, vtkPolyData* output)
+{
   const vtkIdType n = input->GetNumberOfPoints();
   auto pressure = Named("Pressure", n), velocity = Named("Velocity", n), area = Named("Area", n),
        flow = Named("Flow", n);
@@ -344,7 +296,12 @@ int vtkNetworkHemodynamics::RequestData(
   for (auto* a : { pressure.Get(), velocity.Get(), area.Get(), flow.Get() })
     output->GetPointData()->AddArray(a);
   output->GetPointData()->SetActiveScalars("Pressure");
+}
 
+void vtkNetworkHemodynamics::WriteCycle(const Simulation& sim, vtkPolyData* output, vtkTable* table)
+{
+  const CycleResult& cycle = sim.Cycle;
+  const int samples = int(cycle.Snapshots.size());
   // Per vessel statistics at the mid-point over the last cycle, and the probe table.
   const vtkIdType vessels = vtkIdType(sim.Net.Vessels.size());
   auto peakU = Named("PeakVelocity", vessels), meanU = Named("MeanVelocity", vessels),
@@ -403,6 +360,69 @@ int vtkNetworkHemodynamics::RequestData(
       "MeanPressure: Pa", "InflowVolume: m^3", "OutflowVolume: m^3", "Time: s" })
     units->InsertNextValue(u);
   fd->AddArray(units);
+}
+
+int vtkNetworkHemodynamics::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+  vtkTable* inletTable = vtkTable::GetData(inputVector[1], 0);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  vtkTable* table = vtkTable::GetData(outputVector, 1);
+  if (!input || input->GetNumberOfLines() == 0)
+  {
+    vtkErrorMacro("The input has no vessels: connect a vascular graph or 1D mesh (one polyline per "
+                  "vessel), e.g. vtkCenterlineGraphMesher's output.");
+    return 0;
+  }
+  if (std::string error; !pamtk::FinitePoints(input->GetPoints(), error) ||
+      !pamtk::FiniteParameters(
+        { { "LengthUnit", this->LengthUnit }, { "Density", this->Density },
+          { "Viscosity", this->Viscosity }, { "ReferencePressure", this->ReferencePressure },
+          { "DefaultWaveSpeed", this->DefaultWaveSpeed },
+          { "VelocityProfileGamma", this->VelocityProfileGamma }, { "InletFlow", this->InletFlow },
+          { "OutletResistance", this->OutletResistance }, { "WindkesselR1", this->WindkesselR1 },
+          { "WindkesselR2", this->WindkesselR2 }, { "WindkesselC", this->WindkesselC },
+          { "VenousPressure", this->VenousPressure },
+          { "OutletReflection", this->OutletReflection }, { "CellSize", this->CellSize },
+          { "Courant", this->Courant }, { "CardiacPeriod", this->CardiacPeriod },
+          { "ConvergenceTolerance", this->ConvergenceTolerance } },
+        error))
+  {
+    vtkErrorMacro(<< error);
+    return 0;
+  }
+  vtkMTimeType key = std::max(this->GetMTime(), input->GetMTime());
+  if (inletTable)
+    key = std::max(key, inletTable->GetMTime());
+
+  // 1. The graph as a network, simulated until periodic (kept for the other time steps).
+  if (!this->Result || this->ResultTime != key)
+  {
+    this->Result = this->Simulate(input, inletTable);
+    if (!this->Result)
+      return 0;
+    this->ResultTime = key;
+  }
+  const Simulation& sim = *this->Result;
+  const CycleResult& cycle = sim.Cycle;
+  const int samples = int(cycle.Snapshots.size());
+
+  // 2. The requested time within the cycle -> a snapshot (the last one is phase 0).
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  double t = 0.0;
+  if (outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()))
+    t = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
+  double phase = std::fmod(t, this->CardiacPeriod);
+  if (phase < 0.0)
+    phase += this->CardiacPeriod;
+  const int j = int(std::lround(phase / this->CardiacPeriod * samples)) % samples;
+  output->ShallowCopy(input);
+  output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), this->CardiacPeriod * j / samples);
+
+  // 3. The snapshot on the graph's points, the cycle's statistics and probes.
+  this->WriteState(sim, cycle.Snapshots[(j + samples - 1) % samples], input, output);
+  this->WriteCycle(sim, output, table);
   this->UpdateProgress(1.0);
   return 1;
 }

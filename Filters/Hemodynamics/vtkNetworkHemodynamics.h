@@ -82,6 +82,7 @@ namespace hemo
 {
 struct GraphNetworkOptions;
 struct GraphVessel;
+struct VesselState;
 }
 }
 
@@ -256,6 +257,12 @@ private:
   vtkNetworkHemodynamics(const vtkNetworkHemodynamics&) = delete;
   void operator=(const vtkNetworkHemodynamics&) = delete;
   struct Simulation;
+  // The steps of RequestData: the network built from the graph and run until periodic (null,
+  // with an error, when it fails), one snapshot on the graph's points, the cycle's statistics.
+  std::unique_ptr<Simulation> Simulate(vtkPolyData* input, vtkTable* inletTable);
+  void WriteState(const Simulation& sim, const std::vector<pamtk::hemo::VesselState>& state,
+    vtkPolyData* input, vtkPolyData* output);
+  void WriteCycle(const Simulation& sim, vtkPolyData* output, vtkTable* table);
   // The filter's settings as the core's options (false, with an error, for a bad inlet table)
   // and the graph's polylines as the core's vessels.
   bool NetworkOptions(vtkTable* inletTable, pamtk::hemo::GraphNetworkOptions& options);

@@ -1,5 +1,6 @@
 #include "vtkLabelImageTetrahedralMesher.h"
 
+#include "pamtkImageConversion.h"
 #include "pamtkTetMeshConversion.h"
 
 #include "pamtkInputChecks.h"
@@ -53,6 +54,85 @@ int vtkLabelImageTetrahedralMesher::FillInputPortInformation(int port, vtkInform
   return 1;
 }
 
+pamtk::meshing::MesherOptions vtkLabelImageTetrahedralMesher::Options(
+  vtkImageData* input, const pamtk::meshing::LabelImage& image)
+{
+  const int* extent = input->GetExtent();
+  pamtk::meshing::MesherOptions options;
+  options.FacetAngle = this->FacetAngle;
+  options.FacetSize = this->FacetSize;
+  options.FacetDistance = this->FacetDistance;
+  options.CellRadiusEdgeRatio = this->CellRadiusEdgeRatio;
+  options.DefaultCellSize = this->DefaultCellSize;
+  options.Seeds = static_cast<pamtk::meshing::Seeding>(this->Seeding);
+  options.Odt = this->Odt;
+  options.Lloyd = this->Lloyd;
+  options.Perturb = this->Perturb;
+  options.Exude = this->Exude;
+  options.OptimizerTimeLimit = this->OptimizerTimeLimit;
+  options.SliverBound = this->SliverBound;
+  options.Seed = this->Seed;
+  options.LabelWeightSigma = this->LabelWeightSigma;
+  options.ProtectBoxEdges = this->ProtectBoxEdges;
+  options.FeatureEdgeSize = this->FeatureEdgeSize;
+  options.Parallel = this->Parallel;
+  for (std::size_t i = 0; i + 4 < this->RefinementSpheres.size(); i += 5)
+  {
+    // The core meshes in index * |spacing| coordinates (placed by origin and direction below).
+    const double* v = &this->RefinementSpheres[i];
+    double ijk[3];
+    input->TransformPhysicalPointToContinuousIndex(v, ijk);
+    options.RefinementSpheres.push_back(
+      { { (ijk[0] - extent[0]) * image.Spacing[0], (ijk[1] - extent[2]) * image.Spacing[1],
+          (ijk[2] - extent[4]) * image.Spacing[2] },
+        v[3], v[4] });
+  }
+  return options;
+}
+
+bool vtkLabelImageTetrahedralMesher::ReadSizeTable(
+  vtkTable* sizes, const pamtk::meshing::LabelImage& image, pamtk::meshing::MesherOptions& options)
+{
+  vtkDataArray* label = vtkArrayDownCast<vtkDataArray>(sizes->GetColumnByName("Label"));
+  vtkDataArray* size = vtkArrayDownCast<vtkDataArray>(sizes->GetColumnByName("CellSize"));
+  if (!label || !size)
+  {
+    vtkErrorMacro("The size table needs numeric columns `Label` and `CellSize`.");
+    return false;
+  }
+  vtkDataArray* facetSize = vtkArrayDownCast<vtkDataArray>(sizes->GetColumnByName("FacetSize"));
+  vtkDataArray* facetDistance =
+    vtkArrayDownCast<vtkDataArray>(sizes->GetColumnByName("FacetDistance"));
+  if ((sizes->GetColumnByName("FacetSize") && !facetSize) ||
+    (sizes->GetColumnByName("FacetDistance") && !facetDistance))
+  {
+    vtkErrorMacro("The size table's columns `FacetSize` and `FacetDistance` must be numeric.");
+    return false;
+  }
+  for (vtkIdType r = 0; r < label->GetNumberOfTuples(); ++r)
+  {
+    const int l = int(label->GetTuple1(r));
+    options.CellSizes[l] = size->GetTuple1(r);
+    // A non-positive (or NaN) facet value in a row: the global criterion for that label.
+    if (facetSize && facetSize->GetTuple1(r) > 0.0)
+      options.FacetSizes[l] = facetSize->GetTuple1(r);
+    if (facetDistance && facetDistance->GetTuple1(r) > 0.0)
+      options.FacetDistances[l] = facetDistance->GetTuple1(r);
+  }
+  std::set<int> present(image.Labels.begin(), image.Labels.end());
+  for (int l : present)
+  {
+    if (l != 0 && !options.CellSizes.count(l))
+    {
+      vtkErrorMacro("Label " << l
+                             << " has no row in the size table: add a row (Label, CellSize) "
+                                "for every label of the image.");
+      return false;
+    }
+  }
+  return true;
+}
+
 int vtkLabelImageTetrahedralMesher::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -101,83 +181,14 @@ int vtkLabelImageTetrahedralMesher::RequestData(
     return 0;
   }
 
-  int extent[6];
-  input->GetExtent(extent);
   for (int d = 0; d < 3; ++d)
   {
-    image.Dimensions[d] = extent[2 * d + 1] - extent[2 * d] + 1;
+    image.Dimensions[d] = input->GetExtent()[2 * d + 1] - input->GetExtent()[2 * d] + 1;
     image.Spacing[d] = std::abs(input->GetSpacing()[d]);
   }
-
-  pamtk::meshing::MesherOptions options;
-  options.FacetAngle = this->FacetAngle;
-  options.FacetSize = this->FacetSize;
-  options.FacetDistance = this->FacetDistance;
-  options.CellRadiusEdgeRatio = this->CellRadiusEdgeRatio;
-  options.DefaultCellSize = this->DefaultCellSize;
-  options.Seeds = static_cast<pamtk::meshing::Seeding>(this->Seeding);
-  options.Odt = this->Odt;
-  options.Lloyd = this->Lloyd;
-  options.Perturb = this->Perturb;
-  options.Exude = this->Exude;
-  options.OptimizerTimeLimit = this->OptimizerTimeLimit;
-  options.SliverBound = this->SliverBound;
-  options.Seed = this->Seed;
-  options.LabelWeightSigma = this->LabelWeightSigma;
-  options.ProtectBoxEdges = this->ProtectBoxEdges;
-  options.FeatureEdgeSize = this->FeatureEdgeSize;
-  options.Parallel = this->Parallel;
-  for (std::size_t i = 0; i + 4 < this->RefinementSpheres.size(); i += 5)
-  {
-    // The core meshes in index * |spacing| coordinates (placed by origin and direction below).
-    const double* v = &this->RefinementSpheres[i];
-    double ijk[3];
-    input->TransformPhysicalPointToContinuousIndex(v, ijk);
-    options.RefinementSpheres.push_back(
-      { { (ijk[0] - extent[0]) * image.Spacing[0], (ijk[1] - extent[2]) * image.Spacing[1],
-          (ijk[2] - extent[4]) * image.Spacing[2] },
-        v[3], v[4] });
-  }
-  if (sizes)
-  {
-    vtkDataArray* label = vtkArrayDownCast<vtkDataArray>(sizes->GetColumnByName("Label"));
-    vtkDataArray* size = vtkArrayDownCast<vtkDataArray>(sizes->GetColumnByName("CellSize"));
-    if (!label || !size)
-    {
-      vtkErrorMacro("The size table needs numeric columns `Label` and `CellSize`.");
-      return 0;
-    }
-    vtkDataArray* facetSize = vtkArrayDownCast<vtkDataArray>(sizes->GetColumnByName("FacetSize"));
-    vtkDataArray* facetDistance =
-      vtkArrayDownCast<vtkDataArray>(sizes->GetColumnByName("FacetDistance"));
-    if ((sizes->GetColumnByName("FacetSize") && !facetSize) ||
-      (sizes->GetColumnByName("FacetDistance") && !facetDistance))
-    {
-      vtkErrorMacro("The size table's columns `FacetSize` and `FacetDistance` must be numeric.");
-      return 0;
-    }
-    for (vtkIdType r = 0; r < label->GetNumberOfTuples(); ++r)
-    {
-      const int l = int(label->GetTuple1(r));
-      options.CellSizes[l] = size->GetTuple1(r);
-      // A non-positive (or NaN) facet value in a row: the global criterion for that label.
-      if (facetSize && facetSize->GetTuple1(r) > 0.0)
-        options.FacetSizes[l] = facetSize->GetTuple1(r);
-      if (facetDistance && facetDistance->GetTuple1(r) > 0.0)
-        options.FacetDistances[l] = facetDistance->GetTuple1(r);
-    }
-    std::set<int> present(image.Labels.begin(), image.Labels.end());
-    for (int l : present)
-    {
-      if (l != 0 && !options.CellSizes.count(l))
-      {
-        vtkErrorMacro("Label " << l
-                               << " has no row in the size table: add a row (Label, CellSize) "
-                                  "for every label of the image.");
-        return 0;
-      }
-    }
-  }
+  pamtk::meshing::MesherOptions options = this->Options(input, image);
+  if (sizes && !this->ReadSizeTable(sizes, image, options))
+    return 0;
 
   pamtk::meshing::TetMesh mesh;
   pamtk::meshing::AbsorptionReport absorption;
@@ -212,27 +223,7 @@ int vtkLabelImageTetrahedralMesher::RequestData(
     return 0;
   }
 
-  // Mesh coordinates are index * spacing; place them with the image's origin and direction.
-  double origin[3], spacing[3];
-  input->GetOrigin(origin);
-  input->GetSpacing(spacing);
-  const double* direction = input->GetDirectionMatrix()->GetData();
-  double flip = 1.0; // a negative spacing or a mirroring direction reverses orientation
-  for (int d = 0; d < 3; ++d)
-    flip *= spacing[d] < 0.0 ? -1.0 : 1.0;
-  flip *= input->GetDirectionMatrix()->Determinant() < 0.0 ? -1.0 : 1.0;
-  for (std::size_t p = 0; p < mesh.Points.size(); ++p)
-  {
-    double local[3];
-    for (int d = 0; d < 3; ++d)
-      local[d] = (mesh.Points[p][d] / image.Spacing[d] + extent[2 * d]) * spacing[d];
-    for (int r = 0; r < 3; ++r)
-      mesh.Points[p][r] = origin[r] + direction[3 * r] * local[0] +
-        direction[3 * r + 1] * local[1] + direction[3 * r + 2] * local[2];
-  }
-  if (flip < 0.0)
-    for (auto& t : mesh.Tets)
-      std::swap(t[2], t[3]);
+  pamtk::PlaceInImage(mesh, input); // index * |spacing| -> the image's world coordinates
   pamtk::WriteTetMesh(mesh, output);
   output->GetFieldData()->PassData(input->GetFieldData());
   if (this->MinimumComponentSize > 1)

@@ -66,6 +66,17 @@
 
 #include <vector>
 
+class vtkImageData;
+class vtkTable;
+namespace pamtk
+{
+namespace meshing
+{
+struct LabelImage;
+struct MesherOptions;
+}
+}
+
 class PAMTKFILTERS_EXPORT vtkLabelImageTetrahedralMesher : public vtkUnstructuredGridAlgorithm
 {
 public:
@@ -210,6 +221,13 @@ protected:
   unsigned int Seed = 0;
   bool Parallel = false;
   std::vector<double> RefinementSpheres; // x, y, z, radius, size per sphere
+
+  // The steps of RequestData: the core's options from the filter's, and the per-label sizes of
+  // input 1 (false, with an error, for a bad table or a label without a row).
+  pamtk::meshing::MesherOptions Options(
+    vtkImageData* input, const pamtk::meshing::LabelImage& image);
+  bool ReadSizeTable(vtkTable* sizes, const pamtk::meshing::LabelImage& image,
+    pamtk::meshing::MesherOptions& options);
 
 private:
   vtkLabelImageTetrahedralMesher(const vtkLabelImageTetrahedralMesher&) = delete;

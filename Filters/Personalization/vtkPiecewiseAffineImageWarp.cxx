@@ -249,6 +249,138 @@ void AddPerPlane(vtkFieldData* fd, const char* name, const std::vector<double>& 
 }
 }
 
+namespace
+{
+/// Per plane: inverted triangles before and after untangling, auxiliary points, min det J; the
+/// 3D fold figures and the blend's repair.
+void WritePlaneReport(vtkFieldData* fd, const pp::PlaneWarp& warp, const pp::WarpReport& report)
+{
+  std::vector<double> before, after, auxiliary, minDet;
+  for (const pp::PlaneMap& map : warp.Maps())
+  {
+    before.push_back(map.InvertedBefore);
+    after.push_back(map.InvertedAfter);
+    auxiliary.push_back(map.AuxiliaryPoints);
+    minDet.push_back(map.MinDetJ);
+  }
+  AddPerPlane(fd, "InvertedTrianglesBefore", before);
+  AddPerPlane(fd, "InvertedTrianglesAfter", after);
+  AddPerPlane(fd, "AuxiliaryPoints", auxiliary);
+  AddPerPlane(fd, "MinimumDetJ", minDet);
+  AddPerPlane(fd, "MinimumJacobian3D", { report.MinJacobian3D });
+  AddPerPlane(fd, "FoldedVoxels", { double(report.FoldedVoxels) });
+  AddPerPlane(fd, "LinearBlendMinimumDetJ", { warp.LinearBlendMinDetJ() });
+  double foldedSlices = 0.0, repairedSlices = 0.0;
+  for (const pp::PlaneWarp::PairRepair& pair : warp.Repairs())
+  {
+    foldedSlices += pair.FoldedSlices;
+    repairedSlices += pair.RepairedSlices;
+  }
+  AddPerPlane(fd, "FoldedBlendSlices", { foldedSlices });
+  AddPerPlane(fd, "RepairedSlices", { repairedSlices });
+}
+
+/// The planes' triangulations (output 2): patient positions with their reference positions,
+/// vertex kinds, each triangle's plane and det J.
+void WriteTriangulations(const pp::PlaneWarp& warp, vtkPolyData* triangulations)
+{
+  vtkNew<vtkPoints> vertices;
+  vtkNew<vtkDoubleArray> reference;
+  reference->SetName("ReferencePosition");
+  reference->SetNumberOfComponents(3);
+  vtkNew<vtkIntArray> kind;
+  kind->SetName("VertexKind");
+  vtkNew<vtkCellArray> triangles;
+  vtkNew<vtkIntArray> planeId;
+  planeId->SetName("PlaneId");
+  vtkNew<vtkDoubleArray> detJ;
+  detJ->SetName("DetJ");
+  for (std::size_t k = 0; k < warp.Maps().size(); ++k)
+  {
+    const pp::PlaneMap& map = warp.Maps()[k];
+    const pp::ControlPlane& plane = warp.Planes()[k];
+    const vtkIdType first = vertices->GetNumberOfPoints();
+    for (std::size_t v = 0; v < map.Patient.size(); ++v)
+    {
+      vertices->InsertNextPoint(map.Patient[v][0], map.Patient[v][1], plane.PatientPosition);
+      reference->InsertNextTuple3(
+        map.Reference[v][0], map.Reference[v][1], plane.ReferencePosition);
+      kind->InsertNextValue(int(map.Kinds[v]));
+    }
+    for (std::size_t t = 0; t < map.Triangles.size(); ++t)
+    {
+      const vtkIdType ids[3] = { first + map.Triangles[t][0], first + map.Triangles[t][1],
+        first + map.Triangles[t][2] };
+      triangles->InsertNextCell(3, ids);
+      planeId->InsertNextValue(int(k));
+      // A triangle flat to rounding has no area and no meaningful det J.
+      detJ->InsertNextValue(map.IsFlat(t) ? std::nan("") : map.DetJ(t));
+    }
+  }
+  triangulations->SetPoints(vertices);
+  triangulations->SetPolys(triangles);
+  triangulations->GetPointData()->AddArray(reference);
+  triangulations->GetPointData()->AddArray(kind);
+  triangulations->GetCellData()->AddArray(planeId);
+  triangulations->GetCellData()->AddArray(detJ);
+}
+}
+
+vtkDataArray* vtkPiecewiseAffineImageWarp::CheckInputs(vtkImageData* input, vtkImageData* geometry,
+  vtkDataObject* controls, std::vector<pamtk::personalization::ControlPlane>& planes)
+{
+  if (!Axial(input) || (geometry && !Axial(geometry)))
+  {
+    vtkErrorMacro("The image has a direction matrix other than the identity: the warp works on "
+                  "axis-aligned images with z the body axis; resample first (vtkImageReslice).");
+    return nullptr;
+  }
+  const bool named = this->ArrayName && *this->ArrayName;
+  vtkDataArray* values =
+    named ? input->GetPointData()->GetArray(this->ArrayName) : input->GetPointData()->GetScalars();
+  if (!values || values->GetNumberOfComponents() != 1)
+  {
+    vtkErrorMacro("The input has no one-component array "
+      << (named ? this->ArrayName : "(active scalars)")
+      << " to warp: set ArrayName or the active point scalars.");
+    return nullptr;
+  }
+  std::vector<ControlPoint> points;
+  std::string error;
+  if (!controls)
+  {
+    vtkErrorMacro("No control points: connect a vtkPolyData or vtkTable of control points to "
+                  "input 1 (see the class description).");
+    return nullptr;
+  }
+  if (!ReadControlPoints(controls, points, error) || !GroupIntoPlanes(points, planes, error))
+  {
+    vtkErrorMacro(<< error);
+    return nullptr;
+  }
+  if (planes.empty())
+  {
+    vtkErrorMacro("The control points are empty: give at least 3 points on one plane.");
+    return nullptr;
+  }
+
+  if (!std::isfinite(this->AuxiliaryGridSpacing))
+  {
+    vtkErrorMacro("AuxiliaryGridSpacing is NaN or infinite: give a spacing >= 0 (0: automatic).");
+    return nullptr;
+  }
+  if (!(this->OutsideValue >= values->GetDataTypeMin() &&
+        this->OutsideValue <= values->GetDataTypeMax()))
+  {
+    vtkErrorMacro("OutsideValue " << this->OutsideValue << " is not a value of the image's type "
+                                  << values->GetDataTypeAsString() << " ("
+                                  << values->GetDataTypeMin() << " .. " << values->GetDataTypeMax()
+                                  << "): give one in that range.");
+    return nullptr;
+  }
+  return values;
+}
+
 int vtkPiecewiseAffineImageWarp::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -264,42 +396,11 @@ int vtkPiecewiseAffineImageWarp::RequestData(
     vtkErrorMacro("The input image is empty: give a reference vtkImageData.");
     return 0;
   }
-  vtkImageData* geometry = vtkImageData::GetData(inputVector[2]);
-  if (!Axial(input) || (geometry && !Axial(geometry)))
-  {
-    vtkErrorMacro("The image has a direction matrix other than the identity: the warp works on "
-                  "axis-aligned images with z the body axis; resample first (vtkImageReslice).");
-    return 0;
-  }
-  const bool named = this->ArrayName && *this->ArrayName;
-  vtkDataArray* values =
-    named ? input->GetPointData()->GetArray(this->ArrayName) : input->GetPointData()->GetScalars();
-  if (!values || values->GetNumberOfComponents() != 1)
-  {
-    vtkErrorMacro("The input has no one-component array "
-      << (named ? this->ArrayName : "(active scalars)")
-      << " to warp: set ArrayName or the active point scalars.");
-    return 0;
-  }
-  std::vector<ControlPoint> points;
   std::vector<pp::ControlPlane> planes;
-  std::string error;
-  if (!controls)
-  {
-    vtkErrorMacro("No control points: connect a vtkPolyData or vtkTable of control points to "
-                  "input 1 (see the class description).");
+  vtkDataArray* values =
+    this->CheckInputs(input, vtkImageData::GetData(inputVector[2]), controls, planes);
+  if (!values)
     return 0;
-  }
-  if (!ReadControlPoints(controls, points, error) || !GroupIntoPlanes(points, planes, error))
-  {
-    vtkErrorMacro(<< error);
-    return 0;
-  }
-  if (planes.empty())
-  {
-    vtkErrorMacro("The control points are empty: give at least 3 points on one plane.");
-    return 0;
-  }
 
   int inExtent[6];
   input->GetExtent(inExtent);
@@ -311,20 +412,6 @@ int vtkPiecewiseAffineImageWarp::RequestData(
   outInfo->Get(vtkDataObject::ORIGIN(), origin);
   outInfo->Get(vtkDataObject::SPACING(), spacing);
   const pp::VolumeGrid grid = pamtk::GridOfExtent(extent, origin, spacing);
-  if (!std::isfinite(this->AuxiliaryGridSpacing))
-  {
-    vtkErrorMacro("AuxiliaryGridSpacing is NaN or infinite: give a spacing >= 0 (0: automatic).");
-    return 0;
-  }
-  if (!(this->OutsideValue >= values->GetDataTypeMin() &&
-        this->OutsideValue <= values->GetDataTypeMax()))
-  {
-    vtkErrorMacro("OutsideValue " << this->OutsideValue << " is not a value of the image's type "
-                                  << values->GetDataTypeAsString() << " ("
-                                  << values->GetDataTypeMin() << " .. " << values->GetDataTypeMax()
-                                  << "): give one in that range.");
-    return 0;
-  }
   pp::PlaneMapOptions options;
   options.AuxiliaryGridSpacing = this->AuxiliaryGridSpacing;
   std::unique_ptr<pp::PlaneWarp> warp;
@@ -367,30 +454,7 @@ int vtkPiecewiseAffineImageWarp::RequestData(
   output->GetFieldData()->ShallowCopy(input->GetFieldData());
   this->UpdateProgress(0.9);
 
-  std::vector<double> before, after, auxiliary, minDet;
-  for (const pp::PlaneMap& map : warp->Maps())
-  {
-    before.push_back(map.InvertedBefore);
-    after.push_back(map.InvertedAfter);
-    auxiliary.push_back(map.AuxiliaryPoints);
-    minDet.push_back(map.MinDetJ);
-  }
-  vtkFieldData* fd = output->GetFieldData();
-  AddPerPlane(fd, "InvertedTrianglesBefore", before);
-  AddPerPlane(fd, "InvertedTrianglesAfter", after);
-  AddPerPlane(fd, "AuxiliaryPoints", auxiliary);
-  AddPerPlane(fd, "MinimumDetJ", minDet);
-  AddPerPlane(fd, "MinimumJacobian3D", { report.MinJacobian3D });
-  AddPerPlane(fd, "FoldedVoxels", { double(report.FoldedVoxels) });
-  AddPerPlane(fd, "LinearBlendMinimumDetJ", { warp->LinearBlendMinDetJ() });
-  double foldedSlices = 0.0, repairedSlices = 0.0;
-  for (const pp::PlaneWarp::PairRepair& pair : warp->Repairs())
-  {
-    foldedSlices += pair.FoldedSlices;
-    repairedSlices += pair.RepairedSlices;
-  }
-  AddPerPlane(fd, "FoldedBlendSlices", { foldedSlices });
-  AddPerPlane(fd, "RepairedSlices", { repairedSlices });
+  WritePlaneReport(output->GetFieldData(), *warp, report);
   if (report.FoldedVoxels > 0)
     vtkWarningMacro(<< report.FoldedVoxels
                     << " voxels fold between planes (3D Jacobian <= 0, smallest "
@@ -416,45 +480,7 @@ int vtkPiecewiseAffineImageWarp::RequestData(
   else
     field->Initialize();
 
-  vtkNew<vtkPoints> vertices;
-  vtkNew<vtkDoubleArray> reference;
-  reference->SetName("ReferencePosition");
-  reference->SetNumberOfComponents(3);
-  vtkNew<vtkIntArray> kind;
-  kind->SetName("VertexKind");
-  vtkNew<vtkCellArray> triangles;
-  vtkNew<vtkIntArray> planeId;
-  planeId->SetName("PlaneId");
-  vtkNew<vtkDoubleArray> detJ;
-  detJ->SetName("DetJ");
-  for (std::size_t k = 0; k < warp->Maps().size(); ++k)
-  {
-    const pp::PlaneMap& map = warp->Maps()[k];
-    const pp::ControlPlane& plane = warp->Planes()[k];
-    const vtkIdType first = vertices->GetNumberOfPoints();
-    for (std::size_t v = 0; v < map.Patient.size(); ++v)
-    {
-      vertices->InsertNextPoint(map.Patient[v][0], map.Patient[v][1], plane.PatientPosition);
-      reference->InsertNextTuple3(
-        map.Reference[v][0], map.Reference[v][1], plane.ReferencePosition);
-      kind->InsertNextValue(int(map.Kinds[v]));
-    }
-    for (std::size_t t = 0; t < map.Triangles.size(); ++t)
-    {
-      const vtkIdType ids[3] = { first + map.Triangles[t][0], first + map.Triangles[t][1],
-        first + map.Triangles[t][2] };
-      triangles->InsertNextCell(3, ids);
-      planeId->InsertNextValue(int(k));
-      // A triangle flat to rounding has no area and no meaningful det J.
-      detJ->InsertNextValue(map.IsFlat(t) ? std::nan("") : map.DetJ(t));
-    }
-  }
-  triangulations->SetPoints(vertices);
-  triangulations->SetPolys(triangles);
-  triangulations->GetPointData()->AddArray(reference);
-  triangulations->GetPointData()->AddArray(kind);
-  triangulations->GetCellData()->AddArray(planeId);
-  triangulations->GetCellData()->AddArray(detJ);
+  WriteTriangulations(*warp, triangulations);
   this->UpdateProgress(1.0);
   return 1;
 }

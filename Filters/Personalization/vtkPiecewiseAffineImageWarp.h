@@ -72,6 +72,17 @@
 #include "pamtkFiltersModule.h"
 #include "vtkImageAlgorithm.h"
 
+#include <vector>
+
+class vtkDataArray;
+namespace pamtk
+{
+namespace personalization
+{
+struct ControlPlane;
+}
+}
+
 class PAMTKFILTERS_EXPORT vtkPiecewiseAffineImageWarp : public vtkImageAlgorithm
 {
 public:
@@ -166,6 +177,11 @@ protected:
   double OutputOrigin[3] = { 0.0, 0.0, 0.0 };
   double OutputSpacing[3] = { 1.0, 1.0, 1.0 };
   int OutputExtent[6] = { 0, -1, 0, -1, 0, -1 };
+
+  // RequestData's checks: the image is axis-aligned and has the array to warp, the control
+  // points read into planes, the settings fit the array; the array, or null after an error.
+  vtkDataArray* CheckInputs(vtkImageData* input, vtkImageData* geometry, vtkDataObject* controls,
+    std::vector<pamtk::personalization::ControlPlane>& planes);
 
 private:
   vtkPiecewiseAffineImageWarp(const vtkPiecewiseAffineImageWarp&) = delete;

@@ -1,6 +1,7 @@
 #include "vtkReferenceBodySource.h"
 
 #include "pamtkImageConversion.h"
+#include "pamtkLandmarkConversion.h"
 
 #include "ReferenceBody.h"
 
@@ -85,19 +86,7 @@ int vtkReferenceBodySource::RequestData(
     names->InsertNextValue(n);
   image->GetFieldData()->AddArray(names);
 
-  vtkNew<vtkPoints> points;
-  vtkNew<vtkCellArray> verts;
-  vtkNew<vtkStringArray> which;
-  which->SetName("Name");
-  for (const pamtk::sources::Landmark& l : body.Landmarks)
-  {
-    const vtkIdType id = points->InsertNextPoint(l.Position.data());
-    verts->InsertNextCell(1, &id);
-    which->InsertNextValue(l.Name);
-  }
-  landmarks->SetPoints(points);
-  landmarks->SetVerts(verts);
-  landmarks->GetPointData()->AddArray(which);
+  pamtk::WriteLandmarks(body.Landmarks, landmarks);
   return 1;
 }
 

@@ -1,6 +1,7 @@
 // The adapters' conversion layer (Filters/Common): VTK tet grids <-> pamtk::TetMesh with the
 // orientation, flat-tet and material checks every adapter relies on, images <-> grids.
 #include "pamtkImageConversion.h"
+#include "pamtkLandmarkConversion.h"
 #include "pamtkTetMeshConversion.h"
 
 #include "vtkCellArray.h"
@@ -10,7 +11,9 @@
 #include "vtkImageData.h"
 #include "vtkIntArray.h"
 #include "vtkNew.h"
+#include "vtkPointData.h"
 #include "vtkPoints.h"
+#include "vtkPolyData.h"
 #include "vtkStringArray.h"
 #include "vtkUnstructuredGrid.h"
 
@@ -135,4 +138,33 @@ TEST(CommonConversion, WriteRoundTripAndImageGrids)
   copy->GetPoint(0, x);
   EXPECT_DOUBLE_EQ(x[0], 11.0);
   EXPECT_EQ(copy->GetNumberOfPoints(), 48);
+}
+
+TEST(CommonConversion, LandmarksAsNamedVertices)
+{
+  vtkNew<vtkPolyData> out;
+  pamtk::WriteLandmarks(
+    { { "RightHand", { 1.0, 2.0, 3.0 } }, { "RightFoot", { 4.0, 5.0, 6.0 } } }, out);
+  ASSERT_EQ(out->GetNumberOfPoints(), 2);
+  EXPECT_EQ(out->GetNumberOfVerts(), 2);
+  auto* names = vtkStringArray::SafeDownCast(out->GetPointData()->GetAbstractArray("Name"));
+  ASSERT_NE(names, nullptr);
+  EXPECT_EQ(names->GetValue(1), "RightFoot");
+  EXPECT_DOUBLE_EQ(out->GetPoint(1)[2], 6.0);
+}
+
+TEST(CommonConversion, PlaceInImageMirrorsKeepOrientation)
+{
+  pamtk::TetMesh mesh;
+  mesh.Points = { { 0, 0, 0 }, { 2, 0, 0 }, { 0, 2, 0 }, { 0, 0, 2 } };
+  mesh.Tets = { { 0, 1, 2, 3 } };
+  vtkNew<vtkImageData> image;
+  image->SetExtent(1, 4, 0, 3, 0, 3);
+  image->SetOrigin(10.0, 0.0, 0.0);
+  image->SetSpacing(-2.0, 2.0, 2.0); // mirrored in x
+  pamtk::PlaceInImage(mesh, image);
+  // (index - extent start) x |spacing| = 0 at the extent's first voxel: x = 10 + 1 x (-2).
+  EXPECT_DOUBLE_EQ(mesh.Points[0][0], 8.0);
+  EXPECT_DOUBLE_EQ(mesh.Points[1][0], 6.0);
+  EXPECT_GT(pamtk::MeasureTet(mesh, 0).SixVolume, 0.0);
 }

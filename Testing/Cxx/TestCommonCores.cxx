@@ -6,7 +6,7 @@
 #include "BodyParts.h"
 #include "ElectrodeTissues.h"
 #include "GraphNetwork.h"
-#include "Grid.h"
+#include "ImageGrid.h"
 #include "ImpedanceSweep.h"
 #include "PhysicalConstants.h"
 #include "TetMesh.h"

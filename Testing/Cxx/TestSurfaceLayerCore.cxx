@@ -218,3 +218,22 @@ TEST(SurfaceLayer, PolygonElectrodePatch)
   EXPECT_THROW(
     SelectPolygonPatch(base, boundary, { { 0, 0, 16 }, { 1, 0, 16 } }), std::invalid_argument);
 }
+
+TEST(SurfaceLayerCore, LayerLabelsDefaultsAndClashes)
+{
+  using pamtk::meshing::ChooseLayerLabels;
+  const std::vector<int> materials = { 1, 3, 22, 24 };
+  const auto d = ChooseLayerLabels(materials, -1, -1, -1, true);
+  EXPECT_EQ(d.Layer, 25);
+  EXPECT_EQ(d.Gel, 26);
+  EXPECT_EQ(d.Metal, 27);
+  // A layer label inside the mesh's range (a phantom's skin): the electrodes still past all.
+  const auto skin = ChooseLayerLabels(materials, 22, -1, -1, true);
+  EXPECT_EQ(skin.Layer, 22);
+  EXPECT_EQ(skin.Gel, 25);
+  EXPECT_EQ(skin.Metal, 26);
+  EXPECT_THROW(ChooseLayerLabels(materials, -1, 24, -1, true), std::invalid_argument);
+  EXPECT_THROW(ChooseLayerLabels(materials, 30, 30, -1, true), std::invalid_argument);
+  EXPECT_THROW(ChooseLayerLabels(materials, -1, 40, 40, true), std::invalid_argument);
+  EXPECT_NO_THROW(ChooseLayerLabels(materials, -1, 24, -1, false)); // no electrodes: unused
+}

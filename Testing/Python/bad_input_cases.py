@@ -30,7 +30,13 @@ import math
 import os
 import sys
 
-import vtk
+from vtkmodules.util.misc import calldata_type
+from vtkmodules.util.vtkConstants import VTK_FLOAT, VTK_STRING, VTK_UNSIGNED_CHAR
+from vtkmodules.vtkCommonCore import (vtkDataArray, vtkDoubleArray, vtkIdList, vtkIntArray, vtkOutputWindow, vtkPoints, vtkStringArray, vtkStringOutputWindow)
+from vtkmodules.vtkCommonDataModel import vtkImageData, vtkPolyData, vtkTable, vtkUnstructuredGrid
+from vtkmodules.vtkFiltersCore import vtkTriangleFilter, vtkTubeFilter
+from vtkmodules.vtkFiltersSources import vtkLineSource
+from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
 
 from pamtk.pamtkFilters import (
     vtkAnthropometricScaling,
@@ -63,10 +69,10 @@ ABSURD = (0.0, -1.0, 1e30, float("nan"))
 # Small valid inputs
 def label_box(n=12, spacing=2.0, inner=3):
     """An n^3 image of unsigned char labels: 0 outside, 1 in a box, `inner` in a box inside."""
-    image = vtk.vtkImageData()
+    image = vtkImageData()
     image.SetDimensions(n, n, n)
     image.SetSpacing(spacing, spacing, spacing)
-    image.AllocateScalars(vtk.VTK_UNSIGNED_CHAR, 1)
+    image.AllocateScalars(VTK_UNSIGNED_CHAR, 1)
     s = image.GetPointData().GetScalars()
     s.SetName("labels")
     for p in range(image.GetNumberOfPoints()):
@@ -78,36 +84,36 @@ def label_box(n=12, spacing=2.0, inner=3):
 
 
 def open_tube():
-    line = vtk.vtkLineSource()
+    line = vtkLineSource()
     line.SetPoint1(0, 0, 0)
     line.SetPoint2(30, 0, 0)
     line.SetResolution(20)
-    tube = vtk.vtkTubeFilter()
+    tube = vtkTubeFilter()
     tube.SetInputConnection(line.GetOutputPort())
     tube.SetRadius(3.0)
     tube.SetNumberOfSides(16)
     tube.CappingOff()
-    tri = vtk.vtkTriangleFilter()
+    tri = vtkTriangleFilter()
     tri.SetInputConnection(tube.GetOutputPort())
     tri.Update()
-    out = vtk.vtkPolyData()
+    out = vtkPolyData()
     out.DeepCopy(tri.GetOutput())
     out.GetPointData().Initialize()
     return out
 
 
 def read_polydata(name):
-    r = vtk.vtkXMLPolyDataReader()
+    r = vtkXMLPolyDataReader()
     r.SetFileName(os.path.join(DATA, name))
     r.Update()
-    out = vtk.vtkPolyData()
+    out = vtkPolyData()
     out.DeepCopy(r.GetOutput())
     return out
 
 
 def inflow_table():
-    table = vtk.vtkTable()
-    t, q = vtk.vtkDoubleArray(), vtk.vtkDoubleArray()
+    table = vtkTable()
+    t, q = vtkDoubleArray(), vtkDoubleArray()
     t.SetName("Time")
     q.SetName("Flow")
     for i in range(11):
@@ -119,8 +125,8 @@ def inflow_table():
 
 
 def tissue_table():
-    table = vtk.vtkTable()
-    label, tissue = vtk.vtkIntArray(), vtk.vtkStringArray()
+    table = vtkTable()
+    label, tissue = vtkIntArray(), vtkStringArray()
     label.SetName("Label")
     tissue.SetName("Tissue")
     for l, n in ((0, "Background"), (1, "Muscle"), (3, "Liver")):
@@ -133,9 +139,9 @@ def tissue_table():
 
 def bright_tube_image():
     """A 24^3 float image, 1 mm voxels: a bright (300) tube of radius 4 along x in 0 background."""
-    image = vtk.vtkImageData()
+    image = vtkImageData()
     image.SetDimensions(24, 24, 24)
-    image.AllocateScalars(vtk.VTK_FLOAT, 1)
+    image.AllocateScalars(VTK_FLOAT, 1)
     s = image.GetPointData().GetScalars()
     s.SetName("ImageScalars")
     for p in range(image.GetNumberOfPoints()):
@@ -147,9 +153,9 @@ def bright_tube_image():
 def control_points():
     """Two planes (z = 6 and 16 mm) of 3 points each on label_box()'s grid, the patient 1 mm
     wider than the reference in x."""
-    data = vtk.vtkPolyData()
-    points = vtk.vtkPoints()
-    reference = vtk.vtkDoubleArray()
+    data = vtkPolyData()
+    points = vtkPoints()
+    reference = vtkDoubleArray()
     reference.SetName("ReferencePosition")
     reference.SetNumberOfComponents(3)
     for z in (6.0, 16.0):
@@ -172,10 +178,10 @@ def small_tet_mesh():
         m.SetDefaultCellSize(4.0)
         m.SetFacetSize(4.0)
         m.Update()
-        grid = vtk.vtkUnstructuredGrid()
+        grid = vtkUnstructuredGrid()
         grid.DeepCopy(m.GetOutput())
         _CACHE["mesh"] = grid
-    out = vtk.vtkUnstructuredGrid()
+    out = vtkUnstructuredGrid()
     out.DeepCopy(_CACHE["mesh"])
     return out
 
@@ -186,7 +192,7 @@ def small_tet_mesh():
 # 'row', name), its numeric parameters, and per-filter cases.
 def collapse_first_cell(data):
     """Repeated points: the first cell's points all moved onto its first point."""
-    ids = vtk.vtkIdList()
+    ids = vtkIdList()
     data.GetCellPoints(0, ids)
     x = data.GetPoint(ids.GetId(0))
     for k in range(1, ids.GetNumberOfIds()):
@@ -196,7 +202,7 @@ def collapse_first_cell(data):
 
 def flatten_first_tet(grid):
     """A zero-volume tet: its fourth point moved onto the centroid of the other three."""
-    ids = vtk.vtkIdList()
+    ids = vtkIdList()
     grid.GetCellPoints(0, ids)
     pts = [grid.GetPoint(ids.GetId(k)) for k in range(3)]
     grid.GetPoints().SetPoint(ids.GetId(3), [sum(p[d] for p in pts) / 3.0 for d in range(3)])
@@ -244,7 +250,7 @@ def _graph():
     b = vtkCenterlineGraphBuilder()
     b.SetInputData(read_polydata("aorta-centerline.vtp"))
     b.Update()
-    out = vtk.vtkPolyData()
+    out = vtkPolyData()
     out.DeepCopy(b.GetOutput(0))
     return out
 
@@ -483,7 +489,7 @@ def empty_like(data):
 
 
 def other_types(data):
-    kinds = [vtk.vtkTable, vtk.vtkPolyData, vtk.vtkImageData, vtk.vtkUnstructuredGrid]
+    kinds = [vtkTable, vtkPolyData, vtkImageData, vtkUnstructuredGrid]
     return [k() for k in kinds if not isinstance(data, k)]
 
 
@@ -501,11 +507,11 @@ def cases(name):
     n_ports = len(valid_inputs)
     for port, valid in enumerate(valid_inputs):
         out.append(("empty", "port %d empty" % port,
-                    lambda a, i, port=port: i.__setitem__(port, empty_like(i[port]) or vtk.vtkPolyData())))
+                    lambda a, i, port=port: i.__setitem__(port, empty_like(i[port]) or vtkPolyData())))
         for k, other in enumerate(other_types(valid) if valid is not None else []):
             out.append(("wrong-type", "port %d given %s" % (port, other.GetClassName()),
                         lambda a, i, port=port, k=k: i.__setitem__(
-                            port, other_types(i[port] or vtk.vtkPolyData())[k])))
+                            port, other_types(i[port] or vtkPolyData())[k])))
     for port, where, array in spec["arrays"]:
         def remove(a, i, port=port, where=where, array=array):
             attributes(i[port], where).RemoveArray(array) if where != "row" else \
@@ -517,14 +523,14 @@ def cases(name):
         def retype(a, i, port=port, where=where, array=array):
             attrs = attributes(i[port], where)
             old = attrs.GetAbstractArray(array)
-            if isinstance(old, vtk.vtkStringArray):
-                new = vtk.vtkDoubleArray()
+            if isinstance(old, vtkStringArray):
+                new = vtkDoubleArray()
                 new.SetNumberOfComponents(3)
             else:
-                new = vtk.vtkStringArray()
+                new = vtkStringArray()
             new.SetName(array)
             new.SetNumberOfTuples(old.GetNumberOfTuples())
-            if isinstance(new, vtk.vtkStringArray):
+            if isinstance(new, vtkStringArray):
                 for t in range(old.GetNumberOfTuples()):
                     new.SetValue(t, "x")
             else:
@@ -536,7 +542,7 @@ def cases(name):
             else:
                 attrs.RemoveArray(array)
                 attrs.AddArray(new)
-                if was_scalars and isinstance(new, vtk.vtkDataArray):
+                if was_scalars and isinstance(new, vtkDataArray):
                     attrs.SetScalars(new)
 
         out.append(("missing-array", "%s %s removed" % (where, array), remove))
@@ -546,9 +552,9 @@ def cases(name):
             def poison(a, i, port=port, where=where, array=array, value=value):
                 attrs = attributes(i[port], where)
                 old = attrs.GetAbstractArray(array)
-                if not isinstance(old, vtk.vtkDataArray):
+                if not isinstance(old, vtkDataArray):
                     return False  # not numeric: the class does not apply
-                new = vtk.vtkDoubleArray()
+                new = vtkDoubleArray()
                 new.DeepCopy(old)
                 new.SetName(array)
                 new.SetComponent(old.GetNumberOfTuples() // 2, 0, value)
@@ -567,9 +573,9 @@ def cases(name):
             for value, cls in ((float("nan"), "nan-points"), (float("inf"), "inf-points")):
                 def poison_points(a, i, port=port, value=value):
                     data = i[port]
-                    if data is None or isinstance(data, vtk.vtkTable):
+                    if data is None or isinstance(data, vtkTable):
                         return False
-                    if isinstance(data, vtk.vtkImageData):
+                    if isinstance(data, vtkImageData):
                         data.SetOrigin(value, 0.0, 0.0)
                         return None
                     p = data.GetNumberOfPoints() // 2
@@ -580,7 +586,7 @@ def cases(name):
                 out.append((cls, "port %d: a point (image: origin) %s" % (port, value), poison_points))
             out.append(("nan-points", "port %d: image spacing NaN" % port,
                         lambda a, i, port=port: i[port].SetSpacing(float("nan"), 1, 1)
-                        if isinstance(i[port], vtk.vtkImageData) else False))
+                        if isinstance(i[port], vtkImageData) else False))
     for parameter in spec["parameters"]:
         for value in ABSURD:
             out.append(("absurd-parameters", "%s = %g" % (parameter, value),
@@ -602,7 +608,7 @@ def cases(name):
 def finite_outputs(algorithm):
     """True when every output's points and numeric arrays are finite."""
     import numpy
-    from vtk.util import numpy_support
+    from vtkmodules.util import numpy_support
     for port in range(algorithm.GetNumberOfOutputPorts()):
         data = algorithm.GetOutputDataObject(port)
         if data is None:
@@ -636,12 +642,12 @@ def run_case(name, mutate):
             algorithm.SetInputDataObject(port, data)
     captured = []
 
-    @vtk.calldata_type(vtk.VTK_STRING)
+    @calldata_type(VTK_STRING)
     def on_error(obj, event, message):
         captured.append(message)
     algorithm.AddObserver("ErrorEvent", on_error)
-    output_window = vtk.vtkStringOutputWindow()
-    vtk.vtkOutputWindow.SetInstance(output_window)
+    output_window = vtkStringOutputWindow()
+    vtkOutputWindow.SetInstance(output_window)
     try:
         ok = algorithm.GetExecutive().Update()
     except Exception as e:  # noqa: BLE001 - reported as an outcome

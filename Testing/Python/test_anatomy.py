@@ -6,7 +6,7 @@ import os
 
 import numpy
 import pytest
-from vtk.util import numpy_support
+from vtkmodules.util import numpy_support
 
 from pamtk import anatomy
 
@@ -94,7 +94,7 @@ def test_demo_on_the_adult_male_at_ci_size(tmp_path):
     and Z is finite and capacitive."""
     import csv
 
-    import vtk
+    from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridReader
     from pamtk import cli
 
     out = tmp_path / "demo"
@@ -117,7 +117,7 @@ def test_demo_on_the_adult_male_at_ci_size(tmp_path):
                    "Bone (Cancellous)", "Blood", "Kidney", "Heart", "Small Intestine"):
         print("  %s: %.0f cm^3 meshed, %.0f of voxels" % (tissue, volumes[tissue][1], volumes[tissue][0]))
         assert volumes[tissue][1] > 0.5 * volumes[tissue][0], tissue
-    reader = vtk.vtkXMLUnstructuredGridReader()
+    reader = vtkXMLUnstructuredGridReader()
     reader.SetFileName(str(out / "body" / "body_mesh.vtu"))
     reader.Update()
     grid = reader.GetOutput()

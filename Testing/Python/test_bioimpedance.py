@@ -5,7 +5,10 @@ import cmath
 import math
 
 import pytest
-import vtk
+from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkIntArray, vtkStringArray
+from vtkmodules.vtkCommonDataModel import vtkImageData, vtkUnstructuredGrid
+from vtkmodules.vtkCommonExecutionModel import vtkTrivialProducer
+from vtkmodules.vtkFiltersGeneral import vtkDataSetTriangleFilter
 
 from pamtk import bioimpedance, render
 from pamtk.pamtkFilters import vtkBioimpedanceSolver
@@ -17,10 +20,10 @@ L, W, H, PLATE = 120.0, 20.0, 20.0, 5.0  # mm
 def bar(names=True):
     """[0, L] x [0, W] x [0, H] mm of 5 mm cubes as tets: muscle (1) between metal plates (2),
     electrode 0 at x = L, electrode 1 at x = 0."""
-    image = vtk.vtkImageData()
+    image = vtkImageData()
     image.SetDimensions(int(L / 5) + 1, int(W / 5) + 1, int(H / 5) + 1)
     image.SetSpacing(5.0, 5.0, 5.0)
-    material, electrode = vtk.vtkIntArray(), vtk.vtkIntArray()
+    material, electrode = vtkIntArray(), vtkIntArray()
     material.SetName("Material")
     electrode.SetName("ElectrodeId")
     for c in range(image.GetNumberOfCells()):
@@ -30,13 +33,13 @@ def bar(names=True):
         electrode.InsertNextValue((1 if i * 5.0 < PLATE else 0) if plate else -1)
     image.GetCellData().AddArray(material)
     image.GetCellData().AddArray(electrode)
-    tets = vtk.vtkDataSetTriangleFilter()
+    tets = vtkDataSetTriangleFilter()
     tets.SetInputData(image)
     tets.Update()
-    grid = vtk.vtkUnstructuredGrid()
+    grid = vtkUnstructuredGrid()
     grid.ShallowCopy(tets.GetOutput())
     if names:
-        tissues = vtk.vtkStringArray()
+        tissues = vtkStringArray()
         tissues.SetName("TissueNames")
         for n in ("Background", "Muscle", "Electrode Metal"):
             tissues.InsertNextValue(n)
@@ -76,7 +79,7 @@ def test_in_vivo_muscle_along_the_bar():
     assert anisotropy == {1: pytest.approx(along / across)}
     properties[2] = (1e4, 1.0)
     grid = bar()
-    fibres = vtk.vtkDoubleArray()
+    fibres = vtkDoubleArray()
     fibres.SetName("FibreDirection")
     fibres.SetNumberOfComponents(3)
     for c in range(grid.GetNumberOfCells()):
@@ -104,7 +107,7 @@ def test_complete_electrode_model_adds_the_contact_impedance():
 
 def test_gabriel_muscle_sweep_in_a_pipeline(tmp_path):
     # A VTK pipeline: producer -> solver; three frequencies; |Z| falls and the fields are there.
-    producer = vtk.vtkTrivialProducer()
+    producer = vtkTrivialProducer()
     producer.SetOutput(bar())
     solver = vtkBioimpedanceSolver()
     solver.SetInputConnection(producer.GetOutputPort())

@@ -1,6 +1,6 @@
 """The reference body through the pamtk package: vtkReferenceBodySource in a pipeline, tissue
 names, landmarks, and its mesh by vtkLabelImageTetrahedralMesher at a coarse spacing."""
-import vtk
+from vtkmodules.vtkIOXML import vtkXMLImageDataWriter
 
 from pamtk import meshing
 from pamtk.pamtkFilters import vtkLabelImageTetrahedralMesher, vtkReferenceBodySource
@@ -9,7 +9,7 @@ from pamtk.pamtkFilters import vtkLabelImageTetrahedralMesher, vtkReferenceBodyS
 def test_body_labels_names_and_landmarks(tmp_path):
     source = vtkReferenceBodySource()
     source.SetSpacing(6.0)
-    writer = vtk.vtkXMLImageDataWriter()
+    writer = vtkXMLImageDataWriter()
     writer.SetInputConnection(source.GetOutputPort())
     writer.SetFileName(str(tmp_path / "body.vti"))
     assert writer.Write() == 1

@@ -4,8 +4,12 @@ point-id seeds on the closed surface, and errors."""
 import os
 
 import numpy
-import vtk
-from vtk.util import numpy_support
+from vtkmodules.vtkCommonCore import reference
+from vtkmodules.vtkCommonDataModel import vtkCellLocator
+from vtkmodules.vtkIOGeometry import vtkSTLReader
+from vtkmodules.vtkIOImage import vtkMetaImageReader
+from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
+from vtkmodules.util import numpy_support
 
 import pamtk
 from pamtk import graphs
@@ -14,7 +18,7 @@ DATA = os.path.join(os.path.dirname(__file__), "..", "Data")
 
 
 def read(name):
-    reader = vtk.vtkSTLReader() if name.endswith(".stl") else vtk.vtkXMLPolyDataReader()
+    reader = vtkSTLReader() if name.endswith(".stl") else vtkXMLPolyDataReader()
     reader.SetFileName(os.path.join(DATA, name))
     reader.Update()
     return reader.GetOutput()
@@ -22,12 +26,12 @@ def read(name):
 
 def distances(points, lines):
     """Distance of each point to the nearest point of the densely resampled `lines`."""
-    locator = vtk.vtkCellLocator()
+    locator = vtkCellLocator()
     locator.SetDataSet(lines)
     locator.BuildLocator()
     out = []
     for p in points:
-        closest, cell, sub, d2 = [0.0, 0.0, 0.0], vtk.reference(0), vtk.reference(0), vtk.reference(0.0)
+        closest, cell, sub, d2 = [0.0, 0.0, 0.0], reference(0), reference(0), reference(0.0)
         locator.FindClosestPoint(p, closest, cell, sub, d2)
         out.append(float(d2) ** 0.5)
     return numpy.array(out)
@@ -78,7 +82,7 @@ CAROTID_SEEDS = graphs.CAROTID_SEEDS  # common, internal, external carotid
 def test_image_to_hemodynamics_end_to_end():
     """The carotid image (pamtk/data/carotid.mha) -> vtkVesselSegmentation -> vtkVoronoiCenterlines -> vtkCenterlineGraphBuilder ->
     vtkCenterlineGraphMesher -> vtkNetworkHemodynamics, every filter at its defaults but the seeds."""
-    reader = vtk.vtkMetaImageReader()
+    reader = vtkMetaImageReader()
     reader.SetFileName(graphs.CAROTID_IMAGE)
     chain = graphs.image_to_hemodynamics(reader, CAROTID_SEEDS)
     graph, flow = chain["graph"], chain["flow"]

@@ -3,7 +3,8 @@ import json
 import os
 
 import pytest
-import vtk
+from vtkmodules.vtkFiltersCore import vtkTubeFilter
+from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
 
 import pamtk
 from pamtk import cli, graphs
@@ -12,7 +13,7 @@ DATA = os.environ.get("PAMTK_TEST_DATA_DIR", os.path.join(os.path.dirname(__file
 
 
 def reader(name):
-    r = vtk.vtkXMLPolyDataReader()
+    r = vtkXMLPolyDataReader()
     r.SetFileName(os.path.join(DATA, name))
     return r
 
@@ -43,7 +44,7 @@ def test_pamtk_filters_connect_to_vtk_filters():
     mesher = pamtk.vtkCenterlineGraphMesher()
     mesher.SetMaximumSpacing(1.5)
     mesher.SetInputConnection(builder.GetOutputPort(0))
-    tube = vtk.vtkTubeFilter()
+    tube = vtkTubeFilter()
     tube.SetRadius(0.5)
     tube.SetInputConnection(mesher.GetOutputPort())
     tube.Update()

@@ -3,7 +3,9 @@ chain, the femoral case, the CSV exporter, errors."""
 import math
 import os
 
-import vtk
+from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkPoints
+from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData, vtkTable
+from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
 
 import pamtk
 import pamtk.io
@@ -13,11 +15,11 @@ DATA = os.environ.get("PAMTK_TEST_DATA_DIR", os.path.join(os.path.dirname(__file
 
 
 def straight_vessel(length_mm, radius_mm, points=11):
-    data, p, lines = vtk.vtkPolyData(), vtk.vtkPoints(), vtk.vtkCellArray()
+    data, p, lines = vtkPolyData(), vtkPoints(), vtkCellArray()
     lines.InsertNextCell(points)
     for i in range(points):
         lines.InsertCellPoint(p.InsertNextPoint(length_mm * i / (points - 1), 0, 0))
-    r = vtk.vtkDoubleArray()
+    r = vtkDoubleArray()
     r.SetName("MeanRadius")
     r.InsertNextValue(radius_mm)
     data.SetPoints(p)
@@ -43,7 +45,7 @@ def test_steady_flow_gives_poiseuille_plus_outlet_resistance():
 
 
 def test_graph_to_hemodynamics_chain_conserves_mass():
-    reader = vtk.vtkXMLPolyDataReader()
+    reader = vtkXMLPolyDataReader()
     reader.SetFileName(os.path.join(DATA, "svdemo_aorta_profiles_centerlines.vtp"))
     builder = pamtk.vtkCenterlineGraphBuilder()
     builder.SetInputConnection(reader.GetOutputPort())
@@ -54,7 +56,7 @@ def test_graph_to_hemodynamics_chain_conserves_mass():
     flow.SetLengthUnit(1e-2)  # the SimVascular demo is in cm
     flow.SetInletTimeArrayName("t")
     flow.SetInletFlowArrayName("q")
-    table, t, q = vtk.vtkTable(), vtk.vtkDoubleArray(), vtk.vtkDoubleArray()
+    table, t, q = vtkTable(), vtkDoubleArray(), vtkDoubleArray()
     t.SetName("t")
     q.SetName("q")
     for i in range(20):  # a half-sine systole of 40 mL/s peak, then rest

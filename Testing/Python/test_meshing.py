@@ -3,7 +3,11 @@ volumes per material against the voxels, the readers, errors."""
 import os
 
 import pytest
-import vtk
+from vtkmodules.util.vtkConstants import VTK_UNSIGNED_CHAR
+from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkFloatArray, vtkIntArray, vtkPoints
+from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkImageData, vtkPolyData, vtkTable
+from vtkmodules.vtkIOImage import vtkMetaImageWriter
+from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridWriter
 
 from pamtk import meshing
 from pamtk.pamtkFilters import vtkLabelImageTetrahedralMesher
@@ -11,10 +15,10 @@ from pamtk.pamtkFilters import vtkLabelImageTetrahedralMesher
 
 def nested_boxes():
     """A 40 x 30 x 20 mm box (label 1) holding a 20 x 14 x 10 mm box (label 3), 1 mm voxels."""
-    image = vtk.vtkImageData()
+    image = vtkImageData()
     image.SetDimensions(46, 36, 26)
     image.SetOrigin(-22.5, -17.5, -12.5)
-    image.AllocateScalars(vtk.VTK_UNSIGNED_CHAR, 1)
+    image.AllocateScalars(VTK_UNSIGNED_CHAR, 1)
     labels = image.GetPointData().GetScalars()
     for p in range(image.GetNumberOfPoints()):
         x, y, z = image.GetPoint(p)
@@ -31,7 +35,7 @@ def test_mesher_in_a_pipeline_keeps_material_volumes(tmp_path):
     mesher.SetFacetDistance(0.3)
     mesher.SetFacetSize(2.0)
     mesher.SetDefaultCellSize(3.0)
-    writer = vtk.vtkXMLUnstructuredGridWriter()
+    writer = vtkXMLUnstructuredGridWriter()
     writer.SetInputConnection(mesher.GetOutputPort())
     writer.SetFileName(str(tmp_path / "boxes.vtu"))
     assert writer.Write() == 1
@@ -87,9 +91,9 @@ def interface_faces(grid, label):
 
 def size_table(rows):
     """A vtkTable of (Label, CellSize, FacetSize, FacetDistance) rows."""
-    table = vtk.vtkTable()
+    table = vtkTable()
     for k, name in enumerate(("Label", "CellSize", "FacetSize", "FacetDistance")):
-        column = vtk.vtkIntArray() if k == 0 else vtk.vtkDoubleArray()
+        column = vtkIntArray() if k == 0 else vtkDoubleArray()
         column.SetName(name)
         for row in rows:
             column.InsertNextValue(row[k])
@@ -117,9 +121,9 @@ def test_per_material_facet_size_from_the_table():
 def test_box_edge_protection_and_parallel_mode():
     """Two labels filling the image (each cut by the box): protected, each is exactly half the
     box of voxel centres; the parallel mode meshes it too."""
-    image = vtk.vtkImageData()
+    image = vtkImageData()
     image.SetDimensions(20, 16, 12)
-    image.AllocateScalars(vtk.VTK_UNSIGNED_CHAR, 1)
+    image.AllocateScalars(VTK_UNSIGNED_CHAR, 1)
     labels = image.GetPointData().GetScalars()
     for p in range(image.GetNumberOfPoints()):
         labels.SetValue(p, 1 if image.GetPoint(p)[0] < 9.5 else 2)
@@ -139,7 +143,7 @@ def test_box_edge_protection_and_parallel_mode():
 def test_readers_by_extension(tmp_path):
     image = nested_boxes()
     path = str(tmp_path / "boxes.mha")
-    writer = vtk.vtkMetaImageWriter()
+    writer = vtkMetaImageWriter()
     writer.SetInputData(image)
     writer.SetFileName(path)
     writer.SetCompression(False)
@@ -155,7 +159,7 @@ def test_readers_by_extension(tmp_path):
 
 def test_non_integer_labels_are_an_error():
     image = nested_boxes()
-    values = vtk.vtkFloatArray()
+    values = vtkFloatArray()
     values.SetNumberOfTuples(image.GetNumberOfPoints())
     values.Fill(0.5)
     image.GetPointData().SetScalars(values)
@@ -233,11 +237,11 @@ def test_electrodes_on_the_skin():
         assert abs(areas.GetValue(e) / (3.14159265 * 25.0) - 1.0) < 0.1, areas.GetValue(e)
 
     # A polygon electrode (input 1): a 16 x 10 mm rectangle on the box's side face x = 20.
-    outline = vtk.vtkPolyData()
-    corners = vtk.vtkPoints()
+    outline = vtkPolyData()
+    corners = vtkPoints()
     for y, z in ((-8, -5), (8, -5), (8, 5), (-8, 5)):
         corners.InsertNextPoint(20.5, y, z)
-    polygons = vtk.vtkCellArray()
+    polygons = vtkCellArray()
     polygons.InsertNextCell(4)
     for i in range(4):
         polygons.InsertCellPoint(i)

@@ -5,8 +5,12 @@ import json
 
 import numpy
 import pytest
-import vtk
-from vtk.util import numpy_support
+from vtkmodules.util.vtkConstants import VTK_UNSIGNED_CHAR
+from vtkmodules.vtkCommonDataModel import vtkImageData
+from vtkmodules.vtkCommonTransforms import vtkTransform
+from vtkmodules.vtkFiltersHybrid import vtkGridTransform
+from vtkmodules.vtkImagingCore import vtkImageReslice
+from vtkmodules.util import numpy_support
 
 from pamtk import personalization
 from pamtk.pamtkFilters import vtkAnthropometricScaling, vtkPiecewiseAffineImageWarp, vtkReferenceBodySource
@@ -18,12 +22,12 @@ def labels_of(image):
 
 
 def image_from(array, spacing=1.0, origin=(0.0, 0.0, 0.0)):
-    image = vtk.vtkImageData()
+    image = vtkImageData()
     nz, ny, nx = array.shape
     image.SetDimensions(nx, ny, nz)
     image.SetSpacing(spacing, spacing, spacing)
     image.SetOrigin(*origin)
-    values = numpy_support.numpy_to_vtk(array.ravel(), deep=True, array_type=vtk.VTK_UNSIGNED_CHAR)
+    values = numpy_support.numpy_to_vtk(array.ravel(), deep=True, array_type=VTK_UNSIGNED_CHAR)
     values.SetName("labels")
     image.GetPointData().SetScalars(values)
     return image
@@ -59,7 +63,7 @@ def test_identical_points_reproduce_the_input(body):
 def resliced(image, transform):
     """vtkImageReslice of an image through a transform (output point -> input point), nearest
     neighbour, on the image's own grid."""
-    reslice = vtk.vtkImageReslice()
+    reslice = vtkImageReslice()
     reslice.SetInputData(image)
     reslice.SetResliceTransform(transform)
     reslice.SetInterpolationModeToNearestNeighbor()
@@ -79,7 +83,7 @@ def test_one_affine_map_equals_vtkImageReslice(body):
         p["patient"] = [tuple(A @ numpy.array(r) + b) for r in p["reference"]]
     w, ok = warp(body, planes)
     assert ok
-    transform = vtk.vtkTransform()
+    transform = vtkTransform()
     matrix = numpy.eye(4)
     matrix[:2, :2], matrix[:2, 3] = A, b
     transform.SetMatrix(matrix.ravel())
@@ -245,7 +249,7 @@ def test_impossible_and_bad_input_are_errors(body):
     with pytest.raises(ValueError):
         personalization.control_points([dict(planes[0], reference=planes[0]["reference"][:-1])])
     empty = vtkPiecewiseAffineImageWarp()
-    empty.SetInputData(vtk.vtkImageData())
+    empty.SetInputData(vtkImageData())
     empty.SetInputData(1, personalization.control_points(planes))
     assert not empty.GetExecutive().Update()
 
@@ -255,7 +259,7 @@ def test_displacement_field_drives_vtkGridTransform(body):
     w, ok = warp(body, planes, ProduceDisplacementField=True)
     assert ok
     field = w.GetOutputDataObject(1)
-    grid = vtk.vtkGridTransform()
+    grid = vtkGridTransform()
     grid.SetDisplacementGridData(field)
     grid.SetInterpolationModeToLinear()
     agreement = (labels_of(resliced(body, grid)) == labels_of(w.GetOutput())).mean()

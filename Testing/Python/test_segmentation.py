@@ -5,8 +5,11 @@ import os
 
 import numpy
 import pytest
-import vtk
-from vtk.util import numpy_support
+from vtkmodules.vtkCommonCore import reference
+from vtkmodules.vtkCommonDataModel import vtkCellLocator, vtkImageData
+from vtkmodules.vtkIOImage import vtkMetaImageReader, vtkNIFTIImageWriter
+from vtkmodules.vtkIOXML import vtkXMLImageDataWriter, vtkXMLPolyDataReader
+from vtkmodules.util import numpy_support
 
 import pamtk
 from pamtk import graphs
@@ -17,10 +20,10 @@ SEEDS_RAS = ((222.1, 175.9, 21.7), (234.4, 101.3, 29.0), (210.2, 103.0, 31.7))
 
 def carotid_image():
     """The carotid MetaImage in VMTK's RAS frame (direction diag(-1, -1, 1): origin x, y negated)."""
-    reader = vtk.vtkMetaImageReader()
+    reader = vtkMetaImageReader()
     reader.SetFileName(graphs.CAROTID_IMAGE)
     reader.Update()
-    image = vtk.vtkImageData()
+    image = vtkImageData()
     image.ShallowCopy(reader.GetOutput())
     ox, oy, oz = reader.GetOutput().GetOrigin()
     image.SetOrigin(-ox, -oy, oz)
@@ -28,12 +31,12 @@ def carotid_image():
 
 
 def mean_distance(a, b):
-    locator = vtk.vtkCellLocator()
+    locator = vtkCellLocator()
     locator.SetDataSet(b)
     locator.BuildLocator()
     total = 0.0
     for i in range(a.GetNumberOfPoints()):
-        closest, cell, sub, d2 = [0.0] * 3, vtk.reference(0), vtk.reference(0), vtk.reference(0.0)
+        closest, cell, sub, d2 = [0.0] * 3, reference(0), reference(0), reference(0.0)
         locator.FindClosestPoint(a.GetPoint(i), closest, cell, sub, d2)
         total += float(d2) ** 0.5
     return total / a.GetNumberOfPoints()
@@ -47,7 +50,7 @@ def test_carotid_within_a_voxel_of_vmtk():
         segmentation.AddSeed(*seed)
     segmentation.Update()
     ours = segmentation.GetOutput()
-    reader = vtk.vtkXMLPolyDataReader()
+    reader = vtkXMLPolyDataReader()
     reader.SetFileName(os.path.join(DATA, "surfaces", "aorta-surface.vtp"))
     reader.Update()
     symmetric = 0.5 * (mean_distance(ours, reader.GetOutput()) + mean_distance(reader.GetOutput(), ours))
@@ -76,7 +79,7 @@ def test_automatic_seeding_takes_the_largest_region_of_the_window():
     segmentation.SetLower(1166.0)
     segmentation.SetUpper(2504.0)
     segmentation.Update()
-    reader = vtk.vtkXMLPolyDataReader()
+    reader = vtkXMLPolyDataReader()
     reader.SetFileName(os.path.join(DATA, "surfaces", "aorta-surface.vtp"))
     reader.Update()
     d = mean_distance(reader.GetOutput(), segmentation.GetOutput())
@@ -113,7 +116,7 @@ def test_read_image_formats(tmp_path):
 
     image = meshing.read_image(graphs.CAROTID_IMAGE)
     assert image.GetDimensions() == (157, 393, 34)
-    for writer, name in ((vtk.vtkNIFTIImageWriter(), "carotid.nii.gz"), (vtk.vtkXMLImageDataWriter(), "carotid.vti")):
+    for writer, name in ((vtkNIFTIImageWriter(), "carotid.nii.gz"), (vtkXMLImageDataWriter(), "carotid.vti")):
         writer.SetInputData(image)
         writer.SetFileName(str(tmp_path / name))
         writer.Write()

@@ -1,5 +1,6 @@
 # The ParaView plugin. Debian's ParaView 5.11 bundles its own VTK (libvtk*-pv5.11), so the
-# plugin is a second compile of the same module sources against ParaView: the main build runs
+# plugin is a second compile of the module's adapters against ParaView (the cores, which have no
+# VTK, are the main build's, imported from pamtk-cores.cmake): the main build runs
 # this source tree again as an external project with PAMTK_PARAVIEW_PLUGIN_PASS=ON, where the
 # top-level CMakeLists builds only the plugin (see ARCHITECTURE.md for the prefix it needs).
 if(PAMTK_PARAVIEW_PLUGIN_PASS)
@@ -44,6 +45,9 @@ ExternalProject_Add(pamtk_paraview_plugin
     -DCMAKE_PREFIX_PATH=${PAMTK_PARAVIEW_PREFIX}
     -DParaView_DIR=${PAMTK_PARAVIEW_PREFIX}/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/paraview-${PAMTK_PARAVIEW_VERSION}
     -DPAMTK_SANITIZE=OFF
+    # The cores (no VTK) as the main build compiled them: only the adapters are compiled again.
+    -DPAMTK_PREBUILT_CORES=${CMAKE_BINARY_DIR}/pamtk-cores.cmake
+  DEPENDS ${PAMTK_CORE_TARGETS}
   INSTALL_COMMAND ""
   BUILD_ALWAYS ON
   USES_TERMINAL_BUILD ON)

@@ -1,9 +1,11 @@
 #include "ICRPPhantom.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 
@@ -522,6 +524,72 @@ std::vector<int> UnmappedOrgans(const ICRPPhantom& phantom, const OrganTissues& 
     if (seen[std::size_t(id)] && !tissues.count(id))
       missing.push_back(id);
   return missing;
+}
+std::vector<std::string> OrganNames(const std::vector<ICRPOrgan>& organs)
+{
+  std::vector<std::string> names(256);
+  names[EndSlicesSkinId] = "Skin, first and last slices";
+  for (const ICRPOrgan& organ : organs)
+    names[std::size_t(organ.Id)] = organ.Name;
+  return names;
+}
+
+void CheckOrganIds(
+  const ICRPPhantom& phantom, const std::vector<ICRPOrgan>& organs, const OrganTissues& tissues)
+{
+  std::set<int> known{ 0, EndSlicesSkinId };
+  for (const ICRPOrgan& organ : organs)
+    known.insert(organ.Id);
+  std::array<std::size_t, 256> count{};
+  for (std::uint8_t id : phantom.Organs)
+    ++count[id];
+  for (int id = 0; id < 256; ++id)
+    if (count[std::size_t(id)] && !known.count(id))
+    {
+      const auto at =
+        std::size_t(std::find(phantom.Organs.begin(), phantom.Organs.end(), std::uint8_t(id)) -
+          phantom.Organs.begin());
+      const std::size_t nx = std::size_t(phantom.Geometry.Dimensions[0]),
+                        ny = std::size_t(phantom.Geometry.Dimensions[1]);
+      std::ostringstream m;
+      m << "Organ id " << id << " (" << count[std::size_t(id)] << " voxels, the first at column "
+        << at % nx << ", row " << (at / nx) % ny << ", slice " << at / (nx * ny)
+        << ") is not in the organ table: is it the other phantom's?";
+      throw std::invalid_argument(m.str());
+    }
+  const std::vector<int> unmapped = UnmappedOrgans(phantom, tissues);
+  if (!unmapped.empty())
+  {
+    const std::vector<std::string> names = OrganNames(organs);
+    std::ostringstream m;
+    m << "The organ -> tissue table maps no tissue to organ id(s) ";
+    for (std::size_t k = 0; k < unmapped.size(); ++k)
+      m << (k ? ", " : "") << unmapped[k] << " (" << names[std::size_t(unmapped[k])] << ")";
+    m << ": add them.";
+    throw std::invalid_argument(m.str());
+  }
+}
+
+std::vector<std::uint8_t> MergeTissues(
+  const ICRPPhantom& phantom, const OrganTissues& tissues, std::vector<std::string>& byLabel)
+{
+  std::set<std::string> names;
+  for (const auto& row : tissues)
+    if (row.second != "Background")
+      names.insert(row.second);
+  byLabel.assign(1, "Background");
+  byLabel.insert(byLabel.end(), names.begin(), names.end());
+  if (byLabel.size() > 256)
+    throw std::invalid_argument("The organ -> tissue table names " +
+      std::to_string(byLabel.size() - 1) + " tissues; labels hold 255.");
+  std::array<std::uint8_t, 256> labelOf{};
+  for (const auto& row : tissues)
+    labelOf[std::size_t(row.first)] =
+      std::uint8_t(std::find(byLabel.begin(), byLabel.end(), row.second) - byLabel.begin());
+  std::vector<std::uint8_t> labels(phantom.Organs.size());
+  for (std::size_t v = 0; v < phantom.Organs.size(); ++v)
+    labels[v] = labelOf[phantom.Organs[v]];
+  return labels;
 }
 }
 }

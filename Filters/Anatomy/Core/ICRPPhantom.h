@@ -5,7 +5,9 @@
 #ifndef pamtk_anatomy_ICRPPhantom_h
 #define pamtk_anatomy_ICRPPhantom_h
 
-#include "Grid.h"
+#include "ImageGrid.h"
+
+#include "Landmark.h"
 
 #include <array>
 #include <cstdint>
@@ -96,11 +98,7 @@ const OrganTissues& ShippedOrganTissues();
 
 /// A named point [mm] in the reader's frame (voxel (i, j, k) at ((i + 1/2) dx, (j + 1/2) dy,
 /// (k + 1/2) dz): LPS, the phantom's box from 0).
-struct ICRPLandmark
-{
-  std::string Name;
-  std::array<double, 3> Position{ 0.0, 0.0, 0.0 };
-};
+using ICRPLandmark = pamtk::Landmark;
 
 /// Electrode landmarks from the organ ids, named as vtkReferenceBodySource's, for each side
 /// ("Right": the columns right of the body's mean x):
@@ -132,6 +130,21 @@ std::size_t ClearTissue(
 
 /// The organ ids of `phantom` that `tissues` does not map (sorted); empty: all mapped.
 std::vector<int> UnmappedOrgans(const ICRPPhantom& phantom, const OrganTissues& tissues);
+
+/// Each organ id's name (256 entries; "" where none): the organ table's and the end slices' skin.
+std::vector<std::string> OrganNames(const std::vector<ICRPOrgan>& organs);
+
+/// Throws std::invalid_argument naming the first organ id of the phantom that is not in the
+/// organ table (nor the end slices' skin, nor 0), with its voxel count and first voxel (the
+/// other phantom's table, or a damaged file), or the organ ids the tissue table does not map.
+void CheckOrganIds(
+  const ICRPPhantom& phantom, const std::vector<ICRPOrgan>& organs, const OrganTissues& tissues);
+
+/// The phantom's voxels as tissue labels: Background 0, then every tissue of the table in
+/// alphabetical order (`names`, indexed by label). Throws std::invalid_argument for more than
+/// 255 tissues.
+std::vector<std::uint8_t> MergeTissues(
+  const ICRPPhantom& phantom, const OrganTissues& tissues, std::vector<std::string>& names);
 }
 }
 

@@ -340,5 +340,38 @@ std::vector<Centerline> ComputeCenterlines(const Surface& closed, const VoronoiD
   }
   return lines;
 }
+
+void ProfileSeeds(const std::vector<Profile>& profiles, const std::vector<int>& centres,
+  int sourceProfile, const std::vector<int>& targetProfiles, int& source, std::vector<int>& targets)
+{
+  if (profiles.size() < 2)
+    throw std::invalid_argument("the surface has " + std::to_string(profiles.size()) +
+      " open profiles: PROFILES seeding needs at least 2 (open the vessel ends, or use "
+      "POINT_IDS with source and target point ids)");
+  if (sourceProfile < 0)
+    sourceProfile =
+      int(std::max_element(profiles.begin(), profiles.end(),
+            [](const Profile& a, const Profile& b) { return a.MeanRadius < b.MeanRadius; }) -
+        profiles.begin());
+  if (sourceProfile >= int(profiles.size()))
+    throw std::invalid_argument("source profile " + std::to_string(sourceProfile) +
+      " does not exist (the surface has " + std::to_string(profiles.size()) + ")");
+  source = centres[std::size_t(sourceProfile)];
+  targets.clear();
+  if (targetProfiles.empty())
+  {
+    for (std::size_t p = 0; p < profiles.size(); ++p)
+      if (int(p) != sourceProfile)
+        targets.push_back(centres[p]);
+    return;
+  }
+  for (int p : targetProfiles)
+  {
+    if (p < 0 || p >= int(profiles.size()) || p == sourceProfile)
+      throw std::invalid_argument(
+        "target profile " + std::to_string(p) + " does not exist or is the source");
+    targets.push_back(centres[std::size_t(p)]);
+  }
+}
 }
 }

@@ -44,6 +44,15 @@ std::vector<Profile> BoundaryProfiles(const Surface& surface);
 Surface CapProfiles(
   const Surface& surface, const std::vector<Profile>& profiles, std::vector<int>& centreIds);
 
+/// The seeds of PROFILES seeding (vmtkcenterlines' -seedselector openprofiles): the capped
+/// profiles' centres (`centreIds`, CapProfiles'); the source is the profile `sourceProfile`
+/// (< 0: the widest), the targets the profiles `targetProfiles` (empty: every other). Throws
+/// std::invalid_argument for fewer than 2 profiles, a profile that does not exist, or a target
+/// that is the source.
+void ProfileSeeds(const std::vector<Profile>& profiles, const std::vector<int>& centreIds,
+  int sourceProfile, const std::vector<int>& targetProfiles, int& source,
+  std::vector<int>& targets);
+
 /// The internal Voronoi diagram: the circumcentres of the Delaunay tets whose circumcentre lies
 /// inside the surface, each with its radius (the distance to its tet's vertices: the maximum
 /// inscribed sphere), and the Voronoi edges between tets sharing a facet.

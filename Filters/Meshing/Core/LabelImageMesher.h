@@ -3,7 +3,7 @@
 #ifndef pamtk_LabelImageMesher_h
 #define pamtk_LabelImageMesher_h
 
-#include "Grid.h"
+#include "ImageGrid.h"
 #include "TetMesh.h"
 
 #include <array>

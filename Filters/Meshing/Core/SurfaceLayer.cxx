@@ -681,4 +681,91 @@ void ImproveLayerQuality(LayerResult& result, const LayerOptions& options)
       smallest = std::min(smallest, TetDihedralRange(mesh, t)[0]);
   result.SmallestLayerDihedralAfter = smallest;
 }
+
+void ExtrudeElectrodes(LayerResult& r, const std::vector<ElectrodeSite>& sites,
+  const ElectrodeOptions& options, int firstLayer, std::vector<int>& electrodeOfTet,
+  std::vector<double>& areas, const std::function<void(std::size_t, std::size_t)>& progress)
+{
+  electrodeOfTet.assign(r.Mesh.Tets.size(), -1);
+  areas.clear();
+  const auto skinSurface = OuterBoundary(r.Mesh);
+  std::vector<std::vector<std::array<int, 3>>> patches;
+  std::vector<int> owner(r.Mesh.Points.size(), -1);
+  for (std::size_t e = 0; e < sites.size(); ++e)
+  {
+    const ElectrodeSite& site = sites[e];
+    patches.push_back(site.Polygon.empty()
+        ? SelectPatch(r.Mesh, skinSurface, site.Centre, site.Radius)
+        : SelectPolygonPatch(r.Mesh, skinSurface, site.Polygon));
+    double area = 0.0;
+    for (const auto& f : patches.back())
+    {
+      area += TriangleArea(r.Mesh, f);
+      for (int v : f)
+      {
+        if (owner[std::size_t(v)] >= 0 && owner[std::size_t(v)] != int(e))
+          throw std::invalid_argument("electrodes " + std::to_string(owner[std::size_t(v)]) +
+            " and " + std::to_string(e) + " touch: move them apart or make them smaller");
+        owner[std::size_t(v)] = int(e);
+      }
+    }
+    areas.push_back(area);
+  }
+  for (std::size_t e = 0; e < patches.size(); ++e)
+  {
+    LayerOptions electrode;
+    electrode.Faces = patches[e];
+    electrode.QualitySweeps = options.QualitySweeps;
+    electrode.QualityTarget = options.QualityTarget;
+    if (options.GelThickness > 0.0)
+      electrode.Layers.push_back({ options.GelThickness, options.GelMaterial });
+    if (options.MetalThickness > 0.0)
+      electrode.Layers.push_back({ options.MetalThickness, options.MetalMaterial });
+    if (electrode.Layers.empty())
+      throw std::invalid_argument("an electrode needs a gel or metal thickness > 0");
+    const std::size_t before = r.Mesh.Tets.size();
+    LayerResult er = ExtrudeBoundaryLayers(r.Mesh, electrode);
+    r.Mesh = std::move(er.Mesh);
+    r.SmallestLayerDihedralBefore =
+      std::min(r.SmallestLayerDihedralBefore, er.SmallestLayerDihedralBefore);
+    r.SmallestLayerDihedralAfter =
+      std::min(r.SmallestLayerDihedralAfter, er.SmallestLayerDihedralAfter);
+    r.ImprovedVertices += er.ImprovedVertices;
+    for (std::size_t t = before; t < r.Mesh.Tets.size(); ++t)
+    {
+      r.LayerOfTet.push_back(firstLayer + er.LayerOfTet[t]);
+      electrodeOfTet.push_back(int(e));
+    }
+    if (progress)
+      progress(e + 1, patches.size());
+  }
+}
+
+LayerLabels ChooseLayerLabels(
+  const std::vector<int>& materials, int layer, int gel, int metal, bool electrodes)
+{
+  const int largest =
+    materials.empty() ? 0 : std::max(0, *std::max_element(materials.begin(), materials.end()));
+  LayerLabels l;
+  l.Layer = layer >= 0 ? layer : largest + 1;
+  const int firstFree = std::max(largest, l.Layer) + 1;
+  l.Gel = gel >= 0 ? gel : firstFree;
+  l.Metal = metal >= 0 ? metal : std::max(firstFree, l.Gel) + 1;
+  if (!electrodes)
+    return l;
+  for (const auto& [label, what] : { std::pair<int, const char*>(l.Gel, "ElectrodeGelMaterial"),
+         { l.Metal, "ElectrodeMetalMaterial" } })
+  {
+    const auto used = std::count(materials.begin(), materials.end(), label);
+    if (used > 0 || label == l.Layer || l.Gel == l.Metal)
+      throw std::invalid_argument(std::string(what) + " " + std::to_string(label) + " is already " +
+        (l.Gel == l.Metal ? "the other electrode material"
+            : used > 0    ? "a material of the input mesh"
+                          : "the layer's material") +
+        (used > 0 ? " (" + std::to_string(used) + " tets)" : std::string()) +
+        ": give the electrode gel and metal labels that no tet has (or leave them at -1 for the "
+        "first free labels).");
+  }
+  return l;
+}
 }

@@ -16,6 +16,7 @@
 
 #include "LabelImageMesher.h" // TetMesh
 
+#include <functional>
 #include <vector>
 
 namespace pamtk::meshing
@@ -103,6 +104,46 @@ std::vector<std::array<int, 3>> SelectPolygonPatch(const TetMesh& mesh,
 
 /// The area of triangles of mesh points.
 double TriangleArea(const TetMesh& mesh, const std::array<int, 3>& face);
+
+/// The labels of the skin layer and the electrode gel and metal. Given ones (>= 0) are kept;
+/// -1 takes the defaults: the layer one past the mesh's largest label, the gel and metal the
+/// first labels past both the mesh's and the layer's (so that a layer label inside the mesh's
+/// range, e.g. a phantom's own skin label, does not hand its neighbours' labels to the gel).
+/// With electrodes, a gel or metal label that a tet has, that is the layer's or the other's
+/// throws std::invalid_argument naming it.
+struct LayerLabels
+{
+  int Layer = 0, Gel = 0, Metal = 0;
+};
+LayerLabels ChooseLayerLabels(
+  const std::vector<int>& materials, int layer, int gel, int metal, bool electrodes);
+
+/// One electrode on the skin: a disc (Centre, Radius: SelectPatch) or a polygon
+/// (SelectPolygonPatch).
+struct ElectrodeSite
+{
+  std::array<double, 3> Centre{ 0.0, 0.0, 0.0 };
+  double Radius = 0.0;
+  std::vector<std::array<double, 3>> Polygon; ///< non-empty: a polygon site
+};
+
+struct ElectrodeOptions
+{
+  double GelThickness = 0.0, MetalThickness = 0.0; ///< a zero thickness: no such layer
+  int GelMaterial = 0, MetalMaterial = 0;
+  int QualitySweeps = 5;
+  double QualityTarget = 5.0;
+};
+
+/// The electrodes of the paper's model on a skinned mesh (`skin`, ExtrudeBoundaryLayers'
+/// result): each site's patch of the outer surface, then the gel and metal extruded on it, in
+/// the order of the sites. The new tets are appended to skin.Mesh with LayerOfTet
+/// firstLayer + their layer; electrodeOfTet (one per tet of skin.Mesh, -1 for others) and the
+/// patches' areas are filled. Throws std::invalid_argument for sites that touch (share a
+/// vertex), no gel or metal thickness, or a site's own error; `progress(e, n)` after each.
+void ExtrudeElectrodes(LayerResult& skin, const std::vector<ElectrodeSite>& sites,
+  const ElectrodeOptions& options, int firstLayer, std::vector<int>& electrodeOfTet,
+  std::vector<double>& areas, const std::function<void(std::size_t, std::size_t)>& progress = {});
 }
 
 #endif

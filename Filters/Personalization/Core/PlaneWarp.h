@@ -6,7 +6,7 @@
 #ifndef pamtk_personalization_PlaneWarp_h
 #define pamtk_personalization_PlaneWarp_h
 
-#include "Grid.h"
+#include "ImageGrid.h"
 #include "PlaneBlend.h"
 #include "PlaneMap.h"
 

@@ -5,7 +5,7 @@
 #ifndef pamtk_VesselSegmentation_h
 #define pamtk_VesselSegmentation_h
 
-#include "Grid.h"
+#include "ImageGrid.h"
 
 #include <array>
 #include <cstddef>

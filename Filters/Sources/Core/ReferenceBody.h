@@ -17,6 +17,8 @@
 
 #include "LabelImageMesher.h" // pamtk::meshing::LabelImage
 
+#include "Landmark.h"
+
 #include <array>
 #include <string>
 #include <vector>
@@ -59,11 +61,7 @@ struct BodyOptions
 };
 
 /// A named point of the body [mm] (for electrodes and control planes).
-struct Landmark
-{
-  std::string Name;
-  std::array<double, 3> Position;
-};
+using Landmark = pamtk::Landmark;
 
 struct ReferenceBody
 {

@@ -22,6 +22,14 @@ _XML_WRITERS = {"vtkImageData": (".vti", vtkXMLImageDataWriter), "vtkPolyData": 
                 "vtkUnstructuredGrid": (".vtu", vtkXMLUnstructuredGridWriter)}
 
 
+def _write(writer, data, path):
+    writer.SetFileName(path)
+    writer.SetInputData(data)
+    if not writer.Write():
+        raise OSError("cannot write %s" % path)
+    return path
+
+
 def _exists(path):
     if not os.path.exists(path):
         raise FileNotFoundError("no such file: %s" % path)
@@ -99,12 +107,7 @@ def write(data, path):
         if data.IsA(kind):
             if not path.lower().endswith(ext):
                 raise ValueError("%s: a %s is written as %s" % (path, kind, ext))
-            writer = writer_class()
-            writer.SetFileName(path)
-            writer.SetInputData(data)
-            if not writer.Write():
-                raise OSError("cannot write %s" % path)
-            return path
+            return _write(writer_class(), data, path)
     raise ValueError("%s: pamtk.io writes vtkImageData, vtkPolyData, vtkUnstructuredGrid or vtkTable, not %s"
                      % (path, data.GetClassName()))
 
@@ -116,9 +119,4 @@ def write_polydata(data, path):
 
 def write_table_csv(table, path):
     """Writes a vtkTable as CSV (impedance tables, waveforms, quality reports)."""
-    writer = vtkDelimitedTextWriter()
-    writer.SetFileName(path)
-    writer.SetInputData(table)
-    if not writer.Write():
-        raise OSError("cannot write %s" % path)
-    return path
+    return _write(vtkDelimitedTextWriter(), table, path)

@@ -46,14 +46,17 @@ def tissue_table(table):
 
 def set_tissue_names(image, table):
     """Puts field data TissueNames (indexed by label, "Background" for 0, "" where unnamed) on a
-    labeled image through vtkAssignTissueNames; raises ValueError where it fails (a label of the
-    image without a row, see the VTK error)."""
+    labeled image through vtkAssignTissueNames; raises ValueError with the filter's message where
+    it fails (a label of the image without a row)."""
     from .pamtkFilters import vtkAssignTissueNames
+    from .pipeline import PipelineError, update
     names = vtkAssignTissueNames()
     names.SetInputData(image)
     names.SetInputData(1, tissue_table(table))
-    if not names.GetExecutive().Update():
-        raise ValueError("the tissue table does not fit the image (see the VTK error above)")
+    try:
+        update(names, "naming the tissues")
+    except PipelineError as error:
+        raise ValueError("the tissue table does not fit the image: %s" % error) from None
     image.GetFieldData().RemoveArray("TissueNames")
     image.GetFieldData().AddArray(names.GetOutput().GetFieldData().GetAbstractArray("TissueNames"))
     return image

@@ -11,6 +11,7 @@ its fix::
     except PipelineError as e:
         print(e)  # the bioimpedance solve failed: vtkBioimpedanceSolver: The mesh has 1 electrode(s) ...
 """
+import re
 import sys
 
 from vtkmodules.util.misc import calldata_type
@@ -58,11 +59,14 @@ def _bar_stream():
 
 
 class PipelineError(RuntimeError):
-    """A VTK algorithm failed; `messages` holds VTK's error texts in the order reported."""
+    """A VTK algorithm failed; `messages` holds VTK's error texts in the order reported. The
+    exception's text is the first algorithm's own message (the executive's "returned failure for
+    request" that follows it says nothing more), else the executive's."""
 
-    def __init__(self, what, messages):
+    def __init__(self, what, messages, from_algorithms=()):
         self.messages = list(messages)
-        reason = self.messages[-1] if self.messages else "the filter failed without a message"
+        own = [m for m, algorithm in zip(self.messages, from_algorithms) if algorithm]
+        reason = (own[0] if own else self.messages[0]) if self.messages else "the filter failed without a message"
         super().__init__("%s failed: %s" % (what, reason))
 
 
@@ -83,11 +87,12 @@ def _upstream(algorithm):
 
 
 def _message(obj, text):
-    """VTK's error text without its 'ERROR: In file, line N' header."""
+    """VTK's error text without its 'ERROR: In file, line N' header and the object's address:
+    'vtkBioimpedanceSolver: The mesh has ...'."""
     text = text.strip()
     lines = text.splitlines()
     body = " ".join(line.strip() for line in lines[1:] if line.strip()) if len(lines) > 1 else text
-    return body or text
+    return re.sub(r"^(\w+) \(0x[0-9a-fA-F]+\): ", r"\1: ", body or text)
 
 
 def update(algorithm, what=None, port=None):
@@ -95,11 +100,12 @@ def update(algorithm, what=None, port=None):
     message (from it or from an algorithm upstream) when the update fails. Returns the
     algorithm's output data object (of `port`, default 0)."""
     what = what or algorithm.GetClassName()
-    messages = []
+    messages, from_algorithms = [], []
 
     @calldata_type(VTK_STRING)
     def keep(obj, event, text):
         messages.append(_message(obj, text))
+        from_algorithms.append(obj.IsA("vtkAlgorithm"))
     # The algorithms and their executives (which report missing inputs and failed requests).
     algorithms = _upstream(algorithm)
     observed = [o for a in algorithms for o in (a, a.GetExecutive())]
@@ -116,5 +122,5 @@ def update(algorithm, what=None, port=None):
         if bar is not None:
             bar.close()
     if not ok or messages:
-        raise PipelineError(what, messages)
+        raise PipelineError(what, messages, from_algorithms)
     return algorithm.GetOutputDataObject(port or 0)

@@ -1,8 +1,8 @@
 // The voxel grid every pamtk core works on (plain C++, no VTK types): an axis-aligned grid of
 // Dimensions[0] x [1] x [2] voxels, x fastest, voxel (i, j, k) centred at
 // Origin + (i, j, k) * Spacing. Filters/Common/pamtkImageConversion.h converts vtkImageData.
-#ifndef pamtk_Grid_h
-#define pamtk_Grid_h
+#ifndef pamtk_ImageGrid_h
+#define pamtk_ImageGrid_h
 
 #include <array>
 #include <cstddef>
