@@ -5,6 +5,20 @@ set(PAMTK_TEST_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/Data")
 set(PAMTK_TEST_OUTPUT_DIR "${CMAKE_CURRENT_BINARY_DIR}/Temporary")
 file(MAKE_DIRECTORY "${PAMTK_TEST_OUTPUT_DIR}")
 
+# pamtk_discover_tests(TARGET LABEL LONG [properties...]): the executable's GoogleTest tests with
+# the label, those matching the gtest filter LONG (the whole-body, liver and ADAN56 validations,
+# minutes under the sanitizers) with the label `long` instead: the sanitizer pass (-L core|vtk)
+# leaves those out, since its smaller tests run the same code paths; the release pass runs every
+# test.
+function(pamtk_discover_tests target label long)
+  if(long)
+    gtest_discover_tests(${target} TEST_FILTER "-${long}" PROPERTIES LABELS ${label} ${ARGN})
+    gtest_discover_tests(${target} TEST_FILTER "${long}" PROPERTIES LABELS long ${ARGN})
+  else()
+    gtest_discover_tests(${target} PROPERTIES LABELS ${label} ${ARGN})
+  endif()
+endfunction()
+
 # Synthetic centerlines with a known graph (also used by Benchmarks/).
 add_library(pamtkTestingSupport STATIC Cxx/SyntheticCenterlines.cxx Cxx/OpenBFComparison.cxx)
 target_include_directories(pamtkTestingSupport PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/Cxx")
@@ -21,13 +35,15 @@ gtest_discover_tests(pamtkHemodynamicsCoreTests PROPERTIES LABELS core)
 add_executable(pamtkOpenBFBenchmarkTests Cxx/TestOpenBFBenchmarks.cxx)
 target_link_libraries(pamtkOpenBFBenchmarkTests PRIVATE pamtkTestingSupport GTest::gtest_main)
 target_compile_definitions(pamtkOpenBFBenchmarkTests PRIVATE PAMTK_TEST_DATA_DIR="${PAMTK_TEST_DATA_DIR}")
-gtest_discover_tests(pamtkOpenBFBenchmarkTests PROPERTIES LABELS core)
+pamtk_discover_tests(pamtkOpenBFBenchmarkTests core "OpenBFBenchmark.ADAN56")
 
 add_executable(pamtkMeshingCoreTests Cxx/TestLabelComponents.cxx Cxx/TestLabelImageMesherCore.cxx
   Cxx/TestSurfaceLayerCore.cxx)
 target_link_libraries(pamtkMeshingCoreTests PRIVATE pamtkMeshingCore GTest::gtest_main)
 target_compile_definitions(pamtkMeshingCoreTests PRIVATE PAMTK_TEST_DATA_DIR="${PAMTK_TEST_DATA_DIR}")
-gtest_discover_tests(pamtkMeshingCoreTests PROPERTIES LABELS core DISCOVERY_TIMEOUT 60)
+pamtk_discover_tests(pamtkMeshingCoreTests core
+  "LabelImageMesher.LiverSegmentation:LabelImageMesher.PerMaterialFacetSizeRefinesOnlyThatSurface:LabelImageMesher.PerMaterialCellSize"
+  DISCOVERY_TIMEOUT 60)
 
 add_executable(pamtkBioimpedanceCoreTests Cxx/TestTissuePropertiesCore.cxx
   Cxx/TestBioimpedanceFEMCore.cxx)
@@ -89,7 +105,9 @@ target_link_libraries(pamtkFilterTests PRIVATE pamtkCommonCore)
 target_compile_definitions(pamtkFilterTests PRIVATE
   PAMTK_TEST_DATA_DIR="${PAMTK_TEST_DATA_DIR}" PAMTK_TEST_OUTPUT_DIR="${PAMTK_TEST_OUTPUT_DIR}"
   PAMTK_SOURCE_DIR="${CMAKE_SOURCE_DIR}" PAMTK_ICRP_DIR="${PAMTK_ICRP_DIR}")
-gtest_discover_tests(pamtkFilterTests PROPERTIES LABELS vtk FIXTURES_REQUIRED icrp110)
+pamtk_discover_tests(pamtkFilterTests vtk
+  "ReferenceBodySource.MeshedAtTwoMillimetresEveryMaterialKeepsItsVolume:LabelImageTetrahedralMesher.LiverBoundaryWithinOneAndAHalfVoxels:SurfaceLayerExtrusion.ElectrodesOnTheReferenceBody:SurfaceLayerExtrusion.SkinOnTheReferenceBody"
+  FIXTURES_REQUIRED icrp110)
 
 set(PAMTK_PYTHONPATH "${CMAKE_BINARY_DIR}/${PAMTK_PYTHON_SITE}")
 # One ctest per pytest file, so that ctest -j runs them side by side (one pytest of them all

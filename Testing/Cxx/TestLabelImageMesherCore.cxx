@@ -372,9 +372,11 @@ TEST(LabelImageMesher, LabelWeightsSmoothTheStaircase)
 
 TEST(LabelImageMesher, BoxEdgeProtection)
 {
-  // Two labels filling the image, meeting on the plane x = 11.5: the plane crosses the box
-  // faces in four lines; protected, those lines are sampled by mesh vertices.
-  const int n = 24;
+  // Two labels filling the image, meeting on the plane x = n / 2 - 1/2: the plane crosses the box
+  // faces in four lines; protected, those lines are sampled by mesh vertices. (n = 16: a CI-sized
+  // image that the sanitizer pass runs too.)
+  const int n = 16;
+  const double interface = 0.5 * n - 0.5, side = n - 1.0;
   LabelImage image;
   image.Dimensions = { n, n, n };
   image.Labels.assign(std::size_t(n) * n * n, 0);
@@ -387,7 +389,7 @@ TEST(LabelImageMesher, BoxEdgeProtection)
     int count = 0;
     for (const auto& p : mesh.Points)
     {
-      const bool onInterface = std::abs(p[0] - 11.5) < 1e-6;
+      const bool onInterface = std::abs(p[0] - interface) < 1e-6;
       const bool onY = std::abs(p[1]) < 1e-6 || std::abs(p[1] - (n - 1)) < 1e-6;
       const bool onZ = std::abs(p[2]) < 1e-6 || std::abs(p[2] - (n - 1)) < 1e-6;
       count += onInterface && (onY || onZ);
@@ -402,11 +404,11 @@ TEST(LabelImageMesher, BoxEdgeProtection)
   const TetMesh protectedMesh = MeshLabelImage(image, options);
   std::cout << "measured: vertices on the 4 interface-box lines: " << onLines(plain)
             << " unprotected, " << onLines(protectedMesh) << " protected\n";
-  // Four lines of 23 voxels sampled at most 2 apart: at least 4 x 12 vertices.
-  EXPECT_GE(onLines(protectedMesh), 48);
+  // Four lines of n - 1 voxels sampled at most 2 apart: at least 4 x (n / 2) vertices.
+  EXPECT_GE(onLines(protectedMesh), 4 * (n / 2));
   const auto meshed = MeshVolumes(protectedMesh);
-  // The domain is the box of voxel centres, [0, 23]^3: each half is 23^3 / 2.
-  const double half = 0.5 * 23.0 * 23.0 * 23.0;
+  // The domain is the box of voxel centres, [0, n - 1]^3: each half is (n - 1)^3 / 2.
+  const double half = 0.5 * side * side * side;
   for (int label : { 1, 2 })
   {
     std::cout << "  label " << label << ": " << meshed.at(label) << " mm^3 protected, "
