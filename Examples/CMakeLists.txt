@@ -47,7 +47,9 @@ if(BUILD_TESTING)
     pamtk_add_python_example(icrp_bioimpedance icrp_bioimpedance.py "in vivo muscle .*: R [0-9.]+ ohm, X -[0-9.]+ ohm.*wrote AF_bioimpedance.vtu"
       "${PAMTK_ICRP_DIR}" --phantom AF --cell-size 16 --facet-size 12 --facet-distance 3
       --output "${example_out}/icrp_bioimpedance")
-    set_tests_properties(example.python.icrp_bioimpedance PROPERTIES FIXTURES_REQUIRED icrp110)
+    # COST: the long ones first on a fresh machine (no ctest cost data yet) [s measured on 2 cores].
+    set_tests_properties(example.python.icrp_bioimpedance PROPERTIES FIXTURES_REQUIRED icrp110 COST 85)
+    set_tests_properties(example.python.bioimpedance_body PROPERTIES COST 40)
     pamtk_add_python_example(icrp_personalize icrp_personalize.py "Dice with AF, AM personalized: +body 0[.]9.*wrote AM_personalized_to_AF.vti"
       "${PAMTK_ICRP_DIR}" --output "${example_out}/icrp_personalize")
     set_tests_properties(example.python.icrp_personalize PROPERTIES FIXTURES_REQUIRED icrp110)
