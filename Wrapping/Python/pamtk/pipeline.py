@@ -32,21 +32,25 @@ class ProgressBar:
     """A one-line text bar fed by VTK's ProgressEvent of the algorithms of a pipeline."""
 
     def __init__(self, what, stream, width=30):
-        self.what, self.stream, self.width, self.shown = what, stream, width, -1
+        self.what, self.stream, self.width = what, stream, width
+        self.shown, self.length = None, 0
 
     def __call__(self, obj, event):
+        if obj.IsA("vtkTrivialProducer"):  # data handed in: no work to show
+            return
         fraction = min(max(obj.GetProgress(), 0.0), 1.0)
         percent = int(100 * fraction)
-        if percent == self.shown:
+        if (percent, obj.GetClassName()) == self.shown:
             return
-        self.shown = percent
+        self.shown = (percent, obj.GetClassName())
         filled = int(self.width * fraction)
-        self.stream.write("\r%s [%s%s] %3d%% %s" % (self.what, "#" * filled, " " * (self.width - filled), percent,
-                                                   obj.GetClassName()))
+        line = "%s [%s%s] %3d%% %s" % (self.what, "#" * filled, " " * (self.width - filled), percent, obj.GetClassName())
+        self.stream.write("\r" + line + " " * max(0, self.length - len(line)))
+        self.length = len(line)
         self.stream.flush()
 
     def close(self):
-        if self.shown >= 0:
+        if self.shown is not None:
             self.stream.write("\n")
             self.stream.flush()
 
