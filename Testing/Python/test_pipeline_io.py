@@ -61,7 +61,10 @@ def test_progress_bar_reports_the_filter():
     assert "the reference body [" in text and "100%" in text and "vtkReferenceBodySource" in text
     assert text.endswith("\n")
     quiet = stdio.StringIO()
-    pipeline.update(body)  # off: nothing drawn
+    pipeline.show_progress(False, quiet)
+    body.Modified()
+    pipeline.update(body)  # off: nothing drawn, even with a stream given
+    pipeline.show_progress(False)
     assert quiet.getvalue() == ""
 
 

@@ -56,10 +56,12 @@ class ProgressBar:
 
 
 def _bar_stream():
-    stream = _progress["stream"]
-    if stream is not None:
-        return stream
-    return sys.stderr if _progress["on"] and sys.stderr.isatty() else None
+    """Where the bar goes: the given stream, else a terminal's standard error; None when off."""
+    if not _progress["on"]:
+        return None
+    if _progress["stream"] is not None:
+        return _progress["stream"]
+    return sys.stderr if sys.stderr.isatty() else None
 
 
 class PipelineError(RuntimeError):
@@ -114,7 +116,7 @@ def update(algorithm, what=None, port=None):
     algorithms = _upstream(algorithm)
     observed = [o for a in algorithms for o in (a, a.GetExecutive())]
     tags = [(o, o.AddObserver(vtkCommand.ErrorEvent, keep)) for o in observed]
-    stream = _bar_stream() if _progress["on"] or _progress["stream"] is not None else None
+    stream = _bar_stream()
     bar = ProgressBar(what, stream) if stream is not None else None
     if bar is not None:
         tags += [(a, a.AddObserver(vtkCommand.ProgressEvent, bar)) for a in algorithms]
