@@ -5,6 +5,7 @@
 //   [parallel]
 // VESSEL_FACET_MM: facet size and distance/4 on the blood vessels' surfaces (0: global).
 #include "LabelImageMesher.h"
+#include "MeshQuality.h"
 #include "ReferenceBody.h"
 
 #include <sys/resource.h>

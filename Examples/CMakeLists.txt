@@ -64,16 +64,17 @@ if(BUILD_TESTING)
   endif()
   if(PAMTK_BUILD_PARAVIEW_PLUGIN)
     # Debian's ParaView renders through GLX: a virtual X server for the screenshot.
-    find_program(PAMTK_XVFB_RUN xvfb-run REQUIRED)
+    find_program(PAMTK_XVFB_RUN xvfb-run REQUIRED) # used by the wrapper below
+    set(xvfb_pvbatch "${CMAKE_SOURCE_DIR}/Testing/xvfb-pvbatch.sh")
     add_test(NAME example.paraview.centerline_graph
-      COMMAND "${PAMTK_XVFB_RUN}" -a "${PAMTK_PVBATCH}" --force-offscreen-rendering "${CMAKE_CURRENT_SOURCE_DIR}/ParaView/centerline_graph.py"
+      COMMAND "${xvfb_pvbatch}" "${PAMTK_PVBATCH}" --force-offscreen-rendering "${CMAKE_CURRENT_SOURCE_DIR}/ParaView/centerline_graph.py"
         "${PAMTK_PARAVIEW_PLUGIN_FILE}" "${carotid}" "${example_out}/paraview")
     set_tests_properties(example.paraview.centerline_graph PROPERTIES LABELS "examples;paraview" RUN_SERIAL ON
       ENVIRONMENT "PYTHONPATH=${PAMTK_PARAVIEW_PYTHONPATH}")
     # The body chain on ICRP AM in ParaView at a CI-sized density (reader -> mesher -> skin and
     # electrodes -> bioimpedance), from the shared copy unpacked by the test fixture.
     add_test(NAME example.paraview.icrp_body_chain
-      COMMAND "${PAMTK_XVFB_RUN}" -a "${PAMTK_PVBATCH}" --force-offscreen-rendering "${CMAKE_CURRENT_SOURCE_DIR}/ParaView/icrp_body_chain.py"
+      COMMAND "${xvfb_pvbatch}" "${PAMTK_PVBATCH}" --force-offscreen-rendering "${CMAKE_CURRENT_SOURCE_DIR}/ParaView/icrp_body_chain.py"
         "${PAMTK_PARAVIEW_PLUGIN_FILE}" "${PAMTK_ICRP_DIR}/AM/AM_slice1.g4dat" "${example_out}/paraview_icrp")
     set_tests_properties(example.paraview.icrp_body_chain PROPERTIES LABELS "examples;paraview" RUN_SERIAL ON
       FIXTURES_REQUIRED icrp110 ENVIRONMENT "PYTHONPATH=${PAMTK_PARAVIEW_PYTHONPATH}"

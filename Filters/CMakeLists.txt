@@ -110,6 +110,7 @@ include(CGAL_ITK_support)
 set(pamtk_meshing_core_sources
   Meshing/Core/LabelComponents.cxx
   Meshing/Core/LabelImageMesher.cxx
+  Meshing/Core/MeshQuality.cxx
   Meshing/Core/LabelImageMesherSequential.cxx
   Meshing/Core/LabelImageMesherParallel.cxx
   Meshing/Core/LabelImageWeights.cxx

@@ -4,23 +4,26 @@
 
 #include "pamtkInputChecks.h"
 
-#include "LabelImageMesher.h" // TetVolume, TetDihedralRange
+#include "MeshQuality.h"
 
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkIntArray.h"
-#include "vtkMeshQuality.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
+#include "vtkSmartPointer.h"
+#include "vtkStringArray.h"
 #include "vtkTable.h"
 #include "vtkUnstructuredGrid.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
-#include <map>
 #include <string>
 
 vtkStandardNewMacro(vtkTetrahedralMeshQuality);
@@ -36,6 +39,97 @@ int vtkTetrahedralMeshQuality::FillOutputPortInformation(int port, vtkInformatio
   return 1;
 }
 
+namespace
+{
+vtkSmartPointer<vtkDoubleArray> DoubleColumn(const char* name)
+{
+  auto a = vtkSmartPointer<vtkDoubleArray>::New();
+  a->SetName(name);
+  return a;
+}
+
+vtkSmartPointer<vtkIdTypeArray> CountColumn(const std::string& name)
+{
+  auto a = vtkSmartPointer<vtkIdTypeArray>::New();
+  a->SetName(name.c_str());
+  return a;
+}
+
+/// Output 1: one row per material.
+void FillSummary(
+  const pamtk::meshing::QualityReport& report, vtkStringArray* names, vtkTable* table)
+{
+  using pamtk::meshing::SmallDihedralThresholds;
+  vtkNew<vtkIntArray> material;
+  material->SetName("Material");
+  vtkNew<vtkStringArray> tissue;
+  tissue->SetName("Tissue");
+  auto tets = CountColumn("Tets"), inverted = CountColumn("Inverted"),
+       over = CountColumn("TetsOver165Deg");
+  std::array<vtkSmartPointer<vtkIdTypeArray>, 3> under;
+  for (std::size_t i = 0; i < under.size(); ++i)
+    under[i] = CountColumn("TetsUnder" + std::to_string(int(SmallDihedralThresholds[i])) + "Deg");
+  auto smin = DoubleColumn("MinDihedralAngle"), smax = DoubleColumn("MaxDihedralAngle"),
+       rmean = DoubleColumn("MeanRadiusRatio"), rmax = DoubleColumn("MaxRadiusRatio"),
+       volume = DoubleColumn("Volume");
+  for (const auto& s : report.Materials)
+  {
+    material->InsertNextValue(s.Material);
+    tissue->InsertNextValue(names && s.Material >= 0 && s.Material < names->GetNumberOfValues()
+        ? names->GetValue(s.Material)
+        : vtkStdString());
+    tets->InsertNextValue(s.Tets);
+    inverted->InsertNextValue(s.Inverted);
+    smin->InsertNextValue(s.MinDihedral);
+    smax->InsertNextValue(s.MaxDihedral);
+    rmean->InsertNextValue(s.MeanRadiusRatio);
+    rmax->InsertNextValue(s.MaxRadiusRatio);
+    volume->InsertNextValue(s.Volume);
+    for (std::size_t i = 0; i < under.size(); ++i)
+      under[i]->InsertNextValue(s.UnderSmall[i]);
+    over->InsertNextValue(s.OverLarge);
+  }
+  table->AddColumn(material);
+  if (names)
+    table->AddColumn(tissue);
+  for (vtkAbstractArray* a : std::initializer_list<vtkAbstractArray*>{
+         tets, inverted, smin, smax, rmean, rmax, volume, under[0], under[1], under[2], over })
+    table->AddColumn(a);
+}
+
+/// Output 2: counts per bin of the smallest and the largest dihedral angle.
+void FillHistogram(const pamtk::meshing::QualityReport& report, vtkTable* table)
+{
+  auto start = DoubleColumn("BinStart");
+  const auto& all = report.AllHistogram;
+  for (std::size_t b = 0; b < all.Smallest.size(); ++b)
+    start->InsertNextValue(double(b) * all.BinWidth);
+  table->AddColumn(start);
+  auto add = [&](const pamtk::meshing::DihedralHistogram& h, const std::string& suffix)
+  {
+    auto smallest = CountColumn(suffix), largest = CountColumn("MaxDihedral_" + suffix);
+    for (std::size_t b = 0; b < h.Smallest.size(); ++b)
+    {
+      smallest->InsertNextValue(h.Smallest[b]);
+      largest->InsertNextValue(h.Largest[b]);
+    }
+    table->AddColumn(smallest);
+    table->AddColumn(largest);
+  };
+  for (std::size_t m = 0; m < report.Materials.size(); ++m)
+    add(report.Histograms[m], "Material_" + std::to_string(report.Materials[m].Material));
+  add(all, "All");
+}
+
+void AddCount(vtkFieldData* data, const char* name, long value)
+{
+  vtkNew<vtkIdTypeArray> a;
+  a->SetName(name);
+  a->InsertNextValue(value);
+  data->AddArray(a);
+}
+}
+
 int vtkTetrahedralMeshQuality::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -48,12 +142,10 @@ int vtkTetrahedralMeshQuality::RequestData(
     vtkErrorMacro("The input mesh is empty: give a tetrahedral vtkUnstructuredGrid.");
     return 0;
   }
-  const vtkIdType n = input->GetNumberOfCells();
-  vtkDataArray* material = input->GetCellData()->GetArray("Material");
   // The mesh as it is (inverted and flat tets are what the report counts), materials if any.
   pamtk::TetMesh mesh;
   pamtk::TetReadOptions read;
-  read.MaterialArray = material ? "Material" : nullptr;
+  read.MaterialArray = input->GetCellData()->GetArray("Material") ? "Material" : nullptr;
   read.Orient = read.FlatIsError = false;
   if (std::string error; !pamtk::ReadTetMesh(input, mesh, error, read) ||
       !pamtk::FiniteParameters({ { "HistogramBinWidth", this->HistogramBinWidth } }, error))
@@ -61,105 +153,57 @@ int vtkTetrahedralMeshQuality::RequestData(
     vtkErrorMacro(<< error);
     return 0;
   }
+  pamtk::meshing::QualityReport report;
+  try
+  {
+    report = pamtk::meshing::ReportQuality(mesh, this->HistogramBinWidth);
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro(<< e.what());
+    return 0;
+  }
+  this->UpdateProgress(0.6);
 
-  // Radius ratio from vtkMeshQuality (the Verdict measure).
-  vtkNew<vtkMeshQuality> verdict;
-  vtkNew<vtkUnstructuredGrid> copy;
-  copy->ShallowCopy(input);
-  verdict->SetInputData(copy);
-  verdict->SetTetQualityMeasureToRadiusRatio();
-  verdict->Update();
-  vtkDataArray* radiusRatio =
-    vtkDataSet::SafeDownCast(verdict->GetOutput())->GetCellData()->GetArray("Quality");
-
-  vtkNew<vtkDoubleArray> minAngle, maxAngle, ratio, volume;
-  minAngle->SetName("MinDihedralAngle");
-  maxAngle->SetName("MaxDihedralAngle");
-  ratio->SetName("RadiusRatio");
-  volume->SetName("Volume");
+  auto minAngle = DoubleColumn("MinDihedralAngle"), maxAngle = DoubleColumn("MaxDihedralAngle"),
+       ratio = DoubleColumn("RadiusRatio"), volume = DoubleColumn("Volume");
   for (vtkDoubleArray* a : { minAngle.Get(), maxAngle.Get(), ratio.Get(), volume.Get() })
-    a->SetNumberOfTuples(n);
-  struct Stats
+    a->SetNumberOfTuples(vtkIdType(report.Tets.size()));
+  for (std::size_t c = 0; c < report.Tets.size(); ++c)
   {
-    long Tets = 0, Inverted = 0;
-    double Min = 180.0, Max = 0.0, RatioSum = 0.0, RatioMax = 0.0, Volume = 0.0;
-  };
-  std::map<int, Stats> stats;
-  const int bins = int(std::ceil(90.0 / this->HistogramBinWidth));
-  std::map<int, std::vector<long>> counts;
-  for (vtkIdType c = 0; c < n; ++c)
-  {
-    const auto range = pamtk::meshing::TetDihedralRange(mesh, std::size_t(c));
-    const double v = pamtk::meshing::TetVolume(mesh, std::size_t(c));
-    const double rr = radiusRatio ? radiusRatio->GetTuple1(c) : 0.0;
-    minAngle->SetValue(c, range[0]);
-    maxAngle->SetValue(c, range[1]);
-    ratio->SetValue(c, rr);
-    volume->SetValue(c, v);
-    const int m = material ? mesh.Materials[std::size_t(c)] : 0;
-    Stats& s = stats[m];
-    ++s.Tets;
-    s.Inverted += v <= 0.0;
-    s.Min = std::min(s.Min, range[0]);
-    s.Max = std::max(s.Max, range[1]);
-    s.RatioSum += rr;
-    s.RatioMax = std::max(s.RatioMax, rr);
-    s.Volume += v;
-    auto& h = counts[m];
-    h.resize(std::size_t(bins), 0);
-    ++h[std::size_t(std::clamp(int(range[0] / this->HistogramBinWidth), 0, bins - 1))];
+    const auto& q = report.Tets[c];
+    minAngle->SetValue(vtkIdType(c), q.MinDihedral);
+    maxAngle->SetValue(vtkIdType(c), q.MaxDihedral);
+    ratio->SetValue(vtkIdType(c), q.RadiusRatio);
+    volume->SetValue(vtkIdType(c), q.Volume);
   }
   output->ShallowCopy(input);
   for (vtkDoubleArray* a : { minAngle.Get(), maxAngle.Get(), ratio.Get(), volume.Get() })
     output->GetCellData()->AddArray(a);
 
-  vtkNew<vtkIntArray> mat, tets, inverted;
-  vtkNew<vtkDoubleArray> smin, smax, rmean, rmax, vol;
-  mat->SetName("Material");
-  tets->SetName("Tets");
-  inverted->SetName("Inverted");
-  smin->SetName("MinDihedralAngle");
-  smax->SetName("MaxDihedralAngle");
-  rmean->SetName("MeanRadiusRatio");
-  rmax->SetName("MaxRadiusRatio");
-  vol->SetName("Volume");
-  for (const auto& [m, s] : stats)
-  {
-    mat->InsertNextValue(m);
-    tets->InsertNextValue(int(s.Tets));
-    inverted->InsertNextValue(int(s.Inverted));
-    smin->InsertNextValue(s.Min);
-    smax->InsertNextValue(s.Max);
-    rmean->InsertNextValue(s.RatioSum / double(s.Tets));
-    rmax->InsertNextValue(s.RatioMax);
-    vol->InsertNextValue(s.Volume);
-  }
-  for (vtkAbstractArray* a : std::initializer_list<vtkAbstractArray*>{ mat.Get(), tets.Get(),
-         inverted.Get(), smin.Get(), smax.Get(), rmean.Get(), rmax.Get(), vol.Get() })
-    summary->AddColumn(a);
+  FillSummary(report,
+    vtkStringArray::SafeDownCast(input->GetFieldData()->GetAbstractArray("TissueNames")), summary);
+  FillHistogram(report, histogram);
+  this->UpdateProgress(0.7);
 
-  vtkNew<vtkDoubleArray> start;
-  start->SetName("BinStart");
-  vtkNew<vtkIntArray> all;
-  all->SetName("All");
-  for (int b = 0; b < bins; ++b)
-  {
-    start->InsertNextValue(b * this->HistogramBinWidth);
-    long total = 0;
-    for (const auto& [m, h] : counts)
-      total += h[std::size_t(b)];
-    all->InsertNextValue(int(total));
-  }
-  histogram->AddColumn(start);
-  for (const auto& [m, h] : counts)
-  {
-    vtkNew<vtkIntArray> column;
-    column->SetName(("Material_" + std::to_string(m)).c_str());
-    for (long v : h)
-      column->InsertNextValue(int(v));
-    histogram->AddColumn(column);
-  }
-  histogram->AddColumn(all);
+  const pamtk::meshing::Conformity conformity = pamtk::meshing::CheckConformity(mesh);
+  vtkFieldData* fields = summary->GetFieldData();
+  AddCount(fields, "BoundaryFaces", conformity.BoundaryFaces);
+  AddCount(fields, "InteriorFaces", conformity.InteriorFaces);
+  AddCount(fields, "InterfaceFaces", conformity.InterfaceFaces);
+  AddCount(fields, "OverSharedFaces", conformity.OverSharedFaces);
+  AddCount(fields, "DuplicateTets", conformity.DuplicateTets);
+  AddCount(fields, "OpenBoundaryEdges", conformity.OpenBoundaryEdges);
+  AddCount(fields, "HangingVertices", conformity.HangingVertices);
+  AddCount(fields, "Conformal", conformity.Conformal());
+  if (!conformity.Conformal())
+    vtkWarningMacro("The mesh is not conformal: "
+      << conformity.OverSharedFaces << " faces in three tets or more, " << conformity.DuplicateTets
+      << " duplicated tets, " << conformity.OpenBoundaryEdges
+      << " boundary edges in an odd number of boundary faces (holes), "
+      << conformity.HangingVertices
+      << " hanging vertices (on a face of another tet). A finite-element solution on it is not "
+         "continuous across those faces; mesh the image again.");
   return 1;
 }
 

@@ -1,6 +1,7 @@
 // Known answers of the labeled-image tetrahedral mesher (CGAL Mesh_3): CGAL's real liver
 // segmentation and synthetic images, volumes per material against the voxel volumes.
 #include "LabelImageMesher.h"
+#include "MeshQuality.h"
 
 #include <gtest/gtest.h>
 

@@ -227,10 +227,21 @@ TEST(TetrahedralMeshQuality, KnownAnswersAndPerMaterialReport)
   EXPECT_EQ(summary->GetValueByName(0, "Inverted").ToInt(), 0);
   EXPECT_EQ(summary->GetValueByName(1, "Inverted").ToInt(), 1);
   auto* histogram = vtkTable::SafeDownCast(quality->GetOutputDataObject(2));
-  EXPECT_EQ(histogram->GetNumberOfRows(), 18);
+  EXPECT_EQ(histogram->GetNumberOfRows(), 36);
   EXPECT_EQ(histogram->GetValueByName(14, "Material_1").ToInt(), 1); // 70.5 in [70, 75)
   EXPECT_EQ(histogram->GetValueByName(10, "Material_2").ToInt(), 1); // 54.7 in [50, 55)
   EXPECT_EQ(histogram->GetValueByName(14, "All").ToInt(), 1);
+  EXPECT_EQ(histogram->GetValueByName(14, "MaxDihedral_Material_1").ToInt(), 1);
+  EXPECT_EQ(histogram->GetValueByName(18, "MaxDihedral_Material_2").ToInt(), 1); // 90 in [90, 95)
+  EXPECT_EQ(histogram->GetValueByName(14, "MaxDihedral_All").ToInt(), 1);
+  // The corner tet: smallest 54.7 deg, none under 15 or over 165; its radius ratio
+  // R / (3 r) = (sqrt(3) / 2) / (3 / (3 + sqrt(3))) = 1.366.
+  EXPECT_NEAR(ratio->GetTuple1(1), std::sqrt(3.0) / 2.0 * (3.0 + std::sqrt(3.0)) / 3.0, 1e-9);
+  EXPECT_EQ(summary->GetValueByName(1, "TetsUnder15Deg").ToInt(), 0);
+  EXPECT_EQ(summary->GetValueByName(1, "TetsOver165Deg").ToInt(), 0);
+  // Two separate tets: 8 boundary faces, conformal.
+  EXPECT_EQ(summary->GetFieldData()->GetArray("BoundaryFaces")->GetTuple1(0), 8.0);
+  EXPECT_EQ(summary->GetFieldData()->GetArray("Conformal")->GetTuple1(0), 1.0);
 
   vtkNew<vtkUnstructuredGrid> empty;
   quality->SetInputData(empty);

@@ -1,6 +1,7 @@
 // Prism layers on a mesh boundary: volume = thickness x area, conformity (every interior face
 // shared by two tets, the boundary exactly the top of the last layer), no inverted tet.
 #include "LabelImageMesher.h"
+#include "MeshQuality.h"
 #include "SurfaceLayer.h"
 
 #include <gtest/gtest.h>

@@ -101,11 +101,15 @@ def test_demo_on_the_adult_male_at_ci_size(tmp_path):
     assert cli.main(["demo", "--icrp", ICRP, "--cell-size", "16", "--facet-size", "12", "--facet-distance", "3",
                      "--frequencies", "50e3", "--output", str(out)]) == 0
     for name in ("body/AM.vti", "body/AM.png", "body/body_mesh_cut.png", "body/landmarks.vtp",
-                 "bioimpedance/potential_cut.png", "bioimpedance/bioimpedance.vtu"):
+                 "body/dihedral_histogram.png", "bioimpedance/potential_cut.png", "bioimpedance/bioimpedance.vtu"):
         assert (out / name).stat().st_size > 1000, name
     with open(out / "body" / "mesh_quality.csv") as f:
         quality = list(csv.DictReader(f))
     assert sum(int(float(r["Inverted"])) for r in quality) == 0
+    # The counts a FEM engineer reads, nested as their thresholds: under 5 <= under 10 <= under 15 deg.
+    for r in quality:
+        assert int(r["TetsUnder5Deg"]) <= int(r["TetsUnder10Deg"]) <= int(r["TetsUnder15Deg"]) <= int(r["Tets"])
+    assert {r["Tissue"] for r in quality} >= {"Muscle", "Skin (Dry)"}
     with open(out / "body" / "tissue_volumes.csv") as f:
         volumes = {r["Tissue"]: (float(r["VoxelVolume"]), float(r["MeshVolume"])) for r in csv.DictReader(f)}
     body = [v for name, v in volumes.items() if not name.startswith(("Electrode", "Skin"))]

@@ -294,8 +294,19 @@ def test_quality_report_per_material():
     assert all(summary.GetColumnByName("Inverted").GetValue(r) == 0 for r in rows.values())
     assert min(summary.GetColumnByName("MinDihedralAngle").GetValue(r) for r in rows.values()) >= 10.0
     histogram = report.GetOutputDataObject(2)
-    counts = histogram.GetColumnByName("All")
-    assert sum(counts.GetValue(b) for b in range(counts.GetNumberOfTuples())) == tets
+    for name in ("All", "MaxDihedral_All"):
+        counts = histogram.GetColumnByName(name)
+        assert sum(counts.GetValue(b) for b in range(counts.GetNumberOfTuples())) == tets
+    # Mesh_3's output is conformal: every interior face in two tets, the boundary closed.
+    fields = summary.GetFieldData()
+    assert fields.GetArray("Conformal").GetValue(0) == 1
+    assert fields.GetArray("OverSharedFaces").GetValue(0) == 0
+    assert fields.GetArray("HangingVertices").GetValue(0) == 0
+    assert fields.GetArray("InterfaceFaces").GetValue(0) > 0  # the two boxes meet
+    # 4 faces a tet, boundary faces once and interior faces twice.
+    assert 4 * tets == fields.GetArray("BoundaryFaces").GetValue(0) + 2 * fields.GetArray("InteriorFaces").GetValue(0)
+    under = [summary.GetColumnByName("TetsUnder%dDeg" % d) for d in (5, 10, 15)]
+    assert all(u.GetValue(r) == 0 for u in under[:2] for r in rows.values())  # smallest >= 10 deg
 
 
 def test_liver_inr_with_a_tissue_table(tmp_path):

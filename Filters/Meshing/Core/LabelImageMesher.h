@@ -101,11 +101,6 @@ TetMesh MeshLabelImage(
 
 /// Reads an image CGAL reads (.inr, .inr.gz and others of its ImageIO) as labels.
 LabelImage ReadCGALImage(const std::string& path);
-
-/// The signed volume of tet t (positive for the orientation of TetMesh).
-double TetVolume(const TetMesh& mesh, std::size_t t);
-/// The smallest and largest of the 6 dihedral angles of tet t [deg].
-std::array<double, 2> TetDihedralRange(const TetMesh& mesh, std::size_t t);
 }
 
 #endif

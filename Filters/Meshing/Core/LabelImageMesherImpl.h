@@ -5,6 +5,7 @@
 #define pamtk_LabelImageMesherImpl_h
 
 #include "LabelComponents.h"
+#include "MeshQuality.h"
 #include "LabelImageMesherModes.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>

@@ -1,5 +1,7 @@
 #include "SurfaceLayer.h"
 
+#include "MeshQuality.h"
+
 #include "Vec3.h"
 
 #include <algorithm>

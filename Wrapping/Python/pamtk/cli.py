@@ -126,7 +126,7 @@ ELECTRODES = HAND_TO_FOOT_ELECTRODES
 def _write_body(output, stem, image, grid, landmarks, radius, title, log, through=None):
     """Writes a body chain's results: STEM.vti (the labels), body_mesh.vtu (the mesh with skin
     and electrodes), landmarks.vtp, STEM.png (slices), body_mesh_cut.png (a coronal cut at y =
-    through[1]), mesh_quality.csv, dihedral_histogram.csv and tissue_volumes.csv (each
+    through[1]), mesh_quality.csv, dihedral_histogram.csv and .png and tissue_volumes.csv (each
     material's mesh volume against its voxels); logs the table. Returns the rows (label, name,
     voxel mL, mesh mL)."""
     from . import meshing
@@ -165,18 +165,23 @@ def _write_body(output, stem, image, grid, landmarks, radius, title, log, throug
     summary = quality.GetOutputDataObject(1)
     write_table_csv(summary, os.path.join(output, "mesh_quality.csv"))
     write_table_csv(quality.GetOutputDataObject(2), os.path.join(output, "dihedral_histogram.csv"))
+    render.plot_dihedral_histogram(quality.GetOutputDataObject(2), summary,
+                                   os.path.join(output, "dihedral_histogram.png"), title=title + " mesh quality")
     column = summary.GetColumnByName
     table_rows = range(summary.GetNumberOfRows())
-    log("  quality: %d inverted tets; smallest dihedral angle %.1f deg, largest %.1f deg (mesh_quality.csv)"
-        % (sum(column("Inverted").GetValue(r) for r in table_rows),
-           min(column("MinDihedralAngle").GetValue(r) for r in table_rows),
-           max(column("MaxDihedralAngle").GetValue(r) for r in table_rows)))
+    total = lambda name: sum(column(name).GetValue(r) for r in table_rows)  # noqa: E731
+    log("  quality: %d inverted tets; dihedral angles %.1f to %.1f deg; %d tets under 5 deg, %d under 15 deg "
+        "(%.2f%%), %d over 165 deg; %s (mesh_quality.csv, dihedral_histogram.png)"
+        % (total("Inverted"), min(column("MinDihedralAngle").GetValue(r) for r in table_rows),
+           max(column("MaxDihedralAngle").GetValue(r) for r in table_rows), total("TetsUnder5Deg"),
+           total("TetsUnder15Deg"), 100.0 * total("TetsUnder15Deg") / total("Tets"), total("TetsOver165Deg"),
+           "conformal" if summary.GetFieldData().GetArray("Conformal").GetValue(0) else "NOT conformal"))
     areas = grid.GetFieldData().GetArray("ElectrodeArea")
     for e, name in enumerate(ELECTRODES):
         log("  electrode %d at %s: contact area %.0f mm^2 (pi r^2 = %.0f)"
             % (e, name, areas.GetValue(e), math.pi * radius ** 2))
     log("  wrote %s.vti, body_mesh.vtu, landmarks.vtp, %s.png, body_mesh_cut.png, tissue_volumes.csv, "
-        "mesh_quality.csv, dihedral_histogram.csv in %s" % (stem, stem, output))
+        "mesh_quality.csv, dihedral_histogram.csv, dihedral_histogram.png in %s" % (stem, stem, output))
     return rows
 
 

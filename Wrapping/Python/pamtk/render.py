@@ -268,3 +268,47 @@ def plot_control_planes(triangulations, path):
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)
+
+
+def plot_dihedral_histogram(histogram, summary, path, title="Dihedral angles", worst=4):
+    """Writes a PNG of vtkTetrahedralMeshQuality's histograms (output 2): the counts of every
+    tet's smallest and largest dihedral angle per bin (log scale), over all tets as bars and, as
+    lines, for the `worst` materials with the most tets under 15 deg (summary: output 1, whose
+    Tissue column names them when present), with the report's thresholds (5, 10, 15 and 165
+    deg) marked."""
+    start = histogram.GetColumnByName("BinStart")
+    bins = [start.GetValue(b) for b in range(start.GetNumberOfTuples())]
+    width = bins[1] - bins[0] if len(bins) > 1 else 180.0
+    rows = range(summary.GetNumberOfRows())
+    tissue = summary.GetColumnByName("Tissue")
+    under = summary.GetColumnByName("TetsUnder15Deg")
+    material = summary.GetColumnByName("Material")
+    ranked = sorted(rows, key=lambda r: -under.GetValue(r))[:worst]
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4.2), dpi=110)
+    colours = plt.get_cmap("tab10")
+    for ax, prefix, label, marks, span in ((axes[0], "", "smallest", (5, 10, 15), (0.0, 90.0)),
+                                           (axes[1], "MaxDihedral_", "largest", (165,), (60.0, 180.0))):
+        counts = histogram.GetColumnByName(prefix + "All")
+        values = [counts.GetValue(b) for b in range(counts.GetNumberOfTuples())]
+        ax.bar(bins, values, width=width, align="edge", color="0.75", edgecolor="0.4", linewidth=0.3, label="all tets")
+        for i, r in enumerate(ranked):
+            if under.GetValue(r) == 0:
+                continue
+            m = material.GetValue(r)
+            column = histogram.GetColumnByName("%sMaterial_%d" % (prefix, m))
+            name = tissue.GetValue(r) if tissue else "material %d" % m
+            ax.stairs([column.GetValue(b) for b in range(column.GetNumberOfTuples())], bins + [bins[-1] + width],
+                      color=colours(i), linewidth=1.2, label="%s (%d under 15 deg)" % (name, under.GetValue(r)))
+        for x in marks:
+            ax.axvline(x, color="tab:red", linewidth=0.8, linestyle=":")
+        ax.set_yscale("log")
+        ax.set_ylim(bottom=0.8)
+        ax.set_xlim(*span)
+        ax.set_xlabel("%s dihedral angle of a tet [deg]" % label)
+        ax.set_ylabel("tets per %g deg" % width)
+    axes[0].legend(fontsize=7, loc="upper right")
+    fig.suptitle(title)
+    fig.tight_layout()
+    fig.savefig(path)
+    plt.close(fig)
+    return path
