@@ -2,19 +2,96 @@
 // (labeled image, CGAL Mesh_3 refinement and optimizers), tets and vertices, peak resident
 // memory, and each material's volume against its voxels. A harness that prints figures.
 //   pamtkBenchmarkBodyMesh [SPACING_MM] [CELL_SIZE_MM] [FACET_DISTANCE_MM] [VESSEL_FACET_MM]
-//   [parallel]
+//   [parallel] [unlimited] [improve] [target=DEG] [bend=DEG]
 // VESSEL_FACET_MM: facet size and distance/4 on the blood vessels' surfaces (0: global).
+// parallel: CGAL's TBB mode; unlimited: perturb and exude without their 30 s wall-clock limits
+// (they stop on their own criteria); improve: then pamtk's sliver removal (ImproveTetMesh), the
+// quality, conformity and volumes reported before and after, with where the worst tets are;
+// target= and bend=: its ImprovementOptions TargetAngle and MaximumSurfaceBend.
 #include "LabelImageMesher.h"
 #include "MeshQuality.h"
 #include "ReferenceBody.h"
+#include "TetImprovement.h"
 
 #include <sys/resource.h>
 
+#include <algorithm>
+#include <array>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <map>
+#include <set>
 #include <string>
+#include <vector>
+
+namespace
+{
+/// Where the tets are that miss the figures (smallest dihedral under 10 deg or largest
+/// over 165 deg): their material, how many of their faces lie on a surface (an interface or the
+/// boundary) and whether a vertex is on a feature curve (in tets of three materials or more).
+void WorstTets(const pamtk::meshing::TetMesh& m)
+{
+  struct Face
+  {
+    std::array<int, 3> Points;
+    int Tet;
+    bool operator<(const Face& o) const { return this->Points < o.Points; }
+  };
+  std::vector<Face> faces;
+  for (std::size_t t = 0; t < m.Tets.size(); ++t)
+    for (int skip = 0; skip < 4; ++skip)
+    {
+      Face f{ {}, int(t) };
+      for (int i = 0, k = 0; i < 4; ++i)
+        if (i != skip)
+          f.Points[std::size_t(k++)] = m.Tets[t][std::size_t(i)];
+      std::sort(f.Points.begin(), f.Points.end());
+      faces.push_back(f);
+    }
+  std::sort(faces.begin(), faces.end());
+  std::vector<int> surfaceFaces(m.Tets.size(), 0);
+  for (std::size_t i = 0; i < faces.size();)
+  {
+    std::size_t j = i + 1;
+    while (j < faces.size() && faces[j].Points == faces[i].Points)
+      ++j;
+    const bool surface = j - i == 1 ||
+      m.Materials[std::size_t(faces[i].Tet)] != m.Materials[std::size_t(faces[i + 1].Tet)];
+    for (std::size_t k = i; k < j && surface; ++k)
+      ++surfaceFaces[std::size_t(faces[k].Tet)];
+    i = j;
+  }
+  std::vector<std::set<int>> materials(m.Points.size());
+  for (std::size_t t = 0; t < m.Tets.size(); ++t)
+    for (int v : m.Tets[t])
+      materials[std::size_t(v)].insert(m.Materials[t]);
+  std::map<int, long> perMaterial;
+  std::array<long, 5> bySurfaceFaces{};
+  long onFeature = 0, total = 0;
+  for (std::size_t t = 0; t < m.Tets.size(); ++t)
+  {
+    const auto range = pamtk::meshing::TetDihedralRange(m, t);
+    if (range[0] >= 10.0 && range[1] <= 165.0)
+      continue;
+    ++total;
+    ++perMaterial[m.Materials[t]];
+    ++bySurfaceFaces[std::size_t(surfaceFaces[t])];
+    bool feature = false;
+    for (int v : m.Tets[t])
+      feature = feature || materials[std::size_t(v)].size() >= 3;
+    onFeature += feature;
+  }
+  std::printf("tets under 10 deg or over 165 deg: %ld; with 0..4 faces on a surface: %ld %ld %ld "
+              "%ld %ld; with a vertex on a feature curve (3+ materials): %ld; per material:",
+    total, bySurfaceFaces[0], bySurfaceFaces[1], bySurfaceFaces[2], bySurfaceFaces[3],
+    bySurfaceFaces[4], onFeature);
+  for (const auto& [material, count] : perMaterial)
+    std::printf(" %d %s: %ld;", material,
+      pamtk::sources::TissueNames()[std::size_t(material)].c_str(), count);
+  std::printf("\n");
+}
+}
 
 int main(int argc, char* argv[])
 {
@@ -24,9 +101,22 @@ int main(int argc, char* argv[])
   pamtk::meshing::MesherOptions mesher;
   mesher.DefaultCellSize = argc > 2 ? std::atof(argv[2]) : 8.0;
   mesher.FacetDistance = argc > 3 ? std::atof(argv[3]) : 0.0;
-  mesher.OptimizerTimeLimit = 30.0;
-  mesher.Parallel = argc > 5 && std::string(argv[5]) == "parallel";
-  if (argc > 4 && std::atof(argv[4]) > 0.0)
+  bool improve = false, unlimited = false;
+  pamtk::meshing::ImprovementOptions improvement;
+  for (int i = 1; i < argc; ++i)
+  {
+    const std::string flag = argv[i];
+    mesher.Parallel = mesher.Parallel || flag == "parallel";
+    improve = improve || flag == "improve";
+    if (flag.rfind("target=", 0) == 0)
+      improvement.TargetAngle = std::atof(flag.c_str() + 7);
+    if (flag.rfind("bend=", 0) == 0)
+      improvement.MaximumSurfaceBend = std::atof(flag.c_str() + 5);
+    unlimited = unlimited || flag == "unlimited";
+  }
+  mesher.OptimizerTimeLimit = unlimited ? 0.0 : 30.0;
+  mesher.Improve = false;                   // timed on its own below
+  if (argc > 4 && std::atof(argv[4]) > 0.0) // (a flag word reads as 0)
   {
     mesher.FacetSizes[pamtk::sources::Blood] = std::atof(argv[4]);
     mesher.FacetDistances[pamtk::sources::Blood] = 0.25 * std::atof(argv[4]);
@@ -61,21 +151,45 @@ int main(int argc, char* argv[])
   }
   std::printf("total %.1f s; %zu vertices, %zu tets; peak resident memory %.2f GB\n", total,
     mesh.Points.size(), mesh.Tets.size(), usage.ru_maxrss / 1048576.0);
-  std::map<int, double> voxels, meshed;
+  std::map<int, double> voxels;
   const double voxel = body.Spacing * body.Spacing * body.Spacing;
   for (std::uint8_t l : reference.Image.Labels)
     if (l)
       voxels[l] += voxel;
-  double smallest = 180.0;
-  for (std::size_t t = 0; t < mesh.Tets.size(); ++t)
+  auto report = [&](const pamtk::meshing::TetMesh& m, const char* what)
   {
-    meshed[mesh.Materials[t]] += pamtk::meshing::TetVolume(mesh, t);
-    smallest = std::min(smallest, pamtk::meshing::TetDihedralRange(mesh, t)[0]);
+    const auto quality = pamtk::meshing::ReportQuality(m);
+    const auto& all = quality.All;
+    const auto conformity = pamtk::meshing::CheckConformity(m);
+    std::printf("%s: %zu tets; dihedral angles %.2f to %.2f deg; tets under 5 / 10 / 15 deg: %ld / "
+                "%ld / %ld (%.3f%% under 15), over 165 deg: %ld; inverted %ld; %s\n",
+      what, m.Tets.size(), all.MinDihedral, all.MaxDihedral, all.UnderSmall[0], all.UnderSmall[1],
+      all.UnderSmall[2], 100.0 * all.UnderSmall[2] / double(all.Tets), all.OverLarge, all.Inverted,
+      conformity.Conformal() ? "conformal" : "NOT conformal");
+    std::map<int, double> meshed;
+    for (const auto& s : quality.Materials)
+      meshed[s.Material] = s.Volume;
+    std::printf("  volume per material (mesh / voxels - 1):");
+    for (const auto& [label, v] : voxels)
+      std::printf(" %d %+.2f%%", label, 100.0 * (meshed[label] / v - 1.0));
+    std::printf("\n");
+  };
+  report(mesh, "Mesh_3");
+  if (improve)
+  {
+    pamtk::meshing::TetMesh improved = mesh;
+    const auto start = clock::now();
+    const auto result = pamtk::meshing::ImproveTetMesh(improved, improvement);
+    const double seconds = std::chrono::duration<double>(clock::now() - start).count();
+    std::printf("improvement (ImproveTetMesh, target %g deg, surface bend %g deg): %.2f s, %d "
+                "passes; %ld edge removals, "
+                "%ld 2-3 flips, %ld vertex moves, %ld edge splits, %ld surface flips; tets under "
+                "the target %ld -> %ld\n",
+      improvement.TargetAngle, improvement.MaximumSurfaceBend, seconds, result.Passes,
+      result.EdgeRemovals, result.FaceFlips, result.SmoothedVertices, result.EdgeSplits,
+      result.SurfaceEdgeFlips, result.BadBefore, result.BadAfter);
+    report(improved, "improved");
+    WorstTets(improved);
   }
-  std::printf(
-    "smallest dihedral angle %.2f deg; volume per material (mesh / voxels - 1):\n", smallest);
-  for (const auto& [label, v] : voxels)
-    std::printf("  %2d %-30s %+7.2f%%\n", label, pamtk::sources::TissueNames()[label].c_str(),
-      100.0 * (meshed[label] / v - 1.0));
   return 0;
 }

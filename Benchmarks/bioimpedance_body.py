@@ -3,10 +3,14 @@
     # 1. the mesh: reference body at SPACING mm, cells CELL mm, facet distance FACET mm, 1.5 mm of
     #    skin, four 10 mm electrodes (right hand, right foot, right wrist, right ankle)
     PYTHONPATH=build/lib/python3/dist-packages /usr/bin/python3 Benchmarks/bioimpedance_body.py \\
-        mesh body.vtu [SPACING CELL FACET [parallel]]
+        mesh body.vtu [SPACING CELL FACET] [parallel] [no-improve] [dompierre]
     # 2. in a fresh process (so the peak memory is the solver's): one frequency, then a sweep
     PYTHONPATH=build/lib/python3/dist-packages /usr/bin/python3 Benchmarks/bioimpedance_body.py solve body.vtu \
-        [TOLERANCE]
+        [TOLERANCE] [one]
+
+no-improve: the mesher's sliver removal off (vtkLabelImageTetrahedralMesher Improve); dompierre:
+the layer's prisms split by vertex ids (vtkSurfaceLayerExtrusion ChooseSplits off); one: the
+50 kHz solve only, no sweep.
 
 Prints the mesh size, and per run the wall time, assembly, multigrid and Krylov (GMRES-PRESB / COCG) seconds,
 iterations, Z of the tetrapolar pair, and the process's peak resident memory.
@@ -18,14 +22,15 @@ import time
 from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridReader, vtkXMLUnstructuredGridWriter
 
 from pamtk import bioimpedance, meshing
-from pamtk.pamtkFilters import vtkLabelImageTetrahedralMesher, vtkReferenceBodySource, vtkSurfaceLayerExtrusion
+from pamtk.pamtkFilters import (vtkLabelImageTetrahedralMesher, vtkReferenceBodySource, vtkSurfaceLayerExtrusion,
+                                vtkTetrahedralMeshQuality)
 
 
 def peak_gb():
     return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0 ** 2
 
 
-def make_mesh(path, spacing, cell, facet, parallel):
+def make_mesh(path, spacing, cell, facet, parallel, improve=True, choose_splits=True):
     body = vtkReferenceBodySource()
     body.SetSpacing(spacing)
     body.Update()
@@ -34,7 +39,9 @@ def make_mesh(path, spacing, cell, facet, parallel):
     mesher.SetDefaultCellSize(cell)
     mesher.SetFacetDistance(facet)
     mesher.SetParallel(parallel)
+    mesher.SetImprove(improve)
     skin = vtkSurfaceLayerExtrusion()
+    skin.SetChooseSplits(choose_splits)
     skin.SetInputConnection(mesher.GetOutputPort())
     skin.SetThickness(1.5)
     where = meshing.landmarks(body.GetOutputDataObject(1))
@@ -49,9 +56,30 @@ def make_mesh(path, spacing, cell, facet, parallel):
     if not writer.Write():
         sys.exit("meshing failed")
     grid = skin.GetOutput()
-    print("mesh: %d points, %d tets (%g mm voxels, %g mm cells, facet distance %g mm, %s) in %.0f s -> %s"
+    print("mesh: %d points, %d tets (%g mm voxels, %g mm cells, facet distance %g mm, %s, improvement %s, "
+          "layer splits %s) in %.0f s -> %s"
           % (grid.GetNumberOfPoints(), grid.GetNumberOfCells(), spacing, cell, facet,
-             "parallel" if parallel else "sequential", time.time() - start, path))
+             "parallel" if parallel else "sequential", "on" if improve else "off",
+             "chosen" if choose_splits else "Dompierre", time.time() - start, path))
+    quality = vtkTetrahedralMeshQuality()
+    quality.SetInputData(grid)
+    quality.Update()
+    summary = quality.GetOutputDataObject(1)
+    tissue = summary.GetColumnByName("Tissue")
+    all_rows = range(summary.GetNumberOfRows())
+    for name, rows in (("volume", [r for r in all_rows if not tissue.GetValue(r).startswith(("Skin", "Electrode"))]),
+                       ("skin", [r for r in all_rows if tissue.GetValue(r).startswith("Skin")]),
+                       ("electrode", [r for r in all_rows if tissue.GetValue(r).startswith("Electrode")])):
+        col = summary.GetColumnByName
+        tets = sum(col("Tets").GetValue(r) for r in rows)
+        print("  %s tets %d: dihedral %.2f to %.2f deg, under 5 / 10 / 15 deg %d / %d / %d (%.3f%% under 15), "
+              "over 165 deg %d, largest radius ratio %.1f"
+              % (name, tets, min(col("MinDihedralAngle").GetValue(r) for r in rows),
+                 max(col("MaxDihedralAngle").GetValue(r) for r in rows),
+                 sum(col("TetsUnder5Deg").GetValue(r) for r in rows), sum(col("TetsUnder10Deg").GetValue(r) for r in rows),
+                 sum(col("TetsUnder15Deg").GetValue(r) for r in rows),
+                 100.0 * sum(col("TetsUnder15Deg").GetValue(r) for r in rows) / tets,
+                 sum(col("TetsOver165Deg").GetValue(r) for r in rows), max(col("MaxRadiusRatio").GetValue(r) for r in rows)))
 
 
 def run(grid, frequencies, label, tolerance):
@@ -73,16 +101,20 @@ def run(grid, frequencies, label, tolerance):
 
 
 if sys.argv[1] == "mesh":
-    args = [float(a) for a in sys.argv[3:6]] or [2.0, 5.0, 1.0]
-    make_mesh(sys.argv[2], *args, parallel="parallel" in sys.argv)
+    numbers = [a for a in sys.argv[3:] if a[0].isdigit()]
+    args = [float(a) for a in numbers[:3]] or [2.0, 5.0, 1.0]
+    make_mesh(sys.argv[2], *args, parallel="parallel" in sys.argv, improve="no-improve" not in sys.argv,
+              choose_splits="dompierre" not in sys.argv)
 else:
     reader = vtkXMLUnstructuredGridReader()
     reader.SetFileName(sys.argv[2])
     reader.Update()
     grid = reader.GetOutput()
-    tolerance = float(sys.argv[3]) if len(sys.argv) > 3 else 1e-10
+    tolerance = float(sys.argv[3]) if len(sys.argv) > 3 and sys.argv[3][0].isdigit() else 1e-10
     print("solve: %d points, %d tets, 2 cores, tolerance %g"
           % (grid.GetNumberOfPoints(), grid.GetNumberOfCells(), tolerance))
     one = run(grid, (50e3,), "one frequency (50 kHz)", tolerance)
+    if "one" in sys.argv[3:]:
+        sys.exit(0)
     sweep = run(grid, tuple(1e3 * 1e3 ** (k / 9.0) for k in range(10)), "sweep of 10 (1 kHz - 1 MHz)", tolerance)
     print("sweep / one frequency: %.2f" % (sweep / one))

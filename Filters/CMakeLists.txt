@@ -111,6 +111,7 @@ set(pamtk_meshing_core_sources
   Meshing/Core/LabelComponents.cxx
   Meshing/Core/LabelImageMesher.cxx
   Meshing/Core/MeshQuality.cxx
+  Meshing/Core/TetImprovement.cxx
   Meshing/Core/LabelImageMesherSequential.cxx
   Meshing/Core/LabelImageMesherParallel.cxx
   Meshing/Core/LabelImageWeights.cxx

@@ -38,7 +38,7 @@ target_compile_definitions(pamtkOpenBFBenchmarkTests PRIVATE PAMTK_TEST_DATA_DIR
 pamtk_discover_tests(pamtkOpenBFBenchmarkTests core "OpenBFBenchmark.ADAN56")
 
 add_executable(pamtkMeshingCoreTests Cxx/TestLabelComponents.cxx Cxx/TestLabelImageMesherCore.cxx
-  Cxx/TestMeshQualityCore.cxx
+  Cxx/TestMeshQualityCore.cxx Cxx/TestTetImprovementCore.cxx
   Cxx/TestSurfaceLayerCore.cxx)
 target_link_libraries(pamtkMeshingCoreTests PRIVATE pamtkMeshingCore GTest::gtest_main)
 target_compile_definitions(pamtkMeshingCoreTests PRIVATE PAMTK_TEST_DATA_DIR="${PAMTK_TEST_DATA_DIR}")

@@ -76,6 +76,9 @@ pamtk::meshing::MesherOptions vtkLabelImageTetrahedralMesher::Options(
   options.ProtectBoxEdges = this->ProtectBoxEdges;
   options.FeatureEdgeSize = this->FeatureEdgeSize;
   options.Parallel = this->Parallel;
+  options.Improve = this->Improve;
+  options.ImprovementAngle = this->ImprovementAngle;
+  options.MaximumSurfaceBend = this->MaximumSurfaceBend;
   for (std::size_t i = 0; i + 4 < this->RefinementSpheres.size(); i += 5)
   {
     // The core meshes in index * |spacing| coordinates (placed by origin and direction below).
@@ -149,7 +152,9 @@ int vtkLabelImageTetrahedralMesher::RequestData(
         { { "FacetSize", this->FacetSize }, { "FacetDistance", this->FacetDistance },
           { "DefaultCellSize", this->DefaultCellSize }, { "FacetAngle", this->FacetAngle },
           { "CellRadiusEdgeRatio", this->CellRadiusEdgeRatio },
-          { "SliverBound", this->SliverBound }, { "LabelWeightSigma", this->LabelWeightSigma },
+          { "SliverBound", this->SliverBound }, { "ImprovementAngle", this->ImprovementAngle },
+          { "MaximumSurfaceBend", this->MaximumSurfaceBend },
+          { "LabelWeightSigma", this->LabelWeightSigma },
           { "OptimizerTimeLimit", this->OptimizerTimeLimit },
           { "FeatureEdgeSize", this->FeatureEdgeSize } },
         error))
@@ -191,6 +196,7 @@ int vtkLabelImageTetrahedralMesher::RequestData(
     return 0;
 
   pamtk::meshing::TetMesh mesh;
+  pamtk::meshing::ImprovementResult improvement;
   pamtk::meshing::AbsorptionReport absorption;
   try
   {
@@ -209,7 +215,8 @@ int vtkLabelImageTetrahedralMesher::RequestData(
       }
     }
     mesh = pamtk::meshing::MeshLabelImage(
-      image, options, [this](double f, const char*) { this->UpdateProgress(0.95 * f); });
+      image, options, [this](double f, const char*) { this->UpdateProgress(0.95 * f); },
+      &improvement);
   }
   catch (const std::exception& e)
   {
@@ -226,6 +233,16 @@ int vtkLabelImageTetrahedralMesher::RequestData(
   pamtk::PlaceInImage(mesh, input); // index * |spacing| -> the image's world coordinates
   pamtk::WriteTetMesh(mesh, output);
   output->GetFieldData()->PassData(input->GetFieldData());
+  if (this->Improve)
+  {
+    vtkNew<vtkIdTypeArray> counts;
+    counts->SetName("TetsUnderTarget");
+    counts->SetNumberOfComponents(2);
+    counts->SetComponentName(0, "Before");
+    counts->SetComponentName(1, "After");
+    counts->InsertNextTuple2(double(improvement.BadBefore), double(improvement.BadAfter));
+    output->GetFieldData()->AddArray(counts);
+  }
   if (this->MinimumComponentSize > 1)
   {
     for (const auto& [name, value] :
@@ -260,6 +277,9 @@ void vtkLabelImageTetrahedralMesher::PrintSelf(ostream& os, vtkIndent indent)
      << indent << "Exude: " << this->Exude << "\n"
      << indent << "OptimizerTimeLimit: " << this->OptimizerTimeLimit << "\n"
      << indent << "SliverBound: " << this->SliverBound << "\n"
+     << indent << "Improve: " << this->Improve << "\n"
+     << indent << "ImprovementAngle: " << this->ImprovementAngle << "\n"
+     << indent << "MaximumSurfaceBend: " << this->MaximumSurfaceBend << "\n"
      << indent << "LabelWeightSigma: " << this->LabelWeightSigma << "\n"
      << indent << "ProtectBoxEdges: " << this->ProtectBoxEdges << "\n"
      << indent << "RefinementSpheres: " << this->GetNumberOfRefinementSpheres() << "\n"

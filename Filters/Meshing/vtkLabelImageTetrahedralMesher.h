@@ -19,7 +19,14 @@
  * optimizers switched on: ODT, Lloyd, perturb, exude (perturb and exude aiming at a minimum
  * dihedral angle of SliverBound degrees; each unbounded in time by default, or at most
  * OptimizerTimeLimit seconds when that is > 0, which makes the mesh depend on the machine's
- * speed). Sizes <= 0 mean
+ * speed), then by pamtk's sliver removal (Improve, TetImprovement.h): edge removals, 2-3 flips,
+ * smoothing of vertices inside one material, edge splits, and surface edge flips where the
+ * surface bends by at most MaximumSurfaceBend, on every tet whose min(smallest dihedral angle,
+ * 180 deg - largest) is under ImprovementAngle. Measured on the reference body at the paper's
+ * density (3.3M tets, Benchmarks/README.md): the smallest dihedral angle 1.6 -> 8.2 deg, the
+ * largest 177.4 -> 168.2 deg, tets under 15 deg 1.9% -> 0.013%, for 6 s after Mesh_3's 29 s;
+ * the materials' volumes unchanged to 0.01%. The output's field data `TetsUnderTarget` holds
+ * the count before and after (2 components). Sizes <= 0 mean
  * the defaults: FacetSize 4 h, FacetDistance 1 h, DefaultCellSize 8 h with h the largest voxel
  * spacing.
  *
@@ -170,6 +177,23 @@ public:
   ///@}
 
   ///@{
+  /**
+   * Sliver removal after Mesh_3 (on by default; see the class description): the tets whose
+   * min(smallest dihedral angle, 180 deg - largest) is under ImprovementAngle [deg] (default 15)
+   * are flipped, split or their free vertices moved; surface edges are flipped where the
+   * surface bends by at most MaximumSurfaceBend [deg] (default 20; 0 keeps every interface
+   * exactly).
+   */
+  vtkSetMacro(Improve, bool);
+  vtkGetMacro(Improve, bool);
+  vtkBooleanMacro(Improve, bool);
+  vtkSetClampMacro(ImprovementAngle, double, 1.0, 60.0);
+  vtkGetMacro(ImprovementAngle, double);
+  vtkSetClampMacro(MaximumSurfaceBend, double, 0.0, 90.0);
+  vtkGetMacro(MaximumSurfaceBend, double);
+  ///@}
+
+  ///@{
   /** Label weights: the Gaussian's standard deviation [image units]; 0 (default): off. */
   vtkSetClampMacro(LabelWeightSigma, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(LabelWeightSigma, double);
@@ -215,6 +239,9 @@ protected:
   bool Exude = true;
   double OptimizerTimeLimit = 0.0;
   double SliverBound = 12.0;
+  bool Improve = true;
+  double ImprovementAngle = 15.0;
+  double MaximumSurfaceBend = 20.0;
   double LabelWeightSigma = 0.0;
   bool ProtectBoxEdges = false;
   double FeatureEdgeSize = 0.0;

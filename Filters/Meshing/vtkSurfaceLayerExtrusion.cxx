@@ -125,6 +125,7 @@ void WriteReport(
   AddValue(fd, "SmallestLayerDihedralBefore", r.SmallestLayerDihedralBefore);
   AddValue(fd, "SmallestLayerDihedralAfter", r.SmallestLayerDihedralAfter);
   AddValue(fd, "ImprovedVertices", r.ImprovedVertices);
+  AddValue(fd, "ResplitPrisms", r.ResplitPrisms);
 }
 }
 
@@ -182,6 +183,7 @@ int vtkSurfaceLayerExtrusion::RequestData(
   pamtk::meshing::LayerResult r;
   options.QualitySweeps = this->QualitySweeps;
   options.QualityTarget = this->QualityTarget;
+  options.ChooseSplits = this->ChooseSplits;
   try
   {
     this->UpdateProgress(0.1);
@@ -214,6 +216,7 @@ int vtkSurfaceLayerExtrusion::RequestData(
     electrode.MetalMaterial = metal;
     electrode.QualitySweeps = this->QualitySweeps;
     electrode.QualityTarget = this->QualityTarget;
+    electrode.ChooseSplits = this->ChooseSplits;
     try
     {
       pamtk::meshing::ExtrudeElectrodes(r, sites, electrode, this->NumberOfSubLayers,
@@ -278,5 +281,6 @@ void vtkSurfaceLayerExtrusion::PrintSelf(ostream& os, vtkIndent indent)
      << indent << "LayerMaterial: " << this->LayerMaterial << "\n"
      << indent << "SkinTissueName: " << (this->SkinTissueName ? this->SkinTissueName : "") << "\n"
      << indent << "QualitySweeps: " << this->QualitySweeps << "\n"
-     << indent << "QualityTarget: " << this->QualityTarget << "\n";
+     << indent << "QualityTarget: " << this->QualityTarget << "\n"
+     << indent << "ChooseSplits: " << this->ChooseSplits << "\n";
 }

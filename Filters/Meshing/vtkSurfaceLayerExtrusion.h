@@ -22,7 +22,8 @@
  * `ElectrodeId` (-1: no electrode); field data `ElectrodeArea` (per electrode) and
  * `NonManifoldVertices`, `InvertedBeforeClamp`, `ClampedVertices`, `CollapsedVertices`,
  * `SmallestThicknessFraction`, and the quality step's `SmallestLayerDihedralBefore`,
- * `SmallestLayerDihedralAfter` [deg] and `ImprovedVertices`.
+ * `SmallestLayerDihedralAfter` [deg], `ImprovedVertices` and `ResplitPrisms` (extruded vertices
+ * whose prisms' split ChooseSplits changed).
  *
  * Quality improvement (the paper's mesh cosmetics, QualitySweeps > 0): the extruded vertices of
  * layer tets whose smallest dihedral angle is under QualityTarget are shifted parallel to the
@@ -88,6 +89,15 @@ public:
   vtkGetMacro(QualitySweeps, int);
   vtkSetClampMacro(QualityTarget, double, 0.0, 70.0);
   vtkGetMacro(QualityTarget, double);
+  /**
+   * The split of each prism into 3 tets chosen for quality (default on): per extruded vertex,
+   * the diagonals of its side quads all turned towards it or away from it where that raises
+   * the worst tet of its prisms (neighbouring prisms still agree on every diagonal). Off:
+   * Dompierre's rule by vertex ids.
+   */
+  vtkSetMacro(ChooseSplits, bool);
+  vtkGetMacro(ChooseSplits, bool);
+  vtkBooleanMacro(ChooseSplits, bool);
   ///@}
 
   ///@{
@@ -134,6 +144,7 @@ protected:
   char* SkinTissueName = nullptr;
   int QualitySweeps = 5;
   double QualityTarget = 5.0;
+  bool ChooseSplits = true;
   std::vector<double> Electrodes; // x, y, z, radius per electrode
   double ElectrodeGelThickness = 1.0;
   double ElectrodeMetalThickness = 0.5;

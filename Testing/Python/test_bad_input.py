@@ -87,6 +87,7 @@ DOCUMENTED = {
     ("AnthropometricScaling", "point labels renamed"): SCALARS,
     ("AnthropometricScaling", "point labels has"): PASSED_ON,
     ("AnthropometricScaling", "BlendLength = "): "0: no blending; at most half the shorter part",
+    ("LabelImageTetrahedralMesher", "MaximumSurfaceBend = 0"): "0: no surface edge flips (interfaces kept exactly)",
 }
 
 

@@ -96,6 +96,24 @@
       <DoubleVectorProperty name="SliverBound" panel_visibility="advanced" command="SetSliverBound" number_of_elements="1" default_values="12">
         <Documentation>The minimum dihedral angle [deg] perturb and exude aim at.</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="Improve" command="SetImprove" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>pamtk's sliver removal after Mesh_3: edge removals, 2-3 flips, smoothing of vertices inside one material, edge splits and surface edge flips, on the tets whose min(smallest dihedral, 180 - largest) is under ImprovementAngle. The reference body at the paper's density: smallest dihedral 1.6 to 8.2 deg, tets under 15 deg 1.9% to 0.013%, for 6 s.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="ImprovementAngle" panel_visibility="advanced" command="SetImprovementAngle" number_of_elements="1" default_values="15">
+        <DoubleRangeDomain name="range" min="1" max="60"/>
+        <Documentation>[deg] the tets worked on: min(smallest dihedral angle, 180 - largest) under this.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Improve" value="1"/>
+        </Hints>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="MaximumSurfaceBend" panel_visibility="advanced" command="SetMaximumSurfaceBend" number_of_elements="1" default_values="20">
+        <DoubleRangeDomain name="range" min="0" max="90"/>
+        <Documentation>[deg] surface edges are flipped (a flat tet on an interface goes to the other side, moving the surface by its thickness) where the surface bends by at most this; 0 keeps every interface exactly.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Improve" value="1"/>
+        </Hints>
+      </DoubleVectorProperty>
       <DoubleVectorProperty name="LabelWeightSigma" panel_visibility="advanced" command="SetLabelWeightSigma" number_of_elements="1" default_values="0">
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>Label weights for smooth surfaces: the Gaussian's standard deviation in image units (about one voxel); 0: off.</Documentation>
@@ -145,6 +163,9 @@
         <Property name="Exude"/>
         <Property name="OptimizerTimeLimit"/>
         <Property name="SliverBound"/>
+        <Property name="Improve"/>
+        <Property name="ImprovementAngle"/>
+        <Property name="MaximumSurfaceBend"/>
         <Property name="Seed"/>
         <Property name="Parallel"/>
       </PropertyGroup>

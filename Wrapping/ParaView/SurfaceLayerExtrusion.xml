@@ -43,6 +43,10 @@
         <DoubleRangeDomain name="range" min="0" max="70"/>
         <Documentation>Layer tets with a smallest dihedral angle under this [deg] are improved.</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="ChooseSplits" panel_visibility="advanced" command="SetChooseSplits" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Choose each prism's split into 3 tets for quality (neighbouring prisms still agree on every diagonal); off: Dompierre's rule by vertex ids.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="NumberOfSubLayers" panel_visibility="advanced" command="SetNumberOfSubLayers" number_of_elements="1" default_values="1">
         <IntRangeDomain name="range" min="1" max="100"/>
         <Documentation>Prism layers the thickness is split into.</Documentation>
@@ -77,6 +81,7 @@
       </PropertyGroup>
       <PropertyGroup label="Quality">
         <Property name="QualitySweeps"/>
+        <Property name="ChooseSplits"/>
         <Property name="QualityTarget"/>
       </PropertyGroup>
       <Hints>

@@ -57,24 +57,51 @@ void Validate(const LabelImage& image, const MesherOptions& options, std::set<in
   if (!(options.FacetAngle > 0.0 && options.FacetAngle <= 30.0))
     throw std::invalid_argument(
       "the facet angle must be in (0, 30] degrees (Mesh_3 may not terminate above 30)");
+  if (options.Improve &&
+    !(options.ImprovementAngle > 0.0 && options.ImprovementAngle < 70.5 &&
+      options.MaximumSurfaceBend >= 0.0 && options.MaximumSurfaceBend <= 90.0))
+    throw std::invalid_argument("the improvement angle must be in (0, 70.5) degrees and the "
+                                "largest surface bend in [0, 90] degrees");
   if (!(options.CellRadiusEdgeRatio >= 2.0))
     throw std::invalid_argument(
       "the cell radius-edge ratio must be >= 2 (Mesh_3 may not terminate below 2)");
 }
 }
 
-TetMesh MeshLabelImage(const LabelImage& image, const MesherOptions& options, Progress progress)
+TetMesh MeshLabelImage(const LabelImage& image, const MesherOptions& options, Progress progress,
+  ImprovementResult* improvement)
 {
   std::set<int> labels;
   Validate(image, options, labels);
+  // Mesh_3's stages in [0, 0.9] when the improvement follows (measured: about a tenth of the
+  // time), in [0, 1] otherwise.
+  const double share = options.Improve ? 0.9 : 1.0;
   const Progress report = [&](double f, const char* stage)
   {
-    if (progress)
-      progress(f, stage);
+    if (progress && (f < 1.0 || !options.Improve))
+      progress(share * f, stage);
   };
-  if (options.Parallel)
-    return detail::MeshParallel(image, options, labels, report);
-  return detail::MeshSequential(image, options, labels, report);
+  TetMesh mesh = options.Parallel ? detail::MeshParallel(image, options, labels, report)
+                                  : detail::MeshSequential(image, options, labels, report);
+  if (options.Improve)
+  {
+    ImprovementOptions improve;
+    improve.TargetAngle = options.ImprovementAngle;
+    improve.MaximumSurfaceBend = options.MaximumSurfaceBend;
+    if (progress)
+      progress(share, "improvement");
+    const ImprovementResult result = ImproveTetMesh(mesh, improve,
+      [&](double f)
+      {
+        if (progress)
+          progress(share + (1.0 - share) * f, "improvement");
+      });
+    if (improvement)
+      *improvement = result;
+    if (progress)
+      progress(1.0, "done");
+  }
+  return mesh;
 }
 
 LabelImage ReadCGALImage(const std::string& path)

@@ -4,6 +4,7 @@
 #define pamtk_LabelImageMesher_h
 
 #include "ImageGrid.h"
+#include "TetImprovement.h"
 #include "TetMesh.h"
 
 #include <array>
@@ -86,18 +87,25 @@ struct MesherOptions
   /// Parallel refinement and optimization (CGAL's TBB mode, all cores): faster, but the mesh
   /// depends on thread scheduling, so Seed no longer makes it reproducible.
   bool Parallel = false;
+  /// After Mesh_3: pamtk's sliver removal (TetImprovement.h) on the tets whose
+  /// min(smallest dihedral, 180 - largest) is under ImprovementAngle [deg], surface edge flips
+  /// where the surface bends by at most MaximumSurfaceBend [deg] (0: interfaces kept exactly).
+  bool Improve = true;
+  double ImprovementAngle = 15.0;
+  double MaximumSurfaceBend = 20.0;
 };
 
 using TetMesh = pamtk::TetMesh;
 
 /// Meshes every label > 0 (a label without an entry in CellSizes takes DefaultCellSize):
-/// initialization, Delaunay refinement, then ODT, Lloyd, perturb, exude as enabled. Sequential
+/// initialization, Delaunay refinement, then ODT, Lloyd, perturb, exude as enabled, then the
+/// improvement (its figures in *improvement when given). Sequential
 /// (the default), the same Seed gives the same mesh. Bad input (no voxels, only background, one
 /// label everywhere, a non-positive size or spacing, criteria Mesh_3 cannot meet) throws
 /// std::invalid_argument naming it.
 using Progress = std::function<void(double fraction, const char* stage)>;
-TetMesh MeshLabelImage(
-  const LabelImage& image, const MesherOptions& options, Progress progress = {});
+TetMesh MeshLabelImage(const LabelImage& image, const MesherOptions& options,
+  Progress progress = {}, ImprovementResult* improvement = nullptr);
 
 /// Reads an image CGAL reads (.inr, .inr.gz and others of its ImageIO) as labels.
 LabelImage ReadCGALImage(const std::string& path);

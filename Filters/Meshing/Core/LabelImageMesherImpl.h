@@ -5,8 +5,8 @@
 #define pamtk_LabelImageMesherImpl_h
 
 #include "LabelComponents.h"
-#include "MeshQuality.h"
 #include "LabelImageMesherModes.h"
+#include "MeshQuality.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Image_3.h>

@@ -1,6 +1,7 @@
 #include "SurfaceLayer.h"
 
 #include "MeshQuality.h"
+#include "TetImprovement.h" // TetShapeQuality
 
 #include "Vec3.h"
 
@@ -250,6 +251,127 @@ std::vector<std::array<int, 3>> SelectPolygonPatch(const TetMesh& mesh,
   return patch;
 }
 
+namespace
+{
+/// A prism of the layers: the bottom and top point of each corner, its corners' sheets, its 3
+/// tets, and the volume below which a tet counts as inverted (at full thickness).
+struct Prism
+{
+  std::array<std::pair<int, int>, 3> Corners;
+  std::array<int, 3> Sheets;
+  std::array<std::array<int, 4>, 3> Tets;
+  double Scale;
+};
+
+/// Dompierre et al.'s split of a prism with its corners ordered by their sheets' rank: the side
+/// quad between corners i < j gets the diagonal from i's bottom to j's top.
+std::array<std::array<int, 4>, 3> SplitPrism(const Prism& p, const std::vector<double>& rank)
+{
+  std::array<int, 3> order = { 0, 1, 2 };
+  std::sort(order.begin(), order.end(),
+    [&](int a, int b) { return rank[std::size_t(p.Sheets[a])] < rank[std::size_t(p.Sheets[b])]; });
+  const bool even = (order[0] == 0 && order[1] == 1) || (order[0] == 1 && order[1] == 2) ||
+    (order[0] == 2 && order[1] == 0);
+  const int s0 = p.Corners[order[0]].first, s1 = p.Corners[order[1]].first,
+            s2 = p.Corners[order[2]].first;
+  const int t0 = p.Corners[order[0]].second, t1 = p.Corners[order[1]].second,
+            t2 = p.Corners[order[2]].second;
+  std::array<std::array<int, 4>, 3> tets = { { { s0, s1, s2, t2 }, { s0, t1, s1, t2 },
+    { s0, t0, t1, t2 } } };
+  if (!even)
+    for (auto& t : tets)
+      std::swap(t[1], t[2]);
+  return tets;
+}
+
+/// The split of each prism chosen for its tets' quality (TetShapeQuality): for a sheet with a
+/// poor tet around it, its rank raised above or lowered below every neighbour's (which turns
+/// the diagonals of all its side quads, in every layer, the same way), kept when the worst
+/// tet of its prisms gets better and none falls under its prism's inversion threshold.
+/// Returns the number of sheets whose rank changed.
+int SplitLayerPrisms(std::vector<Prism>& prisms, std::vector<double>& rank,
+  const std::vector<std::array<double, 3>>& points, const std::vector<double>& factor,
+  const std::vector<bool>& collapsed, const LayerOptions& options)
+{
+  std::vector<std::vector<int>> prismsOf(rank.size());
+  for (std::size_t q = 0; q < prisms.size(); ++q)
+    for (int s : prisms[q].Sheets)
+      prismsOf[std::size_t(s)].push_back(int(q));
+  auto quality = [&](const std::array<int, 4>& t)
+  {
+    return TetShapeQuality(points[std::size_t(t[0])], points[std::size_t(t[1])],
+      points[std::size_t(t[2])], points[std::size_t(t[3])]);
+  };
+  // The worst quality of sheet s's prisms under `rank`; -1 when a tet is under its threshold.
+  auto worst = [&](std::size_t s)
+  {
+    double q = 180.0;
+    for (int i : prismsOf[s])
+    {
+      const Prism& p = prisms[std::size_t(i)];
+      const double scale =
+        p.Scale * std::min({ factor[p.Sheets[0]], factor[p.Sheets[1]], factor[p.Sheets[2]] });
+      for (const auto& t : SplitPrism(p, rank))
+      {
+        const auto& P = points;
+        if (SignedVolume(P[std::size_t(t[0])], P[std::size_t(t[1])], P[std::size_t(t[2])],
+              P[std::size_t(t[3])]) <= scale)
+          return -1.0;
+        q = std::min(q, quality(t));
+      }
+    }
+    return q;
+  };
+  std::vector<char> changed(rank.size(), 0);
+  for (int sweep = 0; sweep < std::max(1, options.QualitySweeps); ++sweep)
+  {
+    int moves = 0;
+    for (std::size_t s = 0; s < rank.size(); ++s)
+    {
+      bool collapsedPrism = collapsed[s];
+      for (int i : prismsOf[s])
+        for (int c : prisms[std::size_t(i)].Sheets)
+          collapsedPrism = collapsedPrism || collapsed[std::size_t(c)];
+      if (collapsedPrism)
+        continue;
+      const double now = worst(s);
+      if (!(now < options.QualityTarget * 4.0))
+        continue;
+      double lo = rank[s], hi = rank[s];
+      for (int i : prismsOf[s])
+        for (int c : prisms[std::size_t(i)].Sheets)
+        {
+          lo = std::min(lo, rank[std::size_t(c)]);
+          hi = std::max(hi, rank[std::size_t(c)]);
+        }
+      const double keep = rank[s];
+      double best = now, bestRank = keep;
+      for (double candidate : { hi + 0.5, lo - 0.5 })
+      {
+        rank[s] = candidate;
+        const double q = worst(s);
+        if (q > best + 1e-9)
+        {
+          best = q;
+          bestRank = candidate;
+        }
+      }
+      rank[s] = bestRank;
+      if (bestRank != keep)
+      {
+        changed[s] = 1;
+        ++moves;
+      }
+    }
+    if (moves == 0)
+      break;
+  }
+  for (Prism& p : prisms)
+    p.Tets = SplitPrism(p, rank);
+  return int(std::count(changed.begin(), changed.end(), 1));
+}
+}
+
 LayerResult ExtrudeBoundaryLayers(const TetMesh& mesh, const LayerOptions& options)
 {
   if (mesh.Tets.empty() || mesh.Points.empty())
@@ -396,39 +518,25 @@ LayerResult ExtrudeBoundaryLayers(const TetMesh& mesh, const LayerOptions& optio
       }
   };
 
-  // Prisms: per layer and boundary face, the 3 tets of Dompierre's rule, oriented by the base.
-  struct Prism
-  {
-    std::array<std::array<int, 4>, 3> Tets;
-    std::array<int, 3> Sheets;
-    double Scale; // the volume below which a tet counts as inverted
-  };
+  // Prisms: per layer and boundary face, the 3 tets of Dompierre's rule, oriented by the base:
+  // the corners in order of their sheets' rank (at first the sheet's index, i.e. the base
+  // vertex's id), every side quad's diagonal from its lower corner to the higher one's copy, so
+  // that neighbouring prisms agree (SplitLayerPrisms then changes ranks where that helps).
   std::vector<Prism> prisms;
   prisms.reserve(nLayers * boundary.size());
+  std::vector<double> rank(sheets);
+  std::iota(rank.begin(), rank.end(), 0.0);
   for (std::size_t k = 0; k < nLayers; ++k)
     for (std::size_t f = 0; f < boundary.size(); ++f)
     {
-      std::array<std::pair<int, int>, 3> pairs; // (bottom id, top id) per corner
+      Prism p;
       for (int c = 0; c < 3; ++c)
       {
         const int s = sheetOf[f][c];
-        pairs[c] = { k == 0 ? boundary[f][c] : ids[k - 1][s], ids[k][s] };
+        p.Corners[c] = { k == 0 ? boundary[f][c] : ids[k - 1][s], ids[k][s] };
       }
-      // The permutation that sorts the corners by bottom id; its parity decides orientation.
-      std::array<int, 3> order = { 0, 1, 2 };
-      std::sort(
-        order.begin(), order.end(), [&](int a, int b) { return pairs[a].first < pairs[b].first; });
-      const bool even = (order[0] == 0 && order[1] == 1) || (order[0] == 1 && order[1] == 2) ||
-        (order[0] == 2 && order[1] == 0);
-      const int s0 = pairs[order[0]].first, s1 = pairs[order[1]].first, s2 = pairs[order[2]].first;
-      const int t0 = pairs[order[0]].second, t1 = pairs[order[1]].second,
-                t2 = pairs[order[2]].second;
-      Prism p;
-      p.Tets = { { { s0, s1, s2, t2 }, { s0, t1, s1, t2 }, { s0, t0, t1, t2 } } };
-      if (!even)
-        for (auto& t : p.Tets)
-          std::swap(t[1], t[2]);
       p.Sheets = sheetOf[f];
+      p.Tets = SplitPrism(p, rank);
       const auto& b = boundary[f];
       const double area = 0.5 *
         Norm(
@@ -483,6 +591,8 @@ LayerResult ExtrudeBoundaryLayers(const TetMesh& mesh, const LayerOptions& optio
       ++result.ClampedVertices;
       result.SmallestThicknessFraction = std::min(result.SmallestThicknessFraction, factor[s]);
     }
+  if (options.ChooseSplits)
+    result.ResplitPrisms = SplitLayerPrisms(prisms, rank, points, factor, collapsed, options);
   // Final ids: collapsed copies are their base vertex; the others numbered after the input's.
   const int base = int(mesh.Points.size());
   result.InputPoints = base;
@@ -719,6 +829,7 @@ void ExtrudeElectrodes(LayerResult& r, const std::vector<ElectrodeSite>& sites,
     electrode.Faces = patches[e];
     electrode.QualitySweeps = options.QualitySweeps;
     electrode.QualityTarget = options.QualityTarget;
+    electrode.ChooseSplits = options.ChooseSplits;
     if (options.GelThickness > 0.0)
       electrode.Layers.push_back({ options.GelThickness, options.GelMaterial });
     if (options.MetalThickness > 0.0)
@@ -733,6 +844,7 @@ void ExtrudeElectrodes(LayerResult& r, const std::vector<ElectrodeSite>& sites,
     r.SmallestLayerDihedralAfter =
       std::min(r.SmallestLayerDihedralAfter, er.SmallestLayerDihedralAfter);
     r.ImprovedVertices += er.ImprovedVertices;
+    r.ResplitPrisms += er.ResplitPrisms;
     for (std::size_t t = before; t < r.Mesh.Tets.size(); ++t)
     {
       r.LayerOfTet.push_back(firstLayer + er.LayerOfTet[t]);

@@ -43,6 +43,10 @@ struct LayerOptions
   /// for 1.5 mm skin on 16 mm facets).
   int QualitySweeps = 5;
   double QualityTarget = 5.0;
+  /// The split of each prism chosen for quality (SplitLayerPrisms in SurfaceLayer.cxx): per
+  /// extruded vertex, the diagonals of its side quads all turned towards it or away from it
+  /// where that raises the worst of its prisms' tets. Off: Dompierre's rule by vertex ids.
+  bool ChooseSplits = true;
 };
 
 struct LayerResult
@@ -66,6 +70,7 @@ struct LayerResult
   double SmallestLayerDihedralBefore = 0.0;
   double SmallestLayerDihedralAfter = 0.0;
   int ImprovedVertices = 0;
+  int ResplitPrisms = 0; ///< extruded vertices whose prisms' split ChooseSplits changed
 };
 
 /// Throws std::invalid_argument for an empty mesh, no layers, a non-positive or non-finite
@@ -133,6 +138,7 @@ struct ElectrodeOptions
   int GelMaterial = 0, MetalMaterial = 0;
   int QualitySweeps = 5;
   double QualityTarget = 5.0;
+  bool ChooseSplits = true; ///< as LayerOptions::ChooseSplits
 };
 
 /// The electrodes of the paper's model on a skinned mesh (`skin`, ExtrudeBoundaryLayers'

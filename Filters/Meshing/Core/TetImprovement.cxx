@@ -1,0 +1,809 @@
+#include "TetImprovement.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <stdexcept>
+#include <string>
+
+namespace pamtk::meshing
+{
+double TetShapeQuality(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d)
+{
+  const TetMeasure measure = MeasureTet(a, b, c, d);
+  if (measure.SixVolume <= 0.0 || measure.Flat())
+    return -1.0;
+  // Outward unit normals of the faces opposite each vertex; the dihedral angle at the edge
+  // shared by faces k and l is 180 deg minus the angle between their normals.
+  const std::array<const Vec3*, 4> p{ &a, &b, &c, &d };
+  std::array<Vec3, 4> n;
+  for (int opposite = 0; opposite < 4; ++opposite)
+  {
+    int f[3], m = 0;
+    for (int i = 0; i < 4; ++i)
+      if (i != opposite)
+        f[m++] = i;
+    Vec3 normal = Cross(
+      *p[std::size_t(f[1])] - *p[std::size_t(f[0])], *p[std::size_t(f[2])] - *p[std::size_t(f[0])]);
+    if (Dot(normal, *p[std::size_t(opposite)] - *p[std::size_t(f[0])]) > 0.0)
+      normal = -1.0 * normal;
+    n[std::size_t(opposite)] = Normalized(normal);
+  }
+  double lo = 180.0, hi = 0.0;
+  for (std::size_t k = 0; k < 4; ++k)
+    for (std::size_t l = k + 1; l < 4; ++l)
+    {
+      const double angle = 180.0 - std::acos(std::clamp(Dot(n[k], n[l]), -1.0, 1.0)) * 180.0 / M_PI;
+      lo = std::min(lo, angle);
+      hi = std::max(hi, angle);
+    }
+  return std::min(lo, 180.0 - hi);
+}
+
+namespace
+{
+using Tet = std::array<int, 4>;
+
+class Improver
+{
+public:
+  Improver(TetMesh& mesh, const ImprovementOptions& options)
+    : Mesh(mesh)
+    , Options(options)
+  {
+    const int points = int(mesh.Points.size());
+    this->Incident.resize(mesh.Points.size());
+    for (std::size_t t = 0; t < mesh.Tets.size(); ++t)
+      for (int v : mesh.Tets[t])
+      {
+        if (v < 0 || v >= points)
+          throw std::invalid_argument(
+            "tet " + std::to_string(t) + " names point " + std::to_string(v) + " out of range");
+        this->Incident[std::size_t(v)].push_back(int(t));
+      }
+    this->Alive.assign(mesh.Tets.size(), 1);
+    if (mesh.Materials.empty())
+      mesh.Materials.assign(mesh.Tets.size(), 0);
+    this->Quality.resize(mesh.Tets.size());
+    for (std::size_t t = 0; t < mesh.Tets.size(); ++t)
+    {
+      this->Quality[t] = this->Q(mesh.Tets[t]);
+      if (this->Quality[t] < 0.0)
+        throw std::invalid_argument("tet " + std::to_string(t) +
+          " is inverted or flat: the improvement needs a valid mesh (orient the tets first)");
+    }
+    this->MarkFixedVertices();
+  }
+
+  ImprovementResult Run(const std::function<void(double)>& progress)
+  {
+    ImprovementResult result;
+    std::tie(result.WorstBefore, result.BadBefore) = this->Worst();
+    for (int pass = 0; pass < this->Options.MaximumPasses; ++pass)
+    {
+      std::vector<std::pair<double, int>> bad;
+      for (std::size_t t = 0; t < this->Mesh.Tets.size(); ++t)
+        if (this->Alive[t] && this->Quality[t] < this->Options.TargetAngle)
+          bad.emplace_back(this->Quality[t], int(t));
+      std::sort(bad.begin(), bad.end());
+      long changes = 0;
+      for (const auto& [q, t] : bad)
+      {
+        if (!this->Alive[std::size_t(t)] || this->Quality[std::size_t(t)] != q)
+          continue;
+        if (this->Options.EdgeRemoval && this->RemoveAnEdge(t))
+        {
+          ++result.EdgeRemovals;
+          ++changes;
+        }
+        else if (this->Options.FaceFlips && this->FlipAFace(t))
+        {
+          ++result.FaceFlips;
+          ++changes;
+        }
+        else if (this->Options.Smoothing && this->SmoothAVertex(t))
+        {
+          ++result.SmoothedVertices;
+          ++changes;
+        }
+        else if (this->Options.EdgeSplits && this->SplitAnEdge(t))
+        {
+          ++result.EdgeSplits;
+          ++changes;
+        }
+        else if (this->Options.MaximumSurfaceBend > 0.0 && this->FlipASurfaceEdge(t))
+        {
+          ++result.SurfaceEdgeFlips;
+          ++changes;
+        }
+      }
+      result.Passes = pass + 1;
+      if (progress)
+        progress(double(pass + 1) / this->Options.MaximumPasses);
+      if (changes == 0)
+        break;
+    }
+    this->Compact();
+    std::tie(result.WorstAfter, result.BadAfter) = this->Worst();
+    return result;
+  }
+
+private:
+  double Q(const Tet& t) const
+  {
+    const auto& p = this->Mesh.Points;
+    return TetShapeQuality(
+      p[std::size_t(t[0])], p[std::size_t(t[1])], p[std::size_t(t[2])], p[std::size_t(t[3])]);
+  }
+
+  std::pair<double, long> Worst() const
+  {
+    double worst = std::numeric_limits<double>::infinity();
+    long bad = 0;
+    for (std::size_t t = 0; t < this->Mesh.Tets.size(); ++t)
+      if (this->Alive[t])
+      {
+        worst = std::min(worst, this->Quality[t]);
+        bad += this->Quality[t] < this->Options.TargetAngle;
+      }
+    return { worst, bad };
+  }
+
+  /// Vertices on a boundary face or on a face between two materials: they never move.
+  void MarkFixedVertices()
+  {
+    struct Face
+    {
+      std::array<int, 3> Points;
+      int Material;
+      bool operator<(const Face& o) const { return this->Points < o.Points; }
+    };
+    std::vector<Face> faces;
+    faces.reserve(4 * this->Mesh.Tets.size());
+    for (std::size_t t = 0; t < this->Mesh.Tets.size(); ++t)
+      for (int skip = 0; skip < 4; ++skip)
+      {
+        Face f{ {}, this->Mesh.Materials[t] };
+        int m = 0;
+        for (int i = 0; i < 4; ++i)
+          if (i != skip)
+            f.Points[std::size_t(m++)] = this->Mesh.Tets[t][std::size_t(i)];
+        std::sort(f.Points.begin(), f.Points.end());
+        faces.push_back(f);
+      }
+    std::sort(faces.begin(), faces.end());
+    this->Fixed.assign(this->Mesh.Points.size(), 0);
+    for (std::size_t i = 0; i < faces.size();)
+    {
+      std::size_t j = i + 1;
+      while (j < faces.size() && faces[j].Points == faces[i].Points)
+        ++j;
+      if (j - i != 2 || faces[i].Material != faces[i + 1].Material)
+        for (int v : faces[i].Points)
+          this->Fixed[std::size_t(v)] = 1;
+      i = j;
+    }
+  }
+
+  /// The alive tets holding all of the given vertices.
+  std::vector<int> TetsWith(std::initializer_list<int> vertices) const
+  {
+    const int first = *vertices.begin();
+    std::vector<int> out;
+    for (int t : this->Incident[std::size_t(first)])
+    {
+      if (!this->Alive[std::size_t(t)])
+        continue;
+      const Tet& tet = this->Mesh.Tets[std::size_t(t)];
+      bool all = true;
+      for (int v : vertices)
+        all = all && std::find(tet.begin(), tet.end(), v) != tet.end();
+      if (all)
+        out.push_back(t);
+    }
+    return out;
+  }
+
+  /// Replaces tets `old` by `replacement` (all of material `material`, positively oriented).
+  void Replace(const std::vector<int>& old, const std::vector<Tet>& replacement, int material)
+  {
+    for (int t : old)
+      this->Alive[std::size_t(t)] = 0;
+    for (const Tet& tet : replacement)
+    {
+      const int id = int(this->Mesh.Tets.size());
+      this->Mesh.Tets.push_back(tet);
+      this->Mesh.Materials.push_back(material);
+      this->Alive.push_back(1);
+      this->Quality.push_back(this->Q(tet));
+      for (int v : tet)
+        this->Incident[std::size_t(v)].push_back(id);
+    }
+    // Dead entries are dropped from the incidence lists of the vertices involved.
+    for (int t : old)
+      for (int v : this->Mesh.Tets[std::size_t(t)])
+      {
+        auto& list = this->Incident[std::size_t(v)];
+        list.erase(std::remove_if(
+                     list.begin(), list.end(), [&](int u) { return !this->Alive[std::size_t(u)]; }),
+          list.end());
+      }
+  }
+
+  double WorstOf(const std::vector<int>& tets) const
+  {
+    double q = std::numeric_limits<double>::infinity();
+    for (int t : tets)
+      q = std::min(q, this->Quality[std::size_t(t)]);
+    return q;
+  }
+
+  /// A tet (positively oriented) of the four points, or nothing when they are flat.
+  bool Oriented(Tet& tet) const
+  {
+    const auto& p = this->Mesh.Points;
+    const TetMeasure m = MeasureTet(p[std::size_t(tet[0])], p[std::size_t(tet[1])],
+      p[std::size_t(tet[2])], p[std::size_t(tet[3])]);
+    if (m.Flat())
+      return false;
+    if (m.SixVolume < 0.0)
+      std::swap(tet[2], tet[3]);
+    return true;
+  }
+
+  /// Edge removal on the edges of tet t: the best ring triangulation of the first edge whose
+  /// removal raises the worst quality around it.
+  bool RemoveAnEdge(int t)
+  {
+    const Tet tet = this->Mesh.Tets[std::size_t(t)];
+    const int material = this->Mesh.Materials[std::size_t(t)];
+    for (int i = 0; i < 4; ++i)
+      for (int j = i + 1; j < 4; ++j)
+      {
+        const int a = tet[std::size_t(i)], b = tet[std::size_t(j)];
+        const std::vector<int> around = this->TetsWith({ a, b });
+        if (around.size() < 3 || int(around.size()) > this->Options.MaximumRing)
+          continue;
+        std::vector<int> ring;
+        if (!this->Ring(a, b, around, material, ring))
+          continue;
+        std::vector<Tet> replacement;
+        const double before = this->WorstOf(around);
+        if (this->TriangulateRing(a, b, ring, before, replacement))
+        {
+          this->Replace(around, replacement, material);
+          return true;
+        }
+      }
+    return false;
+  }
+
+  /// The ring of vertices around edge (a, b) in order, when the edge is inside one material
+  /// (its tets all of `material` and closing around it: not on the boundary).
+  bool Ring(
+    int a, int b, const std::vector<int>& around, int material, std::vector<int>& ring) const
+  {
+    std::map<int, std::vector<int>> next; // ring vertex -> its two neighbours on the ring
+    for (int t : around)
+    {
+      if (this->Mesh.Materials[std::size_t(t)] != material)
+        return false;
+      int other[2], m = 0;
+      for (int v : this->Mesh.Tets[std::size_t(t)])
+        if (v != a && v != b)
+          other[m++] = v;
+      next[other[0]].push_back(other[1]);
+      next[other[1]].push_back(other[0]);
+    }
+    for (const auto& [v, n] : next)
+      if (n.size() != 2)
+        return false; // open: the edge is on the boundary
+    if (next.size() != around.size())
+      return false;
+    ring.assign(1, next.begin()->first);
+    int previous = -1;
+    while (ring.size() < around.size())
+    {
+      const auto& n = next[ring.back()];
+      const int step = n[0] != previous ? n[0] : n[1];
+      previous = ring.back();
+      ring.push_back(step);
+    }
+    if (std::find(next[ring.back()].begin(), next[ring.back()].end(), ring.front()) ==
+      next[ring.back()].end())
+      return false;
+    const auto& p = this->Mesh.Points;
+    if (SixSignedVolume(p[std::size_t(a)], p[std::size_t(b)], p[std::size_t(ring[0])],
+          p[std::size_t(ring[1])]) < 0.0)
+      std::reverse(ring.begin(), ring.end());
+    return true;
+  }
+
+  /// Klincsek's dynamic programme over the triangulations of the ring polygon: each triangle
+  /// (r_i, r_k, r_j) makes the tets (a, r_i, r_k, r_j) and (b, r_i, r_k, r_j), which must be
+  /// on opposite sides of it. Succeeds when the best one's worst tet beats `before`.
+  bool TriangulateRing(
+    int a, int b, const std::vector<int>& ring, double before, std::vector<Tet>& out)
+  {
+    const int m = int(ring.size());
+    const double none = -std::numeric_limits<double>::infinity();
+    // The ring is ordered so that (a, b, r_i, r_i+1) is positive: a triangle (r_i, r_k, r_j)
+    // of the ring polygon (i < k < j) then has a on its negative side and b on its positive one
+    // when it lies inside the polygon as the edge sees it; a folded triangle fails the signs.
+    const auto& p = this->Mesh.Points;
+    auto tets = [&](int i, int k, int j)
+    {
+      const int ri = ring[std::size_t(i)], rk = ring[std::size_t(k)], rj = ring[std::size_t(j)];
+      return std::array<Tet, 2>{ Tet{ a, ri, rk, rj }, Tet{ b, ri, rj, rk } };
+    };
+    auto triangle = [&](int i, int k, int j)
+    {
+      double q = std::numeric_limits<double>::infinity();
+      for (const Tet& tet : tets(i, k, j))
+      {
+        const TetMeasure measure = MeasureTet(p[std::size_t(tet[0])], p[std::size_t(tet[1])],
+          p[std::size_t(tet[2])], p[std::size_t(tet[3])]);
+        if (!(measure.SixVolume > 0.0) || measure.Flat())
+          return none;
+        q = std::min(q, this->Q(tet));
+      }
+      return q;
+    };
+    std::vector<double> best(std::size_t(m * m), std::numeric_limits<double>::infinity());
+    std::vector<int> split(std::size_t(m * m), -1);
+    for (int length = 2; length < m; ++length)
+      for (int i = 0; i + length < m; ++i)
+      {
+        const int j = i + length;
+        double value = none;
+        for (int k = i + 1; k < j; ++k)
+        {
+          const double q = std::min(
+            { best[std::size_t(i * m + k)], best[std::size_t(k * m + j)], triangle(i, k, j) });
+          if (q > value)
+          {
+            value = q;
+            split[std::size_t(i * m + j)] = k;
+          }
+        }
+        best[std::size_t(i * m + j)] = value;
+      }
+    if (!(best[std::size_t(m - 1)] > before + 1e-9))
+      return false;
+    std::vector<std::pair<int, int>> stack{ { 0, m - 1 } };
+    while (!stack.empty())
+    {
+      const auto [i, j] = stack.back();
+      stack.pop_back();
+      if (j - i < 2)
+        continue;
+      const int k = split[std::size_t(i * m + j)];
+      for (const Tet& tet : tets(i, k, j))
+        out.push_back(tet);
+      stack.push_back({ i, k });
+      stack.push_back({ k, j });
+    }
+    return true;
+  }
+
+  /// The 2-3 flip of a face of tet t shared with a tet of the same material.
+  bool FlipAFace(int t)
+  {
+    const Tet tet = this->Mesh.Tets[std::size_t(t)];
+    const int material = this->Mesh.Materials[std::size_t(t)];
+    for (int skip = 0; skip < 4; ++skip)
+    {
+      int f[3], m = 0;
+      for (int i = 0; i < 4; ++i)
+        if (i != skip)
+          f[m++] = tet[std::size_t(i)];
+      const std::vector<int> both = this->TetsWith({ f[0], f[1], f[2] });
+      if (both.size() != 2)
+        continue;
+      const int u = both[0] == t ? both[1] : both[0];
+      if (this->Mesh.Materials[std::size_t(u)] != material)
+        continue;
+      const int d = tet[std::size_t(skip)];
+      int e = -1;
+      for (int v : this->Mesh.Tets[std::size_t(u)])
+        if (v != f[0] && v != f[1] && v != f[2])
+          e = v;
+      std::vector<Tet> replacement;
+      double worst = std::numeric_limits<double>::infinity();
+      bool valid = true;
+      for (int k = 0; k < 3 && valid; ++k)
+      {
+        Tet n{ f[k], f[(k + 1) % 3], d, e };
+        // Each new tet must have d and e on opposite sides of the plane through the edge and
+        // the face's third vertex: equivalently the segment d e crosses the face, which holds
+        // when all three new tets have the same orientation.
+        const auto& p = this->Mesh.Points;
+        const double s = SixSignedVolume(
+          p[std::size_t(n[0])], p[std::size_t(n[1])], p[std::size_t(n[2])], p[std::size_t(n[3])]);
+        if (k == 0)
+          worst = s; // remember the sign in `worst` until the qualities are known
+        valid = (s > 0.0) == (worst > 0.0) && this->Oriented(n);
+        replacement.push_back(n);
+      }
+      if (!valid)
+        continue;
+      worst = std::numeric_limits<double>::infinity();
+      for (const Tet& n : replacement)
+        worst = std::min(worst, this->Q(n));
+      if (worst > this->WorstOf(both) + 1e-9)
+      {
+        this->Replace(both, replacement, material);
+        return true;
+      }
+    }
+    return false;
+  }
+
+  /// Splits an edge of tet t inside one material (longest first) at its midpoint and smooths
+  /// the new vertex, which is free: kept when the worst quality around the edge rises, else
+  /// undone. What a sliver whose four vertices lie on surfaces (no flip improves it, none of
+  /// them may move) needs: a free vertex between them.
+  bool SplitAnEdge(int t)
+  {
+    const Tet tet = this->Mesh.Tets[std::size_t(t)];
+    const int material = this->Mesh.Materials[std::size_t(t)];
+    std::vector<std::pair<double, std::array<int, 2>>> edges;
+    for (int i = 0; i < 4; ++i)
+      for (int j = i + 1; j < 4; ++j)
+      {
+        const int a = tet[std::size_t(i)], b = tet[std::size_t(j)];
+        edges.push_back(
+          { -Distance(this->Mesh.Points[std::size_t(a)], this->Mesh.Points[std::size_t(b)]),
+            { a, b } });
+      }
+    std::sort(edges.begin(), edges.end());
+    for (const auto& [length, edge] : edges)
+    {
+      const int a = edge[0], b = edge[1];
+      const std::vector<int> around = this->TetsWith({ a, b });
+      std::vector<int> ring;
+      if (!this->Ring(a, b, around, material, ring))
+        continue;
+      const double before = this->WorstOf(around);
+      const int m = int(this->Mesh.Points.size());
+      this->Mesh.Points.push_back(
+        0.5 * (this->Mesh.Points[std::size_t(a)] + this->Mesh.Points[std::size_t(b)]));
+      this->Incident.emplace_back();
+      this->Fixed.push_back(0);
+      std::vector<Tet> halves;
+      for (int u : around)
+        for (int end : { a, b })
+        {
+          Tet half = this->Mesh.Tets[std::size_t(u)];
+          std::replace(half.begin(), half.end(), end, m); // the same orientation
+          halves.push_back(half);
+        }
+      const std::size_t first = this->Mesh.Tets.size();
+      this->Replace(around, halves, material);
+      this->Smooth(m);
+      double after = std::numeric_limits<double>::infinity();
+      for (std::size_t u = first; u < this->Mesh.Tets.size(); ++u)
+        after = std::min(after, this->Quality[u]);
+      if (after > before + 1e-9)
+        return true;
+      // Undo: the halves out, the old tets back, the point removed (it is the last one).
+      std::vector<int> added;
+      for (std::size_t u = first; u < this->Mesh.Tets.size(); ++u)
+        added.push_back(int(u));
+      for (int u : added)
+        this->Alive[std::size_t(u)] = 0;
+      for (int u : around)
+      {
+        this->Alive[std::size_t(u)] = 1;
+        for (int v : this->Mesh.Tets[std::size_t(u)])
+          this->Incident[std::size_t(v)].push_back(u);
+      }
+      for (int v : { a, b })
+        this->DropDead(v);
+      for (int r : ring)
+        this->DropDead(r);
+      this->Mesh.Points.pop_back();
+      this->Incident.pop_back();
+      this->Fixed.pop_back();
+      this->Mesh.Tets.resize(first);
+      this->Mesh.Materials.resize(first);
+      this->Alive.resize(first);
+      this->Quality.resize(first);
+    }
+    return false;
+  }
+
+  void DropDead(int v)
+  {
+    auto& list = this->Incident[std::size_t(v)];
+    list.erase(
+      std::remove_if(list.begin(), list.end(),
+        [&](int u) { return u >= int(this->Alive.size()) || !this->Alive[std::size_t(u)]; }),
+      list.end());
+  }
+
+  /// The tet across face `skip` of tet t (the face without its vertex `skip`), or -1 on the
+  /// boundary.
+  int Across(int t, int skip) const
+  {
+    const Tet& tet = this->Mesh.Tets[std::size_t(t)];
+    int f[3], m = 0;
+    for (int i = 0; i < 4; ++i)
+      if (i != skip)
+        f[m++] = tet[std::size_t(i)];
+    for (int u : this->TetsWith({ f[0], f[1], f[2] }))
+      if (u != t)
+        return u;
+    return -1;
+  }
+
+  /// A flat tet t of material A with two faces (a, b, c), (a, b, d) on one surface (the other
+  /// side of both of material B, or both outside) over edge (a, b) where the surface bends by at
+  /// most MaximumSurfaceBend: the surface's edge (a, b) flipped to (c, d). Inside, t goes over
+  /// to B and the edge (a, b), now inside B, is removed; on the outer boundary t is removed. The
+  /// surface moves by at most t's thickness and A's volume by t's volume. Kept when the worst
+  /// quality around the edge rises, else undone.
+  bool FlipASurfaceEdge(int t)
+  {
+    const Tet tet = this->Mesh.Tets[std::size_t(t)];
+    const int material = this->Mesh.Materials[std::size_t(t)];
+    int across[4], constrained[4], count = 0;
+    for (int k = 0; k < 4; ++k)
+    {
+      across[k] = this->Across(t, k);
+      const bool fixed = across[k] < 0 || this->Mesh.Materials[std::size_t(across[k])] != material;
+      if (fixed)
+        constrained[count++] = k;
+    }
+    if (count == 4 && this->AbsorbASpeck(t, across))
+      return true;
+    // Two surface faces over an edge (a, b) with one material B (or the outside) beyond both;
+    // with three or four surface faces (a tet pinched in a layer thinner than the mesh), each
+    // such pair is tried.
+    for (int i = 0; i < count; ++i)
+      for (int j = i + 1; j < count; ++j)
+        if (this->FlipSurfaceEdge(t, constrained[i], constrained[j], across))
+          return true;
+    return false;
+  }
+
+  /// The flip of FlipASurfaceEdge over the faces opposite tet t's vertices k0 and k1.
+  bool FlipSurfaceEdge(int t, int k0, int k1, const int across[4])
+  {
+    const Tet tet = this->Mesh.Tets[std::size_t(t)];
+    const int material = this->Mesh.Materials[std::size_t(t)];
+    const int u0 = across[k0], u1 = across[k1];
+    const bool outside = u0 < 0 && u1 < 0;
+    if (!outside &&
+      (u0 < 0 || u1 < 0 ||
+        this->Mesh.Materials[std::size_t(u0)] != this->Mesh.Materials[std::size_t(u1)]))
+      return false;
+    // Faces opposite c = tet[k0] and d = tet[k1] are (a, b, d) and (a, b, c).
+    const int c = tet[std::size_t(k0)], d = tet[std::size_t(k1)];
+    int ab[2], m = 0;
+    for (int v : tet)
+      if (v != c && v != d)
+        ab[m++] = v;
+    const int a = ab[0], b = ab[1];
+    // The tet's dihedral angle at (a, b) is 180 deg less the surface's bend there.
+    const auto& p = this->Mesh.Points;
+    const Vec3 axis = Normalized(p[std::size_t(b)] - p[std::size_t(a)]);
+    auto acrossAxis = [&](int v)
+    {
+      const Vec3 w = p[std::size_t(v)] - p[std::size_t(a)];
+      return Normalized(w - Dot(w, axis) * axis);
+    };
+    const double dihedral =
+      std::acos(std::clamp(Dot(acrossAxis(c), acrossAxis(d)), -1.0, 1.0)) * 180.0 / M_PI;
+    if (dihedral < 180.0 - this->Options.MaximumSurfaceBend)
+      return false;
+    if (outside)
+    {
+      // Removed, unless that would leave one of its vertices without a tet.
+      for (int v : tet)
+        if (this->TetsWith({ v }).size() < 2)
+          return false;
+      this->Replace({ t }, {}, material);
+      return true;
+    }
+    const int other = this->Mesh.Materials[std::size_t(u0)];
+    const std::vector<int> around = this->TetsWith({ a, b });
+    const double before = this->WorstOf(around);
+    this->Mesh.Materials[std::size_t(t)] = other;
+    std::vector<int> ring;
+    std::vector<Tet> replacement;
+    if (int(around.size()) <= this->Options.MaximumRing && this->Ring(a, b, around, other, ring) &&
+      this->TriangulateRing(a, b, ring, before, replacement))
+    {
+      this->Replace(around, replacement, other);
+      return true;
+    }
+    this->Mesh.Materials[std::size_t(t)] = material;
+    return false;
+  }
+
+  /// A tet whose four neighbours are all of one other material (a one-tet speck of its own):
+  /// goes over to that material.
+  bool AbsorbASpeck(int t, const int across[4])
+  {
+    if (across[0] < 0)
+      return false;
+    const int other = this->Mesh.Materials[std::size_t(across[0])];
+    for (int k = 1; k < 4; ++k)
+      if (across[k] < 0 || this->Mesh.Materials[std::size_t(across[k])] != other)
+        return false;
+    this->Mesh.Materials[std::size_t(t)] = other;
+    return true;
+  }
+
+  /// Moves a free vertex of tet t (inside one material) where its tets' worst quality is higher.
+  bool SmoothAVertex(int t)
+  {
+    const Tet tet = this->Mesh.Tets[std::size_t(t)];
+    bool moved = false;
+    for (int v : tet)
+      if (!this->Fixed[std::size_t(v)])
+        moved = this->Smooth(v) || moved;
+    return moved;
+  }
+
+  double StarQuality(int v, const Vec3& at)
+  {
+    Vec3& p = this->Mesh.Points[std::size_t(v)];
+    const Vec3 saved = p;
+    p = at;
+    double q = std::numeric_limits<double>::infinity();
+    for (int t : this->Incident[std::size_t(v)])
+      if (this->Alive[std::size_t(t)])
+        q = std::min(q, this->Q(this->Mesh.Tets[std::size_t(t)]));
+    p = saved;
+    return q;
+  }
+
+  bool Smooth(int v)
+  {
+    const std::vector<int>& star = this->Incident[std::size_t(v)];
+    Vec3 centroid{ 0.0, 0.0, 0.0 };
+    double length = 0.0;
+    int count = 0;
+    int worstTet = -1;
+    double worst = std::numeric_limits<double>::infinity();
+    for (int t : star)
+    {
+      if (!this->Alive[std::size_t(t)])
+        continue;
+      if (this->Quality[std::size_t(t)] < worst)
+      {
+        worst = this->Quality[std::size_t(t)];
+        worstTet = t;
+      }
+      for (int u : this->Mesh.Tets[std::size_t(t)])
+        if (u != v)
+        {
+          centroid = centroid + this->Mesh.Points[std::size_t(u)];
+          length += Distance(this->Mesh.Points[std::size_t(u)], this->Mesh.Points[std::size_t(v)]);
+          ++count;
+        }
+    }
+    if (count == 0 || worstTet < 0)
+      return false;
+    centroid = (1.0 / count) * centroid;
+    length /= count;
+    const Vec3 start = this->Mesh.Points[std::size_t(v)];
+    Vec3 bestAt = start;
+    double best = worst;
+    // Towards the centroid.
+    for (double s : { 1.0, 0.5, 0.25 })
+    {
+      const Vec3 at = Lerp(start, centroid, s);
+      const double q = this->StarQuality(v, at);
+      if (q > best)
+      {
+        best = q;
+        bestAt = at;
+      }
+    }
+    // Up the gradient of the worst tet's quality (central differences), a few steps.
+    for (int iteration = 0; iteration < 3; ++iteration)
+    {
+      const double h = 1e-3 * length;
+      Vec3 gradient{ 0.0, 0.0, 0.0 };
+      Vec3& p = this->Mesh.Points[std::size_t(v)];
+      const Vec3 saved = p;
+      p = bestAt;
+      // The worst tet at the current best position.
+      int w = worstTet;
+      double wq = std::numeric_limits<double>::infinity();
+      for (int t : star)
+        if (this->Alive[std::size_t(t)])
+        {
+          const double q = this->Q(this->Mesh.Tets[std::size_t(t)]);
+          if (q < wq)
+          {
+            wq = q;
+            w = t;
+          }
+        }
+      for (std::size_t d = 0; d < 3; ++d)
+      {
+        p = bestAt;
+        p[d] += h;
+        const double plus = this->Q(this->Mesh.Tets[std::size_t(w)]);
+        p = bestAt;
+        p[d] -= h;
+        const double minus = this->Q(this->Mesh.Tets[std::size_t(w)]);
+        gradient[d] = (plus - minus) / (2.0 * h);
+      }
+      p = saved;
+      const double norm = Norm(gradient);
+      if (!(norm > 0.0))
+        break;
+      bool improved = false;
+      for (double s : { 0.2, 0.1, 0.05, 0.02 })
+      {
+        const Vec3 at = bestAt + (s * length / norm) * gradient;
+        const double q = this->StarQuality(v, at);
+        if (q > best + 1e-9)
+        {
+          best = q;
+          bestAt = at;
+          improved = true;
+          break;
+        }
+      }
+      if (!improved)
+        break;
+    }
+    if (!(best > worst + 1e-9))
+      return false;
+    this->Mesh.Points[std::size_t(v)] = bestAt;
+    for (int t : star)
+      if (this->Alive[std::size_t(t)])
+        this->Quality[std::size_t(t)] = this->Q(this->Mesh.Tets[std::size_t(t)]);
+    return true;
+  }
+
+  void Compact()
+  {
+    std::size_t kept = 0;
+    for (std::size_t t = 0; t < this->Mesh.Tets.size(); ++t)
+      if (this->Alive[t])
+      {
+        this->Mesh.Tets[kept] = this->Mesh.Tets[t];
+        this->Mesh.Materials[kept] = this->Mesh.Materials[t];
+        this->Quality[kept] = this->Quality[t];
+        this->Alive[kept] = 1;
+        ++kept;
+      }
+    this->Mesh.Tets.resize(kept);
+    this->Mesh.Materials.resize(kept);
+    this->Quality.resize(kept);
+    this->Alive.resize(kept);
+  }
+
+  TetMesh& Mesh;
+  const ImprovementOptions& Options;
+  std::vector<std::vector<int>> Incident;
+  std::vector<char> Alive;
+  std::vector<double> Quality;
+  std::vector<char> Fixed;
+};
+}
+
+ImprovementResult ImproveTetMesh(
+  TetMesh& mesh, const ImprovementOptions& options, const std::function<void(double)>& progress)
+{
+  if (!(options.TargetAngle > 0.0 && options.TargetAngle < 70.5))
+    throw std::invalid_argument("the target angle must be in (0, 70.5) degrees");
+  if (!mesh.Materials.empty() && mesh.Materials.size() != mesh.Tets.size())
+    throw std::invalid_argument("the mesh has " + std::to_string(mesh.Materials.size()) +
+      " materials for " + std::to_string(mesh.Tets.size()) + " tets");
+  const bool noMaterials = mesh.Materials.empty();
+  Improver improver(mesh, options);
+  ImprovementResult result = improver.Run(progress);
+  if (noMaterials)
+    mesh.Materials.clear();
+  return result;
+}
+}

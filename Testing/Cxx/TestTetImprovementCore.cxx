@@ -1,0 +1,220 @@
+// Sliver removal (TetImprovement): each operation on a mesh built for it, with its known
+// result, and the whole step on Mesh_3 meshes: materials' volumes, interfaces, conformity.
+#include "LabelImageMesher.h"
+#include "MeshQuality.h"
+#include "TetImprovement.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+
+using namespace pamtk::meshing;
+using pamtk::TetMesh;
+
+namespace
+{
+double Worst(const TetMesh& m)
+{
+  double q = 180.0;
+  for (const auto& t : m.Tets)
+    q = std::min(q,
+      TetShapeQuality(m.Points[std::size_t(t[0])], m.Points[std::size_t(t[1])],
+        m.Points[std::size_t(t[2])], m.Points[std::size_t(t[3])]));
+  return q;
+}
+
+double Volume(const TetMesh& m, int material = -1)
+{
+  double v = 0.0;
+  for (std::size_t t = 0; t < m.Tets.size(); ++t)
+    if (material < 0 || m.Materials[t] == material)
+      v += TetVolume(m, t);
+  return v;
+}
+
+void Orient(TetMesh& m)
+{
+  for (std::size_t t = 0; t < m.Tets.size(); ++t)
+    if (TetVolume(m, t) < 0.0)
+      std::swap(m.Tets[t][2], m.Tets[t][3]);
+}
+
+/// The faces between two materials and on the boundary, as sorted triples with the materials.
+std::set<std::array<int, 5>> Surfaces(const TetMesh& m)
+{
+  std::map<std::array<int, 3>, std::vector<int>> faces;
+  for (std::size_t t = 0; t < m.Tets.size(); ++t)
+    for (int skip = 0; skip < 4; ++skip)
+    {
+      std::array<int, 3> f;
+      for (int i = 0, k = 0; i < 4; ++i)
+        if (i != skip)
+          f[std::size_t(k++)] = m.Tets[t][std::size_t(i)];
+      std::sort(f.begin(), f.end());
+      faces[f].push_back(m.Materials[t]);
+    }
+  std::set<std::array<int, 5>> out;
+  for (auto& [f, materials] : faces)
+  {
+    std::sort(materials.begin(), materials.end());
+    if (materials.size() == 1)
+      out.insert({ f[0], f[1], f[2], -1, materials[0] });
+    else if (materials[0] != materials[1])
+      out.insert({ f[0], f[1], f[2], materials[0], materials[1] });
+  }
+  return out;
+}
+}
+
+TEST(TetImprovementCore, TwoFlatTetsBecomeThree)
+{
+  // A triangle of circumradius 1 with apexes 0.1 above and below its centre: two flat tets
+  // (dihedral 11.3 deg at the triangle's edges), which the 2-3 flip makes three around the
+  // apexes' edge (22.6 deg there).
+  TetMesh m;
+  m.Points = { { 1, 0, 0 }, { -0.5, std::sqrt(0.75), 0 }, { -0.5, -std::sqrt(0.75), 0 },
+    { 0, 0, 0.1 }, { 0, 0, -0.1 } };
+  m.Tets = { { 0, 1, 2, 3 }, { 0, 1, 2, 4 } };
+  m.Materials = { 3, 3 };
+  Orient(m);
+  const double before = Worst(m), volume = Volume(m);
+  EXPECT_NEAR(before, std::atan(0.1 / 0.5) * 180.0 / M_PI, 1e-9);
+  const ImprovementResult r = ImproveTetMesh(m);
+  EXPECT_EQ(r.FaceFlips, 1);
+  ASSERT_EQ(m.Tets.size(), 3u);
+  EXPECT_NEAR(Worst(m), 2.0 * std::atan(0.1 / 0.5) * 180.0 / M_PI, 1e-9);
+  EXPECT_NEAR(Volume(m), volume, 1e-12);
+  EXPECT_TRUE(CheckConformity(m).Conformal());
+  EXPECT_EQ(m.Materials, (std::vector<int>{ 3, 3, 3 }));
+  // Of two materials the face between them is an interface: nothing changes.
+  TetMesh two = m;
+  two.Tets = { { 0, 1, 2, 3 }, { 0, 1, 2, 4 } };
+  two.Materials = { 3, 4 };
+  Orient(two);
+  EXPECT_EQ(ImproveTetMesh(two).FaceFlips, 0);
+  EXPECT_EQ(two.Tets.size(), 2u);
+}
+
+TEST(TetImprovementCore, EdgeRemovalOfALongEdge)
+{
+  // Three tets around the edge (0, 0, -2) - (0, 0, 2) with a ring of radius 1: needles whose
+  // dihedral angle at the ring's edges is 2 atan(2 / 0.5) = 152 deg; the 3-2 flip leaves two
+  // tall tets over the ring's triangle.
+  TetMesh m;
+  m.Points = { { 0, 0, -2 }, { 0, 0, 2 }, { 1, 0, 0 }, { -0.5, std::sqrt(0.75), 0 },
+    { -0.5, -std::sqrt(0.75), 0 } };
+  m.Tets = { { 0, 1, 2, 3 }, { 0, 1, 3, 4 }, { 0, 1, 4, 2 } };
+  m.Materials = { 1, 1, 1 };
+  Orient(m);
+  const double before = Worst(m), volume = Volume(m);
+  EXPECT_NEAR(before, 180.0 - 2.0 * std::atan(2.0 / 0.5) * 180.0 / M_PI, 1e-9);
+  ImprovementOptions options;
+  options.TargetAngle = 40.0;
+  const ImprovementResult r = ImproveTetMesh(m, options);
+  EXPECT_EQ(r.EdgeRemovals, 1);
+  ASSERT_EQ(m.Tets.size(), 2u);
+  EXPECT_GT(Worst(m), before + 10.0);
+  EXPECT_NEAR(Volume(m), volume, 1e-12);
+  EXPECT_TRUE(CheckConformity(m).Conformal());
+  EXPECT_EQ(r.WorstBefore, before);
+}
+
+TEST(TetImprovementCore, SmoothingCentresAFreeVertex)
+{
+  // An octahedron around a free vertex pushed 0.8 of the way to a corner: the vertex goes back
+  // near the centre; the boundary's six vertices stay.
+  TetMesh m;
+  m.Points = { { 1, 0, 0 }, { -1, 0, 0 }, { 0, 1, 0 }, { 0, -1, 0 }, { 0, 0, 1 }, { 0, 0, -1 },
+    { 0.8, 0.0, 0.05 } };
+  const int ring[4] = { 2, 0, 3, 1 };
+  for (int pole : { 4, 5 })
+    for (int i = 0; i < 4; ++i)
+      m.Tets.push_back({ 6, ring[i], ring[(i + 1) % 4], pole });
+  m.Materials.assign(m.Tets.size(), 2);
+  Orient(m);
+  const auto boundary = std::vector<pamtk::Vec3>(m.Points.begin(), m.Points.begin() + 6);
+  const double before = Worst(m), volume = Volume(m);
+  ImprovementOptions options;
+  options.TargetAngle = 50.0;
+  options.EdgeRemoval = options.FaceFlips = options.EdgeSplits = false;
+  const ImprovementResult r = ImproveTetMesh(m, options);
+  EXPECT_GT(r.SmoothedVertices, 0);
+  EXPECT_GT(Worst(m), before + 20.0);
+  EXPECT_LT(pamtk::Norm(m.Points[6]), 0.2);
+  EXPECT_EQ(std::vector<pamtk::Vec3>(m.Points.begin(), m.Points.begin() + 6), boundary);
+  EXPECT_NEAR(Volume(m), volume, 1e-12);
+}
+
+TEST(TetImprovementCore, MeshThreeMeshKeepsItsInterfacesAndVolumes)
+{
+  // A ball in a box, meshed coarsely without the optimizers: many slivers.
+  LabelImage image;
+  const int n = 24;
+  image.Dimensions = { n, n, n };
+  image.Spacing = { 1.0, 1.0, 1.0 };
+  image.Labels.assign(std::size_t(n) * n * n, 0);
+  for (int k = 0; k < n; ++k)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i)
+      {
+        const double d2 =
+          (i - 11.5) * (i - 11.5) + (j - 11.5) * (j - 11.5) + (k - 11.5) * (k - 11.5);
+        const bool box = i >= 2 && j >= 2 && k >= 2 && i < n - 2 && j < n - 2 && k < n - 2;
+        image.Labels[image.Index(i, j, k)] = d2 <= 36.0 ? 2 : box ? 1 : 0;
+      }
+  MesherOptions options;
+  options.Perturb = options.Exude = options.Improve = false;
+  options.DefaultCellSize = 4.0;
+  const TetMesh mesh = MeshLabelImage(image, options);
+  const QualityReport before = ReportQuality(mesh);
+  ASSERT_GT(before.All.UnderSmall[2], 50); // tets under 15 deg to work on
+
+  // Interfaces kept exactly: no surface flips.
+  TetMesh kept = mesh;
+  ImprovementOptions fixedSurfaces;
+  fixedSurfaces.MaximumSurfaceBend = 0.0;
+  const ImprovementResult r = ImproveTetMesh(kept, fixedSurfaces);
+  EXPECT_GT(r.EdgeRemovals, 0);
+  EXPECT_EQ(r.SurfaceEdgeFlips, 0);
+  EXPECT_TRUE(CheckConformity(kept).Conformal());
+  EXPECT_EQ(Surfaces(kept), Surfaces(mesh));
+  for (int material : { 1, 2 })
+    EXPECT_NEAR(Volume(kept, material), Volume(mesh, material), 1e-9 * Volume(mesh));
+  const QualityReport after = ReportQuality(kept);
+  EXPECT_EQ(after.All.Inverted, 0);
+  EXPECT_GE(after.All.MinDihedral, before.All.MinDihedral - 1e-9);
+  EXPECT_LT(after.All.UnderSmall[2], before.All.UnderSmall[2] / 4);
+  std::cout << "measured: tets under 15 deg " << before.All.UnderSmall[2] << " -> "
+            << after.All.UnderSmall[2] << ", smallest dihedral " << before.All.MinDihedral << " -> "
+            << after.All.MinDihedral << " deg\n";
+
+  // With surface flips (the default): the surfaces move by slivers' thickness only.
+  TetMesh flipped = mesh;
+  const ImprovementResult f = ImproveTetMesh(flipped);
+  EXPECT_TRUE(CheckConformity(flipped).Conformal());
+  for (int material : { 1, 2 })
+    EXPECT_NEAR(Volume(flipped, material), Volume(mesh, material), 2e-3 * Volume(mesh, material));
+  EXPECT_LE(f.BadAfter, r.BadAfter);
+  // The points: only added (edge splits), the input's first and unmoved where on a surface.
+  ASSERT_GE(flipped.Points.size(), mesh.Points.size());
+}
+
+TEST(TetImprovementCore, BadInputIsAnError)
+{
+  TetMesh m;
+  m.Points = { { 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 } };
+  m.Tets = { { 0, 2, 1, 3 } }; // inverted
+  EXPECT_THROW(ImproveTetMesh(m), std::invalid_argument);
+  m.Tets = { { 0, 1, 2, 7 } };
+  EXPECT_THROW(ImproveTetMesh(m), std::invalid_argument);
+  m.Tets = { { 0, 1, 2, 3 } };
+  m.Materials = { 1, 2 };
+  EXPECT_THROW(ImproveTetMesh(m), std::invalid_argument);
+  ImprovementOptions options;
+  options.TargetAngle = 0.0;
+  m.Materials.clear();
+  EXPECT_THROW(ImproveTetMesh(m, options), std::invalid_argument);
+}
