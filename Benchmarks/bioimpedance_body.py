@@ -40,6 +40,9 @@ def make_mesh(path, spacing, cell, facet, parallel, improve=True, choose_splits=
     mesher.SetFacetDistance(facet)
     mesher.SetParallel(parallel)
     mesher.SetImprove(improve)
+    # Perturb and exude at most 30 s each, as when the table's mesh was made: unbounded, CGAL's
+    # parallel optimizers once ran over 14 minutes on a body they had done in 10 s.
+    mesher.SetOptimizerTimeLimit(30.0)
     skin = vtkSurfaceLayerExtrusion()
     skin.SetChooseSplits(choose_splits)
     skin.SetInputConnection(mesher.GetOutputPort())

@@ -5,11 +5,12 @@ one-voxel erosion: a tissue is thicker than two voxels when most of its voxels a
 voxel inside it), then the paper's 1.5 mm prism skin layer with the four hand-to-foot electrodes.
 
     PYTHONPATH=build/lib/python3/dist-packages /usr/bin/python3 Benchmarks/icrp_mesh.py \\
-        ICRP110_g4dat AM [facet_distance_mm] [--keep-skin] [--write FILE.vtu]
+        ICRP110_g4dat AM [facet_distance_mm] [--keep-skin] [--no-improve] [--write FILE.vtu]
 
 ICRP110_g4dat: the unpacked shared copy's folder (ctest's fixture unpacks it into
 build/Testing/Temporary/icrp110/ICRPdata/ICRP110_g4dat). The phantom's one-voxel skin is taken
-out (vtkICRPPhantomReader RemoveSkin) unless --keep-skin."""
+out (vtkICRPPhantomReader RemoveSkin) unless --keep-skin. --no-improve: the mesher's sliver
+removal off (Improve, on by default since issue 17)."""
 import os
 import resource
 import sys
@@ -64,6 +65,7 @@ def main():
     mesher.SetFacetDistance(facet)
     mesher.SetOptimizerTimeLimit(20.0)
     mesher.ParallelOn()
+    mesher.SetImprove("--no-improve" not in sys.argv)
     start = time.time()
     mesher.Update()
     meshed_in = time.time() - start

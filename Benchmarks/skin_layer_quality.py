@@ -4,10 +4,12 @@ prism splits chosen for quality (default) and by Dompierre's rule on vertex ids,
 layer quality step's sweeps given.
 
     PYTHONPATH=build/lib/python3/dist-packages /usr/bin/python3 Benchmarks/skin_layer_quality.py \\
-        [SPACING CELL FACET_SIZE [SWEEPS]]
+        [SPACING CELL FACET_SIZE [SWEEPS]] [parallel]
 
 Defaults: 4 mm voxels, 16 mm cells, the mesher's default facet size (4 voxels), 5 sweeps. The
-issue's layer figures are for facets <= 5 mm: e.g. `2 8 5`.
+issue's layer figures are for facets <= 5 mm: e.g. `2 8 5 parallel` (CGAL's parallel mode).
+Perturb and exude are limited to 30 s each here: unbounded, the sequential mesher took over 10
+minutes on that body, and one parallel run 33 s but the next over 14 minutes.
 """
 import sys
 import time
@@ -17,7 +19,7 @@ from vtkmodules.util import numpy_support
 from pamtk.pamtkFilters import (vtkLabelImageTetrahedralMesher, vtkReferenceBodySource, vtkSurfaceLayerExtrusion,
                                 vtkTetrahedralMeshQuality)
 
-numbers = [float(a) for a in sys.argv[1:]]
+numbers = [float(a) for a in sys.argv[1:] if a[0].isdigit()]
 spacing, cell, facet = (numbers + [4.0, 16.0, 0.0][len(numbers):])[:3]
 sweeps = int(numbers[3]) if len(numbers) > 3 else 5
 body = vtkReferenceBodySource()
@@ -26,6 +28,8 @@ mesher = vtkLabelImageTetrahedralMesher()
 mesher.SetInputConnection(body.GetOutputPort())
 mesher.SetDefaultCellSize(cell)
 mesher.SetFacetSize(facet)
+mesher.SetParallel("parallel" in sys.argv)
+mesher.SetOptimizerTimeLimit(30.0)
 mesher.Update()
 print("body: %g mm voxels, %g mm cells, facet size %s; %d tets"
       % (spacing, cell, "%g mm" % facet if facet > 0 else "4 voxels", mesher.GetOutput().GetNumberOfCells()))

@@ -3,6 +3,7 @@
 #include "pamtkImageConversion.h"
 #include "pamtkTetMeshConversion.h"
 
+#include "pamtkFieldValues.h"
 #include "pamtkInputChecks.h"
 
 #include "LabelComponents.h"
@@ -245,15 +246,10 @@ int vtkLabelImageTetrahedralMesher::RequestData(
   }
   if (this->MinimumComponentSize > 1)
   {
-    for (const auto& [name, value] :
-      { std::make_pair("AbsorbedComponents", absorption.AbsorbedComponents),
-        std::make_pair("AbsorbedVoxels", absorption.AbsorbedVoxels) })
-    {
-      vtkNew<vtkIdTypeArray> a;
-      a->SetName(name);
-      a->InsertNextValue(vtkIdType(value));
-      output->GetFieldData()->AddArray(a);
-    }
+    pamtk::AddFieldCount(
+      output->GetFieldData(), "AbsorbedComponents", vtkIdType(absorption.AbsorbedComponents));
+    pamtk::AddFieldCount(
+      output->GetFieldData(), "AbsorbedVoxels", vtkIdType(absorption.AbsorbedVoxels));
   }
   this->UpdateProgress(1.0);
   return 1;

@@ -3,6 +3,7 @@
 #include "ElectrodeTissues.h"
 #include "pamtkTetMeshConversion.h"
 
+#include "pamtkFieldValues.h"
 #include "pamtkInputChecks.h"
 
 #include "SurfaceLayer.h"
@@ -54,14 +55,6 @@ vtkSurfaceLayerExtrusion::~vtkSurfaceLayerExtrusion()
 
 namespace
 {
-void AddValue(vtkFieldData* fd, const char* name, double value)
-{
-  vtkNew<vtkDoubleArray> a;
-  a->SetName(name);
-  a->InsertNextValue(value);
-  fd->AddArray(a);
-}
-
 /// The electrode polygons of input 1: each polygon or polyline cell (a closed polyline's repeated
 /// last point dropped).
 std::vector<std::vector<std::array<double, 3>>> ElectrodePolygons(vtkPolyData* input)
@@ -117,15 +110,15 @@ void WriteReport(
       area->InsertNextValue(a);
     fd->AddArray(area);
   }
-  AddValue(fd, "NonManifoldVertices", r.NonManifoldVertices);
-  AddValue(fd, "InvertedBeforeClamp", r.InvertedBeforeClamp);
-  AddValue(fd, "ClampedVertices", r.ClampedVertices);
-  AddValue(fd, "CollapsedVertices", r.CollapsedVertices);
-  AddValue(fd, "SmallestThicknessFraction", r.SmallestThicknessFraction);
-  AddValue(fd, "SmallestLayerDihedralBefore", r.SmallestLayerDihedralBefore);
-  AddValue(fd, "SmallestLayerDihedralAfter", r.SmallestLayerDihedralAfter);
-  AddValue(fd, "ImprovedVertices", r.ImprovedVertices);
-  AddValue(fd, "ResplitPrisms", r.ResplitPrisms);
+  pamtk::AddFieldValue(fd, "NonManifoldVertices", r.NonManifoldVertices);
+  pamtk::AddFieldValue(fd, "InvertedBeforeClamp", r.InvertedBeforeClamp);
+  pamtk::AddFieldValue(fd, "ClampedVertices", r.ClampedVertices);
+  pamtk::AddFieldValue(fd, "CollapsedVertices", r.CollapsedVertices);
+  pamtk::AddFieldValue(fd, "SmallestThicknessFraction", r.SmallestThicknessFraction);
+  pamtk::AddFieldValue(fd, "SmallestLayerDihedralBefore", r.SmallestLayerDihedralBefore);
+  pamtk::AddFieldValue(fd, "SmallestLayerDihedralAfter", r.SmallestLayerDihedralAfter);
+  pamtk::AddFieldValue(fd, "ImprovedVertices", r.ImprovedVertices);
+  pamtk::AddFieldValue(fd, "ResplitPrisms", r.ResplitPrisms);
 }
 }
 

@@ -25,15 +25,19 @@
  * `SmallestLayerDihedralAfter` [deg], `ImprovedVertices` and `ResplitPrisms` (extruded vertices
  * whose prisms' split ChooseSplits changed).
  *
- * Quality improvement (the paper's mesh cosmetics, QualitySweeps > 0): the extruded vertices of
- * layer tets whose smallest dihedral angle is under QualityTarget are shifted parallel to the
- * surface (at most 0.3 x their height, corrected along the extrusion direction so that the
- * layer's volume stays the same), each move kept only if it raises the smallest angle of the
- * vertex's tets and leaves every tet positive; the input mesh never moves. A prism of
- * thickness t on a base of size L cannot do better than about atan(t / L) (5 deg for 1.5 mm
- * of skin on 16 mm facets), so the step mends the poor tets of clamped and pinched places.
- * Measured on the reference body (4 mm voxels, 16 mm cells, 1.5 mm skin): smallest skin
- * dihedral 0.05 -> 0.14 deg, skin tets under 2 deg 190 -> 36, under 5 deg 3958 -> 3428.
+ * Quality (the paper's mesh cosmetics): each prism's split into 3 tets is chosen for its tets'
+ * quality (ChooseSplits: per extruded vertex, the diagonals of its side quads turned towards it
+ * or away from it where that raises the worst of its prisms' tets, min(dihedral quality,
+ * 50 / radius ratio); neighbouring prisms still agree on every diagonal), then (QualitySweeps >
+ * 0) the extruded vertices of layer tets whose smallest dihedral angle is under QualityTarget
+ * are shifted parallel to the surface (at most 0.3 x their height, corrected along the
+ * extrusion direction so that the layer's volume stays the same), each move kept only if it
+ * raises the smallest angle of the vertex's tets and leaves every tet positive; the input mesh
+ * never moves. A prism of thickness t on a base of size L cannot do much better than
+ * atan(t / L). Measured (Benchmarks/README.md, 1.5 mm skin): on 5 mm facets (2 mm voxels) the
+ * smallest skin dihedral 2.0 deg by Dompierre's rule on vertex ids, 5.05 deg with the chosen
+ * splits, the largest radius ratio 211 -> 23 (15 of 295k layer tets over 10); on the 4 mm
+ * demo body's 16 mm facets 0.01 -> 0.20 deg, radius ratio 160,591 -> 242.
  *
  * Electrodes as polygons: input 1 (optional), a vtkPolyData whose polygon or polyline cells
  * are electrode outlines on the skin (corners in order, e.g. picked on the surface): each takes

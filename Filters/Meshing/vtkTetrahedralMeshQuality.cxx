@@ -2,6 +2,7 @@
 
 #include "pamtkTetMeshConversion.h"
 
+#include "pamtkFieldValues.h"
 #include "pamtkInputChecks.h"
 
 #include "MeshQuality.h"
@@ -120,14 +121,6 @@ void FillHistogram(const pamtk::meshing::QualityReport& report, vtkTable* table)
     add(report.Histograms[m], "Material_" + std::to_string(report.Materials[m].Material));
   add(all, "All");
 }
-
-void AddCount(vtkFieldData* data, const char* name, long value)
-{
-  vtkNew<vtkIdTypeArray> a;
-  a->SetName(name);
-  a->InsertNextValue(value);
-  data->AddArray(a);
-}
 }
 
 int vtkTetrahedralMeshQuality::RequestData(
@@ -188,14 +181,14 @@ int vtkTetrahedralMeshQuality::RequestData(
 
   const pamtk::meshing::Conformity conformity = pamtk::meshing::CheckConformity(mesh);
   vtkFieldData* fields = summary->GetFieldData();
-  AddCount(fields, "BoundaryFaces", conformity.BoundaryFaces);
-  AddCount(fields, "InteriorFaces", conformity.InteriorFaces);
-  AddCount(fields, "InterfaceFaces", conformity.InterfaceFaces);
-  AddCount(fields, "OverSharedFaces", conformity.OverSharedFaces);
-  AddCount(fields, "DuplicateTets", conformity.DuplicateTets);
-  AddCount(fields, "OpenBoundaryEdges", conformity.OpenBoundaryEdges);
-  AddCount(fields, "HangingVertices", conformity.HangingVertices);
-  AddCount(fields, "Conformal", conformity.Conformal());
+  pamtk::AddFieldCount(fields, "BoundaryFaces", conformity.BoundaryFaces);
+  pamtk::AddFieldCount(fields, "InteriorFaces", conformity.InteriorFaces);
+  pamtk::AddFieldCount(fields, "InterfaceFaces", conformity.InterfaceFaces);
+  pamtk::AddFieldCount(fields, "OverSharedFaces", conformity.OverSharedFaces);
+  pamtk::AddFieldCount(fields, "DuplicateTets", conformity.DuplicateTets);
+  pamtk::AddFieldCount(fields, "OpenBoundaryEdges", conformity.OpenBoundaryEdges);
+  pamtk::AddFieldCount(fields, "HangingVertices", conformity.HangingVertices);
+  pamtk::AddFieldCount(fields, "Conformal", conformity.Conformal());
   if (!conformity.Conformal())
     vtkWarningMacro("The mesh is not conformal: "
       << conformity.OverSharedFaces << " faces in three tets or more, " << conformity.DuplicateTets

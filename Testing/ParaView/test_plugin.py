@@ -133,6 +133,11 @@ check(set(int(material.GetValue(c)) for c in range(material.GetNumberOfTuples())
 check(grid.GetFieldData().GetArray("AbsorbedComponents") is not None
       and grid.GetFieldData().GetArray("AbsorbedComponents").GetValue(0) == 0,
       "MinimumComponentSize reported no AbsorbedComponents (the balls have no small parts)")
+# The sliver removal is on by default and reports its counts.
+under = grid.GetFieldData().GetArray("TetsUnderTarget")
+check(tets.Improve == 1 and under is not None and under.GetNumberOfComponents() == 2
+      and under.GetComponent(0, 1) <= under.GetComponent(0, 0),
+      "LabelImageTetrahedralMesher's Improve: no TetsUnderTarget, or more after than before")
 skin = SurfaceLayerExtrusion(Input=tets)  # noqa: F821
 skin.Thickness = 1.0
 skin.QualitySweeps = 5  # the layer quality step (the default)
@@ -291,6 +296,8 @@ def decorator(proxy, prop):
     return (d.GetAttribute("property"), d.GetAttribute("value")) if d else None
 
 
+check(decorator(tets, "MaximumSurfaceBend") == ("Improve", "1"),
+      "LabelImageTetrahedralMesher's MaximumSurfaceBend is not shown by Improve")
 check(decorator(flow, "WindkesselR1") == ("OutletModel", "1") and decorator(flow, "OutletResistance") == ("OutletModel", "0"),
       "NetworkHemodynamics' outlet values are not shown by OutletModel")
 check(tets.GetProperty("FacetAngle").SMProperty.GetPanelVisibility() == "advanced"

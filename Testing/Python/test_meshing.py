@@ -277,6 +277,44 @@ def test_refinement_spheres_make_electrode_patches_match_their_discs():
     assert max(abs(r - 1.0) for r in ratios[True]) < 0.02, ratios
 
 
+def test_sliver_removal_keeps_volumes_and_conformity():
+    """vtkLabelImageTetrahedralMesher's Improve (on by default) against the same mesh without it:
+    fewer tets under 15 deg, the smallest dihedral angle no lower, each material's volume kept
+    (surface flips move interfaces by slivers' thickness only), still conformal."""
+    from pamtk.pamtkFilters import vtkTetrahedralMeshQuality
+
+    reports = {}
+    for improve in (False, True):
+        mesher = vtkLabelImageTetrahedralMesher()
+        mesher.SetInputData(nested_boxes())
+        mesher.SetDefaultCellSize(4.0)
+        mesher.SetPerturb(False)  # Mesh_3's own sliver removal off: slivers to work on
+        mesher.SetExude(False)
+        mesher.SetImprove(improve)
+        report = vtkTetrahedralMeshQuality()
+        report.SetInputConnection(mesher.GetOutputPort())
+        report.Update()
+        summary = report.GetOutputDataObject(1)
+        col = summary.GetColumnByName
+        rows = range(summary.GetNumberOfRows())
+        reports[improve] = dict(
+            under15=sum(col("TetsUnder15Deg").GetValue(r) for r in rows),
+            smallest=min(col("MinDihedralAngle").GetValue(r) for r in rows),
+            volume={int(col("Material").GetValue(r)): col("Volume").GetValue(r) for r in rows},
+            conformal=summary.GetFieldData().GetArray("Conformal").GetValue(0),
+            counts=mesher.GetOutput().GetFieldData().GetArray("TetsUnderTarget"))
+    before, after = reports[False], reports[True]
+    print("measured: tets under 15 deg %d -> %d, smallest dihedral %.2f -> %.2f deg"
+          % (before["under15"], after["under15"], before["smallest"], after["smallest"]))
+    assert before["counts"] is None  # no improvement, no counts
+    assert after["counts"].GetComponent(0, 0) > after["counts"].GetComponent(0, 1)
+    assert before["under15"] > 0 and after["under15"] < before["under15"] / 2
+    assert after["smallest"] >= before["smallest"]
+    assert after["conformal"] == 1
+    for material, volume in before["volume"].items():
+        assert abs(after["volume"][material] / volume - 1.0) < 1e-3, material
+
+
 def test_quality_report_per_material():
     from pamtk.pamtkFilters import vtkTetrahedralMeshQuality
 

@@ -158,9 +158,15 @@ double TetVolume(const TetMesh& mesh, std::size_t t)
 
 std::array<double, 2> TetDihedralRange(const TetMesh& mesh, std::size_t t)
 {
+  const auto p = Corners(mesh, t);
+  return DihedralRange(p[0], p[1], p[2], p[3]);
+}
+
+std::array<double, 2> DihedralRange(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d)
+{
   // The dihedral angle at edge (i, j) is pi minus the angle between the outward normals of the
   // two faces containing the edge, i.e. the faces opposite the other two vertices k, l.
-  const auto p = Corners(mesh, t);
+  const std::array<const Vec3*, 4> p{ &a, &b, &c, &d };
   std::array<Vec3, 4> n;
   for (int opposite = 0; opposite < 4; ++opposite)
   {
@@ -169,8 +175,8 @@ std::array<double, 2> TetDihedralRange(const TetMesh& mesh, std::size_t t)
       if (i != opposite)
         f[m++] = i;
     Vec3 normal = Cross(
-      p[std::size_t(f[1])] - p[std::size_t(f[0])], p[std::size_t(f[2])] - p[std::size_t(f[0])]);
-    if (Dot(normal, p[std::size_t(opposite)] - p[std::size_t(f[0])]) > 0.0)
+      *p[std::size_t(f[1])] - *p[std::size_t(f[0])], *p[std::size_t(f[2])] - *p[std::size_t(f[0])]);
+    if (Dot(normal, *p[std::size_t(opposite)] - *p[std::size_t(f[0])]) > 0.0)
       normal = -1.0 * normal;
     n[std::size_t(opposite)] = Normalized(normal);
   }
@@ -178,8 +184,8 @@ std::array<double, 2> TetDihedralRange(const TetMesh& mesh, std::size_t t)
   for (std::size_t k = 0; k < 4; ++k)
     for (std::size_t l = k + 1; l < 4; ++l)
     {
-      const double c = std::clamp(Dot(n[k], n[l]), -1.0, 1.0);
-      const double angle = 180.0 - std::acos(c) * 180.0 / M_PI;
+      const double cosine = std::clamp(Dot(n[k], n[l]), -1.0, 1.0);
+      const double angle = 180.0 - std::acos(cosine) * 180.0 / M_PI;
       lo = std::min(lo, angle);
       hi = std::max(hi, angle);
     }

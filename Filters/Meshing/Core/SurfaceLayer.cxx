@@ -297,10 +297,17 @@ int SplitLayerPrisms(std::vector<Prism>& prisms, std::vector<double>& rank,
   for (std::size_t q = 0; q < prisms.size(); ++q)
     for (int s : prisms[q].Sheets)
       prismsOf[std::size_t(s)].push_back(int(q));
+  // Both of the layer measures in one: the dihedral quality [deg] and 50 / radius ratio
+  // (a radius ratio of 10 scores as 5 deg), whichever is worse.
+  TetMesh probe;
+  probe.Tets = { { 0, 1, 2, 3 } };
   auto quality = [&](const std::array<int, 4>& t)
   {
-    return TetShapeQuality(points[std::size_t(t[0])], points[std::size_t(t[1])],
-      points[std::size_t(t[2])], points[std::size_t(t[3])]);
+    probe.Points = { points[std::size_t(t[0])], points[std::size_t(t[1])],
+      points[std::size_t(t[2])], points[std::size_t(t[3])] };
+    const double q =
+      TetShapeQuality(probe.Points[0], probe.Points[1], probe.Points[2], probe.Points[3]);
+    return std::min(q, 50.0 / MeasureTetQuality(probe, 0).RadiusRatio);
   };
   // The worst quality of sheet s's prisms under `rank`; -1 when a tet is under its threshold.
   auto worst = [&](std::size_t s)

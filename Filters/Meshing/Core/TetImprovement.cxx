@@ -1,5 +1,7 @@
 #include "TetImprovement.h"
 
+#include "MeshQuality.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -14,30 +16,7 @@ double TetShapeQuality(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& 
   const TetMeasure measure = MeasureTet(a, b, c, d);
   if (measure.SixVolume <= 0.0 || measure.Flat())
     return -1.0;
-  // Outward unit normals of the faces opposite each vertex; the dihedral angle at the edge
-  // shared by faces k and l is 180 deg minus the angle between their normals.
-  const std::array<const Vec3*, 4> p{ &a, &b, &c, &d };
-  std::array<Vec3, 4> n;
-  for (int opposite = 0; opposite < 4; ++opposite)
-  {
-    int f[3], m = 0;
-    for (int i = 0; i < 4; ++i)
-      if (i != opposite)
-        f[m++] = i;
-    Vec3 normal = Cross(
-      *p[std::size_t(f[1])] - *p[std::size_t(f[0])], *p[std::size_t(f[2])] - *p[std::size_t(f[0])]);
-    if (Dot(normal, *p[std::size_t(opposite)] - *p[std::size_t(f[0])]) > 0.0)
-      normal = -1.0 * normal;
-    n[std::size_t(opposite)] = Normalized(normal);
-  }
-  double lo = 180.0, hi = 0.0;
-  for (std::size_t k = 0; k < 4; ++k)
-    for (std::size_t l = k + 1; l < 4; ++l)
-    {
-      const double angle = 180.0 - std::acos(std::clamp(Dot(n[k], n[l]), -1.0, 1.0)) * 180.0 / M_PI;
-      lo = std::min(lo, angle);
-      hi = std::max(hi, angle);
-    }
+  const auto [lo, hi] = DihedralRange(a, b, c, d);
   return std::min(lo, 180.0 - hi);
 }
 
