@@ -210,6 +210,12 @@ TEST(TetImprovementCore, BadInputIsAnError)
   EXPECT_THROW(ImproveTetMesh(m), std::invalid_argument);
   m.Tets = { { 0, 1, 2, 7 } };
   EXPECT_THROW(ImproveTetMesh(m), std::invalid_argument);
+  // A flat tet is no error: the worst quality there is, left when nothing can replace it.
+  TetMesh flat = m;
+  flat.Points[3] = { 0.25, 0.25, 0.0 };
+  flat.Tets = { { 0, 1, 2, 3 } };
+  EXPECT_NO_THROW(ImproveTetMesh(flat));
+  EXPECT_EQ(flat.Tets.size(), 1u);
   m.Tets = { { 0, 1, 2, 3 } };
   m.Materials = { 1, 2 };
   EXPECT_THROW(ImproveTetMesh(m), std::invalid_argument);

@@ -47,10 +47,16 @@ public:
     this->Quality.resize(mesh.Tets.size());
     for (std::size_t t = 0; t < mesh.Tets.size(); ++t)
     {
+      // A flat tet (to rounding) is the worst there is (-1): any change that removes it is kept.
+      // An inverted one means the mesh is not a valid input.
       this->Quality[t] = this->Q(mesh.Tets[t]);
-      if (this->Quality[t] < 0.0)
+      const auto& p = mesh.Points;
+      const auto& v = mesh.Tets[t];
+      const TetMeasure m = MeasureTet(
+        p[std::size_t(v[0])], p[std::size_t(v[1])], p[std::size_t(v[2])], p[std::size_t(v[3])]);
+      if (m.SixVolume < 0.0 && !m.Flat())
         throw std::invalid_argument("tet " + std::to_string(t) +
-          " is inverted or flat: the improvement needs a valid mesh (orient the tets first)");
+          " is inverted: the improvement needs positively oriented tets (orient them first)");
     }
     this->MarkFixedVertices();
   }

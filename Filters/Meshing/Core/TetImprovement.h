@@ -61,7 +61,7 @@ struct ImprovementResult
 
 /// Improves mesh in place (its tets positively oriented; Materials empty for one material).
 /// The number of tets may change; points are only added (edge splits' midpoints, after the input's
-/// points). Throws
+/// points). Flat tets (to rounding) are accepted as the worst (q = -1). Throws
 /// std::invalid_argument for a tet naming a point out of range or an inverted tet.
 ImprovementResult ImproveTetMesh(TetMesh& mesh, const ImprovementOptions& options = {},
   const std::function<void(double)>& progress = {});
