@@ -35,8 +35,8 @@
  * raises the smallest angle of the vertex's tets and leaves every tet positive; the input mesh
  * never moves. A prism of thickness t on a base of size L cannot do much better than
  * atan(t / L). Measured (Benchmarks/README.md, 1.5 mm skin): on 5 mm facets (2 mm voxels) the
- * smallest skin dihedral 2.0 deg by Dompierre's rule on vertex ids, 5.05 deg with the chosen
- * splits, the largest radius ratio 211 -> 23 (15 of 295k layer tets over 10); on the 4 mm
+ * smallest skin dihedral 2.0 / 0.71 deg by Dompierre's rule on vertex ids, 5.05 / 1.72 deg with
+ * the chosen splits (two meshes), the largest radius ratio 211 -> 23 / 80 -> 64; on the 4 mm
  * demo body's 16 mm facets 0.01 -> 0.20 deg, radius ratio 160,591 -> 242.
  *
  * Electrodes as polygons: input 1 (optional), a vtkPolyData whose polygon or polyline cells

@@ -73,9 +73,9 @@ TetMesh MeshLabelImage(const LabelImage& image, const MesherOptions& options, Pr
 {
   std::set<int> labels;
   Validate(image, options, labels);
-  // Mesh_3's stages in [0, 0.9] when the improvement follows (measured: about a tenth of the
-  // time), in [0, 1] otherwise.
-  const double share = options.Improve ? 0.9 : 1.0;
+  // Mesh_3's stages in [0, 0.8] when the improvement follows (measured: 12-24% of Mesh_3's time
+  // on the reference body), in [0, 1] otherwise.
+  const double share = options.Improve ? 0.8 : 1.0;
   const Progress report = [&](double f, const char* stage)
   {
     if (progress && (f < 1.0 || !options.Improve))

@@ -150,6 +150,11 @@ long CountHangingVertices(const TetMesh& mesh, const std::vector<std::array<int,
 }
 }
 
+double TetRadiusRatio(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d)
+{
+  return RadiusRatio({ a, b, c, d }, SixSignedVolume(a, b, c, d));
+}
+
 double TetVolume(const TetMesh& mesh, std::size_t t)
 {
   const auto p = Corners(mesh, t);

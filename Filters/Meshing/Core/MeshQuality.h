@@ -16,6 +16,8 @@ namespace pamtk::meshing
 double TetVolume(const TetMesh& mesh, std::size_t t);
 /// The smallest and largest of the 6 dihedral angles of tet t [deg].
 std::array<double, 2> TetDihedralRange(const TetMesh& mesh, std::size_t t);
+/// Circumradius / (3 inradius) of the tet (a, b, c, d), either orientation; +inf when flat.
+double TetRadiusRatio(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d);
 /// The same of the tet (a, b, c, d), either orientation.
 std::array<double, 2> DihedralRange(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d);
 

@@ -299,15 +299,11 @@ int SplitLayerPrisms(std::vector<Prism>& prisms, std::vector<double>& rank,
       prismsOf[std::size_t(s)].push_back(int(q));
   // Both of the layer measures in one: the dihedral quality [deg] and 50 / radius ratio
   // (a radius ratio of 10 scores as 5 deg), whichever is worse.
-  TetMesh probe;
-  probe.Tets = { { 0, 1, 2, 3 } };
   auto quality = [&](const std::array<int, 4>& t)
   {
-    probe.Points = { points[std::size_t(t[0])], points[std::size_t(t[1])],
-      points[std::size_t(t[2])], points[std::size_t(t[3])] };
-    const double q =
-      TetShapeQuality(probe.Points[0], probe.Points[1], probe.Points[2], probe.Points[3]);
-    return std::min(q, 50.0 / MeasureTetQuality(probe, 0).RadiusRatio);
+    const Vec &a = points[std::size_t(t[0])], &b = points[std::size_t(t[1])],
+              &c = points[std::size_t(t[2])], &d = points[std::size_t(t[3])];
+    return std::min(TetShapeQuality(a, b, c, d), 50.0 / TetRadiusRatio(a, b, c, d));
   };
   // The worst quality of sheet s's prisms under `rank`; -1 when a tet is under its threshold.
   auto worst = [&](std::size_t s)
