@@ -2,12 +2,13 @@
 // (labeled image, CGAL Mesh_3 refinement and optimizers), tets and vertices, peak resident
 // memory, and each material's volume against its voxels. A harness that prints figures.
 //   pamtkBenchmarkBodyMesh [SPACING_MM] [CELL_SIZE_MM] [FACET_DISTANCE_MM] [VESSEL_FACET_MM]
-//   [parallel] [unlimited] [improve] [target=DEG] [bend=DEG]
+//   [parallel] [unlimited] [improve] [target=DEG] [bend=DEG] [margin=DEG]
 // VESSEL_FACET_MM: facet size and distance/4 on the blood vessels' surfaces (0: global).
 // parallel: CGAL's TBB mode; unlimited: perturb and exude without their 30 s wall-clock limits
 // (they stop on their own criteria); improve: then pamtk's sliver removal (ImproveTetMesh), the
 // quality, conformity and volumes reported before and after, with where the worst tets are;
-// target= and bend=: its ImprovementOptions TargetAngle and MaximumSurfaceBend.
+// target=, bend= and margin=: its ImprovementOptions TargetAngle, MaximumSurfaceBend and
+// NeighbourhoodMargin.
 #include "LabelImageMesher.h"
 #include "MeshQuality.h"
 #include "ReferenceBody.h"
@@ -29,39 +30,24 @@ namespace
 {
 /// Where the tets are that miss the figures (smallest dihedral under 10 deg or largest
 /// over 165 deg): their material, how many of their faces lie on a surface (an interface or the
-/// boundary) and whether a vertex is on a feature curve (in tets of three materials or more).
+/// boundary) and whether a vertex is on a feature curve (in tets of three materials or more, or
+/// of two and on the boundary); each of the first 40 on a line.
 void WorstTets(const pamtk::meshing::TetMesh& m)
 {
-  struct Face
-  {
-    std::array<int, 3> Points;
-    int Tet;
-    bool operator<(const Face& o) const { return this->Points < o.Points; }
-  };
-  std::vector<Face> faces;
-  for (std::size_t t = 0; t < m.Tets.size(); ++t)
-    for (int skip = 0; skip < 4; ++skip)
-    {
-      Face f{ {}, int(t) };
-      for (int i = 0, k = 0; i < 4; ++i)
-        if (i != skip)
-          f.Points[std::size_t(k++)] = m.Tets[t][std::size_t(i)];
-      std::sort(f.Points.begin(), f.Points.end());
-      faces.push_back(f);
-    }
-  std::sort(faces.begin(), faces.end());
+  const std::vector<pamtk::meshing::TetFace> faces = pamtk::meshing::SortedTetFaces(m);
   std::vector<int> surfaceFaces(m.Tets.size(), 0);
-  for (std::size_t i = 0; i < faces.size();)
-  {
-    std::size_t j = i + 1;
-    while (j < faces.size() && faces[j].Points == faces[i].Points)
-      ++j;
-    const bool surface = j - i == 1 ||
-      m.Materials[std::size_t(faces[i].Tet)] != m.Materials[std::size_t(faces[i + 1].Tet)];
-    for (std::size_t k = i; k < j && surface; ++k)
-      ++surfaceFaces[std::size_t(faces[k].Tet)];
-    i = j;
-  }
+  std::vector<char> boundary(m.Points.size(), 0);
+  pamtk::meshing::ForEachFace(faces,
+    [&](std::size_t i, std::size_t count)
+    {
+      const bool surface = count == 1 ||
+        m.Materials[std::size_t(faces[i].Tet)] != m.Materials[std::size_t(faces[i + 1].Tet)];
+      for (std::size_t k = i; k < i + count && surface; ++k)
+        ++surfaceFaces[std::size_t(faces[k].Tet)];
+      if (count == 1)
+        for (int v : faces[i].Points)
+          boundary[std::size_t(v)] = 1;
+    });
   std::vector<std::set<int>> materials(m.Points.size());
   for (std::size_t t = 0; t < m.Tets.size(); ++t)
     for (int v : m.Tets[t])
@@ -78,12 +64,25 @@ void WorstTets(const pamtk::meshing::TetMesh& m)
     ++perMaterial[m.Materials[t]];
     ++bySurfaceFaces[std::size_t(surfaceFaces[t])];
     bool feature = false;
-    for (int v : m.Tets[t])
-      feature = feature || materials[std::size_t(v)].size() >= 3;
+    // Each vertex: free (inside one material), on one surface, or on a feature curve (where
+    // three materials meet, or two and the outside).
+    char kinds[5] = "....";
+    for (std::size_t i = 0; i < 4; ++i)
+    {
+      const std::size_t v = std::size_t(m.Tets[t][i]);
+      const std::size_t sides = materials[v].size() + std::size_t(boundary[v]);
+      feature = feature || sides >= 3;
+      kinds[i] = sides <= 1 ? 'f' : sides == 2 ? 's' : 'c';
+    }
     onFeature += feature;
+    if (total <= 40)
+      std::printf("  tet %zu: %s, dihedral %.2f - %.2f deg, %d faces on a surface, vertices %s "
+                  "(f free, s on one surface, c on a feature curve)\n",
+        t, pamtk::sources::TissueNames()[std::size_t(m.Materials[t])].c_str(), range[0], range[1],
+        surfaceFaces[t], kinds);
   }
   std::printf("tets under 10 deg or over 165 deg: %ld; with 0..4 faces on a surface: %ld %ld %ld "
-              "%ld %ld; with a vertex on a feature curve (3+ materials): %ld; per material:",
+              "%ld %ld; with a vertex on a feature curve: %ld; per material:",
     total, bySurfaceFaces[0], bySurfaceFaces[1], bySurfaceFaces[2], bySurfaceFaces[3],
     bySurfaceFaces[4], onFeature);
   for (const auto& [material, count] : perMaterial)
@@ -112,6 +111,8 @@ int main(int argc, char* argv[])
       improvement.TargetAngle = std::atof(flag.c_str() + 7);
     if (flag.rfind("bend=", 0) == 0)
       improvement.MaximumSurfaceBend = std::atof(flag.c_str() + 5);
+    if (flag.rfind("margin=", 0) == 0)
+      improvement.NeighbourhoodMargin = std::atof(flag.c_str() + 7);
     unlimited = unlimited || flag == "unlimited";
   }
   mesher.OptimizerTimeLimit = unlimited ? 0.0 : 30.0;
@@ -181,13 +182,13 @@ int main(int argc, char* argv[])
     const auto start = clock::now();
     const auto result = pamtk::meshing::ImproveTetMesh(improved, improvement);
     const double seconds = std::chrono::duration<double>(clock::now() - start).count();
-    std::printf("improvement (ImproveTetMesh, target %g deg, surface bend %g deg): %.2f s, %d "
-                "passes; %ld edge removals, "
+    std::printf("improvement (ImproveTetMesh, target %g deg, surface bend %g deg, neighbourhoods "
+                "+%g deg): %.2f s, %d passes; %ld edge removals, "
                 "%ld 2-3 flips, %ld vertex moves, %ld edge splits, %ld surface flips; tets under "
                 "the target %ld -> %ld\n",
-      improvement.TargetAngle, improvement.MaximumSurfaceBend, seconds, result.Passes,
-      result.EdgeRemovals, result.FaceFlips, result.SmoothedVertices, result.EdgeSplits,
-      result.SurfaceEdgeFlips, result.BadBefore, result.BadAfter);
+      improvement.TargetAngle, improvement.MaximumSurfaceBend, improvement.NeighbourhoodMargin,
+      seconds, result.Passes, result.EdgeRemovals, result.FaceFlips, result.SmoothedVertices,
+      result.EdgeSplits, result.SurfaceEdgeFlips, result.BadBefore, result.BadAfter);
     report(improved, "improved");
     WorstTets(improved);
   }

@@ -20,11 +20,13 @@
  * dihedral angle of SliverBound degrees; each unbounded in time by default, or at most
  * OptimizerTimeLimit seconds when that is > 0, which makes the mesh depend on the machine's
  * speed), then by pamtk's sliver removal (Improve, TetImprovement.h): edge removals, 2-3 flips,
- * smoothing of vertices inside one material, edge splits, and surface edge flips where the
- * surface bends by at most MaximumSurfaceBend, on every tet whose min(smallest dihedral angle,
- * 180 deg - largest) is under ImprovementAngle. Measured on the reference body at the paper's
- * density (3.3M tets, Benchmarks/README.md): the smallest dihedral angle 1.6 -> 8.2 deg, the
- * largest 177.4 -> 168.2 deg, tets under 15 deg 1.9% -> 0.013%, for 6 s after Mesh_3's 29 s;
+ * smoothing of vertices inside one material, edge splits, and, where the surface bends by at
+ * most MaximumSurfaceBend, vertex slides along a surface (keeping both materials' volumes) and
+ * surface edge flips, on every tet whose min(smallest dihedral angle, 180 deg - largest) is
+ * under ImprovementAngle, then on the neighbourhoods of those left up to 10 deg more. Measured
+ * on the reference body at the paper's density (3.3M tets, Benchmarks/README.md): the smallest
+ * dihedral angle about 1-2 -> 10.4-12.4 deg, the largest about 177 -> 164.9-167.7 deg, tets
+ * under 15 deg 1.9% -> 0.001%, for +30% of Mesh_3's time;
  * the materials' volumes unchanged to 0.01%. The output's field data `TetsUnderTarget` holds
  * the count before and after (2 components). Sizes <= 0 mean
  * the defaults: FacetSize 4 h, FacetDistance 1 h, DefaultCellSize 8 h with h the largest voxel
@@ -167,7 +169,9 @@ public:
   /**
    * Seconds per optimizer. 0 (default): no limit, the optimizers stop on their own criteria and
    * the same Seed gives the same mesh on any machine. A limit > 0 stops them by the wall clock:
-   * faster on big meshes, but the mesh then depends on the machine's speed and load.
+   * faster on big meshes, but the mesh then depends on the machine's speed and load. With
+   * Parallel, 0 is a cap of 10 x the refinement's time (at least 60 s): CGAL 5.5's parallel
+   * exuder was measured looping for more than 10 min where it ends in 5 s.
    */
   vtkSetClampMacro(OptimizerTimeLimit, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(OptimizerTimeLimit, double);
@@ -180,9 +184,9 @@ public:
   /**
    * Sliver removal after Mesh_3 (on by default; see the class description): the tets whose
    * min(smallest dihedral angle, 180 deg - largest) is under ImprovementAngle [deg] (default 15)
-   * are flipped, split or their free vertices moved; surface edges are flipped where the
-   * surface bends by at most MaximumSurfaceBend [deg] (default 20; 0 keeps every interface
-   * exactly).
+   * are flipped, split or their free vertices moved; where the surface bends by at most
+   * MaximumSurfaceBend [deg] (default 20; 0 keeps every interface exactly) vertices on one
+   * surface slide along it and surface edges are flipped.
    */
   vtkSetMacro(Improve, bool);
   vtkGetMacro(Improve, bool);

@@ -257,8 +257,10 @@ TEST(SurfaceLayerExtrusion, ElectrodeMaterialsAreFreeLabels)
   {
     ++after[material->GetValue(c)];
     if (electrode->GetValue(c) >= 0)
+    {
       EXPECT_TRUE(material->GetValue(c) == 4 || material->GetValue(c) == 5)
         << material->GetValue(c);
+    }
   }
   EXPECT_EQ(after[1], before[1]);
   EXPECT_EQ(after[3], before[3]);

@@ -198,8 +198,100 @@ TEST(TetImprovementCore, MeshThreeMeshKeepsItsInterfacesAndVolumes)
   for (int material : { 1, 2 })
     EXPECT_NEAR(Volume(flipped, material), Volume(mesh, material), 2e-3 * Volume(mesh, material));
   EXPECT_LE(f.BadAfter, r.BadAfter);
-  // The points: only added (edge splits), the input's first and unmoved where on a surface.
+  // The points: only added (edge splits), the input's first.
   ASSERT_GE(flipped.Points.size(), mesh.Points.size());
+}
+
+namespace
+{
+/// A box of n x n x n unit cubes from (0, 0, -n/2), each split into the 6 tets of Kuhn's
+/// subdivision (conformal across cubes); material 1 under z = 0, 2 above.
+TetMesh KuhnBox(int n)
+{
+  TetMesh m;
+  auto id = [&](int i, int j, int k) { return (k * (n + 1) + j) * (n + 1) + i; };
+  for (int k = 0; k <= n; ++k)
+    for (int j = 0; j <= n; ++j)
+      for (int i = 0; i <= n; ++i)
+        m.Points.push_back({ double(i), double(j), double(k - n / 2) });
+  const int axes[6][3] = { { 0, 1, 2 }, { 0, 2, 1 }, { 1, 0, 2 }, { 1, 2, 0 }, { 2, 0, 1 },
+    { 2, 1, 0 } };
+  for (int k = 0; k < n; ++k)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i)
+        for (const auto& order : axes)
+        {
+          std::array<int, 3> at{ i, j, k };
+          std::array<int, 4> tet;
+          tet[0] = id(i, j, k);
+          for (int step = 0; step < 3; ++step)
+          {
+            ++at[std::size_t(order[step])];
+            tet[std::size_t(step + 1)] = id(at[0], at[1], at[2]);
+          }
+          m.Tets.push_back(tet);
+          m.Materials.push_back(k < n / 2 ? 1 : 2);
+        }
+  Orient(m);
+  return m;
+}
+}
+
+TEST(TetImprovementCore, SurfaceVerticesSlideAlongTheirSurface)
+{
+  // A vertex of the flat interface z = 0 and one of the flat boundary x = 0 pushed along their
+  // surfaces: sliding brings their tets back up, the interface stays at z = 0 and the
+  // boundary at x = 0 (to rounding), and both materials keep their volumes.
+  TetMesh m = KuhnBox(4);
+  const int onInterface = (2 * 5 + 2) * 5 + 2, onBoundary = (3 * 5 + 2) * 5 + 0;
+  ASSERT_EQ(m.Points[std::size_t(onInterface)], (pamtk::Vec3{ 2.0, 2.0, 0.0 }));
+  ASSERT_EQ(m.Points[std::size_t(onBoundary)], (pamtk::Vec3{ 0.0, 2.0, 1.0 }));
+  m.Points[std::size_t(onInterface)] = { 2.7, 2.6, 0.0 };
+  m.Points[std::size_t(onBoundary)] = { 0.0, 2.7, 1.6 };
+  const double v1 = Volume(m, 1), v2 = Volume(m, 2), before = Worst(m);
+  ImprovementOptions options;
+  options.TargetAngle = 30.0;
+  options.EdgeRemoval = options.FaceFlips = options.EdgeSplits = false;
+  options.NeighbourhoodMargin = 0.0;
+  TetMesh fixed = m;
+  options.SurfaceSmoothing = false;
+  ImproveTetMesh(fixed, options);
+  EXPECT_EQ(fixed.Points[std::size_t(onInterface)], m.Points[std::size_t(onInterface)]);
+  EXPECT_EQ(fixed.Points[std::size_t(onBoundary)], m.Points[std::size_t(onBoundary)]);
+
+  options.SurfaceSmoothing = true;
+  const ImprovementResult r = ImproveTetMesh(m, options);
+  EXPECT_GT(r.SmoothedVertices, 0);
+  EXPECT_GT(Worst(m), before + 10.0);
+  const pamtk::Vec3& p = m.Points[std::size_t(onInterface)];
+  EXPECT_LT(std::hypot(p[0] - 2.0, p[1] - 2.0), 0.3);
+  const pamtk::Vec3& q = m.Points[std::size_t(onBoundary)];
+  EXPECT_LT(std::hypot(q[1] - 2.0, q[2] - 1.0), 0.3);
+  for (const auto& [f0, f1, f2, a, b] : Surfaces(m))
+    for (int v : { f0, f1, f2 })
+    {
+      const pamtk::Vec3& x = m.Points[std::size_t(v)];
+      if (a == 1 && b == 2)
+      {
+        EXPECT_NEAR(x[2], 0.0, 1e-12);
+      }
+      else if (x[0] < 0.5 && std::abs(x[1] - 2.0) < 1.0 && std::abs(x[2] - 1.0) < 1.0)
+      {
+        EXPECT_NEAR(x[0], 0.0, 1e-12); // the boundary x = 0 around the pushed vertex
+      }
+    }
+  std::cout << "measured: worst quality " << before << " -> " << Worst(m) << " deg; vertices at ("
+            << p[0] << ", " << p[1] << ") and (" << q[1] << ", " << q[2] << ")\n";
+  EXPECT_NEAR(Volume(m, 1), v1, 1e-12);
+  EXPECT_NEAR(Volume(m, 2), v2, 1e-12);
+  EXPECT_TRUE(CheckConformity(m).Conformal());
+
+  // A vertex where the surface bends by more than MaximumSurfaceBend (the box's edge) stays.
+  TetMesh corner = KuhnBox(4);
+  const int onEdge = (1 * 5 + 0) * 5 + 0; // (0, 0, -1): on the edge x = y = 0
+  corner.Points[std::size_t(onEdge)] = { 0.0, 0.0, -1.4 };
+  ImproveTetMesh(corner, options);
+  EXPECT_EQ(corner.Points[std::size_t(onEdge)], (pamtk::Vec3{ 0.0, 0.0, -1.4 }));
 }
 
 TEST(TetImprovementCore, BadInputIsAnError)

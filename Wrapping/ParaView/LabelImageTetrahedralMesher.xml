@@ -109,7 +109,7 @@
       </DoubleVectorProperty>
       <DoubleVectorProperty name="MaximumSurfaceBend" panel_visibility="advanced" command="SetMaximumSurfaceBend" number_of_elements="1" default_values="20">
         <DoubleRangeDomain name="range" min="0" max="90"/>
-        <Documentation>[deg] surface edges are flipped (a flat tet on an interface goes to the other side, moving the surface by its thickness) where the surface bends by at most this; 0 keeps every interface exactly.</Documentation>
+        <Documentation>[deg] where the surface bends by at most this, vertices on one surface slide along it (both materials keep their volumes) and surface edges are flipped (a flat tet on an interface goes to the other side, moving the surface by its thickness); 0 keeps every interface exactly.</Documentation>
         <Hints>
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Improve" value="1"/>
         </Hints>

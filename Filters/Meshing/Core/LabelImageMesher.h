@@ -80,7 +80,8 @@ struct MesherOptions
   /// [s] per optimizer; 0 (default): none, so that the optimizers stop on their own criteria
   /// (perturb and exude at SliverBound or when no move improves) and the same Seed gives the
   /// same mesh on any machine. A limit > 0 stops them by the wall clock: the mesh then depends
-  /// on the machine's speed and load at that moment.
+  /// on the machine's speed and load at that moment. With Parallel, 0 is a cap of 10 x the
+  /// refinement's time (at least 60 s): CGAL 5.5's parallel exuder can loop.
   double OptimizerTimeLimit = 0.0;
   double SliverBound = 12.0; ///< [deg] perturb and exude stop above this min dihedral
   unsigned Seed = 0;         ///< CGAL's default random: the same seed, the same mesh
@@ -88,8 +89,9 @@ struct MesherOptions
   /// depends on thread scheduling, so Seed no longer makes it reproducible.
   bool Parallel = false;
   /// After Mesh_3: pamtk's sliver removal (TetImprovement.h) on the tets whose
-  /// min(smallest dihedral, 180 - largest) is under ImprovementAngle [deg], surface edge flips
-  /// where the surface bends by at most MaximumSurfaceBend [deg] (0: interfaces kept exactly).
+  /// min(smallest dihedral, 180 - largest) is under ImprovementAngle [deg]; vertex slides
+  /// along surfaces and surface edge flips where the surface bends by at most
+  /// MaximumSurfaceBend [deg] (0: interfaces kept exactly).
   bool Improve = true;
   double ImprovementAngle = 15.0;
   double MaximumSurfaceBend = 20.0;

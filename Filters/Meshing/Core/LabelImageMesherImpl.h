@@ -27,11 +27,13 @@
 #include <CGAL/refine_mesh_3.h>
 
 #include <algorithm>
+#include <chrono>
 #include <climits>
 #include <cmath>
 #include <cstring>
 #include <limits>
 #include <set>
+#include <type_traits>
 #include <unordered_map>
 
 namespace pamtk::meshing::detail
@@ -239,8 +241,17 @@ TetMesh Mesh(const LabelImage& image, const MesherOptions& options, const std::s
       CGAL::Mesh_3::internal::init_c3t3(c3t3, domain, criteria, -1);
   }
   report(0.1, "refinement");
+  const auto refinementStart = std::chrono::steady_clock::now();
   CGAL::refine_mesh_3(c3t3, domain, criteria, params::no_perturb(), params::no_exude());
-  const double limit = std::max(0.0, options.OptimizerTimeLimit);
+  double limit = std::max(0.0, options.OptimizerTimeLimit);
+  // CGAL 5.5's parallel exuder was measured looping (at the paper's density, both cores in
+  // lock contention for more than 10 min where it ends in 5 s; CGAL fixed an infinite loop of
+  // parallel Mesh_3 after 5.5, its pull request 9342): in parallel mode no limit means a cap of
+  // 10 x the refinement's time, at least 60 s.
+  if (std::is_same_v<Concurrency, CGAL::Parallel_tag> && limit == 0.0)
+    limit = std::max(60.0,
+      10.0 *
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - refinementStart).count());
   if (options.Odt)
   {
     report(0.5, "ODT");

@@ -185,16 +185,16 @@ std::array<double, 2> DihedralRange(const Vec3& a, const Vec3& b, const Vec3& c,
       normal = -1.0 * normal;
     n[std::size_t(opposite)] = Normalized(normal);
   }
-  double lo = 180.0, hi = 0.0;
+  // The angle grows with the cosine of the normals: two acos for the extremes, not six.
+  double lo = 1.0, hi = -1.0;
   for (std::size_t k = 0; k < 4; ++k)
     for (std::size_t l = k + 1; l < 4; ++l)
     {
       const double cosine = std::clamp(Dot(n[k], n[l]), -1.0, 1.0);
-      const double angle = 180.0 - std::acos(cosine) * 180.0 / M_PI;
-      lo = std::min(lo, angle);
-      hi = std::max(hi, angle);
+      lo = std::min(lo, cosine);
+      hi = std::max(hi, cosine);
     }
-  return { lo, hi };
+  return { 180.0 - std::acos(lo) * 180.0 / M_PI, 180.0 - std::acos(hi) * 180.0 / M_PI };
 }
 
 TetQuality MeasureTetQuality(const TetMesh& mesh, std::size_t t)
@@ -257,61 +257,79 @@ QualityReport ReportQuality(const TetMesh& mesh, double binWidth)
   return report;
 }
 
+std::vector<TetFace> SortedTetFaces(const TetMesh& mesh)
+{
+  // A counting sort by the smallest point, then a sort of each point's few faces (tens), not
+  // one sort of all of them.
+  const std::size_t points = mesh.Points.size();
+  std::vector<std::size_t> start(points + 1, 0);
+  auto sorted = [&](std::size_t t)
+  {
+    std::array<int, 4> v = mesh.Tets[t];
+    std::sort(v.begin(), v.end());
+    if (v[0] < 0 || std::size_t(v[3]) >= points)
+      throw std::invalid_argument("tet " + std::to_string(t) + " names a point out of range");
+    return v;
+  };
+  for (std::size_t t = 0; t < mesh.Tets.size(); ++t)
+  {
+    const std::array<int, 4> v = sorted(t);
+    start[std::size_t(v[0]) + 1] += 3; // the faces without v[1], v[2], v[3] start at v[0]
+    start[std::size_t(v[1]) + 1] += 1; // the face without v[0]
+  }
+  for (std::size_t i = 0; i < points; ++i)
+    start[i + 1] += start[i];
+  std::vector<TetFace> faces(4 * mesh.Tets.size());
+  std::vector<std::size_t> next(start.begin(), start.end() - 1);
+  for (std::size_t t = 0; t < mesh.Tets.size(); ++t)
+  {
+    const std::array<int, 4> v = sorted(t);
+    const int tet = int(t);
+    faces[next[std::size_t(v[1])]++] = { { v[1], v[2], v[3] }, tet };
+    faces[next[std::size_t(v[0])]++] = { { v[0], v[2], v[3] }, tet };
+    faces[next[std::size_t(v[0])]++] = { { v[0], v[1], v[3] }, tet };
+    faces[next[std::size_t(v[0])]++] = { { v[0], v[1], v[2] }, tet };
+  }
+  for (std::size_t i = 0; i < points; ++i)
+    std::sort(
+      faces.begin() + std::ptrdiff_t(start[i]), faces.begin() + std::ptrdiff_t(start[i + 1]));
+  return faces;
+}
+
 Conformity CheckConformity(const TetMesh& mesh)
 {
-  // Every face of every tet by its sorted points, with its tet's material; sorted, equal faces
-  // are neighbours (a vector and a sort: 4 faces x 3.4M tets in about a second, where a map
-  // would take ten times that and its nodes).
-  struct Face
-  {
-    std::array<int, 3> Points;
-    int Material;
-    bool operator<(const Face& o) const { return this->Points < o.Points; }
-  };
   Conformity c;
   std::vector<std::array<int, 4>> sortedTets(mesh.Tets);
   for (auto& t : sortedTets)
     std::sort(t.begin(), t.end());
-  std::vector<Face> faces;
-  faces.reserve(4 * sortedTets.size());
-  for (std::size_t t = 0; t < sortedTets.size(); ++t)
-  {
-    const auto& v = sortedTets[t];
-    const int material = mesh.Materials.empty() ? 0 : mesh.Materials[t];
-    faces.push_back({ { v[1], v[2], v[3] }, material });
-    faces.push_back({ { v[0], v[2], v[3] }, material });
-    faces.push_back({ { v[0], v[1], v[3] }, material });
-    faces.push_back({ { v[0], v[1], v[2] }, material });
-  }
   std::sort(sortedTets.begin(), sortedTets.end());
   for (std::size_t t = 1; t < sortedTets.size(); ++t)
     c.DuplicateTets += sortedTets[t] == sortedTets[t - 1];
-  std::sort(faces.begin(), faces.end());
+  auto material = [&](const TetFace& f)
+  { return mesh.Materials.empty() ? 0 : mesh.Materials[std::size_t(f.Tet)]; };
+  const std::vector<TetFace> faces = SortedTetFaces(mesh);
   std::vector<std::array<int, 2>> boundaryEdges;
   std::vector<std::array<int, 3>> boundary;
-  for (std::size_t i = 0; i < faces.size();)
-  {
-    std::size_t j = i + 1;
-    while (j < faces.size() && faces[j].Points == faces[i].Points)
-      ++j;
-    const auto& f = faces[i].Points;
-    if (j - i == 1)
+  ForEachFace(faces,
+    [&](std::size_t i, std::size_t count)
     {
-      ++c.BoundaryFaces;
-      boundary.push_back(f);
-      boundaryEdges.push_back({ f[0], f[1] });
-      boundaryEdges.push_back({ f[0], f[2] });
-      boundaryEdges.push_back({ f[1], f[2] });
-    }
-    else if (j - i == 2)
-    {
-      ++c.InteriorFaces;
-      c.InterfaceFaces += faces[i].Material != faces[i + 1].Material;
-    }
-    else
-      ++c.OverSharedFaces;
-    i = j;
-  }
+      const auto& f = faces[i].Points;
+      if (count == 1)
+      {
+        ++c.BoundaryFaces;
+        boundary.push_back(f);
+        boundaryEdges.push_back({ f[0], f[1] });
+        boundaryEdges.push_back({ f[0], f[2] });
+        boundaryEdges.push_back({ f[1], f[2] });
+      }
+      else if (count == 2)
+      {
+        ++c.InteriorFaces;
+        c.InterfaceFaces += material(faces[i]) != material(faces[i + 1]);
+      }
+      else
+        ++c.OverSharedFaces;
+    });
   c.HangingVertices = CountHangingVertices(mesh, boundary);
   std::sort(boundaryEdges.begin(), boundaryEdges.end());
   for (std::size_t i = 0; i < boundaryEdges.size();)

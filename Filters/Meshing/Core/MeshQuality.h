@@ -21,6 +21,31 @@ double TetRadiusRatio(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d
 /// The same of the tet (a, b, c, d), either orientation.
 std::array<double, 2> DihedralRange(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d);
 
+/// A face of a tet: its points sorted, and the tet.
+struct TetFace
+{
+  std::array<int, 3> Points;
+  int Tet;
+  bool operator<(const TetFace& o) const { return this->Points < o.Points; }
+};
+/// Every face of every tet (4 per tet), sorted so that the copies of one face are neighbours: a
+/// run of one copy is a boundary face, of two an interior one (a vector, not a map and its
+/// nodes). Throws std::invalid_argument for a tet naming a point out of range.
+std::vector<TetFace> SortedTetFaces(const TetMesh& mesh);
+/// Calls visit(first, count) for each run of equal faces of SortedTetFaces' output.
+template <class Visit>
+void ForEachFace(const std::vector<TetFace>& faces, Visit visit)
+{
+  for (std::size_t i = 0; i < faces.size();)
+  {
+    std::size_t j = i + 1;
+    while (j < faces.size() && faces[j].Points == faces[i].Points)
+      ++j;
+    visit(i, j - i);
+    i = j;
+  }
+}
+
 /// The measures of one tet.
 struct TetQuality
 {
@@ -94,6 +119,7 @@ struct Conformity
       this->HangingVertices == 0;
   }
 };
+/// Throws std::invalid_argument for a tet naming a point out of range.
 Conformity CheckConformity(const TetMesh& mesh);
 }
 

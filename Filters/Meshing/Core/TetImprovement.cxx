@@ -65,48 +65,65 @@ public:
   {
     ImprovementResult result;
     std::tie(result.WorstBefore, result.BadBefore) = this->Worst();
-    for (int pass = 0; pass < this->Options.MaximumPasses; ++pass)
+    const int rounds = this->Options.NeighbourhoodMargin > 0.0 ? 3 : 0;
+    const double steps = this->Options.MaximumPasses * (1.0 + rounds);
+    int step = 0;
+    auto passes = [&](const std::function<std::vector<int>()>& candidates, double target)
     {
-      std::vector<std::pair<double, int>> bad;
-      for (std::size_t t = 0; t < this->Mesh.Tets.size(); ++t)
-        if (this->Alive[t] && this->Quality[t] < this->Options.TargetAngle)
-          bad.emplace_back(this->Quality[t], int(t));
-      std::sort(bad.begin(), bad.end());
       long changes = 0;
-      for (const auto& [q, t] : bad)
+      for (int pass = 0; pass < this->Options.MaximumPasses; ++pass)
       {
-        if (!this->Alive[std::size_t(t)] || this->Quality[std::size_t(t)] != q)
-          continue;
-        if (this->Options.EdgeRemoval && this->RemoveAnEdge(t))
-        {
-          ++result.EdgeRemovals;
-          ++changes;
-        }
-        else if (this->Options.FaceFlips && this->FlipAFace(t))
-        {
-          ++result.FaceFlips;
-          ++changes;
-        }
-        else if (this->Options.Smoothing && this->SmoothAVertex(t))
-        {
-          ++result.SmoothedVertices;
-          ++changes;
-        }
-        else if (this->Options.EdgeSplits && this->SplitAnEdge(t))
-        {
-          ++result.EdgeSplits;
-          ++changes;
-        }
-        else if (this->Options.MaximumSurfaceBend > 0.0 && this->FlipASurfaceEdge(t))
-        {
-          ++result.SurfaceEdgeFlips;
-          ++changes;
-        }
+        const long before = changes;
+        changes += this->Pass(candidates(), target, result);
+        ++result.Passes;
+        if (progress)
+          progress(std::min(1.0, ++step / steps));
+        if (changes == before)
+          break;
       }
-      result.Passes = pass + 1;
-      if (progress)
-        progress(double(pass + 1) / this->Options.MaximumPasses);
-      if (changes == 0)
+      return changes;
+    };
+    const double target = this->Options.TargetAngle;
+    auto underTarget = [&]
+    {
+      std::vector<int> bad;
+      for (std::size_t t = 0; t < this->Mesh.Tets.size(); ++t)
+        if (this->Alive[t] && this->Quality[t] < target)
+          bad.push_back(int(t));
+      return bad;
+    };
+    passes(underTarget, target);
+    // The tets left under the target are boxed in by their neighbours: those (sharing a vertex
+    // with them) are worked on up to the neighbourhood's target, then the rest again.
+    for (int round = 0; round < rounds; ++round)
+    {
+      std::vector<int> neighbourhood;
+      for (int t : underTarget())
+        for (int v : this->Mesh.Tets[std::size_t(t)])
+          for (int u : this->Incident[std::size_t(v)])
+            if (this->Alive[std::size_t(u)])
+              neighbourhood.push_back(u);
+      std::sort(neighbourhood.begin(), neighbourhood.end());
+      neighbourhood.erase(
+        std::unique(neighbourhood.begin(), neighbourhood.end()), neighbourhood.end());
+      if (neighbourhood.empty())
+        break;
+      // The neighbourhood and the tets its changes make (appended after `made`).
+      const std::size_t made = this->Mesh.Tets.size();
+      const long around = passes(
+        [&]
+        {
+          std::vector<int> alive;
+          for (int t : neighbourhood)
+            if (this->Alive[std::size_t(t)])
+              alive.push_back(t);
+          for (std::size_t t = made; t < this->Mesh.Tets.size(); ++t)
+            if (this->Alive[t])
+              alive.push_back(int(t));
+          return alive;
+        },
+        target + this->Options.NeighbourhoodMargin);
+      if (around == 0 || passes(underTarget, target) == 0)
         break;
     }
     this->Compact();
@@ -115,6 +132,37 @@ public:
   }
 
 private:
+  /// One pass over the candidate tets under the target, worst first: the first operation that
+  /// raises the worst quality around each. Returns the changes made.
+  long Pass(const std::vector<int>& candidates, double target, ImprovementResult& result)
+  {
+    std::vector<std::pair<double, int>> bad;
+    for (int t : candidates)
+      if (this->Quality[std::size_t(t)] < target)
+        bad.emplace_back(this->Quality[std::size_t(t)], t);
+    std::sort(bad.begin(), bad.end());
+    long changes = 0;
+    for (const auto& [q, t] : bad)
+    {
+      if (!this->Alive[std::size_t(t)] || this->Quality[std::size_t(t)] != q)
+        continue;
+      if (this->Options.EdgeRemoval && this->RemoveAnEdge(t))
+        ++result.EdgeRemovals;
+      else if (this->Options.FaceFlips && this->FlipAFace(t))
+        ++result.FaceFlips;
+      else if (this->Options.Smoothing && this->SmoothAVertex(t))
+        ++result.SmoothedVertices;
+      else if (this->Options.EdgeSplits && this->SplitAnEdge(t))
+        ++result.EdgeSplits;
+      else if (this->Options.MaximumSurfaceBend > 0.0 && this->FlipASurfaceEdge(t))
+        ++result.SurfaceEdgeFlips;
+      else
+        continue;
+      ++changes;
+    }
+    return changes;
+  }
+
   double Q(const Tet& t) const
   {
     const auto& p = this->Mesh.Points;
@@ -138,37 +186,17 @@ private:
   /// Vertices on a boundary face or on a face between two materials: they never move.
   void MarkFixedVertices()
   {
-    struct Face
-    {
-      std::array<int, 3> Points;
-      int Material;
-      bool operator<(const Face& o) const { return this->Points < o.Points; }
-    };
-    std::vector<Face> faces;
-    faces.reserve(4 * this->Mesh.Tets.size());
-    for (std::size_t t = 0; t < this->Mesh.Tets.size(); ++t)
-      for (int skip = 0; skip < 4; ++skip)
-      {
-        Face f{ {}, this->Mesh.Materials[t] };
-        int m = 0;
-        for (int i = 0; i < 4; ++i)
-          if (i != skip)
-            f.Points[std::size_t(m++)] = this->Mesh.Tets[t][std::size_t(i)];
-        std::sort(f.Points.begin(), f.Points.end());
-        faces.push_back(f);
-      }
-    std::sort(faces.begin(), faces.end());
+    const std::vector<TetFace> faces = SortedTetFaces(this->Mesh);
     this->Fixed.assign(this->Mesh.Points.size(), 0);
-    for (std::size_t i = 0; i < faces.size();)
-    {
-      std::size_t j = i + 1;
-      while (j < faces.size() && faces[j].Points == faces[i].Points)
-        ++j;
-      if (j - i != 2 || faces[i].Material != faces[i + 1].Material)
-        for (int v : faces[i].Points)
-          this->Fixed[std::size_t(v)] = 1;
-      i = j;
-    }
+    ForEachFace(faces,
+      [&](std::size_t i, std::size_t count)
+      {
+        const auto material = [&](std::size_t k)
+        { return this->Mesh.Materials[std::size_t(faces[k].Tet)]; };
+        if (count != 2 || material(i) != material(i + 1))
+          for (int v : faces[i].Points)
+            this->Fixed[std::size_t(v)] = 1;
+      });
   }
 
   /// The alive tets holding all of the given vertices.
@@ -531,7 +559,6 @@ private:
   /// quality around the edge rises, else undone.
   bool FlipASurfaceEdge(int t)
   {
-    const Tet tet = this->Mesh.Tets[std::size_t(t)];
     const int material = this->Mesh.Materials[std::size_t(t)];
     int across[4], constrained[4], count = 0;
     for (int k = 0; k < 4; ++k)
@@ -622,7 +649,8 @@ private:
     return true;
   }
 
-  /// Moves a free vertex of tet t (inside one material) where its tets' worst quality is higher.
+  /// Moves a vertex of tet t where its tets' worst quality is higher: a free one (inside one
+  /// material) anywhere, one on a surface along it (SurfaceFan).
   bool SmoothAVertex(int t)
   {
     const Tet tet = this->Mesh.Tets[std::size_t(t)];
@@ -630,7 +658,175 @@ private:
     for (int v : tet)
       if (!this->Fixed[std::size_t(v)])
         moved = this->Smooth(v) || moved;
+      else if (this->Options.SurfaceSmoothing && this->Options.MaximumSurfaceBend > 0.0)
+      {
+        SurfaceFan fan;
+        if (this->FanOf(v, fan))
+          moved = this->Smooth(v, &fan) || moved;
+      }
     return moved;
+  }
+
+  /// The surface around a vertex that may slide along it: its faces on one surface (between one
+  /// pair of materials, or one material and the outside) closing once around it, within
+  /// MaximumSurfaceBend of their mean normal; and the volume of the tets on the side the normal
+  /// points away from, whose gradient in the vertex's position keeps that volume (and so both
+  /// materials') as the vertex moves.
+  struct SurfaceFan
+  {
+    std::vector<std::array<int, 2>> Edges; ///< the faces (v, u, w), normal out of Side
+    int Side = 0;                          ///< the material the normal points away from
+    Vec3 Normal{ 0.0, 0.0, 0.0 };          ///< the faces' mean normal, unit
+    Vec3 VolumeGradient{ 0.0, 0.0, 0.0 };  ///< of 6 x the volume of Side's tets around v
+    Vec3 Start{ 0.0, 0.0, 0.0 };
+  };
+
+  bool FanOf(int v, SurfaceFan& fan) const
+  {
+    const auto& p = this->Mesh.Points;
+    // The faces holding v, by their two other points: each in one tet of v's star (on the
+    // boundary) or two (the tet beyond a face holding v holds v too), so no search outside it.
+    struct StarFace
+    {
+      std::array<int, 2> Others;
+      int Tet, Opposite; // the tet and its vertex off the face
+      bool operator<(const StarFace& o) const { return this->Others < o.Others; }
+    };
+    std::vector<StarFace> faces;
+    for (int t : this->Incident[std::size_t(v)])
+    {
+      if (!this->Alive[std::size_t(t)])
+        continue;
+      const Tet& tet = this->Mesh.Tets[std::size_t(t)];
+      for (std::size_t k = 0; k < 4; ++k)
+        if (tet[k] != v)
+        {
+          std::array<int, 2> others{ -1, -1 };
+          for (std::size_t i = 0; i < 4; ++i)
+            if (i != k && tet[i] != v)
+              (others[0] < 0 ? others[0] : others[1]) = tet[i];
+          if (others[0] > others[1])
+            std::swap(others[0], others[1]);
+          faces.push_back({ others, t, tet[k] });
+        }
+    }
+    std::sort(faces.begin(), faces.end());
+    std::array<int, 2> pair{ 0, 0 };
+    bool first = true;
+    std::map<int, int> degree;
+    for (std::size_t i = 0; i < faces.size();)
+    {
+      std::size_t j = i + 1;
+      while (j < faces.size() && faces[j].Others == faces[i].Others)
+        ++j;
+      if (j - i > 2)
+        return false; // a face in three tets: not a valid mesh around v
+      const int material = this->Mesh.Materials[std::size_t(faces[i].Tet)];
+      const int beyond = j - i == 1 ? -1 : this->Mesh.Materials[std::size_t(faces[i + 1].Tet)];
+      if (beyond != material)
+      {
+        const std::array<int, 2> key{ std::min(material, beyond), std::max(material, beyond) };
+        if (first)
+          pair = key;
+        else if (key != pair)
+          return false; // on a feature curve or corner: several surfaces meet at v
+        first = false;
+        // The face (v, x, y) oriented with its normal away from its tet of the larger material
+        // (outwards on the boundary).
+        const StarFace& f = material == key[1] ? faces[i] : faces[i + 1];
+        int x = f.Others[0], y = f.Others[1];
+        const Vec3 n =
+          Cross(p[std::size_t(x)] - p[std::size_t(v)], p[std::size_t(y)] - p[std::size_t(v)]);
+        if (Dot(n, p[std::size_t(f.Opposite)] - p[std::size_t(v)]) > 0.0)
+          std::swap(x, y);
+        fan.Edges.push_back({ x, y });
+        ++degree[x];
+        ++degree[y];
+      }
+      i = j;
+    }
+    if (fan.Edges.size() < 3 || degree.size() != fan.Edges.size())
+      return false;
+    for (const auto& [u, d] : degree)
+      if (d != 2)
+        return false;
+    // One cycle (not two sheets touching at v): walk it.
+    std::map<int, int> next;
+    for (const auto& e : fan.Edges)
+      next[e[0]] = e[1];
+    if (next.size() != fan.Edges.size())
+      return false;
+    std::size_t length = 0;
+    for (int w = fan.Edges[0][0];;)
+    {
+      w = next[w];
+      ++length;
+      if (w == fan.Edges[0][0] || length > fan.Edges.size())
+        break;
+    }
+    if (length != fan.Edges.size())
+      return false;
+    fan.Side = pair[1];
+    fan.Start = p[std::size_t(v)];
+    for (const auto& e : fan.Edges)
+      fan.Normal =
+        fan.Normal + Cross(p[std::size_t(e[0])] - fan.Start, p[std::size_t(e[1])] - fan.Start);
+    fan.Normal = Normalized(fan.Normal);
+    if (!this->FanWithinBend(fan, fan.Start))
+      return false;
+    // 6 V of Side's tets around v is affine in v's position: its gradient from differences.
+    const double h = 1.0;
+    auto sixVolume = [&](const Vec3& at)
+    {
+      double sum = 0.0;
+      for (int t : this->Incident[std::size_t(v)])
+        if (this->Alive[std::size_t(t)] && this->Mesh.Materials[std::size_t(t)] == fan.Side)
+        {
+          std::array<Vec3, 4> corner;
+          for (std::size_t i = 0; i < 4; ++i)
+          {
+            const int w = this->Mesh.Tets[std::size_t(t)][i];
+            corner[i] = w == v ? at : p[std::size_t(w)];
+          }
+          sum += SixSignedVolume(corner[0], corner[1], corner[2], corner[3]);
+        }
+      return sum;
+    };
+    const double base = sixVolume(fan.Start);
+    for (std::size_t d = 0; d < 3; ++d)
+    {
+      Vec3 at = fan.Start;
+      at[d] += h;
+      fan.VolumeGradient[d] = (sixVolume(at) - base) / h;
+    }
+    // Side's volume grows as v moves along the normal (out of Side); a fan whose volume hardly
+    // changes along its normal cannot keep it by a normal correction.
+    return Dot(fan.VolumeGradient, fan.Normal) > 0.5 * Norm(fan.VolumeGradient);
+  }
+
+  /// Every face of the fan, with v at `at`, within MaximumSurfaceBend of the fan's normal.
+  bool FanWithinBend(const SurfaceFan& fan, const Vec3& at) const
+  {
+    const auto& p = this->Mesh.Points;
+    const double cosBend = std::cos(this->Options.MaximumSurfaceBend * M_PI / 180.0);
+    for (const auto& e : fan.Edges)
+    {
+      const Vec3 n = Normalized(Cross(p[std::size_t(e[0])] - at, p[std::size_t(e[1])] - at));
+      if (!(Dot(n, fan.Normal) >= cosBend))
+        return false;
+    }
+    return true;
+  }
+
+  /// A position on the fan's surface: `at` moved along the normal so that Side's volume is
+  /// that at the start (6 V is affine in the position).
+  static Vec3 OnFan(const SurfaceFan& fan, const Vec3& at)
+  {
+    const Vec3 shift = at - fan.Start;
+    const Vec3 tangential = shift - Dot(shift, fan.Normal) * fan.Normal;
+    const double correction =
+      -Dot(fan.VolumeGradient, tangential) / Dot(fan.VolumeGradient, fan.Normal);
+    return fan.Start + tangential + correction * fan.Normal;
   }
 
   double StarQuality(int v, const Vec3& at)
@@ -646,7 +842,10 @@ private:
     return q;
   }
 
-  bool Smooth(int v)
+  /// Moves vertex v where its tets' worst quality is higher: towards its neighbours' centroid,
+  /// then up the worst tet's quality gradient. With a fan, along the surface (each position
+  /// tangential to it, corrected to keep the volumes, its faces within the bend).
+  bool Smooth(int v, const SurfaceFan* fan = nullptr)
   {
     const std::vector<int>& star = this->Incident[std::size_t(v)];
     Vec3 centroid{ 0.0, 0.0, 0.0 };
@@ -675,14 +874,21 @@ private:
       return false;
     centroid = (1.0 / count) * centroid;
     length /= count;
+    auto place = [&](const Vec3& at) { return fan ? OnFan(*fan, at) : at; };
+    auto score = [&](const Vec3& at)
+    {
+      if (fan && !this->FanWithinBend(*fan, at))
+        return -std::numeric_limits<double>::infinity();
+      return this->StarQuality(v, at);
+    };
     const Vec3 start = this->Mesh.Points[std::size_t(v)];
     Vec3 bestAt = start;
     double best = worst;
     // Towards the centroid.
     for (double s : { 1.0, 0.5, 0.25 })
     {
-      const Vec3 at = Lerp(start, centroid, s);
-      const double q = this->StarQuality(v, at);
+      const Vec3 at = place(Lerp(start, centroid, s));
+      const double q = score(at);
       if (q > best)
       {
         best = q;
@@ -721,14 +927,16 @@ private:
         gradient[d] = (plus - minus) / (2.0 * h);
       }
       p = saved;
+      if (fan)
+        gradient = gradient - Dot(gradient, fan->Normal) * fan->Normal;
       const double norm = Norm(gradient);
       if (!(norm > 0.0))
         break;
       bool improved = false;
       for (double s : { 0.2, 0.1, 0.05, 0.02 })
       {
-        const Vec3 at = bestAt + (s * length / norm) * gradient;
-        const double q = this->StarQuality(v, at);
+        const Vec3 at = place(bestAt + (s * length / norm) * gradient);
+        const double q = score(at);
         if (q > best + 1e-9)
         {
           best = q;

@@ -3,7 +3,8 @@
 // boundary and every material's volume exactly. Plain C++, no VTK types.
 //
 // What it does to a tet whose quality q = min(smallest dihedral, 180 deg - largest dihedral)
-// is under the target, worst first, pass after pass until a pass changes nothing:
+// is under the target, worst first, pass after pass until a pass changes nothing (then the same
+// on the neighbourhoods of the tets left, up to a higher target, and again on all):
 // - edge removal (Shewchuk 2002, "Two discrete optimization algorithms for the topological
 //   improvement of tetrahedral meshes"): the m tets around an edge inside one material replaced
 //   by the 2 (m - 2) tets of the best triangulation of their ring (Klincsek's dynamic programme;
@@ -12,12 +13,18 @@
 // - smoothing of a vertex inside one material (on no interface and not on the boundary): moved
 //   towards its neighbours' centroid or up the worst tet's quality gradient;
 // - the split of an edge inside one material at its midpoint, the new (free) vertex smoothed:
-//   for a sliver whose four vertices all lie on surfaces (none may move, no flip helps).
+//   for a sliver whose four vertices all lie on surfaces (no flip helps);
+// and, where a surface bends by at most MaximumSurfaceBend (0 keeps every surface as it is):
+// - sliding a vertex on one surface (between two materials, or on the outer boundary; not on a
+//   feature curve where several meet) along it, the same search in its tangent plane, each
+//   position corrected along the surface's normal so that both materials' volumes stay exactly
+//   the same;
+// - surface edge flips: a flat tet with two faces on one surface over an edge goes to the
+//   material on their other side (or is removed from the boundary), and a one-tet speck of a
+//   material joins the material around it.
 // A change is kept only when the worst quality of the tets it touches rises. Faces between two
-// materials and boundary faces are never flipped, and their vertices never move, so the
-// surfaces Mesh_3 placed on the image's interfaces stay where they are; what a tet with four
-// vertices on surfaces and two faces on one (a cap on a flat stretch of surface) needs is a
-// surface edge flip, which this step does not do.
+// materials and boundary faces are flipped only by the surface edge flips; vertices on a
+// feature curve never move.
 #ifndef pamtk_TetImprovement_h
 #define pamtk_TetImprovement_h
 
@@ -32,6 +39,10 @@ struct ImprovementOptions
   /// [deg] tets with q = min(smallest dihedral, 180 - largest dihedral) under it are worked on.
   double TargetAngle = 15.0;
   int MaximumPasses = 30;
+  /// [deg] when tets are left under the target, the tets sharing a vertex with them are worked
+  /// on up to the target plus this margin (making room), then the rest again; up to three
+  /// rounds (0: none).
+  double NeighbourhoodMargin = 10.0;
   bool EdgeRemoval = true;
   bool FaceFlips = true;
   bool Smoothing = true;
@@ -41,6 +52,10 @@ struct ImprovementOptions
   /// is removed from the boundary), moving the surface by its thickness; and a one-tet speck
   /// of a material inside another joins it.
   double MaximumSurfaceBend = 20.0;
+  /// Vertices on one surface (not on a feature curve, where surfaces meet) slide along it where
+  /// its faces around them lie within MaximumSurfaceBend of their mean normal, each move
+  /// corrected along that normal so that both materials' volumes stay the same.
+  bool SurfaceSmoothing = true;
   /// Largest ring of an edge removal (tets around the edge).
   int MaximumRing = 7;
 };
@@ -52,8 +67,8 @@ struct ImprovementResult
   long SmoothedVertices = 0;
   long EdgeSplits = 0;
   long SurfaceEdgeFlips = 0; ///< and specks absorbed
-  int Passes = 0;
-  double WorstBefore = 0.0; ///< smallest q [deg] of the input
+  int Passes = 0;            ///< over all tets and over neighbourhoods
+  double WorstBefore = 0.0;  ///< smallest q [deg] of the input
   double WorstAfter = 0.0;
   long BadBefore = 0; ///< tets with q under the target
   long BadAfter = 0;
