@@ -19,6 +19,7 @@
 #include <algorithm>
 #include <array>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <map>
@@ -35,7 +36,7 @@ namespace
 void WorstTets(const pamtk::meshing::TetMesh& m)
 {
   const std::vector<pamtk::meshing::TetFace> faces = pamtk::meshing::SortedTetFaces(m);
-  std::vector<int> surfaceFaces(m.Tets.size(), 0);
+  std::vector<int> surfaceFaces(m.Tets.size(), 0), surfaceMask(m.Tets.size(), 0);
   std::vector<char> boundary(m.Points.size(), 0);
   pamtk::meshing::ForEachFace(faces,
     [&](std::size_t i, std::size_t count)
@@ -43,7 +44,14 @@ void WorstTets(const pamtk::meshing::TetMesh& m)
       const bool surface = count == 1 ||
         m.Materials[std::size_t(faces[i].Tet)] != m.Materials[std::size_t(faces[i + 1].Tet)];
       for (std::size_t k = i; k < i + count && surface; ++k)
-        ++surfaceFaces[std::size_t(faces[k].Tet)];
+      {
+        const std::size_t t = std::size_t(faces[k].Tet);
+        ++surfaceFaces[t];
+        for (std::size_t c = 0; c < 4; ++c) // the face is the one opposite vertex c
+          if (std::find(faces[k].Points.begin(), faces[k].Points.end(), m.Tets[t][c]) ==
+            faces[k].Points.end())
+            surfaceMask[t] |= 1 << c;
+      }
       if (count == 1)
         for (int v : faces[i].Points)
           boundary[std::size_t(v)] = 1;
@@ -75,11 +83,49 @@ void WorstTets(const pamtk::meshing::TetMesh& m)
       kinds[i] = sides <= 1 ? 'f' : sides == 2 ? 's' : 'c';
     }
     onFeature += feature;
-    if (total <= 40)
-      std::printf("  tet %zu: %s, dihedral %.2f - %.2f deg, %d faces on a surface, vertices %s "
-                  "(f free, s on one surface, c on a feature curve)\n",
-        t, pamtk::sources::TissueNames()[std::size_t(m.Materials[t])].c_str(), range[0], range[1],
-        surfaceFaces[t], kinds);
+    if (total > 40)
+      continue;
+    // The dihedral angle at each edge (i, j): between the faces holding it, opposite k and l.
+    const auto& tet = m.Tets[t];
+    using pamtk::operator-;
+    using pamtk::operator*;
+    auto dihedral = [&](std::size_t i, std::size_t j)
+    {
+      std::size_t other[2], n = 0;
+      for (std::size_t k = 0; k < 4; ++k)
+        if (k != i && k != j)
+          other[n++] = k;
+      const auto& a = m.Points[std::size_t(tet[i])];
+      const auto axis = pamtk::Normalized(m.Points[std::size_t(tet[j])] - a);
+      auto across = [&](std::size_t k)
+      {
+        const auto w = m.Points[std::size_t(tet[k])] - a;
+        return pamtk::Normalized(w - pamtk::Dot(w, axis) * axis);
+      };
+      return std::acos(std::clamp(pamtk::Dot(across(other[0]), across(other[1])), -1.0, 1.0)) *
+        180.0 / M_PI;
+    };
+    std::string where;
+    for (std::size_t i = 0; i < 4; ++i)
+      for (std::size_t j = i + 1; j < 4; ++j)
+      {
+        const double angle = dihedral(i, j);
+        // The edge lies on two surface faces when both faces holding it (opposite the other two
+        // vertices) are surface faces.
+        int both = 0;
+        for (std::size_t k = 0; k < 4; ++k)
+          if (k != i && k != j && (surfaceMask[t] >> k & 1))
+            ++both;
+        if (angle < 10.0 || angle > 165.0)
+          where += " " + std::to_string(int(std::lround(angle))) +
+            (both == 2 ? " deg at an edge between two surface faces (surface bend " +
+                  std::to_string(int(std::lround(180.0 - angle))) + " deg)"
+                       : " deg at an edge on " + std::to_string(both) + " surface faces");
+      }
+    std::printf("  tet %zu: %s, dihedral %.2f - %.2f deg, %d faces on a surface, vertices %s "
+                "(f free, s on one surface, c on a feature curve);%s\n",
+      t, pamtk::sources::TissueNames()[std::size_t(m.Materials[t])].c_str(), range[0], range[1],
+      surfaceFaces[t], kinds, where.c_str());
   }
   std::printf("tets under 10 deg or over 165 deg: %ld; with 0..4 faces on a surface: %ld %ld %ld "
               "%ld %ld; with a vertex on a feature curve: %ld; per material:",

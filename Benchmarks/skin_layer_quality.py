@@ -14,7 +14,12 @@ minutes on that body, and one parallel run 33 s but the next over 14 minutes.
 import sys
 import time
 
+import numpy
 from vtkmodules.util import numpy_support
+from vtkmodules.vtkCommonCore import reference
+from vtkmodules.vtkCommonDataModel import vtkCellLocator
+from vtkmodules.vtkFiltersGeometry import vtkDataSetSurfaceFilter
+from vtkmodules.vtkFiltersVerdict import vtkMeshQuality
 
 from pamtk.pamtkFilters import (vtkLabelImageTetrahedralMesher, vtkReferenceBodySource, vtkSurfaceLayerExtrusion,
                                 vtkTetrahedralMeshQuality)
@@ -33,6 +38,41 @@ mesher.SetOptimizerTimeLimit(30.0)
 mesher.Update()
 print("body: %g mm voxels, %g mm cells, facet size %s; %d tets"
       % (spacing, cell, "%g mm" % facet if facet > 0 else "4 voxels", mesher.GetOutput().GetNumberOfCells()))
+# The surface the layer stands on: its triangles' smallest angles.
+surface = vtkDataSetSurfaceFilter()
+surface.SetInputConnection(mesher.GetOutputPort())
+angles = vtkMeshQuality()
+angles.SetInputConnection(surface.GetOutputPort())
+angles.SetTriangleQualityMeasureToMinAngle()
+angles.Update()
+triangles = angles.GetOutput()
+triangle_angle = numpy_support.vtk_to_numpy(triangles.GetCellData().GetArray("Quality"))
+print("skin surface: %d triangles, smallest angle %.2f deg, under 10 / 20 / 30 deg: %d / %d / %d"
+      % (len(triangle_angle), triangle_angle.min(), (triangle_angle < 10).sum(), (triangle_angle < 20).sum(),
+         (triangle_angle < 30).sum()))
+locator = vtkCellLocator()
+locator.SetDataSet(triangles)
+locator.BuildLocator()
+
+
+def base_triangles(mesh, cells):
+    """For each cell: the smallest angle of the surface triangle nearest its centroid (its base),
+    and the local thickness (its vertices' largest distance from the surface)."""
+    angle, thickness = [], []
+    for c in cells:
+        points = mesh.GetCell(int(c)).GetPoints()
+        corners = [points.GetPoint(i) for i in range(points.GetNumberOfPoints())]
+        closest = [0.0, 0.0, 0.0]
+        cid, sid, d2 = reference(0), reference(0), reference(0.0)
+        locator.FindClosestPoint(list(numpy.mean(corners, axis=0)), closest, cid, sid, d2)
+        angle.append(triangle_angle[int(cid)])
+        far = 0.0
+        for corner in corners:
+            locator.FindClosestPoint(list(corner), closest, cid, sid, d2)
+            far = max(far, float(d2) ** 0.5)
+        thickness.append(far)
+    return numpy.array(angle), numpy.array(thickness)
+
 for choose in (True, False):
     skin = vtkSurfaceLayerExtrusion()
     skin.SetInputConnection(mesher.GetOutputPort())
@@ -57,3 +97,14 @@ for choose in (True, False):
              fields.GetArray("ResplitPrisms").GetValue(0), fields.GetArray("ImprovedVertices").GetValue(0),
              lo.min(), hi.max(), (lo < 1).sum(), (lo < 2).sum(), (lo < 5).sum(), (lo < 10).sum(), ratio.max(),
              (ratio > 10).sum()))
+    # Where the layer's worst tets stand: the smallest angle of their base triangles.
+    bad = numpy.nonzero(layer)[0][(lo < 5) | (ratio > 10)]
+    if len(bad):
+        base, height = base_triangles(out, bad)
+        print("  %d layer tets under 5 deg or over radius ratio 10 stand on surface triangles of smallest angle "
+              "%.1f - %.1f deg (median %.1f; %d under 20 deg), the layer %.2f - %.2f mm thick there (median %.2f); "
+              "the layer: %d vertices clamped, %d collapsed, thinnest %.2f of its thickness"
+              % (len(bad), base.min(), base.max(), numpy.median(base), (base < 20).sum(), height.min(), height.max(),
+                 numpy.median(height), fields.GetArray("ClampedVertices").GetValue(0),
+                 fields.GetArray("CollapsedVertices").GetValue(0),
+                 fields.GetArray("SmallestThicknessFraction").GetValue(0)))

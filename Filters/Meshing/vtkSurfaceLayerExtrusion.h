@@ -29,15 +29,16 @@
  * quality (ChooseSplits: per extruded vertex, the diagonals of its side quads turned towards it
  * or away from it where that raises the worst of its prisms' tets, min(dihedral quality,
  * 50 / radius ratio); neighbouring prisms still agree on every diagonal), then (QualitySweeps >
- * 0) the extruded vertices of layer tets whose smallest dihedral angle is under QualityTarget
- * are shifted parallel to the surface (at most 0.3 x their height, corrected along the
- * extrusion direction so that the layer's volume stays the same), each move kept only if it
- * raises the smallest angle of the vertex's tets and leaves every tet positive; the input mesh
- * never moves. A prism of thickness t on a base of size L cannot do much better than
- * atan(t / L). Measured (Benchmarks/README.md, 1.5 mm skin): on 5 mm facets (2 mm voxels) the
- * smallest skin dihedral 2.0 / 0.71 deg by Dompierre's rule on vertex ids, 5.05 / 1.72 deg with
- * the chosen splits (two meshes), the largest radius ratio 211 -> 23 / 80 -> 64; on the 4 mm
- * demo body's 16 mm facets 0.01 -> 0.20 deg, radius ratio 160,591 -> 242.
+ * 0) the extruded vertices of layer tets scoring under QualityTarget by the same measure (5:
+ * a dihedral angle under 5 deg or a radius ratio over 10) are shifted parallel to the surface
+ * (at most 0.3 x their height, corrected along the extrusion direction so that the layer's
+ * volume stays the same), each move kept only if it raises the worst score of the vertex's
+ * tets and leaves every tet positive; the input mesh never moves. A prism of thickness t on a
+ * base of size L cannot do much better than atan(t / L). Measured (Benchmarks/README.md,
+ * 1.5 mm skin on 5 mm facets, 2 mm voxels): on one sequential mesh the skin's dihedral angles
+ * 1.48 - 175.81 deg and radius ratio up to 36 (151 tets over 10) by Dompierre's rule on vertex
+ * ids, 5.58 - 161.22 deg and 9.8 (none over 10) with the chosen splits and sweeps; on two
+ * parallel meshes 6.84 / 5.35 deg, radius ratio 10.4 / 11.1 (1 / 4 tets over 10).
  *
  * Electrodes as polygons: input 1 (optional), a vtkPolyData whose polygon or polyline cells
  * are electrode outlines on the skin (corners in order, e.g. picked on the surface): each takes
@@ -88,7 +89,8 @@ public:
 
   ///@{
   /** Quality improvement sweeps (0: off; default 5) and the dihedral angle [deg] under which
-   * a layer tet is improved (default 5). */
+   * a layer tet is improved (default 5: min(dihedral quality, 50 / radius ratio), so a dihedral
+   * angle under 5 deg or a radius ratio over 10). */
   vtkSetClampMacro(QualitySweeps, int, 0, 100);
   vtkGetMacro(QualitySweeps, int);
   vtkSetClampMacro(QualityTarget, double, 0.0, 70.0);

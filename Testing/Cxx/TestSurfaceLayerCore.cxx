@@ -3,6 +3,7 @@
 #include "LabelImageMesher.h"
 #include "MeshQuality.h"
 #include "SurfaceLayer.h"
+#include "TetImprovement.h"
 
 #include <gtest/gtest.h>
 
@@ -158,21 +159,29 @@ TEST(SurfaceLayer, QualityImprovementKeepsEveryTetPositive)
   const LayerResult improved = ExtrudeBoundaryLayers(base, options);
   auto stats = [&](const LayerResult& r)
   {
-    double volume = 0.0, smallestVolume = 1e300;
+    double volume = 0.0, smallestVolume = 1e300, score = 180.0;
     int poor = 0;
     for (std::size_t t = base.Tets.size(); t < r.Mesh.Tets.size(); ++t)
     {
       volume += TetVolume(r.Mesh, t);
       smallestVolume = std::min(smallestVolume, TetVolume(r.Mesh, t));
       poor += TetDihedralRange(r.Mesh, t)[0] < 3.0;
+      const auto& v = r.Mesh.Tets[t];
+      const auto &p0 = r.Mesh.Points[std::size_t(v[0])], &p1 = r.Mesh.Points[std::size_t(v[1])],
+                 &p2 = r.Mesh.Points[std::size_t(v[2])], &p3 = r.Mesh.Points[std::size_t(v[3])];
+      score =
+        std::min({ score, TetShapeQuality(p0, p1, p2, p3), 50.0 / TetRadiusRatio(p0, p1, p2, p3) });
     }
-    return std::array<double, 3>{ volume, smallestVolume, double(poor) };
+    return std::array<double, 4>{ volume, smallestVolume, double(poor), score };
   };
   const auto a = stats(plain), b = stats(improved);
   std::cout << "measured: layer smallest dihedral " << improved.SmallestLayerDihedralBefore
             << " -> " << improved.SmallestLayerDihedralAfter << " deg, tets under 3 deg " << a[2]
-            << " -> " << b[2] << ", " << improved.ImprovedVertices
+            << " -> " << b[2] << ", smallest min(dihedral quality, 50 / radius ratio) " << a[3]
+            << " -> " << b[3] << ", " << improved.ImprovedVertices
             << " vertices moved; layer volume " << a[0] << " -> " << b[0] << "\n";
+  // The sweeps raise the layer's worst score, which takes the radius ratio too.
+  EXPECT_GT(b[3], a[3]);
   EXPECT_DOUBLE_EQ(plain.SmallestLayerDihedralBefore, improved.SmallestLayerDihedralBefore);
   EXPECT_GT(improved.SmallestLayerDihedralAfter, improved.SmallestLayerDihedralBefore);
   EXPECT_LE(b[2], a[2]);

@@ -41,7 +41,7 @@
       </IntVectorProperty>
       <DoubleVectorProperty name="QualityTarget" panel_visibility="advanced" command="SetQualityTarget" number_of_elements="1" default_values="5">
         <DoubleRangeDomain name="range" min="0" max="70"/>
-        <Documentation>Layer tets with a smallest dihedral angle under this [deg] are improved.</Documentation>
+        <Documentation>Layer tets scoring under this [deg] are improved, the score being min(dihedral quality, 50 / radius ratio): 5 means a smallest dihedral angle under 5 deg or a radius ratio over 10.</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="ChooseSplits" panel_visibility="advanced" command="SetChooseSplits" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>

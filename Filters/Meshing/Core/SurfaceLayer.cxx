@@ -35,6 +35,14 @@ double SignedVolume(const Vec& a, const Vec& b, const Vec& c, const Vec& d)
   return SixSignedVolume(a, b, c, d) / 6.0;
 }
 
+/// Both of the layer measures in one: the dihedral quality [deg] and 50 / radius ratio (a
+/// radius ratio of 10 scores as 5 deg), whichever is worse; <= 0 when flat or inverted.
+double LayerTetScore(const Vec& a, const Vec& b, const Vec& c, const Vec& d)
+{
+  const double q = TetShapeQuality(a, b, c, d);
+  return q <= 0.0 ? q : std::min(q, 50.0 / TetRadiusRatio(a, b, c, d));
+}
+
 /// Union-find over the faces around one vertex.
 int Find(std::vector<int>& parent, int i)
 {
@@ -297,13 +305,10 @@ int SplitLayerPrisms(std::vector<Prism>& prisms, std::vector<double>& rank,
   for (std::size_t q = 0; q < prisms.size(); ++q)
     for (int s : prisms[q].Sheets)
       prismsOf[std::size_t(s)].push_back(int(q));
-  // Both of the layer measures in one: the dihedral quality [deg] and 50 / radius ratio
-  // (a radius ratio of 10 scores as 5 deg), whichever is worse.
   auto quality = [&](const std::array<int, 4>& t)
   {
-    const Vec &a = points[std::size_t(t[0])], &b = points[std::size_t(t[1])],
-              &c = points[std::size_t(t[2])], &d = points[std::size_t(t[3])];
-    return std::min(TetShapeQuality(a, b, c, d), 50.0 / TetRadiusRatio(a, b, c, d));
+    return LayerTetScore(points[std::size_t(t[0])], points[std::size_t(t[1])],
+      points[std::size_t(t[2])], points[std::size_t(t[3])]);
   };
   // The worst quality of sheet s's prisms under `rank`; -1 when a tet is under its threshold.
   auto worst = [&](std::size_t s)
@@ -670,16 +675,19 @@ void ImproveLayerQuality(LayerResult& result, const LayerOptions& options)
     return;
   // Neighbours in the same layer: extruded vertices sharing a layer tet edge (any, is enough
   // for a mean direction).
+  // The worst LayerTetScore of a vertex's tets (the dihedral quality and the radius ratio);
+  // -1 when one is inverted.
   auto quality = [&](int v)
   {
     double q = 180.0;
     for (int t : tetsOf[std::size_t(v - first)])
     {
       const auto& T = mesh.Tets[std::size_t(t)];
-      if (!(SignedVolume(
-              mesh.Points[T[0]], mesh.Points[T[1]], mesh.Points[T[2]], mesh.Points[T[3]]) > 0.0))
+      const Vec &a = mesh.Points[T[0]], &b = mesh.Points[T[1]], &c = mesh.Points[T[2]],
+                &d = mesh.Points[T[3]];
+      if (!(SignedVolume(a, b, c, d) > 0.0))
         return -1.0;
-      q = std::min(q, TetDihedralRange(mesh, std::size_t(t))[0]);
+      q = std::min(q, LayerTetScore(a, b, c, d));
     }
     return q;
   };
@@ -730,8 +738,10 @@ void ImproveLayerQuality(LayerResult& result, const LayerOptions& options)
         const double c = Dot(m, n);
         candidates.push_back({ m[0] / c, m[1] / c, m[2] / c });
       }
-      for (double step : { 0.3, 0.15 })
-        for (const Vec& e : { e1, e2 })
+      const double diagonal = std::sqrt(0.5);
+      const Vec d1 = diagonal * (e1 + e2), d2 = diagonal * (e1 - e2);
+      for (double step : { 0.3, 0.15, 0.05 })
+        for (const Vec& e : { e1, e2, d1, d2 })
           for (double sign : { 1.0, -1.0 })
             candidates.push_back(
               { n[0] + sign * step * e[0], n[1] + sign * step * e[1], n[2] + sign * step * e[2] });

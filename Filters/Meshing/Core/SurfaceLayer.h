@@ -38,9 +38,10 @@ struct LayerOptions
   double InversionTolerance = 1e-3;
   int MaximumClampIterations = 30;
   /// Quality improvement of the layer tets (ImproveLayerQuality): sweeps over the extruded
-  /// vertices (0: none) and the minimum dihedral angle [deg] below which a vertex's tets count
-  /// as poor (a prism of thickness t on a base of size L cannot beat about atan(t / L): 5 deg
-  /// for 1.5 mm skin on 16 mm facets).
+  /// vertices (0: none) and the score [deg] below which a vertex's tets count as poor:
+  /// min(dihedral quality, 50 / radius ratio), so 5 means a smallest dihedral angle of 5 deg
+  /// and a radius ratio of 10 (a prism of thickness t on a base of size L cannot beat about
+  /// atan(t / L): 5 deg for 1.5 mm skin on 16 mm facets).
   int QualitySweeps = 5;
   double QualityTarget = 5.0;
   /// The split of each prism chosen for quality (SplitLayerPrisms in SurfaceLayer.cxx): per
@@ -80,10 +81,11 @@ LayerResult ExtrudeBoundaryLayers(const TetMesh& mesh, const LayerOptions& optio
 /// The improvement step for the layer tets (the paper's mesh cosmetics): a pattern search
 /// that shifts the extruded vertices of poor tets parallel to the surface (at most 0.3 x their
 /// height above the point below them, towards their neighbours' mean extrusion direction or
-/// along the tangent axes), each shift corrected along the extrusion direction so that the
-/// volume of the vertex's tets (affine in its position) stays the same; a move is kept only
-/// when it raises the smallest dihedral angle of the vertex's tets and leaves every one of
-/// them positive. The layer keeps its volume; the input mesh's vertices never move. Run by
+/// along the tangent axes and their diagonals, 0.05 to 0.3 x the height), each shift corrected
+/// along the extrusion direction so that the volume of the vertex's tets (affine in its
+/// position) stays the same; a move is kept only when it raises the worst score of the
+/// vertex's tets (min(dihedral quality, 50 / radius ratio), as the splits are chosen) and
+/// leaves every one of them positive. The layer keeps its volume; the input mesh's vertices never move. Run by
 /// ExtrudeBoundaryLayers for options.QualitySweeps sweeps.
 void ImproveLayerQuality(LayerResult& result, const LayerOptions& options);
 
