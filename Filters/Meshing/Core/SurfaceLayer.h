@@ -85,8 +85,8 @@ LayerResult ExtrudeBoundaryLayers(const TetMesh& mesh, const LayerOptions& optio
 /// along the extrusion direction so that the volume of the vertex's tets (affine in its
 /// position) stays the same; a move is kept only when it raises the worst score of the
 /// vertex's tets (min(dihedral quality, 50 / radius ratio), as the splits are chosen) and
-/// leaves every one of them positive. The layer keeps its volume; the input mesh's vertices never move. Run by
-/// ExtrudeBoundaryLayers for options.QualitySweeps sweeps.
+/// leaves every one of them positive. The layer keeps its volume; the input mesh's vertices never
+/// move. Run by ExtrudeBoundaryLayers for options.QualitySweeps sweeps.
 void ImproveLayerQuality(LayerResult& result, const LayerOptions& options);
 
 /// The boundary faces of a tet mesh (faces of exactly one tet), oriented outwards.
