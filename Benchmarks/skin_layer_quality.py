@@ -9,7 +9,8 @@ layer quality step's sweeps given.
 Defaults: 4 mm voxels, 16 mm cells, the mesher's default facet size (4 voxels), 5 sweeps. The
 issue's layer figures are for facets <= 5 mm: e.g. `2 8 5 parallel` (CGAL's parallel mode).
 Perturb and exude are limited to 30 s each here: unbounded, the sequential mesher took over 10
-minutes on that body, and one parallel run 33 s but the next over 14 minutes.
+minutes on that body, and one parallel run 33 s but the next over 14 minutes (CGAL 5.5's parallel
+exuder looping; unbounded optimizers are now capped in parallel mode at 10x the refinement's time).
 """
 import sys
 import time

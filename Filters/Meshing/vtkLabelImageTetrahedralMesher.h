@@ -24,10 +24,10 @@
  * most MaximumSurfaceBend, vertex slides along a surface (keeping both materials' volumes) and
  * surface edge flips, on every tet whose min(smallest dihedral angle, 180 deg - largest) is
  * under ImprovementAngle, then on the neighbourhoods of those left up to 10 deg more. Measured
- * on the reference body at the paper's density (3.3M tets, eleven runs, Benchmarks/README.md):
- * the smallest dihedral angle about 1 -> 10.4-13.7 deg, the largest about 177 -> 165.0-167.7
- * deg (at most 165 in seven runs), tets under 15 deg 1.9% -> 0.001%, for +29-35% of Mesh_3's
- * time;
+ * on the reference body at the paper's density (3.3M tets, fourteen runs,
+ * Benchmarks/README.md): the smallest dihedral angle about 1 -> 8.2-13.7 deg (at least 10 in
+ * thirteen runs), the largest about 177 -> 165.0-167.7 deg (at most 165 in nine), tets under
+ * 15 deg 1.9% -> 0.001%, for +29-35% of Mesh_3's time;
  * the materials' volumes unchanged to 0.01%. The output's field data `TetsUnderTarget` holds
  * the count before and after (2 components). Sizes <= 0 mean
  * the defaults: FacetSize 4 h, FacetDistance 1 h, DefaultCellSize 8 h with h the largest voxel

@@ -98,7 +98,7 @@
       </DoubleVectorProperty>
       <IntVectorProperty name="Improve" command="SetImprove" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>
-        <Documentation>pamtk's sliver removal after Mesh_3: edge removals, 2-3 flips, smoothing of vertices inside one material, edge splits, vertex slides along surfaces (volumes kept) and surface edge flips, on the tets whose min(smallest dihedral, 180 - largest) is under ImprovementAngle, then around those left. The reference body at the paper's density (eleven runs): smallest dihedral about 1 to 10.4-13.7 deg, largest about 177 to 165.0-167.7 deg, tets under 15 deg 1.9% to 0.001%, for +29-35% of Mesh_3's time.</Documentation>
+        <Documentation>pamtk's sliver removal after Mesh_3: edge removals, 2-3 flips, smoothing of vertices inside one material, edge splits, vertex slides along surfaces (volumes kept) and surface edge flips, on the tets whose min(smallest dihedral, 180 - largest) is under ImprovementAngle, then around those left. The reference body at the paper's density (fourteen runs): smallest dihedral about 1 to 8.2-13.7 deg (at least 10 in thirteen), largest about 177 to 165.0-167.7 deg (at most 165 in nine), tets under 15 deg 1.9% to 0.001%, for +29-35% of Mesh_3's time.</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="ImprovementAngle" panel_visibility="advanced" command="SetImprovementAngle" number_of_elements="1" default_values="15">
         <DoubleRangeDomain name="range" min="1" max="60"/>

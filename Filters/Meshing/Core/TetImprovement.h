@@ -1,6 +1,8 @@
 // Sliver removal in a multi-material tetrahedral mesh (the "mesh cosmetics" of Sect. 9.3.1):
-// topological flips and vertex smoothing that keep every material interface, the outer
-// boundary and every material's volume exactly. Plain C++, no VTK types.
+// topological flips and vertex smoothing that keep every material and its volume: interfaces
+// and the outer boundary stay exactly where they are with MaximumSurfaceBend = 0; otherwise
+// vertices slide along them (volumes kept exactly) and surface edge flips move them by a
+// sliver's thickness where they bend little. Plain C++, no VTK types.
 //
 // What it does to a tet whose quality q = min(smallest dihedral, 180 deg - largest dihedral)
 // is under the target, worst first, pass after pass until a pass changes nothing (then the same
