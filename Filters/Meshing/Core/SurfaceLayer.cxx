@@ -673,8 +673,6 @@ void ImproveLayerQuality(LayerResult& result, const LayerOptions& options)
   result.SmallestLayerDihedralBefore = result.SmallestLayerDihedralAfter = smallest;
   if (options.QualitySweeps <= 0 || tetsOf.empty())
     return;
-  // Neighbours in the same layer: extruded vertices sharing a layer tet edge (any, is enough
-  // for a mean direction).
   // The worst LayerTetScore of a vertex's tets (the dihedral quality and the radius ratio);
   // -1 when one is inverted.
   auto quality = [&](int v)

@@ -713,7 +713,6 @@ private:
     std::sort(faces.begin(), faces.end());
     std::array<int, 2> pair{ 0, 0 };
     bool first = true;
-    std::map<int, int> degree;
     for (std::size_t i = 0; i < faces.size();)
     {
       std::size_t j = i + 1;
@@ -740,32 +739,26 @@ private:
         if (Dot(n, p[std::size_t(f.Opposite)] - p[std::size_t(v)]) > 0.0)
           std::swap(x, y);
         fan.Edges.push_back({ x, y });
-        ++degree[x];
-        ++degree[y];
       }
       i = j;
     }
-    if (fan.Edges.size() < 3 || degree.size() != fan.Edges.size())
+    // One cycle through every face (a disc around v, not two sheets touching at it nor an open
+    // fan): each face's first point starts exactly one face, and the walk returns after all.
+    if (fan.Edges.size() < 3)
       return false;
-    for (const auto& [u, d] : degree)
-      if (d != 2)
-        return false;
-    // One cycle (not two sheets touching at v): walk it.
     std::map<int, int> next;
     for (const auto& e : fan.Edges)
       next[e[0]] = e[1];
     if (next.size() != fan.Edges.size())
       return false;
-    std::size_t length = 0;
-    for (int w = fan.Edges[0][0];;)
+    int w = fan.Edges[0][0];
+    for (std::size_t step = 0; step < fan.Edges.size(); ++step)
     {
-      w = next[w];
-      ++length;
-      if (w == fan.Edges[0][0] || length > fan.Edges.size())
-        break;
+      const auto it = next.find(w);
+      if (it == next.end() || (step + 1 < fan.Edges.size()) == (it->second == fan.Edges[0][0]))
+        return false;
+      w = it->second;
     }
-    if (length != fan.Edges.size())
-      return false;
     fan.Side = pair[1];
     fan.Start = p[std::size_t(v)];
     for (const auto& e : fan.Edges)
