@@ -163,6 +163,10 @@ int vtkLabelImageTetrahedralMesher::RequestData(
     vtkErrorMacro(<< error);
     return 0;
   }
+  if (this->Parallel && this->Exude && !this->Improve)
+    vtkWarningMacro("Parallel meshing does not run Mesh_3's exuder (CGAL 5.5's parallel exuder "
+                    "can fail to end) and Improve is off: the mesh keeps Mesh_3's slivers. Turn "
+                    "Improve on (pamtk's sliver removal) or Parallel off.");
   {
     int e[6];
     input->GetExtent(e);

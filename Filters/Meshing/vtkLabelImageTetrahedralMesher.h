@@ -57,7 +57,11 @@
  *
  * By default meshing is sequential with CGAL's random generator seeded by Seed and no time
  * limit: the same input and settings give the same mesh on any machine, loaded or not. Parallel
- * uses CGAL's TBB mode on all cores: faster, not reproducible.
+ * uses CGAL's TBB mode on all cores: faster, not reproducible, and without Mesh_3's exuder:
+ * CGAL 5.5's parallel exuder was measured not ending (more than 4 and 10 min where it ends in
+ * 3.5 s, its time limit not stopping it), and Improve takes the slivers instead (the same
+ * quality in the same time, measured at the paper's density). Parallel with Exude on and Improve
+ * off warns that the mesh keeps Mesh_3's slivers.
  *
  * Output: vtkUnstructuredGrid of positively oriented tetrahedra, cell data `Material` (the
  * label), no isolated points; the input's field data (e.g. `TissueNames`) passed on.
@@ -154,7 +158,10 @@ public:
   ///@}
 
   ///@{
-  /** Optimizers. Defaults: ODT off, Lloyd off, perturb on, exude on. */
+  /**
+   * Optimizers. Defaults: ODT off, Lloyd off, perturb on, exude on (sequential only: with
+   * Parallel the exuder is not run, see the class description).
+   */
   vtkSetMacro(Odt, bool);
   vtkGetMacro(Odt, bool);
   vtkBooleanMacro(Odt, bool);
@@ -171,8 +178,7 @@ public:
    * Seconds per optimizer. 0 (default): no limit, the optimizers stop on their own criteria and
    * the same Seed gives the same mesh on any machine. A limit > 0 stops them by the wall clock:
    * faster on big meshes, but the mesh then depends on the machine's speed and load. With
-   * Parallel, 0 is a cap of 10 x the refinement's time (at least 60 s): CGAL 5.5's parallel
-   * exuder was measured looping for more than 10 min where it ends in 5 s.
+   * Parallel, 0 is a cap of 10 x the refinement's time (at least 60 s).
    */
   vtkSetClampMacro(OptimizerTimeLimit, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(OptimizerTimeLimit, double);

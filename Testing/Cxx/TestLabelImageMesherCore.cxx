@@ -13,6 +13,7 @@
 #include <iostream>
 #include <map>
 #include <set>
+#include <string>
 #include <thread>
 
 using namespace pamtk::meshing;
@@ -426,7 +427,17 @@ TEST(LabelImageMesher, ParallelMeshIsValid)
   MesherOptions options;
   options.CellSizes[2] = 1.5;
   options.Parallel = true;
-  const TetMesh mesh = MeshLabelImage(image, options);
+  // No exuder in parallel mode (CGAL 5.5's can fail to end): its stage is never reported; the
+  // sequential mesher runs it.
+  std::set<std::string> stages;
+  const auto record = [&](double, const char* stage) { stages.insert(stage); };
+  const TetMesh mesh = MeshLabelImage(image, options, record);
+  EXPECT_EQ(stages.count("exude"), 0u);
+  EXPECT_EQ(stages.count("perturb"), 1u);
+  stages.clear();
+  options.Parallel = false;
+  MeshLabelImage(image, options, record);
+  EXPECT_EQ(stages.count("exude"), 1u);
   const auto voxels = VoxelVolumes(image);
   const auto meshed = MeshVolumes(mesh);
   std::cout << "measured: parallel mesh " << mesh.Tets.size() << " tets\n";

@@ -88,7 +88,7 @@
       </IntVectorProperty>
       <IntVectorProperty name="Exude" panel_visibility="advanced" command="SetExude" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>
-        <Documentation>Sliver exudation.</Documentation>
+        <Documentation>Sliver exudation (sequential meshing only: not run with Parallel).</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="OptimizerTimeLimit" panel_visibility="advanced" command="SetOptimizerTimeLimit" number_of_elements="1" default_values="0">
         <Documentation>Seconds per optimizer; 0 (default): no limit, so the same seed gives the same mesh on any machine. A limit makes the mesh depend on the machine's speed.</Documentation>
@@ -138,7 +138,7 @@
       </IntVectorProperty>
       <IntVectorProperty name="Parallel" command="SetParallel" number_of_elements="1" default_values="0">
         <BooleanDomain name="bool"/>
-        <Documentation>CGAL's parallel (TBB) meshing: faster, not reproducible.</Documentation>
+        <Documentation>CGAL's parallel (TBB) meshing: faster, not reproducible, without Mesh_3's exuder (CGAL 5.5's parallel exuder can fail to end; Improve takes the slivers instead).</Documentation>
       </IntVectorProperty>
       <PropertyGroup label="Sizes">
         <Property name="FacetSize"/>

@@ -76,17 +76,20 @@ struct MesherOptions
   bool Odt = false;
   bool Lloyd = false;
   bool Perturb = true;
+  /// Mesh_3's sliver exuder; sequential mode only: in parallel mode it is not run (CGAL 5.5's
+  /// parallel exuder was measured not ending, its time limit not stopping it; Improve takes the
+  /// slivers instead, to the same quality in the same time).
   bool Exude = true;
   /// [s] per optimizer; 0 (default): none, so that the optimizers stop on their own criteria
   /// (perturb and exude at SliverBound or when no move improves) and the same Seed gives the
   /// same mesh on any machine. A limit > 0 stops them by the wall clock: the mesh then depends
   /// on the machine's speed and load at that moment. With Parallel, 0 is a cap of 10 x the
-  /// refinement's time (at least 60 s): CGAL 5.5's parallel exuder can loop.
+  /// refinement's time (at least 60 s).
   double OptimizerTimeLimit = 0.0;
   double SliverBound = 12.0; ///< [deg] perturb and exude stop above this min dihedral
   unsigned Seed = 0;         ///< CGAL's default random: the same seed, the same mesh
   /// Parallel refinement and optimization (CGAL's TBB mode, all cores): faster, but the mesh
-  /// depends on thread scheduling, so Seed no longer makes it reproducible.
+  /// depends on thread scheduling, so Seed no longer makes it reproducible. No exuder (Exude).
   bool Parallel = false;
   /// After Mesh_3: pamtk's sliver removal (TetImprovement.h) on the tets whose
   /// min(smallest dihedral, 180 - largest) is under ImprovementAngle [deg]; vertex slides

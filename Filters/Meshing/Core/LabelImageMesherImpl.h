@@ -244,10 +244,9 @@ TetMesh Mesh(const LabelImage& image, const MesherOptions& options, const std::s
   const auto refinementStart = std::chrono::steady_clock::now();
   CGAL::refine_mesh_3(c3t3, domain, criteria, params::no_perturb(), params::no_exude());
   double limit = std::max(0.0, options.OptimizerTimeLimit);
-  // CGAL 5.5's parallel exuder was measured looping (at the paper's density, both cores in
-  // lock contention for more than 10 min where it ends in 5 s; CGAL fixed an infinite loop of
-  // parallel Mesh_3 after 5.5, its pull request 9342): in parallel mode no limit means a cap of
-  // 10 x the refinement's time, at least 60 s.
+  // Parallel optimizers are capped (CGAL fixed an infinite loop of parallel Mesh_3 after 5.5, its
+  // pull request 9342): in parallel mode no limit means a cap of 10 x the refinement's time, at
+  // least 60 s.
   if (std::is_same_v<Concurrency, CGAL::Parallel_tag> && limit == 0.0)
     limit = std::max(60.0,
       10.0 *
@@ -268,7 +267,11 @@ TetMesh Mesh(const LabelImage& image, const MesherOptions& options, const std::s
     CGAL::perturb_mesh_3(
       c3t3, domain, params::time_limit = limit, params::sliver_bound = options.SliverBound);
   }
-  if (options.Exude)
+  // CGAL 5.5's parallel exuder is not run: it was measured not ending (2 of 21 parallel runs at
+  // the paper's density, more than 4 and 10 min in Slivers_exuder where it ends in 3.5 s, its
+  // time limit not stopping it), and without it pamtk's improvement reaches the same quality in
+  // the same time (11.35 - 164.99 deg in 7.8 s; with it 10.4 - 165.8 deg in 6.9 - 12.2 s).
+  if (options.Exude && !std::is_same_v<Concurrency, CGAL::Parallel_tag>)
   {
     report(0.85, "exude");
     CGAL::exude_mesh_3(
