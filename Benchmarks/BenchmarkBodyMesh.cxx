@@ -2,13 +2,14 @@
 // (labeled image, CGAL Mesh_3 refinement and optimizers), tets and vertices, peak resident
 // memory, and each material's volume against its voxels. A harness that prints figures.
 //   pamtkBenchmarkBodyMesh [SPACING_MM] [CELL_SIZE_MM] [FACET_DISTANCE_MM] [VESSEL_FACET_MM]
-//   [parallel] [unlimited] [improve] [target=DEG] [bend=DEG] [margin=DEG]
+//   [parallel] [unlimited] [improve] [target=DEG] [bend=DEG] [margin=DEG] [nocurves] [noexude]
 // VESSEL_FACET_MM: facet size and distance/4 on the blood vessels' surfaces (0: global).
 // parallel: CGAL's TBB mode; unlimited: perturb and exude without their 30 s wall-clock limits
 // (they stop on their own criteria); improve: then pamtk's sliver removal (ImproveTetMesh), the
 // quality, conformity and volumes reported before and after, with where the worst tets are;
 // target=, bend= and margin=: its ImprovementOptions TargetAngle, MaximumSurfaceBend and
-// NeighbourhoodMargin.
+// NeighbourhoodMargin; nocurves: CurveSmoothing off (feature-curve vertices kept where they are);
+// noexude: Mesh_3's exuder not run.
 #include "LabelImageMesher.h"
 #include "MeshQuality.h"
 #include "ReferenceBody.h"
@@ -57,9 +58,29 @@ void WorstTets(const pamtk::meshing::TetMesh& m)
           boundary[std::size_t(v)] = 1;
     });
   std::vector<std::set<int>> materials(m.Points.size());
+  std::vector<std::vector<int>> incident(m.Points.size());
   for (std::size_t t = 0; t < m.Tets.size(); ++t)
     for (int v : m.Tets[t])
+    {
       materials[std::size_t(v)].insert(m.Materials[t]);
+      incident[std::size_t(v)].push_back(int(t));
+    }
+  // The tets around an edge and how many materials they hold (1: an edge inside one material,
+  // which edge removal may take when its ring is small enough).
+  auto ring = [&](int a, int b)
+  {
+    std::set<int> held;
+    int count = 0;
+    for (int u : incident[std::size_t(a)])
+      if (std::find(m.Tets[std::size_t(u)].begin(), m.Tets[std::size_t(u)].end(), b) !=
+        m.Tets[std::size_t(u)].end())
+      {
+        ++count;
+        held.insert(m.Materials[std::size_t(u)]);
+      }
+    return "; ring of " + std::to_string(count) + " tets, " + std::to_string(held.size()) +
+      " material(s)";
+  };
   std::map<int, long> perMaterial;
   std::array<long, 5> bySurfaceFaces{};
   long onFeature = 0, total = 0;
@@ -118,9 +139,12 @@ void WorstTets(const pamtk::meshing::TetMesh& m)
             ++both;
         if (angle < 10.0 || angle > 165.0)
           where += " " + std::to_string(int(std::lround(angle))) +
-            (both == 2 ? " deg at an edge between two surface faces (surface bend " +
-                  std::to_string(int(std::lround(180.0 - angle))) + " deg)"
-                       : " deg at an edge on " + std::to_string(both) + " surface faces");
+            (both == 2 ? " deg at an edge between two surface faces"
+                       : " deg at an edge on " + std::to_string(both) + " surface faces") +
+            ring(tet[i], tet[j]) + ";";
+        if (both == 2)
+          where += " surface bend " + std::to_string(int(std::lround(180.0 - angle))) +
+            " deg at its edge between two surface faces;";
       }
     std::printf("  tet %zu: %s, dihedral %.2f - %.2f deg, %d faces on a surface, vertices %s "
                 "(f free, s on one surface, c on a feature curve);%s\n",
@@ -159,6 +183,10 @@ int main(int argc, char* argv[])
       improvement.MaximumSurfaceBend = std::atof(flag.c_str() + 5);
     if (flag.rfind("margin=", 0) == 0)
       improvement.NeighbourhoodMargin = std::atof(flag.c_str() + 7);
+    if (flag == "nocurves")
+      improvement.CurveSmoothing = false;
+    if (flag == "noexude")
+      mesher.Exude = false;
     unlimited = unlimited || flag == "unlimited";
   }
   mesher.OptimizerTimeLimit = unlimited ? 0.0 : 30.0;
@@ -229,12 +257,13 @@ int main(int argc, char* argv[])
     const auto result = pamtk::meshing::ImproveTetMesh(improved, improvement);
     const double seconds = std::chrono::duration<double>(clock::now() - start).count();
     std::printf("improvement (ImproveTetMesh, target %g deg, surface bend %g deg, neighbourhoods "
-                "+%g deg): %.2f s, %d passes; %ld edge removals, "
+                "+%g deg, curve slides %s): %.2f s, %d passes; %ld edge removals, "
                 "%ld 2-3 flips, %ld vertex moves, %ld edge splits, %ld surface flips; tets under "
                 "the target %ld -> %ld\n",
       improvement.TargetAngle, improvement.MaximumSurfaceBend, improvement.NeighbourhoodMargin,
-      seconds, result.Passes, result.EdgeRemovals, result.FaceFlips, result.SmoothedVertices,
-      result.EdgeSplits, result.SurfaceEdgeFlips, result.BadBefore, result.BadAfter);
+      improvement.CurveSmoothing ? "on" : "off", seconds, result.Passes, result.EdgeRemovals,
+      result.FaceFlips, result.SmoothedVertices, result.EdgeSplits, result.SurfaceEdgeFlips,
+      result.BadBefore, result.BadAfter);
     report(improved, "improved");
     WorstTets(improved);
   }

@@ -206,7 +206,7 @@ namespace
 {
 /// A box of n x n x n unit cubes from (0, 0, -n/2), each split into the 6 tets of Kuhn's
 /// subdivision (conformal across cubes); material 1 under z = 0, 2 above.
-TetMesh KuhnBox(int n)
+TetMesh KuhnBox(int n, bool threeMaterials = false)
 {
   TetMesh m;
   auto id = [&](int i, int j, int k) { return (k * (n + 1) + j) * (n + 1) + i; };
@@ -230,7 +230,7 @@ TetMesh KuhnBox(int n)
             tet[std::size_t(step + 1)] = id(at[0], at[1], at[2]);
           }
           m.Tets.push_back(tet);
-          m.Materials.push_back(k < n / 2 ? 1 : 2);
+          m.Materials.push_back(k < n / 2 ? 1 : threeMaterials && i >= n / 2 ? 3 : 2);
         }
   Orient(m);
   return m;
@@ -292,6 +292,123 @@ TEST(TetImprovementCore, SurfaceVerticesSlideAlongTheirSurface)
   corner.Points[std::size_t(onEdge)] = { 0.0, 0.0, -1.4 };
   ImproveTetMesh(corner, options);
   EXPECT_EQ(corner.Points[std::size_t(onEdge)], (pamtk::Vec3{ 0.0, 0.0, -1.4 }));
+}
+
+TEST(TetImprovementCore, FeatureCurveVerticesSlideAlongTheirCurve)
+{
+  // Three materials: 1 under z = 0, 2 and 3 over it on either side of x = 2. Their feature
+  // curve x = 2, z = 0 runs along y inside; where z = 0 meets the boundary x = 0, a curve of
+  // two materials and the outside. A vertex of each pushed along its curve slides back along
+  // it: the curves stay where they are and all three volumes are kept.
+  TetMesh m = KuhnBox(4, true);
+  const int inside = (2 * 5 + 2) * 5 + 2, onBoundary = (2 * 5 + 2) * 5 + 0;
+  const int corner = (2 * 5 + 0) * 5 + 2; // (2, 0, 0): the curve meets the boundary y = 0
+  ASSERT_EQ(m.Points[std::size_t(inside)], (pamtk::Vec3{ 2.0, 2.0, 0.0 }));
+  ASSERT_EQ(m.Points[std::size_t(onBoundary)], (pamtk::Vec3{ 0.0, 2.0, 0.0 }));
+  m.Points[std::size_t(inside)] = { 2.0, 2.7, 0.0 };
+  m.Points[std::size_t(onBoundary)] = { 0.0, 1.3, 0.0 };
+  const double v1 = Volume(m, 1), v2 = Volume(m, 2), v3 = Volume(m, 3), before = Worst(m);
+  ImprovementOptions options;
+  options.TargetAngle = 30.0;
+  options.EdgeRemoval = options.FaceFlips = options.EdgeSplits = false;
+  options.NeighbourhoodMargin = 0.0;
+  options.SurfaceSmoothing = false; // the curves' vertices alone
+  TetMesh kept = m;
+  options.CurveSmoothing = false;
+  ImproveTetMesh(kept, options);
+  EXPECT_EQ(kept.Points[std::size_t(inside)], m.Points[std::size_t(inside)]);
+  EXPECT_EQ(kept.Points[std::size_t(onBoundary)], m.Points[std::size_t(onBoundary)]);
+
+  options.CurveSmoothing = true;
+  const ImprovementResult r = ImproveTetMesh(m, options);
+  EXPECT_GT(r.SmoothedVertices, 0);
+  EXPECT_GT(Worst(m), before + 10.0);
+  const pamtk::Vec3& p = m.Points[std::size_t(inside)];
+  const pamtk::Vec3& q = m.Points[std::size_t(onBoundary)];
+  EXPECT_NEAR(p[0], 2.0, 1e-12);
+  EXPECT_NEAR(p[2], 0.0, 1e-12);
+  EXPECT_NEAR(q[0], 0.0, 1e-12);
+  EXPECT_NEAR(q[2], 0.0, 1e-12);
+  EXPECT_LT(std::abs(p[1] - 2.0), 0.3);
+  EXPECT_LT(std::abs(q[1] - 2.0), 0.3);
+  std::cout << "measured: worst quality " << before << " -> " << Worst(m)
+            << " deg; curve vertices at y = " << p[1] << " and " << q[1] << "\n";
+  EXPECT_NEAR(Volume(m, 1), v1, 1e-12);
+  EXPECT_NEAR(Volume(m, 2), v2, 1e-12);
+  EXPECT_NEAR(Volume(m, 3), v3, 1e-12);
+  EXPECT_TRUE(CheckConformity(m).Conformal());
+
+  // Where the curve meets the boundary y = 0, four sheets meet: that vertex stays.
+  TetMesh meeting = KuhnBox(4, true);
+  meeting.Points[std::size_t(corner)] = { 2.6, 0.0, 0.0 };
+  ImproveTetMesh(meeting, options);
+  EXPECT_EQ(meeting.Points[std::size_t(corner)], (pamtk::Vec3{ 2.6, 0.0, 0.0 }));
+}
+
+TEST(TetImprovementCore, ACapInAFoldSplitsItsSurfaceEdge)
+{
+  // A cap of material 1 filling a fold of the interface bent by 27 deg (more than
+  // MaximumSurfaceBend) over the long edge ab: its two faces on the interface meet at ab,
+  // 167 deg at the opposite edge cd. No flip may take it and none of its vertices may move;
+  // splitting ab at its midpoint halves every tet around ab (each keeps its material): the
+  // interface and both volumes stay exactly, the cap's worst angle goes.
+  TetMesh m;
+  m.Points = { { 0.0, 0.0, 0.0 }, { 4.2, 0.0, 0.0 }, { 2.1, 1.0, 0.24 }, { 2.1, -1.0, 0.24 },
+    { 2.1, 0.0, -1.5 } };
+  m.Tets = { { 0, 1, 2, 3 }, { 0, 1, 2, 4 }, { 0, 1, 3, 4 } };
+  m.Materials = { 1, 2, 2 };
+  Orient(m);
+  const auto cap = TetDihedralRange(m, 0);
+  ASSERT_GT(cap[1], 165.0);
+  const double v1 = Volume(m, 1), v2 = Volume(m, 2), before = Worst(m);
+  ImprovementOptions options;
+  options.SurfaceSmoothing = options.CurveSmoothing = false; // the split alone
+  options.NeighbourhoodMargin = 0.0;
+  TetMesh kept = m;
+  options.MaximumSurfaceBend = 0.0; // surfaces' triangles as they are: no split of ab
+  ImproveTetMesh(kept, options);
+  EXPECT_EQ(kept.Tets.size(), 3u);
+  EXPECT_EQ(kept.Points.size(), 5u);
+
+  options.MaximumSurfaceBend = 20.0;
+  const ImprovementResult r = ImproveTetMesh(m, options);
+  EXPECT_EQ(r.EdgeSplits, 1);
+  ASSERT_EQ(m.Points.size(), 6u);
+  EXPECT_EQ(m.Points[5], (pamtk::Vec3{ 2.1, 0.0, 0.0 }));
+  EXPECT_EQ(m.Tets.size(), 6u);
+  std::cout << "measured: worst quality " << before << " -> " << Worst(m)
+            << " deg; the cap's largest dihedral " << cap[1] << " deg\n";
+  EXPECT_GT(Worst(m), before + 1.0); // measured 13.04 -> 14.96 deg
+  for (std::size_t t = 0; t < m.Tets.size(); ++t)
+    EXPECT_LT(TetDihedralRange(m, t)[1], 165.0) << "tet " << t;
+  EXPECT_NEAR(Volume(m, 1), v1, 1e-12);
+  EXPECT_NEAR(Volume(m, 2), v2, 1e-12);
+  EXPECT_TRUE(CheckConformity(m).Conformal());
+
+  // A skewed cap whose worst quality is its smallest dihedral (11.5 deg, at an edge through a,
+  // which the split keeps: the halves' faces there lie in the cap's): the split cannot raise
+  // the worst quality, and is kept for taking the largest angle (166 deg) under 165.
+  TetMesh skewed;
+  skewed.Points = { { 0.0, 0.0, 0.0 }, { 4.6, 0.0, 0.0 }, { 1.7, 1.0, 0.24 }, { 2.9, -1.0, 0.24 },
+    { 2.3, 0.0, -1.5 } };
+  skewed.Tets = { { 0, 1, 2, 3 }, { 0, 1, 2, 4 }, { 0, 1, 3, 4 } };
+  skewed.Materials = { 1, 2, 2 };
+  Orient(skewed);
+  const auto range = TetDihedralRange(skewed, 0);
+  ASSERT_GT(range[1], 165.0);
+  ASSERT_LT(range[0], 180.0 - range[1]);
+  const double w1 = Volume(skewed, 1), w2 = Volume(skewed, 2), worst = Worst(skewed);
+  EXPECT_EQ(ImproveTetMesh(skewed, options).EdgeSplits, 1);
+  double largest = 0.0;
+  for (std::size_t t = 0; t < skewed.Tets.size(); ++t)
+    largest = std::max(largest, TetDihedralRange(skewed, t)[1]);
+  std::cout << "measured: skewed cap " << range[0] << " - " << range[1] << " deg; after the split "
+            << Worst(skewed) << " deg worst, " << largest << " deg largest\n";
+  EXPECT_LT(largest, 165.0);
+  EXPECT_GE(Worst(skewed), worst - 1e-9);
+  EXPECT_NEAR(Volume(skewed, 1), w1, 1e-12);
+  EXPECT_NEAR(Volume(skewed, 2), w2, 1e-12);
+  EXPECT_TRUE(CheckConformity(skewed).Conformal());
 }
 
 TEST(TetImprovementCore, BadInputIsAnError)

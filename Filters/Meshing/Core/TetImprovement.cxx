@@ -183,7 +183,8 @@ private:
     return { worst, bad };
   }
 
-  /// Vertices on a boundary face or on a face between two materials: they never move.
+  /// Vertices on a boundary face or on a face between two materials: not free (they move only
+  /// by slides along their surface or curve).
   void MarkFixedVertices()
   {
     const std::vector<TetFace> faces = SortedTetFaces(this->Mesh);
@@ -242,6 +243,21 @@ private:
                      list.begin(), list.end(), [&](int u) { return !this->Alive[std::size_t(u)]; }),
           list.end());
       }
+  }
+
+  /// [deg] the largest dihedral angle of the tets.
+  double LargestDihedral(const std::vector<int>& tets) const
+  {
+    const auto& p = this->Mesh.Points;
+    double largest = 0.0;
+    for (int t : tets)
+    {
+      const Tet& v = this->Mesh.Tets[std::size_t(t)];
+      largest = std::max(largest,
+        DihedralRange(p[std::size_t(v[0])], p[std::size_t(v[1])], p[std::size_t(v[2])],
+          p[std::size_t(v[3])])[1]);
+    }
+    return largest;
   }
 
   double WorstOf(const std::vector<int>& tets) const
@@ -453,10 +469,14 @@ private:
     return false;
   }
 
-  /// Splits an edge of tet t inside one material (longest first) at its midpoint and smooths
-  /// the new vertex, which is free: kept when the worst quality around the edge rises, else
-  /// undone. What a sliver whose four vertices lie on surfaces (no flip improves it, none of
-  /// them may move) needs: a free vertex between them.
+  /// Splits an edge of tet t (longest first) at its midpoint, each tet around it into two
+  /// halves of its own material, and moves the new vertex where its tets are better: kept when
+  /// the worst quality around the edge rises, else undone. Inside one material the new vertex
+  /// is free and smoothed: what a sliver whose four vertices lie on surfaces needs (no flip
+  /// improves it, none of them may move). On a surface or a feature curve (with
+  /// MaximumSurfaceBend > 0) the midpoint lies on it, so the surface and every material's volume
+  /// stay exactly; it then slides along its surface where the slides allow: what a tet filling
+  /// a fold of a surface needs (two faces on the surface over an edge too long for the fold).
   bool SplitAnEdge(int t)
   {
     const Tet tet = this->Mesh.Tets[std::size_t(t)];
@@ -475,35 +495,61 @@ private:
     {
       const int a = edge[0], b = edge[1];
       const std::vector<int> around = this->TetsWith({ a, b });
-      std::vector<int> ring;
-      if (!this->Ring(a, b, around, material, ring))
+      // The edge is inside `material` when every tet around it is of it and they close around
+      // it (each other vertex in two of them).
+      std::map<int, int> others;
+      bool inside = true;
+      for (int u : around)
+      {
+        inside = inside && this->Mesh.Materials[std::size_t(u)] == material;
+        for (int v : this->Mesh.Tets[std::size_t(u)])
+          if (v != a && v != b)
+            ++others[v];
+      }
+      for (const auto& [v, count] : others)
+        inside = inside && count == 2;
+      if (!inside && !this->FoldCapEdge(t, a, b))
         continue;
       const double before = this->WorstOf(around);
+      // A fold cap's smallest dihedral angles are at edges through a or b, which the split
+      // keeps (the halves' faces there lie in its faces' planes): there a split that keeps the
+      // worst quality and lowers the largest dihedral angle around the edge is kept too.
+      const double largestBefore = inside ? 0.0 : this->LargestDihedral(around);
       const int m = int(this->Mesh.Points.size());
       this->Mesh.Points.push_back(
         0.5 * (this->Mesh.Points[std::size_t(a)] + this->Mesh.Points[std::size_t(b)]));
       this->Incident.emplace_back();
-      this->Fixed.push_back(0);
-      std::vector<Tet> halves;
+      this->Fixed.push_back(inside ? 0 : 1);
+      const std::size_t first = this->Mesh.Tets.size();
       for (int u : around)
+      {
+        std::vector<Tet> halves;
         for (int end : { a, b })
         {
           Tet half = this->Mesh.Tets[std::size_t(u)];
           std::replace(half.begin(), half.end(), end, m); // the same orientation
           halves.push_back(half);
         }
-      const std::size_t first = this->Mesh.Tets.size();
-      this->Replace(around, halves, material);
-      this->Smooth(m);
+        this->Replace({ u }, halves, this->Mesh.Materials[std::size_t(u)]);
+      }
+      if (inside)
+        this->Smooth(m);
+      else if ((this->Options.SurfaceSmoothing || this->Options.CurveSmoothing))
+      {
+        SurfaceFan fan;
+        if (this->FanOf(m, fan))
+          this->Smooth(m, &fan);
+      }
       double after = std::numeric_limits<double>::infinity();
       for (std::size_t u = first; u < this->Mesh.Tets.size(); ++u)
         after = std::min(after, this->Quality[u]);
-      if (after > before + 1e-9)
-        return true;
-      // Undo: the halves out, the old tets back, the point removed (it is the last one).
       std::vector<int> added;
       for (std::size_t u = first; u < this->Mesh.Tets.size(); ++u)
         added.push_back(int(u));
+      if (after > before + 1e-9 ||
+        (!inside && after > before - 1e-9 && this->LargestDihedral(added) < largestBefore - 1e-6))
+        return true;
+      // Undo: the halves out, the old tets back, the point removed (it is the last one).
       for (int u : added)
         this->Alive[std::size_t(u)] = 0;
       for (int u : around)
@@ -514,8 +560,8 @@ private:
       }
       for (int v : { a, b })
         this->DropDead(v);
-      for (int r : ring)
-        this->DropDead(r);
+      for (const auto& [v, count] : others)
+        this->DropDead(v);
       this->Mesh.Points.pop_back();
       this->Incident.pop_back();
       this->Fixed.pop_back();
@@ -525,6 +571,35 @@ private:
       this->Quality.resize(first);
     }
     return false;
+  }
+
+  /// Whether edge (a, b) of tet t is where t fills a fold of one surface (MaximumSurfaceBend >
+  /// 0): both of t's faces holding it on that surface (one material beyond both, or the
+  /// outside), bent there by more than MaximumSurfaceBend (less, and the surface edge flip takes
+  /// t), and t's largest dihedral, at least 180 deg - TargetAngle, at the opposite edge (c, d).
+  /// Only there are surface edges split (splitting them wherever a split raised the worst tet
+  /// around was measured cascading: 15,709 splits and 75 s on the paper-density body, more tets
+  /// left bad).
+  bool FoldCapEdge(int t, int a, int b) const
+  {
+    if (!(this->Options.MaximumSurfaceBend > 0.0))
+      return false;
+    const Tet& tet = this->Mesh.Tets[std::size_t(t)];
+    const int material = this->Mesh.Materials[std::size_t(t)];
+    int other[2], beyond[2], n = 0;
+    for (int k = 0; k < 4; ++k)
+      if (tet[std::size_t(k)] != a && tet[std::size_t(k)] != b)
+      {
+        // The face opposite tet[k] holds (a, b).
+        const int u = this->Across(t, k);
+        beyond[n] = u < 0 ? -1 : this->Mesh.Materials[std::size_t(u)];
+        if (beyond[n] == material)
+          return false;
+        other[n++] = tet[std::size_t(k)];
+      }
+    return beyond[0] == beyond[1] &&
+      this->DihedralAt(a, b, other[0], other[1]) < 180.0 - this->Options.MaximumSurfaceBend &&
+      this->DihedralAt(other[0], other[1], a, b) >= 180.0 - this->Options.TargetAngle;
   }
 
   void DropDead(int v)
@@ -538,6 +613,19 @@ private:
 
   /// The tet across face `skip` of tet t (the face without its vertex `skip`), or -1 on the
   /// boundary.
+  /// [deg] the dihedral angle at edge (a, b) between the faces (a, b, c) and (a, b, d).
+  double DihedralAt(int a, int b, int c, int d) const
+  {
+    const auto& p = this->Mesh.Points;
+    const Vec3 axis = Normalized(p[std::size_t(b)] - p[std::size_t(a)]);
+    auto acrossAxis = [&](int v)
+    {
+      const Vec3 w = p[std::size_t(v)] - p[std::size_t(a)];
+      return Normalized(w - Dot(w, axis) * axis);
+    };
+    return std::acos(std::clamp(Dot(acrossAxis(c), acrossAxis(d)), -1.0, 1.0)) * 180.0 / M_PI;
+  }
+
   int Across(int t, int skip) const
   {
     const Tet& tet = this->Mesh.Tets[std::size_t(t)];
@@ -599,16 +687,7 @@ private:
         ab[m++] = v;
     const int a = ab[0], b = ab[1];
     // The tet's dihedral angle at (a, b) is 180 deg less the surface's bend there.
-    const auto& p = this->Mesh.Points;
-    const Vec3 axis = Normalized(p[std::size_t(b)] - p[std::size_t(a)]);
-    auto acrossAxis = [&](int v)
-    {
-      const Vec3 w = p[std::size_t(v)] - p[std::size_t(a)];
-      return Normalized(w - Dot(w, axis) * axis);
-    };
-    const double dihedral =
-      std::acos(std::clamp(Dot(acrossAxis(c), acrossAxis(d)), -1.0, 1.0)) * 180.0 / M_PI;
-    if (dihedral < 180.0 - this->Options.MaximumSurfaceBend)
+    if (this->DihedralAt(a, b, c, d) < 180.0 - this->Options.MaximumSurfaceBend)
       return false;
     if (outside)
     {
@@ -658,7 +737,8 @@ private:
     for (int v : tet)
       if (!this->Fixed[std::size_t(v)])
         moved = this->Smooth(v) || moved;
-      else if (this->Options.SurfaceSmoothing && this->Options.MaximumSurfaceBend > 0.0)
+      else if ((this->Options.SurfaceSmoothing || this->Options.CurveSmoothing) &&
+        this->Options.MaximumSurfaceBend > 0.0)
       {
         SurfaceFan fan;
         if (this->FanOf(v, fan))
@@ -667,19 +747,61 @@ private:
     return moved;
   }
 
-  /// The surface around a vertex that may slide along it: its faces on one surface (between one
-  /// pair of materials, or one material and the outside) closing once around it, within
-  /// MaximumSurfaceBend of their mean normal; and the volume of the tets on the side the normal
-  /// points away from, whose gradient in the vertex's position keeps that volume (and so both
-  /// materials') as the vertex moves.
+  /// The surface around a vertex that may slide along it, or the feature curve it lies on.
+  /// On one surface (between one pair of materials, or one material and the outside): its faces
+  /// closing once around v, within MaximumSurfaceBend of their mean normal, and the volume of the
+  /// tets on the side the normal points away from, whose gradient in v's position keeps that
+  /// volume (and so both materials') as v moves. On a feature curve, where three sheets meet
+  /// (three materials, or two and the outside): each sheet's faces around v within the bend of
+  /// that sheet's mean normal, the curve through v straight within the bend, and the one
+  /// direction that keeps every material's volume (the cross product of two materials' volume
+  /// gradients: the volumes are affine in v's position, so exactly).
   struct SurfaceFan
   {
     std::vector<std::array<int, 2>> Edges; ///< the faces (v, u, w), normal out of Side
+    std::vector<int> Sheets;               ///< each face's sheet (0 on one surface)
+    std::vector<Vec3> Normals;             ///< each sheet's mean normal at the start, unit
     int Side = 0;                          ///< the material the normal points away from
     Vec3 Normal{ 0.0, 0.0, 0.0 };          ///< the faces' mean normal, unit
     Vec3 VolumeGradient{ 0.0, 0.0, 0.0 };  ///< of 6 x the volume of Side's tets around v
     Vec3 Start{ 0.0, 0.0, 0.0 };
+    bool OnCurve = false;
+    Vec3 Tangent{ 0.0, 0.0, 0.0 };     ///< on a curve: the direction keeping all volumes, unit
+    std::array<int, 2> Ends{ -1, -1 }; ///< on a curve: its neighbours along it
   };
+
+  /// 6 x the volume of material's tets around v, with v at `at`.
+  double SixVolumeAround(int v, int material, const Vec3& at) const
+  {
+    double sum = 0.0;
+    for (int t : this->Incident[std::size_t(v)])
+      if (this->Alive[std::size_t(t)] && this->Mesh.Materials[std::size_t(t)] == material)
+      {
+        std::array<Vec3, 4> corner;
+        for (std::size_t i = 0; i < 4; ++i)
+        {
+          const int w = this->Mesh.Tets[std::size_t(t)][i];
+          corner[i] = w == v ? at : this->Mesh.Points[std::size_t(w)];
+        }
+        sum += SixSignedVolume(corner[0], corner[1], corner[2], corner[3]);
+      }
+    return sum;
+  }
+
+  /// Its gradient in v's position (affine: differences are exact to rounding).
+  Vec3 SixVolumeGradient(int v, int material) const
+  {
+    const Vec3 start = this->Mesh.Points[std::size_t(v)];
+    const double base = this->SixVolumeAround(v, material, start);
+    Vec3 gradient{ 0.0, 0.0, 0.0 };
+    for (std::size_t d = 0; d < 3; ++d)
+    {
+      Vec3 at = start;
+      at[d] += 1.0;
+      gradient[d] = this->SixVolumeAround(v, material, at) - base;
+    }
+    return gradient;
+  }
 
   bool FanOf(int v, SurfaceFan& fan) const
   {
@@ -711,8 +833,8 @@ private:
         }
     }
     std::sort(faces.begin(), faces.end());
-    std::array<int, 2> pair{ 0, 0 };
-    bool first = true;
+    // The surface faces, each with its sheet: the pair of materials on its sides (-1 outside).
+    std::vector<std::array<int, 2>> keys;
     for (std::size_t i = 0; i < faces.size();)
     {
       std::size_t j = i + 1;
@@ -725,11 +847,12 @@ private:
       if (beyond != material)
       {
         const std::array<int, 2> key{ std::min(material, beyond), std::max(material, beyond) };
-        if (first)
-          pair = key;
-        else if (key != pair)
-          return false; // on a feature curve or corner: several surfaces meet at v
-        first = false;
+        const auto found = std::find(keys.begin(), keys.end(), key);
+        fan.Sheets.push_back(int(found - keys.begin()));
+        if (found == keys.end())
+          keys.push_back(key);
+        if (keys.size() > 3)
+          return false; // a corner: four or more sheets meet at v
         // The face (v, x, y) oriented with its normal away from its tet of the larger material
         // (outwards on the boundary).
         const StarFace& f = material == key[1] ? faces[i] : faces[i + 1];
@@ -742,10 +865,30 @@ private:
       }
       i = j;
     }
-    // One cycle through every face (a disc around v, not two sheets touching at it nor an open
-    // fan): each face's first point starts exactly one face, and the walk returns after all.
     if (fan.Edges.size() < 3)
       return false;
+    fan.Start = p[std::size_t(v)];
+    fan.Normals.assign(keys.size(), Vec3{ 0.0, 0.0, 0.0 });
+    for (std::size_t f = 0; f < fan.Edges.size(); ++f)
+    {
+      const auto& e = fan.Edges[f];
+      Vec3& n = fan.Normals[std::size_t(fan.Sheets[f])];
+      n = n + Cross(p[std::size_t(e[0])] - fan.Start, p[std::size_t(e[1])] - fan.Start);
+    }
+    for (Vec3& n : fan.Normals)
+      n = Normalized(n);
+    if (keys.size() == 1 && this->Options.SurfaceSmoothing)
+      return this->SurfaceFanOf(v, keys[0][1], fan);
+    if (keys.size() == 3 && this->Options.CurveSmoothing)
+      return this->CurveFanOf(v, keys, fan);
+    return false; // two sheets only: not a manifold curve (or a surface with a fold)
+  }
+
+  /// FanOf on one surface, Side its larger material.
+  bool SurfaceFanOf(int v, int side, SurfaceFan& fan) const
+  {
+    // One cycle through every face (a disc around v, not two sheets touching at it nor an open
+    // fan): each face's first point starts exactly one face, and the walk returns after all.
     std::map<int, int> next;
     for (const auto& e : fan.Edges)
       next[e[0]] = e[1];
@@ -759,53 +902,84 @@ private:
         return false;
       w = it->second;
     }
-    fan.Side = pair[1];
-    fan.Start = p[std::size_t(v)];
-    for (const auto& e : fan.Edges)
-      fan.Normal =
-        fan.Normal + Cross(p[std::size_t(e[0])] - fan.Start, p[std::size_t(e[1])] - fan.Start);
-    fan.Normal = Normalized(fan.Normal);
+    fan.Side = side;
+    fan.Normal = fan.Normals[0];
     if (!this->FanWithinBend(fan, fan.Start))
       return false;
-    // 6 V of Side's tets around v is affine in v's position: its gradient from differences.
-    const double h = 1.0;
-    auto sixVolume = [&](const Vec3& at)
-    {
-      double sum = 0.0;
-      for (int t : this->Incident[std::size_t(v)])
-        if (this->Alive[std::size_t(t)] && this->Mesh.Materials[std::size_t(t)] == fan.Side)
-        {
-          std::array<Vec3, 4> corner;
-          for (std::size_t i = 0; i < 4; ++i)
-          {
-            const int w = this->Mesh.Tets[std::size_t(t)][i];
-            corner[i] = w == v ? at : p[std::size_t(w)];
-          }
-          sum += SixSignedVolume(corner[0], corner[1], corner[2], corner[3]);
-        }
-      return sum;
-    };
-    const double base = sixVolume(fan.Start);
-    for (std::size_t d = 0; d < 3; ++d)
-    {
-      Vec3 at = fan.Start;
-      at[d] += h;
-      fan.VolumeGradient[d] = (sixVolume(at) - base) / h;
-    }
+    fan.VolumeGradient = this->SixVolumeGradient(v, fan.Side);
     // Side's volume grows as v moves along the normal (out of Side); a fan whose volume hardly
     // changes along its normal cannot keep it by a normal correction.
     return Dot(fan.VolumeGradient, fan.Normal) > 0.5 * Norm(fan.VolumeGradient);
   }
 
-  /// Every face of the fan, with v at `at`, within MaximumSurfaceBend of the fan's normal.
+  /// FanOf on a feature curve: three sheets (keys), each an open fan between the curve's two
+  /// neighbours of v.
+  bool CurveFanOf(int v, const std::vector<std::array<int, 2>>& keys, SurfaceFan& fan) const
+  {
+    // Three materials (-1: the outside) whose sheets pair them all: A|B, A|C, B|C.
+    std::vector<int> materials;
+    for (const auto& key : keys)
+      for (int m : key)
+        if (std::find(materials.begin(), materials.end(), m) == materials.end())
+          materials.push_back(m);
+    if (materials.size() != 3)
+      return false;
+    // Each point around v in two faces of one sheet, but the curve's two, in one face of each.
+    std::map<int, std::array<int, 3>> uses;
+    for (std::size_t f = 0; f < fan.Edges.size(); ++f)
+      for (int u : fan.Edges[f])
+        ++uses[u][std::size_t(fan.Sheets[f])];
+    int ends = 0;
+    for (const auto& [u, count] : uses)
+    {
+      const bool end = count[0] == 1 && count[1] == 1 && count[2] == 1;
+      const int sheets = (count[0] > 0) + (count[1] > 0) + (count[2] > 0);
+      if (end && ends < 2)
+        fan.Ends[std::size_t(ends++)] = u;
+      else if (end || sheets != 1 || count[0] + count[1] + count[2] != 2)
+        return false;
+    }
+    if (ends != 2)
+      return false;
+    fan.OnCurve = true;
+    if (!this->FanWithinBend(fan, fan.Start))
+      return false;
+    // The two materials inside the mesh whose volumes fix the third's (or the outside's).
+    std::vector<int> inside;
+    for (int m : materials)
+      if (m >= 0)
+        inside.push_back(m);
+    const Vec3 ga = this->SixVolumeGradient(v, inside[0]);
+    const Vec3 gb = this->SixVolumeGradient(v, inside[1]);
+    const Vec3 along = Cross(ga, gb);
+    if (!(Norm(along) > 0.1 * Norm(ga) * Norm(gb)))
+      return false; // the sheets nearly coplanar: the direction is ill-defined
+    fan.Tangent = Normalized(along);
+    // It must run along the curve.
+    const Vec3 chord = Normalized(
+      this->Mesh.Points[std::size_t(fan.Ends[1])] - this->Mesh.Points[std::size_t(fan.Ends[0])]);
+    return std::abs(Dot(fan.Tangent, chord)) >=
+      std::cos(this->Options.MaximumSurfaceBend * M_PI / 180.0);
+  }
+
+  /// Every face of the fan, with v at `at`, within MaximumSurfaceBend of its sheet's normal; on
+  /// a curve, the curve's turn at v within it too.
   bool FanWithinBend(const SurfaceFan& fan, const Vec3& at) const
   {
     const auto& p = this->Mesh.Points;
     const double cosBend = std::cos(this->Options.MaximumSurfaceBend * M_PI / 180.0);
-    for (const auto& e : fan.Edges)
+    for (std::size_t f = 0; f < fan.Edges.size(); ++f)
     {
+      const auto& e = fan.Edges[f];
       const Vec3 n = Normalized(Cross(p[std::size_t(e[0])] - at, p[std::size_t(e[1])] - at));
-      if (!(Dot(n, fan.Normal) >= cosBend))
+      if (!(Dot(n, fan.Normals[std::size_t(fan.Sheets[f])]) >= cosBend))
+        return false;
+    }
+    if (fan.OnCurve)
+    {
+      const Vec3 in = Normalized(at - p[std::size_t(fan.Ends[0])]);
+      const Vec3 out = Normalized(p[std::size_t(fan.Ends[1])] - at);
+      if (!(Dot(in, out) >= cosBend))
         return false;
     }
     return true;
@@ -816,6 +990,8 @@ private:
   static Vec3 OnFan(const SurfaceFan& fan, const Vec3& at)
   {
     const Vec3 shift = at - fan.Start;
+    if (fan.OnCurve)
+      return fan.Start + Dot(shift, fan.Tangent) * fan.Tangent;
     const Vec3 tangential = shift - Dot(shift, fan.Normal) * fan.Normal;
     const double correction =
       -Dot(fan.VolumeGradient, tangential) / Dot(fan.VolumeGradient, fan.Normal);
@@ -920,7 +1096,9 @@ private:
         gradient[d] = (plus - minus) / (2.0 * h);
       }
       p = saved;
-      if (fan)
+      if (fan && fan->OnCurve)
+        gradient = Dot(gradient, fan->Tangent) * fan->Tangent;
+      else if (fan)
         gradient = gradient - Dot(gradient, fan->Normal) * fan->Normal;
       const double norm = Norm(gradient);
       if (!(norm > 0.0))

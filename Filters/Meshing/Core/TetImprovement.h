@@ -17,16 +17,22 @@
 // - the split of an edge inside one material at its midpoint, the new (free) vertex smoothed:
 //   for a sliver whose four vertices all lie on surfaces (no flip helps);
 // and, where a surface bends by at most MaximumSurfaceBend (0 keeps every surface as it is):
-// - sliding a vertex on one surface (between two materials, or on the outer boundary; not on a
-//   feature curve where several meet) along it, the same search in its tangent plane, each
-//   position corrected along the surface's normal so that both materials' volumes stay exactly
-//   the same;
+// - sliding a vertex on one surface (between two materials, or on the outer boundary) along it,
+//   the same search in its tangent plane, each position corrected along the surface's normal so
+//   that both materials' volumes stay exactly the same;
+// - sliding a vertex on a feature curve (where three materials meet, or two and the outside)
+//   along it: the search on the line that keeps all three volumes exactly;
 // - surface edge flips: a flat tet with two faces on one surface over an edge goes to the
 //   material on their other side (or is removed from the boundary), and a one-tet speck of a
-//   material joins the material around it.
+//   material joins the material around it;
+// - the split of an edge on a surface or feature curve at its midpoint (each tet around it into
+//   two of its own material: the surface and every volume stay exactly, only its triangles
+//   change), the new vertex sliding along its surface where it may: for a tet filling a fold
+//   of a surface bent by more than MaximumSurfaceBend, two of its faces on the surface over an
+//   edge too long for the fold.
 // A change is kept only when the worst quality of the tets it touches rises. Faces between two
-// materials and boundary faces are flipped only by the surface edge flips; vertices on a
-// feature curve never move.
+// materials and boundary faces are flipped only by the surface edge flips; vertices where four
+// or more sheets meet (corners) never move.
 #ifndef pamtk_TetImprovement_h
 #define pamtk_TetImprovement_h
 
@@ -58,6 +64,11 @@ struct ImprovementOptions
   /// its faces around them lie within MaximumSurfaceBend of their mean normal, each move
   /// corrected along that normal so that both materials' volumes stay the same.
   bool SurfaceSmoothing = true;
+  /// Vertices on a feature curve where three sheets meet (three materials, or two and the
+  /// outside; not at a corner) slide along it where it turns by at most MaximumSurfaceBend and
+  /// each sheet's faces around them lie within it of the sheet's mean normal, along the one
+  /// direction that keeps every material's volume exactly.
+  bool CurveSmoothing = true;
   /// Largest ring of an edge removal (tets around the edge).
   int MaximumRing = 7;
 };
