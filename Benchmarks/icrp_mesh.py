@@ -2,7 +2,9 @@
 tets): time, peak memory, tets, the smallest dihedral angle, inverted tets, and the volume of
 every tissue against its voxels, with how thick each tissue is (the share of its voxels kept by a
 one-voxel erosion: a tissue is thicker than two voxels when most of its voxels are at least one
-voxel inside it), then the paper's 1.5 mm prism skin layer with the four hand-to-foot electrodes.
+voxel inside it), where the tets are that miss the mesh-quality figures (smallest dihedral under
+10 deg, largest over 165 deg), then the paper's 1.5 mm prism skin layer with the four
+hand-to-foot electrodes.
 
     PYTHONPATH=build/lib/python3/dist-packages /usr/bin/python3 Benchmarks/icrp_mesh.py \\
         ICRP110_g4dat AM [facet_distance_mm] [--keep-skin] [--no-improve] [--write FILE.vtu]
@@ -22,7 +24,8 @@ from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridWriter
 from vtkmodules.util import numpy_support
 
 from pamtk import meshing
-from pamtk.pamtkFilters import vtkICRPPhantomReader, vtkLabelImageTetrahedralMesher, vtkSurfaceLayerExtrusion
+from pamtk.pamtkFilters import (vtkICRPPhantomReader, vtkLabelImageTetrahedralMesher, vtkSurfaceLayerExtrusion,
+                                vtkTetrahedralMeshQuality)
 
 
 def peak_gb():
@@ -38,6 +41,56 @@ def erosion_kept(labels, label):
         for shift in (1, -1):
             kept &= numpy.roll(inside, shift, axis=axis)
     return kept.sum() / max(1, inside.sum())
+
+
+def worst_tets(grid, names, thin):
+    """Where the tets are that miss issue 17's figures (smallest dihedral under 10 deg or largest
+    over 165 deg): their tissues, how many of their faces lie on a surface (an interface or the
+    boundary), and how many have a vertex on a feature curve (where three tissues meet, or two
+    and the outside) or lie in a thin tissue (under 10% of its voxels kept by an erosion)."""
+    quality = vtkTetrahedralMeshQuality()
+    quality.SetInputData(grid)
+    quality.Update()
+    data = quality.GetOutput().GetCellData()
+    lo = numpy_support.vtk_to_numpy(data.GetArray("MinDihedralAngle"))
+    hi = numpy_support.vtk_to_numpy(data.GetArray("MaxDihedralAngle"))
+    material = numpy_support.vtk_to_numpy(grid.GetCellData().GetArray("Material"))
+    tets = numpy_support.vtk_to_numpy(grid.GetCells().GetConnectivityArray()).reshape(-1, 4)
+    # Every face (sorted points) with its tet; equal faces are neighbours after a lexsort.
+    faces = numpy.sort(numpy.concatenate([tets[:, [1, 2, 3]], tets[:, [0, 2, 3]], tets[:, [0, 1, 3]],
+                                          tets[:, [0, 1, 2]]]), axis=1)
+    owner = numpy.tile(numpy.arange(len(tets)), 4)
+    order = numpy.lexsort(faces.T[::-1])
+    faces, owner = faces[order], owner[order]
+    same = numpy.all(faces[1:] == faces[:-1], axis=1)
+    paired = numpy.zeros(len(faces), bool)
+    paired[1:] |= same
+    paired[:-1] |= same
+    surface = ~paired  # on the boundary
+    interface = numpy.zeros(len(faces), bool)
+    between = same & (material[owner[1:]] != material[owner[:-1]])
+    interface[1:] |= between
+    interface[:-1] |= between
+    surface |= interface
+    surface_faces = numpy.bincount(owner[surface], minlength=len(tets))
+    boundary_point = numpy.zeros(grid.GetNumberOfPoints(), bool)
+    boundary_point[faces[~paired].ravel()] = True
+    # Each point's tissues: distinct (point, tissue) pairs counted per point.
+    pairs = numpy.unique(tets.ravel().astype(numpy.int64) * 1024 + numpy.repeat(material, 4))
+    sides = numpy.bincount(pairs // 1024, minlength=grid.GetNumberOfPoints()) + boundary_point
+    bad = numpy.nonzero((lo < 10.0) | (hi > 165.0))[0]
+    feature = (sides[tets[bad]] >= 3).any(axis=1)
+    in_thin = numpy.isin(material[bad], list(thin))
+    per = {}
+    for m in material[bad]:
+        per[names[m]] = per.get(names[m], 0) + 1
+    print("dihedral angles %.2f to %.2f deg, %.3f%% of the tets under 15 deg; tets under 10 deg or over 165 deg: %d "
+          "of %d; under 10 deg %d, over 165 deg %d; with 0..4 faces on a "
+          "surface: %s; with a vertex on a feature curve: %d; in a thin tissue: %d; per tissue: %s"
+          % (lo.min(), hi.max(), 100.0 * (lo < 15).sum() / len(tets), len(bad), len(tets), (lo < 10).sum(),
+             (hi > 165).sum(),
+             numpy.bincount(surface_faces[bad], minlength=5).tolist(), feature.sum(), in_thin.sum(),
+             ", ".join("%s %d" % kv for kv in sorted(per.items(), key=lambda kv: -kv[1]))))
 
 
 def main():
@@ -100,6 +153,8 @@ def main():
     body0 = numpy.count_nonzero(labels) * voxel
     print("| body | %d | | %.1f | %.1f | %+.1f%% |" % (body0 / voxel, body0 / 1e3, volume.sum() / 1e3,
                                                      100 * (volume.sum() / body0 - 1)))
+    thin = [label for label in numpy.unique(labels) if label > 0 and erosion_kept(labels, label) < 0.1]
+    worst_tets(grid, names, thin)
     where = meshing.landmarks(reader.GetOutputDataObject(1))
     skin = vtkSurfaceLayerExtrusion()
     skin.SetInputConnection(mesher.GetOutputPort())

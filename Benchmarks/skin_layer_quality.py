@@ -4,13 +4,18 @@ prism splits chosen for quality (default) and by Dompierre's rule on vertex ids,
 layer quality step's sweeps given.
 
     PYTHONPATH=build/lib/python3/dist-packages /usr/bin/python3 Benchmarks/skin_layer_quality.py \\
-        [SPACING CELL FACET_SIZE [SWEEPS]] [parallel]
+        [SPACING CELL FACET_SIZE [SWEEPS]] [parallel] [electrodes [gel=MM] [metal=MM]]
 
-Defaults: 4 mm voxels, 16 mm cells, the mesher's default facet size (4 voxels), 5 sweeps. The
+Defaults: 4 mm voxels, 16 mm cells, the mesher's default facet size (4 voxels), 5 sweeps.
+electrodes: the chosen-splits run also gets the four 10 mm electrodes of the bioimpedance chain
+(gel 1 mm, metal 0.5 mm, the filter's defaults, or gel= / metal=; 0: none), and their tets are
+reported per sub-layer with, for those under 5 deg, the bound a right prism of height h on a
+triangle of smallest altitude H puts on any split (one of its tets holds the whole base or top
+triangle and a vertex h above it, a dihedral angle of at most atan(h / H) at the base edge). The
 issue's layer figures are for facets <= 5 mm: e.g. `2 8 5 parallel` (CGAL's parallel mode).
 Perturb and exude are limited to 30 s each here: unbounded, the sequential mesher took over 10
 minutes on that body, and one parallel run 33 s but the next over 14 minutes (CGAL 5.5's parallel
-exuder looping; unbounded optimizers are now capped in parallel mode at 10x the refinement's time).
+exuder looping; parallel meshing no longer runs the exuder).
 """
 import sys
 import time
@@ -22,6 +27,7 @@ from vtkmodules.vtkCommonDataModel import vtkCellLocator
 from vtkmodules.vtkFiltersGeometry import vtkDataSetSurfaceFilter
 from vtkmodules.vtkFiltersVerdict import vtkMeshQuality
 
+from pamtk import meshing
 from pamtk.pamtkFilters import (vtkLabelImageTetrahedralMesher, vtkReferenceBodySource, vtkSurfaceLayerExtrusion,
                                 vtkTetrahedralMeshQuality)
 
@@ -80,6 +86,19 @@ for choose in (True, False):
     skin.SetThickness(1.5)
     skin.SetQualitySweeps(sweeps)
     skin.SetChooseSplits(choose)
+    electrodes = choose and "electrodes" in sys.argv
+    if electrodes:
+        body.Update()
+        where = meshing.landmarks(body.GetOutputDataObject(1))
+        for flag in sys.argv:
+            if flag.startswith("gel="):
+                skin.SetElectrodeGelThickness(float(flag[4:]))
+            if flag.startswith("metal="):
+                skin.SetElectrodeMetalThickness(float(flag[6:]))
+        sites = [numpy.array(where[name]) for name in
+                 ("RightHandDorsum", "RightFootDorsum", "RightWristDorsum", "RightAnkleFront")]
+        for centre in sites:
+            skin.AddElectrode(*(tuple(centre) + (10.0,)))
     start = time.time()
     skin.Update()
     seconds = time.time() - start
@@ -87,7 +106,9 @@ for choose in (True, False):
     quality.SetInputConnection(skin.GetOutputPort())
     quality.Update()
     out = quality.GetOutput()
-    layer = numpy_support.vtk_to_numpy(out.GetCellData().GetArray("LayerId")) >= 0
+    layer_id = numpy_support.vtk_to_numpy(out.GetCellData().GetArray("LayerId"))
+    electrode_id = numpy_support.vtk_to_numpy(out.GetCellData().GetArray("ElectrodeId"))
+    layer = (layer_id >= 0) & (electrode_id < 0)
     lo = numpy_support.vtk_to_numpy(out.GetCellData().GetArray("MinDihedralAngle"))[layer]
     hi = numpy_support.vtk_to_numpy(out.GetCellData().GetArray("MaxDihedralAngle"))[layer]
     ratio = numpy_support.vtk_to_numpy(out.GetCellData().GetArray("RadiusRatio"))[layer]
@@ -109,3 +130,38 @@ for choose in (True, False):
                  numpy.median(height), fields.GetArray("ClampedVertices").GetValue(0),
                  fields.GetArray("CollapsedVertices").GetValue(0),
                  fields.GetArray("SmallestThicknessFraction").GetValue(0)))
+    if electrodes:
+        every_lo = numpy_support.vtk_to_numpy(out.GetCellData().GetArray("MinDihedralAngle"))
+        every_ratio = numpy_support.vtk_to_numpy(out.GetCellData().GetArray("RadiusRatio"))
+        gel, metal = skin.GetElectrodeGelThickness(), skin.GetElectrodeMetalThickness()
+        for sub, name, h in ((1, "gel", gel), (2 if gel > 0 else 1, "metal", metal)):
+            cells = numpy.nonzero((electrode_id >= 0) & (layer_id == sub))[0]
+            if h <= 0 or not len(cells):
+                continue
+            lo_e, ratio_e = every_lo[cells], every_ratio[cells]
+            print("  electrode %s (%.2g mm): %d tets, dihedral from %.2f deg, under 5 deg %d, largest radius ratio %.1f"
+                  % (name, h, len(cells), lo_e.min(), (lo_e < 5).sum(), ratio_e.max()))
+            bad = cells[lo_e < 5]
+            if len(bad):
+                # The bound atan(h / H) of each bad tet's base triangle (the body's surface triangle
+                # under it: the layers above are its offsets, of about its shape).
+                bounds, reach = [], []
+                for c in bad:
+                    points = out.GetCell(int(c)).GetPoints()
+                    centre = numpy.mean([points.GetPoint(i) for i in range(points.GetNumberOfPoints())], axis=0)
+                    reach.append(numpy.linalg.norm(centre - sites[int(electrode_id[c])]) / 10.0)
+                    closest = [0.0, 0.0, 0.0]
+                    cid, sid, d2 = reference(0), reference(0), reference(0.0)
+                    locator.FindClosestPoint(list(centre), closest, cid, sid, d2)
+                    tri = triangles.GetCell(int(cid)).GetPoints()
+                    p = [numpy.array(tri.GetPoint(i)) for i in range(3)]
+                    area = 0.5 * numpy.linalg.norm(numpy.cross(p[1] - p[0], p[2] - p[0]))
+                    longest = max(numpy.linalg.norm(p[i] - p[(i + 1) % 3]) for i in range(3))
+                    bounds.append(numpy.degrees(numpy.arctan(h / (2.0 * area / longest))))
+                bounds, reach = numpy.array(bounds), numpy.array(reach)
+                print("    its %d tets under 5 deg: %.2f - %.2f deg; the bound atan(h / H) of their base triangles "
+                      "%.2f - %.2f deg (%d under 5 deg); at %.2f - %.2f of the radius from the electrode's centre "
+                      "(%d beyond 0.7); per electrode %s"
+                      % (len(bad), lo_e[lo_e < 5].min(), lo_e[lo_e < 5].max(), bounds.min(), bounds.max(),
+                         (bounds < 5).sum(), reach.min(), reach.max(), (reach > 0.7).sum(),
+                         numpy.bincount(electrode_id[bad], minlength=4).tolist()))

@@ -21,13 +21,14 @@
  * OptimizerTimeLimit seconds when that is > 0, which makes the mesh depend on the machine's
  * speed), then by pamtk's sliver removal (Improve, TetImprovement.h): edge removals, 2-3 flips,
  * smoothing of vertices inside one material, edge splits, and, where the surface bends by at
- * most MaximumSurfaceBend, vertex slides along a surface (keeping both materials' volumes) and
- * surface edge flips, on every tet whose min(smallest dihedral angle, 180 deg - largest) is
- * under ImprovementAngle, then on the neighbourhoods of those left up to 10 deg more. Measured
- * on the reference body at the paper's density (3.3M tets, fourteen runs,
- * Benchmarks/README.md): the smallest dihedral angle about 1 -> 8.2-13.7 deg (at least 10 in
- * thirteen runs), the largest about 177 -> 165.0-167.7 deg (at most 165 in nine), tets under
- * 15 deg 1.9% -> 0.001%, for +29-35% of Mesh_3's time;
+ * most MaximumSurfaceBend, vertex slides along a surface or a feature curve (keeping every
+ * material's volume exactly) and surface edge flips, and splits of the surface edge under a tet
+ * filling a fold, on every tet whose min(smallest dihedral angle, 180 deg - largest) is under
+ * ImprovementAngle, then on the neighbourhoods of those left up to 10 deg more. Measured on the
+ * reference body at the paper's density (3.3M tets, parallel, six runs, Benchmarks/README.md):
+ * the smallest dihedral angle 0.03 -> 9.8-12.3 deg (at least 10 in five runs), the largest
+ * about 180 -> 165.0-166.2 deg (at most 165 in three), tets under 15 deg 4.0% -> 0.001%, for
+ * +37-46% of Mesh_3's time;
  * the materials' volumes unchanged to 0.01%. The output's field data `TetsUnderTarget` holds
  * the count before and after (2 components). Sizes <= 0 mean
  * the defaults: FacetSize 4 h, FacetDistance 1 h, DefaultCellSize 8 h with h the largest voxel
@@ -193,7 +194,7 @@ public:
    * min(smallest dihedral angle, 180 deg - largest) is under ImprovementAngle [deg] (default 15)
    * are flipped, split or their free vertices moved; where the surface bends by at most
    * MaximumSurfaceBend [deg] (default 20; 0 keeps every interface exactly) vertices on one
-   * surface slide along it and surface edges are flipped.
+   * surface or feature curve slide along it and surface edges are flipped.
    */
   vtkSetMacro(Improve, bool);
   vtkGetMacro(Improve, bool);

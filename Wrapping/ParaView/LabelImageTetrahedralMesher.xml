@@ -98,7 +98,7 @@
       </DoubleVectorProperty>
       <IntVectorProperty name="Improve" command="SetImprove" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>
-        <Documentation>pamtk's sliver removal after Mesh_3: edge removals, 2-3 flips, smoothing of vertices inside one material, edge splits, vertex slides along surfaces (volumes kept) and surface edge flips, on the tets whose min(smallest dihedral, 180 - largest) is under ImprovementAngle, then around those left. The reference body at the paper's density (fourteen runs): smallest dihedral about 1 to 8.2-13.7 deg (at least 10 in thirteen), largest about 177 to 165.0-167.7 deg (at most 165 in nine), tets under 15 deg 1.9% to 0.001%, for +29-35% of Mesh_3's time.</Documentation>
+        <Documentation>pamtk's sliver removal after Mesh_3: edge removals, 2-3 flips, smoothing of vertices inside one material, edge splits, vertex slides along surfaces and feature curves (volumes kept exactly), surface edge flips and splits of surface edges under fold caps, on the tets whose min(smallest dihedral, 180 - largest) is under ImprovementAngle, then around those left. The reference body at the paper's density (parallel, six runs): smallest dihedral to 9.8-12.3 deg (at least 10 in five), largest to 165.0-166.2 deg (at most 165 in three), tets under 15 deg 4.0% to 0.001%, for +37-46% of Mesh_3's time.</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="ImprovementAngle" panel_visibility="advanced" command="SetImprovementAngle" number_of_elements="1" default_values="15">
         <DoubleRangeDomain name="range" min="1" max="60"/>
@@ -109,7 +109,7 @@
       </DoubleVectorProperty>
       <DoubleVectorProperty name="MaximumSurfaceBend" panel_visibility="advanced" command="SetMaximumSurfaceBend" number_of_elements="1" default_values="20">
         <DoubleRangeDomain name="range" min="0" max="90"/>
-        <Documentation>[deg] where the surface bends by at most this, vertices on one surface slide along it (both materials keep their volumes) and surface edges are flipped (a flat tet on an interface goes to the other side, moving the surface by its thickness); 0 keeps every interface exactly.</Documentation>
+        <Documentation>[deg] where the surface bends by at most this, vertices on one surface or feature curve slide along it (every material keeps its volume) and surface edges are flipped (a flat tet on an interface goes to the other side, moving the surface by its thickness); 0 keeps every interface exactly.</Documentation>
         <Hints>
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Improve" value="1"/>
         </Hints>

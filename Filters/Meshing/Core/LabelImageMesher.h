@@ -93,7 +93,7 @@ struct MesherOptions
   bool Parallel = false;
   /// After Mesh_3: pamtk's sliver removal (TetImprovement.h) on the tets whose
   /// min(smallest dihedral, 180 - largest) is under ImprovementAngle [deg]; vertex slides
-  /// along surfaces and surface edge flips where the surface bends by at most
+  /// along surfaces and feature curves and surface edge flips where the surface bends by at most
   /// MaximumSurfaceBend [deg] (0: interfaces kept exactly).
   bool Improve = true;
   double ImprovementAngle = 15.0;
