@@ -140,6 +140,27 @@ def test_box_edge_protection_and_parallel_mode():
             assert abs(meshed[label] / half - 1.0) < 0.005, (parallel, label, meshed[label], half)
 
 
+def test_parallel_meshing_without_improvement_warns_of_its_slivers():
+    """Parallel meshing runs no exuder (CGAL 5.5's parallel exuder can fail to end): with the
+    improvement off, the filter warns that the mesh keeps Mesh_3's slivers; with it on, not."""
+    for improve in (True, False):
+        mesher = vtkLabelImageTetrahedralMesher()
+        mesher.SetInputData(nested_boxes())
+        mesher.ParallelOn()
+        mesher.SetImprove(improve)
+        warnings = []
+        # The observer takes the warning (nothing printed); warnings must be on for it to fire.
+        mesher.AddObserver("WarningEvent", lambda obj, event: warnings.append(event))
+        shown = mesher.GetGlobalWarningDisplay()
+        mesher.GlobalWarningDisplayOn()
+        try:
+            assert mesher.GetExecutive().Update() == 1
+        finally:
+            mesher.SetGlobalWarningDisplay(shown)
+        assert mesher.GetOutput().GetNumberOfCells() > 0
+        assert len(warnings) == (0 if improve else 1), (improve, warnings)
+
+
 def test_readers_by_extension(tmp_path):
     image = nested_boxes()
     path = str(tmp_path / "boxes.mha")
