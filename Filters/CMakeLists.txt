@@ -148,7 +148,7 @@ pamtk_embed_text(PAMTK_COLECOLE_TABLE Bioimpedance/Data/gabriel1996_colecole.tsv
 pamtk_add_core(pamtkBioimpedanceCore SOURCES Bioimpedance/Core/TissueProperties.cxx
   "${CMAKE_CURRENT_BINARY_DIR}/ShippedTissueTable.cxx"
   Bioimpedance/Core/BioimpedanceFEM.cxx Bioimpedance/Core/AlgebraicMultigrid.cxx
-  Bioimpedance/Core/ImpedanceSweep.cxx
+  Bioimpedance/Core/ImpedanceSweep.cxx Bioimpedance/Core/FrequencyGroups.cxx
   INCLUDE_DIRS "${CMAKE_CURRENT_SOURCE_DIR}/Bioimpedance/Core"
   PRIVATE_LINK Eigen3::Eigen TBB::tbb "${HYPRE_LIBRARY}" MPI::MPI_C
   PRIVATE_INCLUDE_DIRS "${HYPRE_INCLUDE_DIR}"

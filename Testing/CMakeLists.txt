@@ -57,6 +57,14 @@ add_executable(pamtkCommonCoreTests Cxx/TestCommonCores.cxx)
 target_link_libraries(pamtkCommonCoreTests PRIVATE pamtkBioimpedanceCore pamtkHemodynamicsCore
   GTest::gtest_main)
 gtest_discover_tests(pamtkCommonCoreTests PROPERTIES LABELS core)
+# The frequency groups on two ranks (Open MPI as root needs its two variables; two ranks on
+# fewer cores, --oversubscribe). Not in the sanitizer pass (label mpi).
+add_test(NAME FrequencyGroups.TwoRanks COMMAND "${MPIEXEC_EXECUTABLE}" ${MPIEXEC_NUMPROC_FLAG} 2
+  --oversubscribe $<TARGET_FILE:pamtkCommonCoreTests> --gtest_filter=FrequencyGroups.*)
+set_tests_properties(FrequencyGroups.TwoRanks PROPERTIES LABELS mpi TIMEOUT 300
+  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
+  PASS_REGULAR_EXPRESSION "measured: 2 ranks"
+  FAIL_REGULAR_EXPRESSION "FAILED;non-zero exit code")
 
 add_executable(pamtkCenterlinesCoreTests Cxx/TestVoronoiCenterlinesCore.cxx)
 target_link_libraries(pamtkCenterlinesCoreTests PRIVATE pamtkCenterlinesCore GTest::gtest_main)
@@ -129,6 +137,12 @@ if(PAMTK_WRAP_PYTHON)
   set_tests_properties(python.test_anatomy PROPERTIES COST 120)
   set_tests_properties(python.test_meshing PROPERTIES COST 110)
   set_tests_properties(python.test_bad_input PROPERTIES COST 75)
+  # The frequency groups through the package on two ranks (see FrequencyGroups.TwoRanks).
+  add_test(NAME python.mpi_frequency_groups COMMAND "${MPIEXEC_EXECUTABLE}" ${MPIEXEC_NUMPROC_FLAG} 2
+    --oversubscribe "${PAMTK_PYTHON_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/mpi_frequency_groups.py")
+  set_tests_properties(python.mpi_frequency_groups PROPERTIES LABELS "python;mpi" TIMEOUT 300
+    PASS_REGULAR_EXPRESSION "measured: 2 ranks" FAIL_REGULAR_EXPRESSION "Traceback;non-zero exit code"
+    ENVIRONMENT "PYTHONPATH=${PAMTK_PYTHONPATH};OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 endif()
 
 # Downstream use: pamtk installed into a prefix, a C++ project built on it by find_package(pamtk)

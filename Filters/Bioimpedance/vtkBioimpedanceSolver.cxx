@@ -2,6 +2,7 @@
 
 #include "pamtkInputChecks.h"
 
+#include "FrequencyGroups.h"
 #include "ImpedanceSweep.h"
 #include "TissueProperties.h"
 #include "pamtkTetMeshConversion.h"
@@ -446,8 +447,8 @@ int vtkBioimpedanceSolver::RequestData(
     const auto materials = bio::ResolveMaterials(labels, TissueNames(input), rows);
     options.Contact = bio::ContactImpedances(
       int(electrodes.size()), this->ContactImpedance, this->ElectrodeContact);
-    result = bio::RunSweep(
-      mesh, electrodes, materials, options, [this](double f) { this->UpdateProgress(f); });
+    result = bio::RunSweepInFrequencyGroups(mesh, electrodes, materials, options,
+      this->FrequencyGroups, [this](double f) { this->UpdateProgress(f); });
   }
   catch (const std::exception& e)
   {
@@ -477,5 +478,6 @@ void vtkBioimpedanceSolver::PrintSelf(ostream& os, vtkIndent indent)
      << indent << "SolverMethod: " << (this->SolverMethod == COCG ? "COCG" : "PRESB_GMRES") << "\n"
      << indent << "Tolerance: " << this->Tolerance << ", MaxIterations: " << this->MaxIterations
      << "\n"
-     << indent << "FieldFrequencyIndex: " << this->FieldFrequencyIndex << "\n";
+     << indent << "FieldFrequencyIndex: " << this->FieldFrequencyIndex << "\n"
+     << indent << "FrequencyGroups: " << this->FrequencyGroups << "\n";
 }

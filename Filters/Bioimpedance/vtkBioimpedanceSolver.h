@@ -185,6 +185,21 @@ public:
   vtkSetClampMacro(FieldFrequencyIndex, int, 0, VTK_INT_MAX);
   vtkGetMacro(FieldFrequencyIndex, int);
   ///@}
+  ///@{
+  /**
+   * Frequency-parallel sweeps under MPI (`mpirun -np N ...`, every rank reading the whole
+   * mesh): the frequencies split into this many contiguous blocks, one per rank, each rank
+   * solving its block on its own, the impedance table and FieldFrequencyIndex's fields then the
+   * same on every rank (gathered in frequency order; Z as the serial sweep's within its
+   * tolerance). Default 1: every rank solves every frequency (serial use, and pvbatch, which
+   * gives each rank a piece of the mesh). More than 1 must equal the number of ranks (a group
+   * of several ranks needs the distributed solve, not built yet) and at most the number of
+   * frequencies; ranks holding different meshes are an error; one rank: the serial sweep.
+   * Each block starts cold (its own multigrid and warm starts).
+   */
+  vtkSetClampMacro(FrequencyGroups, int, 1, VTK_INT_MAX);
+  vtkGetMacro(FrequencyGroups, int);
+  ///@}
   /** User material properties: shorthand for SetInputConnection(1, ...). */
   void SetMaterialPropertiesConnection(vtkAlgorithmOutput* output)
   {
@@ -219,6 +234,7 @@ protected:
   int MaxIterations = 500;
   int SolverMethod = PRESB_GMRES;
   int FieldFrequencyIndex = 0;
+  int FrequencyGroups = 1;
 
 private:
   vtkBioimpedanceSolver(const vtkBioimpedanceSolver&) = delete;

@@ -5,6 +5,7 @@
 // the Young-Tsai stenosis loss, inlets, outlets and junctions.
 #include "BodyParts.h"
 #include "ElectrodeTissues.h"
+#include "FrequencyGroups.h"
 #include "GraphNetwork.h"
 #include "ImageGrid.h"
 #include "ImpedanceSweep.h"
@@ -14,6 +15,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
 #include <stdexcept>
 #include <string>
 
@@ -142,6 +144,92 @@ TEST(ImpedanceSweep, BarImpedanceIsLOverCAAtEveryFrequency)
   EXPECT_EQ(r.Field.Potential.size(), bar.Mesh.Points.size());
   EXPECT_EQ(r.FieldConductivity[0], materials.at(1).At(1e5));
   EXPECT_NEAR(r.ElectrodeArea[0], 1.0, 1e-12);
+}
+
+// FrequencyGroups: run by ctest on one rank (the serial sweep itself) and, as
+// FrequencyGroups.TwoRanks, under mpirun -np 2 (each rank a block of the frequencies).
+TEST(FrequencyGroups, EveryRankEndsWithTheSerialSweep)
+{
+  const Bar bar = MakeBar(4.0, 8);
+  const auto electrodes =
+    bio::ElectrodesOfFaces(bar.Mesh.Tets, bar.Mesh.Points.size(), bar.EndFaces);
+  const auto materials = bio::ResolveMaterials({ 1 }, {}, { { 1, 0.5, 1e4 } });
+  bio::SweepOptions options;
+  options.Frequencies = { 1e3, 3e3, 1e4, 3e4, 1e5 };
+  options.FieldFrequency = 3;
+  const bio::SweepResult serial = bio::RunSweep(bar.Mesh, electrodes, materials, options);
+  const auto [rank, size] = bio::WorldRankAndSize();
+  const bio::SweepResult split =
+    bio::RunSweepInFrequencyGroups(bar.Mesh, electrodes, materials, options, size);
+  ASSERT_EQ(split.Rows.size(), serial.Rows.size());
+  ASSERT_EQ(split.Pairs, serial.Pairs);
+  double worst = 0.0;
+  for (std::size_t k = 0; k < serial.Rows.size(); ++k)
+  {
+    EXPECT_EQ(split.Rows[k].Frequency, serial.Rows[k].Frequency);
+    ASSERT_EQ(split.Rows[k].Impedance.size(), 1u);
+    const bio::Complex a = split.Rows[k].Impedance[0], b = serial.Rows[k].Impedance[0];
+    worst = std::max(worst, std::abs(a - b) / std::abs(b));
+  }
+  EXPECT_LT(worst, 1e-8);
+  ASSERT_EQ(split.Field.Potential.size(), serial.Field.Potential.size());
+  double scale = 0.0, field = 0.0;
+  for (std::size_t i = 0; i < serial.Field.Potential.size(); ++i)
+  {
+    scale = std::max(scale, std::abs(serial.Field.Potential[i]));
+    field = std::max(field, std::abs(split.Field.Potential[i] - serial.Field.Potential[i]));
+  }
+  EXPECT_LT(field, 1e-8 * scale);
+  ASSERT_EQ(split.Field.Current.size(), serial.Field.Current.size());
+  for (std::size_t t = 0; t < serial.Field.Current.size(); ++t)
+    for (std::size_t d = 0; d < 3; ++d)
+      EXPECT_NEAR(std::abs(split.Field.Current[t][d] - serial.Field.Current[t][d]), 0.0,
+        1e-8 * std::abs(serial.Field.Current[t][0]));
+  EXPECT_EQ(split.FieldConductivity, serial.FieldConductivity);
+  EXPECT_EQ(split.Ground, serial.Ground);
+  EXPECT_EQ(split.ElectrodeArea, serial.ElectrodeArea);
+  if (rank == 0)
+    std::cout << "measured: " << size << " ranks, largest |Z - Z serial| / |Z serial| " << worst
+              << ", potential " << field / scale << " of its largest\n";
+}
+
+TEST(FrequencyGroups, BadGroupsAndFailuresAreErrorsOnEveryRank)
+{
+  const Bar bar = MakeBar(4.0, 8);
+  const auto electrodes =
+    bio::ElectrodesOfFaces(bar.Mesh.Tets, bar.Mesh.Points.size(), bar.EndFaces);
+  const auto materials = bio::ResolveMaterials({ 1 }, {}, { { 1, 0.5, 1e4 } });
+  bio::SweepOptions options;
+  options.Frequencies = { 1e3, 1e4, 1e5, 1e6 };
+  const auto [rank, size] = bio::WorldRankAndSize();
+  auto run = [&](const pamtk::TetMesh& mesh, const bio::SweepOptions& o, int groups)
+  { bio::RunSweepInFrequencyGroups(mesh, electrodes, materials, o, groups); };
+  if (size == 1)
+  {
+    // One rank: the serial sweep, whatever the groups.
+    EXPECT_EQ(ErrorOf([&] { run(bar.Mesh, options, 2); }), "");
+    return;
+  }
+  EXPECT_THROW(run(bar.Mesh, options, size + 1), std::invalid_argument);
+  EXPECT_NE(ErrorOf([&] { run(bar.Mesh, options, size + 1); }).find("distributed solve"),
+    std::string::npos);
+  bio::SweepOptions few = options;
+  few.Frequencies.resize(std::size_t(size - 1));
+  EXPECT_NE(ErrorOf([&] { run(bar.Mesh, few, size); }).find("run at most"), std::string::npos);
+  // Rank 1 holding another mesh (as pvbatch's pieces would).
+  pamtk::TetMesh other = bar.Mesh;
+  if (rank == 1)
+    other.Points[0][0] += 1e-3;
+  EXPECT_NE(ErrorOf([&] { run(other, options, size); }).find("whole mesh"), std::string::npos);
+  // A frequency only the last rank's block holds fails there: every rank throws its error.
+  bio::SweepOptions beyond = options;
+  beyond.Frequencies.back() = 2.0 * bio::MaximumFrequency;
+  EXPECT_THROW(run(bar.Mesh, beyond, size), std::invalid_argument);
+  const std::string e = ErrorOf([&] { run(bar.Mesh, beyond, size); });
+  EXPECT_NE(e.find("On rank " + std::to_string(size - 1)), std::string::npos) << e;
+  EXPECT_NE(e.find("beyond"), std::string::npos) << e;
+  // And the job goes on: a good sweep after the failures.
+  EXPECT_EQ(ErrorOf([&] { run(bar.Mesh, options, size); }), "");
 }
 
 TEST(ImpedanceSweep, MaterialsByNameElectrodeTissuesAndErrors)

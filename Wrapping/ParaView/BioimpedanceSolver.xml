@@ -94,6 +94,10 @@
       <IntVectorProperty name="FieldFrequencyIndex" panel_visibility="advanced" command="SetFieldFrequencyIndex" number_of_elements="1" default_values="0">
         <Documentation>Which frequency's potential and current density go to the mesh.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="FrequencyGroups" panel_visibility="advanced" command="SetFrequencyGroups" number_of_elements="1" default_values="1">
+        <IntRangeDomain name="range" min="1"/>
+        <Documentation>Frequency-parallel sweeps under MPI: the frequencies split into this many blocks, one per rank, each rank reading the whole mesh (e.g. python3 -m pamtk bioimpedance under mpirun). 1 (default): every rank solves every frequency. More must equal the number of ranks; pvbatch's pieces of one mesh are an error here.</Documentation>
+      </IntVectorProperty>
       <PropertyGroup label="Measurement">
         <Property name="Frequencies"/>
         <Property name="SourceElectrode"/>
@@ -109,6 +113,7 @@
         <Property name="Tolerance"/>
         <Property name="MaxIterations"/>
         <Property name="FieldFrequencyIndex"/>
+        <Property name="FrequencyGroups"/>
       </PropertyGroup>
       <Hints>
         <ShowInMenu category="pamtk"/>

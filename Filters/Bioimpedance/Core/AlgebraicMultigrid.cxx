@@ -52,6 +52,11 @@ void EnsureMpiAndHypre()
 }
 }
 
+void EnsureMpi()
+{
+  EnsureMpiAndHypre();
+}
+
 struct AlgebraicMultigrid::Hypre
 {
   HYPRE_IJMatrix Matrix = nullptr;

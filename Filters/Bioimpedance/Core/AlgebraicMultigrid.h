@@ -20,6 +20,10 @@ struct CsrMatrix
   std::vector<T> Value;
 };
 
+/// Initialises MPI (and hypre) once per process unless the program already did; MPI is then
+/// finalised at exit.
+void EnsureMpi();
+
 class AlgebraicMultigrid
 {
 public:

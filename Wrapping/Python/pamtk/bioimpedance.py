@@ -1,6 +1,8 @@
 """Bioimpedance on a tetrahedral body mesh with electrodes (vtkBioimpedanceSolver): the
 measured impedance of a current pair and voltage pairs over a list of frequencies, and the
 fields of one of them."""
+import os
+
 from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkIntArray
 from vtkmodules.vtkCommonDataModel import vtkTable
 from vtkmodules.vtkCommonExecutionModel import vtkAlgorithm
@@ -28,14 +30,27 @@ def material_table(values):
     return table
 
 
+def mpi_rank_and_size():
+    """This process's rank and the job's number of ranks under mpirun (Open MPI's or a PMI
+    launcher's environment), else (0, 1); MPI itself is initialised by the solver when it runs."""
+    for rank, size in (("OMPI_COMM_WORLD_RANK", "OMPI_COMM_WORLD_SIZE"), ("PMI_RANK", "PMI_SIZE"),
+                       ("PMIX_RANK", "PMIX_SIZE")):
+        if rank in os.environ and size in os.environ:
+            return int(os.environ[rank]), int(os.environ[size])
+    return 0, 1
+
+
 def solve(mesh, frequencies=(50e3,), current_pair=(0, 1), measuring_pairs=(), current=1e-3,
           properties=None, field_frequency=0, tolerance=1e-10, length_unit=1e-3, contact_impedance=0.0,
-          anisotropy=None):
+          anisotropy=None, frequency_groups=1):
     """Runs vtkBioimpedanceSolver on `mesh` (a vtkUnstructuredGrid or an algorithm whose output
     is one) and returns the updated filter: output 0 the mesh with Potential and
     CurrentDensity, output 1 the impedance table. contact_impedance [ohm m^2] > 0 (one value,
     or {electrode: value} for all of them) switches on the complete electrode model;
-    anisotropy {material: longitudinal / transverse} uses cell data FibreDirection. Raises
+    anisotropy {material: longitudinal / transverse} uses cell data FibreDirection;
+    frequency_groups > 1 (under mpirun, the whole mesh on every rank, as many groups as ranks):
+    each rank solves its block of the frequencies, the table and fields then the same on every
+    rank (vtkBioimpedanceSolver FrequencyGroups). Raises
     pamtk.pipeline.PipelineError (a RuntimeError carrying VTK's message) when the solver fails."""
     solver = vtkBioimpedanceSolver()
     if isinstance(mesh, vtkAlgorithm):
@@ -60,6 +75,7 @@ def solve(mesh, frequencies=(50e3,), current_pair=(0, 1), measuring_pairs=(), cu
     else:
         solver.SetContactImpedance(float(contact_impedance))
     solver.SetFieldFrequencyIndex(field_frequency)
+    solver.SetFrequencyGroups(int(frequency_groups))
     solver.SetTolerance(tolerance)
     solver.SetLengthUnit(length_unit)
     update(solver, "the bioimpedance solve")

@@ -8,7 +8,7 @@
   pamtk body [--output DIR] [--spacing MM] [--cell-size MM]
                                                 reference body -> tetrahedral mesh + skin, pictures
   pamtk body --icrp DIR [--phantom AM|AF]       the same on an ICRP 110 phantom from your copy
-  pamtk bioimpedance MESH.vtu [--frequencies F ...] [--in-vivo-muscle]
+  pamtk bioimpedance MESH.vtu [--frequencies F ...] [--in-vivo-muscle] [--frequency-groups N]
                                                 hand-to-foot impedance of a body mesh with electrodes
 """
 import argparse
@@ -329,7 +329,7 @@ def _read_landmarks(mesh_path, landmarks):
 
 def run_bioimpedance(mesh_path, output, frequencies=(5e3, 50e3, 500e3), current_pair=(0, 1),
                      measuring_pairs=((2, 3),), muscle_anisotropy=0.0, in_vivo_muscle=False, landmarks=None,
-                     quiet=False):
+                     quiet=False, frequency_groups=1):
     """Bioimpedance on a body mesh with electrodes (the body chain's body_mesh.vtu: electrodes
     0 right hand, 1 right foot, 2 right wrist, 3 right ankle): the impedance of the tetrapolar
     scheme at each frequency with Gabriel's isotropic tissues (printed, impedance.csv), the
@@ -340,7 +340,9 @@ def run_bioimpedance(mesh_path, output, frequencies=(5e3, 50e3, 500e3), current_
     with muscle that many times more conductive along them than Gabriel's value, taken across
     (impedance_anisotropic_muscle.csv, at the field's frequency); with in_vivo_muscle, Z at every
     frequency with the in vivo muscle of Kangasmaa et al. 2025 (bioimpedance.in_vivo_muscle;
-    impedance_in_vivo_muscle.csv). Returns the isotropic rows."""
+    impedance_in_vivo_muscle.csv). Returns the isotropic rows. frequency_groups > 1 (under
+    `mpirun -np N`, N groups): each rank solves its block of the frequencies; rank 0 alone then
+    prints, writes and runs the other solves, the other ranks return the rows."""
     from . import bioimpedance, meshing
 
     os.makedirs(output, exist_ok=True)
@@ -353,8 +355,11 @@ def run_bioimpedance(mesh_path, output, frequencies=(5e3, 50e3, 500e3), current_
     grid = reader.GetOutput()
     field = min(range(len(frequencies)), key=lambda k: abs(frequencies[k] - 50e3))
     solver = bioimpedance.solve(grid, frequencies=frequencies, current_pair=current_pair,
-                                measuring_pairs=measuring_pairs, field_frequency=field)
+                                measuring_pairs=measuring_pairs, field_frequency=field,
+                                frequency_groups=frequency_groups)
     rows = bioimpedance.impedance_rows(solver)
+    if bioimpedance.mpi_rank_and_size()[0] != 0:
+        return rows  # the same table as rank 0's, which writes the outputs
     fd = solver.GetOutput().GetFieldData()
     log("bioimpedance: %d points, %d tets; current %d -> %d, voltage %s"
         % (grid.GetNumberOfPoints(), grid.GetNumberOfCells(), current_pair[0],
@@ -497,6 +502,8 @@ def main(argv=None):
                      help="also solve with the in vivo anisotropic muscle of Kangasmaa et al. 2025 along the limbs")
     bia.add_argument("--landmarks", help="the body's landmarks (.vtp; default: landmarks.vtp beside the mesh, "
                      "else the reference body's)")
+    bia.add_argument("--frequency-groups", type=int, default=1, metavar="N",
+                     help="under mpirun -np N: each rank solves its block of the frequencies (N groups)")
     args = parser.parse_args(argv)
     show_progress(True)  # a bar on long steps when standard error is a terminal
     try:
@@ -533,7 +540,7 @@ def main(argv=None):
         elif args.command == "bioimpedance":
             run_bioimpedance(args.mesh, args.output, tuple(args.frequencies), tuple(args.current),
                              tuple(tuple(p) for p in (args.voltage or [(2, 3)])), args.muscle_anisotropy,
-                             args.in_vivo_muscle, args.landmarks)
+                             args.in_vivo_muscle, args.landmarks, frequency_groups=args.frequency_groups)
         elif args.command == "body" and args.icrp:
             run_icrp_body(args.output, args.icrp, args.phantom, *_icrp_sizes(args), keep_skin=args.keep_skin)
         elif args.command == "body":
