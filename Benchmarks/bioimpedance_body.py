@@ -6,11 +6,16 @@
         mesh body.vtu [SPACING CELL FACET] [parallel] [no-improve] [dompierre]
     # 2. in a fresh process (so the peak memory is the solver's): one frequency, then a sweep
     PYTHONPATH=build/lib/python3/dist-packages /usr/bin/python3 Benchmarks/bioimpedance_body.py solve body.vtu \
-        [TOLERANCE] [one]
+        [TOLERANCE] [one | sweep] [groups]
+    # 3. the sweep shared by two ranks, each its block of the frequencies (FrequencyGroups)
+    OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun -np 2 --oversubscribe \
+        env PYTHONPATH=build/lib/python3/dist-packages /usr/bin/python3 Benchmarks/bioimpedance_body.py \
+        solve body.vtu sweep groups
 
 no-improve: the mesher's sliver removal off (vtkLabelImageTetrahedralMesher Improve); dompierre:
 the layer's prisms split by vertex ids (vtkSurfaceLayerExtrusion ChooseSplits off); one: the
-50 kHz solve only, no sweep.
+50 kHz solve only, no sweep; sweep: the sweep only; groups: the sweep with FrequencyGroups = the
+number of ranks (under mpirun; rank 0 prints, its peak memory is one rank's).
 
 Prints the mesh size, and per run the wall time, assembly, multigrid and Krylov (GMRES-PRESB / COCG) seconds,
 iterations, Z of the tetrapolar pair, and the process's peak resident memory.
@@ -85,9 +90,15 @@ def make_mesh(path, spacing, cell, facet, parallel, improve=True, choose_splits=
                  sum(col("TetsOver165Deg").GetValue(r) for r in rows), max(col("MaxRadiusRatio").GetValue(r) for r in rows)))
 
 
-def run(grid, frequencies, label, tolerance):
+RANK, RANKS = bioimpedance.mpi_rank_and_size()
+if RANK != 0:
+    print = lambda *a, **k: None  # noqa: E731 (one rank reports)
+
+
+def run(grid, frequencies, label, tolerance, groups=1):
     start = time.time()
-    solver = bioimpedance.solve(grid, frequencies=frequencies, measuring_pairs=((2, 3),), tolerance=tolerance)
+    solver = bioimpedance.solve(grid, frequencies=frequencies, measuring_pairs=((2, 3),), tolerance=tolerance,
+                                frequency_groups=groups)
     wall = time.time() - start
     fd = solver.GetOutput().GetFieldData()
     total = {n: sum(fd.GetArray(n).GetValue(k) for k in range(len(frequencies)))
@@ -114,10 +125,13 @@ else:
     reader.Update()
     grid = reader.GetOutput()
     tolerance = float(sys.argv[3]) if len(sys.argv) > 3 and sys.argv[3][0].isdigit() else 1e-10
-    print("solve: %d points, %d tets, 2 cores, tolerance %g"
-          % (grid.GetNumberOfPoints(), grid.GetNumberOfCells(), tolerance))
-    one = run(grid, (50e3,), "one frequency (50 kHz)", tolerance)
+    groups = RANKS if "groups" in sys.argv[3:] else 1
+    print("solve: %d points, %d tets, 2 cores, tolerance %g, %d rank(s), frequency groups %d"
+          % (grid.GetNumberOfPoints(), grid.GetNumberOfCells(), tolerance, RANKS, groups))
+    one = None if "sweep" in sys.argv[3:] else run(grid, (50e3,), "one frequency (50 kHz)", tolerance)
     if "one" in sys.argv[3:]:
         sys.exit(0)
-    sweep = run(grid, tuple(1e3 * 1e3 ** (k / 9.0) for k in range(10)), "sweep of 10 (1 kHz - 1 MHz)", tolerance)
-    print("sweep / one frequency: %.2f" % (sweep / one))
+    sweep = run(grid, tuple(1e3 * 1e3 ** (k / 9.0) for k in range(10)), "sweep of 10 (1 kHz - 1 MHz)", tolerance,
+                groups)
+    if one:
+        print("sweep / one frequency: %.2f" % (sweep / one))
