@@ -14,6 +14,7 @@ packages=(
   python3-numpy python3-matplotlib python3-pytest python3-skimage python3-scipy
   libgtest-dev libgmock-dev libbenchmark-dev
   xvfb xauth clang-format
+  openmpi-bin
 )
 
 missing=()
