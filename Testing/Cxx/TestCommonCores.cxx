@@ -16,6 +16,7 @@
 
 #include <cmath>
 #include <iostream>
+#include <map>
 #include <stdexcept>
 #include <string>
 
@@ -148,12 +149,22 @@ TEST(ImpedanceSweep, BarImpedanceIsLOverCAAtEveryFrequency)
 
 // FrequencyGroups: run by ctest on one rank (the serial sweep itself) and, as
 // FrequencyGroups.TwoRanks, under mpirun -np 2 (each rank a block of the frequencies).
+/// The bar of MakeBar(4, 8) with its end electrodes, of a fixed material (0.5 S/m, eps_r 1e4).
+struct BarProblem
+{
+  Bar B = MakeBar(4.0, 8);
+  std::vector<bio::Electrode> Electrodes =
+    bio::ElectrodesOfFaces(B.Mesh.Tets, B.Mesh.Points.size(), B.EndFaces);
+  std::map<int, bio::MaterialProperty> Materials =
+    bio::ResolveMaterials({ 1 }, {}, { { 1, 0.5, 1e4 } });
+};
+
 TEST(FrequencyGroups, EveryRankEndsWithTheSerialSweep)
 {
-  const Bar bar = MakeBar(4.0, 8);
-  const auto electrodes =
-    bio::ElectrodesOfFaces(bar.Mesh.Tets, bar.Mesh.Points.size(), bar.EndFaces);
-  const auto materials = bio::ResolveMaterials({ 1 }, {}, { { 1, 0.5, 1e4 } });
+  const BarProblem problem;
+  const Bar& bar = problem.B;
+  const auto& electrodes = problem.Electrodes;
+  const auto& materials = problem.Materials;
   bio::SweepOptions options;
   options.Frequencies = { 1e3, 3e3, 1e4, 3e4, 1e5 };
   options.FieldFrequency = 3;
@@ -186,6 +197,10 @@ TEST(FrequencyGroups, EveryRankEndsWithTheSerialSweep)
       EXPECT_NEAR(std::abs(split.Field.Current[t][d] - serial.Field.Current[t][d]), 0.0,
         1e-8 * std::abs(serial.Field.Current[t][0]));
   EXPECT_EQ(split.FieldConductivity, serial.FieldConductivity);
+  // The field's solve figures are those of its frequency's row, on every rank.
+  EXPECT_EQ(split.Field.Iterations, split.Rows[3].Iterations);
+  EXPECT_EQ(split.Field.Method, split.Rows[3].Method);
+  EXPECT_EQ(split.Field.RelativeResidual, split.Rows[3].Residual);
   EXPECT_EQ(split.Ground, serial.Ground);
   EXPECT_EQ(split.ElectrodeArea, serial.ElectrodeArea);
   if (rank == 0)
@@ -195,10 +210,10 @@ TEST(FrequencyGroups, EveryRankEndsWithTheSerialSweep)
 
 TEST(FrequencyGroups, BadGroupsAndFailuresAreErrorsOnEveryRank)
 {
-  const Bar bar = MakeBar(4.0, 8);
-  const auto electrodes =
-    bio::ElectrodesOfFaces(bar.Mesh.Tets, bar.Mesh.Points.size(), bar.EndFaces);
-  const auto materials = bio::ResolveMaterials({ 1 }, {}, { { 1, 0.5, 1e4 } });
+  const BarProblem problem;
+  const Bar& bar = problem.B;
+  const auto& electrodes = problem.Electrodes;
+  const auto& materials = problem.Materials;
   bio::SweepOptions options;
   options.Frequencies = { 1e3, 1e4, 1e5, 1e6 };
   const auto [rank, size] = bio::WorldRankAndSize();

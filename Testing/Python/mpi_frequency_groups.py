@@ -2,7 +2,6 @@
 `mpirun -np 2` (python.mpi_frequency_groups): each rank solves its block of the frequencies on
 the bar of test_bioimpedance (muscle between metal plates), and every rank's table and fields
 equal the serial sweep's within 1e-8. Exits non-zero on any mismatch."""
-import math
 import sys
 
 from vtkmodules.util import numpy_support
@@ -29,4 +28,3 @@ if rank == 0:
     print("measured: %d ranks, largest |Z - Z serial| / |Z serial| %.3g, potential %.3g of its largest"
           % (size, worst, field))
     sys.stdout.flush()
-assert math.isfinite(worst)

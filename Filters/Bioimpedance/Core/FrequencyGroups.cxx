@@ -8,6 +8,7 @@
 #include <array>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 
 namespace pamtk::bioimpedance
 {
@@ -22,44 +23,19 @@ std::string Broadcast(std::string text, int root)
   return text;
 }
 
-void Broadcast(std::vector<double>& values, int root)
+/// A vector of plain values (doubles, complex numbers, arrays of them) from `root`, as bytes in
+/// chunks (MPI counts are ints).
+template <typename T>
+void Broadcast(std::vector<T>& values, int root)
 {
+  static_assert(std::is_trivially_copyable_v<T>);
   long long n = static_cast<long long>(values.size());
   MPI_Bcast(&n, 1, MPI_LONG_LONG, root, MPI_COMM_WORLD);
   values.resize(std::size_t(n));
-  // In chunks: MPI counts are ints.
-  const long long chunk = 1LL << 30;
-  for (long long start = 0; start < n; start += chunk)
-    MPI_Bcast(
-      values.data() + start, int(std::min(chunk, n - start)), MPI_DOUBLE, root, MPI_COMM_WORLD);
-}
-
-/// Complex values as their (real, imaginary) doubles, `width` per item.
-template <typename Item, typename Flatten, typename Restore>
-void BroadcastItems(
-  std::vector<Item>& items, int root, int width, const Flatten& flatten, const Restore& restore)
-{
-  std::vector<double> flat;
-  for (const Item& item : items)
-    flatten(item, flat);
-  Broadcast(flat, root);
-  items.resize(flat.size() / std::size_t(width));
-  for (std::size_t i = 0; i < items.size(); ++i)
-    restore(&flat[i * std::size_t(width)], items[i]);
-}
-
-void BroadcastComplex(std::vector<Complex>& values, int root)
-{
-  BroadcastItems(
-    values, root, 2,
-    [](const Complex& c, std::vector<double>& out)
-    {
-      out.push_back(c.real());
-      out.push_back(c.imag());
-    },
-    [](const double* in, Complex& c) {
-      c = { in[0], in[1] };
-    });
+  const long long bytes = n * static_cast<long long>(sizeof(T)), chunk = 1LL << 30;
+  auto* data = reinterpret_cast<char*>(values.data());
+  for (long long start = 0; start < bytes; start += chunk)
+    MPI_Bcast(data + start, int(std::min(chunk, bytes - start)), MPI_BYTE, root, MPI_COMM_WORLD);
 }
 
 /// Sizes and sums of the problem, to tell whether every rank holds the same one.
@@ -203,42 +179,28 @@ SweepResult RunSweepInFrequencyGroups(const TetMesh& mesh, const std::vector<Ele
     result.Rows.push_back(std::move(row));
   }
 
-  // The fields, the ground and the electrodes' areas from the rank that solved FieldFrequency.
+  // The fields from the rank that solved FieldFrequency; their solve's figures are its row's.
+  // The ground and the electrodes' areas are every rank's own (the same problem everywhere).
   if (rank == owner)
   {
     result.Field = std::move(mine.Field);
     result.FieldConductivity = std::move(mine.FieldConductivity);
-    result.ElectrodeArea = mine.ElectrodeArea;
   }
   FieldSolution& f = result.Field;
-  BroadcastComplex(f.Potential, owner);
-  BroadcastComplex(f.ElectrodePotential, owner);
-  BroadcastComplex(result.FieldConductivity, owner);
-  BroadcastItems(
-    f.Current, owner, 6,
-    [](const std::array<Complex, 3>& j, std::vector<double>& out)
-    {
-      for (const Complex& c : j)
-        out.insert(out.end(), { c.real(), c.imag() });
-    },
-    [](const double* in, std::array<Complex, 3>& j)
-    {
-      for (std::size_t d = 0; d < 3; ++d)
-        j[d] = { in[2 * d], in[2 * d + 1] };
-    });
-  Broadcast(result.ElectrodeArea, owner);
-  std::vector<double> scalars = { f.RelativeResidual, double(f.Iterations),
-    double(static_cast<int>(f.Method)), f.GroundCurrent, f.AssemblySeconds, f.PreconditionerSeconds,
-    f.SolveSeconds, double(mine.Ground) };
-  Broadcast(scalars, owner);
-  f.RelativeResidual = scalars[0];
-  f.Iterations = int(scalars[1]);
-  f.Method = static_cast<KrylovMethod>(int(scalars[2]));
-  f.GroundCurrent = scalars[3];
-  f.AssemblySeconds = scalars[4];
-  f.PreconditionerSeconds = scalars[5];
-  f.SolveSeconds = scalars[6];
-  result.Ground = int(scalars[7]);
+  Broadcast(f.Potential, owner);
+  Broadcast(f.ElectrodePotential, owner);
+  Broadcast(f.Current, owner);
+  Broadcast(result.FieldConductivity, owner);
+  const FrequencyResult& solved = result.Rows[std::size_t(field)];
+  f.RelativeResidual = solved.Residual;
+  f.Iterations = solved.Iterations;
+  f.Method = solved.Method;
+  f.GroundCurrent = solved.GroundCurrent;
+  f.AssemblySeconds = solved.AssemblySeconds;
+  f.PreconditionerSeconds = solved.PreconditionerSeconds;
+  f.SolveSeconds = solved.SolveSeconds;
+  result.Ground = mine.Ground;
+  result.ElectrodeArea = mine.ElectrodeArea;
   result.SetupSeconds = mine.SetupSeconds;
   MPI_Allreduce(MPI_IN_PLACE, &result.SetupSeconds, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
   return result;

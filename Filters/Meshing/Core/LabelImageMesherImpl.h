@@ -267,10 +267,10 @@ TetMesh Mesh(const LabelImage& image, const MesherOptions& options, const std::s
     CGAL::perturb_mesh_3(
       c3t3, domain, params::time_limit = limit, params::sliver_bound = options.SliverBound);
   }
-  // CGAL 5.5's parallel exuder is not run: it was measured not ending (2 of 21 parallel runs at
-  // the paper's density, more than 4 and 10 min in Slivers_exuder where it ends in 3.5 s, its
-  // time limit not stopping it), and without it pamtk's improvement reaches the same quality in
-  // the same time (11.35 - 164.99 deg in 7.8 s; with it 10.4 - 165.8 deg in 6.9 - 12.2 s).
+  // CGAL 5.5's parallel exuder is not run: it was measured not ending twice at the paper's
+  // density (more than 10 min, and more than 4 min past its time limit, in Slivers_exuder where
+  // it ends in 3.5 s), and without it pamtk's improvement reaches the same quality in the same
+  // time (11.35 - 164.99 deg in 7.8 s; with it 10.37 - 165.79 deg in 6.9 - 12.2 s).
   if (options.Exude && !std::is_same_v<Concurrency, CGAL::Parallel_tag>)
   {
     report(0.85, "exude");

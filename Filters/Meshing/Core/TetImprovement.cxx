@@ -534,7 +534,7 @@ private:
       }
       if (inside)
         this->Smooth(m);
-      else if ((this->Options.SurfaceSmoothing || this->Options.CurveSmoothing))
+      else if (this->Options.SurfaceSmoothing || this->Options.CurveSmoothing)
       {
         SurfaceFan fan;
         if (this->FanOf(m, fan))
@@ -611,8 +611,6 @@ private:
       list.end());
   }
 
-  /// The tet across face `skip` of tet t (the face without its vertex `skip`), or -1 on the
-  /// boundary.
   /// [deg] the dihedral angle at edge (a, b) between the faces (a, b, c) and (a, b, d).
   double DihedralAt(int a, int b, int c, int d) const
   {
@@ -626,6 +624,8 @@ private:
     return std::acos(std::clamp(Dot(acrossAxis(c), acrossAxis(d)), -1.0, 1.0)) * 180.0 / M_PI;
   }
 
+  /// The tet across face `skip` of tet t (the face without its vertex `skip`), or -1 on the
+  /// boundary.
   int Across(int t, int skip) const
   {
     const Tet& tet = this->Mesh.Tets[std::size_t(t)];
@@ -759,11 +759,12 @@ private:
   struct SurfaceFan
   {
     std::vector<std::array<int, 2>> Edges; ///< the faces (v, u, w), normal out of Side
-    std::vector<int> Sheets;               ///< each face's sheet (0 on one surface)
-    std::vector<Vec3> Normals;             ///< each sheet's mean normal at the start, unit
-    int Side = 0;                          ///< the material the normal points away from
-    Vec3 Normal{ 0.0, 0.0, 0.0 };          ///< the faces' mean normal, unit
-    Vec3 VolumeGradient{ 0.0, 0.0, 0.0 };  ///< of 6 x the volume of Side's tets around v
+    /// On one surface: its mean normal (the only sheet's).
+    const Vec3& Normal() const { return this->Normals[0]; }
+    std::vector<int> Sheets;              ///< each face's sheet (0 on one surface)
+    std::vector<Vec3> Normals;            ///< each sheet's mean normal at the start, unit
+    int Side = 0;                         ///< the material the normal points away from
+    Vec3 VolumeGradient{ 0.0, 0.0, 0.0 }; ///< of 6 x the volume of Side's tets around v
     Vec3 Start{ 0.0, 0.0, 0.0 };
     bool OnCurve = false;
     Vec3 Tangent{ 0.0, 0.0, 0.0 };     ///< on a curve: the direction keeping all volumes, unit
@@ -903,13 +904,12 @@ private:
       w = it->second;
     }
     fan.Side = side;
-    fan.Normal = fan.Normals[0];
     if (!this->FanWithinBend(fan, fan.Start))
       return false;
     fan.VolumeGradient = this->SixVolumeGradient(v, fan.Side);
     // Side's volume grows as v moves along the normal (out of Side); a fan whose volume hardly
     // changes along its normal cannot keep it by a normal correction.
-    return Dot(fan.VolumeGradient, fan.Normal) > 0.5 * Norm(fan.VolumeGradient);
+    return Dot(fan.VolumeGradient, fan.Normal()) > 0.5 * Norm(fan.VolumeGradient);
   }
 
   /// FanOf on a feature curve: three sheets (keys), each an open fan between the curve's two
@@ -992,10 +992,11 @@ private:
     const Vec3 shift = at - fan.Start;
     if (fan.OnCurve)
       return fan.Start + Dot(shift, fan.Tangent) * fan.Tangent;
-    const Vec3 tangential = shift - Dot(shift, fan.Normal) * fan.Normal;
+    const Vec3& normal = fan.Normal();
+    const Vec3 tangential = shift - Dot(shift, normal) * normal;
     const double correction =
-      -Dot(fan.VolumeGradient, tangential) / Dot(fan.VolumeGradient, fan.Normal);
-    return fan.Start + tangential + correction * fan.Normal;
+      -Dot(fan.VolumeGradient, tangential) / Dot(fan.VolumeGradient, normal);
+    return fan.Start + tangential + correction * normal;
   }
 
   double StarQuality(int v, const Vec3& at)
@@ -1099,7 +1100,7 @@ private:
       if (fan && fan->OnCurve)
         gradient = Dot(gradient, fan->Tangent) * fan->Tangent;
       else if (fan)
-        gradient = gradient - Dot(gradient, fan->Normal) * fan->Normal;
+        gradient = gradient - Dot(gradient, fan->Normal()) * fan->Normal();
       const double norm = Norm(gradient);
       if (!(norm > 0.0))
         break;
