@@ -137,21 +137,26 @@ function(pamtk_embed_text variable file template output)
 endfunction()
 
 # Bioimpedance core: tissue properties (Gabriel et al. 1996 Cole-Cole), the P1 FEM (Eigen for
-# the element algebra) and its COCG solver preconditioned by hypre's BoomerAMG (Debian's
-# libhypre-dev, built on MPI; one process here).
+# the element algebra) and its Krylov solvers preconditioned by hypre's BoomerAMG (Debian's
+# libhypre-dev, built on MPI), on one process or distributed over MPI ranks (METIS 5.1,
+# libmetis-dev, splits the mesh's points among them).
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(MPI REQUIRED COMPONENTS C)
 find_path(HYPRE_INCLUDE_DIR HYPRE.h PATH_SUFFIXES hypre REQUIRED)
 find_library(HYPRE_LIBRARY HYPRE REQUIRED)
+find_path(METIS_INCLUDE_DIR metis.h REQUIRED)
+find_library(METIS_LIBRARY metis REQUIRED)
 pamtk_embed_text(PAMTK_COLECOLE_TABLE Bioimpedance/Data/gabriel1996_colecole.tsv
   Bioimpedance/Core/ShippedTissueTable.cxx.in ShippedTissueTable.cxx)
 pamtk_add_core(pamtkBioimpedanceCore SOURCES Bioimpedance/Core/TissueProperties.cxx
   "${CMAKE_CURRENT_BINARY_DIR}/ShippedTissueTable.cxx"
   Bioimpedance/Core/BioimpedanceFEM.cxx Bioimpedance/Core/AlgebraicMultigrid.cxx
   Bioimpedance/Core/ImpedanceSweep.cxx Bioimpedance/Core/FrequencyGroups.cxx
+  Bioimpedance/Core/ProcessGroup.cxx Bioimpedance/Core/DistributedRows.cxx
+  Bioimpedance/Core/MeshPartition.cxx
   INCLUDE_DIRS "${CMAKE_CURRENT_SOURCE_DIR}/Bioimpedance/Core"
-  PRIVATE_LINK Eigen3::Eigen TBB::tbb "${HYPRE_LIBRARY}" MPI::MPI_C
-  PRIVATE_INCLUDE_DIRS "${HYPRE_INCLUDE_DIR}"
+  PRIVATE_LINK Eigen3::Eigen TBB::tbb "${HYPRE_LIBRARY}" "${METIS_LIBRARY}" MPI::MPI_C
+  PRIVATE_INCLUDE_DIRS "${HYPRE_INCLUDE_DIR}" "${METIS_INCLUDE_DIR}"
   # The C API only (Open MPI's mpi.h would pull in its deprecated C++ bindings otherwise).
   DEFINITIONS OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX)
 

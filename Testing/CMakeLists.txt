@@ -48,22 +48,43 @@ pamtk_discover_tests(pamtkMeshingCoreTests core
 
 add_executable(pamtkBioimpedanceCoreTests Cxx/TestTissuePropertiesCore.cxx
   Cxx/TestBioimpedanceFEMCore.cxx)
-target_link_libraries(pamtkBioimpedanceCoreTests PRIVATE pamtkBioimpedanceCore GTest::gtest_main)
+find_package(MPI REQUIRED COMPONENTS C) # the distributed solve's tests use its ProcessGroup
+target_link_libraries(pamtkBioimpedanceCoreTests PRIVATE pamtkBioimpedanceCore MPI::MPI_C
+  GTest::gtest_main)
+target_compile_definitions(pamtkBioimpedanceCoreTests PRIVATE OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX)
 target_compile_definitions(pamtkBioimpedanceCoreTests PRIVATE PAMTK_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   PAMTK_TEST_OUTPUT_DIR="${PAMTK_TEST_OUTPUT_DIR}")
 gtest_discover_tests(pamtkBioimpedanceCoreTests PROPERTIES LABELS core)
+# The distributed solve on two and three ranks (as FrequencyGroups.TwoRanks below).
+foreach(ranks word IN ZIP_LISTS "2;3" "Two;Three")
+  set(name DistributedSolve.${word}Ranks)
+  add_test(NAME ${name} COMMAND "${MPIEXEC_EXECUTABLE}" ${MPIEXEC_NUMPROC_FLAG} ${ranks}
+    --oversubscribe $<TARGET_FILE:pamtkBioimpedanceCoreTests> --gtest_filter=DistributedSolve.*)
+  set_tests_properties(${name} PROPERTIES LABELS mpi TIMEOUT 300
+    ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
+    PASS_REGULAR_EXPRESSION "measured: ${ranks} ranks"
+    FAIL_REGULAR_EXPRESSION "FAILED;non-zero exit code")
+endforeach()
 
 add_executable(pamtkCommonCoreTests Cxx/TestCommonCores.cxx)
 target_link_libraries(pamtkCommonCoreTests PRIVATE pamtkBioimpedanceCore pamtkHemodynamicsCore
   GTest::gtest_main)
 gtest_discover_tests(pamtkCommonCoreTests PROPERTIES LABELS core)
 # The frequency groups on two ranks (Open MPI as root needs its two variables; two ranks on
-# fewer cores, --oversubscribe). Not in the sanitizer pass (label mpi).
+# fewer cores, --oversubscribe): one group of both ranks (the distributed solve) and one group
+# per rank. Not in the sanitizer pass (label mpi).
 add_test(NAME FrequencyGroups.TwoRanks COMMAND "${MPIEXEC_EXECUTABLE}" ${MPIEXEC_NUMPROC_FLAG} 2
   --oversubscribe $<TARGET_FILE:pamtkCommonCoreTests> --gtest_filter=FrequencyGroups.*)
 set_tests_properties(FrequencyGroups.TwoRanks PROPERTIES LABELS mpi TIMEOUT 300
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
   PASS_REGULAR_EXPRESSION "measured: 2 ranks"
+  FAIL_REGULAR_EXPRESSION "FAILED;non-zero exit code")
+# Four ranks: two groups of two, each group's frequencies solved distributed.
+add_test(NAME FrequencyGroups.FourRanks COMMAND "${MPIEXEC_EXECUTABLE}" ${MPIEXEC_NUMPROC_FLAG} 4
+  --oversubscribe $<TARGET_FILE:pamtkCommonCoreTests> --gtest_filter=FrequencyGroups.*)
+set_tests_properties(FrequencyGroups.FourRanks PROPERTIES LABELS mpi TIMEOUT 300
+  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
+  PASS_REGULAR_EXPRESSION "measured: 4 ranks, 2 groups"
   FAIL_REGULAR_EXPRESSION "FAILED;non-zero exit code")
 
 add_executable(pamtkCenterlinesCoreTests Cxx/TestVoronoiCenterlinesCore.cxx)

@@ -2,8 +2,10 @@
 // potential is linear, which P1 reproduces), a series bar of two materials, concentric spheres
 // under refinement, a Wenner array on a block approximating a half-space, current
 // conservation, reciprocity of a four-electrode measurement, a frequency sweep reusing the
-// multigrid, errors.
+// multigrid, errors; the distributed solve against the serial one.
 #include "BioimpedanceFEM.h"
+#include "MeshPartition.h"
+#include "ProcessGroup.h"
 #include "TissueProperties.h"
 
 #include <gtest/gtest.h>
@@ -603,4 +605,207 @@ TEST(BioimpedanceFEM, BadInputIsAnError)
   EXPECT_THROW(system.Solve(nan.Conductivity, in), std::invalid_argument);
   in.Current = 0.0;
   EXPECT_THROW(system.Solve(m.Conductivity, in), std::invalid_argument);
+}
+
+// The distributed solve (a ConductorSystem on every rank of MPI_COMM_WORLD): run on one rank in the
+// core suite and, as DistributedSolve.TwoRanks and .ThreeRanks, under mpirun -np 2 and 3, where
+// every rank's Z, potential and current density must equal the serial solve's within 1e-8.
+namespace
+{
+struct Difference
+{
+  double Impedance = 0.0, Potential = 0.0,
+         Current = 0.0; ///< relative to the serial solve's largest
+};
+
+Difference Compare(const FieldSolution& serial, const FieldSolution& distributed, int plus,
+  int minus, const Injection& in)
+{
+  Difference d;
+  const Complex z = TransferImpedance(serial, plus, minus, in);
+  d.Impedance = std::abs(TransferImpedance(distributed, plus, minus, in) - z) / std::abs(z);
+  double scale = 0.0;
+  EXPECT_EQ(distributed.Potential.size(), serial.Potential.size());
+  for (std::size_t i = 0; i < serial.Potential.size(); ++i)
+  {
+    scale = std::max(scale, std::abs(serial.Potential[i]));
+    d.Potential = std::max(d.Potential, std::abs(distributed.Potential[i] - serial.Potential[i]));
+  }
+  d.Potential /= scale;
+  scale = 0.0;
+  EXPECT_EQ(distributed.Current.size(), serial.Current.size());
+  for (std::size_t t = 0; t < serial.Current.size(); ++t)
+    for (int k = 0; k < 3; ++k)
+    {
+      scale = std::max(scale, std::abs(serial.Current[t][k]));
+      d.Current = std::max(d.Current, std::abs(distributed.Current[t][k] - serial.Current[t][k]));
+    }
+  d.Current /= scale;
+  return d;
+}
+
+int WorldSize()
+{
+  return ProcessGroup::World()->Size();
+}
+
+void Report(const char* what, const Difference& d)
+{
+  if (ProcessGroup::World()->Rank() == 0)
+    std::cout << "measured: " << WorldSize() << " ranks, " << what << ": |Z - Z serial| / |Z| "
+              << d.Impedance << ", potential " << d.Potential << ", current density " << d.Current
+              << " of their largest\n";
+}
+}
+
+TEST(DistributedSolve, ConcentricSpheresEqualTheSerialSolveByBothMethods)
+{
+  // Muscle in dry skin at 50 kHz, then at 100 kHz on the same systems (the multigrid kept: COCG,
+  // the recycled solutions' projection).
+  const auto tissues =
+    ReadColeColeTable(PAMTK_SOURCE_DIR "/Filters/Bioimpedance/Data/gabriel1996_colecole.tsv");
+  const double a = 0.01, c = 0.02, b = 0.04;
+  std::vector<Electrode> e;
+  const ConductorMesh m = Spheres(a, c, b, 3, 8, 1.0, 2.0, e); // 1: the inner sphere
+  std::vector<int> inner(m.Tets.size());
+  for (std::size_t t = 0; t < m.Tets.size(); ++t)
+    inner[t] = m.Conductivity[t] == Complex(1.0);
+  auto at = [&](double f)
+  {
+    std::vector<Complex> s(m.Tets.size());
+    for (std::size_t t = 0; t < s.size(); ++t)
+      s[t] = ComplexConductivity(tissues.at(inner[t] ? "Muscle" : "Skin (Dry)"), f);
+    return s;
+  };
+  const Injection in;
+  for (KrylovMethod method : { KrylovMethod::PresbGmres, KrylovMethod::Cocg })
+  {
+    ConductorSystem serial(m.Points, m.Tets, e);
+    ConductorSystem distributed(m.Points, m.Tets, e, -1, {}, ProcessGroup::World());
+    EXPECT_EQ(distributed.Ground(), serial.Ground());
+    SolverOptions options;
+    options.Method = method;
+    for (double f : { 5e4, 1e5 })
+    {
+      const FieldSolution s = serial.Solve(at(f), in, options);
+      const FieldSolution d = distributed.Solve(at(f), in, options);
+      EXPECT_EQ(d.Method, s.Method);
+      EXPECT_LT(d.RelativeResidual, 100 * options.Tolerance);
+      const Difference diff = Compare(s, d, 0, 1, in);
+      Report(method == KrylovMethod::Cocg ? "spheres, COCG" : "spheres, GMRES-PRESB", diff);
+      EXPECT_LT(diff.Impedance, 1e-8) << f;
+      EXPECT_LT(diff.Potential, 1e-8) << f;
+      EXPECT_LT(diff.Current, 1e-8) << f;
+      EXPECT_NEAR(d.Iterations, s.Iterations, 0.5 * s.Iterations + 2) << f;
+    }
+    EXPECT_EQ(distributed.PreconditionerBuilds(), serial.PreconditionerBuilds());
+  }
+}
+
+TEST(DistributedSolve, ElectrodesSplitBetweenRanksAndTheCompleteElectrodeModel)
+{
+  // A bar with four electrodes on its top face along x, the middle ones longer than the parts
+  // METIS gives each rank here, so that they are split between ranks; with and without contact
+  // impedances (the electrodes' own unknowns on the last rank).
+  const double L = 0.3, W = 0.04, H = 0.03;
+  const ConductorMesh m = Box(L, W, H, { 24, 3, 3 }, [](double) { return Complex(0.35, 0.03); });
+  std::vector<Electrode> e;
+  for (auto [x0, x1] : { std::pair{ 0.0, 0.025 }, std::pair{ 0.05, 0.14 }, std::pair{ 0.16, 0.25 },
+         std::pair{ 0.275, 0.3 } })
+    e.push_back(FacesOnPlane(m, 2, H,
+      [x0 = x0, x1 = x1](const std::array<double, 3>& c) { return c[0] > x0 && c[0] < x1; }));
+  const int ranks = WorldSize();
+  if (ranks > 1)
+  {
+    const std::vector<int> part = PartitionPoints(int(m.Points.size()), m.Tets, ranks);
+    int split = 0;
+    for (const auto& faces : e)
+    {
+      std::vector<int> seen;
+      for (const auto& f : faces)
+        for (int v : f)
+          seen.push_back(part[std::size_t(v)]);
+      split +=
+        *std::min_element(seen.begin(), seen.end()) != *std::max_element(seen.begin(), seen.end());
+    }
+    EXPECT_GE(split, 1); // the test's point: some electrode is on two ranks
+  }
+  Injection in;
+  in.Source = 0;
+  in.Sink = 3;
+  in.Current = 1e-3;
+  for (const std::vector<double>& contact :
+    { std::vector<double>{}, std::vector<double>{ 2e-3, 3e-3, 4e-3, 5e-3 } })
+  {
+    ConductorSystem serial(m.Points, m.Tets, e, -1, contact);
+    ConductorSystem distributed(m.Points, m.Tets, e, -1, contact, ProcessGroup::World());
+    const FieldSolution s = serial.Solve(m.Conductivity, in);
+    const FieldSolution d = distributed.Solve(m.Conductivity, in);
+    const Difference diff = Compare(s, d, 1, 2, in);
+    Report(contact.empty() ? "four electrodes" : "four electrodes, contact impedances", diff);
+    EXPECT_LT(diff.Impedance, 1e-8);
+    EXPECT_LT(diff.Potential, 1e-8);
+    EXPECT_LT(diff.Current, 1e-8);
+    for (int k = 0; k < 4; ++k)
+      EXPECT_NEAR(
+        std::abs(d.ElectrodePotential[std::size_t(k)] - s.ElectrodePotential[std::size_t(k)]), 0.0,
+        1e-8 * std::abs(s.ElectrodePotential[0]));
+    EXPECT_NEAR(d.GroundCurrent, s.GroundCurrent, 1e-8);
+  }
+}
+
+TEST(DistributedSolve, BadInputIsTheSameErrorOnEveryRank)
+{
+  auto errorOf = [](const std::function<void()>& f) -> std::string
+  {
+    try
+    {
+      f();
+    }
+    catch (const std::exception& e)
+    {
+      return e.what();
+    }
+    return "";
+  };
+  const auto world = ProcessGroup::World();
+  const double L = 0.3, W = 0.04, H = 0.03;
+  ConductorMesh m = Box(L, W, H, { 12, 3, 2 }, [](double) { return Complex(0.35, 0.03); });
+  const std::vector<Electrode> e = { FacesAtX(m, L), FacesAtX(m, 0.0) };
+  // A flat tet (its fourth point moved into its first face's plane): the first bad tet by index,
+  // whichever rank's rows it touches.
+  ConductorMesh flat = m;
+  const auto& t = flat.Tets[40];
+  for (int k = 0; k < 3; ++k)
+    flat.Points[std::size_t(t[3])][std::size_t(k)] =
+      (flat.Points[std::size_t(t[0])][std::size_t(k)] +
+        flat.Points[std::size_t(t[1])][std::size_t(k)] +
+        flat.Points[std::size_t(t[2])][std::size_t(k)]) /
+      3.0;
+  const std::string serialFlat = errorOf([&] { ConductorSystem(flat.Points, flat.Tets, e); });
+  const std::string flatError =
+    errorOf([&] { ConductorSystem(flat.Points, flat.Tets, e, -1, {}, world); });
+  EXPECT_NE(flatError.find("is flat"), std::string::npos) << flatError;
+  EXPECT_EQ(flatError, serialFlat);
+  // Too small a mesh for the ranks (METIS would leave a rank without points).
+  const ConductorMesh tiny = Box(1.0, 1.0, 1.0, { 1, 1, 1 }, [](double) { return Complex(1.0); });
+  EXPECT_NE(errorOf([&] { PartitionPoints(int(tiny.Points.size()), tiny.Tets, 9); })
+              .find("run fewer ranks"),
+    std::string::npos);
+  ConductorSystem system(m.Points, m.Tets, e, -1, {}, world);
+  // A bad conductivity, and a solve that cannot converge: every rank throws, and the next solve
+  // works (no rank left inside a collective call).
+  std::vector<Complex> zero = m.Conductivity;
+  zero[7] = 0.0;
+  EXPECT_THROW(system.Solve(zero, Injection{}), std::invalid_argument);
+  SolverOptions one;
+  one.MaxIterations = 1;
+  one.Tolerance = 1e-14;
+  const std::string stuck = errorOf([&] { system.Solve(m.Conductivity, Injection{}, one); });
+  EXPECT_NE(stuck.find("did not converge"), std::string::npos) << stuck;
+  const int length = int(stuck.size());
+  EXPECT_EQ(world->Min(length), world->Max(length)); // the same message everywhere
+  const FieldSolution s = system.Solve(m.Conductivity, Injection{});
+  const Complex exact = L / (m.Conductivity[0] * W * H);
+  EXPECT_LT(std::abs(TransferImpedance(s, 0, 1, Injection{}) / exact - 1.0), 1e-8);
 }

@@ -148,7 +148,8 @@ TEST(ImpedanceSweep, BarImpedanceIsLOverCAAtEveryFrequency)
 }
 
 // FrequencyGroups: run by ctest on one rank (the serial sweep itself) and, as
-// FrequencyGroups.TwoRanks, under mpirun -np 2 (each rank a block of the frequencies).
+// FrequencyGroups.TwoRanks and .FourRanks, under mpirun -np 2 and 4 (each group of ranks a block
+// of the frequencies, each frequency distributed over its group's ranks).
 /// The bar of MakeBar(4, 8) with its end electrodes, of a fixed material (0.5 S/m, eps_r 1e4).
 struct BarProblem
 {
@@ -170,42 +171,51 @@ TEST(FrequencyGroups, EveryRankEndsWithTheSerialSweep)
   options.FieldFrequency = 3;
   const bio::SweepResult serial = bio::RunSweep(bar.Mesh, electrodes, materials, options);
   const auto [rank, size] = bio::WorldRankAndSize();
-  const bio::SweepResult split =
-    bio::RunSweepInFrequencyGroups(bar.Mesh, electrodes, materials, options, size);
-  ASSERT_EQ(split.Rows.size(), serial.Rows.size());
-  ASSERT_EQ(split.Pairs, serial.Pairs);
-  double worst = 0.0;
-  for (std::size_t k = 0; k < serial.Rows.size(); ++k)
+  // One group of every rank (each frequency distributed), one rank per group, and groups of
+  // two ranks when there are four ranks or more.
+  std::vector<int> groupings = { 1, size };
+  if (size >= 4 && size % 2 == 0)
+    groupings.push_back(size / 2);
+  for (int groups : groupings)
   {
-    EXPECT_EQ(split.Rows[k].Frequency, serial.Rows[k].Frequency);
-    ASSERT_EQ(split.Rows[k].Impedance.size(), 1u);
-    const bio::Complex a = split.Rows[k].Impedance[0], b = serial.Rows[k].Impedance[0];
-    worst = std::max(worst, std::abs(a - b) / std::abs(b));
+    const bio::SweepResult split =
+      bio::RunSweepInFrequencyGroups(bar.Mesh, electrodes, materials, options, groups);
+    ASSERT_EQ(split.Rows.size(), serial.Rows.size());
+    ASSERT_EQ(split.Pairs, serial.Pairs);
+    double worst = 0.0;
+    for (std::size_t k = 0; k < serial.Rows.size(); ++k)
+    {
+      EXPECT_EQ(split.Rows[k].Frequency, serial.Rows[k].Frequency);
+      ASSERT_EQ(split.Rows[k].Impedance.size(), 1u);
+      const bio::Complex a = split.Rows[k].Impedance[0], b = serial.Rows[k].Impedance[0];
+      worst = std::max(worst, std::abs(a - b) / std::abs(b));
+    }
+    EXPECT_LT(worst, 1e-8) << groups;
+    ASSERT_EQ(split.Field.Potential.size(), serial.Field.Potential.size());
+    double scale = 0.0, field = 0.0;
+    for (std::size_t i = 0; i < serial.Field.Potential.size(); ++i)
+    {
+      scale = std::max(scale, std::abs(serial.Field.Potential[i]));
+      field = std::max(field, std::abs(split.Field.Potential[i] - serial.Field.Potential[i]));
+    }
+    EXPECT_LT(field, 1e-8 * scale) << groups;
+    ASSERT_EQ(split.Field.Current.size(), serial.Field.Current.size());
+    for (std::size_t t = 0; t < serial.Field.Current.size(); ++t)
+      for (std::size_t d = 0; d < 3; ++d)
+        EXPECT_NEAR(std::abs(split.Field.Current[t][d] - serial.Field.Current[t][d]), 0.0,
+          1e-8 * std::abs(serial.Field.Current[t][0]));
+    EXPECT_EQ(split.FieldConductivity, serial.FieldConductivity);
+    // The field's solve figures are those of its frequency's row, on every rank.
+    EXPECT_EQ(split.Field.Iterations, split.Rows[3].Iterations);
+    EXPECT_EQ(split.Field.Method, split.Rows[3].Method);
+    EXPECT_EQ(split.Field.RelativeResidual, split.Rows[3].Residual);
+    EXPECT_EQ(split.Ground, serial.Ground);
+    EXPECT_EQ(split.ElectrodeArea, serial.ElectrodeArea);
+    if (rank == 0)
+      std::cout << "measured: " << size << " ranks, " << groups
+                << " groups, largest |Z - Z serial| / |Z serial| " << worst << ", potential "
+                << field / scale << " of its largest\n";
   }
-  EXPECT_LT(worst, 1e-8);
-  ASSERT_EQ(split.Field.Potential.size(), serial.Field.Potential.size());
-  double scale = 0.0, field = 0.0;
-  for (std::size_t i = 0; i < serial.Field.Potential.size(); ++i)
-  {
-    scale = std::max(scale, std::abs(serial.Field.Potential[i]));
-    field = std::max(field, std::abs(split.Field.Potential[i] - serial.Field.Potential[i]));
-  }
-  EXPECT_LT(field, 1e-8 * scale);
-  ASSERT_EQ(split.Field.Current.size(), serial.Field.Current.size());
-  for (std::size_t t = 0; t < serial.Field.Current.size(); ++t)
-    for (std::size_t d = 0; d < 3; ++d)
-      EXPECT_NEAR(std::abs(split.Field.Current[t][d] - serial.Field.Current[t][d]), 0.0,
-        1e-8 * std::abs(serial.Field.Current[t][0]));
-  EXPECT_EQ(split.FieldConductivity, serial.FieldConductivity);
-  // The field's solve figures are those of its frequency's row, on every rank.
-  EXPECT_EQ(split.Field.Iterations, split.Rows[3].Iterations);
-  EXPECT_EQ(split.Field.Method, split.Rows[3].Method);
-  EXPECT_EQ(split.Field.RelativeResidual, split.Rows[3].Residual);
-  EXPECT_EQ(split.Ground, serial.Ground);
-  EXPECT_EQ(split.ElectrodeArea, serial.ElectrodeArea);
-  if (rank == 0)
-    std::cout << "measured: " << size << " ranks, largest |Z - Z serial| / |Z serial| " << worst
-              << ", potential " << field / scale << " of its largest\n";
 }
 
 TEST(FrequencyGroups, BadGroupsAndFailuresAreErrorsOnEveryRank)
@@ -226,16 +236,17 @@ TEST(FrequencyGroups, BadGroupsAndFailuresAreErrorsOnEveryRank)
     return;
   }
   EXPECT_THROW(run(bar.Mesh, options, size + 1), std::invalid_argument);
-  EXPECT_NE(ErrorOf([&] { run(bar.Mesh, options, size + 1); }).find("distributed solve"),
-    std::string::npos);
+  EXPECT_NE(
+    ErrorOf([&] { run(bar.Mesh, options, size + 1); }).find("give a divisor"), std::string::npos);
   bio::SweepOptions few = options;
   few.Frequencies.resize(std::size_t(size - 1));
-  EXPECT_NE(ErrorOf([&] { run(bar.Mesh, few, size); }).find("run at most"), std::string::npos);
+  EXPECT_NE(ErrorOf([&] { run(bar.Mesh, few, size); }).find("give at most"), std::string::npos);
   // Rank 1 holding another mesh (as pvbatch's pieces would).
   pamtk::TetMesh other = bar.Mesh;
   if (rank == 1)
     other.Points[0][0] += 1e-3;
   EXPECT_NE(ErrorOf([&] { run(other, options, size); }).find("whole mesh"), std::string::npos);
+  EXPECT_NE(ErrorOf([&] { run(other, options, 1); }).find("whole mesh"), std::string::npos);
   // A frequency only the last rank's block holds fails there: every rank throws its error.
   bio::SweepOptions beyond = options;
   beyond.Frequencies.back() = 2.0 * bio::MaximumFrequency;
@@ -243,6 +254,8 @@ TEST(FrequencyGroups, BadGroupsAndFailuresAreErrorsOnEveryRank)
   const std::string e = ErrorOf([&] { run(bar.Mesh, beyond, size); });
   EXPECT_NE(e.find("On rank " + std::to_string(size - 1)), std::string::npos) << e;
   EXPECT_NE(e.find("beyond"), std::string::npos) << e;
+  // In one distributed group, every rank throws the sweep's own error.
+  EXPECT_NE(ErrorOf([&] { run(bar.Mesh, beyond, 1); }).find("beyond"), std::string::npos);
   // And the job goes on: a good sweep after the failures.
   EXPECT_EQ(ErrorOf([&] { run(bar.Mesh, options, size); }), "");
 }

@@ -1,5 +1,7 @@
 #include "AlgebraicMultigrid.h"
 
+#include "DistributedRows.h"
+
 #include <HYPRE.h>
 #include <HYPRE_parcsr_ls.h>
 #include <mpi.h>
@@ -82,17 +84,20 @@ struct AlgebraicMultigrid::Hypre
   }
 };
 
-AlgebraicMultigrid::AlgebraicMultigrid(const CsrMatrix<double>& m, int aggressiveRows)
+AlgebraicMultigrid::AlgebraicMultigrid(
+  const CsrMatrix<double>& m, const DistributedRows& rows, int aggressiveRows)
   : H(std::make_unique<Hypre>())
   , N(m.Size)
 {
-  if (m.Size <= 0 || m.RowStart.size() != std::size_t(m.Size) + 1)
-    throw std::invalid_argument("the multigrid needs a non-empty square matrix in CSR form");
+  if (m.Size != rows.Owned() || rows.GlobalSize() <= 0 ||
+    m.RowStart.size() != std::size_t(m.Size) + 1)
+    throw std::invalid_argument("the multigrid needs a non-empty matrix of its rows in CSR form");
   const auto start = std::chrono::steady_clock::now();
   EnsureMpiAndHypre();
-  const HYPRE_BigInt last = m.Size - 1;
+  const MPI_Comm comm = rows.Group().Communicator();
+  const HYPRE_BigInt first = rows.Begin(), last = first + m.Size - 1;
   auto& h = *this->H;
-  Check(HYPRE_IJMatrixCreate(MPI_COMM_SELF, 0, last, 0, last, &h.Matrix), "IJMatrixCreate");
+  Check(HYPRE_IJMatrixCreate(comm, first, last, first, last, &h.Matrix), "IJMatrixCreate");
   Check(HYPRE_IJMatrixSetObjectType(h.Matrix, HYPRE_PARCSR), "IJMatrixSetObjectType");
   std::vector<HYPRE_Int> sizes(std::size_t(m.Size));
   for (int i = 0; i < m.Size; ++i)
@@ -100,8 +105,10 @@ AlgebraicMultigrid::AlgebraicMultigrid(const CsrMatrix<double>& m, int aggressiv
   Check(HYPRE_IJMatrixSetRowSizes(h.Matrix, sizes.data()), "IJMatrixSetRowSizes");
   Check(HYPRE_IJMatrixInitialize(h.Matrix), "IJMatrixInitialize");
   h.Index.resize(std::size_t(m.Size));
-  std::iota(h.Index.begin(), h.Index.end(), HYPRE_BigInt(0));
-  std::vector<HYPRE_BigInt> columns(m.Column.begin(), m.Column.end());
+  std::iota(h.Index.begin(), h.Index.end(), first);
+  std::vector<HYPRE_BigInt> columns(m.Column.size());
+  for (std::size_t e = 0; e < columns.size(); ++e)
+    columns[e] = rows.Global(m.Column[e]);
   Check(HYPRE_IJMatrixSetValues(
           h.Matrix, m.Size, sizes.data(), h.Index.data(), columns.data(), m.Value.data()),
     "IJMatrixSetValues");
@@ -110,7 +117,7 @@ AlgebraicMultigrid::AlgebraicMultigrid(const CsrMatrix<double>& m, int aggressiv
     HYPRE_IJMatrixGetObject(h.Matrix, reinterpret_cast<void**>(&h.ParMatrix)), "IJMatrixGetObject");
   for (auto* v : { &h.B, &h.X })
   {
-    Check(HYPRE_IJVectorCreate(MPI_COMM_SELF, 0, last, v), "IJVectorCreate");
+    Check(HYPRE_IJVectorCreate(comm, first, last, v), "IJVectorCreate");
     Check(HYPRE_IJVectorSetObjectType(*v, HYPRE_PARCSR), "IJVectorSetObjectType");
     Check(HYPRE_IJVectorInitialize(*v), "IJVectorInitialize");
     Check(HYPRE_IJVectorAssemble(*v), "IJVectorAssemble");
@@ -131,7 +138,7 @@ AlgebraicMultigrid::AlgebraicMultigrid(const CsrMatrix<double>& m, int aggressiv
   // 158k 5.8 s -> 5.6 s (Benchmarks/README.md). On a few thousand points it triples the
   // iterations (the sphere tests), hence the threshold. With it the strength threshold 0.25
   // beats 0.5 (37 against 46 iterations on the body).
-  const bool aggressive = m.Size >= aggressiveRows;
+  const bool aggressive = rows.GlobalSize() >= aggressiveRows;
   HYPRE_BoomerAMGSetAggNumLevels(h.Solver, aggressive ? 1 : 0);
   HYPRE_BoomerAMGSetStrongThreshold(h.Solver, aggressive ? 0.25 : 0.5);
   HYPRE_BoomerAMGSetRelaxType(h.Solver, 6); // symmetric hybrid Gauss-Seidel

@@ -1,6 +1,7 @@
 // An algebraic multigrid V-cycle (hypre's BoomerAMG) as a fixed, symmetric preconditioner for
-// a real symmetric positive definite matrix in CSR form, for the bioimpedance solver's COCG
-// iteration. One process (MPI_COMM_SELF); MPI is initialised here when the program has not
+// a real symmetric positive definite matrix in CSR form, for the bioimpedance solver's Krylov
+// iterations: on one process (MPI_COMM_SELF) or on the rows of a DistributedRows (a ParCSR
+// matrix across its group's communicator). MPI is initialised here when the program has not
 // done it (and finalised at exit), so plain programs, Python and pvbatch all work.
 #ifndef pamtk_AlgebraicMultigrid_h
 #define pamtk_AlgebraicMultigrid_h
@@ -10,6 +11,8 @@
 
 namespace pamtk::bioimpedance
 {
+class DistributedRows;
+
 /// A square sparse matrix in compressed sparse row form (column indices sorted per row).
 template <typename T>
 struct CsrMatrix
@@ -33,12 +36,15 @@ public:
   /// with strength threshold 0.25, below it the threshold is 0.5 (hypre's advice for 3D) and
   /// no level is aggressive. Throws std::runtime_error when hypre fails.
   /// (SolverOptions::AggressiveCoarseningRows holds the default.)
-  AlgebraicMultigrid(const CsrMatrix<double>& matrix, int aggressiveRows);
+  /// `matrix` holds this rank's rows of `rows` (Size() = rows.Owned()), its columns local
+  /// indices (own rows, then ghosts); aggressiveRows compares with the global size.
+  AlgebraicMultigrid(
+    const CsrMatrix<double>& matrix, const DistributedRows& rows, int aggressiveRows);
   ~AlgebraicMultigrid();
   AlgebraicMultigrid(const AlgebraicMultigrid&) = delete;
   AlgebraicMultigrid& operator=(const AlgebraicMultigrid&) = delete;
 
-  /// z = M^-1 r: one V-cycle from a zero initial guess.
+  /// z = M^-1 r: one V-cycle from a zero initial guess, on this rank's rows (collective).
   void Apply(const double* r, double* z) const;
 
   int Size() const { return this->N; }

@@ -1,5 +1,9 @@
 #include "BioimpedanceFEM.h"
 
+#include "DistributedRows.h"
+#include "MeshPartition.h"
+#include "ProcessGroup.h"
+
 #include <Eigen/Dense>
 
 #include <tbb/blocked_range.h>
@@ -88,29 +92,87 @@ T Sum(std::size_t n, F&& term)
     [](T a, T b) { return a + b; });
 }
 
-/// Complex symmetric products without conjugation (COCG's bilinear form).
-Complex Dot(const std::vector<Complex>& a, const std::vector<Complex>& b)
+/// Complex symmetric products without conjugation (COCG's bilinear form), over every rank's rows.
+Complex Dot(const ProcessGroup& group, const std::vector<Complex>& a, const std::vector<Complex>& b)
 {
-  return Sum<Complex>(a.size(), [&](std::size_t i) { return a[i] * b[i]; });
+  return group.Sum(Sum<Complex>(a.size(), [&](std::size_t i) { return a[i] * b[i]; }));
 }
 
-double Norm(const std::vector<Complex>& a)
+double Norm(const ProcessGroup& group, const std::vector<Complex>& a)
 {
-  return std::sqrt(Sum<double>(a.size(), [&](std::size_t i) { return std::norm(a[i]); }));
+  return std::sqrt(
+    group.Sum(Sum<double>(a.size(), [&](std::size_t i) { return std::norm(a[i]); })));
 }
 
-void Multiply(const CsrMatrix<double>& pattern, const std::vector<Complex>& values,
-  const std::vector<Complex>& x, std::vector<Complex>& y)
+/// The real inner product of the block form: sum Re(conj(a) b) over both halves.
+double RealDot(
+  const ProcessGroup& group, const std::vector<Complex>& a, const std::vector<Complex>& b)
 {
-  ForEach(std::size_t(pattern.Size),
-    [&](std::size_t i)
-    {
-      Complex s = 0.0;
-      for (int k = pattern.RowStart[i]; k < pattern.RowStart[i + 1]; ++k)
-        s += values[std::size_t(k)] * x[std::size_t(pattern.Column[std::size_t(k)])];
-      y[i] = s;
-    });
+  return group.Sum(Sum<double>(a.size(),
+    [&](std::size_t i) { return a[i].real() * b[i].real() + a[i].imag() * b[i].imag(); }));
 }
+
+/// Products with K on this rank's rows: a vector holds the rank's own rows, and the ghosts its
+/// rows' columns reach are fetched into a copy first (none on one rank: no copy).
+class Product
+{
+public:
+  Product(
+    const CsrMatrix<double>& pattern, const DistributedRows& rows, const std::vector<Complex>& k)
+    : Pattern(pattern)
+    , Rows(rows)
+    , K(k)
+  {
+  }
+
+  const ProcessGroup& Group() const { return this->Rows.Group(); }
+
+  /// y = K x.
+  void operator()(const std::vector<Complex>& x, std::vector<Complex>& y) const
+  {
+    const Complex* in = this->Extend(x.data(), this->Extended);
+    ForEach(std::size_t(this->Pattern.Size),
+      [&](std::size_t i)
+      {
+        Complex s = 0.0;
+        for (int e = this->Pattern.RowStart[i]; e < this->Pattern.RowStart[i + 1]; ++e)
+          s += this->K[std::size_t(e)] * in[this->Pattern.Column[std::size_t(e)]];
+        y[i] = s;
+      });
+  }
+
+  /// y = (Im K) x for a real x.
+  void Imaginary(const double* x, double* y) const
+  {
+    const double* in = this->Extend(x, this->ExtendedReal);
+    ForEach(std::size_t(this->Pattern.Size),
+      [&](std::size_t i)
+      {
+        double s = 0.0;
+        for (int e = this->Pattern.RowStart[i]; e < this->Pattern.RowStart[i + 1]; ++e)
+          s += this->K[std::size_t(e)].imag() * in[this->Pattern.Column[std::size_t(e)]];
+        y[i] = s;
+      });
+  }
+
+private:
+  template <typename T>
+  const T* Extend(const T* x, std::vector<T>& extended) const
+  {
+    if (this->Rows.Ghosts() == 0)
+      return x;
+    extended.resize(std::size_t(this->Rows.Owned() + this->Rows.Ghosts()));
+    std::copy(x, x + this->Rows.Owned(), extended.begin());
+    this->Rows.Exchange(extended.data());
+    return extended.data();
+  }
+
+  const CsrMatrix<double>& Pattern;
+  const DistributedRows& Rows;
+  const std::vector<Complex>& K;
+  mutable std::vector<Complex> Extended;
+  mutable std::vector<double> ExtendedReal;
+};
 
 /// z = M^-1 r with the real multigrid on the real and imaginary parts.
 void Precondition(const AlgebraicMultigrid& amg, const std::vector<Complex>& r,
@@ -128,39 +190,26 @@ void Precondition(const AlgebraicMultigrid& amg, const std::vector<Complex>& r,
   ForEach(r.size(), [&](std::size_t i) { z[i] = Complex(out[i], re[i]); });
 }
 
-/// The real inner product of the block form: sum Re(conj(a) b) over both halves.
-double RealDot(const std::vector<Complex>& a, const std::vector<Complex>& b)
-{
-  return Sum<double>(
-    a.size(), [&](std::size_t i) { return a[i].real() * b[i].real() + a[i].imag() * b[i].imag(); });
-}
-
 /// The PRESB preconditioner of K = W + jT on a complex vector r = p + jq (the real block
 /// vector [p; q]): with H = W + T (the multigrid's matrix), t = H^-1 (p + q),
 /// s = H^-1 (p + T t), z = s + j (t - s). Two V-cycles and a product with T = Im K.
-void PresbPrecondition(const AlgebraicMultigrid& amg, const CsrMatrix<double>& pattern,
-  const std::vector<Complex>& k, const std::vector<Complex>& r, std::vector<Complex>& z,
-  std::vector<double>& a, std::vector<double>& t, std::vector<double>& s)
+void PresbPrecondition(const AlgebraicMultigrid& amg, const Product& K,
+  const std::vector<Complex>& r, std::vector<Complex>& z, std::vector<double>& a,
+  std::vector<double>& t, std::vector<double>& s)
 {
   ForEach(r.size(), [&](std::size_t i) { a[i] = r[i].real() + r[i].imag(); });
   amg.Apply(a.data(), t.data());
-  ForEach(r.size(),
-    [&](std::size_t i)
-    {
-      double sum = 0.0;
-      for (int e = pattern.RowStart[i]; e < pattern.RowStart[i + 1]; ++e)
-        sum += k[std::size_t(e)].imag() * t[std::size_t(pattern.Column[std::size_t(e)])];
-      a[i] = r[i].real() + sum;
-    });
+  K.Imaginary(t.data(), a.data());
+  ForEach(r.size(), [&](std::size_t i) { a[i] += r[i].real(); });
   amg.Apply(a.data(), s.data());
   ForEach(r.size(), [&](std::size_t i) { z[i] = Complex(s[i], t[i] - s[i]); });
 }
 
 /// The real inner products of the first `count` basis vectors with w, in one pass.
-Eigen::VectorXd Projections(
-  const std::vector<std::vector<Complex>>& V, int count, const std::vector<Complex>& w)
+Eigen::VectorXd Projections(const ProcessGroup& group, const std::vector<std::vector<Complex>>& V,
+  int count, const std::vector<Complex>& w)
 {
-  return tbb::parallel_deterministic_reduce(
+  Eigen::VectorXd h = tbb::parallel_deterministic_reduce(
     tbb::blocked_range<std::size_t>(0, w.size(), 4096),
     Eigen::VectorXd(Eigen::VectorXd::Zero(count)),
     [&](const tbb::blocked_range<std::size_t>& r, Eigen::VectorXd h)
@@ -176,6 +225,8 @@ Eigen::VectorXd Projections(
       return h;
     },
     [](const Eigen::VectorXd& a, const Eigen::VectorXd& b) -> Eigen::VectorXd { return a + b; });
+  group.Sum(h.data(), count);
+  return h;
 }
 
 struct KrylovResult
@@ -187,29 +238,29 @@ struct KrylovResult
 
 /// COCG (van der Vorst & Melissen 1990) with the symmetric multigrid preconditioner on the
 /// real and imaginary parts; stops on its recursive residual. u holds the initial guess.
-KrylovResult Cocg(const CsrMatrix<double>& pattern, const std::vector<Complex>& k,
-  const AlgebraicMultigrid& amg, const std::vector<Complex>& f, std::vector<Complex>& u,
-  double tolerance, int maxIterations)
+KrylovResult Cocg(const Product& K, const AlgebraicMultigrid& amg, const std::vector<Complex>& f,
+  std::vector<Complex>& u, double tolerance, int maxIterations)
 {
+  const ProcessGroup& group = K.Group();
   const std::size_t size = f.size();
   std::vector<Complex> r(size), z(size), p(size), q(size);
   std::vector<double> re(size), im(size), out(size);
-  Multiply(pattern, k, u, q);
+  K(u, q);
   ForEach(size, [&](std::size_t i) { r[i] = f[i] - q[i]; });
-  const double fNorm = Norm(f);
+  const double fNorm = Norm(group, f);
   KrylovResult result;
-  result.Residual = Norm(r) / fNorm;
+  result.Residual = Norm(group, r) / fNorm;
   result.Converged = result.Residual <= tolerance;
   if (result.Converged)
     return result;
   Precondition(amg, r, z, re, im, out);
   p = z;
-  Complex rho = Dot(r, z);
+  Complex rho = Dot(group, r, z);
   while (result.Iterations < maxIterations)
   {
     ++result.Iterations;
-    Multiply(pattern, k, p, q);
-    const Complex pq = Dot(p, q);
+    K(p, q);
+    const Complex pq = Dot(group, p, q);
     if (std::abs(pq) == 0.0 || !std::isfinite(std::abs(pq)))
       throw std::runtime_error("COCG broke down (p^T K p = 0) at iteration " +
         std::to_string(result.Iterations) + "; the conductivities may be far out of range");
@@ -220,11 +271,11 @@ KrylovResult Cocg(const CsrMatrix<double>& pattern, const std::vector<Complex>& 
         u[i] += alpha * p[i];
         r[i] -= alpha * q[i];
       });
-    result.Residual = Norm(r) / fNorm;
+    result.Residual = Norm(group, r) / fNorm;
     if ((result.Converged = result.Residual <= tolerance))
       break;
     Precondition(amg, r, z, re, im, out);
-    const Complex rhoNext = Dot(r, z);
+    const Complex rhoNext = Dot(group, r, z);
     const Complex beta = rhoNext / rho;
     rho = rhoNext;
     ForEach(size, [&](std::size_t i) { p[i] = z[i] + beta * p[i]; });
@@ -240,19 +291,20 @@ constexpr double AttainableFactor = 100.0;
 
 /// Restarted GMRES (right preconditioned, flexible form: the preconditioned vectors are kept)
 /// on the real block form of K u = f, stored as complex vectors. u holds the initial guess.
-KrylovResult PresbGmres(const CsrMatrix<double>& pattern, const std::vector<Complex>& k,
-  const AlgebraicMultigrid& amg, const std::vector<Complex>& f, std::vector<Complex>& u,
-  double tolerance, int maxIterations, int restart)
+KrylovResult PresbGmres(const Product& K, const AlgebraicMultigrid& amg,
+  const std::vector<Complex>& f, std::vector<Complex>& u, double tolerance, int maxIterations,
+  int restart)
 {
+  const ProcessGroup& group = K.Group();
   const std::size_t n = f.size();
-  const double fNorm = std::sqrt(RealDot(f, f));
+  const double fNorm = std::sqrt(RealDot(group, f, f));
   std::vector<Complex> r(n), w(n);
   std::vector<double> a(n), t(n), s(n);
   auto trueResidual = [&]()
   {
-    Multiply(pattern, k, u, w);
+    K(u, w);
     ForEach(n, [&](std::size_t i) { r[i] = f[i] - w[i]; });
-    return std::sqrt(RealDot(r, r));
+    return std::sqrt(RealDot(group, r, r));
   };
   KrylovResult result;
   double beta = trueResidual();
@@ -274,15 +326,15 @@ KrylovResult PresbGmres(const CsrMatrix<double>& pattern, const std::vector<Comp
     for (; j < m && result.Iterations < maxIterations; ++j)
     {
       Z.emplace_back(n);
-      PresbPrecondition(amg, pattern, k, V[std::size_t(j)], Z.back(), a, t, s);
-      Multiply(pattern, k, Z.back(), w);
+      PresbPrecondition(amg, K, V[std::size_t(j)], Z.back(), a, t, s);
+      K(Z.back(), w);
       ++result.Iterations;
       // Classical Gram-Schmidt, a second pass only when the first cancelled most of w (the
       // criterion of Daniel, Gragg, Kaufman & Stewart 1976).
-      double before = std::sqrt(RealDot(w, w));
+      double before = std::sqrt(RealDot(group, w, w));
       for (int pass = 0; pass < 2; ++pass)
       {
-        const Eigen::VectorXd h = Projections(V, j + 1, w);
+        const Eigen::VectorXd h = Projections(group, V, j + 1, w);
         H.col(j).head(j + 1) += h;
         ForEach(n,
           [&](std::size_t q)
@@ -292,7 +344,7 @@ KrylovResult PresbGmres(const CsrMatrix<double>& pattern, const std::vector<Comp
               x -= h[i] * V[std::size_t(i)][q];
             w[q] = x;
           });
-        const double after = std::sqrt(RealDot(w, w));
+        const double after = std::sqrt(RealDot(group, w, w));
         H(j + 1, j) = after;
         if (after > before / std::sqrt(2.0))
           break;
@@ -339,10 +391,11 @@ KrylovResult PresbGmres(const CsrMatrix<double>& pattern, const std::vector<Comp
 
 ConductorSystem::ConductorSystem(std::vector<std::array<double, 3>> points,
   std::vector<std::array<int, 4>> tets, std::vector<Electrode> electrodes, int ground,
-  std::vector<double> contactImpedance)
+  std::vector<double> contactImpedance, std::shared_ptr<const ProcessGroup> solvers)
   : Points(std::move(points))
   , Tets(std::move(tets))
   , Electrodes(std::move(electrodes))
+  , Group(solvers ? std::move(solvers) : ProcessGroup::Self())
   , Contact(std::move(contactImpedance))
 {
   const int n = int(this->Points.size());
@@ -353,34 +406,86 @@ ConductorSystem::ConductorSystem(std::vector<std::array<double, 3>> points,
       if (v < 0 || v >= n)
         throw std::invalid_argument(
           "tet " + std::to_string(t) + " has a point id outside the mesh");
-  // Each tet's V grad(phi_a) . grad(phi_b), a <= b (10 values), kept for every assembly.
-  this->Local.resize(this->Tets.size());
-  std::vector<char> bad(this->Tets.size(), 0);
-  ForEach(this->Tets.size(),
-    [&](std::size_t t)
+  // The rows of the points each rank owns: METIS's parts, found on the first rank (the same for
+  // every rank, and its failure every rank's).
+  const ProcessGroup& group = *this->Group;
+  const int ranks = group.Size(), rank = group.Rank();
+  std::vector<int> part(std::size_t(n), 0);
+  if (ranks > 1)
+  {
+    int failure = 0; // 1: invalid_argument, 2: another error
+    std::string message;
+    if (rank == 0)
+      try
+      {
+        part = PartitionPoints(n, this->Tets, ranks);
+      }
+      catch (const std::invalid_argument& e)
+      {
+        failure = 1;
+        message = e.what();
+      }
+      catch (const std::exception& e)
+      {
+        failure = 2;
+        message = e.what();
+      }
+    group.Broadcast(&failure, sizeof failure, 0);
+    if (failure != 0)
+    {
+      int length = int(message.size());
+      group.Broadcast(&length, sizeof length, 0);
+      message.resize(std::size_t(length));
+      group.Broadcast(message.data(), length, 0);
+      if (failure == 1)
+        throw std::invalid_argument(message);
+      throw std::runtime_error(message);
+    }
+    group.Broadcast(part.data(), (long long)(sizeof(int) * part.size()), 0);
+  }
+  for (int p = 0; p < n; ++p)
+    if (part[std::size_t(p)] == rank)
+      this->OwnedPoints.push_back(p);
+  for (std::size_t t = 0; t < this->Tets.size(); ++t)
+    for (int v : this->Tets[t])
+      if (part[std::size_t(v)] == rank)
+      {
+        this->LocalTets.push_back(int(t));
+        break;
+      }
+  // Each tet's V grad(phi_a) . grad(phi_b), a <= b (10 values), kept for every assembly: the
+  // tets of the rank's rows (every tet is some rank's, so the first bad one is found).
+  this->Local.resize(this->LocalTets.size());
+  std::vector<char> bad(this->LocalTets.size(), 0);
+  ForEach(this->LocalTets.size(),
+    [&](std::size_t l)
     {
       Eigen::Matrix<double, 4, 3> grad;
-      const auto& T = this->Tets[t];
+      const auto& T = this->Tets[std::size_t(this->LocalTets[l])];
       if (MeasureTet(this->Points[std::size_t(T[0])], this->Points[std::size_t(T[1])],
             this->Points[std::size_t(T[2])], this->Points[std::size_t(T[3])])
             .Flat())
       {
-        bad[t] = 1;
+        bad[l] = 1;
         return;
       }
       const double volume = Gradients(this->Points, T, grad);
       if (!(volume > 0.0))
       {
-        bad[t] = 1;
+        bad[l] = 1;
         return;
       }
       int k = 0;
       for (int a = 0; a < 4; ++a)
         for (int b = a; b < 4; ++b)
-          this->Local[t][std::size_t(k++)] = volume * grad.row(a).dot(grad.row(b));
+          this->Local[l][std::size_t(k++)] = volume * grad.row(a).dot(grad.row(b));
     });
-  if (const auto it = std::find(bad.begin(), bad.end(), 1); it != bad.end())
-    throw std::invalid_argument("tet " + std::to_string(it - bad.begin()) +
+  const auto firstBad = std::find(bad.begin(), bad.end(), 1);
+  const int badTet =
+    group.Min(firstBad == bad.end() ? int(this->Tets.size())
+                                    : this->LocalTets[std::size_t(firstBad - bad.begin())]);
+  if (badTet < int(this->Tets.size()))
+    throw std::invalid_argument("tet " + std::to_string(badTet) +
       " is flat (6 V <= " + std::to_string(FlatTetTolerance) +
       " x its longest edge cubed) or inverted: remove or repair flat tets, orient every tet "
       "positively");
@@ -495,51 +600,116 @@ ConductorSystem::ConductorSystem(std::vector<std::array<double, 3>> points,
     if (std::find(this->Tets[t].begin(), this->Tets[t].end(), ground) != this->Tets[t].end())
       this->GroundTets.push_back(int(t));
 
-  // Vertex -> tets (CSR), then the pattern of K row by row: the vertex and its tets' others.
-  this->TetStart.assign(std::size_t(n) + 1, 0);
-  for (const auto& t : this->Tets)
-    for (int v : t)
-      ++this->TetStart[std::size_t(v) + 1];
+  // The global rows: each rank's points in increasing order, the ranks one after the other; with
+  // the complete electrode model, row n + e is electrode e's potential (the last rank's), coupled
+  // to its vertices.
+  const bool cem = !this->Contact.empty();
+  std::vector<int> offsets(std::size_t(ranks) + 1, 0);
+  for (int p = 0; p < n; ++p)
+    ++offsets[std::size_t(part[std::size_t(p)]) + 1];
+  std::partial_sum(offsets.begin(), offsets.end(), offsets.begin());
+  if (cem)
+    offsets.back() += ne;
+  this->Permutation.resize(std::size_t(n));
+  {
+    std::vector<int> next(offsets.begin(), offsets.end() - 1);
+    for (int p = 0; p < n; ++p)
+      this->Permutation[std::size_t(p)] = next[std::size_t(part[std::size_t(p)])]++;
+  }
+  const int ownPoints = int(this->OwnedPoints.size());
+  const bool holdsElectrodes = cem && rank == ranks - 1;
+  // Local indices: the rank's rows (its points, then the electrodes' when it holds them), then
+  // the ghosts: the other ranks' rows its rows reach, in increasing global row.
+  std::vector<int> ghosts;
+  for (int t : this->LocalTets)
+    for (int v : this->Tets[std::size_t(t)])
+      if (part[std::size_t(v)] != rank)
+        ghosts.push_back(this->Permutation[std::size_t(v)]);
+  if (cem)
+  {
+    if (holdsElectrodes)
+    {
+      for (const auto& weights : this->Weights)
+        for (const Weight& w : weights)
+          if (part[std::size_t(w.Vertex)] != rank)
+            ghosts.push_back(this->Permutation[std::size_t(w.Vertex)]);
+    }
+    else
+      for (int p : this->OwnedPoints)
+        if (owner[std::size_t(p)] >= 0)
+          ghosts.push_back(n + owner[std::size_t(p)]);
+  }
+  std::sort(ghosts.begin(), ghosts.end());
+  ghosts.erase(std::unique(ghosts.begin(), ghosts.end()), ghosts.end());
+  this->Layout = std::make_unique<DistributedRows>(this->Group, offsets, ghosts);
+  const int owned = this->Layout->Owned();
+  auto ghostIndex = [&](int global)
+  {
+    const auto it = std::lower_bound(ghosts.begin(), ghosts.end(), global);
+    return it != ghosts.end() && *it == global ? owned + int(it - ghosts.begin()) : -1;
+  };
+  this->LocalIndex.assign(std::size_t(n), -1);
+  for (int i = 0; i < ownPoints; ++i)
+    this->LocalIndex[std::size_t(this->OwnedPoints[std::size_t(i)])] = i;
+  if (ranks > 1)
+    for (int p = 0; p < n; ++p)
+      if (part[std::size_t(p)] != rank)
+        this->LocalIndex[std::size_t(p)] = ghostIndex(this->Permutation[std::size_t(p)]);
+  this->ElectrodeIndex.assign(std::size_t(cem ? ne : 0), -1);
+  for (int e = 0; e < int(this->ElectrodeIndex.size()); ++e)
+    this->ElectrodeIndex[std::size_t(e)] = holdsElectrodes ? ownPoints + e : ghostIndex(n + e);
+
+  // Own point -> its tets (CSR over the rank's tets), then the pattern of the rank's rows of K:
+  // the point and its tets' others (local indices).
+  this->TetStart.assign(std::size_t(ownPoints) + 1, 0);
+  for (int t : this->LocalTets)
+    for (int v : this->Tets[std::size_t(t)])
+      if (part[std::size_t(v)] == rank)
+        ++this->TetStart[std::size_t(this->LocalIndex[std::size_t(v)]) + 1];
   std::partial_sum(this->TetStart.begin(), this->TetStart.end(), this->TetStart.begin());
-  this->TetOfVertex.resize(4 * this->Tets.size());
+  this->TetOfVertex.resize(std::size_t(this->TetStart.back()));
   {
     std::vector<int> fill(this->TetStart.begin(), this->TetStart.end() - 1);
-    for (std::size_t t = 0; t < this->Tets.size(); ++t)
+    for (std::size_t l = 0; l < this->LocalTets.size(); ++l)
       for (int a = 0; a < 4; ++a)
-        this->TetOfVertex[std::size_t(fill[std::size_t(this->Tets[t][std::size_t(a)])]++)] =
-          4 * int(t) + a;
+      {
+        const int v = this->Tets[std::size_t(this->LocalTets[l])][std::size_t(a)];
+        if (part[std::size_t(v)] == rank)
+          this->TetOfVertex[std::size_t(fill[std::size_t(this->LocalIndex[std::size_t(v)])]++)] =
+            4 * int(l) + a;
+      }
   }
-  // With the complete electrode model, unknown n + e is electrode e's potential, coupled to
-  // its vertices.
-  const int unknowns = n + (this->Contact.empty() ? 0 : ne);
-  std::vector<std::vector<int>> rows(static_cast<std::size_t>(unknowns));
-  ForEach(std::size_t(n),
+  std::vector<std::vector<int>> rows(static_cast<std::size_t>(owned));
+  ForEach(std::size_t(ownPoints),
     [&](std::size_t i)
     {
       auto& row = rows[i];
       row.push_back(int(i));
       for (int k = this->TetStart[i]; k < this->TetStart[i + 1]; ++k)
-        for (int v : this->Tets[std::size_t(this->TetOfVertex[std::size_t(k)] / 4)])
-          row.push_back(v);
-      if (!this->Contact.empty() && owner[i] >= 0)
-        row.push_back(n + owner[i]);
+        for (int v : this->Tets[std::size_t(
+               this->LocalTets[std::size_t(this->TetOfVertex[std::size_t(k)] / 4)])])
+          row.push_back(this->LocalIndex[std::size_t(v)]);
+      const int electrode = owner[std::size_t(this->OwnedPoints[i])];
+      if (cem && electrode >= 0)
+        row.push_back(this->ElectrodeIndex[std::size_t(electrode)]);
       std::sort(row.begin(), row.end());
       row.erase(std::unique(row.begin(), row.end()), row.end());
     });
-  for (int e = 0; e < unknowns - n; ++e)
+  for (int e = 0; holdsElectrodes && e < ne; ++e)
   {
-    auto& row = rows[std::size_t(n + e)];
+    auto& row = rows[std::size_t(ownPoints + e)];
     for (const Weight& w : this->Weights[std::size_t(e)])
-      row.push_back(w.Vertex); // sorted already
-    row.push_back(n + e);
+      row.push_back(this->LocalIndex[std::size_t(w.Vertex)]);
+    row.push_back(ownPoints + e);
+    std::sort(row.begin(), row.end());
   }
-  this->Pattern.Size = unknowns;
-  this->Pattern.RowStart.assign(std::size_t(unknowns) + 1, 0);
-  for (int i = 0; i < unknowns; ++i)
+  this->Pattern.Size = owned;
+  this->Pattern.RowStart.assign(std::size_t(owned) + 1, 0);
+  for (int i = 0; i < owned; ++i)
     this->Pattern.RowStart[std::size_t(i) + 1] =
       this->Pattern.RowStart[std::size_t(i)] + int(rows[std::size_t(i)].size());
   this->Pattern.Column.resize(std::size_t(this->Pattern.RowStart.back()));
-  ForEach(std::size_t(unknowns),
+  ForEach(std::size_t(owned),
     [&](std::size_t i)
     {
       std::copy(
@@ -549,16 +719,17 @@ ConductorSystem::ConductorSystem(std::vector<std::array<double, 3>> points,
   // Where each tet's entry (its vertex a's row, vertex b's column) goes, found once for every
   // assembly of a sweep (-1: the ground's column, dropped).
   this->Slots.resize(4 * this->TetOfVertex.size());
-  ForEach(std::size_t(n),
+  ForEach(std::size_t(ownPoints),
     [&](std::size_t i)
     {
       for (int e = this->TetStart[i]; e < this->TetStart[i + 1]; ++e)
         for (int b = 0; b < 4; ++b)
         {
-          const int column =
-            this->Tets[std::size_t(this->TetOfVertex[std::size_t(e)] / 4)][std::size_t(b)];
-          this->Slots[std::size_t(4 * e + b)] =
-            column == this->GroundVertex ? -1 : this->Slot(int(i), column);
+          const int column = this->Tets[std::size_t(
+            this->LocalTets[std::size_t(this->TetOfVertex[std::size_t(e)] / 4)])][std::size_t(b)];
+          this->Slots[std::size_t(4 * e + b)] = column == this->GroundVertex
+            ? -1
+            : this->Slot(int(i), this->LocalIndex[std::size_t(column)]);
         }
     });
 }
@@ -584,14 +755,15 @@ void ConductorSystem::Assemble(const std::vector<Complex>& c, const Fibres* fibr
     kReal->assign(this->Pattern.Column.size(), 0.0);
   static constexpr int index[4][4] = { { 0, 1, 2, 3 }, { 1, 4, 5, 6 }, { 2, 5, 7, 8 },
     { 3, 6, 8, 9 } };
-  ForEach(this->Points.size(),
+  ForEach(this->OwnedPoints.size(),
     [&](std::size_t i)
     {
-      if (int(i) == g)
+      if (this->OwnedPoints[i] == g)
         return;
       for (int e = this->TetStart[i]; e < this->TetStart[i + 1]; ++e)
       {
-        const auto t = std::size_t(this->TetOfVertex[std::size_t(e)] / 4);
+        const auto l = std::size_t(this->TetOfVertex[std::size_t(e)] / 4);
+        const auto t = std::size_t(this->LocalTets[l]);
         const auto& T = this->Tets[t];
         const int a = this->TetOfVertex[std::size_t(e)] % 4; // i is T[a]
         const double preconditionerC = c[t].real() + std::abs(c[t].imag());
@@ -615,7 +787,7 @@ void ConductorSystem::Assemble(const std::vector<Complex>& c, const Fibres* fibr
           if (T[std::size_t(b)] == g)
             continue;
           const auto s = std::size_t(this->Slots[std::size_t(4 * e + b)]);
-          const double local = this->Local[t][std::size_t(index[a][b])];
+          const double local = this->Local[l][std::size_t(index[a][b])];
           const double fibre = along[std::size_t(a)] * along[std::size_t(b)];
           k[s] += c[t] * local + extra * fibre;
           if (kReal)
@@ -625,20 +797,25 @@ void ConductorSystem::Assemble(const std::vector<Complex>& c, const Fibres* fibr
     });
   // Complete electrode model: (1/z_e) (int U w - V_e int w) under each electrode and its row
   // (1/z_e) (|S_e| V_e - int U) = I_e (z_e real and positive, so the same in the real matrix).
-  const int n = int(this->Points.size());
+  // Points are named by their ids, the electrode's unknown by -1; the rank adds to its rows.
+  const int owned = this->Layout->Owned();
   for (std::size_t e = 0; e < this->Contact.size(); ++e)
   {
     const double y = 1.0 / this->Contact[e];
-    auto add = [&](int row, int column, double value)
+    const int electrode = this->ElectrodeIndex[e];
+    auto add = [&](int rowPoint, int columnPoint, double value)
     {
-      if (row == g || column == g)
+      if (rowPoint == g || columnPoint == g)
         return;
+      const int row = rowPoint < 0 ? electrode : this->LocalIndex[std::size_t(rowPoint)];
+      if (row < 0 || row >= owned)
+        return;
+      const int column = columnPoint < 0 ? electrode : this->LocalIndex[std::size_t(columnPoint)];
       const auto s = std::size_t(this->Slot(row, column));
       k[s] += value;
       if (kReal)
         (*kReal)[s] += value;
     };
-    const int v = n + int(e);
     for (const auto& face : this->Electrodes[e])
     {
       const double area = FaceArea(this->Points, face);
@@ -646,16 +823,20 @@ void ConductorSystem::Assemble(const std::vector<Complex>& c, const Fibres* fibr
       {
         for (int b = 0; b < 3; ++b)
           add(face[std::size_t(a)], face[std::size_t(b)], y * area * (a == b ? 2.0 : 1.0) / 12.0);
-        add(face[std::size_t(a)], v, -y * area / 3.0);
-        add(v, face[std::size_t(a)], -y * area / 3.0);
+        add(face[std::size_t(a)], -1, -y * area / 3.0);
+        add(-1, face[std::size_t(a)], -y * area / 3.0);
       }
     }
-    add(v, v, y * this->Area[e]);
+    add(-1, -1, y * this->Area[e]);
   }
-  const auto s = std::size_t(this->Slot(g, g));
-  k[s] = 1.0;
-  if (kReal)
-    (*kReal)[s] = 1.0;
+  const int ground = this->LocalIndex[std::size_t(g)];
+  if (ground >= 0 && ground < owned)
+  {
+    const auto s = std::size_t(this->Slot(ground, ground));
+    k[s] = 1.0;
+    if (kReal)
+      (*kReal)[s] = 1.0;
+  }
 }
 
 FieldSolution ConductorSystem::Solve(const std::vector<Complex>& conductivity,
@@ -696,7 +877,12 @@ FieldSolution ConductorSystem::Solve(const std::vector<Complex>& conductivity,
   }
   if (initial && initial->size() != std::size_t(n))
     throw std::invalid_argument("the initial potential needs one value per point");
-  const int unknowns = this->Pattern.Size;
+  const ProcessGroup& group = *this->Group;
+  const int unknowns = this->Pattern.Size; // the rank's rows
+  const int ownPoints = int(this->OwnedPoints.size());
+  const bool cem = !this->Contact.empty();
+  const int ground = this->LocalIndex[std::size_t(this->GroundVertex)];
+  const bool ownsGround = ground >= 0 && ground < ownPoints;
 
   FieldSolution s;
   auto start = Clock::now();
@@ -733,21 +919,28 @@ FieldSolution ConductorSystem::Solve(const std::vector<Complex>& conductivity,
   // Load: +-I0 / S spread over the electrode faces (each vertex a third of each face's area).
   // With the complete electrode model the net currents I_e are the electrode rows' load.
   std::vector<Complex> f(std::size_t(unknowns), 0.0);
+  auto ownRow = [&](int local) { return local >= 0 && local < unknowns; };
   for (const auto& [e, sign] :
     { std::pair{ injection.Source, 1.0 }, std::pair{ injection.Sink, -1.0 } })
-    if (unknowns > n)
-      f[std::size_t(n + e)] += sign * injection.Current;
+    if (cem)
+    {
+      if (const int row = this->ElectrodeIndex[std::size_t(e)]; ownRow(row))
+        f[std::size_t(row)] += sign * injection.Current;
+    }
     else
       for (const Weight& w : this->Weights[std::size_t(e)])
-        f[std::size_t(w.Vertex)] += sign * injection.Current * w.Share;
-  f[std::size_t(this->GroundVertex)] = 0.0;
+        if (const int row = this->LocalIndex[std::size_t(w.Vertex)]; ownRow(row))
+          f[std::size_t(row)] += sign * injection.Current * w.Share;
+  if (ownsGround)
+    f[std::size_t(ground)] = 0.0;
   s.AssemblySeconds = Since(start);
 
   if (build)
   {
     CsrMatrix<double> real{ this->Pattern.Size, this->Pattern.RowStart, this->Pattern.Column,
       std::move(kReal) };
-    this->Multigrid = std::make_unique<AlgebraicMultigrid>(real, options.AggressiveCoarseningRows);
+    this->Multigrid =
+      std::make_unique<AlgebraicMultigrid>(real, *this->Layout, options.AggressiveCoarseningRows);
     s.PreconditionerSeconds = this->Multigrid->SetupSeconds();
     ++this->Builds;
     this->Fresh = true;
@@ -759,12 +952,15 @@ FieldSolution ConductorSystem::Solve(const std::vector<Complex>& conductivity,
   std::vector<Complex> u(size, 0.0);
   if (initial)
   {
-    std::copy(initial->begin(), initial->end(), u.begin());
-    for (int e = 0; e < unknowns - n; ++e) // electrode potentials: the mean beneath
+    for (int i = 0; i < ownPoints; ++i)
+      u[std::size_t(i)] = (*initial)[std::size_t(this->OwnedPoints[std::size_t(i)])];
+    for (int e = 0; e < unknowns - ownPoints; ++e) // electrode potentials: the mean beneath
       for (const Weight& w : this->Weights[std::size_t(e)])
-        u[std::size_t(n + e)] += w.Share * u[std::size_t(w.Vertex)];
-    u[std::size_t(this->GroundVertex)] = 0.0;
+        u[std::size_t(ownPoints + e)] += w.Share * (*initial)[std::size_t(w.Vertex)];
+    if (ownsGround)
+      u[std::size_t(ground)] = 0.0;
   }
+  const Product K(this->Pattern, *this->Layout, k);
   // Recycling across a sweep: the Galerkin projection on the span of the earlier solutions of
   // this current pair (and the initial guess): u0 = V y with V^T K V y = V^T f.
   if (this->BasisPair != std::pair{ injection.Source, injection.Sink })
@@ -782,12 +978,12 @@ FieldSolution ConductorSystem::Solve(const std::vector<Complex>& conductivity,
     Eigen::MatrixXcd G(m, m);
     Eigen::VectorXcd g(m);
     for (std::size_t j = 0; j < m; ++j)
-      Multiply(this->Pattern, k, *columns[j], kv[j]);
+      K(*columns[j], kv[j]);
     for (std::size_t i = 0; i < m; ++i)
     {
-      g[Eigen::Index(i)] = Dot(*columns[i], f);
+      g[Eigen::Index(i)] = Dot(group, *columns[i], f);
       for (std::size_t j = 0; j < m; ++j)
-        G(Eigen::Index(i), Eigen::Index(j)) = Dot(*columns[i], kv[j]);
+        G(Eigen::Index(i), Eigen::Index(j)) = Dot(group, *columns[i], kv[j]);
     }
     const Eigen::VectorXcd y = G.fullPivLu().solve(g);
     if (y.allFinite())
@@ -810,9 +1006,9 @@ FieldSolution ConductorSystem::Solve(const std::vector<Complex>& conductivity,
         fibres->Longitudinal[t].imag() >= 0.0);
   s.Method = presb ? KrylovMethod::PresbGmres : KrylovMethod::Cocg;
   const KrylovResult krylov = presb
-    ? PresbGmres(this->Pattern, k, *this->Multigrid, f, u, options.Tolerance, options.MaxIterations,
-        options.Restart)
-    : Cocg(this->Pattern, k, *this->Multigrid, f, u, options.Tolerance, options.MaxIterations);
+    ? PresbGmres(
+        K, *this->Multigrid, f, u, options.Tolerance, options.MaxIterations, options.Restart)
+    : Cocg(K, *this->Multigrid, f, u, options.Tolerance, options.MaxIterations);
   const int it = krylov.Iterations;
   const double residual = krylov.Residual;
   if (!krylov.Converged)
@@ -845,11 +1041,12 @@ FieldSolution ConductorSystem::Solve(const std::vector<Complex>& conductivity,
     for (int pass = 0; pass < 2; ++pass)
       for (const auto& b : this->Basis)
       {
-        const Complex c = Sum<Complex>(size, [&](std::size_t i) { return std::conj(b[i]) * v[i]; });
+        const Complex c =
+          group.Sum(Sum<Complex>(size, [&](std::size_t i) { return std::conj(b[i]) * v[i]; }));
         ForEach(size, [&](std::size_t i) { v[i] -= c * b[i]; });
       }
-    const double length = Norm(v);
-    if (length > 1e-10 * Norm(u))
+    const double length = Norm(group, v);
+    if (length > 1e-10 * Norm(group, u))
     {
       ForEach(size, [&](std::size_t i) { v[i] /= length; });
       this->Basis.push_back(std::move(v));
@@ -857,15 +1054,25 @@ FieldSolution ConductorSystem::Solve(const std::vector<Complex>& conductivity,
         this->Basis.erase(this->Basis.begin());
     }
   }
+  // Every rank's rows on every rank, in point order.
+  std::vector<Complex> all = group.Alone() ? std::move(u) : this->Layout->Gather(u.data());
   s.ElectrodePotential.assign(std::size_t(ne), 0.0);
-  for (int e = 0; e < ne; ++e)
-    if (unknowns > n)
-      s.ElectrodePotential[std::size_t(e)] = u[std::size_t(n + e)];
-    else
-      for (const Weight& w : this->Weights[std::size_t(e)])
-        s.ElectrodePotential[std::size_t(e)] += w.Share * u[std::size_t(w.Vertex)];
-  u.resize(std::size_t(n));
-  s.Potential = std::move(u);
+  for (int e = 0; e < ne && cem; ++e)
+    s.ElectrodePotential[std::size_t(e)] = all[std::size_t(n + e)];
+  if (group.Alone())
+  {
+    all.resize(std::size_t(n));
+    s.Potential = std::move(all);
+  }
+  else
+  {
+    s.Potential.resize(std::size_t(n));
+    ForEach(std::size_t(n),
+      [&](std::size_t p) { s.Potential[p] = all[std::size_t(this->Permutation[p])]; });
+  }
+  for (int e = 0; e < ne && !cem; ++e)
+    for (const Weight& w : this->Weights[std::size_t(e)])
+      s.ElectrodePotential[std::size_t(e)] += w.Share * s.Potential[std::size_t(w.Vertex)];
   const auto& U = s.Potential;
   s.Current.resize(this->Tets.size());
   ForEach(this->Tets.size(),

@@ -13,6 +13,12 @@
 // from (SolverOptions::RebuildSpread), and starts each solve from the Galerkin projection on the
 // earlier solutions of the same current pair (and the warm start given), which a sweep of a few
 // materials needs only a few iterations from.
+//
+// Distributed (a ProcessGroup of several MPI ranks): every rank holds the whole mesh, METIS splits
+// its points among the ranks, and each rank assembles, stores and iterates on the rows of its own
+// points only; hypre's matrices and vectors span the group's communicator and the Krylov
+// method's products and sums are the group's, so every rank takes the same iterations and ends
+// with the same solution, gathered.
 #ifndef pamtk_BioimpedanceFEM_h
 #define pamtk_BioimpedanceFEM_h
 
@@ -29,6 +35,8 @@
 namespace pamtk::bioimpedance
 {
 using Complex = std::complex<double>;
+class DistributedRows;
+class ProcessGroup;
 
 /// A tet mesh [m] with a conductivity per tet (Materials unused).
 struct ConductorMesh : pamtk::TetMesh
@@ -128,8 +136,13 @@ public:
   /// Cheney & Isaacson 1992, as EIDORS): each electrode is a conductor at potential V_e with
   /// U + z_e (J, n) = V_e under it and the net current I_e through it, V_e unknowns of the
   /// system; the measured potential of an electrode is its V_e.
+  ///
+  /// group: the ranks solving together, each given the same mesh (see above; null: this process
+  /// alone). Construction and every Solve are then collective on the group, and every rank
+  /// throws the same errors.
   ConductorSystem(std::vector<std::array<double, 3>> points, std::vector<std::array<int, 4>> tets,
-    std::vector<Electrode> electrodes, int ground = -1, std::vector<double> contactImpedance = {});
+    std::vector<Electrode> electrodes, int ground = -1, std::vector<double> contactImpedance = {},
+    std::shared_ptr<const ProcessGroup> group = {});
   ~ConductorSystem();
 
   /// Solves for one conductivity per tet and one current pair, from `initial` when given (a
@@ -162,15 +175,22 @@ private:
   std::vector<double> Area;
   std::vector<std::vector<Weight>> Weights;
   std::vector<int> GroundTets;
-  std::vector<std::array<double, 10>> Local; ///< V grad(phi_a) . grad(phi_b), a <= b, per tet
-  std::vector<int> TetStart, TetOfVertex;    ///< vertex -> 4 x tet + its place in the tet
+  std::shared_ptr<const ProcessGroup> Group;
+  std::unique_ptr<DistributedRows> Layout; ///< the ranks' rows of K
+  std::vector<int> Permutation;            ///< point -> its global row (one rank: the identity)
+  std::vector<int> OwnedPoints;            ///< the points of the rank's rows, in row order
+  std::vector<int> LocalIndex;     ///< point -> local index (own rows, then ghosts; -1: neither)
+  std::vector<int> ElectrodeIndex; ///< complete electrode model: electrode -> local index
+  std::vector<int> LocalTets;      ///< the tets with a point of the rank's rows
+  std::vector<std::array<double, 10>> Local; ///< V grad(phi_a) . grad(phi_b), a <= b, per local tet
+  std::vector<int> TetStart, TetOfVertex;    ///< own point -> 4 x local tet + its place in the tet
   std::vector<int> Slots;        ///< per TetOfVertex entry, the 4 entries of K its row gets
   std::vector<double> BuiltFrom; ///< Re C + |Im C| the multigrid was built from
   std::vector<double> Contact;   ///< z_e [ohm m^2]; empty: no electrode unknowns
   std::vector<std::vector<Complex>> Basis; ///< earlier solutions, orthonormal
   std::pair<int, int> BasisPair{ -1, -1 }; ///< their current pair
   int GroundVertex = -1;
-  CsrMatrix<double> Pattern; ///< structure of K (values unused)
+  CsrMatrix<double> Pattern; ///< structure of the rank's rows of K (local columns; values unused)
   std::unique_ptr<AlgebraicMultigrid> Multigrid;
   int Builds = 0;
   /// The iterations of the first solve by BaselineMethod on the current multigrid (the

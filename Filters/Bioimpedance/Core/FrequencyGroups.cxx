@@ -1,6 +1,7 @@
 #include "FrequencyGroups.h"
 
 #include "AlgebraicMultigrid.h"
+#include "ProcessGroup.h"
 
 #include <mpi.h>
 
@@ -73,44 +74,54 @@ SweepResult RunSweepInFrequencyGroups(const TetMesh& mesh, const std::vector<Ele
   const std::map<int, MaterialProperty>& materials, const SweepOptions& options, int groups,
   const std::function<void(double)>& progress)
 {
-  if (groups <= 1)
-    return RunSweep(mesh, electrodes, materials, options, progress);
   const auto [rank, size] = WorldRankAndSize();
   if (size == 1)
     return RunSweep(mesh, electrodes, materials, options, progress);
+  groups = std::max(groups, 1);
   // Every rank holds the same input, so every rank throws these alike.
-  if (groups != size)
+  if (size % groups != 0)
     throw std::invalid_argument("FrequencyGroups " + std::to_string(groups) + " with " +
       std::to_string(size) +
-      " ranks: a group of several ranks needs the distributed solve, which pamtk does not have "
-      "yet; give as many groups as ranks (FrequencyGroups " +
-      std::to_string(size) + ") or 1.");
+      " ranks: the groups need the same number of ranks each; give a divisor of " +
+      std::to_string(size) + " (1: every rank on each frequency, " + std::to_string(size) +
+      ": one rank per group).");
   const int nF = int(options.Frequencies.size());
-  if (nF < size)
+  if (nF < groups)
     throw std::invalid_argument("FrequencyGroups " + std::to_string(groups) + " for " +
-      std::to_string(nF) + " frequencies: each group needs one at least; run at most " +
-      std::to_string(nF) + " ranks, or fewer groups.");
+      std::to_string(nF) + " frequencies: each group needs one at least; give at most " +
+      std::to_string(nF) + " groups.");
   std::array<double, 7> low = Signature(mesh, electrodes, options), high = low;
   MPI_Allreduce(MPI_IN_PLACE, low.data(), int(low.size()), MPI_DOUBLE, MPI_MIN, MPI_COMM_WORLD);
   MPI_Allreduce(MPI_IN_PLACE, high.data(), int(high.size()), MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
   if (low != high)
     throw std::invalid_argument(
-      "FrequencyGroups needs the whole mesh, electrodes and frequencies on every rank, and the " +
+      "The solve under MPI needs the whole mesh, electrodes and frequencies on every rank, and "
+      "the " +
       std::to_string(size) +
-      " ranks hold different ones (pvbatch gives each rank a piece of the data): read the whole "
-      "mesh on every rank (e.g. python3 -m pamtk bioimpedance under mpirun), or leave "
-      "FrequencyGroups at 1.");
+      " ranks hold different ones: read the whole mesh on every rank (python3 -m pamtk "
+      "bioimpedance under mpirun does), or gather pvbatch's pieces first.");
 
-  // Rank r solves the r-th contiguous block; the one holding FieldFrequency keeps its fields.
-  auto blockStart = [&](int r) { return int((long long)r * nF / size); };
-  const int first = blockStart(rank), last = blockStart(rank + 1);
+  // One group: every rank solves every frequency together.
+  if (groups == 1)
+  {
+    SweepOptions all = options;
+    all.Group = ProcessGroup::World();
+    return RunSweep(mesh, electrodes, materials, all, progress);
+  }
+  // Group c (ranks c x perGroup ...) solves the c-th contiguous block; the group holding
+  // FieldFrequency keeps its fields, and its first rank passes them on.
+  const int perGroup = size / groups, colour = rank / perGroup;
+  const bool leader = rank % perGroup == 0;
+  auto blockStart = [&](int c) { return int((long long)c * nF / groups); };
+  const int first = blockStart(colour), last = blockStart(colour + 1);
   const int field = std::clamp(options.FieldFrequency, 0, nF - 1);
   int owner = 0;
   while (blockStart(owner + 1) <= field)
     ++owner;
   SweepOptions local = options;
   local.Frequencies.assign(options.Frequencies.begin() + first, options.Frequencies.begin() + last);
-  local.FieldFrequency = rank == owner ? field - first : 0;
+  local.FieldFrequency = colour == owner ? field - first : 0;
+  local.Group = perGroup == 1 ? ProcessGroup::Self() : ProcessGroup::Split(colour);
   SweepResult mine;
   int kind = 0; // 1: invalid_argument, 2: another error
   std::string message;
@@ -140,12 +151,12 @@ SweepResult RunSweepInFrequencyGroups(const TetMesh& mesh, const std::vector<Ele
     throw std::runtime_error(message);
   }
 
-  // The rows of every block, in rank (so frequency) order.
+  // The rows of every block from its group's first rank, in rank (so frequency) order.
   SweepResult result;
   result.Pairs = mine.Pairs;
   const std::size_t pairs = result.Pairs.size(), width = 8 + 2 * pairs;
   std::vector<double> packed;
-  for (const FrequencyResult& row : mine.Rows)
+  for (const FrequencyResult& row : leader ? mine.Rows : std::vector<FrequencyResult>{})
   {
     packed.insert(packed.end(),
       { row.Frequency, double(row.Iterations), double(static_cast<int>(row.Method)), row.Residual,
@@ -179,18 +190,20 @@ SweepResult RunSweepInFrequencyGroups(const TetMesh& mesh, const std::vector<Ele
     result.Rows.push_back(std::move(row));
   }
 
-  // The fields from the rank that solved FieldFrequency; their solve's figures are its row's.
-  // The ground and the electrodes' areas are every rank's own (the same problem everywhere).
-  if (rank == owner)
+  // The fields from the first rank of the group that solved FieldFrequency; their solve's
+  // figures are its row's. The ground and the electrodes' areas are every rank's own (the same
+  // problem everywhere).
+  const int source = owner * perGroup;
+  if (rank == source)
   {
     result.Field = std::move(mine.Field);
     result.FieldConductivity = std::move(mine.FieldConductivity);
   }
   FieldSolution& f = result.Field;
-  Broadcast(f.Potential, owner);
-  Broadcast(f.ElectrodePotential, owner);
-  Broadcast(f.Current, owner);
-  Broadcast(result.FieldConductivity, owner);
+  Broadcast(f.Potential, source);
+  Broadcast(f.ElectrodePotential, source);
+  Broadcast(f.Current, source);
+  Broadcast(result.FieldConductivity, source);
   const FrequencyResult& solved = result.Rows[std::size_t(field)];
   f.RelativeResidual = solved.Residual;
   f.Iterations = solved.Iterations;

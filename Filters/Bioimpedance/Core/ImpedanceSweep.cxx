@@ -292,7 +292,7 @@ SweepResult RunSweep(const TetMesh& mesh, const std::vector<Electrode>& electrod
   try
   {
     built = std::make_unique<ConductorSystem>(
-      mesh.Points, mesh.Tets, electrodes, options.Ground, options.Contact);
+      mesh.Points, mesh.Tets, electrodes, options.Ground, options.Contact, options.Group);
   }
   catch (const std::exception& e)
   {

@@ -73,6 +73,9 @@ struct SweepOptions
   std::vector<std::array<double, 3>> Fibres; ///< per tet (needed with Anisotropy)
   int Ground = -1;                           ///< the ground vertex (< 0: automatic)
   std::vector<double> Contact;               ///< ContactImpedances(...)
+  /// The MPI ranks solving each frequency together, each with the same mesh and options (the
+  /// distributed ConductorSystem; null: this process alone). RunSweep is then collective on them.
+  std::shared_ptr<const ProcessGroup> Group;
 };
 
 struct FrequencyResult

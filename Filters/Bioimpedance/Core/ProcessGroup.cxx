@@ -1,0 +1,100 @@
+#include "ProcessGroup.h"
+
+#include "AlgebraicMultigrid.h"
+
+#include <algorithm>
+
+namespace pamtk::bioimpedance
+{
+ProcessGroup::ProcessGroup(MPI_Comm comm, bool owned)
+  : Comm(comm)
+  , Owned(owned)
+{
+  MPI_Comm_rank(comm, &this->MyRank);
+  MPI_Comm_size(comm, &this->Ranks);
+}
+
+ProcessGroup::~ProcessGroup()
+{
+  int finalized = 0;
+  MPI_Finalized(&finalized);
+  if (this->Owned && !finalized)
+    MPI_Comm_free(&this->Comm);
+}
+
+std::shared_ptr<const ProcessGroup> ProcessGroup::Self()
+{
+  EnsureMpi();
+  static const std::shared_ptr<const ProcessGroup> self(new ProcessGroup(MPI_COMM_SELF, false));
+  return self;
+}
+
+std::shared_ptr<const ProcessGroup> ProcessGroup::World()
+{
+  EnsureMpi();
+  static const std::shared_ptr<const ProcessGroup> world(new ProcessGroup(MPI_COMM_WORLD, false));
+  return world;
+}
+
+std::shared_ptr<const ProcessGroup> ProcessGroup::Split(int colour)
+{
+  EnsureMpi();
+  int rank = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  MPI_Comm comm = MPI_COMM_NULL;
+  MPI_Comm_split(MPI_COMM_WORLD, colour, rank, &comm);
+  return std::shared_ptr<const ProcessGroup>(new ProcessGroup(comm, true));
+}
+
+void ProcessGroup::Sum(double* values, int count) const
+{
+  if (this->Ranks == 1 || count <= 0)
+    return;
+  this->Scratch.resize(std::size_t(count) * std::size_t(this->Ranks));
+  MPI_Allgather(values, count, MPI_DOUBLE, this->Scratch.data(), count, MPI_DOUBLE, this->Comm);
+  for (int i = 0; i < count; ++i)
+  {
+    double s = 0.0;
+    for (int r = 0; r < this->Ranks; ++r)
+      s += this->Scratch[std::size_t(r) * std::size_t(count) + std::size_t(i)];
+    values[i] = s;
+  }
+}
+
+double ProcessGroup::Sum(double value) const
+{
+  this->Sum(&value, 1);
+  return value;
+}
+
+std::complex<double> ProcessGroup::Sum(std::complex<double> value) const
+{
+  double parts[2] = { value.real(), value.imag() };
+  this->Sum(parts, 2);
+  return { parts[0], parts[1] };
+}
+
+int ProcessGroup::Min(int value) const
+{
+  if (this->Ranks > 1)
+    MPI_Allreduce(MPI_IN_PLACE, &value, 1, MPI_INT, MPI_MIN, this->Comm);
+  return value;
+}
+
+int ProcessGroup::Max(int value) const
+{
+  if (this->Ranks > 1)
+    MPI_Allreduce(MPI_IN_PLACE, &value, 1, MPI_INT, MPI_MAX, this->Comm);
+  return value;
+}
+
+void ProcessGroup::Broadcast(void* data, long long bytes, int root) const
+{
+  if (this->Ranks == 1)
+    return;
+  constexpr long long chunk = 1LL << 30;
+  auto* at = static_cast<char*>(data);
+  for (long long start = 0; start < bytes; start += chunk)
+    MPI_Bcast(at + start, int(std::min(chunk, bytes - start)), MPI_BYTE, root, this->Comm);
+}
+}
