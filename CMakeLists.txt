@@ -54,7 +54,7 @@ if(PAMTK_WRAP_PYTHON)
   set(pamtk_vtk_python_components Python WrappingPythonCore)
 endif()
 find_package(VTK 9.1 REQUIRED COMPONENTS ${pamtk_vtk_python_components}
-  CommonCore CommonDataModel CommonExecutionModel CommonMisc
+  CommonCore CommonDataModel CommonExecutionModel CommonMisc ParallelCore
   IOXML IOLegacy IOGeometry FiltersCore FiltersSources FiltersVerdict FiltersGeometry
   RenderingCore RenderingOpenGL2 RenderingFreeType RenderingAnnotation InteractionStyle IOImage)
 

@@ -7,15 +7,17 @@
     # 2. in a fresh process (so the peak memory is the solver's): one frequency, then a sweep
     PYTHONPATH=build/lib/python3/dist-packages /usr/bin/python3 Benchmarks/bioimpedance_body.py solve body.vtu \
         [TOLERANCE] [one | sweep] [groups]
-    # 3. the sweep shared by two ranks, each its block of the frequencies (FrequencyGroups)
-    OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun -np 2 --oversubscribe \
-        env PYTHONPATH=build/lib/python3/dist-packages /usr/bin/python3 Benchmarks/bioimpedance_body.py \
-        solve body.vtu sweep groups
+    # 3. on two ranks: each frequency distributed over both, or (groups) the sweep shared by
+    #    the ranks, each its block of the frequencies (FrequencyGroups)
+    OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun -np 2 --oversubscribe \\
+        env PYTHONPATH=build/lib/python3/dist-packages /usr/bin/python3 Benchmarks/bioimpedance_body.py \\
+        solve body.vtu [one | sweep] [groups]
 
 no-improve: the mesher's sliver removal off (vtkLabelImageTetrahedralMesher Improve); dompierre:
 the layer's prisms split by vertex ids (vtkSurfaceLayerExtrusion ChooseSplits off); one: the
 50 kHz solve only, no sweep; sweep: the sweep only; groups: the sweep with FrequencyGroups = the
-number of ranks (under mpirun; rank 0 prints, its peak memory is one rank's).
+number of ranks (under mpirun; without it each frequency is solved by all the ranks together;
+rank 0 prints, then every rank its peak memory).
 
 Prints the mesh size, and per run the wall time, assembly, multigrid and Krylov (GMRES-PRESB / COCG) seconds,
 iterations, Z of the tetrapolar pair, and the process's peak resident memory.
@@ -135,3 +137,6 @@ else:
                 groups)
     if one:
         print("sweep / one frequency: %.2f" % (sweep / one))
+if RANKS > 1:
+    sys.stdout.flush()
+    __builtins__.print("rank %d of %d: peak memory %.2f GB" % (RANK, RANKS, peak_gb()), flush=True)

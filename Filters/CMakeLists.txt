@@ -77,9 +77,10 @@ vtk_module_add_module(pamtk::Filters
     ${pamtk_sources_classes} ${pamtk_bioimpedance_classes} ${pamtk_personalization_classes}
     ${pamtk_segmentation_classes} ${pamtk_anatomy_classes}
   SOURCES Common/pamtkTetMeshConversion.cxx Common/pamtkImageConversion.cxx
-    Common/pamtkLandmarkConversion.cxx
+    Common/pamtkLandmarkConversion.cxx Common/pamtkPieceGathering.cxx
   PRIVATE_HEADERS Common/pamtkLabelArrays.h Common/pamtkInputChecks.h Common/pamtkFieldValues.h
-    Common/pamtkTetMeshConversion.h Common/pamtkImageConversion.h Common/pamtkLandmarkConversion.h)
+    Common/pamtkTetMeshConversion.h Common/pamtkImageConversion.h Common/pamtkLandmarkConversion.h
+    Common/pamtkPieceGathering.h)
 # The meshing core (CGAL) is linked as its own static library: compiled once.
 vtk_module_link(pamtk::Filters PRIVATE pamtkCommonCore pamtkGraphCore pamtkHemodynamicsCore
   pamtkMeshingCore pamtkSourcesCore

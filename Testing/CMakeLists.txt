@@ -56,7 +56,9 @@ target_compile_definitions(pamtkBioimpedanceCoreTests PRIVATE PAMTK_SOURCE_DIR="
   PAMTK_TEST_OUTPUT_DIR="${PAMTK_TEST_OUTPUT_DIR}")
 gtest_discover_tests(pamtkBioimpedanceCoreTests PROPERTIES LABELS core)
 # The distributed solve on two and three ranks (as FrequencyGroups.TwoRanks below).
-foreach(ranks word IN ZIP_LISTS "2;3" "Two;Three")
+set(pamtk_rank_counts 2 3)
+set(pamtk_rank_words Two Three)
+foreach(ranks word IN ZIP_LISTS pamtk_rank_counts pamtk_rank_words)
   set(name DistributedSolve.${word}Ranks)
   add_test(NAME ${name} COMMAND "${MPIEXEC_EXECUTABLE}" ${MPIEXEC_NUMPROC_FLAG} ${ranks}
     --oversubscribe $<TARGET_FILE:pamtkBioimpedanceCoreTests> --gtest_filter=DistributedSolve.*)
@@ -184,6 +186,15 @@ if(PAMTK_BUILD_PARAVIEW_PLUGIN)
       "${PAMTK_PARAVIEW_PLUGIN_FILE}" "${PAMTK_TEST_DATA_DIR}" "${PAMTK_ICRP_DIR}")
   set_tests_properties(paraview.pvbatch PROPERTIES LABELS paraview FIXTURES_REQUIRED icrp110
     ENVIRONMENT "PYTHONPATH=${PAMTK_PARAVIEW_PYTHONPATH}")
+  # The bioimpedance solver on ParaView's pieces: a one-rank reference, then two ranks.
+  set(pamtk_mpi_pvbatch_dir "${PAMTK_TEST_OUTPUT_DIR}/mpi_pvbatch")
+  set(pamtk_mpi_pvbatch_script "${CMAKE_CURRENT_SOURCE_DIR}/ParaView/test_mpi_bioimpedance.py")
+  add_test(NAME paraview.mpi_bioimpedance COMMAND bash -c
+    "mkdir -p '${pamtk_mpi_pvbatch_dir}' && '${PAMTK_PVBATCH}' --force-offscreen-rendering '${pamtk_mpi_pvbatch_script}' '${PAMTK_PARAVIEW_PLUGIN_FILE}' '${pamtk_mpi_pvbatch_dir}' write && '${MPIEXEC_EXECUTABLE}' ${MPIEXEC_NUMPROC_FLAG} 2 --oversubscribe '${PAMTK_PVBATCH}' --force-offscreen-rendering '${pamtk_mpi_pvbatch_script}' '${PAMTK_PARAVIEW_PLUGIN_FILE}' '${pamtk_mpi_pvbatch_dir}' compare")
+  set_tests_properties(paraview.mpi_bioimpedance PROPERTIES LABELS "paraview;mpi" TIMEOUT 300
+    ENVIRONMENT "PYTHONPATH=${PAMTK_PARAVIEW_PYTHONPATH};OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
+    PASS_REGULAR_EXPRESSION "measured: 2 ranks"
+    FAIL_REGULAR_EXPRESSION "FAILED;non-zero exit code;rror")
 endif()
 
 # Formatting: the sources follow .clang-format (VTK's style).

@@ -5,6 +5,7 @@
 #include "FrequencyGroups.h"
 #include "ImpedanceSweep.h"
 #include "TissueProperties.h"
+#include "pamtkPieceGathering.h"
 #include "pamtkTetMeshConversion.h"
 
 #include "vtkCell.h"
@@ -381,30 +382,57 @@ int vtkBioimpedanceSolver::RequestData(
     vtkErrorMacro(<< message);
     return 0;
   };
+  // Under MPI every rank takes part in every solve, so a rank that fails before it must not
+  // leave the others waiting: the first error of any rank is every rank's.
+  const bool mpi = this->Distributed && bio::WorldRankAndSize().second > 1;
+
+  // 0. pvbatch's pieces (mpirun -np N pvbatch): the whole mesh on every rank.
+  pamtk::GatheredMesh gathered;
+  vtkUnstructuredGrid* piece = input;
+  vtkMultiProcessController* controller =
+    this->Distributed ? pamtk::PieceController(outputVector->GetInformationObject(0)) : nullptr;
+  if (controller && input)
+  {
+    pamtk::GatherPieces(input, controller, gathered, error);
+    if (mpi)
+      error = bio::FirstErrorOnAnyRank(error);
+    if (!error.empty())
+      return fail(error);
+    input = gathered.Whole;
+  }
 
   // 1. The mesh [m]: linear tets, positively oriented, none flat, a material each.
   pamtk::TetMesh mesh;
-  pamtk::TetReadOptions read;
-  read.LengthUnit = this->LengthUnit;
   vtkDataArray* electrodeIds = input ? input->GetCellData()->GetArray("ElectrodeId") : nullptr;
-  if (!pamtk::FiniteParameters(
-        { { "Current", this->Current }, { "ContactImpedance", this->ContactImpedance },
-          { "LengthUnit", this->LengthUnit }, { "Tolerance", this->Tolerance } },
-        error) ||
-    !pamtk::ReadTetMesh(input, mesh, error, read) || !pamtk::FiniteTuples(electrodeIds, error))
-    return fail(error);
-  if (!electrodeIds && !selection)
-    return fail("The input has no cell data ElectrodeId, so no electrodes: add them with "
-                "vtkSurfaceLayerExtrusion::AddElectrode (or mark the electrode cells).");
-
-  // 2. Electrodes (the face selection or the marked tets), materials and the sweep's options.
   std::vector<bio::FixedMaterial> rows;
-  if (userTable && !TableMaterials(userTable, rows, error))
-    return fail(error);
   bio::SweepOptions options;
   std::vector<std::pair<std::array<int, 3>, int>> faces;
-  if (selection && !SelectedFaces(selection, input, faces, error))
+  const auto read = [&]() -> bool
+  {
+    pamtk::TetReadOptions how;
+    how.LengthUnit = this->LengthUnit;
+    if (!pamtk::FiniteParameters(
+          { { "Current", this->Current }, { "ContactImpedance", this->ContactImpedance },
+            { "LengthUnit", this->LengthUnit }, { "Tolerance", this->Tolerance } },
+          error) ||
+      !pamtk::ReadTetMesh(input, mesh, error, how) || !pamtk::FiniteTuples(electrodeIds, error))
+      return false;
+    if (!electrodeIds && !selection)
+    {
+      error = "The input has no cell data ElectrodeId, so no electrodes: add them with "
+              "vtkSurfaceLayerExtrusion::AddElectrode (or mark the electrode cells).";
+      return false;
+    }
+    // 2. Electrodes (the face selection or the marked tets), materials.
+    return (!userTable || TableMaterials(userTable, rows, error)) &&
+      (!selection || SelectedFaces(selection, input, faces, error));
+  };
+  read();
+  if (mpi)
+    error = bio::FirstErrorOnAnyRank(error);
+  if (!error.empty())
     return fail(error);
+  // The sweep's options.
   if (!this->Anisotropy.empty())
   {
     vtkDataArray* direction = input->GetCellData()->GetArray("FibreDirection");
@@ -447,15 +475,27 @@ int vtkBioimpedanceSolver::RequestData(
     const auto materials = bio::ResolveMaterials(labels, TissueNames(input), rows);
     options.Contact = bio::ContactImpedances(
       int(electrodes.size()), this->ContactImpedance, this->ElectrodeContact);
-    result = bio::RunSweepInFrequencyGroups(mesh, electrodes, materials, options,
-      this->FrequencyGroups, [this](double f) { this->UpdateProgress(f); });
+    const auto progress = [this](double f) { this->UpdateProgress(f); };
+    result = this->Distributed ? bio::RunSweepInFrequencyGroups(mesh, electrodes, materials,
+                                   options, this->FrequencyGroups, progress)
+                               : bio::RunSweep(mesh, electrodes, materials, options, progress);
   }
   catch (const std::exception& e)
   {
     return fail(e.what());
   }
 
-  // 4. The outputs: the input with the fields, the impedance table.
+  // 4. The outputs: the input with the fields (on a piece: its points' and cells'), the
+  // impedance table.
+  if (controller && !gathered.Replicated)
+  {
+    vtkNew<vtkUnstructuredGrid> whole;
+    whole->ShallowCopy(input);
+    WriteSweep(result, PRESB_GMRES, COCG, whole, table);
+    output->ShallowCopy(piece);
+    pamtk::ScatterToPiece(whole, gathered, output);
+    return 1;
+  }
   output->ShallowCopy(input);
   WriteSweep(result, PRESB_GMRES, COCG, output, table);
   return 1;
@@ -479,5 +519,6 @@ void vtkBioimpedanceSolver::PrintSelf(ostream& os, vtkIndent indent)
      << indent << "Tolerance: " << this->Tolerance << ", MaxIterations: " << this->MaxIterations
      << "\n"
      << indent << "FieldFrequencyIndex: " << this->FieldFrequencyIndex << "\n"
-     << indent << "FrequencyGroups: " << this->FrequencyGroups << "\n";
+     << indent << "FrequencyGroups: " << this->FrequencyGroups << "\n"
+     << indent << "Distributed: " << this->Distributed << "\n";
 }

@@ -49,6 +49,19 @@
  * and MaxIterations (default 500) are properties; not converging is an error. Optionally the
  * complete electrode model with contact impedances (ContactImpedance).
  *
+ * MPI: under `mpirun -np N` (or pvbatch on N ranks) every rank must run the filter, and the
+ * ranks solve each frequency together: every rank holds the whole mesh, METIS splits its points
+ * among the ranks, each rank assembles and iterates on the rows of its points, hypre's
+ * multigrid and the Krylov method run across the ranks, and every rank ends with the same
+ * table and fields (Z as the serial solve's within its tolerance). The whole mesh on each rank
+ * is either read by each (`mpirun -np N python3 -m pamtk bioimpedance MESH.vtu`) or gathered from
+ * pvbatch's pieces (merged by the point data's global ids, else by position; ghost cells left
+ * out), and then output 0 is this rank's piece with its points' and cells' fields; the face
+ * selection (input 2) and GroundPointId then refer to the whole mesh. FrequencyGroups splits the
+ * ranks into groups, each solving its own frequencies; Distributed off makes each rank solve
+ * alone. An error on any rank before the solve (a rank's piece without cells, ...) is every
+ * rank's, prefixed with the rank, and no rank is left waiting.
+ *
  * Output 0: the input mesh with point data `Potential` (2 components: real, imaginary) [V] and
  * `PotentialMagnitude`; cell data `CurrentDensity` (the real, in-phase part of J = -C grad U,
  * a vector for streamlines) [A/m^2], `CurrentDensityImaginary`, `CurrentDensityMagnitude`
@@ -187,18 +200,26 @@ public:
   ///@}
   ///@{
   /**
-   * Frequency-parallel sweeps under MPI (`mpirun -np N ...`, every rank reading the whole
-   * mesh): the frequencies split into this many contiguous blocks, one per rank, each rank
-   * solving its block on its own, the impedance table and FieldFrequencyIndex's fields then the
-   * same on every rank (gathered in frequency order; Z as the serial sweep's within its
-   * tolerance). Default 1: every rank solves every frequency (serial use, and pvbatch, which
-   * gives each rank a piece of the mesh). More than 1 must equal the number of ranks (a group
-   * of several ranks needs the distributed solve, not built yet) and at most the number of
-   * frequencies; ranks holding different meshes are an error; one rank: the serial sweep.
-   * Each block starts cold (its own multigrid and warm starts).
+   * Under MPI (`mpirun -np N ...`), the ranks split into this many groups of N / groups ranks,
+   * each group solving its contiguous block of the frequencies, each frequency distributed over
+   * the group's ranks (see "MPI" above); the impedance table and FieldFrequencyIndex's fields
+   * are then the same on every rank (gathered in frequency order; Z as the serial sweep's within
+   * its tolerance). Default 1: every frequency solved by all the ranks together. It must divide
+   * N and be at most the number of frequencies; one rank: the serial sweep. Each block starts
+   * cold (its own multigrid and warm starts).
    */
   vtkSetClampMacro(FrequencyGroups, int, 1, VTK_INT_MAX);
   vtkGetMacro(FrequencyGroups, int);
+  ///@}
+  ///@{
+  /**
+   * Under MPI, whether the ranks solve together (default on; see "MPI" above). Off: every rank
+   * solves its own input alone, as in a serial program (e.g. different bodies on different
+   * ranks of an mpi4py job); FrequencyGroups is then unused.
+   */
+  vtkSetMacro(Distributed, bool);
+  vtkGetMacro(Distributed, bool);
+  vtkBooleanMacro(Distributed, bool);
   ///@}
   /** User material properties: shorthand for SetInputConnection(1, ...). */
   void SetMaterialPropertiesConnection(vtkAlgorithmOutput* output)
@@ -235,6 +256,7 @@ protected:
   int SolverMethod = PRESB_GMRES;
   int FieldFrequencyIndex = 0;
   int FrequencyGroups = 1;
+  bool Distributed = true;
 
 private:
   vtkBioimpedanceSolver(const vtkBioimpedanceSolver&) = delete;

@@ -704,20 +704,20 @@ TEST(DistributedSolve, ConcentricSpheresEqualTheSerialSolveByBothMethods)
 
 TEST(DistributedSolve, ElectrodesSplitBetweenRanksAndTheCompleteElectrodeModel)
 {
-  // A bar with four electrodes on its top face along x, the middle ones longer than the parts
-  // METIS gives each rank here, so that they are split between ranks; with and without contact
-  // impedances (the electrodes' own unknowns on the last rank).
+  // A bar with four electrodes on its top face along x, the middle ones across the planes where
+  // the bisection splits the bar among 2 or 3 ranks (x = 0.15; 0.1 and 0.2); with and without
+  // contact impedances (the electrodes' own unknowns on the last rank).
   const double L = 0.3, W = 0.04, H = 0.03;
   const ConductorMesh m = Box(L, W, H, { 24, 3, 3 }, [](double) { return Complex(0.35, 0.03); });
   std::vector<Electrode> e;
-  for (auto [x0, x1] : { std::pair{ 0.0, 0.025 }, std::pair{ 0.05, 0.14 }, std::pair{ 0.16, 0.25 },
+  for (auto [x0, x1] : { std::pair{ 0.0, 0.025 }, std::pair{ 0.05, 0.17 }, std::pair{ 0.19, 0.25 },
          std::pair{ 0.275, 0.3 } })
     e.push_back(FacesOnPlane(m, 2, H,
       [x0 = x0, x1 = x1](const std::array<double, 3>& c) { return c[0] > x0 && c[0] < x1; }));
   const int ranks = WorldSize();
   if (ranks > 1)
   {
-    const std::vector<int> part = PartitionPoints(int(m.Points.size()), m.Tets, ranks);
+    const std::vector<int> part = PartitionPoints(m.Points, m.Tets, ranks); // the bisection
     int split = 0;
     for (const auto& faces : e)
     {
@@ -734,23 +734,54 @@ TEST(DistributedSolve, ElectrodesSplitBetweenRanksAndTheCompleteElectrodeModel)
   in.Source = 0;
   in.Sink = 3;
   in.Current = 1e-3;
-  for (const std::vector<double>& contact :
-    { std::vector<double>{}, std::vector<double>{ 2e-3, 3e-3, 4e-3, 5e-3 } })
+  for (PartitionMethod method : { PartitionMethod::CoordinateBisection, PartitionMethod::Metis })
+    for (const std::vector<double>& contact :
+      { std::vector<double>{}, std::vector<double>{ 2e-3, 3e-3, 4e-3, 5e-3 } })
+    {
+      ConductorSystem serial(m.Points, m.Tets, e, -1, contact);
+      ConductorSystem distributed(m.Points, m.Tets, e, -1, contact, ProcessGroup::World(), method);
+      const FieldSolution s = serial.Solve(m.Conductivity, in);
+      const FieldSolution d = distributed.Solve(m.Conductivity, in);
+      const Difference diff = Compare(s, d, 1, 2, in);
+      Report(contact.empty() ? "four electrodes" : "four electrodes, contact impedances", diff);
+      EXPECT_LT(diff.Impedance, 1e-8);
+      EXPECT_LT(diff.Potential, 1e-8);
+      EXPECT_LT(diff.Current, 1e-8);
+      for (int k = 0; k < 4; ++k)
+        EXPECT_NEAR(
+          std::abs(d.ElectrodePotential[std::size_t(k)] - s.ElectrodePotential[std::size_t(k)]),
+          0.0, 1e-8 * std::abs(s.ElectrodePotential[0]));
+      EXPECT_NEAR(d.GroundCurrent, s.GroundCurrent, 1e-8);
+    }
+}
+
+TEST(DistributedSolve, PartitionsAreEqualWithFewTetsAcross)
+{
+  // A 24 x 3 x 3 bar of cubes (6 tets each) in 3 parts: the bisection cuts across x twice at
+  // 8-cube intervals (sizes within one point), so only the tets of the cubes touching the two
+  // cut planes can be across parts; METIS's parts are within its 3% imbalance.
+  const ConductorMesh m = Box(0.24, 0.03, 0.03, { 24, 3, 3 }, [](double) { return Complex(1.0); });
+  for (PartitionMethod method : { PartitionMethod::CoordinateBisection, PartitionMethod::Metis })
   {
-    ConductorSystem serial(m.Points, m.Tets, e, -1, contact);
-    ConductorSystem distributed(m.Points, m.Tets, e, -1, contact, ProcessGroup::World());
-    const FieldSolution s = serial.Solve(m.Conductivity, in);
-    const FieldSolution d = distributed.Solve(m.Conductivity, in);
-    const Difference diff = Compare(s, d, 1, 2, in);
-    Report(contact.empty() ? "four electrodes" : "four electrodes, contact impedances", diff);
-    EXPECT_LT(diff.Impedance, 1e-8);
-    EXPECT_LT(diff.Potential, 1e-8);
-    EXPECT_LT(diff.Current, 1e-8);
-    for (int k = 0; k < 4; ++k)
-      EXPECT_NEAR(
-        std::abs(d.ElectrodePotential[std::size_t(k)] - s.ElectrodePotential[std::size_t(k)]), 0.0,
-        1e-8 * std::abs(s.ElectrodePotential[0]));
-    EXPECT_NEAR(d.GroundCurrent, s.GroundCurrent, 1e-8);
+    const std::vector<int> part = PartitionPoints(m.Points, m.Tets, 3, method);
+    std::vector<int> size(3, 0);
+    for (int p : part)
+      ++size[std::size_t(p)];
+    int across = 0;
+    for (const auto& t : m.Tets)
+      across += part[std::size_t(t[0])] != part[std::size_t(t[1])] ||
+        part[std::size_t(t[0])] != part[std::size_t(t[2])] ||
+        part[std::size_t(t[0])] != part[std::size_t(t[3])];
+    const auto [low, high] = std::minmax_element(size.begin(), size.end());
+    if (method == PartitionMethod::CoordinateBisection)
+    {
+      EXPECT_LE(*high - *low, 1);
+      EXPECT_LE(across, 2 * 2 * 9 * 6);
+    }
+    else
+      EXPECT_LE(*high, 1.04 * int(m.Points.size()) / 3.0);
+    EXPECT_GT(*low, 0);
+    EXPECT_GT(across, 0);
   }
 }
 
@@ -789,9 +820,10 @@ TEST(DistributedSolve, BadInputIsTheSameErrorOnEveryRank)
   EXPECT_EQ(flatError, serialFlat);
   // Too small a mesh for the ranks (METIS would leave a rank without points).
   const ConductorMesh tiny = Box(1.0, 1.0, 1.0, { 1, 1, 1 }, [](double) { return Complex(1.0); });
-  EXPECT_NE(errorOf([&] { PartitionPoints(int(tiny.Points.size()), tiny.Tets, 9); })
-              .find("run fewer ranks"),
-    std::string::npos);
+  for (PartitionMethod method : { PartitionMethod::CoordinateBisection, PartitionMethod::Metis })
+    EXPECT_NE(
+      errorOf([&] { PartitionPoints(tiny.Points, tiny.Tets, 9, method); }).find("run fewer ranks"),
+      std::string::npos);
   ConductorSystem system(m.Points, m.Tets, e, -1, {}, world);
   // A bad conductivity, and a solve that cannot converge: every rank throws, and the next solve
   // works (no rank left inside a collective call).

@@ -96,7 +96,7 @@
       </IntVectorProperty>
       <IntVectorProperty name="FrequencyGroups" panel_visibility="advanced" command="SetFrequencyGroups" number_of_elements="1" default_values="1">
         <IntRangeDomain name="range" min="1"/>
-        <Documentation>Frequency-parallel sweeps under MPI: the frequencies split into this many blocks, one per rank, each rank reading the whole mesh (e.g. python3 -m pamtk bioimpedance under mpirun). 1 (default): every rank solves every frequency. More must equal the number of ranks; pvbatch's pieces of one mesh are an error here.</Documentation>
+        <Documentation>Under MPI: the ranks split into this many groups, each solving its contiguous block of the frequencies, distributed over its ranks. 1 (default): every frequency solved by all the ranks together. Must divide the number of ranks and be at most the number of frequencies.</Documentation>
       </IntVectorProperty>
       <PropertyGroup label="Measurement">
         <Property name="Frequencies"/>

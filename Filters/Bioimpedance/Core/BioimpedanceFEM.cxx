@@ -391,7 +391,8 @@ KrylovResult PresbGmres(const Product& K, const AlgebraicMultigrid& amg,
 
 ConductorSystem::ConductorSystem(std::vector<std::array<double, 3>> points,
   std::vector<std::array<int, 4>> tets, std::vector<Electrode> electrodes, int ground,
-  std::vector<double> contactImpedance, std::shared_ptr<const ProcessGroup> solvers)
+  std::vector<double> contactImpedance, std::shared_ptr<const ProcessGroup> solvers,
+  PartitionMethod partition)
   : Points(std::move(points))
   , Tets(std::move(tets))
   , Electrodes(std::move(electrodes))
@@ -406,8 +407,8 @@ ConductorSystem::ConductorSystem(std::vector<std::array<double, 3>> points,
       if (v < 0 || v >= n)
         throw std::invalid_argument(
           "tet " + std::to_string(t) + " has a point id outside the mesh");
-  // The rows of the points each rank owns: METIS's parts, found on the first rank (the same for
-  // every rank, and its failure every rank's).
+  // The rows of the points each rank owns: the partition's parts, found on the first rank (the
+  // same for every rank, and its failure every rank's).
   const ProcessGroup& group = *this->Group;
   const int ranks = group.Size(), rank = group.Rank();
   std::vector<int> part(std::size_t(n), 0);
@@ -418,7 +419,7 @@ ConductorSystem::ConductorSystem(std::vector<std::array<double, 3>> points,
     if (rank == 0)
       try
       {
-        part = PartitionPoints(n, this->Tets, ranks);
+        part = PartitionPoints(this->Points, this->Tets, ranks, partition);
       }
       catch (const std::invalid_argument& e)
       {
@@ -564,7 +565,8 @@ ConductorSystem::ConductorSystem(std::vector<std::array<double, 3>> points,
     pieces += used[std::size_t(p)] && find(p) == p;
   if (pieces != 1)
     throw std::invalid_argument("the mesh is in " + std::to_string(pieces) +
-      " pieces: the current cannot reach all of it; mesh one connected body");
+      " pieces: the current cannot reach all of it; mesh one connected body (pieces of a file "
+      "that share points by coordinates only: merge them, e.g. with ParaView's Clean to Grid)");
   for (int e = 0; e < ne; ++e)
     for (const Weight& w : this->Weights[std::size_t(e)])
       if (!used[std::size_t(w.Vertex)])

@@ -14,15 +14,16 @@
 // earlier solutions of the same current pair (and the warm start given), which a sweep of a few
 // materials needs only a few iterations from.
 //
-// Distributed (a ProcessGroup of several MPI ranks): every rank holds the whole mesh, METIS splits
-// its points among the ranks, and each rank assembles, stores and iterates on the rows of its own
-// points only; hypre's matrices and vectors span the group's communicator and the Krylov
-// method's products and sums are the group's, so every rank takes the same iterations and ends
-// with the same solution, gathered.
+// Distributed (a ProcessGroup of several MPI ranks): every rank holds the whole mesh, its points
+// are split among the ranks (MeshPartition.h), and each rank assembles, stores and iterates on the
+// rows of its own points only; hypre's matrices and vectors span the group's communicator and the
+// Krylov method's products and sums are the group's, so every rank takes the same iterations and
+// ends with the same solution, gathered.
 #ifndef pamtk_BioimpedanceFEM_h
 #define pamtk_BioimpedanceFEM_h
 
 #include "AlgebraicMultigrid.h"
+#include "MeshPartition.h"
 #include "TetMesh.h"
 
 #include <array>
@@ -139,10 +140,11 @@ public:
   ///
   /// group: the ranks solving together, each given the same mesh (see above; null: this process
   /// alone). Construction and every Solve are then collective on the group, and every rank
-  /// throws the same errors.
+  /// throws the same errors. partition: how the points are split among the group's ranks.
   ConductorSystem(std::vector<std::array<double, 3>> points, std::vector<std::array<int, 4>> tets,
     std::vector<Electrode> electrodes, int ground = -1, std::vector<double> contactImpedance = {},
-    std::shared_ptr<const ProcessGroup> group = {});
+    std::shared_ptr<const ProcessGroup> group = {},
+    PartitionMethod partition = PartitionMethod::CoordinateBisection);
   ~ConductorSystem();
 
   /// Solves for one conductivity per tet and one current pair, from `initial` when given (a

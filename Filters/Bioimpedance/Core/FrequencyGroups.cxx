@@ -70,6 +70,17 @@ std::pair<int, int> WorldRankAndSize()
   return { rank, size };
 }
 
+std::string FirstErrorOnAnyRank(const std::string& error)
+{
+  const auto [rank, size] = WorldRankAndSize();
+  int failed = error.empty() ? size : rank;
+  MPI_Allreduce(MPI_IN_PLACE, &failed, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
+  if (failed == size)
+    return "";
+  return "On rank " + std::to_string(failed) + " of " + std::to_string(size) + ": " +
+    Broadcast(error, failed);
+}
+
 SweepResult RunSweepInFrequencyGroups(const TetMesh& mesh, const std::vector<Electrode>& electrodes,
   const std::map<int, MaterialProperty>& materials, const SweepOptions& options, int groups,
   const std::function<void(double)>& progress)

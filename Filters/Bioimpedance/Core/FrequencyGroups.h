@@ -15,6 +15,11 @@ namespace pamtk::bioimpedance
 /// program has not done it).
 std::pair<int, int> WorldRankAndSize();
 
+/// Collective on MPI_COMM_WORLD: "" when no rank's `error` is set, else the lowest failing rank's,
+/// prefixed "On rank r of N: ", on every rank (so that all ranks leave together when some
+/// fail before the solve's collective calls).
+std::string FirstErrorOnAnyRank(const std::string& error);
+
 /// RunSweep with the frequencies split among `groups` groups of MPI_COMM_WORLD's ranks (a job of
 /// one rank: RunSweep itself; groups <= 1: one group of every rank). Every rank must hold the
 /// same mesh, electrodes and options. Each block starts cold (its own multigrid and warm starts),

@@ -291,8 +291,8 @@ SweepResult RunSweep(const TetMesh& mesh, const std::vector<Electrode>& electrod
   std::unique_ptr<ConductorSystem> built;
   try
   {
-    built = std::make_unique<ConductorSystem>(
-      mesh.Points, mesh.Tets, electrodes, options.Ground, options.Contact, options.Group);
+    built = std::make_unique<ConductorSystem>(mesh.Points, mesh.Tets, electrodes, options.Ground,
+      options.Contact, options.Group, options.Partition);
   }
   catch (const std::exception& e)
   {

@@ -76,6 +76,7 @@ struct SweepOptions
   /// The MPI ranks solving each frequency together, each with the same mesh and options (the
   /// distributed ConductorSystem; null: this process alone). RunSweep is then collective on them.
   std::shared_ptr<const ProcessGroup> Group;
+  PartitionMethod Partition = PartitionMethod::CoordinateBisection; ///< the points among its ranks
 };
 
 struct FrequencyResult

@@ -2,19 +2,54 @@
 
 #include <metis.h>
 
+#include <algorithm>
+#include <numeric>
 #include <stdexcept>
 #include <string>
 
 namespace pamtk::bioimpedance
 {
-std::vector<int> PartitionPoints(int points, const std::vector<std::array<int, 4>>& tets, int parts)
+namespace
+{
+/// Parts first .. first + count - 1 for the points [begin, end): halved across the longest
+/// extent of their bounding box at the point that gives each half its share of the parts
+/// (ties broken by point id, so the parts are the same on every run).
+void Bisect(const std::vector<std::array<double, 3>>& points, int* begin, int* end, int first,
+  int count, std::vector<int>& part)
+{
+  if (count == 1)
+  {
+    for (int* i = begin; i < end; ++i)
+      part[std::size_t(*i)] = first;
+    return;
+  }
+  std::array<double, 3> low{ 1e300, 1e300, 1e300 }, high{ -1e300, -1e300, -1e300 };
+  for (int* i = begin; i < end; ++i)
+    for (int d = 0; d < 3; ++d)
+    {
+      low[std::size_t(d)] = std::min(low[std::size_t(d)], points[std::size_t(*i)][std::size_t(d)]);
+      high[std::size_t(d)] =
+        std::max(high[std::size_t(d)], points[std::size_t(*i)][std::size_t(d)]);
+    }
+  std::size_t axis = 0;
+  for (std::size_t d = 1; d < 3; ++d)
+    if (high[d] - low[d] > high[axis] - low[axis])
+      axis = d;
+  const int left = count / 2;
+  int* middle = begin + (end - begin) * left / count;
+  std::nth_element(begin, middle, end,
+    [&](int p, int q)
+    {
+      const double a = points[std::size_t(p)][axis], b = points[std::size_t(q)][axis];
+      return a < b || (a == b && p < q);
+    });
+  Bisect(points, begin, middle, first, left, part);
+  Bisect(points, middle, end, first + left, count - left, part);
+}
+
+std::vector<int> Metis(int points, const std::vector<std::array<int, 4>>& tets, int parts)
 {
   std::vector<int> part(std::size_t(points), 0);
-  if (parts <= 1)
-    return part;
-  if (points < parts || tets.empty())
-    throw std::invalid_argument("a mesh of " + std::to_string(points) +
-      " points cannot be split among " + std::to_string(parts) + " ranks: run fewer ranks");
   static_assert(sizeof(idx_t) == sizeof(int));
   idx_t ne = idx_t(tets.size()), nn = points, nparts = parts, objval = 0;
   std::vector<idx_t> eptr(tets.size() + 1), eind(4 * tets.size()), epart(tets.size());
@@ -33,12 +68,34 @@ std::vector<int> PartitionPoints(int points, const std::vector<std::array<int, 4
   if (status != METIS_OK)
     throw std::runtime_error(
       "METIS could not partition the mesh (status " + std::to_string(status) + ")");
+  return part;
+}
+}
+
+std::vector<int> PartitionPoints(const std::vector<std::array<double, 3>>& points,
+  const std::vector<std::array<int, 4>>& tets, int parts, PartitionMethod method)
+{
+  const int n = int(points.size());
+  if (parts <= 1)
+    return std::vector<int>(std::size_t(n), 0);
+  if (n < parts || tets.empty())
+    throw std::invalid_argument("a mesh of " + std::to_string(n) +
+      " points cannot be split among " + std::to_string(parts) + " ranks: run fewer ranks");
+  std::vector<int> part(std::size_t(n), 0);
+  if (method == PartitionMethod::Metis)
+    part = Metis(n, tets, parts);
+  else
+  {
+    std::vector<int> order(static_cast<std::size_t>(n));
+    std::iota(order.begin(), order.end(), 0);
+    Bisect(points, order.data(), order.data() + n, 0, parts, part);
+  }
   std::vector<int> count(std::size_t(parts), 0);
   for (int p : part)
     ++count[std::size_t(p)];
   for (int p = 0; p < parts; ++p)
     if (count[std::size_t(p)] == 0)
-      throw std::invalid_argument("METIS left rank " + std::to_string(p) + " of " +
+      throw std::invalid_argument("the partition left rank " + std::to_string(p) + " of " +
         std::to_string(parts) +
         " without points (the mesh is too small to split): run fewer ranks");
   return part;

@@ -42,15 +42,17 @@ def mpi_rank_and_size():
 
 def solve(mesh, frequencies=(50e3,), current_pair=(0, 1), measuring_pairs=(), current=1e-3,
           properties=None, field_frequency=0, tolerance=1e-10, length_unit=1e-3, contact_impedance=0.0,
-          anisotropy=None, frequency_groups=1):
+          anisotropy=None, frequency_groups=1, distributed=True):
     """Runs vtkBioimpedanceSolver on `mesh` (a vtkUnstructuredGrid or an algorithm whose output
     is one) and returns the updated filter: output 0 the mesh with Potential and
     CurrentDensity, output 1 the impedance table. contact_impedance [ohm m^2] > 0 (one value,
     or {electrode: value} for all of them) switches on the complete electrode model;
     anisotropy {material: longitudinal / transverse} uses cell data FibreDirection;
-    frequency_groups > 1 (under mpirun, the whole mesh on every rank, as many groups as ranks):
-    each rank solves its block of the frequencies, the table and fields then the same on every
-    rank (vtkBioimpedanceSolver FrequencyGroups). Raises
+    under mpirun (the whole mesh on every rank) each frequency is solved by all the ranks
+    together, or, with frequency_groups > 1 (a divisor of the number of ranks), by groups of
+    ranks each solving its block of the frequencies; the table and fields are then the same on
+    every rank (vtkBioimpedanceSolver FrequencyGroups); distributed=False: each rank solves
+    alone (vtkBioimpedanceSolver Distributed). Raises
     pamtk.pipeline.PipelineError (a RuntimeError carrying VTK's message) when the solver fails."""
     solver = vtkBioimpedanceSolver()
     if isinstance(mesh, vtkAlgorithm):
@@ -76,6 +78,7 @@ def solve(mesh, frequencies=(50e3,), current_pair=(0, 1), measuring_pairs=(), cu
         solver.SetContactImpedance(float(contact_impedance))
     solver.SetFieldFrequencyIndex(field_frequency)
     solver.SetFrequencyGroups(int(frequency_groups))
+    solver.SetDistributed(bool(distributed))
     solver.SetTolerance(tolerance)
     solver.SetLengthUnit(length_unit)
     update(solver, "the bioimpedance solve")

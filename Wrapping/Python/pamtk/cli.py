@@ -340,13 +340,16 @@ def run_bioimpedance(mesh_path, output, frequencies=(5e3, 50e3, 500e3), current_
     with muscle that many times more conductive along them than Gabriel's value, taken across
     (impedance_anisotropic_muscle.csv, at the field's frequency); with in_vivo_muscle, Z at every
     frequency with the in vivo muscle of Kangasmaa et al. 2025 (bioimpedance.in_vivo_muscle;
-    impedance_in_vivo_muscle.csv). Returns the isotropic rows. frequency_groups > 1 (under
-    `mpirun -np N`, N groups): each rank solves its block of the frequencies; rank 0 alone then
-    prints, writes and runs the other solves, the other ranks return the rows."""
+    impedance_in_vivo_muscle.csv). Returns the isotropic rows. Under `mpirun -np N`: every
+    rank reads the mesh and takes part in every solve (distributed over all ranks, or
+    frequency_groups groups of N / frequency_groups ranks, each solving its block of the
+    frequencies); rank 0 alone prints and writes."""
     from . import bioimpedance, meshing
 
-    os.makedirs(output, exist_ok=True)
-    log = (lambda *a: None) if quiet else print
+    main = bioimpedance.mpi_rank_and_size()[0] == 0
+    if main:
+        os.makedirs(output, exist_ok=True)
+    log = (lambda *a: None) if quiet or not main else print
     reader = vtkXMLUnstructuredGridReader()
     reader.SetFileName(mesh_path)
     reader.Update()
@@ -357,9 +360,7 @@ def run_bioimpedance(mesh_path, output, frequencies=(5e3, 50e3, 500e3), current_
     solver = bioimpedance.solve(grid, frequencies=frequencies, current_pair=current_pair,
                                 measuring_pairs=measuring_pairs, field_frequency=field,
                                 frequency_groups=frequency_groups)
-    rows = bioimpedance.impedance_rows(solver)
-    if bioimpedance.mpi_rank_and_size()[0] != 0:
-        return rows  # the same table as rank 0's, which writes the outputs
+    rows = bioimpedance.impedance_rows(solver)  # the same on every rank
     fd = solver.GetOutput().GetFieldData()
     log("bioimpedance: %d points, %d tets; current %d -> %d, voltage %s"
         % (grid.GetNumberOfPoints(), grid.GetNumberOfCells(), current_pair[0],
@@ -369,17 +370,19 @@ def run_bioimpedance(mesh_path, output, frequencies=(5e3, 50e3, 500e3), current_
     seconds = [fd.GetArray(n) for n in ("AssemblySeconds", "PreconditionerSeconds", "SolveSeconds")]
     log("  assembly %.1f s, multigrid %.1f s, Krylov solves %.1f s in all"
         % tuple(sum(a.GetValue(k) for k in range(a.GetNumberOfTuples())) for a in seconds))
-    write_table_csv(solver.GetOutputDataObject(1), os.path.join(output, "impedance.csv"))
-    writer = vtkXMLUnstructuredGridWriter()
-    writer.SetInputData(solver.GetOutput())
-    writer.SetFileName(os.path.join(output, "bioimpedance.vtu"))
-    writer.Write()
     # The body's landmarks (for the fibres and for the cut through the right wrist and ankle).
     points = _read_landmarks(mesh_path, landmarks)
-    where = meshing.landmarks(points)
-    y = 0.5 * (where["RightWrist"][1] + where["RightAnkle"][1])
-    render.plot_potential_cut(solver.GetOutput(), os.path.join(output, "potential_cut.png"), source=current_pair[0],
-                              origin=(0.0, y, 0.0), title="%g kHz" % (frequencies[field] / 1e3))
+    if main:
+        write_table_csv(solver.GetOutputDataObject(1), os.path.join(output, "impedance.csv"))
+        writer = vtkXMLUnstructuredGridWriter()
+        writer.SetInputData(solver.GetOutput())
+        writer.SetFileName(os.path.join(output, "bioimpedance.vtu"))
+        writer.Write()
+        where = meshing.landmarks(points)
+        y = 0.5 * (where["RightWrist"][1] + where["RightAnkle"][1])
+        render.plot_potential_cut(solver.GetOutput(), os.path.join(output, "potential_cut.png"),
+                                  source=current_pair[0], origin=(0.0, y, 0.0),
+                                  title="%g kHz" % (frequencies[field] / 1e3))
     del solver
     names = grid.GetFieldData().GetAbstractArray("TissueNames")
     muscle = [m for m in range(names.GetNumberOfValues()) if names.GetValue(m) == "Muscle"] if names else []
@@ -396,10 +399,12 @@ def run_bioimpedance(mesh_path, output, frequencies=(5e3, 50e3, 500e3), current_
         row = bioimpedance.impedance_rows(anisotropic)[0]
         log("  muscle %g x more conductive along the limbs (fibres): at %g kHz R %.1f ohm, X %.1f ohm, phase %.2f deg"
             % (muscle_anisotropy, row["frequency"] / 1e3, row["R"], row["X"], row["phase"]))
-        write_table_csv(anisotropic.GetOutputDataObject(1), os.path.join(output, "impedance_anisotropic_muscle.csv"))
+        if main:
+            write_table_csv(anisotropic.GetOutputDataObject(1),
+                            os.path.join(output, "impedance_anisotropic_muscle.csv"))
     if in_vivo_muscle:
         log("  in vivo muscle (Kangasmaa et al. 2025; along / across the limb fibres), the other tissues Gabriel's:")
-        with open(os.path.join(output, "impedance_in_vivo_muscle.csv"), "w") as f:
+        with open(os.path.join(output, "impedance_in_vivo_muscle.csv") if main else os.devnull, "w") as f:
             f.write("Frequency,Plus,Minus,R,X,ImpedanceMagnitude,Phase,MuscleAlong,MuscleAcross\n")
             for _, solved, (along, across) in bioimpedance.in_vivo_solves(grid, frequencies, muscle,
                                                                         current_pair=current_pair,
@@ -503,7 +508,8 @@ def main(argv=None):
     bia.add_argument("--landmarks", help="the body's landmarks (.vtp; default: landmarks.vtp beside the mesh, "
                      "else the reference body's)")
     bia.add_argument("--frequency-groups", type=int, default=1, metavar="N",
-                     help="under mpirun -np N: each rank solves its block of the frequencies (N groups)")
+                     help="under mpirun: the ranks split into N groups, each solving its block of the "
+                          "frequencies (default 1: every rank on each frequency, distributed)")
     args = parser.parse_args(argv)
     show_progress(True)  # a bar on long steps when standard error is a terminal
     try:
