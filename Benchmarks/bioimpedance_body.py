@@ -11,13 +11,14 @@
     #    the ranks, each its block of the frequencies (FrequencyGroups)
     OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun -np 2 --oversubscribe \\
         env PYTHONPATH=build/lib/python3/dist-packages /usr/bin/python3 Benchmarks/bioimpedance_body.py \\
-        solve body.vtu [one | sweep] [groups]
+        solve body.vtu [one | sweep] [groups] [metis]
 
 no-improve: the mesher's sliver removal off (vtkLabelImageTetrahedralMesher Improve); dompierre:
 the layer's prisms split by vertex ids (vtkSurfaceLayerExtrusion ChooseSplits off); one: the
 50 kHz solve only, no sweep; sweep: the sweep only; groups: the sweep with FrequencyGroups = the
 number of ranks (under mpirun; without it each frequency is solved by all the ranks together;
-rank 0 prints, then every rank its peak memory).
+rank 0 prints, then every rank its peak memory); metis: the points split among the ranks by METIS
+(default: coordinate bisection).
 
 Prints the mesh size, and per run the wall time, assembly, multigrid and Krylov (GMRES-PRESB / COCG) seconds,
 iterations, Z of the tetrapolar pair, and the process's peak resident memory.
@@ -100,7 +101,7 @@ if RANK != 0:
 def run(grid, frequencies, label, tolerance, groups=1):
     start = time.time()
     solver = bioimpedance.solve(grid, frequencies=frequencies, measuring_pairs=((2, 3),), tolerance=tolerance,
-                                frequency_groups=groups)
+                                frequency_groups=groups, partition="metis" if "metis" in sys.argv else "bisection")
     wall = time.time() - start
     fd = solver.GetOutput().GetFieldData()
     total = {n: sum(fd.GetArray(n).GetValue(k) for k in range(len(frequencies)))

@@ -454,6 +454,8 @@ int vtkBioimpedanceSolver::RequestData(
     this->SolverMethod == COCG ? bio::KrylovMethod::Cocg : bio::KrylovMethod::PresbGmres;
   options.FieldFrequency = this->FieldFrequencyIndex;
   options.Ground = int(this->GroundPointId);
+  options.Partition = this->PartitionMethod == METIS ? bio::PartitionMethod::Metis
+                                                     : bio::PartitionMethod::CoordinateBisection;
 
   // 3. The sweep.
   bio::SweepResult result;
@@ -520,5 +522,6 @@ void vtkBioimpedanceSolver::PrintSelf(ostream& os, vtkIndent indent)
      << "\n"
      << indent << "FieldFrequencyIndex: " << this->FieldFrequencyIndex << "\n"
      << indent << "FrequencyGroups: " << this->FrequencyGroups << "\n"
-     << indent << "Distributed: " << this->Distributed << "\n";
+     << indent << "Distributed: " << this->Distributed << "\n"
+     << indent << "PartitionMethod: " << this->PartitionMethod << "\n";
 }

@@ -221,6 +221,21 @@ public:
   vtkGetMacro(Distributed, bool);
   vtkBooleanMacro(Distributed, bool);
   ///@}
+  ///@{
+  /**
+   * How the mesh's points are split among the ranks of a distributed solve: COORDINATE_BISECTION
+   * (default; recursive halving across the longest extent, 0.015 s on the paper-density body)
+   * or METIS (METIS 5.1's k-way partition of the nodal graph: a third fewer tets across ranks,
+   * 2.0 s there). See Benchmarks/README.md.
+   */
+  enum PartitionMethods
+  {
+    COORDINATE_BISECTION = 0,
+    METIS = 1
+  };
+  vtkSetClampMacro(PartitionMethod, int, COORDINATE_BISECTION, METIS);
+  vtkGetMacro(PartitionMethod, int);
+  ///@}
   /** User material properties: shorthand for SetInputConnection(1, ...). */
   void SetMaterialPropertiesConnection(vtkAlgorithmOutput* output)
   {
@@ -257,6 +272,7 @@ protected:
   int FieldFrequencyIndex = 0;
   int FrequencyGroups = 1;
   bool Distributed = true;
+  int PartitionMethod = COORDINATE_BISECTION;
 
 private:
   vtkBioimpedanceSolver(const vtkBioimpedanceSolver&) = delete;

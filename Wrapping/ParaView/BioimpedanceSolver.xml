@@ -98,6 +98,17 @@
         <IntRangeDomain name="range" min="1"/>
         <Documentation>Under MPI: the ranks split into this many groups, each solving its contiguous block of the frequencies, distributed over its ranks. 1 (default): every frequency solved by all the ranks together. Must divide the number of ranks and be at most the number of frequencies.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="Distributed" panel_visibility="advanced" command="SetDistributed" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Under MPI (pvbatch on several ranks), whether the ranks solve together on the whole mesh gathered from their pieces (on), or each rank its own input alone (off).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="PartitionMethod" panel_visibility="advanced" command="SetPartitionMethod" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Coordinate bisection"/>
+          <Entry value="1" text="METIS"/>
+        </EnumerationDomain>
+        <Documentation>How the mesh's points are split among the ranks of a distributed solve.</Documentation>
+      </IntVectorProperty>
       <PropertyGroup label="Measurement">
         <Property name="Frequencies"/>
         <Property name="SourceElectrode"/>
@@ -114,6 +125,8 @@
         <Property name="MaxIterations"/>
         <Property name="FieldFrequencyIndex"/>
         <Property name="FrequencyGroups"/>
+        <Property name="Distributed"/>
+        <Property name="PartitionMethod"/>
       </PropertyGroup>
       <Hints>
         <ShowInMenu category="pamtk"/>

@@ -7,6 +7,7 @@
 #include <Eigen/Dense>
 
 #include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_reduce.h>
 
@@ -681,49 +682,75 @@ ConductorSystem::ConductorSystem(std::vector<std::array<double, 3>> points,
             4 * int(l) + a;
       }
   }
-  std::vector<std::vector<int>> rows(static_cast<std::size_t>(owned));
-  ForEach(std::size_t(ownPoints),
-    [&](std::size_t i)
+  // Row i's columns (an own point's: the point and its tets' others, and its electrode's unknown
+  // with the complete electrode model; an electrode's: its points and itself), sorted, into
+  // `row`, each column once (a thread's `seen` marks the columns of the row it is on): counted
+  // first for the offsets, then written in place with each tet entry's slot (`seen` then holds
+  // each column's place in the row). On the paper body 1.0 + 2.1 s with a sort of every
+  // candidate and a binary search per slot; this way 0.2 + 0.3 s.
+  const int localSize = owned + this->Layout->Ghosts();
+  tbb::enumerable_thread_specific<std::vector<int>> marks(
+    [&] { return std::vector<int>(std::size_t(localSize), -1); });
+  const auto columnsOf = [&](int i, std::vector<int>& row, std::vector<int>& seen)
+  {
+    row.clear();
+    auto add = [&](int c)
     {
-      auto& row = rows[i];
-      row.push_back(int(i));
-      for (int k = this->TetStart[i]; k < this->TetStart[i + 1]; ++k)
+      if (seen[std::size_t(c)] != i)
+      {
+        seen[std::size_t(c)] = i;
+        row.push_back(c);
+      }
+    };
+    if (i < ownPoints)
+    {
+      add(i);
+      for (int k = this->TetStart[std::size_t(i)]; k < this->TetStart[std::size_t(i) + 1]; ++k)
         for (int v : this->Tets[std::size_t(
                this->LocalTets[std::size_t(this->TetOfVertex[std::size_t(k)] / 4)])])
-          row.push_back(this->LocalIndex[std::size_t(v)]);
-      const int electrode = owner[std::size_t(this->OwnedPoints[i])];
+          add(this->LocalIndex[std::size_t(v)]);
+      const int electrode = owner[std::size_t(this->OwnedPoints[std::size_t(i)])];
       if (cem && electrode >= 0)
-        row.push_back(this->ElectrodeIndex[std::size_t(electrode)]);
-      std::sort(row.begin(), row.end());
-      row.erase(std::unique(row.begin(), row.end()), row.end());
-    });
-  for (int e = 0; holdsElectrodes && e < ne; ++e)
-  {
-    auto& row = rows[std::size_t(ownPoints + e)];
-    for (const Weight& w : this->Weights[std::size_t(e)])
-      row.push_back(this->LocalIndex[std::size_t(w.Vertex)]);
-    row.push_back(ownPoints + e);
+        add(this->ElectrodeIndex[std::size_t(electrode)]);
+    }
+    else
+    {
+      for (const Weight& w : this->Weights[std::size_t(i - ownPoints)])
+        add(this->LocalIndex[std::size_t(w.Vertex)]);
+      add(i);
+    }
     std::sort(row.begin(), row.end());
-  }
+  };
   this->Pattern.Size = owned;
   this->Pattern.RowStart.assign(std::size_t(owned) + 1, 0);
-  for (int i = 0; i < owned; ++i)
-    this->Pattern.RowStart[std::size_t(i) + 1] =
-      this->Pattern.RowStart[std::size_t(i)] + int(rows[std::size_t(i)].size());
-  this->Pattern.Column.resize(std::size_t(this->Pattern.RowStart.back()));
   ForEach(std::size_t(owned),
     [&](std::size_t i)
     {
-      std::copy(
-        rows[i].begin(), rows[i].end(), this->Pattern.Column.begin() + this->Pattern.RowStart[i]);
-      std::vector<int>().swap(rows[i]);
+      thread_local std::vector<int> row;
+      columnsOf(int(i), row, marks.local());
+      this->Pattern.RowStart[i + 1] = int(row.size());
     });
+  std::partial_sum(
+    this->Pattern.RowStart.begin(), this->Pattern.RowStart.end(), this->Pattern.RowStart.begin());
+  this->Pattern.Column.resize(std::size_t(this->Pattern.RowStart.back()));
+  for (auto& seen : marks)
+    std::fill(seen.begin(), seen.end(), -1);
   // Where each tet's entry (its vertex a's row, vertex b's column) goes, found once for every
   // assembly of a sweep (-1: the ground's column, dropped).
   this->Slots.resize(4 * this->TetOfVertex.size());
-  ForEach(std::size_t(ownPoints),
+  ForEach(std::size_t(owned),
     [&](std::size_t i)
     {
+      thread_local std::vector<int> row;
+      std::vector<int>& seen = marks.local();
+      columnsOf(int(i), row, seen);
+      const int start = this->Pattern.RowStart[i];
+      std::copy(row.begin(), row.end(), this->Pattern.Column.begin() + start);
+      if (i >= std::size_t(ownPoints))
+        return;
+      // seen[c] = i marks the row's columns; their places now, as -2 - place (not a row id).
+      for (std::size_t k = 0; k < row.size(); ++k)
+        seen[std::size_t(row[k])] = -2 - int(k);
       for (int e = this->TetStart[i]; e < this->TetStart[i + 1]; ++e)
         for (int b = 0; b < 4; ++b)
         {
@@ -731,7 +758,7 @@ ConductorSystem::ConductorSystem(std::vector<std::array<double, 3>> points,
             this->LocalTets[std::size_t(this->TetOfVertex[std::size_t(e)] / 4)])][std::size_t(b)];
           this->Slots[std::size_t(4 * e + b)] = column == this->GroundVertex
             ? -1
-            : this->Slot(int(i), this->LocalIndex[std::size_t(column)]);
+            : start - 2 - seen[std::size_t(this->LocalIndex[std::size_t(column)])];
         }
     });
 }
@@ -892,14 +919,18 @@ FieldSolution ConductorSystem::Solve(const std::vector<Complex>& conductivity,
   std::vector<double> kReal;
   // The multigrid is kept while the preconditioner's coefficients Re C + |Im C| stay within a
   // factor RebuildSpread (max / min of their ratios to those it was built from bounds the
-  // preconditioned condition number's growth).
-  std::vector<double> coefficient(conductivity.size());
-  ForEach(conductivity.size(),
-    [&](std::size_t t)
-    { coefficient[t] = conductivity[t].real() + std::abs(conductivity[t].imag()); });
+  // preconditioned condition number's growth). Each rank looks at the tets of its rows (on one
+  // rank: all), and the extremes are the group's.
+  std::vector<double> coefficient(this->LocalTets.size());
+  ForEach(coefficient.size(),
+    [&](std::size_t l)
+    {
+      const Complex c = conductivity[std::size_t(this->LocalTets[l])];
+      coefficient[l] = c.real() + std::abs(c.imag());
+    });
   if (this->Multigrid)
   {
-    const auto [low, high] = tbb::parallel_deterministic_reduce(
+    auto [low, high] = tbb::parallel_deterministic_reduce(
       tbb::blocked_range<std::size_t>(0, coefficient.size(), 4096), std::pair{ 1e300, 0.0 },
       [&](const tbb::blocked_range<std::size_t>& r, std::pair<double, double> m)
       {
@@ -913,6 +944,8 @@ FieldSolution ConductorSystem::Solve(const std::vector<Complex>& conductivity,
       [](std::pair<double, double> a, std::pair<double, double> b) {
         return std::pair{ std::min(a.first, b.first), std::max(a.second, b.second) };
       });
+    low = group.Min(low);
+    high = group.Max(high);
     if (high > options.RebuildSpread * low)
       this->Multigrid.reset();
   }
@@ -1076,31 +1109,36 @@ FieldSolution ConductorSystem::Solve(const std::vector<Complex>& conductivity,
     for (const Weight& w : this->Weights[std::size_t(e)])
       s.ElectrodePotential[std::size_t(e)] += w.Share * s.Potential[std::size_t(w.Vertex)];
   const auto& U = s.Potential;
-  s.Current.resize(this->Tets.size());
-  ForEach(this->Tets.size(),
-    [&](std::size_t t)
+  // The current density -C grad U per tet.
+  const auto current = [&](std::size_t t)
+  {
+    std::array<Complex, 3> J;
+    Eigen::Matrix<double, 4, 3> grad;
+    Gradients(this->Points, this->Tets[t], grad);
+    for (int d = 0; d < 3; ++d)
     {
-      Eigen::Matrix<double, 4, 3> grad;
-      Gradients(this->Points, this->Tets[t], grad);
-      for (int d = 0; d < 3; ++d)
-      {
-        Complex g = 0.0;
-        for (int a = 0; a < 4; ++a)
-          g += U[std::size_t(this->Tets[t][std::size_t(a)])] * grad(a, d);
-        s.Current[t][std::size_t(d)] = -conductivity[t] * g;
-      }
-      if (fibres && fibres->Direction[t] != std::array<double, 3>{})
-      {
-        const auto& d = fibres->Direction[t];
-        Complex along = 0.0; // d . grad U
-        for (int a = 0; a < 4; ++a)
-          along += U[std::size_t(this->Tets[t][std::size_t(a)])] *
-            (grad(a, 0) * d[0] + grad(a, 1) * d[1] + grad(a, 2) * d[2]);
-        for (int k = 0; k < 3; ++k)
-          s.Current[t][std::size_t(k)] -=
-            (fibres->Longitudinal[t] - conductivity[t]) * along * d[std::size_t(k)];
-      }
-    });
+      Complex g = 0.0;
+      for (int a = 0; a < 4; ++a)
+        g += U[std::size_t(this->Tets[t][std::size_t(a)])] * grad(a, d);
+      J[std::size_t(d)] = -conductivity[t] * g;
+    }
+    if (fibres && fibres->Direction[t] != std::array<double, 3>{})
+    {
+      const auto& d = fibres->Direction[t];
+      Complex along = 0.0; // d . grad U
+      for (int a = 0; a < 4; ++a)
+        along += U[std::size_t(this->Tets[t][std::size_t(a)])] *
+          (grad(a, 0) * d[0] + grad(a, 1) * d[1] + grad(a, 2) * d[2]);
+      for (int k = 0; k < 3; ++k)
+        J[std::size_t(k)] -=
+          (fibres->Longitudinal[t] - conductivity[t]) * along * d[std::size_t(k)];
+    }
+    return J;
+  };
+  // Every rank computes the whole field from the gathered potential: spreading it over the ranks
+  // and gathering it took 0.15 GB more per rank on the paper body and no measurable time.
+  s.Current.resize(options.CurrentDensity ? this->Tets.size() : 0);
+  ForEach(s.Current.size(), [&](std::size_t t) { s.Current[t] = current(t); });
   Eigen::Matrix<double, 4, 3> grad;
   // The current through the ground: its row of the unconstrained K times U.
   Complex groundCurrent = 0.0;

@@ -102,6 +102,9 @@ struct SolverOptions
   /// The multigrid coarsens its first level aggressively from this many unknowns on (see
   /// AlgebraicMultigrid).
   int AggressiveCoarseningRows = 100000;
+  /// Whether the solve computes FieldSolution::Current (off: left empty; a sweep needs it at
+  /// its field frequency only).
+  bool CurrentDensity = true;
 };
 
 struct FieldSolution
@@ -187,7 +190,7 @@ private:
   std::vector<std::array<double, 10>> Local; ///< V grad(phi_a) . grad(phi_b), a <= b, per local tet
   std::vector<int> TetStart, TetOfVertex;    ///< own point -> 4 x local tet + its place in the tet
   std::vector<int> Slots;        ///< per TetOfVertex entry, the 4 entries of K its row gets
-  std::vector<double> BuiltFrom; ///< Re C + |Im C| the multigrid was built from
+  std::vector<double> BuiltFrom; ///< Re C + |Im C| the multigrid was built from, per local tet
   std::vector<double> Contact;   ///< z_e [ohm m^2]; empty: no electrode unknowns
   std::vector<std::vector<Complex>> Basis; ///< earlier solutions, orthonormal
   std::pair<int, int> BasisPair{ -1, -1 }; ///< their current pair

@@ -337,10 +337,12 @@ SweepResult RunSweep(const TetMesh& mesh, const std::vector<Electrode>& electrod
     else
       guess = previous;
     FieldSolution s;
+    SolverOptions solver = options.Solver;
+    solver.CurrentDensity = k == field; // the fields of one frequency are kept
     try
     {
-      s = system.Solve(conductivity, options.Current, options.Solver,
-        guess.empty() ? nullptr : &guess, fibres.get());
+      s = system.Solve(
+        conductivity, options.Current, solver, guess.empty() ? nullptr : &guess, fibres.get());
     }
     catch (const std::invalid_argument& e)
     {

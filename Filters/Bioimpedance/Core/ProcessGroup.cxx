@@ -88,6 +88,20 @@ int ProcessGroup::Max(int value) const
   return value;
 }
 
+double ProcessGroup::Min(double value) const
+{
+  if (this->Ranks > 1)
+    MPI_Allreduce(MPI_IN_PLACE, &value, 1, MPI_DOUBLE, MPI_MIN, this->Comm);
+  return value;
+}
+
+double ProcessGroup::Max(double value) const
+{
+  if (this->Ranks > 1)
+    MPI_Allreduce(MPI_IN_PLACE, &value, 1, MPI_DOUBLE, MPI_MAX, this->Comm);
+  return value;
+}
+
 void ProcessGroup::Broadcast(void* data, long long bytes, int root) const
 {
   if (this->Ranks == 1)

@@ -38,9 +38,11 @@ public:
   std::complex<double> Sum(std::complex<double> value) const;
   /// values[i] summed over the ranks, in place.
   void Sum(double* values, int count) const;
-  /// The smallest and largest value over the ranks.
+  /// The smallest and largest value over the ranks (exact, so the same on every rank).
   int Min(int value) const;
   int Max(int value) const;
+  double Min(double value) const;
+  double Max(double value) const;
   /// `bytes` bytes at `data` from `root` to every rank (in chunks: MPI counts are ints).
   void Broadcast(void* data, long long bytes, int root) const;
 

@@ -42,7 +42,7 @@ def mpi_rank_and_size():
 
 def solve(mesh, frequencies=(50e3,), current_pair=(0, 1), measuring_pairs=(), current=1e-3,
           properties=None, field_frequency=0, tolerance=1e-10, length_unit=1e-3, contact_impedance=0.0,
-          anisotropy=None, frequency_groups=1, distributed=True):
+          anisotropy=None, frequency_groups=1, distributed=True, partition="bisection"):
     """Runs vtkBioimpedanceSolver on `mesh` (a vtkUnstructuredGrid or an algorithm whose output
     is one) and returns the updated filter: output 0 the mesh with Potential and
     CurrentDensity, output 1 the impedance table. contact_impedance [ohm m^2] > 0 (one value,
@@ -52,7 +52,8 @@ def solve(mesh, frequencies=(50e3,), current_pair=(0, 1), measuring_pairs=(), cu
     together, or, with frequency_groups > 1 (a divisor of the number of ranks), by groups of
     ranks each solving its block of the frequencies; the table and fields are then the same on
     every rank (vtkBioimpedanceSolver FrequencyGroups); distributed=False: each rank solves
-    alone (vtkBioimpedanceSolver Distributed). Raises
+    alone (vtkBioimpedanceSolver Distributed); partition "bisection" or "metis": how the
+    points are split among the ranks (vtkBioimpedanceSolver PartitionMethod). Raises
     pamtk.pipeline.PipelineError (a RuntimeError carrying VTK's message) when the solver fails."""
     solver = vtkBioimpedanceSolver()
     if isinstance(mesh, vtkAlgorithm):
@@ -79,6 +80,9 @@ def solve(mesh, frequencies=(50e3,), current_pair=(0, 1), measuring_pairs=(), cu
     solver.SetFieldFrequencyIndex(field_frequency)
     solver.SetFrequencyGroups(int(frequency_groups))
     solver.SetDistributed(bool(distributed))
+    if partition not in ("bisection", "metis"):
+        raise ValueError("partition must be 'bisection' or 'metis', not %r" % (partition,))
+    solver.SetPartitionMethod(solver.METIS if partition == "metis" else solver.COORDINATE_BISECTION)
     solver.SetTolerance(tolerance)
     solver.SetLengthUnit(length_unit)
     update(solver, "the bioimpedance solve")
