@@ -132,12 +132,11 @@ else:
     print("solve: %d points, %d tets, 2 cores, tolerance %g, %d rank(s), frequency groups %d"
           % (grid.GetNumberOfPoints(), grid.GetNumberOfCells(), tolerance, RANKS, groups))
     one = None if "sweep" in sys.argv[3:] else run(grid, (50e3,), "one frequency (50 kHz)", tolerance)
-    if "one" in sys.argv[3:]:
-        sys.exit(0)
-    sweep = run(grid, tuple(1e3 * 1e3 ** (k / 9.0) for k in range(10)), "sweep of 10 (1 kHz - 1 MHz)", tolerance,
-                groups)
-    if one:
-        print("sweep / one frequency: %.2f" % (sweep / one))
+    if "one" not in sys.argv[3:]:
+        sweep = run(grid, tuple(1e3 * 1e3 ** (k / 9.0) for k in range(10)), "sweep of 10 (1 kHz - 1 MHz)",
+                    tolerance, groups)
+        if one:
+            print("sweep / one frequency: %.2f" % (sweep / one))
 if RANKS > 1:
     sys.stdout.flush()
     __builtins__.print("rank %d of %d: peak memory %.2f GB" % (RANK, RANKS, peak_gb()), flush=True)
