@@ -166,6 +166,12 @@ if(PAMTK_WRAP_PYTHON)
   set_tests_properties(python.mpi_frequency_groups PROPERTIES LABELS "python;mpi" TIMEOUT 300
     PASS_REGULAR_EXPRESSION "measured: 2 ranks" FAIL_REGULAR_EXPRESSION "Traceback;non-zero exit code"
     ENVIRONMENT "PYTHONPATH=${PAMTK_PYTHONPATH};OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+  # The distributed solve on a CI-sized body through the package, on two ranks.
+  add_test(NAME python.mpi_body COMMAND "${MPIEXEC_EXECUTABLE}" ${MPIEXEC_NUMPROC_FLAG} 2
+    --oversubscribe "${PAMTK_PYTHON_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/mpi_body.py")
+  set_tests_properties(python.mpi_body PROPERTIES LABELS "python;mpi" TIMEOUT 600
+    PASS_REGULAR_EXPRESSION "measured: 2 ranks, body" FAIL_REGULAR_EXPRESSION "Traceback;non-zero exit code"
+    ENVIRONMENT "PYTHONPATH=${PAMTK_PYTHONPATH};OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 endif()
 
 # Downstream use: pamtk installed into a prefix, a C++ project built on it by find_package(pamtk)

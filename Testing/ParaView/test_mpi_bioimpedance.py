@@ -7,7 +7,8 @@ Usage:
     mpirun -np 2 pvbatch test_mpi_bioimpedance.py PLUGIN.so DIR compare
 `write` makes DIR/bar.vtu (a bar of muscle, electrodes marked on its end cells) and
 DIR/bar_pieces.vtu (the same in four pieces) and solves the first on one rank (DIR/reference.json: Z and the potential at every point); `compare` solves the pieces on every
-rank of the job (as read, and redistributed by ParaView with ghost cells) and checks Z and the fetched fields against the reference within 1e-8, and that
+rank of the job (as read, and redistributed by ParaView with ghost cells), and the one-piece
+file, which leaves the other ranks' pieces empty, and checks Z and the fetched fields against the reference within 1e-8, and that
 the data were distributed (ParaView's ProcessIdScalars on the output). Prints "measured: N ranks" and
 exits non-zero on any mismatch.
 """
@@ -128,11 +129,12 @@ if mode == "write":
 with open(os.path.join(folder, "reference.json")) as f:
     reference = json.load(f)
 size = servermanager.ActiveConnection.GetNumberOfDataPartitions()
-for redistribute in (False, True):
-    how = "RedistributeDataSet with ghost cells" if redistribute else "the reader's pieces"
-    z, fields, used, cells = solve(pieces_path, redistribute)
-    check(used == list(range(size)), "%s: the data were not distributed over the %d ranks: pieces on %s"
-          % (how, size, used))
+for path, redistribute in ((pieces_path, False), (pieces_path, True), (mesh_path, False)):
+    how = ("RedistributeDataSet with ghost cells" if redistribute else
+           "the reader's pieces" if path == pieces_path else "one piece (the other ranks' empty)")
+    z, fields, used, cells = solve(path, redistribute)
+    expected = [0] if path == mesh_path else list(range(size))
+    check(used == expected, "%s: the data were not on ranks %s: pieces on %s" % (how, expected, used))
     check(cells >= reference["Cells"], "%s: the fetched pieces hold %d tets, the mesh %d" % (how, cells, reference["Cells"]))
     worst = max(abs(complex(*a) - complex(*b)) / abs(complex(*b)) for a, b in zip(z, reference["Z"]))
     check(len(z) == len(FREQUENCIES) and worst < 1e-8, "%s: Z differs from one rank's: %s against %s"
