@@ -686,8 +686,8 @@ ConductorSystem::ConductorSystem(std::vector<std::array<double, 3>> points,
   // with the complete electrode model; an electrode's: its points and itself), sorted, into
   // `row`, each column once (a thread's `seen` marks the columns of the row it is on): counted
   // first for the offsets, then written in place with each tet entry's slot (`seen` then holds
-  // each column's place in the row). On the paper body 1.0 + 2.1 s with a sort of every
-  // candidate and a binary search per slot; this way 0.2 + 0.3 s.
+  // each column's place in the row). On the paper body (one rank, 2 threads) 1.0 + 2.1 s with a
+  // sort of every candidate and a binary search per slot; this way 0.3 + 0.9 s.
   const int localSize = owned + this->Layout->Ghosts();
   tbb::enumerable_thread_specific<std::vector<int>> marks(
     [&] { return std::vector<int>(std::size_t(localSize), -1); });
