@@ -55,39 +55,32 @@ target_compile_definitions(pamtkBioimpedanceCoreTests PRIVATE OMPI_SKIP_MPICXX M
 target_compile_definitions(pamtkBioimpedanceCoreTests PRIVATE PAMTK_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   PAMTK_TEST_OUTPUT_DIR="${PAMTK_TEST_OUTPUT_DIR}")
 gtest_discover_tests(pamtkBioimpedanceCoreTests PROPERTIES LABELS core)
-# The distributed solve on two and three ranks (as FrequencyGroups.TwoRanks below).
-set(pamtk_rank_counts 2 3)
-set(pamtk_rank_words Two Three)
-foreach(ranks word IN ZIP_LISTS pamtk_rank_counts pamtk_rank_words)
-  set(name DistributedSolve.${word}Ranks)
+# A core test executable's gtest cases FILTER under mpirun on RANKS ranks (Open MPI as root needs
+# its two variables; more ranks than cores, --oversubscribe), passing when rank 0 prints PASS. Not
+# in the sanitizer pass (label mpi).
+function(pamtk_add_mpi_gtest name ranks executable filter pass)
   add_test(NAME ${name} COMMAND "${MPIEXEC_EXECUTABLE}" ${MPIEXEC_NUMPROC_FLAG} ${ranks}
-    --oversubscribe $<TARGET_FILE:pamtkBioimpedanceCoreTests> --gtest_filter=DistributedSolve.*)
+    --oversubscribe $<TARGET_FILE:${executable}> --gtest_filter=${filter})
   set_tests_properties(${name} PROPERTIES LABELS mpi TIMEOUT 300
     ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
-    PASS_REGULAR_EXPRESSION "measured: ${ranks} ranks"
-    FAIL_REGULAR_EXPRESSION "FAILED;non-zero exit code")
-endforeach()
+    PASS_REGULAR_EXPRESSION "${pass}" FAIL_REGULAR_EXPRESSION "FAILED;non-zero exit code")
+endfunction()
+# The distributed solve on two and three ranks.
+pamtk_add_mpi_gtest(DistributedSolve.TwoRanks 2 pamtkBioimpedanceCoreTests "DistributedSolve.*"
+  "measured: 2 ranks")
+pamtk_add_mpi_gtest(DistributedSolve.ThreeRanks 3 pamtkBioimpedanceCoreTests "DistributedSolve.*"
+  "measured: 3 ranks")
 
 add_executable(pamtkCommonCoreTests Cxx/TestCommonCores.cxx)
 target_link_libraries(pamtkCommonCoreTests PRIVATE pamtkBioimpedanceCore pamtkHemodynamicsCore
   GTest::gtest_main)
 gtest_discover_tests(pamtkCommonCoreTests PROPERTIES LABELS core)
-# The frequency groups on two ranks (Open MPI as root needs its two variables; two ranks on
-# fewer cores, --oversubscribe): one group of both ranks (the distributed solve) and one group
-# per rank. Not in the sanitizer pass (label mpi).
-add_test(NAME FrequencyGroups.TwoRanks COMMAND "${MPIEXEC_EXECUTABLE}" ${MPIEXEC_NUMPROC_FLAG} 2
-  --oversubscribe $<TARGET_FILE:pamtkCommonCoreTests> --gtest_filter=FrequencyGroups.*)
-set_tests_properties(FrequencyGroups.TwoRanks PROPERTIES LABELS mpi TIMEOUT 300
-  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
-  PASS_REGULAR_EXPRESSION "measured: 2 ranks"
-  FAIL_REGULAR_EXPRESSION "FAILED;non-zero exit code")
-# Four ranks: two groups of two, each group's frequencies solved distributed.
-add_test(NAME FrequencyGroups.FourRanks COMMAND "${MPIEXEC_EXECUTABLE}" ${MPIEXEC_NUMPROC_FLAG} 4
-  --oversubscribe $<TARGET_FILE:pamtkCommonCoreTests> --gtest_filter=FrequencyGroups.*)
-set_tests_properties(FrequencyGroups.FourRanks PROPERTIES LABELS mpi TIMEOUT 300
-  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
-  PASS_REGULAR_EXPRESSION "measured: 4 ranks, 2 groups"
-  FAIL_REGULAR_EXPRESSION "FAILED;non-zero exit code")
+# The frequency groups on two ranks (one group of both ranks, the distributed solve, and one per
+# rank) and on four (also two groups of two, each group's frequencies solved distributed).
+pamtk_add_mpi_gtest(FrequencyGroups.TwoRanks 2 pamtkCommonCoreTests "FrequencyGroups.*"
+  "measured: 2 ranks")
+pamtk_add_mpi_gtest(FrequencyGroups.FourRanks 4 pamtkCommonCoreTests "FrequencyGroups.*"
+  "measured: 4 ranks, 2 groups")
 
 add_executable(pamtkCenterlinesCoreTests Cxx/TestVoronoiCenterlinesCore.cxx)
 target_link_libraries(pamtkCenterlinesCoreTests PRIVATE pamtkCenterlinesCore GTest::gtest_main)

@@ -225,7 +225,7 @@ public:
   /**
    * How the mesh's points are split among the ranks of a distributed solve: COORDINATE_BISECTION
    * (default; recursive halving across the longest extent, 0.015 s on the paper-density body)
-   * or METIS (METIS 5.1's k-way partition of the nodal graph: a third fewer tets across ranks,
+   * or METIS (METIS 5.1's k-way partition of the nodal graph: 39% fewer tets across 2 ranks,
    * 2.0 s there). See Benchmarks/README.md.
    */
   enum PartitionMethods

@@ -415,35 +415,12 @@ ConductorSystem::ConductorSystem(std::vector<std::array<double, 3>> points,
   std::vector<int> part(std::size_t(n), 0);
   if (ranks > 1)
   {
-    int failure = 0; // 1: invalid_argument, 2: another error
-    std::string message;
+    Failure failure;
     if (rank == 0)
-      try
-      {
-        part = PartitionPoints(this->Points, this->Tets, ranks, partition);
-      }
-      catch (const std::invalid_argument& e)
-      {
-        failure = 1;
-        message = e.what();
-      }
-      catch (const std::exception& e)
-      {
-        failure = 2;
-        message = e.what();
-      }
-    group.Broadcast(&failure, sizeof failure, 0);
-    if (failure != 0)
-    {
-      int length = int(message.size());
-      group.Broadcast(&length, sizeof length, 0);
-      message.resize(std::size_t(length));
-      group.Broadcast(message.data(), length, 0);
-      if (failure == 1)
-        throw std::invalid_argument(message);
-      throw std::runtime_error(message);
-    }
-    group.Broadcast(part.data(), (long long)(sizeof(int) * part.size()), 0);
+      failure =
+        Failure::Of([&] { part = PartitionPoints(this->Points, this->Tets, ranks, partition); });
+    group.ThrowLowestFailure(failure, false);
+    group.Broadcast(part, 0);
   }
   for (int p = 0; p < n; ++p)
     if (part[std::size_t(p)] == rank)

@@ -24,12 +24,10 @@ public:
     std::shared_ptr<const ProcessGroup> group, std::vector<int> offsets, std::vector<int> ghosts);
 
   const ProcessGroup& Group() const { return *this->Ranks; }
-  const std::shared_ptr<const ProcessGroup>& SharedGroup() const { return this->Ranks; }
   int Begin() const { return this->Offsets[std::size_t(this->Ranks->Rank())]; }
   int Owned() const { return this->Offsets[std::size_t(this->Ranks->Rank()) + 1] - this->Begin(); }
   int Ghosts() const { return int(this->Ghost.size()); }
   int GlobalSize() const { return this->Offsets.back(); }
-  int Offset(int rank) const { return this->Offsets[std::size_t(rank)]; }
   /// The global row of a local index (own rows, then ghosts).
   int Global(int local) const
   {

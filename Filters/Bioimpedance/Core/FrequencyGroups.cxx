@@ -9,36 +9,11 @@
 #include <array>
 #include <stdexcept>
 #include <string>
-#include <type_traits>
 
 namespace pamtk::bioimpedance
 {
 namespace
 {
-std::string Broadcast(std::string text, int root)
-{
-  int length = int(text.size());
-  MPI_Bcast(&length, 1, MPI_INT, root, MPI_COMM_WORLD);
-  text.resize(std::size_t(length));
-  MPI_Bcast(text.data(), length, MPI_CHAR, root, MPI_COMM_WORLD);
-  return text;
-}
-
-/// A vector of plain values (doubles, complex numbers, arrays of them) from `root`, as bytes in
-/// chunks (MPI counts are ints).
-template <typename T>
-void Broadcast(std::vector<T>& values, int root)
-{
-  static_assert(std::is_trivially_copyable_v<T>);
-  long long n = static_cast<long long>(values.size());
-  MPI_Bcast(&n, 1, MPI_LONG_LONG, root, MPI_COMM_WORLD);
-  values.resize(std::size_t(n));
-  const long long bytes = n * static_cast<long long>(sizeof(T)), chunk = 1LL << 30;
-  auto* data = reinterpret_cast<char*>(values.data());
-  for (long long start = 0; start < bytes; start += chunk)
-    MPI_Bcast(data + start, int(std::min(chunk, bytes - start)), MPI_BYTE, root, MPI_COMM_WORLD);
-}
-
 /// Sizes and sums of the problem, to tell whether every rank holds the same one.
 std::array<double, 7> Signature(
   const TetMesh& mesh, const std::vector<Electrode>& electrodes, const SweepOptions& options)
@@ -72,13 +47,12 @@ std::pair<int, int> WorldRankAndSize()
 
 std::string FirstErrorOnAnyRank(const std::string& error)
 {
-  const auto [rank, size] = WorldRankAndSize();
-  int failed = error.empty() ? size : rank;
-  MPI_Allreduce(MPI_IN_PLACE, &failed, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
-  if (failed == size)
+  const auto world = ProcessGroup::World();
+  const auto [failed, failure] = world->LowestFailure({ error.empty() ? 0 : 1, error });
+  if (failed == world->Size())
     return "";
-  return "On rank " + std::to_string(failed) + " of " + std::to_string(size) + ": " +
-    Broadcast(error, failed);
+  return "On rank " + std::to_string(failed) + " of " + std::to_string(world->Size()) + ": " +
+    failure.Message;
 }
 
 SweepResult RunSweepInFrequencyGroups(const TetMesh& mesh, const std::vector<Electrode>& electrodes,
@@ -134,41 +108,18 @@ SweepResult RunSweepInFrequencyGroups(const TetMesh& mesh, const std::vector<Ele
   local.FieldFrequency = colour == owner ? field - first : 0;
   local.Group = perGroup == 1 ? ProcessGroup::Self() : ProcessGroup::Split(colour);
   SweepResult mine;
-  int kind = 0; // 1: invalid_argument, 2: another error
-  std::string message;
-  try
-  {
-    mine = RunSweep(mesh, electrodes, materials, local, progress);
-  }
-  catch (const std::invalid_argument& e)
-  {
-    kind = 1;
-    message = e.what();
-  }
-  catch (const std::exception& e)
-  {
-    kind = 2;
-    message = e.what();
-  }
-  int failed = kind != 0 ? rank : size;
-  MPI_Allreduce(MPI_IN_PLACE, &failed, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
-  if (failed < size)
-  {
-    MPI_Bcast(&kind, 1, MPI_INT, failed, MPI_COMM_WORLD);
-    message = Broadcast(message, failed);
-    message = "On rank " + std::to_string(failed) + " of " + std::to_string(size) + ": " + message;
-    if (kind == 1)
-      throw std::invalid_argument(message);
-    throw std::runtime_error(message);
-  }
+  const auto world = ProcessGroup::World();
+  world->ThrowLowestFailure(
+    Failure::Of([&] { mine = RunSweep(mesh, electrodes, materials, local, progress); }), true);
 
   // The rows of every block from its group's first rank, in rank (so frequency) order.
   SweepResult result;
   result.Pairs = mine.Pairs;
   const std::size_t pairs = result.Pairs.size(), width = 8 + 2 * pairs;
   std::vector<double> packed;
-  for (const FrequencyResult& row : leader ? mine.Rows : std::vector<FrequencyResult>{})
+  for (std::size_t k = 0; leader && k < mine.Rows.size(); ++k)
   {
+    const FrequencyResult& row = mine.Rows[k];
     packed.insert(packed.end(),
       { row.Frequency, double(row.Iterations), double(static_cast<int>(row.Method)), row.Residual,
         row.GroundCurrent, row.AssemblySeconds, row.PreconditionerSeconds, row.SolveSeconds });
@@ -211,10 +162,10 @@ SweepResult RunSweepInFrequencyGroups(const TetMesh& mesh, const std::vector<Ele
     result.FieldConductivity = std::move(mine.FieldConductivity);
   }
   FieldSolution& f = result.Field;
-  Broadcast(f.Potential, source);
-  Broadcast(f.ElectrodePotential, source);
-  Broadcast(f.Current, source);
-  Broadcast(result.FieldConductivity, source);
+  world->Broadcast(f.Potential, source);
+  world->Broadcast(f.ElectrodePotential, source);
+  world->Broadcast(f.Current, source);
+  world->Broadcast(result.FieldConductivity, source);
   const FrequencyResult& solved = result.Rows[std::size_t(field)];
   f.RelativeResidual = solved.Residual;
   f.Iterations = solved.Iterations;
@@ -226,7 +177,7 @@ SweepResult RunSweepInFrequencyGroups(const TetMesh& mesh, const std::vector<Ele
   result.Ground = mine.Ground;
   result.ElectrodeArea = mine.ElectrodeArea;
   result.SetupSeconds = mine.SetupSeconds;
-  MPI_Allreduce(MPI_IN_PLACE, &result.SetupSeconds, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+  result.SetupSeconds = world->Max(result.SetupSeconds);
   return result;
 }
 }

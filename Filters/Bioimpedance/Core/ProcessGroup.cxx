@@ -74,34 +74,6 @@ std::complex<double> ProcessGroup::Sum(std::complex<double> value) const
   return { parts[0], parts[1] };
 }
 
-int ProcessGroup::Min(int value) const
-{
-  if (this->Ranks > 1)
-    MPI_Allreduce(MPI_IN_PLACE, &value, 1, MPI_INT, MPI_MIN, this->Comm);
-  return value;
-}
-
-int ProcessGroup::Max(int value) const
-{
-  if (this->Ranks > 1)
-    MPI_Allreduce(MPI_IN_PLACE, &value, 1, MPI_INT, MPI_MAX, this->Comm);
-  return value;
-}
-
-double ProcessGroup::Min(double value) const
-{
-  if (this->Ranks > 1)
-    MPI_Allreduce(MPI_IN_PLACE, &value, 1, MPI_DOUBLE, MPI_MIN, this->Comm);
-  return value;
-}
-
-double ProcessGroup::Max(double value) const
-{
-  if (this->Ranks > 1)
-    MPI_Allreduce(MPI_IN_PLACE, &value, 1, MPI_DOUBLE, MPI_MAX, this->Comm);
-  return value;
-}
-
 void ProcessGroup::Broadcast(void* data, long long bytes, int root) const
 {
   if (this->Ranks == 1)
@@ -110,5 +82,31 @@ void ProcessGroup::Broadcast(void* data, long long bytes, int root) const
   auto* at = static_cast<char*>(data);
   for (long long start = 0; start < bytes; start += chunk)
     MPI_Bcast(at + start, int(std::min(chunk, bytes - start)), MPI_BYTE, root, this->Comm);
+}
+
+std::pair<int, Failure> ProcessGroup::LowestFailure(const Failure& mine) const
+{
+  const int failed = this->Min(mine.Kind != 0 ? this->MyRank : this->Ranks);
+  if (failed == this->Ranks)
+    return { failed, {} };
+  Failure shared = mine;
+  this->Broadcast(&shared.Kind, sizeof shared.Kind, failed);
+  std::vector<char> text(shared.Message.begin(), shared.Message.end());
+  this->Broadcast(text, failed);
+  shared.Message.assign(text.begin(), text.end());
+  return { failed, shared };
+}
+
+void ProcessGroup::ThrowLowestFailure(const Failure& mine, bool namingRank) const
+{
+  const auto [failed, failure] = this->LowestFailure(mine);
+  if (failed == this->Ranks)
+    return;
+  const std::string message = namingRank ? "On rank " + std::to_string(failed) + " of " +
+      std::to_string(this->Ranks) + ": " + failure.Message
+                                         : failure.Message;
+  if (failure.Kind == 1)
+    throw std::invalid_argument(message);
+  throw std::runtime_error(message);
 }
 }

@@ -10,10 +10,40 @@
 
 #include <complex>
 #include <memory>
+#include <stdexcept>
+#include <string>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace pamtk::bioimpedance
 {
+/// An error a rank met, to be shared with the others before they enter a collective call.
+struct Failure
+{
+  int Kind = 0; ///< 0: none, 1: std::invalid_argument, 2: another error
+  std::string Message;
+
+  /// Runs f, keeping what it throws.
+  template <typename F>
+  static Failure Of(F&& f)
+  {
+    try
+    {
+      f();
+    }
+    catch (const std::invalid_argument& e)
+    {
+      return { 1, e.what() };
+    }
+    catch (const std::exception& e)
+    {
+      return { 2, e.what() };
+    }
+    return {};
+  }
+};
+
 class ProcessGroup
 {
 public:
@@ -39,14 +69,37 @@ public:
   /// values[i] summed over the ranks, in place.
   void Sum(double* values, int count) const;
   /// The smallest and largest value over the ranks (exact, so the same on every rank).
-  int Min(int value) const;
-  int Max(int value) const;
-  double Min(double value) const;
-  double Max(double value) const;
+  int Min(int value) const { return this->Extreme(value, MPI_INT, MPI_MIN); }
+  int Max(int value) const { return this->Extreme(value, MPI_INT, MPI_MAX); }
+  double Min(double value) const { return this->Extreme(value, MPI_DOUBLE, MPI_MIN); }
+  double Max(double value) const { return this->Extreme(value, MPI_DOUBLE, MPI_MAX); }
   /// `bytes` bytes at `data` from `root` to every rank (in chunks: MPI counts are ints).
   void Broadcast(void* data, long long bytes, int root) const;
+  /// A vector of plain values (its size too) from `root` to every rank.
+  template <typename T>
+  void Broadcast(std::vector<T>& values, int root) const
+  {
+    static_assert(std::is_trivially_copyable_v<T>);
+    long long n = static_cast<long long>(values.size());
+    this->Broadcast(&n, sizeof n, root);
+    values.resize(std::size_t(n));
+    this->Broadcast(values.data(), n * static_cast<long long>(sizeof(T)), root);
+  }
+  /// The lowest rank whose `mine` is set and its failure, on every rank (Size() and none when no
+  /// rank failed).
+  std::pair<int, Failure> LowestFailure(const Failure& mine) const;
+  /// Throws the lowest failing rank's error on every rank, of its type, prefixed "On rank r of
+  /// N: " when namingRank; returns when no rank failed.
+  void ThrowLowestFailure(const Failure& mine, bool namingRank) const;
 
 private:
+  template <typename T>
+  T Extreme(T value, MPI_Datatype type, MPI_Op op) const
+  {
+    if (this->Ranks > 1)
+      MPI_Allreduce(MPI_IN_PLACE, &value, 1, type, op, this->Comm);
+    return value;
+  }
   ProcessGroup(MPI_Comm comm, bool owned);
   MPI_Comm Comm;
   bool Owned; ///< freed at destruction (a split)
