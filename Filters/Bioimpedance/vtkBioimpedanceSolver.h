@@ -185,8 +185,9 @@ public:
   ///@}
   ///@{
   /** The relative residual tolerance (default 1e-10: the iteration's own residual estimate;
-   * the recomputed |f - K U| / |f| is reported and accepted within 100x of it, rounding
-   * bounding it at about 4e-10 on the reference body) and the iteration limit (default 500). */
+   * the recomputed |f - K U| / |f| is reported and accepted within 100x of it or at the
+   * rounding floor eps (| |K| |U| | + |f|) / |f|, rounding bounding it at about 4e-10 on the
+   * reference body at 50 kHz and 1e-8 at 1 kHz) and the iteration limit (default 500). */
   vtkSetClampMacro(Tolerance, double, 1e-16, 1e-2);
   vtkGetMacro(Tolerance, double);
   vtkSetClampMacro(MaxIterations, int, 1, 100000);

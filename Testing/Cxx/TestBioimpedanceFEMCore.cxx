@@ -530,6 +530,38 @@ TEST(BioimpedanceFEM, PresbGmresAgreesWithCocgAndFallsBackForNegativeImaginaryPa
   EXPECT_EQ(system.Solve(inductive, in).Method, KrylovMethod::Cocg);
 }
 
+TEST(BioimpedanceFEM, GmresAcceptsTheRoundingFloorOfTheResidual)
+{
+  // Muscle in dry skin at 1 kHz, asked for 1e-14: below what f - K u can be computed to (eps
+  // | |K| |u| | / |f|, the skin's tiny conductivity making |u| large), so GMRES-PRESB's estimate
+  // reaches the tolerance and the recomputed residual cannot. It is accepted there, at the
+  // rounding floor, instead of restarting until MaxIterations; Z is the usual tolerance's.
+  const auto tissues =
+    ReadColeColeTable(PAMTK_SOURCE_DIR "/Filters/Bioimpedance/Data/gabriel1996_colecole.tsv");
+  const double a = 0.01, c = 0.02, b = 0.04, f = 1e3;
+  const Complex s1 = ComplexConductivity(tissues.at("Muscle"), f);
+  const Complex s2 = ComplexConductivity(tissues.at("Skin (Dry)"), f);
+  std::vector<Electrode> e;
+  const ConductorMesh m = Spheres(a, c, b, 3, 8, s1, s2, e);
+  const Injection in;
+  ConductorSystem usual(m.Points, m.Tets, e);
+  const FieldSolution reference = usual.Solve(m.Conductivity, in);
+  ConductorSystem system(m.Points, m.Tets, e);
+  SolverOptions tight;
+  tight.Tolerance = 1e-14;
+  tight.MaxIterations = 200;
+  const FieldSolution s = system.Solve(m.Conductivity, in, tight);
+  std::cout << "measured: residual " << s.RelativeResidual << " after " << s.Iterations
+            << " iterations (at the usual tolerance " << reference.RelativeResidual << ", "
+            << reference.Iterations << ")\n";
+  EXPECT_EQ(s.Method, KrylovMethod::PresbGmres);
+  EXPECT_GT(s.RelativeResidual, 100 * tight.Tolerance); // accepted at the floor
+  EXPECT_LT(s.RelativeResidual, 1e-9);
+  EXPECT_LT(s.Iterations, tight.MaxIterations);
+  EXPECT_LT(
+    std::abs(TransferImpedance(s, 0, 1, in) / TransferImpedance(reference, 0, 1, in) - 1.0), 1e-8);
+}
+
 TEST(BioimpedanceFEM, ReciprocityOfFourElectrodes)
 {
   // Four electrodes in a line on one side of a bar (one mesh cell apart): swapping the current

@@ -109,6 +109,51 @@ TEST(CommonConversion, ReadErrorsNameTheCell)
   EXPECT_NE(error.find("no cells"), std::string::npos);
 }
 
+TEST(CommonConversion, ReadsEveryStorageAlike)
+{
+  // Float points and 32-bit cell arrays (as XML readers give them) read as doubles and 64 bits.
+  auto reference = TwoTets();
+  pamtk::TetMesh expected, mesh;
+  std::string error;
+  ASSERT_TRUE(pamtk::ReadTetMesh(reference, expected, error)) << error;
+  auto g = TwoTets();
+  vtkNew<vtkPoints> asFloat;
+  asFloat->SetDataTypeToFloat();
+  for (vtkIdType p = 0; p < g->GetNumberOfPoints(); ++p)
+    asFloat->InsertNextPoint(g->GetPoint(p));
+  g->SetPoints(asFloat);
+  vtkNew<vtkCellArray> cells32;
+  cells32->DeepCopy(g->GetCells());
+  ASSERT_TRUE(cells32->ConvertTo32BitStorage());
+  ASSERT_FALSE(cells32->IsStorage64Bit());
+  g->SetCells(VTK_TETRA, cells32);
+  ASSERT_EQ(g->GetPoints()->GetDataType(), VTK_FLOAT);
+  ASSERT_TRUE(pamtk::ReadTetMesh(g, mesh, error)) << error;
+  EXPECT_EQ(mesh.Tets, expected.Tets);
+  EXPECT_EQ(mesh.Points, expected.Points); // the corners are exact in float
+  EXPECT_EQ(mesh.Materials, expected.Materials);
+
+  // Broken cell arrays: a point id outside the points, a tetrahedron of three points.
+  {
+    auto bad = TwoTets();
+    const vtkIdType ids[4] = { 0, 1, 2, 9 };
+    bad->InsertNextCell(VTK_TETRA, 4, ids);
+    vtkIntArray::SafeDownCast(bad->GetCellData()->GetArray("Material"))->InsertNextValue(1);
+    EXPECT_FALSE(pamtk::ReadTetMesh(bad, mesh, error));
+    EXPECT_NE(
+      error.find("Cell 2 has the point id 9, outside the input's 5 points"), std::string::npos)
+      << error;
+  }
+  {
+    auto bad = TwoTets();
+    const vtkIdType ids[3] = { 0, 1, 2 };
+    bad->InsertNextCell(VTK_TETRA, 3, ids);
+    vtkIntArray::SafeDownCast(bad->GetCellData()->GetArray("Material"))->InsertNextValue(1);
+    EXPECT_FALSE(pamtk::ReadTetMesh(bad, mesh, error));
+    EXPECT_NE(error.find("Cell 2 is a tetrahedron of 3 points"), std::string::npos) << error;
+  }
+}
+
 TEST(CommonConversion, WriteRoundTripAndImageGrids)
 {
   auto g = TwoTets();

@@ -1,22 +1,27 @@
 // The shared core layer and the cores' new steps against known answers: Common/Core's grid,
-// tet measure and vectors; the bioimpedance sweep (ImpedanceSweep.h) on a bar whose impedance
-// is L / (C A) exactly for P1, its material and electrode steps and their errors; the graph ->
-// network step of the hemodynamics core (GraphNetwork.h): lengths, Moens-Korteweg wave speed,
-// the Young-Tsai stenosis loss, inlets, outlets and junctions.
+// tet measure, vectors and large arrays; the bioimpedance sweep (ImpedanceSweep.h) on a bar whose
+// impedance is L / (C A) exactly for P1, its material and electrode steps and their errors; the
+// graph -> network step of the hemodynamics core (GraphNetwork.h): lengths, Moens-Korteweg wave
+// speed, the Young-Tsai stenosis loss, inlets, outlets and junctions.
 #include "BodyParts.h"
 #include "ElectrodeTissues.h"
 #include "FrequencyGroups.h"
 #include "GraphNetwork.h"
 #include "ImageGrid.h"
 #include "ImpedanceSweep.h"
+#include "LargeArrays.h"
 #include "PhysicalConstants.h"
 #include "TetMesh.h"
 
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <cmath>
+#include <cstdint>
+#include <fstream>
 #include <iostream>
 #include <map>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -108,6 +113,73 @@ TEST(CommonCore, TetMeasureAndConstants)
   EXPECT_EQ(pamtk::DefaultBodyPartBorders[3], 0.530);
   EXPECT_STREQ(pamtk::DefaultBodyPartNames[3], "Pelvis");
   EXPECT_STREQ(pamtk::ElectrodeGel.Name, "Electrode Gel");
+}
+
+namespace
+{
+/// The VmFlags of the mapping holding `address` (/proc/self/smaps), "" where there is none.
+std::string MappingFlags(const void* address)
+{
+  std::ifstream smaps("/proc/self/smaps");
+  const auto at = reinterpret_cast<std::uintptr_t>(address);
+  bool inside = false;
+  for (std::string line; std::getline(smaps, line);)
+  {
+    std::uintptr_t begin = 0, end = 0;
+    char dash = 0;
+    std::istringstream range(line);
+    if (std::isxdigit(static_cast<unsigned char>(line[0])) &&
+      (range >> std::hex >> begin >> dash >> end) && dash == '-')
+      inside = begin <= at && at < end;
+    else if (inside && line.rfind("VmFlags:", 0) == 0)
+      return line;
+  }
+  return "";
+}
+
+/// Whether the kernel gives huge pages on request (Debian: "always [madvise] never").
+bool HugePagesOnRequest()
+{
+  std::ifstream setting("/sys/kernel/mm/transparent_hugepage/enabled");
+  std::string text;
+  std::getline(setting, text);
+  return text.find("[madvise]") != std::string::npos || text.find("[always]") != std::string::npos;
+}
+}
+
+TEST(CommonCore, LargeArraysHoldTheValuesAndAskForHugePages)
+{
+  const std::size_t small = 1000, large = (std::size_t(64) << 20) / sizeof(double);
+  for (std::size_t n : { small, large })
+  {
+    auto v = pamtk::LargeVector<double>(n, 2.5);
+    ASSERT_EQ(v.size(), n);
+    EXPECT_EQ(v.front(), 2.5);
+    EXPECT_EQ(v.back(), 2.5);
+    v[n / 2] = -1.0;
+    const auto copy = pamtk::LargeCopy(v);
+    EXPECT_EQ(copy, v);
+    // Room already held is reused (its pages are touched): assign's semantics.
+    const double* before = v.data();
+    pamtk::AssignLarge(v, n / 2, 7.0);
+    EXPECT_EQ(v.data(), before);
+    EXPECT_EQ(v.size(), n / 2);
+    EXPECT_EQ(v.back(), 7.0);
+    std::vector<int> filled{ 1, 2, 3 };
+    pamtk::ReserveLarge(filled, n);
+    EXPECT_GE(filled.capacity(), n);
+    EXPECT_EQ(filled, (std::vector<int>{ 1, 2, 3 }));
+  }
+  if (!HugePagesOnRequest())
+  {
+    std::cout << "transparent huge pages are off on this kernel: only the values checked\n";
+    return;
+  }
+  // The advice is on the mapping ("hg" in its VmFlags), whether or not the kernel then finds free
+  // huge pages.
+  const auto v = pamtk::LargeVector<double>(large);
+  EXPECT_NE(MappingFlags(v.data() + large / 2).find(" hg"), std::string::npos)
+    << MappingFlags(v.data() + large / 2);
 }
 
 TEST(ImpedanceSweep, BarImpedanceIsLOverCAAtEveryFrequency)

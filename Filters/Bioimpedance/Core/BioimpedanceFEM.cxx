@@ -1,6 +1,7 @@
 #include "BioimpedanceFEM.h"
 
 #include "DistributedRows.h"
+#include "LargeArrays.h"
 #include "MeshPartition.h"
 #include "ProcessGroup.h"
 
@@ -15,6 +16,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <numeric>
 #include <sstream>
 #include <stdexcept>
@@ -93,24 +95,95 @@ T Sum(std::size_t n, F&& term)
     [](T a, T b) { return a + b; });
 }
 
+/// The vector kernels below read complex vectors as arrays of 2n doubles (std::complex's
+/// array-oriented access, [complex.numbers] 4) and keep four partial sums: four independent
+/// additions per step instead of one chain bound by the adder's latency (the sums are in a fixed
+/// order, so the same bits on any thread count).
+
+/// sum over the doubles [begin, end) of x[i] y[i].
+double DotOfDoubles(const double* x, const double* y, std::size_t begin, std::size_t end)
+{
+  double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
+  std::size_t i = begin;
+  for (; i + 4 <= end; i += 4)
+  {
+    s0 += x[i] * y[i];
+    s1 += x[i + 1] * y[i + 1];
+    s2 += x[i + 2] * y[i + 2];
+    s3 += x[i + 3] * y[i + 3];
+  }
+  for (; i < end; ++i)
+    s0 += x[i] * y[i];
+  return (s0 + s1) + (s2 + s3);
+}
+
+const double* Doubles(const std::vector<Complex>& v)
+{
+  return reinterpret_cast<const double*>(v.data());
+}
+
+double* Doubles(std::vector<Complex>& v)
+{
+  return reinterpret_cast<double*>(v.data());
+}
+
+/// sum over the entries [begin, end) of Re(conj(a) b) = Re a Re b + Im a Im b.
+double RealDotRange(
+  const std::vector<Complex>& a, const std::vector<Complex>& b, std::size_t begin, std::size_t end)
+{
+  return DotOfDoubles(Doubles(a), Doubles(b), 2 * begin, 2 * end);
+}
+
+/// Chunks of [0, n) in a fixed split, summed in a fixed order (the split does not depend on the
+/// threads).
+template <typename T, typename F>
+T SumOfChunks(std::size_t n, F&& chunk)
+{
+  return tbb::parallel_deterministic_reduce(
+    tbb::blocked_range<std::size_t>(0, n, 4096), T(0),
+    [&](const tbb::blocked_range<std::size_t>& r, T s) { return s + chunk(r.begin(), r.end()); },
+    [](T a, T b) { return a + b; });
+}
+
+/// Parallel loop over chunks [begin, end) of [0, n).
+template <typename F>
+void ForEachChunk(std::size_t n, F&& f)
+{
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 4096),
+    [&](const tbb::blocked_range<std::size_t>& r) { f(r.begin(), r.end()); });
+}
+
 /// Complex symmetric products without conjugation (COCG's bilinear form), over every rank's rows.
 Complex Dot(const ProcessGroup& group, const std::vector<Complex>& a, const std::vector<Complex>& b)
 {
-  return group.Sum(Sum<Complex>(a.size(), [&](std::size_t i) { return a[i] * b[i]; }));
-}
-
-double Norm(const ProcessGroup& group, const std::vector<Complex>& a)
-{
-  return std::sqrt(
-    group.Sum(Sum<double>(a.size(), [&](std::size_t i) { return std::norm(a[i]); })));
+  return group.Sum(SumOfChunks<Complex>(a.size(),
+    [&](std::size_t begin, std::size_t end)
+    {
+      // Re: Re a Re b - Im a Im b; Im: Re a Im b + Im a Re b; two partial sums of each.
+      double re0 = 0.0, re1 = 0.0, im0 = 0.0, im1 = 0.0;
+      for (std::size_t i = begin; i < end; ++i)
+      {
+        const double ar = a[i].real(), ai = a[i].imag(), br = b[i].real(), bi = b[i].imag();
+        re0 += ar * br;
+        re1 -= ai * bi;
+        im0 += ar * bi;
+        im1 += ai * br;
+      }
+      return Complex(re0 + re1, im0 + im1);
+    }));
 }
 
 /// The real inner product of the block form: sum Re(conj(a) b) over both halves.
 double RealDot(
   const ProcessGroup& group, const std::vector<Complex>& a, const std::vector<Complex>& b)
 {
-  return group.Sum(Sum<double>(a.size(),
-    [&](std::size_t i) { return a[i].real() * b[i].real() + a[i].imag() * b[i].imag(); }));
+  return group.Sum(SumOfChunks<double>(
+    a.size(), [&](std::size_t begin, std::size_t end) { return RealDotRange(a, b, begin, end); }));
+}
+
+double Norm(const ProcessGroup& group, const std::vector<Complex>& a)
+{
+  return std::sqrt(RealDot(group, a, a));
 }
 
 /// Products with K on this rank's rows: a vector holds the rank's own rows, and the ghosts its
@@ -131,28 +204,64 @@ public:
   /// y = K x.
   void operator()(const std::vector<Complex>& x, std::vector<Complex>& y) const
   {
+    // In real arithmetic, (a + jb)(c + jd) = (ac - bd) + j(ad + bc) in four partial sums:
+    // std::complex's product checks every entry for NaN (C99 Annex G), and one sum per part is
+    // bound by the adder's latency (3.2 ns per entry on the paper body, 1.7 ns this way).
     const Complex* in = this->Extend(x.data(), this->Extended);
+    const double* k = reinterpret_cast<const double*>(this->K.data());
+    const double* v = reinterpret_cast<const double*>(in);
     ForEach(std::size_t(this->Pattern.Size),
       [&](std::size_t i)
       {
-        Complex s = 0.0;
+        double re0 = 0.0, re1 = 0.0, im0 = 0.0, im1 = 0.0;
         for (int e = this->Pattern.RowStart[i]; e < this->Pattern.RowStart[i + 1]; ++e)
-          s += this->K[std::size_t(e)] * in[this->Pattern.Column[std::size_t(e)]];
-        y[i] = s;
+        {
+          const double a = k[2 * e], b = k[2 * e + 1];
+          const std::size_t c = 2 * std::size_t(this->Pattern.Column[std::size_t(e)]);
+          re0 += a * v[c];
+          re1 -= b * v[c + 1];
+          im0 += a * v[c + 1];
+          im1 += b * v[c];
+        }
+        y[i] = Complex(re0 + re1, im0 + im1);
       });
+  }
+
+  /// | |K| |x| | over every rank's rows (entrywise moduli): the scale of the rounding in K x.
+  double AbsoluteProductNorm(const std::vector<Complex>& x) const
+  {
+    const Complex* in = this->Extend(x.data(), this->Extended);
+    return std::sqrt(this->Group().Sum(Sum<double>(std::size_t(this->Pattern.Size),
+      [&](std::size_t i)
+      {
+        double s = 0.0;
+        for (int e = this->Pattern.RowStart[i]; e < this->Pattern.RowStart[i + 1]; ++e)
+          s +=
+            std::abs(this->K[std::size_t(e)]) * std::abs(in[this->Pattern.Column[std::size_t(e)]]);
+        return s * s;
+      })));
   }
 
   /// y = (Im K) x for a real x.
   void Imaginary(const double* x, double* y) const
   {
     const double* in = this->Extend(x, this->ExtendedReal);
+    const double* k = reinterpret_cast<const double*>(this->K.data());
     ForEach(std::size_t(this->Pattern.Size),
       [&](std::size_t i)
       {
-        double s = 0.0;
-        for (int e = this->Pattern.RowStart[i]; e < this->Pattern.RowStart[i + 1]; ++e)
-          s += this->K[std::size_t(e)].imag() * in[this->Pattern.Column[std::size_t(e)]];
-        y[i] = s;
+        // Two partial sums (the even and odd entries), as operator() does.
+        double s0 = 0.0, s1 = 0.0;
+        int e = this->Pattern.RowStart[i];
+        const int end = this->Pattern.RowStart[i + 1];
+        for (; e + 1 < end; e += 2)
+        {
+          s0 += k[2 * e + 1] * in[this->Pattern.Column[std::size_t(e)]];
+          s1 += k[2 * e + 3] * in[this->Pattern.Column[std::size_t(e) + 1]];
+        }
+        if (e < end)
+          s0 += k[2 * e + 1] * in[this->Pattern.Column[std::size_t(e)]];
+        y[i] = s0 + s1;
       });
   }
 
@@ -162,7 +271,7 @@ private:
   {
     if (this->Rows.Ghosts() == 0)
       return x;
-    extended.resize(std::size_t(this->Rows.Owned() + this->Rows.Ghosts()));
+    AssignLarge(extended, std::size_t(this->Rows.Owned() + this->Rows.Ghosts()));
     std::copy(x, x + this->Rows.Owned(), extended.begin());
     this->Rows.Exchange(extended.data());
     return extended.data();
@@ -216,13 +325,7 @@ Eigen::VectorXd Projections(const ProcessGroup& group, const std::vector<std::ve
     [&](const tbb::blocked_range<std::size_t>& r, Eigen::VectorXd h)
     {
       for (int i = 0; i < count; ++i)
-      {
-        const auto& v = V[std::size_t(i)];
-        double sum = 0.0;
-        for (std::size_t q = r.begin(); q < r.end(); ++q)
-          sum += v[q].real() * w[q].real() + v[q].imag() * w[q].imag();
-        h[i] += sum;
-      }
+        h[i] += RealDotRange(V[std::size_t(i)], w, r.begin(), r.end());
       return h;
     },
     [](const Eigen::VectorXd& a, const Eigen::VectorXd& b) -> Eigen::VectorXd { return a + b; });
@@ -244,8 +347,10 @@ KrylovResult Cocg(const Product& K, const AlgebraicMultigrid& amg, const std::ve
 {
   const ProcessGroup& group = K.Group();
   const std::size_t size = f.size();
-  std::vector<Complex> r(size), z(size), p(size), q(size);
-  std::vector<double> re(size), im(size), out(size);
+  std::vector<Complex> r = LargeVector<Complex>(size), z = LargeVector<Complex>(size),
+                       p = LargeVector<Complex>(size), q = LargeVector<Complex>(size);
+  std::vector<double> re = LargeVector<double>(size), im = LargeVector<double>(size),
+                      out = LargeVector<double>(size);
   K(u, q);
   ForEach(size, [&](std::size_t i) { r[i] = f[i] - q[i]; });
   const double fNorm = Norm(group, f);
@@ -286,9 +391,19 @@ KrylovResult Cocg(const Product& K, const AlgebraicMultigrid& amg, const std::ve
 
 /// GMRES's residual estimate reaches Tolerance; the residual recomputed from u then carries
 /// rounding (on the reference body it stalls at about 4e-10 |f|, the entries of K spanning
-/// the tissues' conductivities): it is accepted within this factor of the tolerance, and
-/// otherwise GMRES restarts from it.
+/// the tissues' conductivities): it is accepted within this factor of the tolerance, or at the
+/// rounding floor of f - K u (below), and otherwise GMRES restarts from it.
 constexpr double AttainableFactor = 100.0;
+
+/// The relative residual below which f - K u cannot be computed: eps (| |K| |u| | + |f|) / |f|,
+/// the normwise backward error at unit roundoff (where LAPACK's iterative refinement, xGERFS,
+/// stops too). On the reference body at 1 kHz | |K| |u| | / |f| = 1.1e8, so the floor is 2.4e-8,
+/// above AttainableFactor x 1e-10: GMRES's restarts there left the recomputed residual at 0.9 -
+/// 1.4e-8 each, and whether one came under 1e-8 decided between 35 and 78 iterations.
+double RoundingFloor(const Product& K, const std::vector<Complex>& u, double fNorm)
+{
+  return std::numeric_limits<double>::epsilon() * (K.AbsoluteProductNorm(u) + fNorm) / fNorm;
+}
 
 /// Restarted GMRES (right preconditioned, flexible form: the preconditioned vectors are kept)
 /// on the real block form of K u = f, stored as complex vectors. u holds the initial guess.
@@ -299,8 +414,9 @@ KrylovResult PresbGmres(const Product& K, const AlgebraicMultigrid& amg,
   const ProcessGroup& group = K.Group();
   const std::size_t n = f.size();
   const double fNorm = std::sqrt(RealDot(group, f, f));
-  std::vector<Complex> r(n), w(n);
-  std::vector<double> a(n), t(n), s(n);
+  std::vector<Complex> r = LargeVector<Complex>(n), w = LargeVector<Complex>(n);
+  std::vector<double> a = LargeVector<double>(n), t = LargeVector<double>(n),
+                      s = LargeVector<double>(n);
   auto trueResidual = [&]()
   {
     K(u, w);
@@ -318,7 +434,8 @@ KrylovResult PresbGmres(const Product& K, const AlgebraicMultigrid& amg,
   std::vector<double> cs(static_cast<std::size_t>(m)), sn(static_cast<std::size_t>(m));
   while (!result.Converged && result.Iterations < maxIterations)
   {
-    V.assign(1, std::vector<Complex>(n));
+    V.clear();
+    V.push_back(LargeVector<Complex>(n));
     ForEach(n, [&](std::size_t i) { V[0][i] = r[i] / beta; });
     Z.clear();
     Eigen::VectorXd g = Eigen::VectorXd::Zero(m + 1);
@@ -326,7 +443,7 @@ KrylovResult PresbGmres(const Product& K, const AlgebraicMultigrid& amg,
     int j = 0;
     for (; j < m && result.Iterations < maxIterations; ++j)
     {
-      Z.emplace_back(n);
+      Z.push_back(LargeVector<Complex>(n));
       PresbPrecondition(amg, K, V[std::size_t(j)], Z.back(), a, t, s);
       K(Z.back(), w);
       ++result.Iterations;
@@ -337,13 +454,19 @@ KrylovResult PresbGmres(const Product& K, const AlgebraicMultigrid& amg,
       {
         const Eigen::VectorXd h = Projections(group, V, j + 1, w);
         H.col(j).head(j + 1) += h;
-        ForEach(n,
-          [&](std::size_t q)
+        // w -= V h, a chunk of w at a time (it stays in cache while each basis vector streams
+        // by; every entry sees the subtractions in the order i = 0, 1, ...).
+        ForEachChunk(n,
+          [&](std::size_t begin, std::size_t end)
           {
-            Complex x = w[q];
+            double* x = Doubles(w);
             for (int i = 0; i <= j; ++i)
-              x -= h[i] * V[std::size_t(i)][q];
-            w[q] = x;
+            {
+              const double* v = Doubles(V[std::size_t(i)]);
+              const double c = h[i];
+              for (std::size_t q = 2 * begin; q < 2 * end; ++q)
+                x[q] -= c * v[q];
+            }
           });
         const double after = std::sqrt(RealDot(group, w, w));
         H(j + 1, j) = after;
@@ -374,17 +497,28 @@ KrylovResult PresbGmres(const Product& K, const AlgebraicMultigrid& amg,
         ++j;
         break;
       }
-      V.emplace_back(n);
+      V.push_back(LargeVector<Complex>(n));
       ForEach(n, [&](std::size_t q) { V.back()[q] = w[q] / next; });
     }
     // u += Z y with H y = g (upper triangular j x j).
     const Eigen::VectorXd y = H.topLeftCorner(j, j).triangularView<Eigen::Upper>().solve(g.head(j));
-    for (int i = 0; i < j; ++i)
-      ForEach(n, [&](std::size_t q) { u[q] += y[i] * Z[std::size_t(i)][q]; });
+    ForEachChunk(n,
+      [&](std::size_t begin, std::size_t end)
+      {
+        double* x = Doubles(u);
+        for (int i = 0; i < j; ++i)
+        {
+          const double* z = Doubles(Z[std::size_t(i)]);
+          for (std::size_t q = 2 * begin; q < 2 * end; ++q)
+            x[q] += y[i] * z[q];
+        }
+      });
     H.setZero();
     beta = trueResidual();
     result.Residual = beta / fNorm;
-    result.Converged = estimate <= tolerance && result.Residual <= AttainableFactor * tolerance;
+    result.Converged = estimate <= tolerance &&
+      (result.Residual <= AttainableFactor * tolerance ||
+        result.Residual <= RoundingFloor(K, u, fNorm));
   }
   return result;
 }
@@ -412,7 +546,7 @@ ConductorSystem::ConductorSystem(std::vector<std::array<double, 3>> points,
   // same for every rank, and its failure every rank's).
   const ProcessGroup& group = *this->Group;
   const int ranks = group.Size(), rank = group.Rank();
-  std::vector<int> part(std::size_t(n), 0);
+  std::vector<int> part = LargeVector<int>(std::size_t(n), 0);
   if (ranks > 1)
   {
     Failure failure;
@@ -425,6 +559,7 @@ ConductorSystem::ConductorSystem(std::vector<std::array<double, 3>> points,
   for (int p = 0; p < n; ++p)
     if (part[std::size_t(p)] == rank)
       this->OwnedPoints.push_back(p);
+  ReserveLarge(this->LocalTets, this->Tets.size()); // untouched room costs no memory
   for (std::size_t t = 0; t < this->Tets.size(); ++t)
     for (int v : this->Tets[t])
       if (part[std::size_t(v)] == rank)
@@ -434,8 +569,8 @@ ConductorSystem::ConductorSystem(std::vector<std::array<double, 3>> points,
       }
   // Each tet's V grad(phi_a) . grad(phi_b), a <= b (10 values), kept for every assembly: the
   // tets of the rank's rows (every tet is some rank's, so the first bad one is found).
-  this->Local.resize(this->LocalTets.size());
-  std::vector<char> bad(this->LocalTets.size(), 0);
+  AssignLarge(this->Local, this->LocalTets.size());
+  std::vector<char> bad = LargeVector<char>(this->LocalTets.size(), 0);
   ForEach(this->LocalTets.size(),
     [&](std::size_t l)
     {
@@ -647,7 +782,7 @@ ConductorSystem::ConductorSystem(std::vector<std::array<double, 3>> points,
       if (part[std::size_t(v)] == rank)
         ++this->TetStart[std::size_t(this->LocalIndex[std::size_t(v)]) + 1];
   std::partial_sum(this->TetStart.begin(), this->TetStart.end(), this->TetStart.begin());
-  this->TetOfVertex.resize(std::size_t(this->TetStart.back()));
+  AssignLarge(this->TetOfVertex, std::size_t(this->TetStart.back()));
   {
     std::vector<int> fill(this->TetStart.begin(), this->TetStart.end() - 1);
     for (std::size_t l = 0; l < this->LocalTets.size(); ++l)
@@ -709,12 +844,12 @@ ConductorSystem::ConductorSystem(std::vector<std::array<double, 3>> points,
     });
   std::partial_sum(
     this->Pattern.RowStart.begin(), this->Pattern.RowStart.end(), this->Pattern.RowStart.begin());
-  this->Pattern.Column.resize(std::size_t(this->Pattern.RowStart.back()));
+  AssignLarge(this->Pattern.Column, std::size_t(this->Pattern.RowStart.back()));
   for (auto& seen : marks)
     std::fill(seen.begin(), seen.end(), -1);
   // Where each tet's entry (its vertex a's row, vertex b's column) goes, found once for every
   // assembly of a sweep (-1: the ground's column, dropped).
-  this->Slots.resize(4 * this->TetOfVertex.size());
+  AssignLarge(this->Slots, 4 * this->TetOfVertex.size());
   ForEach(std::size_t(owned),
     [&](std::size_t i)
     {
@@ -756,9 +891,9 @@ void ConductorSystem::Assemble(const std::vector<Complex>& c, const Fibres* fibr
   // ground's row and column are the identity's (U = 0 there is exact, so the column's
   // entries are simply dropped).
   const int g = this->GroundVertex;
-  k.assign(this->Pattern.Column.size(), 0.0);
+  AssignLarge(k, this->Pattern.Column.size(), Complex(0.0));
   if (kReal)
-    kReal->assign(this->Pattern.Column.size(), 0.0);
+    AssignLarge(*kReal, this->Pattern.Column.size(), 0.0);
   static constexpr int index[4][4] = { { 0, 1, 2, 3 }, { 1, 4, 5, 6 }, { 2, 5, 7, 8 },
     { 3, 6, 8, 9 } };
   ForEach(this->OwnedPoints.size(),
@@ -898,7 +1033,7 @@ FieldSolution ConductorSystem::Solve(const std::vector<Complex>& conductivity,
   // factor RebuildSpread (max / min of their ratios to those it was built from bounds the
   // preconditioned condition number's growth). Each rank looks at the tets of its rows (on one
   // rank: all), and the extremes are the group's.
-  std::vector<double> coefficient(this->LocalTets.size());
+  std::vector<double> coefficient = LargeVector<double>(this->LocalTets.size());
   ForEach(coefficient.size(),
     [&](std::size_t l)
     {
@@ -927,6 +1062,7 @@ FieldSolution ConductorSystem::Solve(const std::vector<Complex>& conductivity,
       this->Multigrid.reset();
   }
   const bool build = !this->Multigrid;
+
   this->Assemble(conductivity, fibres, k, build ? &kReal : nullptr);
   // Load: +-I0 / S spread over the electrode faces (each vertex a third of each face's area).
   // With the complete electrode model the net currents I_e are the electrode rows' load.
@@ -961,7 +1097,7 @@ FieldSolution ConductorSystem::Solve(const std::vector<Complex>& conductivity,
 
   start = Clock::now();
   const auto size = static_cast<std::size_t>(unknowns);
-  std::vector<Complex> u(size, 0.0);
+  std::vector<Complex> u = LargeVector<Complex>(size);
   if (initial)
   {
     for (int i = 0; i < ownPoints; ++i)
@@ -1078,7 +1214,7 @@ FieldSolution ConductorSystem::Solve(const std::vector<Complex>& conductivity,
   }
   else
   {
-    s.Potential.resize(std::size_t(n));
+    AssignLarge(s.Potential, std::size_t(n));
     ForEach(std::size_t(n),
       [&](std::size_t p) { s.Potential[p] = all[std::size_t(this->Permutation[p])]; });
   }
@@ -1114,7 +1250,7 @@ FieldSolution ConductorSystem::Solve(const std::vector<Complex>& conductivity,
   };
   // Every rank computes the whole field from the gathered potential: spreading it over the ranks
   // and gathering it took 0.15 GB more per rank on the paper body and no measurable time.
-  s.Current.resize(options.CurrentDensity ? this->Tets.size() : 0);
+  AssignLarge(s.Current, options.CurrentDensity ? this->Tets.size() : 0);
   ForEach(s.Current.size(), [&](std::size_t t) { s.Current[t] = current(t); });
   Eigen::Matrix<double, 4, 3> grad;
   // The current through the ground: its row of the unconstrained K times U.

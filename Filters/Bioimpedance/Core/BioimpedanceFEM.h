@@ -85,8 +85,9 @@ enum class KrylovMethod
 struct SolverOptions
 {
   /// The iteration stops when its residual reaches Tolerance |f|: COCG's recursive residual;
-  /// GMRES's estimate, with the residual recomputed from U within 100 x Tolerance |f| (rounding
-  /// holds it at about 4e-10 |f| on the reference body).
+  /// GMRES's estimate, with the residual recomputed from U within 100 x Tolerance |f| or at its
+  /// rounding floor eps (| |K| |U| | + |f|) (rounding holds it at about 4e-10 |f| on the
+  /// reference body at 50 kHz, 1e-8 |f| at 1 kHz).
   double Tolerance = 1e-10;
   int MaxIterations = 500; ///< more is an error (std::runtime_error)
   KrylovMethod Method = KrylovMethod::PresbGmres;

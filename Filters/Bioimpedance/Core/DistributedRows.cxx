@@ -1,5 +1,7 @@
 #include "DistributedRows.h"
 
+#include "LargeArrays.h"
+
 #include <algorithm>
 #include <stdexcept>
 #include <type_traits>
@@ -105,7 +107,7 @@ void DistributedRows::ExchangeValues(T* x) const
 template <typename T>
 std::vector<T> DistributedRows::GatherValues(const T* owned) const
 {
-  std::vector<T> all(std::size_t(this->GlobalSize()));
+  std::vector<T> all = LargeVector<T>(std::size_t(this->GlobalSize()));
   if (this->Ranks->Alone())
   {
     std::copy(owned, owned + this->Owned(), all.begin());

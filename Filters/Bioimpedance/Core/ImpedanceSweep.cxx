@@ -1,6 +1,7 @@
 #include "ImpedanceSweep.h"
 
 #include "ElectrodeTissues.h"
+#include "LargeArrays.h"
 
 #include <algorithm>
 #include <chrono>
@@ -291,8 +292,8 @@ SweepResult RunSweep(const TetMesh& mesh, const std::vector<Electrode>& electrod
   std::unique_ptr<ConductorSystem> built;
   try
   {
-    built = std::make_unique<ConductorSystem>(mesh.Points, mesh.Tets, electrodes, options.Ground,
-      options.Contact, options.Group, options.Partition);
+    built = std::make_unique<ConductorSystem>(LargeCopy(mesh.Points), LargeCopy(mesh.Tets),
+      electrodes, options.Ground, options.Contact, options.Group, options.Partition);
   }
   catch (const std::exception& e)
   {
@@ -313,7 +314,7 @@ SweepResult RunSweep(const TetMesh& mesh, const std::vector<Electrode>& electrod
   // Warm starts: the previous frequency's potential, or the line in log f through the last two
   // (U changes smoothly with frequency).
   std::vector<Complex> previous, older, guess;
-  std::vector<Complex> conductivity(nTets);
+  std::vector<Complex> conductivity = LargeVector<Complex>(nTets);
   for (int k = 0; k < nF; ++k)
   {
     const double f = freqs[std::size_t(k)];

@@ -42,8 +42,10 @@ inline TetMeasure MeasureTet(const Vec3& a, const Vec3& b, const Vec3& c, const 
 {
   TetMeasure m;
   m.SixVolume = SixSignedVolume(a, b, c, d);
-  m.LongestEdge = std::max({ Distance(a, b), Distance(a, c), Distance(a, d), Distance(b, c),
-    Distance(b, d), Distance(c, d) });
+  // One square root (the largest of the squares: the same double as the largest distance).
+  const auto square = [](const Vec3& e) { return Dot(e, e); };
+  m.LongestEdge = std::sqrt(std::max(
+    { square(a - b), square(a - c), square(a - d), square(b - c), square(b - d), square(c - d) }));
   return m;
 }
 
