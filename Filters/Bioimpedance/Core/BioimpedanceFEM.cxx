@@ -206,7 +206,8 @@ public:
   {
     // In real arithmetic, (a + jb)(c + jd) = (ac - bd) + j(ad + bc) in four partial sums:
     // std::complex's product checks every entry for NaN (C99 Annex G), and one sum per part is
-    // bound by the adder's latency (3.2 ns per entry on the paper body, 1.7 ns this way).
+    // bound by the adder's latency (in the profile of the paper body's sweep on two ranks, 6.4 s
+    // of rank 0's products with std::complex, 4.7 s this way).
     const Complex* in = this->Extend(x.data(), this->Extended);
     const double* k = reinterpret_cast<const double*>(this->K.data());
     const double* v = reinterpret_cast<const double*>(in);
@@ -896,6 +897,17 @@ void ConductorSystem::Assemble(const std::vector<Complex>& c, const Fibres* fibr
     AssignLarge(*kReal, this->Pattern.Column.size(), 0.0);
   static constexpr int index[4][4] = { { 0, 1, 2, 3 }, { 1, 4, 5, 6 }, { 2, 5, 7, 8 },
     { 3, 6, 8, 9 } };
+  // The rank's tets' conductivities in its order (LocalTets increases, so this reads c nearly in
+  // sequence), beside Local for the rows' loop: c[t] there was a read from anywhere in the whole
+  // mesh's array for every tet of every row. One rank's tets are all of them, in order: c itself.
+  const Complex* conductivity = c.data();
+  if (this->LocalTets.size() < this->Tets.size())
+  {
+    AssignLarge(this->LocalConductivity, this->LocalTets.size());
+    ForEach(this->LocalTets.size(),
+      [&](std::size_t l) { this->LocalConductivity[l] = c[std::size_t(this->LocalTets[l])]; });
+    conductivity = this->LocalConductivity.data();
+  }
   ForEach(this->OwnedPoints.size(),
     [&](std::size_t i)
     {
@@ -904,33 +916,35 @@ void ConductorSystem::Assemble(const std::vector<Complex>& c, const Fibres* fibr
       for (int e = this->TetStart[i]; e < this->TetStart[i + 1]; ++e)
       {
         const auto l = std::size_t(this->TetOfVertex[std::size_t(e)] / 4);
-        const auto t = std::size_t(this->LocalTets[l]);
-        const auto& T = this->Tets[t];
-        const int a = this->TetOfVertex[std::size_t(e)] % 4; // i is T[a]
-        const double preconditionerC = c[t].real() + std::abs(c[t].imag());
+        const int a = this->TetOfVertex[std::size_t(e)] % 4; // i is the tet's point a
+        const Complex C = conductivity[l];
+        const double preconditionerC = C.real() + std::abs(C.imag());
+        const auto& values = this->Local[l];
         // Along a fibre d: + (C_l - C) V (grad phi_a . d)(grad phi_b . d).
         std::array<double, 4> along{};
         Complex extra = 0.0;
         double extraReal = 0.0;
+        const auto t = fibres ? std::size_t(this->LocalTets[l]) : 0;
         if (fibres && fibres->Direction[t] != std::array<double, 3>{})
         {
           Eigen::Matrix<double, 4, 3> grad;
-          const double volume = Gradients(this->Points, T, grad);
+          const double volume = Gradients(this->Points, this->Tets[t], grad);
           const Vec d(fibres->Direction[t][0], fibres->Direction[t][1], fibres->Direction[t][2]);
           for (int b = 0; b < 4; ++b)
             along[std::size_t(b)] = grad.row(b).dot(d) * std::sqrt(volume);
-          const Complex l = fibres->Longitudinal[t];
-          extra = l - c[t];
-          extraReal = l.real() + std::abs(l.imag()) - preconditionerC;
+          const Complex longitudinal = fibres->Longitudinal[t];
+          extra = longitudinal - C;
+          extraReal = longitudinal.real() + std::abs(longitudinal.imag()) - preconditionerC;
         }
         for (int b = 0; b < 4; ++b)
         {
-          if (T[std::size_t(b)] == g)
+          const int slot = this->Slots[std::size_t(4 * e + b)];
+          if (slot < 0) // the ground's column
             continue;
-          const auto s = std::size_t(this->Slots[std::size_t(4 * e + b)]);
-          const double local = this->Local[l][std::size_t(index[a][b])];
+          const auto s = std::size_t(slot);
+          const double local = values[std::size_t(index[a][b])];
           const double fibre = along[std::size_t(a)] * along[std::size_t(b)];
-          k[s] += c[t] * local + extra * fibre;
+          k[s] += C * local + extra * fibre;
           if (kReal)
             (*kReal)[s] += preconditionerC * local + extraReal * fibre;
         }

@@ -189,7 +189,8 @@ private:
   std::vector<int> ElectrodeIndex; ///< complete electrode model: electrode -> local index
   std::vector<int> LocalTets;      ///< the tets with a point of the rank's rows
   std::vector<std::array<double, 10>> Local; ///< V grad(phi_a) . grad(phi_b), a <= b, per local tet
-  std::vector<int> TetStart, TetOfVertex;    ///< own point -> 4 x local tet + its place in the tet
+  std::vector<std::complex<double>> LocalConductivity; ///< per local tet, the assembly's workspace
+  std::vector<int> TetStart, TetOfVertex; ///< own point -> 4 x local tet + its place in the tet
   std::vector<int> Slots;        ///< per TetOfVertex entry, the 4 entries of K its row gets
   std::vector<double> BuiltFrom; ///< Re C + |Im C| the multigrid was built from, per local tet
   std::vector<double> Contact;   ///< z_e [ohm m^2]; empty: no electrode unknowns
