@@ -40,6 +40,7 @@
 #include <limits>
 #include <map>
 #include <memory>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -471,9 +472,12 @@ int vtkBioimpedanceSolver::RequestData(
         electrodeOfTet[std::size_t(c)] = int(electrodeIds->GetComponent(c, 0));
       electrodes = bio::ElectrodeSurfaces(mesh.Tets, electrodeOfTet, mesh.Points.size());
     }
-    std::vector<int> labels(mesh.Materials);
-    std::sort(labels.begin(), labels.end());
-    labels.erase(std::unique(labels.begin(), labels.end()), labels.end());
+    // The labels present (few: a set, skipping runs of the same label).
+    std::set<int> present;
+    for (std::size_t t = 0; t < mesh.Materials.size(); ++t)
+      if (t == 0 || mesh.Materials[t] != mesh.Materials[t - 1])
+        present.insert(mesh.Materials[t]);
+    const std::vector<int> labels(present.begin(), present.end());
     const auto materials = bio::ResolveMaterials(labels, TissueNames(input), rows);
     options.Contact = bio::ContactImpedances(
       int(electrodes.size()), this->ContactImpedance, this->ElectrodeContact);

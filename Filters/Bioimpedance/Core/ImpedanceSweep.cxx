@@ -315,15 +315,33 @@ SweepResult RunSweep(const TetMesh& mesh, const std::vector<Electrode>& electrod
   // (U changes smoothly with frequency).
   std::vector<Complex> previous, older, guess;
   std::vector<Complex> conductivity = LargeVector<Complex>(nTets);
+  // Each tet's material as its place in `materials` (looked up once, not per frequency).
+  std::vector<int> place = LargeVector<int>(nTets);
+  {
+    std::map<int, int> placeOf;
+    for (const auto& [label, p] : materials)
+      placeOf.emplace(label, int(placeOf.size()));
+    int lastLabel = 0, lastPlace = -1;
+    for (std::size_t t = 0; t < nTets; ++t)
+    {
+      if (lastPlace < 0 || mesh.Materials[t] != lastLabel)
+      {
+        lastLabel = mesh.Materials[t];
+        lastPlace = placeOf.at(lastLabel);
+      }
+      place[t] = lastPlace;
+    }
+  }
+  std::vector<Complex> ofPlace(materials.size());
   for (int k = 0; k < nF; ++k)
   {
     const double f = freqs[std::size_t(k)];
-    std::map<int, Complex> byLabel;
-    for (const auto& [label, p] : materials)
-      byLabel[label] = p.At(f);
+    std::size_t m = 0;
+    for (const auto& entry : materials)
+      ofPlace[m++] = entry.second.At(f);
     for (std::size_t t = 0; t < nTets; ++t)
     {
-      conductivity[t] = byLabel[mesh.Materials[t]];
+      conductivity[t] = ofPlace[std::size_t(place[t])];
       if (fibres)
         fibres->Longitudinal[t] = ratioOfTet[t] * conductivity[t];
     }
