@@ -217,7 +217,7 @@ public:
         double re0 = 0.0, re1 = 0.0, im0 = 0.0, im1 = 0.0;
         for (int e = this->Pattern.RowStart[i]; e < this->Pattern.RowStart[i + 1]; ++e)
         {
-          const double a = k[2 * e], b = k[2 * e + 1];
+          const double a = k[2 * std::size_t(e)], b = k[2 * std::size_t(e) + 1];
           const std::size_t c = 2 * std::size_t(this->Pattern.Column[std::size_t(e)]);
           re0 += a * v[c];
           re1 -= b * v[c + 1];
@@ -251,17 +251,17 @@ public:
     ForEach(std::size_t(this->Pattern.Size),
       [&](std::size_t i)
       {
-        // Two partial sums (the even and odd entries), as operator() does.
+        // Two partial sums (the even and odd entries), for operator()'s reason.
         double s0 = 0.0, s1 = 0.0;
         int e = this->Pattern.RowStart[i];
         const int end = this->Pattern.RowStart[i + 1];
         for (; e + 1 < end; e += 2)
         {
-          s0 += k[2 * e + 1] * in[this->Pattern.Column[std::size_t(e)]];
-          s1 += k[2 * e + 3] * in[this->Pattern.Column[std::size_t(e) + 1]];
+          s0 += k[2 * std::size_t(e) + 1] * in[this->Pattern.Column[std::size_t(e)]];
+          s1 += k[2 * std::size_t(e) + 3] * in[this->Pattern.Column[std::size_t(e) + 1]];
         }
         if (e < end)
-          s0 += k[2 * e + 1] * in[this->Pattern.Column[std::size_t(e)]];
+          s0 += k[2 * std::size_t(e) + 1] * in[this->Pattern.Column[std::size_t(e)]];
         y[i] = s0 + s1;
       });
   }
@@ -272,7 +272,9 @@ private:
   {
     if (this->Rows.Ghosts() == 0)
       return x;
-    AssignLarge(extended, std::size_t(this->Rows.Owned() + this->Rows.Ghosts()));
+    const auto size = std::size_t(this->Rows.Owned() + this->Rows.Ghosts());
+    if (extended.size() != size) // once: every entry is written below
+      AssignLarge(extended, size);
     std::copy(x, x + this->Rows.Owned(), extended.begin());
     this->Rows.Exchange(extended.data());
     return extended.data();
