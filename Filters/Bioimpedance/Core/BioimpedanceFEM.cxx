@@ -669,13 +669,19 @@ ConductorSystem::ConductorSystem(std::vector<std::array<double, 3>> points,
       i = parent[std::size_t(i)] = parent[std::size_t(parent[std::size_t(i)])];
     return i;
   };
-  std::vector<bool> used(static_cast<std::size_t>(n), false);
+  std::vector<char> used(static_cast<std::size_t>(n), 0);
   for (const auto& t : this->Tets)
-    for (int a = 0; a < 4; ++a)
+  {
+    const int root = find(t[0]); // the tet's other points join its first point's set
+    used[std::size_t(t[0])] = 1;
+    for (int a = 1; a < 4; ++a)
     {
-      used[std::size_t(t[std::size_t(a)])] = true;
-      parent[std::size_t(find(t[std::size_t(a)]))] = find(t[0]);
+      used[std::size_t(t[std::size_t(a)])] = 1;
+      const int other = find(t[std::size_t(a)]);
+      if (other != root)
+        parent[std::size_t(other)] = root;
     }
+  }
   int pieces = 0;
   for (int p = 0; p < n; ++p)
     pieces += used[std::size_t(p)] && find(p) == p;
