@@ -2,12 +2,12 @@
 //
 // A fresh page costs the kernel a fault on first touch. On this project's reference machine (a
 // virtual machine, 2 cores) a 4 kB page's fault costs 8.5 us: 2.2 s per GB written for the first
-// time, against 0.4 - 1.6 s per GB in 2 MB pages (Benchmarks/README.md, "Huge pages"). The
-// bioimpedance solve on the paper body touches 1 - 2 GB once per solve, so the faults were 10 -
-// 20% of its time. Debian's kernels give huge pages to memory that asks for them
-// (/sys/kernel/mm/transparent_hugepage/enabled = madvise): these helpers ask, for the arrays of
-// AdviseHugePagesFrom bytes or more, before the first touch. Elsewhere (another kernel setting, no
-// MADV_HUGEPAGE) they are plain std::vector operations.
+// time, against 0.4 - 1.7 s per GB in 2 MB pages (Benchmarks/README.md, "Huge pages"). The
+// bioimpedance solve on the paper body writes 1.3 - 2.1 GB of fresh memory per rank, and perf put
+// 10 - 17% of its time in the kernel. Kernels whose /sys/kernel/mm/transparent_hugepage/enabled
+// is madvise (this machine's) or always give huge pages to memory that asks for them: these
+// helpers ask, for the arrays of AdviseHugePagesFrom bytes or more, before the first touch.
+// Elsewhere (never, no MADV_HUGEPAGE) they are plain std::vector operations.
 #ifndef pamtk_LargeArrays_h
 #define pamtk_LargeArrays_h
 
