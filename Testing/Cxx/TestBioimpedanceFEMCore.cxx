@@ -475,6 +475,27 @@ TEST(BioimpedanceFEM, SweepReusesTheMultigridWithWarmStarts)
   EXPECT_LT(iterations, 120);
 }
 
+namespace
+{
+/// Muscle (r < 2 cm) in dry skin (to 4 cm) at frequency f, Gabriel's tissues: the spheres' mesh
+/// and their analytic impedance.
+struct MuscleSpheres
+{
+  ConductorMesh Mesh;
+  Complex Exact;
+};
+
+MuscleSpheres MuscleInDrySkin(double f, std::vector<Electrode>& electrodes)
+{
+  const auto tissues =
+    ReadColeColeTable(PAMTK_SOURCE_DIR "/Filters/Bioimpedance/Data/gabriel1996_colecole.tsv");
+  const double a = 0.01, c = 0.02, b = 0.04;
+  const Complex s1 = ComplexConductivity(tissues.at("Muscle"), f);
+  const Complex s2 = ComplexConductivity(tissues.at("Skin (Dry)"), f);
+  return { Spheres(a, c, b, 3, 8, s1, s2, electrodes), SpheresImpedance(a, c, b, s1, s2) };
+}
+}
+
 TEST(BioimpedanceFEM, PresbGmresAgreesWithCocgAndFallsBackForNegativeImaginaryParts)
 {
   // Muscle in dry skin at 50 kHz (the skin almost purely capacitive): GMRES with the PRESB
@@ -483,15 +504,11 @@ TEST(BioimpedanceFEM, PresbGmresAgreesWithCocgAndFallsBackForNegativeImaginaryPa
   // level coarsened aggressively, as for large meshes (measured: 54 and 39; on the reference
   // body 37 and 48). With Im C < 0 somewhere (T = Im K not semidefinite) the solve uses
   // COCG.
-  const auto tissues =
-    ReadColeColeTable(PAMTK_SOURCE_DIR "/Filters/Bioimpedance/Data/gabriel1996_colecole.tsv");
-  const double a = 0.01, c = 0.02, b = 0.04, f = 5e4;
-  const Complex s1 = ComplexConductivity(tissues.at("Muscle"), f);
-  const Complex s2 = ComplexConductivity(tissues.at("Skin (Dry)"), f);
   std::vector<Electrode> e;
-  const ConductorMesh m = Spheres(a, c, b, 3, 8, s1, s2, e);
+  const MuscleSpheres spheres = MuscleInDrySkin(5e4, e);
+  const ConductorMesh& m = spheres.Mesh;
   const Injection in;
-  const Complex exact = SpheresImpedance(a, c, b, s1, s2);
+  const Complex exact = spheres.Exact;
   std::optional<Complex> first;
   std::map<std::pair<int, KrylovMethod>, int> iterations;
   for (int aggressiveRows : { SolverOptions{}.AggressiveCoarseningRows, 0 })
@@ -536,13 +553,8 @@ TEST(BioimpedanceFEM, GmresAcceptsTheRoundingFloorOfTheResidual)
   // | |K| |u| | / |f|, the skin's tiny conductivity making |u| large), so GMRES-PRESB's estimate
   // reaches the tolerance and the recomputed residual cannot. It is accepted there, at the
   // rounding floor, instead of restarting until MaxIterations; Z is the usual tolerance's.
-  const auto tissues =
-    ReadColeColeTable(PAMTK_SOURCE_DIR "/Filters/Bioimpedance/Data/gabriel1996_colecole.tsv");
-  const double a = 0.01, c = 0.02, b = 0.04, f = 1e3;
-  const Complex s1 = ComplexConductivity(tissues.at("Muscle"), f);
-  const Complex s2 = ComplexConductivity(tissues.at("Skin (Dry)"), f);
   std::vector<Electrode> e;
-  const ConductorMesh m = Spheres(a, c, b, 3, 8, s1, s2, e);
+  const ConductorMesh m = MuscleInDrySkin(1e3, e).Mesh;
   const Injection in;
   ConductorSystem usual(m.Points, m.Tets, e);
   const FieldSolution reference = usual.Solve(m.Conductivity, in);

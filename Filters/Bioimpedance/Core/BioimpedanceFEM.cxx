@@ -206,8 +206,8 @@ public:
   {
     // In real arithmetic, (a + jb)(c + jd) = (ac - bd) + j(ad + bc) in four partial sums:
     // std::complex's product checks every entry for NaN (C99 Annex G), and one sum per part is
-    // bound by the adder's latency (in the profile of the paper body's sweep on two ranks, 6.4 s
-    // of rank 0's products with std::complex, 4.7 s this way).
+    // bound by the adder's latency (in perf's profile of rank 0 in the paper body's sweep on two
+    // ranks: 11.1% of the samples with std::complex, 8.6% this way).
     const Complex* in = this->Extend(x.data(), this->Extended);
     const double* k = reinterpret_cast<const double*>(this->K.data());
     const double* v = reinterpret_cast<const double*>(in);
@@ -336,6 +336,26 @@ Eigen::VectorXd Projections(const ProcessGroup& group, const std::vector<std::ve
   return h;
 }
 
+/// x += sum_i c_i basis_i over the first c.size() basis vectors, a chunk of x at a time (it stays
+/// in cache while each basis vector streams by; every entry takes the terms in the order i = 0,
+/// 1, ...).
+void AddCombination(
+  std::vector<Complex>& x, const std::vector<std::vector<Complex>>& basis, const Eigen::VectorXd& c)
+{
+  ForEachChunk(x.size(),
+    [&](std::size_t begin, std::size_t end)
+    {
+      double* out = Doubles(x);
+      for (Eigen::Index i = 0; i < c.size(); ++i)
+      {
+        const double* v = Doubles(basis[std::size_t(i)]);
+        const double ci = c[i];
+        for (std::size_t q = 2 * begin; q < 2 * end; ++q)
+          out[q] += ci * v[q];
+      }
+    });
+}
+
 struct KrylovResult
 {
   int Iterations = 0;
@@ -457,20 +477,7 @@ KrylovResult PresbGmres(const Product& K, const AlgebraicMultigrid& amg,
       {
         const Eigen::VectorXd h = Projections(group, V, j + 1, w);
         H.col(j).head(j + 1) += h;
-        // w -= V h, a chunk of w at a time (it stays in cache while each basis vector streams
-        // by; every entry sees the subtractions in the order i = 0, 1, ...).
-        ForEachChunk(n,
-          [&](std::size_t begin, std::size_t end)
-          {
-            double* x = Doubles(w);
-            for (int i = 0; i <= j; ++i)
-            {
-              const double* v = Doubles(V[std::size_t(i)]);
-              const double c = h[i];
-              for (std::size_t q = 2 * begin; q < 2 * end; ++q)
-                x[q] -= c * v[q];
-            }
-          });
+        AddCombination(w, V, -h);
         const double after = std::sqrt(RealDot(group, w, w));
         H(j + 1, j) = after;
         if (after > before / std::sqrt(2.0))
@@ -505,17 +512,7 @@ KrylovResult PresbGmres(const Product& K, const AlgebraicMultigrid& amg,
     }
     // u += Z y with H y = g (upper triangular j x j).
     const Eigen::VectorXd y = H.topLeftCorner(j, j).triangularView<Eigen::Upper>().solve(g.head(j));
-    ForEachChunk(n,
-      [&](std::size_t begin, std::size_t end)
-      {
-        double* x = Doubles(u);
-        for (int i = 0; i < j; ++i)
-        {
-          const double* z = Doubles(Z[std::size_t(i)]);
-          for (std::size_t q = 2 * begin; q < 2 * end; ++q)
-            x[q] += y[i] * z[q];
-        }
-      });
+    AddCombination(u, Z, y);
     H.setZero();
     beta = trueResidual();
     result.Residual = beta / fNorm;
