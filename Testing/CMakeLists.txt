@@ -167,6 +167,23 @@ if(PAMTK_WRAP_PYTHON)
     ENVIRONMENT "PYTHONPATH=${PAMTK_PYTHONPATH};OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 endif()
 
+# pamtk in VMTK's own pipes: VMTK's Python layer (PypeS and its pure-Python scripts) from the shared
+# copy, pamtk found through pamtk-vmtk.pth as an installed pamtk is (Testing/VMTK). Never skipped:
+# without the shared copy the tests fail.
+set(PAMTK_VMTK_DIR "${PAMTK_SHARED_DIR}/vmtk" CACHE PATH "VMTK's Python layer (site/vmtk, bin/vmtk)")
+if(PAMTK_WRAP_PYTHON)
+  file(GLOB pamtk_vmtk_test_files CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/VMTK/test_*.py")
+  foreach(file IN LISTS pamtk_vmtk_test_files)
+    get_filename_component(name "${file}" NAME_WE)
+    add_test(NAME vmtk.${name}
+      COMMAND "${PAMTK_PYTHON_EXECUTABLE}" -m pytest -q -p no:cacheprovider
+        "--basetemp=${PAMTK_TEST_OUTPUT_DIR}/vmtk_${name}/tmp" "${file}")
+    set_tests_properties(vmtk.${name} PROPERTIES LABELS "python;vmtk" TIMEOUT 1200
+      ENVIRONMENT "PYTHONPATH=${PAMTK_PYTHONPATH}:${CMAKE_CURRENT_SOURCE_DIR}/VMTK;PAMTK_VMTK_DIR=${PAMTK_VMTK_DIR};PAMTK_VMTK_USERBASE=${PAMTK_VMTK_USERBASE};PAMTK_BIN_DIR=${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR};PAMTK_TEST_DATA_DIR=${PAMTK_TEST_DATA_DIR}")
+    file(MAKE_DIRECTORY "${PAMTK_TEST_OUTPUT_DIR}/vmtk_${name}")
+  endforeach()
+endif()
+
 # Downstream use: pamtk installed into a prefix, a C++ project built on it by find_package(pamtk)
 # and a Python script on the installed package alone (Testing/Consumer).
 if(PAMTK_WRAP_PYTHON)

@@ -16,6 +16,18 @@ vtk_module_wrap_python(
 set(pamtk_python_files __init__.py __main__.py cli.py graphs.py render.py femoral.py meshing.py
   bioimpedance.py personalization.py anatomy.py io.py pipeline.py data/carotid_centerlines.vtp data/example_control_planes.csv
   data/carotid.mha data/README.md)
+# pamtk in VMTK pipes (pamtk.vmtkscripts): the pype scripts, their machinery, the import hook.
+set(pamtk_vmtk_scripts pamtkvoronoicenterlines pamtkvesselsegmentation pamtkcenterlinegraph
+  pamtkcenterlinegraphmesher pamtknetworkhemodynamics pamtkreferencebody pamtklabelimagemesher
+  pamtksurfacelayer pamtkbioimpedance pamtkanthropometricscaling pamtkpiecewiseaffinewarp
+  pamtkassigntissuenames pamtktetrahedralmeshquality pamtkicrpphantomreader pamtkcgalimagereader
+  pamtkimagereader pamtkimagewriter pamtkmeshreader pamtkmeshwriter pamtktablereader
+  pamtktablewriter pamtkcontrolpointsreader)
+list(APPEND pamtk_python_files vmtkscripts/__init__.py vmtkscripts/__main__.py
+  vmtkscripts/_script.py vmtkscripts/_io.py)
+foreach(name IN LISTS pamtk_vmtk_scripts)
+  list(APPEND pamtk_python_files vmtkscripts/${name}.py)
+endforeach()
 set(pamtk_python_outputs)
 foreach(f IN LISTS pamtk_python_files)
   set(out "${CMAKE_BINARY_DIR}/${PAMTK_PYTHON_SITE}/pamtk/${f}")
@@ -31,6 +43,14 @@ set(pamtk_version_py "${CMAKE_BINARY_DIR}/${PAMTK_PYTHON_SITE}/pamtk/_version.py
 file(CONFIGURE OUTPUT "${pamtk_version_py}" CONTENT
   "__version__ = \"${PROJECT_VERSION}\"  # written by CMake from project(pamtk VERSION ...)\n")
 install(FILES "${pamtk_version_py}" DESTINATION "${PAMTK_PYTHON_SITE}/pamtk")
+# The import hook is a top-level module (beside the package), so that the .pth file loads it
+# at every Python start without importing pamtk (and VTK).
+set(pamtk_hook_out "${CMAKE_BINARY_DIR}/${PAMTK_PYTHON_SITE}/pamtk_vmtk_hook.py")
+add_custom_command(OUTPUT "${pamtk_hook_out}"
+  COMMAND ${CMAKE_COMMAND} -E copy_if_different "${CMAKE_CURRENT_SOURCE_DIR}/pamtk_vmtk_hook.py" "${pamtk_hook_out}"
+  DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/pamtk_vmtk_hook.py")
+list(APPEND pamtk_python_outputs "${pamtk_hook_out}")
+install(FILES pamtk_vmtk_hook.py DESTINATION "${PAMTK_PYTHON_SITE}")
 add_custom_target(pamtk_python_package ALL DEPENDS ${pamtk_python_outputs})
 
 # The `pamtk` command: Debian's python3 (the one with VTK) on the package.
@@ -45,3 +65,40 @@ here=$(dirname \"$(readlink -f \"$0\")\")
 PYTHONPATH=\"$here/../${PAMTK_PYTHON_SITE}\${PYTHONPATH:+:\$PYTHONPATH}\" exec \"${PAMTK_PYTHON_EXECUTABLE}\" -m pamtk \"$@\"
 ")
 install(PROGRAMS "${CMAKE_CURRENT_BINARY_DIR}/pamtk-installed" DESTINATION "${CMAKE_INSTALL_BINDIR}" RENAME pamtk)
+
+# VMTK's registration. `pamtk-vmtk.pth` in a site directory Python reads at start-up (default:
+# <prefix>/lib/python3.X/dist-packages, Debian's for /usr/local) adds pamtk's package folder to
+# sys.path and installs the hook that makes the scripts importable as vmtk.<name>. It is written
+# at install time, so that `cmake --install --prefix P` points it at P.
+execute_process(COMMAND "${PAMTK_PYTHON_EXECUTABLE}" -c
+  "import sys; print('lib/python%d.%d/dist-packages' % sys.version_info[:2])"
+  OUTPUT_VARIABLE pamtk_pth_default OUTPUT_STRIP_TRAILING_WHITESPACE)
+set(PAMTK_PYTHON_PTH_DIR "${pamtk_pth_default}" CACHE STRING
+  "Site directory (relative to the prefix) for pamtk-vmtk.pth, VMTK's registration of pamtk's pype scripts")
+set(PAMTK_PTH_LINE "import pamtk_vmtk_hook; pamtk_vmtk_hook.install()")
+install(CODE "
+  set(site \"\${CMAKE_INSTALL_PREFIX}/${PAMTK_PYTHON_SITE}\")
+  set(pth \"\$ENV{DESTDIR}\${CMAKE_INSTALL_PREFIX}/${PAMTK_PYTHON_PTH_DIR}/pamtk-vmtk.pth\")
+  message(STATUS \"Installing: \${pth}\")
+  file(WRITE \"\${pth}\" \"\${site}\\n${PAMTK_PTH_LINE}\\n\")")
+# The same in the build tree, for the tests: a user site directory (PYTHONUSERBASE=<build>/vmtk-userbase)
+# that Python reads at start-up as it reads an installed site directory.
+string(REGEX REPLACE "^lib/(python[0-9.]+)/.*" "\\1" pamtk_python_version_dir "${PAMTK_PYTHON_PTH_DIR}")
+set(PAMTK_VMTK_USERBASE "${CMAKE_BINARY_DIR}/vmtk-userbase" CACHE INTERNAL "")
+file(WRITE "${PAMTK_VMTK_USERBASE}/lib/${pamtk_python_version_dir}/site-packages/pamtk-vmtk.pth"
+  "${CMAKE_BINARY_DIR}/${PAMTK_PYTHON_SITE}\n${PAMTK_PTH_LINE}\n")
+
+# A command per pype script, as VMTK's vmtk<name> commands: the build tree's (on the build's
+# package) and the installed ones (on the installed package, found from the command's place).
+foreach(name IN LISTS pamtk_vmtk_scripts)
+  file(GENERATE OUTPUT "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}/${name}" CONTENT
+"#!/bin/sh
+PYTHONPATH=\"${CMAKE_BINARY_DIR}/${PAMTK_PYTHON_SITE}\${PYTHONPATH:+:\$PYTHONPATH}\" exec \"${PAMTK_PYTHON_EXECUTABLE}\" -m pamtk.vmtkscripts ${name} \"$@\"
+" FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
+  file(GENERATE OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/installed-commands/${name}" CONTENT
+"#!/bin/sh
+here=$(dirname \"$(readlink -f \"$0\")\")
+PYTHONPATH=\"$here/../${PAMTK_PYTHON_SITE}\${PYTHONPATH:+:\$PYTHONPATH}\" exec \"${PAMTK_PYTHON_EXECUTABLE}\" -m pamtk.vmtkscripts ${name} \"$@\"
+")
+  install(PROGRAMS "${CMAKE_CURRENT_BINARY_DIR}/installed-commands/${name}" DESTINATION "${CMAKE_INSTALL_BINDIR}")
+endforeach()

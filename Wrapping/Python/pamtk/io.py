@@ -9,9 +9,10 @@
 Readers raise FileNotFoundError for a missing file and ValueError for a file that reads as
 nothing; writers raise OSError when VTK cannot write.
 """
+import csv
 import os
 
-from vtkmodules.vtkIOCore import vtkDelimitedTextWriter
+from vtkmodules.util import numpy_support
 from vtkmodules.vtkIOImage import vtkDICOMImageReader, vtkMetaImageReader, vtkNIFTIImageReader, vtkNrrdReader
 from vtkmodules.vtkIOXML import (vtkXMLImageDataReader, vtkXMLImageDataWriter, vtkXMLPolyDataReader,
                                  vtkXMLPolyDataWriter, vtkXMLUnstructuredGridReader,
@@ -117,6 +118,37 @@ def write_polydata(data, path):
     return write(data, path)
 
 
+def _column_values(array, rows):
+    """A table column as rows of Python values: ints, floats (full precision) or strings; a column
+    of k components as k values per row."""
+    if array.IsA("vtkDataArray"):
+        values = numpy_support.vtk_to_numpy(array).tolist()
+        return [v if isinstance(v, list) else [v] for v in values]
+    if array.IsA("vtkStringArray"):
+        return [[array.GetValue(r)] for r in range(rows)]
+    return [[array.GetValue(r).ToString()] for r in range(rows)]  # vtkVariantArray
+
+
 def write_table_csv(table, path):
-    """Writes a vtkTable as CSV (impedance tables, waveforms, quality reports)."""
-    return _write(vtkDelimitedTextWriter(), table, path)
+    """Writes a vtkTable as CSV (impedance tables, waveforms, quality reports): a header row of the
+    column names (quoted; a column of k components as name:0 ... name:k-1, as VTK's
+    vtkDelimitedTextWriter names them), then one row per table row, strings quoted and numbers at
+    full precision (the shortest text that reads back as the same double; VTK's writer keeps six
+    digits)."""
+    rows = table.GetNumberOfRows()
+    header, columns = [], []
+    for c in range(table.GetNumberOfColumns()):
+        array = table.GetColumn(c)
+        n = array.GetNumberOfComponents()
+        name = array.GetName() or "Column%d" % c
+        header += [name] if n == 1 else ["%s:%d" % (name, k) for k in range(n)]
+        columns.append(_column_values(array, rows))
+    try:
+        with open(path, "w", newline="") as f:
+            writer = csv.writer(f, quoting=csv.QUOTE_NONNUMERIC, lineterminator="\n")
+            writer.writerow(header)
+            for r in range(rows):
+                writer.writerow([v for column in columns for v in column[r]])
+    except OSError as e:
+        raise OSError("cannot write %s: %s" % (path, e.strerror or e))
+    return path
