@@ -61,6 +61,14 @@ if(BUILD_TESTING)
       --output "${example_out}/image_to_graph")
     pamtk_add_python_example(vascular_graph vascular_graph.py ""
       "${CMAKE_SOURCE_DIR}/Testing/Data/aneurisk_C0015mod_profiles_centerlines.vtp" "${example_out}/python")
+    # pamtk in VMTK pipes, as a user with VMTK and pamtk installed runs them: VMTK's launcher and
+    # pamtk's commands on PATH, VMTK's package on PYTHONPATH, pamtk found through its .pth file.
+    add_test(NAME example.vmtk.carotid_network
+      COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/VMTK/carotid_network.sh"
+        "${CMAKE_SOURCE_DIR}/Testing/Data/surfaces/aorta-surface-open-ends.stl" "${example_out}/vmtk_carotid")
+    set_tests_properties(example.vmtk.carotid_network PROPERTIES LABELS "examples;vmtk"
+      PASS_REGULAR_EXPRESSION "Periodic after [0-9]+ cycles.*wrote centerlines.vtp"
+      ENVIRONMENT "PATH=${PAMTK_VMTK_DIR}/bin:${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}:$ENV{PATH};PYTHONPATH=${PAMTK_VMTK_DIR}/site;PYTHONUSERBASE=${PAMTK_VMTK_USERBASE}")
   endif()
   if(PAMTK_BUILD_PARAVIEW_PLUGIN)
     # Debian's ParaView renders through GLX: a virtual X server for the screenshot.

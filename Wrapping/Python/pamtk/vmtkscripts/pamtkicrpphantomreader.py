@@ -21,7 +21,11 @@ class pamtkICRPPhantomReader(_script.FilterScript):
         _script.Option("RemoveSkin", "removeskin", "bool", "take the phantom's one-voxel skin out (for a "
                        "chain that puts a prism skin layer on the body)"),
     )
-    Outputs = (_script.Data("Image", "o", "vtkImageData", "the labeled phantom", io="pamtkimagewriter"),)
+    Outputs = (
+        _script.Data("Image", "o", "vtkImageData", "the labeled phantom", io="pamtkimagewriter"),
+        _script.Data("Landmarks", "landmarks", "vtkPolyData", "the electrode landmarks (point data Name)",
+                     port=1, io="vmtksurfacewriter"),
+    )
 
     def Configure(self, f):
         if not self.InputFileName:
