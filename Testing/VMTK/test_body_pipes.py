@@ -130,3 +130,29 @@ def test_body_script_errors(tmp_path):
     assert "option -electrodes: 3 values given, a multiple of 4 expected" in log
     status, log = run_command("pamtkreferencebody", "-spacing 0.1", tmp_path, expect=1)
     assert "should be >= 0.5 and <= 20.0" in log
+
+
+def test_bioimpedance_pipe_on_two_ranks(tmp_path):
+    """`mpirun -np 2 pamtkbioimpedance ...`: every rank runs the pipe, the ranks solve together,
+    rank 0 writes; Z equal to the serial pipe's within 1e-8."""
+    source = reference_body()
+    landmarks = meshing.landmarks(source.GetOutputDataObject(1))
+    mesher = pamtk.vtkLabelImageTetrahedralMesher()
+    mesher.SetInputConnection(source.GetOutputPort())
+    mesher.SetDefaultCellSize(4 * SPACING)
+    skin = pamtk.vtkSurfaceLayerExtrusion()
+    skin.SetInputConnection(mesher.GetOutputPort())
+    for name in ELECTRODES:
+        skin.AddElectrode(*(tuple(landmarks[name]) + (2.5 * SPACING,)))
+    io.write(update(skin), str(tmp_path / "layered.vtu"))
+    options = "-ifile layered.vtu -frequencies 5000 50000 -measuringpairs 2 3 -tolerance 1e-12 -impedancefile %s"
+    run_command("pamtkbioimpedance", options % "serial.csv", tmp_path)
+    status, log = run_command("pamtkbioimpedance", options % "ranks.csv", tmp_path, mpi=2)
+    assert "Z(50000 Hz, 2-3)" in log
+    tables = []
+    for name in ("serial.csv", "ranks.csv"):
+        with open(str(tmp_path / name)) as f:
+            tables.append([(float(r["R"]), float(r["X"])) for r in csv.DictReader(f)])
+    assert len(tables[0]) == len(tables[1]) == 2
+    for (r1, x1), (r2, x2) in zip(*tables):
+        assert abs(complex(r2, x2) - complex(r1, x1)) <= 1e-8 * abs(complex(r1, x1)), (r1, x1, r2, x2)

@@ -27,9 +27,15 @@ def run_vmtk(pipe, cwd, expect=0):
     return _run([PYTHON, os.path.join(VMTK_DIR, "bin", "vmtk")] + pipe.split(), cwd, expect, vmtk_environment())
 
 
-def run_command(name, arguments, cwd, expect=0, with_vmtk=True):
-    """Runs pamtk's command `name` (build tree's bin) with `arguments` (a string)."""
-    return _run([os.path.join(BIN_DIR, name)] + arguments.split(), cwd, expect, vmtk_environment(with_vmtk))
+def run_command(name, arguments, cwd, expect=0, with_vmtk=True, mpi=0):
+    """Runs pamtk's command `name` (build tree's bin) with `arguments` (a string); with mpi=N
+    under `mpirun -np N` (Open MPI as root, oversubscribed on 2 cores)."""
+    command = [os.path.join(BIN_DIR, name)] + arguments.split()
+    env = vmtk_environment(with_vmtk)
+    if mpi:
+        command = [os.environ["PAMTK_MPIEXEC"], "-np", str(mpi), "--oversubscribe"] + command
+        env.update(OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
+    return _run(command, cwd, expect, env)
 
 
 def _run(command, cwd, expect, env):

@@ -78,6 +78,8 @@ class WriterScript(pypes.pypeScript):
                             % (self.ScriptName, self.Member))
         if not self.OutputFileName:
             self.PrintError("Error: %s: no OutputFileName (give -ofile FILE)." % self.ScriptName)
+        if not _script.main_rank():  # under mpirun rank 0 writes what every rank holds
+            return
         self.PrintLog("Writing %s." % self.OutputFileName)
         try:
             self.write(data, self.OutputFileName)

@@ -97,6 +97,14 @@ def adder(remove, add, size=1):
     return apply
 
 
+def main_rank():
+    """Whether this process writes the pipe's files: under mpirun every rank runs the whole pipe
+    and holds the same results (the bioimpedance solve gathers its fields and table to every
+    rank), so rank 0 alone writes them; without MPI, always."""
+    from pamtk.bioimpedance import mpi_rank_and_size
+    return mpi_rank_and_size()[0] == 0
+
+
 def exit_with_failure():
     """pypeScript.Exit, which PrintError calls when ExitOnError is on (VMTK's vmtk<name> commands,
     and the readers and writers IORead and IOWrite make), is sys.exit(): status 0 for a failed
@@ -184,6 +192,8 @@ class FilterScript(pypes.pypeScript):
             pypes.pypeScript.IORead(self)
 
     def IOWrite(self):
+        if not main_rank():
+            return
         with readers_failing_loudly(self):
             pypes.pypeScript.IOWrite(self)
 
