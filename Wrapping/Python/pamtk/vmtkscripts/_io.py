@@ -2,7 +2,8 @@
 its compiled library (vmtkimagereader, vmtkmeshreader and their writers import vtkvmtk): images,
 tetrahedral meshes, tables and control points. They follow VMTK's reader/writer protocol (the
 -ifile / -ofile of a member whose reader or writer they are: InputFileName -> Output, Input ->
-OutputFileName), so that `-ifile`, `-meshfile`, `-impedancefile` and the like work in any pype.
+OutputFileName), so that `-ifile`, `-ofile`, `-impedancefile`, `-probesfile` and the like work in
+any pype.
 
 A script module imports this module (never a class from it): see _script.
 """
