@@ -5,35 +5,36 @@ Installed with pamtk and loaded at Python's start by `pamtk-vmtk.pth` in a site 
 pamtk.vmtkscripts), or in a running process by pamtk.vmtkscripts.register(). It imports nothing
 of pamtk or VMTK until a `vmtk.pamtk*` module is asked for, so it costs nothing otherwise.
 """
-import importlib
-import importlib.abc
-import importlib.machinery
-import importlib.util
 import sys
 
 PREFIX = "vmtk.pamtk"
 TARGET = "pamtk.vmtkscripts."
 
 
-class _Alias(importlib.abc.Loader):
+# The finder and loader follow importlib's protocols without deriving from importlib.abc, whose
+# import costs about 30 ms (measured: 38 -> 66 ms per Python start with it, on Debian's 3.11).
+class _Alias:
     """Loads vmtk.<name> as the module pamtk.vmtkscripts.<name> itself (one module, two names)."""
 
     def __init__(self, target):
         self.target = target
 
     def create_module(self, spec):
+        import importlib
         return importlib.import_module(self.target)
 
     def exec_module(self, module):
         pass
 
 
-class PamtkScriptFinder(importlib.abc.MetaPathFinder):
-    """Finds vmtk.pamtk<name> for every pamtk.vmtkscripts.pamtk<name>."""
+class PamtkScriptFinder:
+    """Finds vmtk.pamtk<name> for every pamtk.vmtkscripts.pamtk<name> (a sys.meta_path finder)."""
 
     def find_spec(self, fullname, path=None, target=None):
         if not fullname.startswith(PREFIX) or fullname.count(".") != 1:
             return None
+        import importlib.machinery
+        import importlib.util
         name = TARGET + fullname.split(".", 1)[1]
         try:
             if importlib.util.find_spec(name) is None:
