@@ -13,7 +13,8 @@ models. Every class is a vtkAlgorithm and connects to VTK's own classes::
 
 pamtk.io reads and writes images, meshes and tables; pamtk.meshing, pamtk.bioimpedance,
 pamtk.personalization, pamtk.anatomy, pamtk.graphs and pamtk.femoral hold the chains of the
-paper; `python3 -m pamtk` is the command line.
+paper; `python3 -m pamtk` is the command line; pamtk.vmtkscripts the filters as VMTK pype scripts
+(vmtk vmtksurfacereader -ifile s.stl --pipe pamtkvoronoicenterlines --pipe pamtkcenterlinegraph).
 """
 # VTK's core first, so the wrapped pamtk classes find their base classes (as vtk-dicom does).
 import vtkmodules.vtkCommonCore  # noqa: F401
