@@ -137,17 +137,24 @@ pamtk_discover_tests(pamtkFilterTests vtk
 set(PAMTK_PYTHONPATH "${CMAKE_BINARY_DIR}/${PAMTK_PYTHON_SITE}")
 # One ctest per pytest file, so that ctest -j runs them side by side (one pytest of them all
 # kept a core busy for 9 minutes while the other idled).
-if(PAMTK_WRAP_PYTHON)
-  file(GLOB pamtk_pytest_files CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_*.py")
-  foreach(file IN LISTS pamtk_pytest_files)
+# A ctest per pytest file FOLDER/test_*.py, named PREFIX.<file>, its output in OUTPUT/<file>,
+# with the labels LABELS and the environment ENVIRONMENT (every one reads the ICRP phantoms'
+# fixture).
+function(pamtk_add_pytests folder prefix output labels environment)
+  file(GLOB files CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${folder}/test_*.py")
+  foreach(file IN LISTS files)
     get_filename_component(name "${file}" NAME_WE)
-    add_test(NAME python.${name}
+    add_test(NAME ${prefix}.${name}
       COMMAND "${PAMTK_PYTHON_EXECUTABLE}" -m pytest -q -p no:cacheprovider
-        "--basetemp=${PAMTK_TEST_OUTPUT_DIR}/${name}/tmp" "${file}")
-    set_tests_properties(python.${name} PROPERTIES LABELS python FIXTURES_REQUIRED icrp110
-      ENVIRONMENT "PYTHONPATH=${PAMTK_PYTHONPATH};PAMTK_TEST_DATA_DIR=${PAMTK_TEST_DATA_DIR};PAMTK_TEST_OUTPUT_DIR=${PAMTK_TEST_OUTPUT_DIR}/${name};PAMTK_ICRP_DIR=${PAMTK_ICRP_DIR}")
-    file(MAKE_DIRECTORY "${PAMTK_TEST_OUTPUT_DIR}/${name}")
+        "--basetemp=${output}${name}/tmp" "${file}")
+    set_tests_properties(${prefix}.${name} PROPERTIES LABELS "${labels}" FIXTURES_REQUIRED icrp110
+      ENVIRONMENT "${environment};PAMTK_TEST_OUTPUT_DIR=${output}${name}")
+    file(MAKE_DIRECTORY "${output}${name}")
   endforeach()
+endfunction()
+if(PAMTK_WRAP_PYTHON)
+  pamtk_add_pytests(Python python "${PAMTK_TEST_OUTPUT_DIR}/" python
+    "PYTHONPATH=${PAMTK_PYTHONPATH};PAMTK_TEST_DATA_DIR=${PAMTK_TEST_DATA_DIR};PAMTK_ICRP_DIR=${PAMTK_ICRP_DIR}")
   # The long ones first on a fresh machine (no ctest cost data yet) [s measured on 2 cores].
   set_tests_properties(python.test_graph PROPERTIES COST 150)
   set_tests_properties(python.test_anatomy PROPERTIES COST 120)
@@ -172,16 +179,8 @@ endif()
 # without the shared copy the tests fail.
 set(PAMTK_VMTK_DIR "${PAMTK_SHARED_DIR}/vmtk" CACHE PATH "VMTK's Python layer (site/vmtk, bin/vmtk)")
 if(PAMTK_WRAP_PYTHON)
-  file(GLOB pamtk_vmtk_test_files CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/VMTK/test_*.py")
-  foreach(file IN LISTS pamtk_vmtk_test_files)
-    get_filename_component(name "${file}" NAME_WE)
-    add_test(NAME vmtk.${name}
-      COMMAND "${PAMTK_PYTHON_EXECUTABLE}" -m pytest -q -p no:cacheprovider
-        "--basetemp=${PAMTK_TEST_OUTPUT_DIR}/vmtk_${name}/tmp" "${file}")
-    set_tests_properties(vmtk.${name} PROPERTIES LABELS "python;vmtk" TIMEOUT 1200 FIXTURES_REQUIRED icrp110
-      ENVIRONMENT "PYTHONPATH=${PAMTK_PYTHONPATH}:${CMAKE_CURRENT_SOURCE_DIR}/VMTK;PAMTK_ICRP_DIR=${PAMTK_ICRP_DIR};PAMTK_VMTK_DIR=${PAMTK_VMTK_DIR};PAMTK_VMTK_USERBASE=${PAMTK_VMTK_USERBASE};PAMTK_BIN_DIR=${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR};PAMTK_TEST_DATA_DIR=${PAMTK_TEST_DATA_DIR};PAMTK_MPIEXEC=${MPIEXEC_EXECUTABLE}")
-    file(MAKE_DIRECTORY "${PAMTK_TEST_OUTPUT_DIR}/vmtk_${name}")
-  endforeach()
+  pamtk_add_pytests(VMTK vmtk "${PAMTK_TEST_OUTPUT_DIR}/vmtk_" "python;vmtk"
+    "PYTHONPATH=${PAMTK_PYTHONPATH}:${CMAKE_CURRENT_SOURCE_DIR}/VMTK;PAMTK_ICRP_DIR=${PAMTK_ICRP_DIR};PAMTK_VMTK_DIR=${PAMTK_VMTK_DIR};PAMTK_VMTK_USERBASE=${PAMTK_VMTK_USERBASE};PAMTK_BIN_DIR=${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR};PAMTK_TEST_DATA_DIR=${PAMTK_TEST_DATA_DIR};PAMTK_MPIEXEC=${MPIEXEC_EXECUTABLE}")
 endif()
 
 # Downstream use: pamtk installed into a prefix, a C++ project built on it by find_package(pamtk)

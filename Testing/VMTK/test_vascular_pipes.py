@@ -89,7 +89,7 @@ def test_vmtk_resampled_centerlines_to_graph_and_flow(tmp_path):
     assert numpy.all(numpy.isfinite(pressure)) and pressure.max() > 0
     with open(str(tmp_path / "probes.csv")) as f:
         header, rows = f.readline(), f.readlines()
-    assert header.startswith('"Time"') or header.startswith("Time")
+    assert header.startswith('"Time","Pressure_0"')
     assert len(rows) == flow.GetOutputDataObject(1).GetNumberOfRows() == 10
 
 
@@ -149,6 +149,8 @@ def test_failing_pipes_and_unknown_options(tmp_path):
     status, log = run_command("pamtkvoronoicenterlines", "-ifile %s -seedselector idlist -sourceids 1 2"
                               % CAROTID_OPEN, tmp_path, expect=1)
     assert "idlist needs -sourceids ID (one) and -targetids ID" in log
+    status, log = run_command("pamtkcgalimagereader", "", tmp_path, expect=1)
+    assert "Error: pamtkcgalimagereader: no InputFileName (give -ifile)." in log
     status, log = run_command("pamtkimagereader", "-ifile nosuchfile.mha", tmp_path, expect=1)
     assert "no such file: nosuchfile.mha" in log
     # Without VMTK the commands say so, with status 2.

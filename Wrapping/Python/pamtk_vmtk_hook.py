@@ -47,8 +47,8 @@ class PamtkScriptFinder:
 def install():
     """Adds the finder to sys.meta_path once (after the standard finders: a real file
     vmtk/pamtk<name>.py would still win). Returns the finder."""
-    for finder in sys.meta_path:
-        if isinstance(finder, PamtkScriptFinder) or type(finder).__name__ == "PamtkScriptFinder":
+    for finder in sys.meta_path:  # by name: the module may have been loaded twice
+        if type(finder).__name__ == "PamtkScriptFinder":
             return finder
     finder = PamtkScriptFinder()
     sys.meta_path.append(finder)

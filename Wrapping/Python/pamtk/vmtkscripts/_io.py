@@ -9,28 +9,21 @@ A script module imports this module (never a class from it): see _script.
 """
 import os
 
-from vmtk import pypes
-
 from . import _script
 
 
-class ReaderScript(pypes.pypeScript):
+class ReaderScript(_script.Script):
     """Reads InputFileName with `read` (path -> data) into Output and the member `Member`."""
 
     Member, Kind, Doc, Writer = "", "", "", ""
 
     def __init__(self):
-        pypes.pypeScript.__init__(self)
+        _script.Script.__init__(self)
         self.InputFileName = ""
         self.Output = None
         setattr(self, self.Member, None)
-        self.SetScriptName(type(self).ScriptName)  # pypeScript.__init__ blanked the instance's
-        self.SetScriptDoc(type(self).ScriptDoc)
         self.SetInputMembers([["InputFileName", "ifile", "str", 1, "", "input file name"]])
         self.SetOutputMembers([[self.Member, "o", self.Kind, 1, "", self.Doc, self.Writer]])
-
-    def Exit(self):
-        _script.exit_with_failure()
 
     def read(self, path):
         raise NotImplementedError
@@ -48,24 +41,19 @@ class ReaderScript(pypes.pypeScript):
         setattr(self, self.Member, self.Output)
 
 
-class WriterScript(pypes.pypeScript):
+class WriterScript(_script.Script):
     """Writes the member `Member` (or Input) to OutputFileName with `write` (data, path)."""
 
     Member, Kind, Doc, Reader = "", "", "", ""
 
     def __init__(self):
-        pypes.pypeScript.__init__(self)
+        _script.Script.__init__(self)
         self.OutputFileName = ""
         self.Input = None
         setattr(self, self.Member, None)
-        self.SetScriptName(type(self).ScriptName)  # pypeScript.__init__ blanked the instance's
-        self.SetScriptDoc(type(self).ScriptDoc)
         self.SetInputMembers([[self.Member, "i", self.Kind, 1, "", self.Doc, self.Reader],
                               ["OutputFileName", "ofile", "str", 1, "", "output file name"]])
         self.SetOutputMembers([])
-
-    def Exit(self):
-        _script.exit_with_failure()
 
     def write(self, data, path):
         raise NotImplementedError

@@ -32,11 +32,13 @@ class Option:
     (filter, value) for lists and the like. Its default is the filter's own (Get<Property>()),
     unless `default` is given. kind: 'int', 'float', 'str' or 'bool' (VMTK's types); length 1,
     a fixed count, or -1 (any count, with `multiple` giving the group size, e.g. 3 for points);
-    range: VMTK's, '(low,high)' or '[a,b,...]'."""
+    range: VMTK's, '(low,high)' or '[a,b,...]'; required: an empty value is an error (a reader's
+    file name)."""
 
     def __init__(self, member, option, kind, doc, prop=None, length=1, range="", default=None,
-                 apply=None, multiple=1):
+                 apply=None, multiple=1, required=False):
         self.member, self.option, self.kind, self.doc = member, option, kind, doc
+        self.required = required
         self.prop = prop if prop is not None else member
         self.length, self.range, self.default = length, range, default
         self.apply, self.multiple = apply, multiple
@@ -105,13 +107,6 @@ def main_rank():
     return mpi_rank_and_size()[0] == 0
 
 
-def exit_with_failure():
-    """pypeScript.Exit, which PrintError calls when ExitOnError is on (VMTK's vmtk<name> commands,
-    and the readers and writers IORead and IOWrite make), is sys.exit(): status 0 for a failed
-    pipe. pamtk's scripts exit with 1."""
-    sys.exit(1)
-
-
 @contextlib.contextmanager
 def readers_failing_loudly(script):
     """IORead / IOWrite make their readers and writers with ExitOnError on, so that a VMTK reader's
@@ -156,14 +151,31 @@ class _Progress:
             self.shown = -1
 
 
-class FilterScript(pypes.pypeScript):
+class Script(pypes.pypeScript):
+    """What every pamtk script shares: ScriptName and ScriptDoc as class attributes (the base's
+    __init__ blanks the instance's, so they are set again from the class), and a failure's exit
+    status. pypeScript.Exit, which PrintError calls when ExitOnError is on (VMTK's vmtk<name>
+    commands, and the readers and writers IORead and IOWrite make), is sys.exit(): status 0 for
+    a failed pipe. pamtk's scripts exit with 1."""
+
+    ScriptName = ""
+    ScriptDoc = ""
+
+    def __init__(self):
+        pypes.pypeScript.__init__(self)
+        self.SetScriptName(type(self).ScriptName)
+        self.SetScriptDoc(type(self).ScriptDoc)
+
+    def Exit(self):
+        sys.exit(1)
+
+
+class FilterScript(Script):
     """A pype script running one pamtk filter. Subclasses set ScriptName, ScriptDoc, Filter (the
     class name in pamtk), Inputs and Outputs (Data), Options (Option), and may override Configure
     (filter) for what a table cannot say. Errors (VTK's own message, naming the problem and its
     fix) go through PrintError: an exception in `vmtk` pipes, a non-zero exit of the commands."""
 
-    ScriptName = ""
-    ScriptDoc = ""
     Filter = ""
     Inputs = ()
     Options = ()
@@ -171,21 +183,15 @@ class FilterScript(pypes.pypeScript):
     Passed = ()  # option members also given as output members (e.g. RadiusArrayName)
 
     def __init__(self):
-        pypes.pypeScript.__init__(self)
+        Script.__init__(self)
         probe = getattr(pamtk, self.Filter)()
         for data in self.Inputs + self.Outputs:
             setattr(self, data.member, None)
         for option in self.Options:
             setattr(self, option.member, option.initial(probe))
-        # pypeScript.__init__ blanked the instance's ScriptName and ScriptDoc: the class's.
-        self.SetScriptName(type(self).ScriptName)
-        self.SetScriptDoc(type(self).ScriptDoc)
         self.SetInputMembers([d.entry() for d in self.Inputs] + [o.entry() for o in self.Options])
         passed = [o.entry() for o in self.Options if o.member in self.Passed]
         self.SetOutputMembers([d.entry() for d in self.Outputs] + passed)
-
-    def Exit(self):
-        exit_with_failure()
 
     def IORead(self):
         with readers_failing_loudly(self):
@@ -205,6 +211,9 @@ class FilterScript(pypes.pypeScript):
             if data.required and getattr(self, data.member) is None:
                 self.PrintError("Error: %s: no input %s (give -%sfile FILE, or pipe it from an earlier script)."
                                 % (self.ScriptName, data.member, data.option))
+        for option in self.Options:
+            if option.required and not getattr(self, option.member):
+                self.PrintError("Error: %s: no %s (give -%s)." % (self.ScriptName, option.member, option.option))
         algorithm = getattr(pamtk, self.Filter)()
         for data in self.Inputs:
             value = getattr(self, data.member)

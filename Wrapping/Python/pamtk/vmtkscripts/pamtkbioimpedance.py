@@ -8,20 +8,15 @@ from . import _script
 _F = pamtk.vtkBioimpedanceSolver
 
 
-def _anisotropy(f, values):
-    f.RemoveAllMaterialAnisotropies()
-    for material, ratio in _script.groups(values, 2):
-        if material != int(material):
-            raise ValueError("material %g is not an integer label" % material)
-        f.SetMaterialAnisotropy(int(material), ratio)
-
-
-def _contact(f, values):
-    f.RemoveAllElectrodeContactImpedances()
-    for electrode, z in _script.groups(values, 2):
-        if electrode != int(electrode):
-            raise ValueError("electrode %g is not an integer id" % electrode)
-        f.SetElectrodeContactImpedance(int(electrode), z)
+def _per_id(remove, set_value, what):
+    """apply for (id, value) pairs given as floats: RemoveAll..., then Set...(int id, value)."""
+    def apply(f, values):
+        getattr(f, remove)()
+        for key, value in _script.groups(values, 2):
+            if key != int(key):
+                raise ValueError("%s %g is not an integer" % (what, key))
+            getattr(f, set_value)(int(key), value)
+    return apply
 
 
 class pamtkBioimpedance(_script.FilterScript):
@@ -53,10 +48,12 @@ class pamtkBioimpedance(_script.FilterScript):
                        "[ohm m^2] for the complete electrode model (0: off)", range="(0.0,)"),
         _script.Option("ElectrodeContactImpedances", "electrodecontactimpedances", "float", "per electrode: "
                        "id and contact impedance [ohm m^2] each", length=-1, default=[], multiple=2,
-                       apply=_contact),
+                       apply=_per_id("RemoveAllElectrodeContactImpedances", "SetElectrodeContactImpedance",
+                                     "electrode")),
         _script.Option("MaterialAnisotropies", "anisotropy", "float", "per material: label and longitudinal / "
                        "transverse conductivity ratio each (along cell data FibreDirection)", length=-1,
-                       default=[], multiple=2, apply=_anisotropy),
+                       default=[], multiple=2,
+                       apply=_per_id("RemoveAllMaterialAnisotropies", "SetMaterialAnisotropy", "material")),
         _script.Option("GroundPointId", "groundpoint", "int", "the point held at U = 0 (-1: the vertex "
                        "farthest from the electrodes)", range="(-1,)"),
         _script.Option("LengthUnit", "lengthunit", "float", "metres per mesh unit (0.001: mm)", range="(1e-12,1e12)"),

@@ -7,9 +7,5 @@ class pamtkCGALImageReader(_script.FilterScript):
     ScriptDoc = "read CGAL's .inr / .inr.gz images (vtkCGALImageReader)"
     Filter = "vtkCGALImageReader"
     Options = (_script.Option("InputFileName", "ifile", "str", "the .inr or .inr.gz file", prop="FileName",
-                              default=""),)
+                              default="", required=True),)
     Outputs = (_script.Data("Image", "o", "vtkImageData", "the image", io="pamtkimagewriter"),)
-
-    def Configure(self, f):
-        if not self.InputFileName:
-            self.PrintError("Error: %s: no InputFileName (give -ifile FILE)." % self.ScriptName)

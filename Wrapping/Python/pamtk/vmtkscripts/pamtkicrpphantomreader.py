@@ -10,7 +10,7 @@ class pamtkICRPPhantomReader(_script.FilterScript):
     Filter = "vtkICRPPhantomReader"
     Options = (
         _script.Option("InputFileName", "ifile", "str", "a slice file (its folder is read) or AM.dat / AF.dat",
-                       prop="FileName", default=""),
+                       prop="FileName", default="", required=True),
         _script.Option("Phantom", "phantom", "str", "AM or AF (empty: told by the files' names)",
                        range='["","AM","AF"]', default=""),
         _script.Option("OrganFileName", "organs", "str", "the organ table (empty: found beside the data)",
@@ -26,7 +26,3 @@ class pamtkICRPPhantomReader(_script.FilterScript):
         _script.Data("Landmarks", "landmarks", "vtkPolyData", "the electrode landmarks (point data Name)",
                      port=1, io="vmtksurfacewriter"),
     )
-
-    def Configure(self, f):
-        if not self.InputFileName:
-            self.PrintError("Error: %s: no InputFileName (give -ifile FILE)." % self.ScriptName)
