@@ -50,7 +50,8 @@ set(pamtk_hemodynamics_core_sources
   Hemodynamics/Core/NetworkSolver.cxx
   Hemodynamics/Core/PeriodicSimulation.cxx
   Hemodynamics/Core/OpenBFModel.cxx
-  Hemodynamics/Core/GraphNetwork.cxx)
+  Hemodynamics/Core/GraphNetwork.cxx
+  Hemodynamics/Core/SvOneDDeck.cxx)
 
 set(pamtk_hemodynamics_classes
   Hemodynamics/vtkNetworkHemodynamics)

@@ -145,14 +145,14 @@ void Network::Validate() const
     if (v.Wall.Type == WallLawType::ExpLn && !(v.Wall.C0 > 0.0))
       throw std::invalid_argument(
         name + ": wave speed c must be positive (c = " + std::to_string(v.Wall.C0) + " m/s)");
-    if (v.Wall.Type == WallLawType::Beta && !(v.Wall.BetaPa > 0.0))
-      throw std::invalid_argument(name + ": beta must be positive");
+    if (v.Wall.Type != WallLawType::ExpLn && !(v.Wall.BetaPa > 0.0))
+      throw std::invalid_argument(name + ": the wall's stiffness (beta, or E of Olufsen's law) must be positive");
     if (!v.NodeWalls.empty() && int(v.NodeWalls.size()) != v.Cells + 1)
       throw std::invalid_argument(
         name + ": a tapered vessel needs one wall law per node (Cells + 1)");
     for (const WallLaw& w : v.NodeWalls)
     {
-      if (!(w.S0 > 0.0) || (w.Type == WallLawType::Beta && !(w.BetaPa > 0.0)) ||
+      if (!(w.S0 > 0.0) || (w.Type != WallLawType::ExpLn && !(w.BetaPa > 0.0)) ||
         (w.Type == WallLawType::ExpLn && !(w.C0 > 0.0)))
         throw std::invalid_argument(
           name + ": a node's wall law has a non-positive area, beta or wave speed");

@@ -57,14 +57,15 @@ NetworkSolver::NetworkSolver(Network network, SolverOptions options, double init
 NetworkSolver::PointLaws::PointLaws(
   const std::vector<WallLaw>& walls, const Friction& friction, double factor)
 {
-  this->Beta = !walls.empty() && walls[0].Type == WallLawType::Beta;
+  this->Type = walls.empty() ? WallLawType::ExpLn : walls[0].Type;
+  const bool root = this->Type != WallLawType::ExpLn; // beta or Olufsen: E, E / (2 rho)
   for (const WallLaw& w : walls)
   {
     this->S0.push_back(w.S0);
     this->InvS0.push_back(1.0 / w.S0);
     this->P0.push_back(w.P0);
-    this->A.push_back(this->Beta ? w.BetaPa : w.Rho * w.C0 * w.C0);
-    this->B.push_back(this->Beta ? w.BetaPa / (2.0 * w.Rho) : w.C0 * w.C0);
+    this->A.push_back(root ? w.BetaPa : w.Rho * w.C0 * w.C0);
+    this->B.push_back(root ? w.BetaPa / (2.0 * w.Rho) : w.C0 * w.C0);
   }
   const bool paper = friction.Type == FrictionType::Paper;
   this->Paper = paper ? 1.0 : 0.0;
@@ -80,13 +81,21 @@ void NetworkSolver::PointLaws::Evaluate(int n, const double* S, const double* u,
 {
   const double *invS0 = this->InvS0.data(), *s0 = this->S0.data(), *p0 = this->P0.data(),
                *a = this->A.data(), *b = this->B.data();
-  if (this->Beta) // p = p_ext + beta (sqrt(S~) - 1), c^2 = beta sqrt(S~) / (2 rho)
+  if (this->Type == WallLawType::Beta) // p = p_ext + beta (sqrt(S~) - 1), c^2 = beta sqrt(S~) / (2 rho)
   {
     for (int i = 0; i < n; ++i)
       pRho[i] = (p0[i] + a[i] * (std::sqrt(S[i] * invS0[i]) - 1.0)) * invRho;
     if (c)
       for (int i = 0; i < n; ++i)
         c[i] = std::sqrt(b[i] * std::sqrt(S[i] * invS0[i]));
+  }
+  else if (this->Type == WallLawType::Olufsen) // p = p_ref + E (1 - sqrt(S0 / S)), c^2 = E sqrt(S0 / S) / (2 rho)
+  {
+    for (int i = 0; i < n; ++i)
+      pRho[i] = (p0[i] + a[i] * (1.0 - std::sqrt(s0[i] / S[i]))) * invRho;
+    if (c)
+      for (int i = 0; i < n; ++i)
+        c[i] = std::sqrt(b[i] * std::sqrt(s0[i] / S[i]));
   }
   else // (9.11, 9.12); c^2 = c_k^2 S~ e^{S~ - 1} for S~ > 1, c_k^2 below
   {

@@ -116,10 +116,10 @@ private:
   /// same results to round-off. One wall law type per vessel.
   struct PointLaws
   {
-    bool Beta = false;
+    WallLawType Type = WallLawType::ExpLn;
     std::vector<double> InvS0, S0, P0;
-    std::vector<double> A; // beta (Beta) or rho c_k^2 (ExpLn)
-    std::vector<double> B; // beta / (2 rho) (Beta) or c_k^2 (ExpLn)
+    std::vector<double> A; // beta (Beta), E (Olufsen) or rho c_k^2 (ExpLn)
+    std::vector<double> B; // beta / (2 rho) (Beta), E / (2 rho) (Olufsen) or c_k^2 (ExpLn)
     double Viscous = 0.0;  // -4 pi nu (paper friction) or -2 (gamma + 2) pi nu (profile)
     double Paper = 0.0;    // 1 for the paper's friction (9.8), 0 for the profile law
     PointLaws(const std::vector<WallLaw>& walls, const Friction& friction, double factor);
