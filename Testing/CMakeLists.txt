@@ -95,6 +95,14 @@ gtest_discover_tests(pamtkPersonalizationCoreTests PROPERTIES LABELS core)
 set(PAMTK_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH
   "The shared reference data (ICRP 110 phantoms in data/anatomy/icrp110)")
 set(PAMTK_ICRP_ARCHIVE "${PAMTK_SHARED_DIR}/data/anatomy/icrp110/ICRPdata.tar.gz")
+
+# svOneDSolver's decks, read from the shared copy (the pulsatile aorto-femoral runs are
+# benchmarks: Benchmarks/BenchmarkSvOneDDecks.cxx).
+add_executable(pamtkSvOneDDeckTests Cxx/TestSvOneDDecks.cxx)
+target_link_libraries(pamtkSvOneDDeckTests PRIVATE pamtkHemodynamicsCore GTest::gtest_main)
+target_compile_definitions(pamtkSvOneDDeckTests PRIVATE
+  PAMTK_SVONED_CASES="${PAMTK_SHARED_DIR}/data/hemodynamics/svonedsolver/cases")
+pamtk_discover_tests(pamtkSvOneDDeckTests core "SvOneDDecks.BifurcationPressureOutlets")
 set(PAMTK_ICRP_UNPACKED "${PAMTK_TEST_OUTPUT_DIR}/icrp110")
 set(PAMTK_ICRP_DIR "${PAMTK_ICRP_UNPACKED}/ICRPdata/ICRP110_g4dat")
 set(PAMTK_ICRP_DIR "${PAMTK_ICRP_DIR}" PARENT_SCOPE) # for Examples/

@@ -709,10 +709,39 @@ DeckResult RunDeck(NetworkSolver& solver, const DeckModel& model,
   result.Times.push_back(solver.Time());
   result.Ends.push_back(ends);
   double in0 = BoundaryFlow(solver, true), out0 = BoundaryFlow(solver, false);
-  for (long s = 1; s <= samples; ++s)
+  // A steady deck runs on past its end time, a save interval at a time, until its end values
+  // change by less than SteadyTolerance between two samples twice in a row (svOneDSolver's
+  // implicit steps damp the start-up waves its decks' rigid walls reflect; pamtk's explicit
+  // ones resolve them), at most MaximumSteadyTime.
+  int steadyChecks = 0;
+  const auto changed = [&](const std::vector<std::array<double, 4>>& a,
+                         const std::vector<std::array<double, 4>>& b)
   {
-    const double target = end * double(s) / double(samples);
-    while (solver.Time() < target - 1e-12 * std::max(1.0, end))
+    double pScale = 0.0, qScale = 0.0;
+    for (const auto& v : b)
+    {
+      pScale = std::max({ pScale, std::abs(v[0] - model.InitialPressure),
+        std::abs(v[2] - model.InitialPressure) });
+      qScale = std::max({ qScale, std::abs(v[1]), std::abs(v[3]) });
+    }
+    double worst = 0.0;
+    for (std::size_t k = 0; k < a.size(); ++k)
+      for (int c = 0; c < 4; ++c)
+        worst = std::max(worst, std::abs(a[k][c] - b[k][c]) / (c % 2 ? qScale : pScale));
+    return worst;
+  };
+  for (long s = 1;; ++s)
+  {
+    const double target = s <= samples ? end * double(s) / double(samples)
+                                       : end + save * double(s - samples);
+    if (s > samples && (!model.Steady || steadyChecks >= 2))
+      break;
+    if (s > samples && target > model.MaximumSteadyTime)
+      throw SimulationError("the steady deck's flow is not steady at t = " +
+        Num(solver.Time()) + " s (the end values still change by " +
+        Num(changed(result.Ends[result.Ends.size() - 2], result.Ends.back())) +
+        " between samples): check the outlets");
+    while (solver.Time() < target - 1e-12 * std::max(1.0, target))
     {
       const double dt = solver.Step(target - solver.Time());
       ++result.Steps;
@@ -725,14 +754,18 @@ DeckResult RunDeck(NetworkSolver& solver, const DeckModel& model,
       in0 = in1, out0 = out1;
     }
     EndValues(solver, ends);
+    if (model.Steady)
+      steadyChecks = changed(result.Ends.back(), ends) < model.SteadyTolerance ? steadyChecks + 1 : 0;
     result.Times.push_back(solver.Time());
     result.Ends.push_back(ends);
     if (solver.Time() > cycleStart + 1e-12)
     {
+      if (model.Steady)
+        result.LastCycleTimes.clear(), result.LastCycle.clear();
       result.LastCycleTimes.push_back(solver.Time());
       result.LastCycle.push_back(solver.State());
     }
-    if (progress)
+    if (progress && s <= samples)
       progress(double(s) / double(samples));
   }
   if (model.Steady) // the final state's flows, over no time

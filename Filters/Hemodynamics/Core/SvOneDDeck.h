@@ -124,6 +124,11 @@ struct DeckModel
   double Period = 0;          ///< the inlet table's period [s]; 0 for a steady deck
   bool Steady = false;        ///< every boundary value is constant in time
   int InletSegment = 0;       ///< the segment whose start is the inlet
+  /// A steady deck runs past EndTime until its end pressures and flows change by less than
+  /// SteadyTolerance (relative to the largest pressure above the initial one, and to the
+  /// largest flow) between two saved samples twice in a row, up to MaximumSteadyTime [s].
+  double SteadyTolerance = 1e-6;
+  double MaximumSteadyTime = 60.0;
   /// Per segment (= per vessel, in the deck's order): its points along the segment from the
   /// deck's node coordinates [m], Cells + 1 of them.
   std::vector<std::vector<std::array<double, 3>>> Points;
@@ -165,8 +170,9 @@ struct EndStatistics
   double FlowMean = 0, FlowMin = 0, FlowMax = 0;             // [m^3/s]
 };
 
-/// A deck run: from rest at the initial pressure to EndTime, the state saved every
-/// SaveInterval.
+/// A deck run: from rest at the initial pressure to EndTime (a steady deck: on until steady), the
+/// state saved every SaveInterval. Throws SimulationError (a steady deck not steady by
+/// MaximumSteadyTime, the solver's failures).
 struct DeckResult
 {
   std::vector<double> Times; ///< every saved time, t = 0 first

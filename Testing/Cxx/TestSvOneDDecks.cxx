@@ -1,0 +1,262 @@
+// svOneDSolver's decks (../shared/data/hemodynamics/svonedsolver/cases, from svOneDSolver's own
+// tests): every shipped deck reads or fails with a clear error; the steady decks give the
+// analytical values written in the decks (their "results to be checked") within 0.1%; a deck
+// written back from its network runs to the same result; malformed decks name their line.
+#include "SvOneDDeck.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <sstream>
+
+using namespace pamtk::hemo;
+namespace sv = pamtk::hemo::svoned;
+
+namespace
+{
+const std::string Cases = PAMTK_SVONED_CASES;
+constexpr double Dyn = 0.1, Ml = 1e-6; // dyn/cm^2 -> Pa, mL/s -> m^3/s
+
+struct DeckRun
+{
+  sv::DeckModel Model;
+  sv::DeckResult Result;
+  const sv::EndStatistics& End(const std::string& segment, int end) const
+  {
+    for (std::size_t k = 0; k < this->Model.Net.Vessels.size(); ++k)
+      if (this->Model.Net.Vessels[k].Name == segment)
+        return this->Result.Statistics[k][end];
+    throw std::runtime_error("no segment " + segment);
+  }
+};
+
+DeckRun RunModel(sv::DeckModel model)
+{
+  DeckRun run{ std::move(model), {} };
+  NetworkSolver solver(run.Model.Net, {}, run.Model.InitialPressure);
+  run.Result = sv::RunDeck(solver, run.Model);
+  return run;
+}
+
+DeckRun RunFile(const std::string& name)
+{
+  return RunModel(sv::ToNetwork(sv::ReadDeckFile(Cases + "/" + name)));
+}
+
+/// The deck's expected pressures [dyn/cm^2] at (segment, end) and flows [mL/s], within 0.1%.
+void ExpectValues(const std::string& deck,
+  const std::vector<std::tuple<std::string, int, double>>& pressures,
+  const std::vector<std::tuple<std::string, int, double>>& flows)
+{
+  const DeckRun run = RunFile(deck);
+  EXPECT_TRUE(run.Model.Steady) << deck;
+  for (const auto& [segment, end, p] : pressures)
+  {
+    const double got = run.End(segment, end).PressureMean / Dyn;
+    std::cout << deck << " " << segment << (end ? " outlet" : " inlet") << " p = " << got
+              << " dyn/cm^2 (expected " << p << ", " << (got - p) / p * 100 << " %)\n";
+    EXPECT_NEAR(got, p, 1e-3 * std::abs(p)) << deck << " " << segment << " end " << end;
+  }
+  for (const auto& [segment, end, q] : flows)
+  {
+    const double got = run.End(segment, end).FlowMean / Ml;
+    EXPECT_NEAR(got, q, 1e-3 * std::abs(q)) << deck << " " << segment << " end " << end;
+  }
+}
+}
+
+TEST(SvOneDDecks, Tubes)
+{
+  // Poiseuille R1 = 8 mu L pi / A^2 = 10.05309649 and the outlet's R2 = 100 (or the pressure).
+  const double in = 11005.30965, inPd = 12005.30965;
+  ExpectValues("tube_r.in", { { "seg0", 0, in }, { "seg0", 1, 10000 } }, { { "seg0", 1, 100 } });
+  ExpectValues("tube_r_Pd.in", { { "seg0", 0, inPd }, { "seg0", 1, 11000 } }, {});
+  ExpectValues("tube_r_stab.in", { { "seg0", 0, in }, { "seg0", 1, 10000 } }, {});
+  ExpectValues("tube_rcr.in", { { "seg0", 0, in }, { "seg0", 1, 10000 } }, {});
+  ExpectValues("tube_rcr_Pd.in", { { "seg0", 0, inPd }, { "seg0", 1, 11000 } }, {});
+  ExpectValues("tube_pressure.in", { { "seg0", 0, in }, { "seg0", 1, 10000 } }, {});
+  ExpectValues("tube_pressure_wave.in", { { "seg0", 0, 10000 }, { "seg0", 1, 9086.52306835 } }, {});
+}
+
+TEST(SvOneDDecks, Stenosis)
+{
+  // Young and Tsai's loss, Kt = 1.52, in a 10 / 5 / 10 cm^2 tube.
+  ExpectValues("tube_stenosis_r.in", { { "seg0", 0, 10150.68211 }, { "seg2", 1, 10000 } },
+    { { "seg1", 0, 100 } });
+}
+
+TEST(SvOneDDecks, Bifurcations)
+{
+  const std::vector<std::tuple<std::string, int, double>> r = { { "seg0", 0, 3997.46433118937 },
+    { "seg0", 1, 3984.67700709878 }, { "seg1", 0, 3984.67700709878 }, { "seg1", 1, 3958.0048 },
+    { "seg2", 1, 3958.0048 } };
+  const std::vector<std::tuple<std::string, int, double>> q = { { "seg1", 0, 3.9925 },
+    { "seg2", 1, 3.9925 } };
+  ExpectValues("bifurcation_R.in", r, q);
+  ExpectValues("bifurcation_R_stab.in", r, q);
+  ExpectValues("bifurcation_RCR_staticFunc.in", r, q); // C = 0: Rp + Rd
+}
+
+TEST(SvOneDDecks, BifurcationPressureOutlets)
+{
+  // The outlets at 4000 dyn/cm^2 (the deck's own expected values; ../shared/data/README.md
+  // lists the resistance decks' for it).
+  ExpectValues("bifurcation_P.in",
+    { { "seg0", 0, 4039.45953118937 }, { "seg0", 1, 4026.67220709878 }, { "seg1", 1, 4000 } },
+    { { "seg1", 0, 3.9925 } });
+}
+
+TEST(SvOneDDecks, PulsatileBifurcation)
+{
+  // Two cycles from rest (svOneDSolver's own second-cycle figures in ../shared/data/README.md:
+  // inlet pressure mean / max / min 123878.02 / 168182.37 / 89237.64, mean inlet flow 7.5571,
+  // outlet flow mean 3.8390). A transient, from a start that differs (svOneDSolver's implicit
+  // steps of 1.087 ms), so within 2%, not 0.1%; the mean inflow is the table's.
+  const DeckRun run = RunFile("bifurcation_RCR.in");
+  EXPECT_FALSE(run.Model.Steady);
+  EXPECT_NEAR(run.Model.Period, 1.087, 1e-12);
+  const sv::EndStatistics& in = run.End("seg0", 0);
+  const sv::EndStatistics& out = run.End("seg1", 1);
+  std::cout << "bifurcation_RCR, 2nd cycle: inlet p mean / max / min " << in.PressureMean / Dyn
+            << " / " << in.PressureMax / Dyn << " / " << in.PressureMin / Dyn
+            << " dyn/cm^2, inlet Q " << in.FlowMean / Ml << ", outlet Q mean / max / min "
+            << out.FlowMean / Ml << " / " << out.FlowMax / Ml << " / " << out.FlowMin / Ml << "\n";
+  EXPECT_NEAR(in.PressureMean / Dyn, 123878.02, 0.02 * 123878.02);
+  EXPECT_NEAR(in.PressureMax / Dyn, 168182.37, 0.02 * 168182.37);
+  EXPECT_NEAR(in.PressureMin / Dyn, 89237.64, 0.02 * 89237.64);
+  EXPECT_NEAR(in.FlowMean / Ml, 7.5571, 1e-3 * 7.5571);
+  EXPECT_NEAR(out.FlowMean / Ml, 3.8390, 0.02 * 3.8390);
+}
+
+TEST(SvOneDDecks, EveryShippedDeckReadsOrNamesWhatIsMissing)
+{
+  const std::map<std::string, std::string> unsupported = {
+    { "Left_coronary_inlet_pressure_wave_outlet_coronary.in", "CORONARY" },
+    { "04_simpleArtery_Pressure.in", "initial flow" },
+  };
+  for (const char* name : { "02_simpleArtery_Resistance.in", "04_simpleArtery_Pressure.in",
+         "05_bifurcation_RCR.in", "12_AortoFem_Pulse_R.in", "14_AortoFem_Pulse_RCR.in",
+         "Left_coronary_inlet_pressure_wave_outlet_coronary.in", "bifurcation_P.in",
+         "bifurcation_R.in", "bifurcation_RCR.in", "bifurcation_RCR_staticFunc.in",
+         "bifurcation_R_stab.in", "tube_pressure.in", "tube_pressure_wave.in", "tube_r.in",
+         "tube_r_Pd.in", "tube_r_stab.in", "tube_rcr.in", "tube_rcr_Pd.in", "tube_stenosis_r.in" })
+  {
+    const sv::Deck deck = sv::ReadDeckFile(Cases + "/" + name);
+    EXPECT_FALSE(deck.Segments.empty()) << name;
+    const auto missing = unsupported.find(name);
+    if (missing == unsupported.end())
+    {
+      const sv::DeckModel model = sv::ToNetwork(deck);
+      EXPECT_EQ(model.Net.Vessels.size(), deck.Segments.size()) << name;
+      continue;
+    }
+    try
+    {
+      sv::ToNetwork(deck);
+      ADD_FAILURE() << name << " should name " << missing->second;
+    }
+    catch (const sv::DeckError& e)
+    {
+      std::cout << name << ": " << e.what() << "\n";
+      EXPECT_NE(std::string(e.what()).find(missing->second), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("line"), std::string::npos) << e.what();
+    }
+  }
+  // The aorto-femoral deck's topology is its JOINT cards' (its branches start at other NODE
+  // cards than the aorta's ends): 124 segments, 9 resistance outlets.
+  const sv::DeckModel aorta = sv::ToNetwork(sv::ReadDeckFile(Cases + "/12_AortoFem_Pulse_R.in"));
+  int outlets = 0;
+  for (const NodeCondition& c : aorta.Net.Nodes)
+    outlets += c.Kind == NodeKind::OutletResistance;
+  EXPECT_EQ(outlets, 9);
+  EXPECT_EQ(aorta.Net.Vessels[0].Cells, 50);
+  EXPECT_NEAR(aorta.Period, 0.8, 1e-12);
+  EXPECT_NEAR(aorta.EndTime, 4.8, 1e-12);
+}
+
+TEST(SvOneDDecks, WrittenDeckRunsTheSame)
+{
+  // The stenosis-free bifurcation: network -> deck -> text -> deck -> network -> run.
+  const sv::DeckModel original =
+    sv::ToNetwork(sv::ReadDeckFile(Cases + "/bifurcation_RCR.in"));
+  sv::DeckWriteOptions o;
+  o.ModelName = "roundtrip";
+  o.TimeStep = original.TimeStep;
+  o.EndTime = original.EndTime;
+  o.SaveInterval = original.SaveInterval;
+  o.ReferencePressure = original.InitialPressure;
+  std::vector<std::string> notes;
+  const sv::Deck written = sv::FromNetwork(original.Net, o, &notes);
+  std::ostringstream text;
+  sv::WriteDeck(written, text);
+  std::istringstream in(text.str());
+  const sv::DeckModel again = sv::ToNetwork(sv::ReadDeck(in, "written"));
+  ASSERT_EQ(again.Net.Vessels.size(), original.Net.Vessels.size());
+  EXPECT_EQ(again.EndTime, original.EndTime);
+  EXPECT_EQ(again.Period, original.Period);
+  const DeckRun a = RunModel(original), b = RunModel(again);
+  for (std::size_t k = 0; k < original.Net.Vessels.size(); ++k)
+    for (int e = 0; e < 2; ++e)
+    {
+      EXPECT_NEAR(b.Result.Statistics[k][e].PressureMean, a.Result.Statistics[k][e].PressureMean,
+        1e-9 * a.Result.Statistics[k][e].PressureMean);
+      EXPECT_NEAR(b.Result.Statistics[k][e].FlowMax, a.Result.Statistics[k][e].FlowMax,
+        1e-9 * std::abs(a.Result.Statistics[k][e].FlowMax));
+    }
+}
+
+TEST(SvOneDDecks, MalformedDecksNameTheirLine)
+{
+  const auto error = [](const std::string& text)
+  {
+    std::istringstream in(text);
+    try
+    {
+      sv::ToNetwork(sv::ReadDeck(in, "bad.in"));
+    }
+    catch (const sv::DeckError& e)
+    {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  const std::string head = "MODEL m\nNODE 0 0 0 0\nNODE 1 0 0 10\n";
+  const std::string seg = "SEGMENT s 0 10 50 0 1 1 1 0 MAT1 NONE 0 0 0 RESISTANCE R\n";
+  const std::string tail = "DATATABLE Q LIST\n0 100\n10 100\nENDDATATABLE\n"
+                           "DATATABLE R LIST\n0 100\nENDDATATABLE\n"
+                           "SOLVEROPTIONS 0.001 100 100 2 Q FLOW 1e-8 1 1\n"
+                           "MATERIAL MAT1 OLUFSEN 1.06 0.04 0 2 1e15 -20 1e9\nOUTPUT TEXT\n";
+  EXPECT_EQ(error(head + seg + tail), "");
+  EXPECT_NE(error(head + "SEGMENT s 0 10 50 0 1 1 1 0 MAT1 NONE 0 0 0 RESISTANCE\n" + tail)
+              .find("line 4: SEGMENT has 15 fields"),
+    std::string::npos);
+  EXPECT_NE(error(head + "SEGMENT s 0 ten 50 0 1 1 1 0 MAT1 NONE 0 0 0 RESISTANCE R\n" + tail)
+              .find("'ten' is not a finite number"),
+    std::string::npos);
+  EXPECT_NE(error(head + seg + "DATATABLE Q LIST\n0 100\n").find("no ENDDATATABLE"),
+    std::string::npos);
+  EXPECT_NE(error(head + seg + tail + "VESSEL x\n").find("unknown card 'VESSEL'"),
+    std::string::npos);
+  EXPECT_NE(error(head + "SEGMENT s 0 10 50 0 1 1 1 0 MAT1 BRANCH_SIDE_DIVIDING 0 0 0 "
+                         "RESISTANCE R\n" +
+              tail)
+              .find("BRANCH_SIDE_DIVIDING"),
+    std::string::npos);
+  EXPECT_NE(error(head + "SEGMENT s 0 10 50 0 1 1 1 0 MAT2 NONE 0 0 0 RESISTANCE R\n" + tail)
+              .find("no MATERIAL MAT2"),
+    std::string::npos);
+  EXPECT_NE(error(head + "SEGMENT s 0 10 50 0 1 1 1 0 MAT1 NONE 0 0 0 RESISTANCE NOPE\n" + tail)
+              .find("no DATATABLE NOPE"),
+    std::string::npos);
+  EXPECT_NE(error(head + "SEGMENT s 0 10 50 0 1 1 1 0 MAT1 NONE 0 0 0 NOBOUND NONE\n" + tail)
+              .find("give the outlet a boundary condition"),
+    std::string::npos);
+  std::string nan = tail;
+  nan.replace(nan.find("0 100\n10 100"), 12, "0 nan\n10 100");
+  EXPECT_NE(error(head + seg + nan).find("'nan' is not a finite number"), std::string::npos);
+  EXPECT_NE(error("NODE 0 0 0 0\n" + seg + tail).find("no MODEL card"), std::string::npos);
+  std::string rcr = tail;
+  rcr.replace(rcr.find("0 100\nENDDATATABLE\nSOLVER"), 5, "0 1\n0 2\n0 3\n0 4\n0 5");
+  EXPECT_NE(error(head + seg + rcr).find("RESISTANCE takes R and Pd"), std::string::npos);
+}
