@@ -6,6 +6,7 @@
 #include "NetworkSolver.h"
 #include "PeriodicSimulation.h"
 #include "PhysicalConstants.h"
+#include "SvOneDDeck.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
@@ -19,7 +20,9 @@
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
+#include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkStringArray.h"
 #include "vtkTable.h"
@@ -42,6 +45,11 @@ struct vtkNetworkHemodynamics::Simulation
   std::vector<std::vector<vtkIdType>> EdgePoints; // input point ids of each vessel
   std::vector<std::vector<double>> EdgeAbscissa;  // their arc length from the start [m]
   CycleResult Cycle;
+  double Period = 1.0; // the cycle's length [s] (a deck's inlet table; a graph's CardiacPeriod)
+  // A deck's run: its geometry, every saved sample at the segments' ends, their statistics.
+  vtkSmartPointer<vtkPolyData> Geometry;
+  pamtk::hemo::svoned::DeckResult Deck;
+  bool FromDeck = false;
 };
 
 vtkNetworkHemodynamics::vtkNetworkHemodynamics()
@@ -56,6 +64,8 @@ vtkNetworkHemodynamics::vtkNetworkHemodynamics()
 
 vtkNetworkHemodynamics::~vtkNetworkHemodynamics()
 {
+  this->SetDeckFileName(nullptr);
+  this->SetDeckOutputFileName(nullptr);
   this->SetInletTimeArrayName(nullptr);
   this->SetInletFlowArrayName(nullptr);
 }
@@ -65,6 +75,7 @@ int vtkNetworkHemodynamics::FillInputPortInformation(int port, vtkInformation* i
   if (port == 0)
   {
     info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1); // not with a deck (RequestData checks)
     return 1;
   }
   info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkTable");
@@ -81,10 +92,31 @@ int vtkNetworkHemodynamics::FillOutputPortInformation(int port, vtkInformation* 
 int vtkNetworkHemodynamics::RequestInformation(
   vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
-  // The output times: NumberOfTimeSteps times within the last cardiac cycle.
+  // The output times: NumberOfTimeSteps times within the last cardiac cycle; a deck's: the
+  // saved times of its last cycle (a steady deck: its end time).
   std::vector<double> times(this->NumberOfTimeSteps);
   for (int j = 0; j < this->NumberOfTimeSteps; ++j)
     times[j] = this->CardiacPeriod * j / this->NumberOfTimeSteps;
+  if (this->DeckFileName && *this->DeckFileName)
+  {
+    try
+    {
+      const svoned::DeckModel m = svoned::ToNetwork(svoned::ReadDeckFile(this->DeckFileName));
+      const long samples = std::max(1L, long(std::llround(m.EndTime / m.SaveInterval)));
+      times.clear();
+      for (long s = 1; s <= samples; ++s)
+      {
+        const double t = m.EndTime * double(s) / double(samples);
+        if (m.Steady ? s == samples : t > m.EndTime - m.Period + 1e-12)
+          times.push_back(t);
+      }
+    }
+    catch (const std::exception& e)
+    {
+      vtkErrorMacro("The svOneDSolver deck: " << e.what());
+      return 0;
+    }
+  }
   vtkInformation* info = outputVector->GetInformationObject(0);
   info->Set(vtkStreamingDemandDrivenPipeline::TIME_STEPS(), times.data(), int(times.size()));
   const double range[2] = { times.front(), times.back() };
@@ -94,12 +126,6 @@ int vtkNetworkHemodynamics::RequestInformation(
 
 namespace
 {
-double CellValue(vtkPolyData* input, const char* name, vtkIdType cell, double fallback)
-{
-  vtkDataArray* a = input->GetCellData()->GetArray(name);
-  return a ? a->GetTuple1(cell) : fallback;
-}
-
 double PointValue(vtkPolyData* input, const char* name, vtkIdType point, double fallback)
 {
   vtkDataArray* a = input->GetPointData()->GetArray(name);
@@ -122,7 +148,9 @@ bool vtkNetworkHemodynamics::NetworkOptions(vtkTable* inletTable, GraphNetworkOp
     this->FrictionModel == PROFILE_FRICTION ? FrictionType::Profile : FrictionType::Paper;
   o.FrictionLaw.Nu = this->Viscosity / this->Density;
   o.FrictionLaw.Gamma = this->VelocityProfileGamma;
-  o.Wall = this->WallLaw == BETA ? WallLawType::Beta : WallLawType::ExpLn;
+  o.Wall = this->WallLaw == BETA ? WallLawType::Beta
+    : this->WallLaw == OLUFSEN    ? WallLawType::Olufsen
+                                  : WallLawType::ExpLn;
   o.ReferencePressure = this->ReferencePressure;
   o.DefaultWaveSpeed = this->DefaultWaveSpeed;
   o.CellSize = this->CellSize * this->LengthUnit;
@@ -233,6 +261,9 @@ std::unique_ptr<vtkNetworkHemodynamics::Simulation> vtkNetworkHemodynamics::Simu
     return nullptr;
   }
   Network& net = sim->Net;
+  sim->Period = this->CardiacPeriod;
+  if (this->DeckOutputFileName && *this->DeckOutputFileName && !this->WriteGraphDeck(*sim))
+    return nullptr;
 
   try
   {
@@ -263,6 +294,185 @@ std::unique_ptr<vtkNetworkHemodynamics::Simulation> vtkNetworkHemodynamics::Simu
   return sim;
 }
 
+bool vtkNetworkHemodynamics::WriteGraphDeck(const Simulation& sim)
+{
+  svoned::DeckWriteOptions o;
+  o.ModelName = "pamtk_graph";
+  o.TimeStep = this->DeckTimeStep;
+  o.EndTime = this->CardiacPeriod * this->MaximumCycles;
+  o.SaveInterval = this->CardiacPeriod / this->NumberOfTimeSteps;
+  o.ReferencePressure = this->ReferencePressure;
+  o.NodePositions.assign(sim.Net.Nodes.size(), { 0.0, 0.0, 0.0 });
+  vtkPolyData* input = vtkPolyData::SafeDownCast(this->GetInputDataObject(0, 0));
+  for (std::size_t k = 0; k < sim.Net.Vessels.size(); ++k)
+  {
+    const Vessel& v = sim.Net.Vessels[k];
+    for (const auto& [node, point] : { std::pair{ v.StartNode, sim.EdgePoints[k].front() },
+           std::pair{ v.EndNode, sim.EdgePoints[k].back() } })
+    {
+      double x[3];
+      input->GetPoint(point, x);
+      o.NodePositions[node] = { x[0] * this->LengthUnit, x[1] * this->LengthUnit,
+        x[2] * this->LengthUnit };
+    }
+  }
+  try
+  {
+    std::vector<std::string> notes;
+    svoned::WriteDeckFile(svoned::FromNetwork(sim.Net, o, &notes), this->DeckOutputFileName);
+    if (!notes.empty())
+    {
+      std::ostringstream m;
+      for (const std::string& n : notes)
+        m << "\n  " << n;
+      vtkWarningMacro("The deck " << this->DeckOutputFileName << " differs from pamtk's model:"
+                                  << m.str());
+    }
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro("Writing the svOneDSolver deck " << this->DeckOutputFileName << ": " << e.what());
+    return false;
+  }
+  return true;
+}
+
+std::unique_ptr<vtkNetworkHemodynamics::Simulation> vtkNetworkHemodynamics::SimulateDeck()
+{
+  auto sim = std::make_unique<Simulation>();
+  sim->FromDeck = true;
+  svoned::DeckModel model;
+  try
+  {
+    model = svoned::ToNetwork(svoned::ReadDeckFile(this->DeckFileName));
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro("The svOneDSolver deck: " << e.what());
+    return nullptr;
+  }
+  if (!model.Notes.empty())
+  {
+    std::ostringstream m;
+    for (const std::string& n : model.Notes)
+      m << "\n  " << n;
+    vtkWarningMacro("The deck " << this->DeckFileName << " as pamtk's model:" << m.str());
+  }
+  try
+  {
+    SolverOptions solverOptions;
+    solverOptions.Courant = this->Courant;
+    NetworkSolver solver(model.Net, solverOptions, model.InitialPressure);
+    sim->Deck = svoned::RunDeck(
+      solver, model, [this](double f) { this->UpdateProgress(0.99 * f); });
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro("Hemodynamics of the deck " << this->DeckFileName << " failed: " << e.what());
+    return nullptr;
+  }
+  sim->Cycle = svoned::LastCycle(sim->Deck, model);
+  sim->Period = model.Steady || !(model.Period > 0) ? model.EndTime : model.Period;
+  sim->Net = std::move(model.Net);
+  // The geometry: each segment's nodes along the line between its NODE cards, one point per
+  // network node (the first segment end there places it).
+  auto geometry = vtkSmartPointer<vtkPolyData>::New();
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkCellArray> lines;
+  std::vector<vtkIdType> nodePoint(sim->Net.Nodes.size(), -1);
+  for (std::size_t k = 0; k < sim->Net.Vessels.size(); ++k)
+  {
+    const Vessel& v = sim->Net.Vessels[k];
+    const auto& x = model.Points[k];
+    std::vector<vtkIdType> ids;
+    std::vector<double> abscissa;
+    for (int i = 0; i <= v.Cells; ++i)
+    {
+      vtkIdType* shared = i == 0 ? &nodePoint[v.StartNode]
+        : i == v.Cells           ? &nodePoint[v.EndNode]
+                                 : nullptr;
+      if (shared && *shared >= 0)
+        ids.push_back(*shared);
+      else
+      {
+        ids.push_back(points->InsertNextPoint(x[i].data()));
+        if (shared)
+          *shared = ids.back();
+      }
+      abscissa.push_back(v.Length * i / v.Cells);
+    }
+    lines->InsertNextCell(vtkIdType(ids.size()), ids.data());
+    sim->EdgePoints.push_back(ids);
+    sim->EdgeAbscissa.push_back(abscissa);
+  }
+  geometry->SetPoints(points);
+  geometry->SetLines(lines);
+  vtkNew<vtkStringArray> names;
+  names->SetName("SegmentName");
+  vtkNew<vtkDoubleArray> length;
+  length->SetName("Length");
+  for (const Vessel& v : sim->Net.Vessels)
+  {
+    names->InsertNextValue(v.Name);
+    length->InsertNextValue(v.Length);
+  }
+  geometry->GetCellData()->AddArray(names);
+  geometry->GetCellData()->AddArray(length);
+  sim->Geometry = geometry;
+  return sim;
+}
+
+void vtkNetworkHemodynamics::WriteDeckTable(
+  const Simulation& sim, vtkPolyData* output, vtkTable* table)
+{
+  const svoned::DeckResult& r = sim.Deck;
+  const vtkIdType samples = vtkIdType(r.Times.size());
+  table->Initialize();
+  auto time = Named("Time", samples);
+  for (vtkIdType s = 0; s < samples; ++s)
+    time->SetValue(s, r.Times[s]);
+  table->AddColumn(time);
+  const std::size_t vessels = sim.Net.Vessels.size();
+  vtkNew<vtkStringArray> names;
+  names->SetName("SegmentName");
+  vtkNew<vtkDoubleArray> stats;
+  stats->SetName("SegmentEndStatistics");
+  stats->SetNumberOfComponents(12);
+  const char* labels[12] = { "InletPressureMean", "InletPressureMin", "InletPressureMax",
+    "InletFlowMean", "InletFlowMin", "InletFlowMax", "OutletPressureMean", "OutletPressureMin",
+    "OutletPressureMax", "OutletFlowMean", "OutletFlowMin", "OutletFlowMax" };
+  for (int c = 0; c < 12; ++c)
+    stats->SetComponentName(c, labels[c]);
+  for (std::size_t k = 0; k < vessels; ++k)
+  {
+    const std::string& name = sim.Net.Vessels[k].Name;
+    names->InsertNextValue(name);
+    double row[12];
+    for (int e = 0; e < 2; ++e)
+    {
+      const svoned::EndStatistics& st = r.Statistics[k][e];
+      const double values[6] = { st.PressureMean, st.PressureMin, st.PressureMax, st.FlowMean,
+        st.FlowMin, st.FlowMax };
+      std::copy(values, values + 6, row + 6 * e);
+      const char* end = e ? "_outlet" : "_inlet";
+      auto p = Named(name + end + "_Pressure", samples), q = Named(name + end + "_Flow", samples);
+      for (vtkIdType s = 0; s < samples; ++s)
+      {
+        p->SetValue(s, r.Ends[s][k][2 * e]);
+        q->SetValue(s, r.Ends[s][k][2 * e + 1]);
+      }
+      table->AddColumn(p);
+      table->AddColumn(q);
+    }
+    stats->InsertNextTuple(row);
+  }
+  output->GetFieldData()->AddArray(names);
+  output->GetFieldData()->AddArray(stats);
+  auto steps = Named("TimeSteps", 1);
+  steps->SetValue(0, double(r.Steps));
+  output->GetFieldData()->AddArray(steps);
+}
+
 void vtkNetworkHemodynamics::WriteState(const Simulation& sim,
   const std::vector<VesselState>& state, vtkPolyData* input, vtkPolyData* output)
 {
@@ -287,7 +497,11 @@ void vtkNetworkHemodynamics::WriteState(const Simulation& sim,
       const double w = std::clamp(x - c, 0.0, 1.0);
       const double S = state[k].S[c] * (1.0 - w) + state[k].S[c + 1] * w;
       const double u = state[k].U[c] * (1.0 - w) + state[k].U[c + 1] * w;
-      pressure->SetValue(p, v.Wall.Pressure(S));
+      // A tapered vessel: each node's own wall law (its pressures interpolated).
+      pressure->SetValue(p, v.NodeWalls.empty()
+          ? v.Wall.Pressure(S)
+          : v.NodeWalls[c].Pressure(state[k].S[c]) * (1.0 - w) +
+            v.NodeWalls[c + 1].Pressure(state[k].S[c + 1]) * w);
       velocity->SetValue(p, u);
       area->SetValue(p, S);
       flow->SetValue(p, S * u);
@@ -310,7 +524,7 @@ void vtkNetworkHemodynamics::WriteCycle(const Simulation& sim, vtkPolyData* outp
   table->Initialize();
   auto time = Named("Time", samples);
   for (int s = 0; s < samples; ++s)
-    time->SetValue(s, cycle.Times[s] - cycle.Times.back() + this->CardiacPeriod);
+    time->SetValue(s, cycle.Times[s] - cycle.Times.back() + sim.Period);
   table->AddColumn(time);
   for (vtkIdType k = 0; k < vessels; ++k)
   {
@@ -322,7 +536,7 @@ void vtkNetworkHemodynamics::WriteCycle(const Simulation& sim, vtkPolyData* outp
     for (int s = 0; s < samples; ++s)
     {
       const double S = cycle.Snapshots[s][k].S[mid], u = cycle.Snapshots[s][k].U[mid];
-      P->SetValue(s, v.Wall.Pressure(S));
+      P->SetValue(s, (v.NodeWalls.empty() ? v.Wall : v.NodeWalls[mid]).Pressure(S));
       U->SetValue(s, u);
       Q->SetValue(s, S * u);
     }
@@ -369,6 +583,8 @@ int vtkNetworkHemodynamics::RequestData(
   vtkTable* inletTable = vtkTable::GetData(inputVector[1], 0);
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   vtkTable* table = vtkTable::GetData(outputVector, 1);
+  if (this->DeckFileName && *this->DeckFileName)
+    return this->RequestDeck(outputVector, output, table);
   if (!input || input->GetNumberOfLines() == 0)
   {
     vtkErrorMacro("The input has no vessels: connect a vascular graph or 1D mesh (one polyline per "
@@ -427,9 +643,52 @@ int vtkNetworkHemodynamics::RequestData(
   return 1;
 }
 
+int vtkNetworkHemodynamics::RequestDeck(
+  vtkInformationVector* outputVector, vtkPolyData* output, vtkTable* table)
+{
+  if (this->DeckOutputFileName && *this->DeckOutputFileName)
+  {
+    vtkErrorMacro("DeckOutputFileName writes a graph's network: with DeckFileName set there is no "
+                  "graph (clear one of them).");
+    return 0;
+  }
+  // 1. The deck's network, run to the deck's end (kept for the other time steps).
+  const vtkMTimeType key = this->GetMTime();
+  if (!this->Result || this->ResultTime != key || !this->Result->FromDeck)
+  {
+    this->Result = this->SimulateDeck();
+    if (!this->Result)
+      return 0;
+    this->ResultTime = key;
+  }
+  const Simulation& sim = *this->Result;
+  const CycleResult& cycle = sim.Cycle;
+  // 2. The requested time -> the nearest saved sample of the last cycle.
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  double t = cycle.Times.back();
+  if (outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()))
+    t = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
+  std::size_t j = 0;
+  for (std::size_t i = 1; i < cycle.Times.size(); ++i)
+    if (std::abs(cycle.Times[i] - t) < std::abs(cycle.Times[j] - t))
+      j = i;
+  output->ShallowCopy(sim.Geometry);
+  output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), cycle.Times[j]);
+  // 3. The sample on the segments' points, the cycle's statistics, every saved sample.
+  this->WriteState(sim, cycle.Snapshots[j], sim.Geometry, output);
+  this->WriteCycle(sim, output, table);
+  this->WriteDeckTable(sim, output, table);
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
 void vtkNetworkHemodynamics::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
+  os << indent << "DeckFileName: " << (this->DeckFileName ? this->DeckFileName : "(none)") << "\n"
+     << indent << "DeckOutputFileName: "
+     << (this->DeckOutputFileName ? this->DeckOutputFileName : "(none)") << "\n"
+     << indent << "DeckTimeStep: " << this->DeckTimeStep << "\n";
   os << indent << "LengthUnit: " << this->LengthUnit << "\n"
      << indent << "Density: " << this->Density << "\n"
      << indent << "Viscosity: " << this->Viscosity << "\n"

@@ -58,6 +58,34 @@
  * `Units`. Output 1: a vtkTable of the last cycle at the vessels' mid-points: `Time`, then
  * `Pressure_<k>`, `Velocity_<k>`, `Flow_<k>` per vessel k.
  *
+ * **An svOneDSolver deck instead of a graph** (DeckFileName): SimVascular's 1D input deck
+ * (pamtk::hemo::svoned: MODEL, NODE, JOINT, JOINTINLET/OUTLET, SEGMENT, DATATABLE, MATERIAL
+ * OLUFSEN or LINEAR, SOLVEROPTIONS, OUTPUT; CGS units) defines the whole model and the run;
+ * input 0 is then not needed and the filter's model settings are not used. The network: a
+ * vessel per SEGMENT with the deck's elements as cells, a static-pressure junction per JOINT,
+ * Olufsen's wall p = p_ref + (4/3) Eh/r0 (1 - sqrt(S0/S)) with r0 linear along the segment, the
+ * friction of the material's velocity profile; inlet FLOW or PRESSURE_WAVE (the table repeats
+ * with its last time), outlets RESISTANCE (R, Pd), RCR (Rp, C, Rd, Pd), PRESSURE; Young and
+ * Tsai's STENOSIS. The run starts at the reference pressure with the segments' initial flows
+ * and goes to the deck's dt x steps, the state saved every dt x saveIncrement; a steady deck
+ * (constant inlet) goes on until steady. What pamtk's model lacks (CORONARY outlets, BRANCH_*
+ * minor losses, time-varying outlet values, materials of different blood) is an error naming
+ * the card, its line and the keyword; what it computes differently (the momentum-flux
+ * coefficient) is a warning. Outputs: 0 the segments as polylines through their nodes (the
+ * NODE cards' positions, cm -> m; one point per JOINT) at the last cycle's saved times
+ * (TIME_STEPS; a steady deck: its final time), field data as for a graph plus `SegmentName` and
+ * `SegmentEndStatistics` (per segment 12 components: inlet then outlet pressure mean, min, max
+ * [Pa] and flow mean, min, max [m^3/s] over the last cycle's saved samples, a steady deck's
+ * final state); 1 every saved sample: `Time`, then `<segment>_inlet_Pressure`, `_inlet_Flow`,
+ * `_outlet_Pressure`, `_outlet_Flow` per segment.
+ *
+ * **A graph as a deck** (DeckOutputFileName, graph input): the network built from the graph is
+ * also written as an svOneDSolver deck (dt DeckTimeStep, CardiacPeriod x MaximumCycles
+ * simulated), so that svOneDSolver runs it. With WallLaw OLUFSEN and PROFILE_FRICTION the deck
+ * is the same model (read back, it gives the same result); other walls are written as Olufsen's
+ * with the same wave speed at the reference area, with a warning. Reflection outlets, inlet
+ * velocities and junction resistances have no svOneDSolver card: errors.
+ *
  * Bad input (no lines, non-positive or NaN radius or length, c <= 0, no inlet, a connected
  * part of the network without an inlet (its vessels are named), a bad inlet table) and failures
  * (negative area, Newton failure at a junction, no convergence) give an error naming the vessel or
@@ -96,7 +124,8 @@ public:
   enum WallLaws
   {
     EXP_LN = 0, ///< the paper's (9.11, 9.12)
-    BETA = 1    ///< p = p_ext + beta (sqrt(S/S0) - 1)
+    BETA = 1,   ///< p = p_ext + beta (sqrt(S/S0) - 1)
+    OLUFSEN = 2 ///< p = p_ref + E (1 - sqrt(S0/S)), E = 2 rho c_k^2 (or `Beta`): svOneDSolver's
   };
   enum FrictionModels
   {
@@ -122,6 +151,20 @@ public:
   };
 
   ///@{
+  ///@{
+  /**
+   * An svOneDSolver deck (.in) to run instead of the graph input (see above); empty (default):
+   * the graph. DeckOutputFileName: also write the graph's network as a deck there.
+   * DeckTimeStep: its dt [s] (default 1e-3; svOneDSolver's implicit step).
+   */
+  vtkSetStringMacro(DeckFileName);
+  vtkGetStringMacro(DeckFileName);
+  vtkSetStringMacro(DeckOutputFileName);
+  vtkGetStringMacro(DeckOutputFileName);
+  vtkSetClampMacro(DeckTimeStep, double, 1e-9, 1e3);
+  vtkGetMacro(DeckTimeStep, double);
+  ///@}
+
   /** Metres per input unit. Default 1e-3 (input in mm). */
   vtkSetClampMacro(LengthUnit, double, 1e-12, 1e12);
   vtkGetMacro(LengthUnit, double);
@@ -136,8 +179,8 @@ public:
   ///@}
 
   ///@{
-  /** Wall law (EXP_LN default, or BETA), its reference pressure p* / p_ext [Pa] (default 0). */
-  vtkSetClampMacro(WallLaw, int, EXP_LN, BETA);
+  /** Wall law (EXP_LN default, BETA or OLUFSEN), its reference pressure p* / p_ext [Pa] (default 0). */
+  vtkSetClampMacro(WallLaw, int, EXP_LN, OLUFSEN);
   vtkGetMacro(WallLaw, int);
   vtkSetMacro(ReferencePressure, double);
   vtkGetMacro(ReferencePressure, double);
@@ -226,6 +269,9 @@ protected:
   int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
+  char* DeckFileName = nullptr;
+  char* DeckOutputFileName = nullptr;
+  double DeckTimeStep = 1e-3;
   double LengthUnit = 1e-3;
   double Density;   // pamtk::BloodDensity (the constructor)
   double Viscosity; // pamtk::BloodViscosity
@@ -260,6 +306,11 @@ private:
   // The steps of RequestData: the network built from the graph and run until periodic (null,
   // with an error, when it fails), one snapshot on the graph's points, the cycle's statistics.
   std::unique_ptr<Simulation> Simulate(vtkPolyData* input, vtkTable* inletTable);
+  // The deck's network run to its end (null, with an error, when it fails), its geometry.
+  std::unique_ptr<Simulation> SimulateDeck();
+  bool WriteGraphDeck(const Simulation& sim);
+  void WriteDeckTable(const Simulation& sim, vtkPolyData* output, vtkTable* table);
+  int RequestDeck(vtkInformationVector* outputVector, vtkPolyData* output, vtkTable* table);
   void WriteState(const Simulation& sim, const std::vector<pamtk::hemo::VesselState>& state,
     vtkPolyData* input, vtkPolyData* output);
   void WriteCycle(const Simulation& sim, vtkPolyData* output, vtkTable* table);

@@ -133,7 +133,6 @@ TEST(SvOneDDecks, EveryShippedDeckReadsOrNamesWhatIsMissing)
 {
   const std::map<std::string, std::string> unsupported = {
     { "Left_coronary_inlet_pressure_wave_outlet_coronary.in", "CORONARY" },
-    { "04_simpleArtery_Pressure.in", "initial flow" },
   };
   for (const char* name : { "02_simpleArtery_Resistance.in", "04_simpleArtery_Pressure.in",
          "05_bifurcation_RCR.in", "12_AortoFem_Pulse_R.in", "14_AortoFem_Pulse_RCR.in",

@@ -13,7 +13,7 @@ vtk_module_wrap_python(
   INSTALL_HEADERS OFF
   BUILD_STATIC OFF)
 
-set(pamtk_python_files __init__.py __main__.py cli.py graphs.py render.py femoral.py meshing.py
+set(pamtk_python_files __init__.py __main__.py cli.py decks.py graphs.py render.py femoral.py meshing.py
   bioimpedance.py personalization.py anatomy.py io.py pipeline.py data/carotid_centerlines.vtp data/example_control_planes.csv
   data/carotid.mha data/README.md)
 # pamtk in VMTK pipes (pamtk.vmtkscripts): the pype scripts, their machinery, the import hook.

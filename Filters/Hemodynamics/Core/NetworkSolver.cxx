@@ -54,6 +54,24 @@ NetworkSolver::NetworkSolver(Network network, SolverOptions options, double init
       this->Pc[n] = initialPressure;
 }
 
+void NetworkSolver::SetState(std::vector<VesselState> state)
+{
+  if (state.size() != this->States.size())
+    throw std::invalid_argument("SetState: " + std::to_string(state.size()) + " vessel states for " +
+      std::to_string(this->States.size()) + " vessels");
+  for (std::size_t k = 0; k < state.size(); ++k)
+  {
+    const std::size_t n = this->States[k].S.size();
+    bool good = state[k].S.size() == n && state[k].U.size() == n;
+    for (std::size_t i = 0; good && i < n; ++i)
+      good = state[k].S[i] > 0.0 && std::isfinite(state[k].S[i]) && std::isfinite(state[k].U[i]);
+    if (!good)
+      throw std::invalid_argument("SetState: " + this->Where(int(k)) +
+        " needs one positive, finite area and one finite velocity per node");
+  }
+  this->States = std::move(state);
+}
+
 NetworkSolver::PointLaws::PointLaws(
   const std::vector<WallLaw>& walls, const Friction& friction, double factor)
 {

@@ -48,6 +48,10 @@ public:
   /// (or the area at the initial pressure), u = 0.
   NetworkSolver(Network network, SolverOptions options = {}, double initialPressure = 0.0);
 
+  /// Replaces the state (its shape the vessels' nodes; areas > 0, everything finite): a start
+  /// other than rest. Throws std::invalid_argument naming the vessel otherwise.
+  void SetState(std::vector<VesselState> state);
+
   /// One explicit step of at most maxDt (and at most the CFL step); returns the step taken.
   double Step(double maxDt);
   /// Advances to time t exactly (the last step is shortened).

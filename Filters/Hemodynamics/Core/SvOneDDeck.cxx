@@ -510,9 +510,7 @@ DeckModel ToNetwork(const Deck& d)
       throw DeckError(where + ": no MATERIAL " + s.Material);
     if (!(s.Length > 0) || s.Elements < 2 || !(s.InletArea > 0) || !(s.OutletArea > 0))
       throw DeckError(where + ": length and areas must be > 0, elements >= 2");
-    if (s.InitialFlow != 0.0)
-      throw DeckError(where + ": an initial flow of " + Num(s.InitialFlow) +
-        " mL/s; pamtk starts every deck at rest (give 0)");
+    model.InitialFlow.push_back(s.InitialFlow * MlPerS);
     Vessel v;
     v.Name = s.Name;
     v.StartNode = startNode[k];
@@ -692,10 +690,24 @@ double BoundaryFlow(const NetworkSolver& solver, bool inlets)
 }
 }
 
+std::vector<VesselState> InitialState(const NetworkSolver& solver, const DeckModel& model)
+{
+  std::vector<VesselState> state = solver.State();
+  for (std::size_t k = 0; k < state.size(); ++k)
+    for (std::size_t i = 0; i < state[k].S.size(); ++i)
+    {
+      state[k].S[i] = solver.Wall(int(k), int(i)).Area(model.InitialPressure);
+      state[k].U[i] = k < model.InitialFlow.size() ? model.InitialFlow[k] / state[k].S[i] : 0.0;
+    }
+  return state;
+}
+
 DeckResult RunDeck(NetworkSolver& solver, const DeckModel& model,
   const std::function<void(double)>& progress)
 {
   DeckResult result;
+  if (solver.Time() == 0.0)
+    solver.SetState(InitialState(solver, model));
   const double end = model.EndTime, save = model.SaveInterval;
   const long samples = std::max(1L, long(std::llround(end / save)));
   // The last cycle: saved samples after end - period (steady decks: the last sample only).
@@ -797,6 +809,38 @@ DeckResult RunDeck(NetworkSolver& solver, const DeckModel& model,
       }
     }
   return result;
+}
+
+CycleResult LastCycle(const DeckResult& r, const DeckModel& model)
+{
+  CycleResult c;
+  c.Times = r.LastCycleTimes;
+  c.Snapshots = r.LastCycle;
+  c.Converged = true;
+  c.Cycles = model.Steady || !(model.Period > 0) ? 1 : int(std::floor(model.EndTime / model.Period + 1e-9));
+  c.InflowVolume = r.InflowVolume;
+  c.OutflowVolume = r.OutflowVolume;
+  c.Steps = r.Steps;
+  const std::size_t vessels = model.Net.Vessels.size();
+  c.MidPoint.assign(vessels, {});
+  const double n = double(c.Snapshots.size());
+  for (std::size_t k = 0; k < vessels; ++k)
+  {
+    const int mid = model.Net.Vessels[k].Cells / 2;
+    const std::vector<WallLaw> walls = ExpandNodeWalls(model.Net.Vessels[k], model.Net.Rho);
+    CycleResult::MidPointStatistics& m = c.MidPoint[k];
+    for (const std::vector<VesselState>& state : c.Snapshots)
+    {
+      const double S = state[k].S[mid], u = state[k].U[mid], p = walls[mid].Pressure(S);
+      m.PeakVelocity = std::max(m.PeakVelocity, u);
+      m.PeakFlow = std::max(m.PeakFlow, S * u);
+      m.PeakPressure = std::max(m.PeakPressure, p);
+      m.MeanVelocity += u / n;
+      m.MeanFlow += S * u / n;
+      m.MeanPressure += p / n;
+    }
+  }
+  return c;
 }
 
 Deck FromNetwork(const Network& net, const DeckWriteOptions& o, std::vector<std::string>* notes)

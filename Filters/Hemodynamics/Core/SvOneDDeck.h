@@ -14,6 +14,7 @@
 #define pamtk_SvOneDDeck_h
 
 #include "NetworkSolver.h"
+#include "PeriodicSimulation.h"
 
 #include <array>
 #include <functional>
@@ -118,6 +119,7 @@ struct DeckModel
 {
   Network Net;
   double InitialPressure = 0; ///< [Pa] the materials' reference pressure, where the run starts
+  std::vector<double> InitialFlow; ///< per vessel [m^3/s] (the SEGMENT cards'), at that pressure
   double TimeStep = 0;        ///< svOneDSolver's dt [s] (pamtk's own steps are the CFL's)
   double EndTime = 0;         ///< dt x steps [s]
   double SaveInterval = 0;    ///< dt x saveIncrement [s]: the output samples
@@ -170,7 +172,10 @@ struct EndStatistics
   double FlowMean = 0, FlowMin = 0, FlowMax = 0;             // [m^3/s]
 };
 
-/// A deck run: from rest at the initial pressure to EndTime (a steady deck: on until steady), the
+/// The state a deck starts from: the initial pressure, each segment's initial flow.
+std::vector<VesselState> InitialState(const NetworkSolver& solver, const DeckModel& model);
+
+/// A deck run: from InitialState to EndTime (a steady deck: on until steady), the
 /// state saved every SaveInterval. Throws SimulationError (a steady deck not steady by
 /// MaximumSteadyTime, the solver's failures).
 struct DeckResult
@@ -189,6 +194,11 @@ struct DeckResult
 
 DeckResult RunDeck(NetworkSolver& solver, const DeckModel& model,
   const std::function<void(double fraction)>& progress = {});
+
+/// The run's last cycle in the form of a periodic run's (RunCycles'): its saved states and
+/// times; the mid-point statistics over those samples; the cycle's volumes (steady decks: the
+/// final flows [m^3/s]); Cycles the whole cycles simulated (steady: 1).
+CycleResult LastCycle(const DeckResult& result, const DeckModel& model);
 }
 
 #endif

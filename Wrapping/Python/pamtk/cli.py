@@ -10,6 +10,10 @@
   pamtk body --icrp DIR [--phantom AM|AF]       the same on an ICRP 110 phantom from your copy
   pamtk bioimpedance MESH.vtu [--frequencies F ...] [--in-vivo-muscle] [--frequency-groups N]
                                                 hand-to-foot impedance of a body mesh with electrodes
+  pamtk hemodynamics DECK.in [--output DIR]     an svOneDSolver deck run by pamtk: segments.csv,
+                                                waveforms.csv, network.vtp
+  pamtk hemodynamics GRAPH.vtp --deck-output F.in
+                                                a pamtk graph or 1D mesh run, and written as a deck
 """
 import argparse
 import json
@@ -20,7 +24,7 @@ import sys
 from vtkmodules.vtkIOXML import (vtkXMLImageDataWriter, vtkXMLPolyDataReader, vtkXMLPolyDataWriter,
                                  vtkXMLUnstructuredGridReader, vtkXMLUnstructuredGridWriter)
 
-from . import graphs, render
+from . import decks, graphs, render
 from .anatomy import HAND_TO_FOOT_ELECTRODES
 from .io import write_table_csv
 from .pipeline import show_progress, update
@@ -419,6 +423,48 @@ def run_bioimpedance(mesh_path, output, frequencies=(5e3, 50e3, 500e3), current_
     return rows
 
 
+def run_hemodynamics(model, output, deck_output=None, quiet=False):
+    """`pamtk hemodynamics`: an svOneDSolver deck (.in) run by vtkNetworkHemodynamics, writing
+    segments.csv (per segment and end, over the last cycle: pressure and flow mean, min, max, SI),
+    waveforms.csv (every saved sample of each segment end's pressure [Pa] and flow [m^3/s]) and
+    network.vtp (the last sample on the segments); or a pamtk graph / 1D mesh (.vtp) run at the
+    filter's defaults, written as a deck with `deck_output`."""
+    log = (lambda *a: None) if quiet else print
+    os.makedirs(output, exist_ok=True)
+    if model.lower().endswith(".in"):
+        if deck_output:
+            raise ValueError("--deck-output writes a graph's network as a deck; %s is a deck already" % model)
+        flow = decks.run(model)
+        out = flow.GetOutput()
+        decks.write_segments_csv(out, os.path.join(output, "segments.csv"))
+        write_table_csv(flow.GetOutputDataObject(1), os.path.join(output, "waveforms.csv"))
+        writer = vtkXMLPolyDataWriter()
+        writer.SetInputData(out)
+        writer.SetFileName(os.path.join(output, "network.vtp"))
+        writer.Write()
+        steps = out.GetFieldData().GetArray("TimeSteps").GetValue(0)
+        log("  %s: %d segments, %d time steps; wrote segments.csv, waveforms.csv, network.vtp in %s"
+            % (model, out.GetNumberOfLines(), steps, output))
+        return flow
+    reader = vtkXMLPolyDataReader()
+    reader.SetFileName(model)
+    update(reader, "reading " + model)
+    from .pamtkFilters import vtkNetworkHemodynamics
+    flow = vtkNetworkHemodynamics()
+    flow.SetInputConnection(reader.GetOutputPort())
+    if deck_output:
+        flow.SetDeckOutputFileName(deck_output)
+    update(flow, "network hemodynamics of " + model)
+    write_table_csv(flow.GetOutputDataObject(1), os.path.join(output, "probes.csv"))
+    writer = vtkXMLPolyDataWriter()
+    writer.SetInputData(flow.GetOutput())
+    writer.SetFileName(os.path.join(output, "network.vtp"))
+    writer.Write()
+    log("  %s: wrote probes.csv, network.vtp in %s%s" % (model, output,
+        (" and the deck " + deck_output) if deck_output else ""))
+    return flow
+
+
 def run_femoral(output, quiet=False):
     """Calibrates the thigh network on the presurgical Doppler data, predicts the postsurgical
     peak velocities, writes the table beside Table 9.2, CSV waveforms, .vtp results, a PNG."""
@@ -510,6 +556,10 @@ def main(argv=None):
     bia.add_argument("--frequency-groups", type=int, default=1, metavar="N",
                      help="under mpirun: the ranks split into N groups, each solving its block of the "
                           "frequencies (default 1: every rank on each frequency, distributed)")
+    hemo = sub.add_parser("hemodynamics", help="an svOneDSolver deck (.in) or a pamtk graph (.vtp) -> 1D flow")
+    hemo.add_argument("model", help="an svOneDSolver input deck (.in) or a vascular graph / 1D mesh (.vtp)")
+    hemo.add_argument("--output", default="pamtk-hemodynamics")
+    hemo.add_argument("--deck-output", help="with a graph: also write its network as an svOneDSolver deck")
     args = parser.parse_args(argv)
     show_progress(True)  # a bar on long steps when standard error is a terminal
     try:
@@ -543,6 +593,8 @@ def main(argv=None):
             run_image_to_graph(args.output, args.image, [tuple(s) for s in args.seed] if args.seed else None)
         elif args.command == "femoral":
             run_femoral(args.output)
+        elif args.command == "hemodynamics":
+            run_hemodynamics(args.model, args.output, args.deck_output)
         elif args.command == "bioimpedance":
             run_bioimpedance(args.mesh, args.output, tuple(args.frequencies), tuple(args.current),
                              tuple(tuple(p) for p in (args.voltage or [(2, 3)])), args.muscle_anisotropy,
