@@ -162,7 +162,7 @@ function(pamtk_add_pytests folder prefix output labels environment)
 endfunction()
 if(PAMTK_WRAP_PYTHON)
   pamtk_add_pytests(Python python "${PAMTK_TEST_OUTPUT_DIR}/" python
-    "PYTHONPATH=${PAMTK_PYTHONPATH};PAMTK_TEST_DATA_DIR=${PAMTK_TEST_DATA_DIR};PAMTK_ICRP_DIR=${PAMTK_ICRP_DIR}")
+    "PYTHONPATH=${PAMTK_PYTHONPATH};PAMTK_TEST_DATA_DIR=${PAMTK_TEST_DATA_DIR};PAMTK_ICRP_DIR=${PAMTK_ICRP_DIR};PAMTK_SVONED_CASES=${PAMTK_SHARED_DIR}/data/hemodynamics/svonedsolver/cases")
   # The long ones first on a fresh machine (no ctest cost data yet) [s measured on 2 cores].
   set_tests_properties(python.test_graph PROPERTIES COST 150)
   set_tests_properties(python.test_anatomy PROPERTIES COST 120)

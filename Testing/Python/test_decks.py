@@ -1,0 +1,135 @@
+"""svOneDSolver decks through the pamtk package: `pamtk hemodynamics DECK.in` and its files,
+pamtk.decks, a graph written as a deck and run again, errors."""
+import csv
+import math
+import os
+import subprocess
+import sys
+
+import pytest
+from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkPoints
+from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
+from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
+
+import pamtk
+from pamtk import decks, pipeline
+
+CASES = os.environ.get("PAMTK_SVONED_CASES", os.path.join(
+    os.path.dirname(__file__), "..", "..", "..", "shared", "data", "hemodynamics", "svonedsolver", "cases"))
+DYN = 0.1  # dyn/cm^2 -> Pa
+
+
+def cli(*args):
+    return subprocess.run([sys.executable, "-m", "pamtk", "hemodynamics"] + list(args),
+                          capture_output=True, text=True)
+
+
+def test_command_writes_segments_waveforms_and_network(tmp_path):
+    run = cli(os.path.join(CASES, "bifurcation_R.in"), "--output", str(tmp_path))
+    assert run.returncode == 0, run.stderr
+    with open(tmp_path / "segments.csv") as f:
+        rows = list(csv.DictReader(f))
+    assert list(rows[0].keys()) == list(decks.SEGMENT_COLUMNS)
+    assert [(r["Segment"], r["End"]) for r in rows] == [
+        (s, e) for s in ("seg0", "seg1", "seg2") for e in ("inlet", "outlet")]
+    # The deck's own expected values (dyn/cm^2, mL/s), within 0.1%.
+    expected = {("seg0", "inlet"): 3997.46433118937, ("seg0", "outlet"): 3984.67700709878,
+                ("seg1", "outlet"): 3958.0048}
+    for r in rows:
+        key = (r["Segment"], r["End"])
+        if key in expected:
+            assert float(r["PressureMean"]) == pytest.approx(expected[key] * DYN, rel=1e-3)
+        assert float(r["PressureMin"]) == pytest.approx(float(r["PressureMax"]), rel=1e-9)  # steady
+    assert float(rows[2]["FlowMean"]) == pytest.approx(3.9925e-6, rel=1e-3)
+    with open(tmp_path / "waveforms.csv") as f:
+        header = next(csv.reader(f))
+        samples = sum(1 for _ in f)
+    assert header[:3] == ["Time", "seg0_inlet_Pressure", "seg0_inlet_Flow"]
+    assert len(header) == 1 + 3 * 4
+    assert samples >= 11  # t = 0 and the deck's 10 saved samples (a steady deck: then on until steady)
+    reader = vtkXMLPolyDataReader()
+    reader.SetFileName(str(tmp_path / "network.vtp"))
+    network = pipeline.update(reader)
+    assert network.GetNumberOfLines() == 3
+    assert network.GetNumberOfPoints() == 3 * 51 - 2  # the junction's point shared
+    p = network.GetPointData().GetArray("Pressure")
+    assert p.GetValue(0) == pytest.approx(3997.46433118937 * DYN, rel=1e-3)
+
+
+def test_command_names_what_pamtk_lacks(tmp_path):
+    run = cli(os.path.join(CASES, "Left_coronary_inlet_pressure_wave_outlet_coronary.in"),
+              "--output", str(tmp_path))
+    assert run.returncode == 1
+    assert "CORONARY" in run.stderr and "line 509" in run.stderr, run.stderr
+    bad = tmp_path / "bad.in"
+    bad.write_text("MODEL m\nNODE 0 0 0 0\nSEGMENT s 0 ten\n")
+    run = cli(str(bad), "--output", str(tmp_path))
+    assert run.returncode == 1 and "line 3: SEGMENT has 3 fields" in run.stderr, run.stderr
+    run = cli(str(tmp_path / "missing.in"), "--output", str(tmp_path))
+    assert run.returncode == 1 and "cannot open the deck" in run.stderr, run.stderr
+
+
+def test_package_runs_a_deck_with_its_time_steps():
+    flow = decks.run(os.path.join(CASES, "bifurcation_RCR.in"))
+    rows = decks.segment_statistics(flow.GetOutput())
+    inlet = rows[0]
+    assert inlet[:2] == ("seg0", "inlet")
+    assert inlet[5] == pytest.approx(7.5571e-6, rel=1e-3)  # the inlet table's mean flow
+    assert inlet[3] < inlet[2] < inlet[4]  # min < mean < max: pulsatile
+    # The temporal pipeline: the last cycle's saved samples (10 steps of 1.087 ms each).
+    flow.UpdateInformation()
+    times = flow.GetOutputInformation(0).Get(flow.GetExecutive().TIME_STEPS())
+    assert len(times) == 100 and times[-1] == pytest.approx(2.174)
+    flow.UpdateTimeStep(times[40])
+    out = flow.GetOutput()
+    assert out.GetInformation().Get(out.DATA_TIME_STEP()) == pytest.approx(times[40])
+
+
+def straight_vessel(length_mm=60.0, radius_mm=3.0, points=11):
+    data, p, lines = vtkPolyData(), vtkPoints(), vtkCellArray()
+    lines.InsertNextCell(points)
+    for i in range(points):
+        lines.InsertCellPoint(p.InsertNextPoint(0, 0, length_mm * i / (points - 1)))
+    r = vtkDoubleArray()
+    r.SetName("MeanRadius")
+    r.InsertNextValue(radius_mm)
+    data.SetPoints(p)
+    data.SetLines(lines)
+    data.GetCellData().AddArray(r)
+    return data
+
+
+def test_graph_written_as_a_deck_runs_the_same(tmp_path):
+    deck = str(tmp_path / "graph.in")
+    flow = pamtk.vtkNetworkHemodynamics()
+    flow.SetInputData(straight_vessel())
+    flow.SetWallLaw(flow.OLUFSEN)
+    flow.SetFrictionModel(flow.PROFILE_FRICTION)
+    flow.SetReferencePressure(5e3)  # about the outlet's pressure: S ~ S0
+    flow.SetDefaultWaveSpeed(6.0)
+    flow.SetInletFlow(5e-6)
+    flow.SetOutletResistance(1e9)
+    flow.SetCardiacPeriod(0.5)
+    flow.SetMaximumCycles(20)
+    flow.SetConvergenceTolerance(1e-7)
+    flow.SetDeckOutputFileName(deck)
+    pipeline.update(flow)
+    graph_inlet = flow.GetOutput().GetPointData().GetArray("Pressure").GetValue(0)
+    text = open(deck).read()
+    assert "MATERIAL MAT0 OLUFSEN" in text and "RESISTANCE OUT0" in text
+    again = decks.run(deck)
+    deck_inlet = decks.segment_statistics(again.GetOutput())[0][2]
+    # The same network (Olufsen wall, profile friction, the resistance): the same steady state,
+    # Poiseuille's plus the outlet's.
+    expected = 5e-6 * (1e9 + 8 * math.pi * 0.004 * 0.06 / (math.pi * 3e-3 ** 2) ** 2)
+    assert deck_inlet == pytest.approx(graph_inlet, rel=1e-6)
+    assert deck_inlet == pytest.approx(expected, rel=1e-3)
+
+
+def test_a_deck_and_a_deck_output_together_are_an_error(tmp_path):
+    flow = pamtk.vtkNetworkHemodynamics()
+    flow.SetDeckFileName(os.path.join(CASES, "tube_r.in"))
+    flow.SetDeckOutputFileName(str(tmp_path / "x.in"))
+    with pytest.raises(pipeline.PipelineError) as caught:
+        pipeline.update(flow)
+    assert "DeckOutputFileName writes a graph's network" in str(caught.value)
