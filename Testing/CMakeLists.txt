@@ -207,7 +207,8 @@ endif()
 if(PAMTK_BUILD_PARAVIEW_PLUGIN)
   add_test(NAME paraview.pvbatch
     COMMAND "${PAMTK_PVBATCH}" --force-offscreen-rendering "${CMAKE_CURRENT_SOURCE_DIR}/ParaView/test_plugin.py"
-      "${PAMTK_PARAVIEW_PLUGIN_FILE}" "${PAMTK_TEST_DATA_DIR}" "${PAMTK_ICRP_DIR}")
+      "${PAMTK_PARAVIEW_PLUGIN_FILE}" "${PAMTK_TEST_DATA_DIR}" "${PAMTK_ICRP_DIR}"
+      "${PAMTK_SHARED_DIR}/data/hemodynamics/svonedsolver/cases")
   set_tests_properties(paraview.pvbatch PROPERTIES LABELS paraview FIXTURES_REQUIRED icrp110
     ENVIRONMENT "PYTHONPATH=${PAMTK_PARAVIEW_PYTHONPATH}")
   # The bioimpedance solver on ParaView's pieces: a one-rank reference, then two ranks.

@@ -19,6 +19,7 @@ def check(condition, message):
 
 plugin, data = sys.argv[1], sys.argv[2]
 icrp = sys.argv[3]  # the ICRP 110 phantoms unpacked from ../shared by the test fixture
+decks = sys.argv[4]  # svOneDSolver's decks in ../shared
 check(os.path.exists(plugin), "no plugin at " + plugin)
 simple.LoadPlugin(plugin, remote=False, ns=globals())
 
@@ -267,6 +268,22 @@ with open(values_path, "w") as f:
 materials = CSVReader(FileName=[values_path])  # noqa: F821
 impedance = BioimpedanceSolver(Input=skin, MaterialProperties=materials)  # noqa: F821
 impedance.Frequencies = [10000.0, 100000.0]
+# An svOneDSolver deck opened as a ParaView user opens a file: the reader by its extension.
+deck = simple.OpenDataFile(os.path.join(decks, "bifurcation_RCR.in"))
+check(deck is not None and deck.GetXMLName() == "SvOneDSolverDeckReader",
+      "OpenDataFile(.in) did not choose SvOneDSolverDeckReader")
+deck.UpdatePipelineInformation()
+check(len(deck.TimestepValues) == 100 and abs(deck.TimestepValues[-1] - 2.174) < 1e-9,
+      "the deck's last cycle has %d time steps" % len(deck.TimestepValues))
+deck.UpdatePipeline(deck.TimestepValues[10])
+segments = servermanager.Fetch(deck, idx=0)
+deck_stats = segments.GetFieldData().GetArray("SegmentEndStatistics")
+check(segments.GetNumberOfLines() == 3 and segments.GetPointData().GetArray("Pressure") is not None,
+      "the deck's segments have no Pressure")
+check(abs(deck_stats.GetComponent(0, 3) - 7.5571e-6) < 1e-8,
+      "the deck's mean inflow is %g, the table's 7.5571e-6" % deck_stats.GetComponent(0, 3))
+check(servermanager.Fetch(deck, idx=1).GetNumberOfRows() == 201, "the deck's samples table")
+
 impedance.UpdatePipeline()
 solved = servermanager.Fetch(impedance)
 z_table = servermanager.Fetch(impedance, idx=1)
@@ -280,9 +297,10 @@ pxm = servermanager.ProxyManager()
 names = ("CenterlineGraphBuilder", "CenterlineGraphMesher", "NetworkHemodynamics", "LabelImageTetrahedralMesher",
          "ReferenceBodySource", "SurfaceLayerExtrusion", "TetrahedralMeshQuality", "CGALImageReader",
          "AssignTissueNames", "BioimpedanceSolver", "PiecewiseAffineImageWarp", "AnthropometricScaling",
-         "VoronoiCenterlines", "VesselSegmentation", "ICRPPhantomReader")
+         "VoronoiCenterlines", "VesselSegmentation", "ICRPPhantomReader", "SvOneDSolverDeckReader")
 for name in names:
-    group = "sources" if name in ("ReferenceBodySource", "CGALImageReader", "ICRPPhantomReader") else "filters"
+    group = ("sources" if name in ("ReferenceBodySource", "CGALImageReader", "ICRPPhantomReader",
+                                   "SvOneDSolverDeckReader") else "filters")
     prototype = pxm.SMProxyManager.GetPrototypeProxy(group, name)
     check(prototype is not None, "no %s proxy in %s" % (name, group))
     hints = prototype.GetHints()
@@ -310,7 +328,7 @@ check(listed == ["labels"], "LabelArrayName does not list the input's point arra
 check(tets.LabelArrayName in ("labels", ""), "LabelImageTetrahedralMesher's label array: %r" % tets.LabelArrayName)
 
 print("pvbatch: pamtk plugin loaded; CenterlineGraphBuilder, CenterlineGraphMesher, NetworkHemodynamics and "
-      "LabelImageTetrahedralMesher, SurfaceLayerExtrusion, TetrahedralMeshQuality, ReferenceBodySource, CGALImageReader, ICRPPhantomReader, AssignTissueNames, BioimpedanceSolver, AnthropometricScaling, PiecewiseAffineImageWarp, VoronoiCenterlines, VesselSegmentation (image -> hemodynamics chain) applied: %d edges, %d mesh points, mean flows %.3g = %.3g + %.3g m^3/s, "
+      "LabelImageTetrahedralMesher, SurfaceLayerExtrusion, TetrahedralMeshQuality, ReferenceBodySource, CGALImageReader, ICRPPhantomReader, AssignTissueNames, BioimpedanceSolver, AnthropometricScaling, PiecewiseAffineImageWarp, VoronoiCenterlines, VesselSegmentation (image -> hemodynamics chain), SvOneDSolverDeckReader applied: %d edges, %d mesh points, mean flows %.3g = %.3g + %.3g m^3/s, "
       "%d tets, Z(10 kHz) = %.1f %+.1fj ohm" % (edges.GetNumberOfCells(), mesh.GetNumberOfPoints(), mean.GetValue(0), mean.GetValue(1),
                    mean.GetValue(2), grid.GetNumberOfCells(), z_table.GetColumnByName("R").GetValue(0),
                    z_table.GetColumnByName("X").GetValue(0)))

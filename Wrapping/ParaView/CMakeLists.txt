@@ -24,6 +24,7 @@ if(PAMTK_PARAVIEW_PLUGIN_PASS)
       VoronoiCenterlines.xml
       VesselSegmentation.xml
       ICRPPhantomReader.xml
+      SvOneDSolverDeckReader.xml
     XML_DOCUMENTATION OFF)
   return()
 endif()

@@ -34,6 +34,17 @@
         </Hints>
         <Documentation>Optional inlet flow over one cycle: columns Time [s] and Flow [m^3/s]. Times increase from t &gt;= 0 and span at most CardiacPeriod; negative times or a longer table are errors.</Documentation>
       </InputProperty>
+      <StringVectorProperty name="DeckOutputFileName" panel_visibility="advanced" command="SetDeckOutputFileName" number_of_elements="1" default_values="" animateable="0">
+        <FileListDomain name="files"/>
+        <Hints>
+          <FileChooser extensions="in" file_description="svOneDSolver input deck"/>
+          <AcceptAnyFile/>
+        </Hints>
+        <Documentation>Also write the graph's network as an svOneDSolver deck (.in) here (empty: none). With the Olufsen wall and the profile friction the deck is the same model; other walls are written with the same wave speed, with a warning.</Documentation>
+      </StringVectorProperty>
+      <DoubleVectorProperty name="DeckTimeStep" panel_visibility="advanced" command="SetDeckTimeStep" number_of_elements="1" default_values="0.001">
+        <Documentation>The written deck's svOneDSolver time step [s].</Documentation>
+      </DoubleVectorProperty>
       <DoubleVectorProperty name="LengthUnit" panel_visibility="advanced" command="SetLengthUnit" number_of_elements="1" default_values="0.001">
         <Documentation>Metres per input unit (0.001: input in mm).</Documentation>
       </DoubleVectorProperty>
@@ -47,6 +58,7 @@
         <EnumerationDomain name="enum">
           <Entry value="0" text="exp/ln (paper)"/>
           <Entry value="1" text="beta (Boileau, openBF)"/>
+          <Entry value="2" text="Olufsen (svOneDSolver)"/>
         </EnumerationDomain>
         <Documentation>Pressure-area law of the vessel wall.</Documentation>
       </IntVectorProperty>
