@@ -93,6 +93,36 @@ def test_vmtk_resampled_centerlines_to_graph_and_flow(tmp_path):
     assert len(rows) == flow.GetOutputDataObject(1).GetNumberOfRows() == 10
 
 
+DECKS = os.path.join(VMTK_DIR, "..", "data", "hemodynamics", "svonedsolver", "cases")
+
+
+def test_svonedsolver_deck_and_a_graph_written_as_a_deck(tmp_path):
+    # An svOneDSolver deck run in a pipe (no input network), written by VMTK's surface writer.
+    deck = os.path.join(DECKS, "bifurcation_RCR.in")
+    run_vmtk("pamtknetworkhemodynamics -deckfile %s -ofile deck.vtp -probesfile samples.csv" % deck, tmp_path)
+    flow = pamtk.vtkNetworkHemodynamics()
+    flow.SetDeckFileName(deck)
+    update(flow)
+    piped = io.read(str(tmp_path / "deck.vtp"))
+    assert_same(piped, flow.GetOutput())
+    with open(str(tmp_path / "samples.csv")) as f:
+        header = f.readline()
+    assert header.startswith('"Time","seg0_inlet_Pressure","seg0_inlet_Flow"')
+    # VMTK's centerlines -> pamtk's graph -> a deck (Olufsen wall), then that deck in a pipe.
+    run_vmtk("vmtksurfacereader -ifile %s --pipe pamtkcenterlinegraph -i @.o --pipe pamtknetworkhemodynamics "
+             "-walllaw olufsen -friction profile -referencepressure 1e4 -inletflow 6e-6 -timesteps 10 "
+             "-deckoutputfile graph.in -ofile graph.vtp" % CAROTID_CENTERLINES, tmp_path)
+    text = open(str(tmp_path / "graph.in")).read()
+    assert text.count("SEGMENT ") == 3 and text.count("JOINT ") == 1 and "OLUFSEN" in text
+    run_vmtk("pamtknetworkhemodynamics -deckfile graph.in -ofile graphdeck.vtp", tmp_path)
+    assert io.read(str(tmp_path / "graphdeck.vtp")).GetNumberOfLines() == 3
+    # A network and a deck together, and neither: errors.
+    run_vmtk("vmtksurfacereader -ifile %s --pipe pamtkcenterlinegraph -i @.o --pipe pamtknetworkhemodynamics "
+             "-deckfile %s -ofile x.vtp" % (CAROTID_CENTERLINES, deck), tmp_path, expect=1)
+    _, log = run_vmtk("pamtknetworkhemodynamics -ofile x.vtp", tmp_path, expect=1)
+    assert "no input Network and no -deckfile" in log
+
+
 def test_image_chain_from_the_segmentation(tmp_path):
     """pamtk's command pamtkvesselsegmentation starting the pipe (as VMTK's vmtk<name> commands
     do), on VMTK's carotid image and pamtk's three seeds, to the 1D flow."""

@@ -1,6 +1,7 @@
 """pamtknetworkhemodynamics: vtkNetworkHemodynamics, 1D blood flow on a vascular graph or its 1D
 mesh, cardiac cycles until periodic; the result at one time of the last cycle, and the probes'
-time series."""
+time series. Or an svOneDSolver deck (-deckfile) run to its end; a graph can also be written as a
+deck (-deckoutputfile)."""
 import pamtk
 
 from . import _script
@@ -16,17 +17,24 @@ class pamtkNetworkHemodynamics(_script.FilterScript):
     Filter = "vtkNetworkHemodynamics"
     Inputs = (
         _script.Data("Network", "i", "vtkPolyData", "the input graph or 1D mesh (one polyline per vessel, "
-                     "oriented with the flow)", io="vmtksurfacereader"),
+                     "oriented with the flow); not with -deckfile", io="vmtksurfacereader", required=False),
         _script.Data("InletTable", "inlet", "vtkTable", "optional inlet waveform over one cycle: columns "
                      "InletTimeArrayName [s] and InletFlowArrayName", port=1, io="pamtktablereader",
                      required=False),
     )
     Options = (
+        _script.Option("DeckFileName", "deckfile", "str", "an svOneDSolver input deck (.in) to run instead "
+                       "of the input graph (CGS; the deck defines the model and the run)", default=""),
+        _script.Option("DeckOutputFileName", "deckoutputfile", "str", "also write the graph's network as an "
+                       "svOneDSolver deck here", default=""),
+        _script.Option("DeckTimeStep", "decktimestep", "float", "the written deck's svOneDSolver time step [s]",
+                       range="(1e-9,1e3)"),
         _script.Option("LengthUnit", "lengthunit", "float", "metres per input unit (0.001: mm)", range="(1e-12,1e12)"),
         _script.Option("Density", "density", "float", "blood density [kg/m^3]", range="(1e-6,1e6)"),
         _script.Option("Viscosity", "viscosity", "float", "blood dynamic viscosity [Pa s]", range="(0.0,1e3)"),
         _script.Choice("WallLaw", "walllaw", "pressure-area law: expln (the paper's 9.11-9.12) or beta "
-                       "(Boileau, openBF)", {"expln": _F.EXP_LN, "beta": _F.BETA}),
+                       "(Boileau, openBF) or olufsen (svOneDSolver's)",
+                       {"expln": _F.EXP_LN, "beta": _F.BETA, "olufsen": _F.OLUFSEN}),
         _script.Option("ReferencePressure", "referencepressure", "float", "the wall law's reference "
                        "(external) pressure [Pa]"),
         _script.Option("DefaultWaveSpeed", "wavespeed", "float", "pulse wave velocity [m/s] where the "
@@ -69,12 +77,28 @@ class pamtkNetworkHemodynamics(_script.FilterScript):
                      "cycle: point data Pressure [Pa], Velocity [m/s], Area [m^2], Flow [m^3/s]; field data "
                      "per vessel peak and mean values", io="vmtksurfacewriter"),
         _script.Data("Probes", "probes", "vtkTable", "the last cycle at the vessels' mid-points: Time, "
-                     "Pressure_<k>, Velocity_<k>, Flow_<k>", port=1, io="pamtktablewriter"),
+                     "Pressure_<k>, Velocity_<k>, Flow_<k>; a deck's: every saved sample of each segment "
+                     "end, <segment>_inlet_Pressure, _inlet_Flow, _outlet_Pressure, _outlet_Flow",
+                     port=1, io="pamtktablewriter"),
     )
+
+    def Configure(self, algorithm):
+        if not self.DeckFileName and self.Network is None:
+            self.PrintError("Error: %s: no input Network and no -deckfile (give -ifile FILE, pipe a graph "
+                            "from an earlier script, or give an svOneDSolver deck)." % self.ScriptName)
+        if self.DeckFileName and self.Network is not None:
+            self.PrintError("Error: %s: both an input Network and -deckfile: the deck defines the whole "
+                            "network (drop one)." % self.ScriptName)
+        for member in ("DeckFileName", "DeckOutputFileName"):
+            if not getattr(self, member):
+                getattr(algorithm, "Set" + member)(None)
 
     def Finish(self, algorithm):
         fd = self.Network.GetFieldData()
         cycles, inflow, outflow = (fd.GetArray(n) for n in ("CyclesRun", "InflowVolume", "OutflowVolume"))
-        if cycles and inflow and outflow:
+        if fd.GetArray("SegmentEndStatistics"):
+            self.PrintLog("The deck %s: %d segments, %d time steps." % (
+                self.DeckFileName, self.Network.GetNumberOfLines(), fd.GetArray("TimeSteps").GetValue(0)))
+        elif cycles and inflow and outflow:
             self.PrintLog("Periodic after %d cycles; inflow %.6g m^3, outflow %.6g m^3 over the last."
                           % (cycles.GetValue(0), inflow.GetValue(0), outflow.GetValue(0)))
