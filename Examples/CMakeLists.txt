@@ -29,6 +29,9 @@ if(BUILD_TESTING)
       endif()
     endfunction()
     pamtk_add_python_example(femoral_occlusion femoral_occlusion.py "" "${example_out}/femoral" 10)
+    pamtk_add_python_example(svonedsolver_deck svonedsolver_deck.py "3 segments, 2 outlets; wrote"
+      "${PAMTK_SHARED_DIR}/data/hemodynamics/svonedsolver/cases/bifurcation_RCR.in"
+      --output "${example_out}/svonedsolver_deck")
     pamtk_add_python_example(label_image_mesh label_image_mesh.py "material 2: [0-9]+ mm"
       "${example_out}/label_image_mesh.vtu")
     pamtk_add_python_example(reference_body reference_body.py "Lung \\(Inflated\\) +[0-9]+ mL"
