@@ -4,6 +4,7 @@
 #include "SvOneDDeck.h"
 
 #include <chrono>
+#include <cstdlib>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -19,17 +20,28 @@ int main(int argc, char** argv)
   }
   try
   {
-    const svoned::DeckModel model = svoned::ToNetwork(svoned::ReadDeckFile(argv[1]));
+    svoned::DeckModel model = svoned::ToNetwork(svoned::ReadDeckFile(argv[1]));
+    // PAMTK_UNTIL_PERIODIC=1: a pulsatile deck run in whole cycles until periodic.
+    model.UntilPeriodic = std::getenv("PAMTK_UNTIL_PERIODIC") != nullptr;
+    if (const char* tolerance = std::getenv("PAMTK_PERIODIC_TOLERANCE"))
+      model.PeriodicTolerance = std::atof(tolerance);
     const auto t0 = std::chrono::steady_clock::now();
-    NetworkSolver solver(model.Net, {}, model.InitialPressure);
+    SolverOptions options;
+    if (const char* cfl = std::getenv("PAMTK_COURANT")) // the CFL number (default 0.9)
+      options.Courant = std::atof(cfl);
+    NetworkSolver solver(model.Net, options, model.InitialPressure);
     const svoned::DeckResult r = svoned::RunDeck(solver, model);
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    std::printf("%s: %zu segments, %.3f s simulated, %ld steps, %.3g cell updates, wall %.3f s, "
+    std::printf("%s: %zu segments, %.3f s (the deck's end time), %ld steps, %.3g cell updates, wall %.3f s, "
                 "%.3g cell updates/s, %.1fx real time\n",
       argv[1], model.Net.Vessels.size(), model.EndTime, r.Steps, double(r.NodeUpdates), wall,
       double(r.NodeUpdates) / wall, wall / model.EndTime);
-    std::printf("  last cycle: inflow %.8g m^3, outflow %.8g m^3 (steady: flows [m^3/s])\n",
-      r.InflowVolume, r.OutflowVolume);
+    std::printf("  %s: inflow %.8g, outflow %.8g (in - out) / in = %.3g; simulated %.3f s%s\n",
+      model.Steady ? "steady, final flows [m^3/s]" : "last cycle's volumes [m^3]", r.InflowVolume,
+      r.OutflowVolume, (r.InflowVolume - r.OutflowVolume) / r.InflowVolume, r.Times.back(),
+      model.UntilPeriodic && !model.Steady
+        ? (", periodic to " + std::to_string(r.PeriodicChange)).c_str()
+        : "");
     if (argc > 2)
     {
       std::ofstream out(argv[2]);

@@ -50,6 +50,7 @@ struct vtkNetworkHemodynamics::Simulation
   vtkSmartPointer<vtkPolyData> Geometry;
   pamtk::hemo::svoned::DeckResult Deck;
   bool FromDeck = false;
+  bool Phases = false; // a deck run until periodic: its output times are the cycle's phases
 };
 
 vtkNetworkHemodynamics::vtkNetworkHemodynamics()
@@ -104,7 +105,13 @@ int vtkNetworkHemodynamics::RequestInformation(
       const svoned::DeckModel m = svoned::ToNetwork(svoned::ReadDeckFile(this->DeckFileName));
       const long samples = std::max(1L, long(std::llround(m.EndTime / m.SaveInterval)));
       times.clear();
-      for (long s = 1; s <= samples; ++s)
+      // Run until periodic, the end is not known before the run: the times within the last
+      // cycle (0, T], as for a graph.
+      const bool phases = this->DeckUntilPeriodic && !m.Steady && m.Period > 0;
+      const long cycle = phases ? std::max(1L, long(std::llround(m.Period / m.SaveInterval))) : 0;
+      for (long s = 1; phases && s <= cycle; ++s)
+        times.push_back(m.Period * double(s) / double(cycle));
+      for (long s = 1; !phases && s <= samples; ++s)
       {
         const double t = m.EndTime * double(s) / double(samples);
         if (m.Steady ? s == samples : t > m.EndTime - m.Period + 1e-12)
@@ -345,6 +352,9 @@ std::unique_ptr<vtkNetworkHemodynamics::Simulation> vtkNetworkHemodynamics::Simu
   try
   {
     model = svoned::ToNetwork(svoned::ReadDeckFile(this->DeckFileName));
+    model.UntilPeriodic = this->DeckUntilPeriodic;
+    model.PeriodicTolerance = 0.1 * this->ConvergenceTolerance;
+    model.MaximumCycles = this->MaximumCycles;
   }
   catch (const std::exception& e)
   {
@@ -372,6 +382,7 @@ std::unique_ptr<vtkNetworkHemodynamics::Simulation> vtkNetworkHemodynamics::Simu
     return nullptr;
   }
   sim->Cycle = svoned::LastCycle(sim->Deck, model);
+  sim->Phases = model.UntilPeriodic && !model.Steady && model.Period > 0;
   sim->Period = model.Steady || !(model.Period > 0) ? model.EndTime : model.Period;
   sim->Net = std::move(model.Net);
   // The geometry: each segment's nodes along the line between its NODE cards, one point per
@@ -668,12 +679,14 @@ int vtkNetworkHemodynamics::RequestDeck(
   double t = cycle.Times.back();
   if (outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()))
     t = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
+  // Run until periodic, the times are the last cycle's phases (0, T].
+  const double offset = sim.Phases ? cycle.Times.back() - sim.Period : 0.0;
   std::size_t j = 0;
   for (std::size_t i = 1; i < cycle.Times.size(); ++i)
-    if (std::abs(cycle.Times[i] - t) < std::abs(cycle.Times[j] - t))
+    if (std::abs(cycle.Times[i] - offset - t) < std::abs(cycle.Times[j] - offset - t))
       j = i;
   output->ShallowCopy(sim.Geometry);
-  output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), cycle.Times[j]);
+  output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), cycle.Times[j] - offset);
   // 3. The sample on the segments' points, the cycle's statistics, every saved sample.
   this->WriteState(sim, cycle.Snapshots[j], sim.Geometry, output);
   this->WriteCycle(sim, output, table);
@@ -688,7 +701,8 @@ void vtkNetworkHemodynamics::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "DeckFileName: " << (this->DeckFileName ? this->DeckFileName : "(none)") << "\n"
      << indent << "DeckOutputFileName: "
      << (this->DeckOutputFileName ? this->DeckOutputFileName : "(none)") << "\n"
-     << indent << "DeckTimeStep: " << this->DeckTimeStep << "\n";
+     << indent << "DeckTimeStep: " << this->DeckTimeStep << "\n"
+     << indent << "DeckUntilPeriodic: " << this->DeckUntilPeriodic << "\n";
   os << indent << "LengthUnit: " << this->LengthUnit << "\n"
      << indent << "Density: " << this->Density << "\n"
      << indent << "Viscosity: " << this->Viscosity << "\n"

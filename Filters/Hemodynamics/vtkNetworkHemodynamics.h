@@ -67,8 +67,9 @@
  * friction of the material's velocity profile; inlet FLOW or PRESSURE_WAVE (the table repeats
  * with its last time), outlets RESISTANCE (R, Pd), RCR (Rp, C, Rd, Pd), PRESSURE; Young and
  * Tsai's STENOSIS. The run starts at the reference pressure with the segments' initial flows
- * and goes to the deck's dt x steps, the state saved every dt x saveIncrement; a steady deck
- * (constant inlet) goes on until steady. What pamtk's model lacks (CORONARY outlets, BRANCH_*
+ * and goes to the deck's dt x steps (or, with DeckUntilPeriodic, on in whole cycles until
+ * periodic), the state saved every dt x saveIncrement; a steady deck (constant inlet) goes on
+ * until steady. What pamtk's model lacks (CORONARY outlets, BRANCH_*
  * minor losses, time-varying outlet values, materials of different blood) is an error naming
  * the card, its line and the keyword; what it computes differently (the momentum-flux
  * coefficient) is a warning. Outputs: 0 the segments as polylines through their nodes (the
@@ -163,6 +164,17 @@ public:
   vtkGetStringMacro(DeckOutputFileName);
   vtkSetClampMacro(DeckTimeStep, double, 1e-9, 1e3);
   vtkGetMacro(DeckTimeStep, double);
+  ///@}
+
+  ///@{
+  /**
+   * Run a pulsatile deck until periodic instead of to its end time (default off): on in whole
+   * cycles until its segment ends' pressures and flows of two cycles differ by less than
+   * ConvergenceTolerance / 10 x their range, at most MaximumCycles (an error beyond).
+   */
+  vtkSetMacro(DeckUntilPeriodic, bool);
+  vtkGetMacro(DeckUntilPeriodic, bool);
+  vtkBooleanMacro(DeckUntilPeriodic, bool);
   ///@}
 
   /** Metres per input unit. Default 1e-3 (input in mm). */
@@ -272,6 +284,7 @@ protected:
   char* DeckFileName = nullptr;
   char* DeckOutputFileName = nullptr;
   double DeckTimeStep = 1e-3;
+  bool DeckUntilPeriodic = false;
   double LengthUnit = 1e-3;
   double Density;   // pamtk::BloodDensity (the constructor)
   double Viscosity; // pamtk::BloodViscosity

@@ -129,6 +129,35 @@ TEST(SvOneDDecks, PulsatileBifurcation)
   EXPECT_NEAR(out.FlowMean / Ml, 3.8390, 0.02 * 3.8390);
 }
 
+TEST(SvOneDDecks, PulsatileBifurcationUntilPeriodic)
+{
+  // The same deck run in whole cycles until periodic: its cycle-to-cycle change, the volume in
+  // and out over the last cycle (pamtk's scheme conserves volume to O(h^2) in tapered vessels:
+  // measured 7.0e-4 here), pressures in the physiological range.
+  sv::DeckModel model = sv::ToNetwork(sv::ReadDeckFile(Cases + "/bifurcation_RCR.in"));
+  model.UntilPeriodic = true;
+  const DeckRun run = RunModel(model);
+  const double in = run.Result.InflowVolume, out = run.Result.OutflowVolume;
+  const double cycles = run.Result.Times.back() / run.Model.Period;
+  std::cout << "bifurcation_RCR until periodic: " << cycles << " cycles, change "
+            << run.Result.PeriodicChange << ", in " << in << " m^3, out " << out
+            << " m^3, (in - out) / in " << (in - out) / in << "\n";
+  EXPECT_LT(run.Result.PeriodicChange, 1e-4);
+  EXPECT_NEAR(std::round(cycles), cycles, 1e-9);
+  EXPECT_NEAR(in, 7.5571 * Ml * 1.087, 1e-3 * in); // the inlet table's volume
+  EXPECT_LT(std::abs(in - out) / in, 1e-3);
+  EXPECT_EQ(run.Result.LastCycleTimes.size(), 100u);
+  const sv::EndStatistics& inlet = run.End("seg0", 0);
+  const double mmHg = 133.322;
+  EXPECT_GT(inlet.PressureMin / mmHg, 40.0);
+  EXPECT_LT(inlet.PressureMax / mmHg, 180.0);
+  EXPECT_GT(inlet.PressureMean / mmHg, 70.0);
+  EXPECT_LT(inlet.PressureMean / mmHg, 110.0);
+  // A save interval that does not divide the period cannot tile the cycles.
+  model.SaveInterval = 0.0013;
+  EXPECT_THROW(RunModel(model), SimulationError);
+}
+
 TEST(SvOneDDecks, EveryShippedDeckReadsOrNamesWhatIsMissing)
 {
   const std::map<std::string, std::string> unsupported = {

@@ -85,6 +85,25 @@ def test_package_runs_a_deck_with_its_time_steps():
     assert out.GetInformation().Get(out.DATA_TIME_STEP()) == pytest.approx(times[40])
 
 
+def test_command_runs_a_pulsatile_deck_until_periodic(tmp_path):
+    run = cli(os.path.join(CASES, "bifurcation_RCR.in"), "--output", str(tmp_path), "--periodic")
+    assert run.returncode == 0, run.stderr
+    with open(tmp_path / "segments.csv") as f:
+        inlet = next(csv.DictReader(f))
+    assert float(inlet["FlowMean"]) == pytest.approx(7.5571e-6, rel=1e-3)
+    mmhg = 133.322
+    assert 40 < float(inlet["PressureMin"]) / mmhg < float(inlet["PressureMax"]) / mmhg < 180
+    flow = decks.run(os.path.join(CASES, "bifurcation_RCR.in"), until_periodic=True)
+    fd = flow.GetOutput().GetFieldData()
+    assert fd.GetArray("ConvergenceNorm").GetValue(0) < 1e-4
+    flow.UpdateInformation()
+    times = flow.GetOutputInformation(0).Get(flow.GetExecutive().TIME_STEPS())
+    assert len(times) == 100 and times[-1] == pytest.approx(1.087)  # the cycle's phases
+    run = cli(os.path.join(CASES, "..", "..", "..", "vascular", "vmtk-test-data", "aorta-centerline.vtp"),
+              "--output", str(tmp_path), "--periodic")
+    assert run.returncode == 1 and "--periodic runs a deck" in run.stderr
+
+
 def straight_vessel(length_mm=60.0, radius_mm=3.0, points=11):
     data, p, lines = vtkPolyData(), vtkPoints(), vtkCellArray()
     lines.InsertNextCell(points)

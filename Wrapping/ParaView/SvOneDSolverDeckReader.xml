@@ -16,6 +16,10 @@
         <FileListDomain name="files"/>
         <Documentation>The svOneDSolver input deck (.in).</Documentation>
       </StringVectorProperty>
+      <IntVectorProperty name="UntilPeriodic" command="SetDeckUntilPeriodic" number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>Run a pulsatile deck in whole cycles until periodic (the time steps are then the last cycle's phases) instead of to the deck's end time.</Documentation>
+      </IntVectorProperty>
       <DoubleVectorProperty name="Courant" panel_visibility="advanced" command="SetCourant" number_of_elements="1" default_values="0.9">
         <DoubleRangeDomain name="range" min="0.05" max="1.0"/>
         <Documentation>The CFL number of pamtk's explicit time steps (the deck's dt is svOneDSolver's implicit one).</Documentation>

@@ -7,6 +7,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
+#include <deque>
 #include <fstream>
 #include <iomanip>
 #include <map>
@@ -710,9 +711,23 @@ DeckResult RunDeck(NetworkSolver& solver, const DeckModel& model,
     solver.SetState(InitialState(solver, model));
   const double end = model.EndTime, save = model.SaveInterval;
   const long samples = std::max(1L, long(std::llround(end / save)));
-  // The last cycle: saved samples after end - period (steady decks: the last sample only).
-  const double cycleStart = model.Steady || !(model.Period > 0) ? end - 0.5 * save
-                                                                 : end - model.Period;
+  const bool pulsatile = !model.Steady && model.Period > 0;
+  // The samples a cycle holds; to run until periodic they must tile the period.
+  const double perPeriod = pulsatile ? model.Period / save : 1.0;
+  const long cycleSamples = std::max(1L, long(std::llround(perPeriod)));
+  if (model.UntilPeriodic && pulsatile && std::abs(perPeriod - double(cycleSamples)) > 1e-6 * perPeriod)
+    throw SimulationError("to run until periodic the deck's save interval (" + Num(save) +
+      " s) must divide its period (" + Num(model.Period) + " s)");
+  // The last cycle at the deck's end: the samples after end - period.
+  long lastCount = 1;
+  if (pulsatile && !model.UntilPeriodic)
+  {
+    lastCount = 0;
+    for (long s = 1; s <= samples; ++s)
+      lastCount += end * double(s) / double(samples) > end - model.Period + 1e-12 * end;
+  }
+  else if (pulsatile)
+    lastCount = cycleSamples;
   long long nodes = 0;
   for (const Vessel& v : solver.Model().Vessels)
     nodes += v.Cells + 1;
@@ -720,49 +735,94 @@ DeckResult RunDeck(NetworkSolver& solver, const DeckModel& model,
   EndValues(solver, ends);
   result.Times.push_back(solver.Time());
   result.Ends.push_back(ends);
+  std::vector<double> inVolume{ 0.0 }, outVolume{ 0.0 }; // per sample interval
+  std::deque<std::vector<VesselState>> last;
   double in0 = BoundaryFlow(solver, true), out0 = BoundaryFlow(solver, false);
   // A steady deck runs on past its end time, a save interval at a time, until its end values
   // change by less than SteadyTolerance between two samples twice in a row (svOneDSolver's
   // implicit steps damp the start-up waves its decks' rigid walls reflect; pamtk's explicit
-  // ones resolve them), at most MaximumSteadyTime.
-  int steadyChecks = 0;
+  // ones resolve them), at most MaximumSteadyTime. Run until periodic, a pulsatile deck goes on
+  // in whole cycles until the end values of two cycles differ by less than PeriodicTolerance x
+  // their range, at most MaximumCycles.
+  const auto scales = [&](const std::vector<std::array<double, 4>>& b, double& p, double& q)
+  {
+    p = q = 0.0;
+    for (const auto& v : b)
+    {
+      p = std::max({ p, std::abs(v[0] - model.InitialPressure), std::abs(v[2] - model.InitialPressure) });
+      q = std::max({ q, std::abs(v[1]), std::abs(v[3]) });
+    }
+  };
   const auto changed = [&](const std::vector<std::array<double, 4>>& a,
                          const std::vector<std::array<double, 4>>& b)
   {
-    double pScale = 0.0, qScale = 0.0;
-    for (const auto& v : b)
-    {
-      pScale = std::max({ pScale, std::abs(v[0] - model.InitialPressure),
-        std::abs(v[2] - model.InitialPressure) });
-      qScale = std::max({ qScale, std::abs(v[1]), std::abs(v[3]) });
-    }
+    double pScale, qScale;
+    scales(b, pScale, qScale);
     double worst = 0.0;
     for (std::size_t k = 0; k < a.size(); ++k)
       for (int c = 0; c < 4; ++c)
         worst = std::max(worst, std::abs(a[k][c] - b[k][c]) / (c % 2 ? qScale : pScale));
     return worst;
   };
+  // The largest change between the last two cycles at matching samples, relative to the range
+  // of each quantity over the last cycle (1% of its size where the range is smaller).
+  const auto cycleChange = [&]()
+  {
+    const std::size_t n = result.Ends.size(), m = std::size_t(cycleSamples);
+    double worst = 0.0;
+    for (std::size_t k = 0; k < result.Ends.back().size(); ++k)
+      for (int c = 0; c < 4; ++c)
+      {
+        double lo = 1e300, hi = -1e300, change = 0.0;
+        for (std::size_t i = n - m; i < n; ++i)
+        {
+          const double x = result.Ends[i][k][c];
+          lo = std::min(lo, x), hi = std::max(hi, x);
+          change = std::max(change, std::abs(x - result.Ends[i - m][k][c]));
+        }
+        const double size = std::max(std::abs(lo), std::abs(hi));
+        worst = std::max(worst, change / std::max(hi - lo, 1e-2 * size + 1e-300));
+      }
+    return worst;
+  };
+  int steadyChecks = 0;
   for (long s = 1;; ++s)
   {
+    if (s > samples)
+    {
+      if (model.Steady)
+      {
+        if (steadyChecks >= 2)
+          break;
+      }
+      else if (!model.UntilPeriodic || !pulsatile)
+        break;
+      else if ((s - 1) % cycleSamples == 0 && s - 1 >= 2 * cycleSamples)
+      {
+        result.PeriodicChange = cycleChange();
+        if (result.PeriodicChange < model.PeriodicTolerance)
+          break;
+        if (double(s - 1) / double(cycleSamples) >= model.MaximumCycles)
+          throw SimulationError("the deck's flow is not periodic after " +
+            std::to_string((s - 1) / cycleSamples) + " cycles (the last two differ by " +
+            Num(result.PeriodicChange) + " of their range): raise the cycles or check the outlets");
+      }
+    }
     const double target = s <= samples ? end * double(s) / double(samples)
                                        : end + save * double(s - samples);
-    if (s > samples && (!model.Steady || steadyChecks >= 2))
-      break;
-    if (s > samples && target > model.MaximumSteadyTime)
+    if (s > samples && model.Steady && target > model.MaximumSteadyTime)
       throw SimulationError("the steady deck's flow is not steady at t = " +
         Num(solver.Time()) + " s (the end values still change by " +
         Num(changed(result.Ends[result.Ends.size() - 2], result.Ends.back())) +
         " between samples): check the outlets");
+    double inStep = 0.0, outStep = 0.0;
     while (solver.Time() < target - 1e-12 * std::max(1.0, target))
     {
       const double dt = solver.Step(target - solver.Time());
       ++result.Steps;
       const double in1 = BoundaryFlow(solver, true), out1 = BoundaryFlow(solver, false);
-      if (solver.Time() > cycleStart + 1e-12 && !model.Steady)
-      {
-        result.InflowVolume += 0.5 * dt * (in0 + in1);
-        result.OutflowVolume += 0.5 * dt * (out0 + out1);
-      }
+      inStep += 0.5 * dt * (in0 + in1);
+      outStep += 0.5 * dt * (out0 + out1);
       in0 = in1, out0 = out1;
     }
     EndValues(solver, ends);
@@ -770,26 +830,32 @@ DeckResult RunDeck(NetworkSolver& solver, const DeckModel& model,
       steadyChecks = changed(result.Ends.back(), ends) < model.SteadyTolerance ? steadyChecks + 1 : 0;
     result.Times.push_back(solver.Time());
     result.Ends.push_back(ends);
-    if (solver.Time() > cycleStart + 1e-12)
-    {
-      if (model.Steady)
-        result.LastCycleTimes.clear(), result.LastCycle.clear();
-      result.LastCycleTimes.push_back(solver.Time());
-      result.LastCycle.push_back(solver.State());
-    }
+    inVolume.push_back(inStep);
+    outVolume.push_back(outStep);
+    last.push_back(solver.State());
+    while (long(last.size()) > lastCount)
+      last.pop_front();
     if (progress && s <= samples)
       progress(double(s) / double(samples));
   }
-  if (model.Steady) // the final state's flows, over no time
+  const std::size_t first = result.Times.size() - last.size();
+  result.LastCycle.assign(last.begin(), last.end());
+  result.LastCycleTimes.assign(result.Times.begin() + long(first), result.Times.end());
+  if (model.Steady || !pulsatile) // the final state's flows, over no time
   {
     result.InflowVolume = in0;
     result.OutflowVolume = out0;
   }
+  else
+    for (std::size_t i = first; i < result.Times.size(); ++i)
+    {
+      result.InflowVolume += inVolume[i];
+      result.OutflowVolume += outVolume[i];
+    }
   result.NodeUpdates = result.Steps * nodes;
   // Mean, min, max over the last cycle's saved samples.
   const std::size_t vessels = solver.Model().Vessels.size();
   result.Statistics.assign(vessels, {});
-  const std::size_t first = result.Times.size() - result.LastCycleTimes.size();
   for (std::size_t k = 0; k < vessels; ++k)
     for (int e = 0; e < 2; ++e)
     {
@@ -817,7 +883,8 @@ CycleResult LastCycle(const DeckResult& r, const DeckModel& model)
   c.Times = r.LastCycleTimes;
   c.Snapshots = r.LastCycle;
   c.Converged = true;
-  c.Cycles = model.Steady || !(model.Period > 0) ? 1 : int(std::floor(model.EndTime / model.Period + 1e-9));
+  c.Cycles = model.Steady || !(model.Period > 0) ? 1 : int(std::floor(r.Times.back() / model.Period + 1e-9));
+  c.Norm = r.PeriodicChange;
   c.InflowVolume = r.InflowVolume;
   c.OutflowVolume = r.OutflowVolume;
   c.Steps = r.Steps;

@@ -131,6 +131,13 @@ struct DeckModel
   /// largest flow) between two saved samples twice in a row, up to MaximumSteadyTime [s].
   double SteadyTolerance = 1e-6;
   double MaximumSteadyTime = 60.0;
+  /// A pulsatile deck run until periodic instead of to EndTime: on past EndTime in whole cycles
+  /// until the end pressures and flows of two cycles differ by less than PeriodicTolerance x
+  /// their range over the cycle, at most MaximumCycles (an error beyond). Its save interval must
+  /// divide its period.
+  bool UntilPeriodic = false;
+  double PeriodicTolerance = 1e-4;
+  int MaximumCycles = 30;
   /// Per segment (= per vessel, in the deck's order): its points along the segment from the
   /// deck's node coordinates [m], Cells + 1 of them.
   std::vector<std::vector<std::array<double, 3>>> Points;
@@ -190,6 +197,7 @@ struct DeckResult
   double InflowVolume = 0, OutflowVolume = 0; ///< over the last cycle [m^3] (every step)
   long Steps = 0;
   long long NodeUpdates = 0; ///< steps x nodes: the cell updates
+  double PeriodicChange = 0; ///< run until periodic: the last cycle-to-cycle change
 };
 
 DeckResult RunDeck(NetworkSolver& solver, const DeckModel& model,

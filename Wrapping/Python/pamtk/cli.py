@@ -10,7 +10,8 @@
   pamtk body --icrp DIR [--phantom AM|AF]       the same on an ICRP 110 phantom from your copy
   pamtk bioimpedance MESH.vtu [--frequencies F ...] [--in-vivo-muscle] [--frequency-groups N]
                                                 hand-to-foot impedance of a body mesh with electrodes
-  pamtk hemodynamics DECK.in [--output DIR]     an svOneDSolver deck run by pamtk: segments.csv,
+  pamtk hemodynamics DECK.in [--output DIR] [--periodic]
+                                                an svOneDSolver deck run by pamtk: segments.csv,
                                                 waveforms.csv, network.vtp
   pamtk hemodynamics GRAPH.vtp --deck-output F.in
                                                 a pamtk graph or 1D mesh run, and written as a deck
@@ -423,7 +424,7 @@ def run_bioimpedance(mesh_path, output, frequencies=(5e3, 50e3, 500e3), current_
     return rows
 
 
-def run_hemodynamics(model, output, deck_output=None, quiet=False):
+def run_hemodynamics(model, output, deck_output=None, periodic=False, quiet=False):
     """`pamtk hemodynamics`: an svOneDSolver deck (.in) run by vtkNetworkHemodynamics, writing
     segments.csv (per segment and end, over the last cycle: pressure and flow mean, min, max, SI),
     waveforms.csv (every saved sample of each segment end's pressure [Pa] and flow [m^3/s]) and
@@ -434,7 +435,10 @@ def run_hemodynamics(model, output, deck_output=None, quiet=False):
     if model.lower().endswith(".in"):
         if deck_output:
             raise ValueError("--deck-output writes a graph's network as a deck; %s is a deck already" % model)
-        flow = decks.run(model)
+    elif periodic:
+        raise ValueError("--periodic runs a deck until periodic; a graph runs until periodic always")
+    if model.lower().endswith(".in"):
+        flow = decks.run(model, until_periodic=periodic)
         out = flow.GetOutput()
         decks.write_segments_csv(out, os.path.join(output, "segments.csv"))
         write_table_csv(flow.GetOutputDataObject(1), os.path.join(output, "waveforms.csv"))
@@ -560,6 +564,8 @@ def main(argv=None):
     hemo.add_argument("model", help="an svOneDSolver input deck (.in) or a vascular graph / 1D mesh (.vtp)")
     hemo.add_argument("--output", default="pamtk-hemodynamics")
     hemo.add_argument("--deck-output", help="with a graph: also write its network as an svOneDSolver deck")
+    hemo.add_argument("--periodic", action="store_true",
+                      help="with a deck: run in whole cycles until periodic, not to the deck's end time")
     args = parser.parse_args(argv)
     show_progress(True)  # a bar on long steps when standard error is a terminal
     try:
@@ -594,7 +600,7 @@ def main(argv=None):
         elif args.command == "femoral":
             run_femoral(args.output)
         elif args.command == "hemodynamics":
-            run_hemodynamics(args.model, args.output, args.deck_output)
+            run_hemodynamics(args.model, args.output, args.deck_output, args.periodic)
         elif args.command == "bioimpedance":
             run_bioimpedance(args.mesh, args.output, tuple(args.frequencies), tuple(args.current),
                              tuple(tuple(p) for p in (args.voltage or [(2, 3)])), args.muscle_anisotropy,

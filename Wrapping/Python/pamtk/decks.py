@@ -18,11 +18,13 @@ SEGMENT_COLUMNS = ("Segment", "End", "PressureMean", "PressureMin", "PressureMax
                    "FlowMean", "FlowMin", "FlowMax")
 
 
-def run(deck_path, courant=None):
-    """Runs the deck; returns the updated vtkNetworkHemodynamics (raises pamtk.pipeline's
+def run(deck_path, courant=None, until_periodic=False):
+    """Runs the deck (to its end time, or with `until_periodic` a pulsatile deck in whole cycles
+    until periodic); returns the updated vtkNetworkHemodynamics (raises pamtk.pipeline's
     PipelineError with VTK's message when the deck is bad or the run fails)."""
     flow = pamtkFilters.vtkNetworkHemodynamics()
     flow.SetDeckFileName(str(deck_path))
+    flow.SetDeckUntilPeriodic(bool(until_periodic))
     if courant is not None:
         flow.SetCourant(courant)
     update(flow, "svOneDSolver deck %s" % deck_path)

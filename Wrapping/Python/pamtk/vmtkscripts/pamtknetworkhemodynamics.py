@@ -25,6 +25,8 @@ class pamtkNetworkHemodynamics(_script.FilterScript):
     Options = (
         _script.Option("DeckFileName", "deckfile", "str", "an svOneDSolver input deck (.in) to run instead "
                        "of the input graph (CGS; the deck defines the model and the run)", default=""),
+        _script.Option("DeckUntilPeriodic", "deckperiodic", "bool", "run a pulsatile deck in whole cycles "
+                       "until periodic instead of to its end time"),
         _script.Option("DeckOutputFileName", "deckoutputfile", "str", "also write the graph's network as an "
                        "svOneDSolver deck here", default=""),
         _script.Option("DeckTimeStep", "decktimestep", "float", "the written deck's svOneDSolver time step [s]",
