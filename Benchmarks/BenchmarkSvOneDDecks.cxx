@@ -23,6 +23,8 @@ int main(int argc, char** argv)
     svoned::DeckModel model = svoned::ToNetwork(svoned::ReadDeckFile(argv[1]));
     // PAMTK_UNTIL_PERIODIC=1: a pulsatile deck run in whole cycles until periodic.
     model.UntilPeriodic = std::getenv("PAMTK_UNTIL_PERIODIC") != nullptr;
+    if (const char* alpha = std::getenv("PAMTK_ALPHA"))
+      model.Net.MomentumFluxCoefficient = std::atof(alpha);
     if (const char* tolerance = std::getenv("PAMTK_PERIODIC_TOLERANCE"))
       model.PeriodicTolerance = std::atof(tolerance);
     const auto t0 = std::chrono::steady_clock::now();

@@ -268,6 +268,7 @@ std::unique_ptr<vtkNetworkHemodynamics::Simulation> vtkNetworkHemodynamics::Simu
     return nullptr;
   }
   Network& net = sim->Net;
+  net.MomentumFluxCoefficient = this->MomentumFluxCoefficient;
   sim->Period = this->CardiacPeriod;
   if (this->DeckOutputFileName && *this->DeckOutputFileName && !this->WriteGraphDeck(*sim))
     return nullptr;
@@ -607,7 +608,8 @@ int vtkNetworkHemodynamics::RequestData(
         { { "LengthUnit", this->LengthUnit }, { "Density", this->Density },
           { "Viscosity", this->Viscosity }, { "ReferencePressure", this->ReferencePressure },
           { "DefaultWaveSpeed", this->DefaultWaveSpeed },
-          { "VelocityProfileGamma", this->VelocityProfileGamma }, { "InletFlow", this->InletFlow },
+          { "VelocityProfileGamma", this->VelocityProfileGamma },
+          { "MomentumFluxCoefficient", this->MomentumFluxCoefficient }, { "InletFlow", this->InletFlow },
           { "OutletResistance", this->OutletResistance }, { "WindkesselR1", this->WindkesselR1 },
           { "WindkesselR2", this->WindkesselR2 }, { "WindkesselC", this->WindkesselC },
           { "VenousPressure", this->VenousPressure },
@@ -711,6 +713,7 @@ void vtkNetworkHemodynamics::PrintSelf(ostream& os, vtkIndent indent)
      << indent << "DefaultWaveSpeed: " << this->DefaultWaveSpeed << "\n"
      << indent << "FrictionModel: " << this->FrictionModel << "\n"
      << indent << "VelocityProfileGamma: " << this->VelocityProfileGamma << "\n"
+     << indent << "MomentumFluxCoefficient: " << this->MomentumFluxCoefficient << "\n"
      << indent << "InletFlow: " << this->InletFlow << "\n"
      << indent
      << "InletTimeArrayName: " << (this->InletTimeArrayName ? this->InletTimeArrayName : "(none)")

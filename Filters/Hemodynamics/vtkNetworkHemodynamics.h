@@ -64,15 +64,15 @@
  * input 0 is then not needed and the filter's model settings are not used. The network: a
  * vessel per SEGMENT with the deck's elements as cells, a static-pressure junction per JOINT,
  * Olufsen's wall p = p_ref + (4/3) Eh/r0 (1 - sqrt(S0/S)) with r0 linear along the segment, the
- * friction of the material's velocity profile; inlet FLOW or PRESSURE_WAVE (the table repeats
+ * friction and momentum flux (1 + 1/(n + 1)) Q^2/S of the material's velocity profile of
+ * exponent n; inlet FLOW or PRESSURE_WAVE (the table repeats
  * with its last time), outlets RESISTANCE (R, Pd), RCR (Rp, C, Rd, Pd), PRESSURE; Young and
  * Tsai's STENOSIS. The run starts at the reference pressure with the segments' initial flows
  * and goes to the deck's dt x steps (or, with DeckUntilPeriodic, on in whole cycles until
  * periodic), the state saved every dt x saveIncrement; a steady deck (constant inlet) goes on
  * until steady. What pamtk's model lacks (CORONARY outlets, BRANCH_*
  * minor losses, time-varying outlet values, materials of different blood) is an error naming
- * the card, its line and the keyword; what it computes differently (the momentum-flux
- * coefficient) is a warning. Outputs: 0 the segments as polylines through their nodes (the
+ * the card, its line and the keyword. Outputs: 0 the segments as polylines through their nodes (the
  * NODE cards' positions, cm -> m; one point per JOINT) at the last cycle's saved times
  * (TIME_STEPS; a steady deck: its final time), field data as for a graph plus `SegmentName` and
  * `SegmentEndStatistics` (per segment 12 components: inlet then outlet pressure mean, min, max
@@ -210,6 +210,13 @@ public:
   vtkGetMacro(FrictionModel, int);
   vtkSetClampMacro(VelocityProfileGamma, double, 0.0, 1e3);
   vtkGetMacro(VelocityProfileGamma, double);
+  /**
+   * The momentum-flux (Coriolis) coefficient alpha in d(alpha Q^2/S)/dx: 1 (default: a flat
+   * profile in the convective term, the paper's and openBF's), 4/3 for Poiseuille's profile,
+   * 1 + 1/(gamma + 1) for a profile of order gamma (svOneDSolver's). A deck sets its own.
+   */
+  vtkSetClampMacro(MomentumFluxCoefficient, double, 1.0, 2.0);
+  vtkGetMacro(MomentumFluxCoefficient, double);
   ///@}
 
   ///@{
@@ -293,6 +300,7 @@ protected:
   double DefaultWaveSpeed = 8.0;
   int FrictionModel = PAPER_FRICTION;
   double VelocityProfileGamma = 2.0;
+  double MomentumFluxCoefficient = 1.0;
   double InletFlow = 5e-6;
   char* InletTimeArrayName = nullptr;
   char* InletFlowArrayName = nullptr;

@@ -107,6 +107,62 @@ TEST(SvOneDDecks, BifurcationPressureOutlets)
     { { "seg1", 0, 3.9925 } });
 }
 
+TEST(SvOneDDecks, MomentumFluxInATaperedTube)
+{
+  // A tube narrowing from 2 to 1 cm^2 over 10 cm (r linear), Q = 100 mL/s, an outlet
+  // resistance of 100 dyn s/cm^5 (10000 dyn/cm^2, the reference pressure), Olufsen's wall.
+  // Steady, the momentum equation (S, Q form, svOneDSolver's) d(alpha Q^2/S)/dx + S/rho dp/dx =
+  // N Q / S, N = -8 pi nu, with S = S0(x) / (1 - (p - pref) / E)^2, is an ODE for p(x),
+  // integrated here (RK4) from the outlet: the expected inlet pressure for svOneDSolver's alpha
+  // (4/3 for the profile exponent n = 2) and for alpha = 1 (pamtk's default).
+  std::istringstream in("MODEL taper\nNODE 0 0 0 0\nNODE 1 0 0 10\n"
+                        "SEGMENT s 0 10 100 0 1 2 1 0 MAT1 NONE 0 0 0 RESISTANCE R\n"
+                        "DATATABLE Q LIST\n0 100\n10 100\nENDDATATABLE\n"
+                        "DATATABLE R LIST\n0 100\nENDDATATABLE\n"
+                        "SOLVEROPTIONS 0.001 100 200 2 Q FLOW 1e-8 1 1\n"
+                        "MATERIAL MAT1 OLUFSEN 1.06 0.04 10000 2 2e7 -22.5267 8.65e5\nOUTPUT TEXT\n");
+  sv::DeckModel model = sv::ToNetwork(sv::ReadDeck(in, "taper"));
+  EXPECT_NEAR(model.Net.MomentumFluxCoefficient, 4.0 / 3.0, 1e-15);
+  const double L = 10.0, r0 = std::sqrt(2.0 / M_PI), r1 = std::sqrt(1.0 / M_PI), Q = 100.0;
+  const double rho = 1.06, nu = 0.04 / 1.06, N = -8.0 * M_PI * nu, pref = 10000.0;
+  const auto expected = [&](double alpha)
+  {
+    const auto slope = [&](double x, double p) // dp/dx
+    {
+      const double r = r0 + (r1 - r0) * x / L, S0 = M_PI * r * r, dS0 = 2.0 * M_PI * r * (r1 - r0) / L;
+      const double E = 4.0 / 3.0 * (2e7 * std::exp(-22.5267 * r) + 8.65e5);
+      const double a = 1.0 - (p - pref) / E, S = S0 / (a * a);
+      const double Sp = 2.0 * S / (E * a), Sx = dS0 / (a * a); // E's change with r neglected
+      return (N * Q / S + alpha * Q * Q * Sx / (S * S)) / (S / rho - alpha * Q * Q * Sp / (S * S));
+    };
+    double p = 10000.0; // R Q
+    const int m = 20000;
+    const double h = -L / m;
+    for (int i = 0; i < m; ++i)
+    {
+      const double x = L + i * h;
+      const double k1 = slope(x, p), k2 = slope(x + h / 2, p + h / 2 * k1),
+                   k3 = slope(x + h / 2, p + h / 2 * k2), k4 = slope(x + h, p + h * k3);
+      p += h / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4);
+    }
+    return p;
+  };
+  double inlet[2];
+  for (const double alpha : { 4.0 / 3.0, 1.0 })
+  {
+    model.Net.MomentumFluxCoefficient = alpha;
+    const DeckRun run = RunModel(model);
+    const double got = run.End("s", 0).PressureMean / Dyn, want = expected(alpha);
+    std::cout << "tapered tube, alpha " << alpha << ": inlet " << got << " dyn/cm^2, expected "
+              << want << " (drop " << (got - 10000.0) / (want - 10000.0) - 1.0 << " off)\n";
+    EXPECT_NEAR(got - 10000.0, want - 10000.0, 5e-3 * (want - 10000.0));
+    inlet[alpha == 1.0] = got;
+  }
+  // The momentum flux's own share of the drop, within 1%.
+  const double share = expected(4.0 / 3.0) - expected(1.0);
+  EXPECT_NEAR(inlet[0] - inlet[1], share, 0.01 * share);
+}
+
 TEST(SvOneDDecks, PulsatileBifurcation)
 {
   // Two cycles from rest (svOneDSolver's own second-cycle figures in ../shared/data/README.md:

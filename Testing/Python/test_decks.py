@@ -124,6 +124,7 @@ def test_graph_written_as_a_deck_runs_the_same(tmp_path):
     flow.SetInputData(straight_vessel())
     flow.SetWallLaw(flow.OLUFSEN)
     flow.SetFrictionModel(flow.PROFILE_FRICTION)
+    flow.SetMomentumFluxCoefficient(4.0 / 3.0)  # svOneDSolver's for its profile exponent 2
     flow.SetReferencePressure(5e3)  # about the outlet's pressure: S ~ S0
     flow.SetDefaultWaveSpeed(6.0)
     flow.SetInletFlow(5e-6)
@@ -138,7 +139,8 @@ def test_graph_written_as_a_deck_runs_the_same(tmp_path):
     assert "MATERIAL MAT0 OLUFSEN" in text and "RESISTANCE OUT0" in text
     again = decks.run(deck)
     deck_inlet = decks.segment_statistics(again.GetOutput())[0][2]
-    # The same network (Olufsen wall, profile friction, the resistance): the same steady state,
+    # The same network (Olufsen wall, profile friction and momentum flux, the resistance): the
+    # same steady state,
     # Poiseuille's plus the outlet's.
     expected = 5e-6 * (1e9 + 8 * math.pi * 0.004 * 0.06 / (math.pi * 3e-3 ** 2) ** 2)
     assert deck_inlet == pytest.approx(graph_inlet, rel=1e-6)

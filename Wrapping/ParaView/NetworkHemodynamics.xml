@@ -78,6 +78,10 @@
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="FrictionModel" value="1"/>
         </Hints>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="MomentumFluxCoefficient" panel_visibility="advanced" command="SetMomentumFluxCoefficient" number_of_elements="1" default_values="1">
+        <DoubleRangeDomain name="range" min="1" max="2"/>
+        <Documentation>The momentum-flux coefficient alpha in d(alpha Q^2/S)/dx: 1 (a flat profile, the paper's and openBF's), 4/3 for Poiseuille's profile.</Documentation>
+      </DoubleVectorProperty>
       <DoubleVectorProperty name="InletFlow" command="SetInletFlow" number_of_elements="1" default_values="5e-6">
         <Documentation>Constant inlet flow [m^3/s] when no inlet table is given.</Documentation>
       </DoubleVectorProperty>

@@ -126,6 +126,9 @@ void Network::Validate() const
     throw std::invalid_argument("the network has no vessels");
   if (!(this->Rho > 0.0) || !(this->FrictionLaw.Nu >= 0.0))
     throw std::invalid_argument("blood density must be > 0 and viscosity >= 0");
+  if (!(this->MomentumFluxCoefficient >= 1.0 && this->MomentumFluxCoefficient <= 2.0))
+    throw std::invalid_argument("the momentum-flux coefficient must be in [1, 2] (1: a flat "
+                                "profile, 4/3: Poiseuille's)");
   std::vector<int> degree(this->Nodes.size(), 0);
   for (std::size_t k = 0; k < this->Vessels.size(); ++k)
   {

@@ -82,6 +82,11 @@ struct Network
   std::vector<NodeCondition> Nodes;
   Friction FrictionLaw;
   double Rho = pamtk::BloodDensity;
+  /// The momentum-flux (Coriolis) coefficient alpha of the velocity profile, d(alpha Q^2 / S)/dx
+  /// in the momentum equation: 1 (default: a flat profile in the convective term, openBF's and
+  /// the paper's), 4/3 for Poiseuille's, 1 + 1 / (n + 1) for svOneDSolver's profile exponent n.
+  /// In the velocity form it is the source -(alpha - 1) u (du/dx + dQ/dx / S).
+  double MomentumFluxCoefficient = 1.0;
   /// Throws std::invalid_argument naming the vessel or node for L <= 0, non-positive areas or
   /// wave speeds, bad node ids, a boundary condition on a junction or the reverse, no inlet,
   /// a connected part without an inlet (naming its vessels), an inlet table with negative

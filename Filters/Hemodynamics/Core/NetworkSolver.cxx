@@ -192,7 +192,7 @@ void NetworkSolver::UpdateInterior(int k, double dt, VesselState& next)
   const int n = v.Cells;
   const double h = v.Length / n, rho = this->Net.Rho;
   const std::vector<WallLaw>& wall = this->Walls[k];
-  const double invRho = 1.0 / rho;
+  const double invRho = 1.0 / rho, alpha = this->Net.MomentumFluxCoefficient;
 
   // The node quantities of this step (EvaluateNodes), and scratch for the rest.
   Scratch& w = this->Work;
@@ -258,8 +258,14 @@ void NetworkSolver::UpdateInterior(int k, double dt, VesselState& next)
   for (int i = 1; i < n; ++i)
   {
     const double highS = s.S[i] - dt / h * (w.HFS[i] - w.HFS[i - 1]);
-    const double highU =
+    double highU =
       s.U[i] - dt / h * (w.HFU[i] - w.HFU[i - 1]) + 0.5 * dt * (w.HF[i] + w.HF[i - 1]);
+    if (alpha != 1.0) // the momentum-flux source at node i, time n + 1/2, from the half step
+    {
+      const double u = 0.5 * (hU[i - 1] + hU[i]), S = 0.5 * (hS[i - 1] + hS[i]);
+      highU -= dt * (alpha - 1.0) * u *
+        ((hU[i] - hU[i - 1]) / h + (w.HFS[i] - w.HFS[i - 1]) / (h * S));
+    }
     // First order where the second-order update would create a new extremum.
     if (acceptable(s.S, i, highS) && acceptable(s.U, i, highU))
     {
@@ -297,7 +303,9 @@ NetworkSolver::EndRelation NetworkSolver::Compatibility(int k, bool atStart, dou
   const WallLaw& other = this->Walls[k][inner];
   const double dpdx =
     (atStart ? other.Pressure(S) - wall.Pressure(S) : wall.Pressure(S) - other.Pressure(S)) / h;
-  const double f = v.FrictionFactor * this->Net.FrictionLaw(S, u, wall.S0) - dpdx / this->Net.Rho;
+  double f = v.FrictionFactor * this->Net.FrictionLaw(S, u, wall.S0) - dpdx / this->Net.Rho;
+  if (this->Net.MomentumFluxCoefficient != 1.0)
+    f += this->MomentumFluxSource(k, end);
   // du -+ (c / S) dS = f dt along the characteristic.
   return { S, u + f * dt, atStart ? cf / S : -cf / S };
 }
@@ -494,7 +502,31 @@ void NetworkSolver::EvaluateNodes()
       n, s.S.data(), s.U.data(), 1.0 / this->Net.Rho, node.G.data(), node.C.data(), node.F.data());
     for (int i = 0; i < n; ++i)
       node.G[i] += 0.5 * s.U[i] * s.U[i];
+    if (this->Net.MomentumFluxCoefficient != 1.0)
+    {
+      // -(alpha - 1) u (du/dx + dQ/dx / S): central differences inside, one-sided at the ends.
+      const double c = -(this->Net.MomentumFluxCoefficient - 1.0);
+      const double inv2h = 0.5 * this->Net.Vessels[k].Cells / this->Net.Vessels[k].Length;
+      const double *S = s.S.data(), *u = s.U.data();
+      for (int i = 1; i < n - 1; ++i)
+        node.F[i] += c * u[i] *
+          (inv2h * (u[i + 1] - u[i - 1]) +
+            inv2h * (S[i + 1] * u[i + 1] - S[i - 1] * u[i - 1]) / S[i]);
+      node.F[0] += this->MomentumFluxSource(int(k), 0);
+      node.F[n - 1] += this->MomentumFluxSource(int(k), n - 1);
+    }
   }
+}
+
+double NetworkSolver::MomentumFluxSource(int k, int i) const
+{
+  // -(alpha - 1) u (du/dx + dQ/dx / S) at node i: central differences, one-sided at the ends.
+  const VesselState& s = this->States[k];
+  const Vessel& v = this->Net.Vessels[k];
+  const int n = v.Cells, a = std::max(i - 1, 0), b = std::min(i + 1, n);
+  const double dx = (b - a) * v.Length / n;
+  const double du = (s.U[b] - s.U[a]) / dx, dQ = (s.S[b] * s.U[b] - s.S[a] * s.U[a]) / dx;
+  return -(this->Net.MomentumFluxCoefficient - 1.0) * s.U[i] * (du + dQ / s.S[i]);
 }
 
 double NetworkSolver::Step(double maxDt)

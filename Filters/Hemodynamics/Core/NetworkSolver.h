@@ -114,6 +114,8 @@ private:
   };
   std::vector<NodeValues> Nodes;
   void EvaluateNodes();
+  /// -(alpha - 1) u (du/dx + dQ/dx / S) at a node (the momentum-flux coefficient's source).
+  double MomentumFluxSource(int vessel, int node) const;
   /// The wall law and friction at a vessel's nodes (or half-points) as arrays with their
   /// reciprocals precomputed: the hot loops' form of WallLaw::PressureAndWaveSpeed and Friction,
   /// one division and two roots per point (vectorised for the beta law). Same formulas, the

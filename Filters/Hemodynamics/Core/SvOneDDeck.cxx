@@ -381,10 +381,8 @@ DeckModel ToNetwork(const Deck& d)
   net.FrictionLaw.Gamma = blood.Exponent;
   net.FrictionLaw.Nu = blood.Viscosity * Poise / net.Rho;
   model.InitialPressure = blood.ReferencePressure * DynPerCm2;
-  model.Notes.push_back("momentum flux: svOneDSolver's (1 + 1/(n + 1)) Q^2/S with profile "
-                        "exponent n = " +
-    Num(blood.Exponent) + " is pamtk's Q^2/S (a flat profile in the convective term, as "
-                          "openBF's); the friction is the profile's, -2 (n + 2) pi nu Q/S");
+  // The profile's momentum flux (1 + 1 / (n + 1)) Q^2 / S and friction -2 (n + 2) pi nu Q / S.
+  net.MomentumFluxCoefficient = 1.0 + 1.0 / (1.0 + blood.Exponent);
 
   const SolverOptions& o = d.Options;
   model.TimeStep = o.TimeStep;
@@ -982,6 +980,10 @@ Deck FromNetwork(const Network& net, const DeckWriteOptions& o, std::vector<std:
     note("friction: the network's paper law (9.8) is written as svOneDSolver's Poiseuille "
          "profile (n = 2), equal at the reference area");
   m.Exponent = net.FrictionLaw.Type == FrictionType::Profile ? net.FrictionLaw.Gamma : 2.0;
+  if (std::abs(net.MomentumFluxCoefficient - (1.0 + 1.0 / (1.0 + m.Exponent))) > 1e-12)
+    note("momentum flux: the network's coefficient " + Num(net.MomentumFluxCoefficient) +
+      " is svOneDSolver's 1 + 1/(n + 1) = " + Num(1.0 + 1.0 / (1.0 + m.Exponent)) +
+      " for its profile exponent n = " + Num(m.Exponent));
   m.Parameters = { 0.0, 0.0, 0.0 };
   // Each vessel its own material (k3 per vessel: the Olufsen stiffness of a straight wall).
   std::map<std::string, int> junctionOf;

@@ -45,6 +45,8 @@ class pamtkNetworkHemodynamics(_script.FilterScript):
                        "(-2 (gamma + 2) pi nu u / S)", {"paper": _F.PAPER_FRICTION, "profile": _F.PROFILE_FRICTION}),
         _script.Option("VelocityProfileGamma", "gamma", "float", "velocity profile order of the profile "
                        "friction law (2: Poiseuille)", range="(0.0,1e3)"),
+        _script.Option("MomentumFluxCoefficient", "alpha", "float", "momentum-flux coefficient alpha in "
+                       "d(alpha Q^2/S)/dx (1: flat profile, 4/3: Poiseuille's)", range="(1.0,2.0)"),
         _script.Choice("InletQuantity", "inletquantity", "what the inlet table or -inletflow prescribes",
                        {"flow": _F.FLOW, "velocity": _F.VELOCITY, "pressure": _F.PRESSURE}),
         _script.Option("InletFlow", "inletflow", "float", "constant inlet value without an inlet table "
