@@ -292,6 +292,7 @@ TEST(SvOneDDecks, WrittenDeckRunsTheSame)
 
 TEST(SvOneDDecks, MalformedDecksNameTheirLine)
 {
+  // The deck's error, empty when it reads and converts.
   const auto error = [](const std::string& text)
   {
     std::istringstream in(text);
@@ -311,36 +312,24 @@ TEST(SvOneDDecks, MalformedDecksNameTheirLine)
                            "DATATABLE R LIST\n0 100\nENDDATATABLE\n"
                            "SOLVEROPTIONS 0.001 100 100 2 Q FLOW 1e-8 1 1\n"
                            "MATERIAL MAT1 OLUFSEN 1.06 0.04 0 2 1e15 -20 1e9\nOUTPUT TEXT\n";
-  EXPECT_EQ(error(head + seg + tail), "");
-  EXPECT_NE(error(head + "SEGMENT s 0 10 50 0 1 1 1 0 MAT1 NONE 0 0 0 RESISTANCE\n" + tail)
-              .find("line 4: SEGMENT has 15 fields"),
-    std::string::npos);
-  EXPECT_NE(error(head + "SEGMENT s 0 ten 50 0 1 1 1 0 MAT1 NONE 0 0 0 RESISTANCE R\n" + tail)
-              .find("'ten' is not a finite number"),
-    std::string::npos);
-  EXPECT_NE(error(head + seg + "DATATABLE Q LIST\n0 100\n").find("no ENDDATATABLE"),
-    std::string::npos);
-  EXPECT_NE(error(head + seg + tail + "VESSEL x\n").find("unknown card 'VESSEL'"),
-    std::string::npos);
-  EXPECT_NE(error(head + "SEGMENT s 0 10 50 0 1 1 1 0 MAT1 BRANCH_SIDE_DIVIDING 0 0 0 "
-                         "RESISTANCE R\n" +
-              tail)
-              .find("BRANCH_SIDE_DIVIDING"),
-    std::string::npos);
-  EXPECT_NE(error(head + "SEGMENT s 0 10 50 0 1 1 1 0 MAT2 NONE 0 0 0 RESISTANCE R\n" + tail)
-              .find("no MATERIAL MAT2"),
-    std::string::npos);
-  EXPECT_NE(error(head + "SEGMENT s 0 10 50 0 1 1 1 0 MAT1 NONE 0 0 0 RESISTANCE NOPE\n" + tail)
-              .find("no DATATABLE NOPE"),
-    std::string::npos);
-  EXPECT_NE(error(head + "SEGMENT s 0 10 50 0 1 1 1 0 MAT1 NONE 0 0 0 NOBOUND NONE\n" + tail)
-              .find("give the outlet a boundary condition"),
-    std::string::npos);
-  std::string nan = tail;
+  const auto segment = [&](const std::string& fields) { return head + "SEGMENT s 0 " + fields + "\n" + tail; };
+  std::string nan = tail, rcr = tail;
   nan.replace(nan.find("0 100\n10 100"), 12, "0 nan\n10 100");
-  EXPECT_NE(error(head + seg + nan).find("'nan' is not a finite number"), std::string::npos);
-  EXPECT_NE(error("NODE 0 0 0 0\n" + seg + tail).find("no MODEL card"), std::string::npos);
-  std::string rcr = tail;
   rcr.replace(rcr.find("0 100\nENDDATATABLE\nSOLVER"), 5, "0 1\n0 2\n0 3\n0 4\n0 5");
-  EXPECT_NE(error(head + seg + rcr).find("RESISTANCE takes R and Pd"), std::string::npos);
+  EXPECT_EQ(error(head + seg + tail), "");
+  const std::pair<std::string, std::string> cases[] = {
+    { segment("10 50 0 1 1 1 0 MAT1 NONE 0 0 0 RESISTANCE"), "line 4: SEGMENT has 15 fields" },
+    { segment("ten 50 0 1 1 1 0 MAT1 NONE 0 0 0 RESISTANCE R"), "'ten' is not a finite number" },
+    { head + seg + "DATATABLE Q LIST\n0 100\n", "no ENDDATATABLE" },
+    { head + seg + tail + "VESSEL x\n", "unknown card 'VESSEL'" },
+    { segment("10 50 0 1 1 1 0 MAT1 BRANCH_SIDE_DIVIDING 0 0 0 RESISTANCE R"), "BRANCH_SIDE_DIVIDING" },
+    { segment("10 50 0 1 1 1 0 MAT2 NONE 0 0 0 RESISTANCE R"), "no MATERIAL MAT2" },
+    { segment("10 50 0 1 1 1 0 MAT1 NONE 0 0 0 RESISTANCE NOPE"), "no DATATABLE NOPE" },
+    { segment("10 50 0 1 1 1 0 MAT1 NONE 0 0 0 NOBOUND NONE"), "give the outlet a boundary condition" },
+    { head + seg + nan, "'nan' is not a finite number" },
+    { "NODE 0 0 0 0\n" + seg + tail, "no MODEL card" },
+    { head + seg + rcr, "RESISTANCE takes R and Pd" },
+  };
+  for (const auto& [deck, expected] : cases)
+    EXPECT_NE(error(deck).find(expected), std::string::npos) << error(deck) << " (expected: " << expected << ")";
 }

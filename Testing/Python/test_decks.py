@@ -7,12 +7,11 @@ import subprocess
 import sys
 
 import pytest
-from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkPoints
-from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
 from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
 
 import pamtk
 from pamtk import decks, pipeline
+from vessels import straight_vessel
 
 CASES = os.environ.get("PAMTK_SVONED_CASES", os.path.join(
     os.path.dirname(__file__), "..", "..", "..", "shared", "data", "hemodynamics", "svonedsolver", "cases"))
@@ -104,24 +103,10 @@ def test_command_runs_a_pulsatile_deck_until_periodic(tmp_path):
     assert run.returncode == 1 and "--periodic runs a deck" in run.stderr
 
 
-def straight_vessel(length_mm=60.0, radius_mm=3.0, points=11):
-    data, p, lines = vtkPolyData(), vtkPoints(), vtkCellArray()
-    lines.InsertNextCell(points)
-    for i in range(points):
-        lines.InsertCellPoint(p.InsertNextPoint(0, 0, length_mm * i / (points - 1)))
-    r = vtkDoubleArray()
-    r.SetName("MeanRadius")
-    r.InsertNextValue(radius_mm)
-    data.SetPoints(p)
-    data.SetLines(lines)
-    data.GetCellData().AddArray(r)
-    return data
-
-
 def test_graph_written_as_a_deck_runs_the_same(tmp_path):
     deck = str(tmp_path / "graph.in")
     flow = pamtk.vtkNetworkHemodynamics()
-    flow.SetInputData(straight_vessel())
+    flow.SetInputData(straight_vessel(60.0, 3.0))
     flow.SetWallLaw(flow.OLUFSEN)
     flow.SetFrictionModel(flow.PROFILE_FRICTION)
     flow.SetMomentumFluxCoefficient(4.0 / 3.0)  # svOneDSolver's for its profile exponent 2

@@ -3,29 +3,16 @@ chain, the femoral case, the CSV exporter, errors."""
 import math
 import os
 
-from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkPoints
-from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData, vtkTable
+from vtkmodules.vtkCommonCore import vtkDoubleArray
+from vtkmodules.vtkCommonDataModel import vtkTable
 from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
 
 import pamtk
 import pamtk.io
 from pamtk import femoral
+from vessels import straight_vessel
 
 DATA = os.environ.get("PAMTK_TEST_DATA_DIR", os.path.join(os.path.dirname(__file__), "..", "Data"))
-
-
-def straight_vessel(length_mm, radius_mm, points=11):
-    data, p, lines = vtkPolyData(), vtkPoints(), vtkCellArray()
-    lines.InsertNextCell(points)
-    for i in range(points):
-        lines.InsertCellPoint(p.InsertNextPoint(length_mm * i / (points - 1), 0, 0))
-    r = vtkDoubleArray()
-    r.SetName("MeanRadius")
-    r.InsertNextValue(radius_mm)
-    data.SetPoints(p)
-    data.SetLines(lines)
-    data.GetCellData().AddArray(r)
-    return data
 
 
 def test_steady_flow_gives_poiseuille_plus_outlet_resistance():
