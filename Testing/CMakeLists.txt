@@ -137,7 +137,8 @@ target_include_directories(pamtkFilterTests PRIVATE "${CMAKE_SOURCE_DIR}/Filters
 target_link_libraries(pamtkFilterTests PRIVATE pamtkCommonCore)
 target_compile_definitions(pamtkFilterTests PRIVATE
   PAMTK_TEST_DATA_DIR="${PAMTK_TEST_DATA_DIR}" PAMTK_TEST_OUTPUT_DIR="${PAMTK_TEST_OUTPUT_DIR}"
-  PAMTK_SOURCE_DIR="${CMAKE_SOURCE_DIR}" PAMTK_ICRP_DIR="${PAMTK_ICRP_DIR}")
+  PAMTK_SOURCE_DIR="${CMAKE_SOURCE_DIR}" PAMTK_ICRP_DIR="${PAMTK_ICRP_DIR}"
+  PAMTK_SVONED_CASES="${PAMTK_SHARED_DIR}/data/hemodynamics/svonedsolver/cases")
 pamtk_discover_tests(pamtkFilterTests vtk
   "ReferenceBodySource.MeshedAtTwoMillimetresEveryMaterialKeepsItsVolume:LabelImageTetrahedralMesher.LiverBoundaryWithinOneAndAHalfVoxels:SurfaceLayerExtrusion.ElectrodesOnTheReferenceBody:SurfaceLayerExtrusion.SkinOnTheReferenceBody"
   FIXTURES_REQUIRED icrp110)

@@ -228,3 +228,42 @@ TEST(NetworkHemodynamicsFilter, PartWithoutInletIsAnError)
   EXPECT_TRUE(errors->ErrorContains("no inlet and would stay at rest")) << errors->Errors;
   EXPECT_TRUE(errors->ErrorContains("2 vessel(s): 1 (vessel 1), 2 (vessel 2)")) << errors->Errors;
 }
+
+TEST(NetworkHemodynamicsFilter, SvOneDSolverDeck)
+{
+  // svOneDSolver's tube_r.in as the filter's input (no graph): its analytical inlet pressure
+  // 11005.30965 dyn/cm^2, the segment's statistics and samples, one saved time.
+  vtkNew<vtkNetworkHemodynamics> flow;
+  flow->SetDeckFileName(PAMTK_SVONED_CASES "/tube_r.in");
+  ASSERT_EQ(flow->GetExecutive()->Update(), 1);
+  vtkPolyData* out = flow->GetOutput();
+  EXPECT_EQ(out->GetNumberOfLines(), 1);
+  EXPECT_EQ(out->GetNumberOfPoints(), 51);
+  const double pin = out->GetPointData()->GetArray("Pressure")->GetTuple1(0);
+  EXPECT_NEAR(pin, 1100.530965, 1e-3 * 1100.530965);
+  vtkDataArray* stats = out->GetFieldData()->GetArray("SegmentEndStatistics");
+  ASSERT_NE(stats, nullptr);
+  EXPECT_EQ(stats->GetNumberOfComponents(), 12);
+  EXPECT_NEAR(stats->GetComponent(0, 0), pin, 1e-9 * pin); // the inlet's mean, steady
+  EXPECT_NEAR(stats->GetComponent(0, 9), 1e-4, 1e-8);      // the outlet's mean flow
+  auto* samples = vtkTable::SafeDownCast(flow->GetOutputDataObject(1));
+  ASSERT_NE(samples, nullptr);
+  EXPECT_NE(samples->GetColumnByName("seg0_outlet_Pressure"), nullptr);
+  flow->UpdateInformation();
+  vtkInformation* info = flow->GetOutputInformation(0);
+  EXPECT_EQ(info->Length(vtkStreamingDemandDrivenPipeline::TIME_STEPS()), 1); // steady: its end
+
+  // A deck pamtk cannot run: the keyword and line named, RequestData fails.
+  vtkNew<vtkNetworkHemodynamics> coronary;
+  coronary->SetDeckFileName(
+    PAMTK_SVONED_CASES "/Left_coronary_inlet_pressure_wave_outlet_coronary.in");
+  auto errors = pamtk::testing::ErrorCapture::On(coronary);
+  EXPECT_EQ(coronary->GetExecutive()->Update(), 0);
+  EXPECT_TRUE(errors->ErrorContains("CORONARY")) << errors->Errors;
+  EXPECT_TRUE(errors->ErrorContains("line 509")) << errors->Errors;
+  vtkNew<vtkNetworkHemodynamics> missing;
+  missing->SetDeckFileName("/nonexistent/deck.in");
+  auto missed = pamtk::testing::ErrorCapture::On(missing);
+  EXPECT_EQ(missing->GetExecutive()->Update(), 0);
+  EXPECT_TRUE(missed->ErrorContains("cannot open the deck")) << missed->Errors;
+}
