@@ -4,8 +4,8 @@
 #include "SvOneDDeck.h"
 
 #include <chrono>
-#include <cstdlib>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <iostream>
 
@@ -33,9 +33,11 @@ int main(int argc, char** argv)
       options.Courant = std::atof(cfl);
     NetworkSolver solver(model.Net, options, model.InitialPressure);
     const svoned::DeckResult r = svoned::RunDeck(solver, model);
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    std::printf("%s: %zu segments, %.3f s (the deck's end time), %ld steps, %.3g cell updates, wall %.3f s, "
-                "%.3g cell updates/s, %.1fx real time\n",
+    const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::printf(
+      "%s: %zu segments, %.3f s (the deck's end time), %ld steps, %.3g cell updates, wall %.3f s, "
+      "%.3g cell updates/s, %.1fx real time\n",
       argv[1], model.Net.Vessels.size(), model.EndTime, r.Steps, double(r.NodeUpdates), wall,
       double(r.NodeUpdates) / wall, wall / model.EndTime);
     std::printf("  %s: inflow %.8g, outflow %.8g (in - out) / in = %.3g; simulated %.3f s%s\n",

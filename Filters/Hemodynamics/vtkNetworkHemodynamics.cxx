@@ -156,8 +156,8 @@ bool vtkNetworkHemodynamics::NetworkOptions(vtkTable* inletTable, GraphNetworkOp
   o.FrictionLaw.Nu = this->Viscosity / this->Density;
   o.FrictionLaw.Gamma = this->VelocityProfileGamma;
   o.Wall = this->WallLaw == BETA ? WallLawType::Beta
-    : this->WallLaw == OLUFSEN    ? WallLawType::Olufsen
-                                  : WallLawType::ExpLn;
+    : this->WallLaw == OLUFSEN   ? WallLawType::Olufsen
+                                 : WallLawType::ExpLn;
   o.ReferencePressure = this->ReferencePressure;
   o.DefaultWaveSpeed = this->DefaultWaveSpeed;
   o.CellSize = this->CellSize * this->LengthUnit;
@@ -333,8 +333,8 @@ bool vtkNetworkHemodynamics::WriteGraphDeck(const Simulation& sim)
       std::ostringstream m;
       for (const std::string& n : notes)
         m << "\n  " << n;
-      vtkWarningMacro("The deck " << this->DeckOutputFileName << " differs from pamtk's model:"
-                                  << m.str());
+      vtkWarningMacro(
+        "The deck " << this->DeckOutputFileName << " differs from pamtk's model:" << m.str());
     }
   }
   catch (const std::exception& e)
@@ -374,8 +374,8 @@ std::unique_ptr<vtkNetworkHemodynamics::Simulation> vtkNetworkHemodynamics::Simu
     SolverOptions solverOptions;
     solverOptions.Courant = this->Courant;
     NetworkSolver solver(model.Net, solverOptions, model.InitialPressure);
-    sim->Deck = svoned::RunDeck(
-      solver, model, [this](double f) { this->UpdateProgress(0.99 * f); });
+    sim->Deck =
+      svoned::RunDeck(solver, model, [this](double f) { this->UpdateProgress(0.99 * f); });
   }
   catch (const std::exception& e)
   {
@@ -510,9 +510,9 @@ void vtkNetworkHemodynamics::WriteState(const Simulation& sim,
       const double S = state[k].S[c] * (1.0 - w) + state[k].S[c + 1] * w;
       const double u = state[k].U[c] * (1.0 - w) + state[k].U[c + 1] * w;
       // A tapered vessel: each node's own wall law (its pressures interpolated).
-      pressure->SetValue(p, v.NodeWalls.empty()
-          ? v.Wall.Pressure(S)
-          : v.NodeWalls[c].Pressure(state[k].S[c]) * (1.0 - w) +
+      pressure->SetValue(p,
+        v.NodeWalls.empty() ? v.Wall.Pressure(S)
+                            : v.NodeWalls[c].Pressure(state[k].S[c]) * (1.0 - w) +
             v.NodeWalls[c + 1].Pressure(state[k].S[c + 1]) * w);
       velocity->SetValue(p, u);
       area->SetValue(p, S);
@@ -609,10 +609,10 @@ int vtkNetworkHemodynamics::RequestData(
           { "Viscosity", this->Viscosity }, { "ReferencePressure", this->ReferencePressure },
           { "DefaultWaveSpeed", this->DefaultWaveSpeed },
           { "VelocityProfileGamma", this->VelocityProfileGamma },
-          { "MomentumFluxCoefficient", this->MomentumFluxCoefficient }, { "InletFlow", this->InletFlow },
-          { "OutletResistance", this->OutletResistance }, { "WindkesselR1", this->WindkesselR1 },
-          { "WindkesselR2", this->WindkesselR2 }, { "WindkesselC", this->WindkesselC },
-          { "VenousPressure", this->VenousPressure },
+          { "MomentumFluxCoefficient", this->MomentumFluxCoefficient },
+          { "InletFlow", this->InletFlow }, { "OutletResistance", this->OutletResistance },
+          { "WindkesselR1", this->WindkesselR1 }, { "WindkesselR2", this->WindkesselR2 },
+          { "WindkesselC", this->WindkesselC }, { "VenousPressure", this->VenousPressure },
           { "OutletReflection", this->OutletReflection }, { "CellSize", this->CellSize },
           { "Courant", this->Courant }, { "CardiacPeriod", this->CardiacPeriod },
           { "ConvergenceTolerance", this->ConvergenceTolerance } },
@@ -701,8 +701,9 @@ void vtkNetworkHemodynamics::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "DeckFileName: " << (this->DeckFileName ? this->DeckFileName : "(none)") << "\n"
-     << indent << "DeckOutputFileName: "
-     << (this->DeckOutputFileName ? this->DeckOutputFileName : "(none)") << "\n"
+     << indent
+     << "DeckOutputFileName: " << (this->DeckOutputFileName ? this->DeckOutputFileName : "(none)")
+     << "\n"
      << indent << "DeckTimeStep: " << this->DeckTimeStep << "\n"
      << indent << "DeckUntilPeriodic: " << this->DeckUntilPeriodic << "\n";
   os << indent << "LengthUnit: " << this->LengthUnit << "\n"

@@ -191,7 +191,8 @@ public:
   ///@}
 
   ///@{
-  /** Wall law (EXP_LN default, BETA or OLUFSEN), its reference pressure p* / p_ext [Pa] (default 0). */
+  /** Wall law (EXP_LN default, BETA or OLUFSEN), its reference pressure p* / p_ext [Pa] (default
+   * 0). */
   vtkSetClampMacro(WallLaw, int, EXP_LN, OLUFSEN);
   vtkGetMacro(WallLaw, int);
   vtkSetMacro(ReferencePressure, double);

@@ -115,12 +115,13 @@ TEST(SvOneDDecks, MomentumFluxInATaperedTube)
   // N Q / S, N = -8 pi nu, with S = S0(x) / (1 - (p - pref) / E)^2, is an ODE for p(x),
   // integrated here (RK4) from the outlet: the expected inlet pressure for svOneDSolver's alpha
   // (4/3 for the profile exponent n = 2) and for alpha = 1 (pamtk's default).
-  std::istringstream in("MODEL taper\nNODE 0 0 0 0\nNODE 1 0 0 10\n"
-                        "SEGMENT s 0 10 100 0 1 2 1 0 MAT1 NONE 0 0 0 RESISTANCE R\n"
-                        "DATATABLE Q LIST\n0 100\n10 100\nENDDATATABLE\n"
-                        "DATATABLE R LIST\n0 100\nENDDATATABLE\n"
-                        "SOLVEROPTIONS 0.001 100 200 2 Q FLOW 1e-8 1 1\n"
-                        "MATERIAL MAT1 OLUFSEN 1.06 0.04 10000 2 2e7 -22.5267 8.65e5\nOUTPUT TEXT\n");
+  std::istringstream in(
+    "MODEL taper\nNODE 0 0 0 0\nNODE 1 0 0 10\n"
+    "SEGMENT s 0 10 100 0 1 2 1 0 MAT1 NONE 0 0 0 RESISTANCE R\n"
+    "DATATABLE Q LIST\n0 100\n10 100\nENDDATATABLE\n"
+    "DATATABLE R LIST\n0 100\nENDDATATABLE\n"
+    "SOLVEROPTIONS 0.001 100 200 2 Q FLOW 1e-8 1 1\n"
+    "MATERIAL MAT1 OLUFSEN 1.06 0.04 10000 2 2e7 -22.5267 8.65e5\nOUTPUT TEXT\n");
   sv::DeckModel model = sv::ToNetwork(sv::ReadDeck(in, "taper"));
   EXPECT_NEAR(model.Net.MomentumFluxCoefficient, 4.0 / 3.0, 1e-15);
   const double L = 10.0, r0 = std::sqrt(2.0 / M_PI), r1 = std::sqrt(1.0 / M_PI), Q = 100.0;
@@ -129,7 +130,8 @@ TEST(SvOneDDecks, MomentumFluxInATaperedTube)
   {
     const auto slope = [&](double x, double p) // dp/dx
     {
-      const double r = r0 + (r1 - r0) * x / L, S0 = M_PI * r * r, dS0 = 2.0 * M_PI * r * (r1 - r0) / L;
+      const double r = r0 + (r1 - r0) * x / L, S0 = M_PI * r * r,
+                   dS0 = 2.0 * M_PI * r * (r1 - r0) / L;
       const double E = 4.0 / 3.0 * (2e7 * std::exp(-22.5267 * r) + 8.65e5);
       const double a = 1.0 - (p - pref) / E, S = S0 / (a * a);
       const double Sp = 2.0 * S / (E * a), Sx = dS0 / (a * a); // E's change with r neglected
@@ -262,8 +264,7 @@ TEST(SvOneDDecks, EveryShippedDeckReadsOrNamesWhatIsMissing)
 TEST(SvOneDDecks, WrittenDeckRunsTheSame)
 {
   // The stenosis-free bifurcation: network -> deck -> text -> deck -> network -> run.
-  const sv::DeckModel original =
-    sv::ToNetwork(sv::ReadDeckFile(Cases + "/bifurcation_RCR.in"));
+  const sv::DeckModel original = sv::ToNetwork(sv::ReadDeckFile(Cases + "/bifurcation_RCR.in"));
   sv::DeckWriteOptions o;
   o.ModelName = "roundtrip";
   o.TimeStep = original.TimeStep;
@@ -312,7 +313,8 @@ TEST(SvOneDDecks, MalformedDecksNameTheirLine)
                            "DATATABLE R LIST\n0 100\nENDDATATABLE\n"
                            "SOLVEROPTIONS 0.001 100 100 2 Q FLOW 1e-8 1 1\n"
                            "MATERIAL MAT1 OLUFSEN 1.06 0.04 0 2 1e15 -20 1e9\nOUTPUT TEXT\n";
-  const auto segment = [&](const std::string& fields) { return head + "SEGMENT s 0 " + fields + "\n" + tail; };
+  const auto segment = [&](const std::string& fields)
+  { return head + "SEGMENT s 0 " + fields + "\n" + tail; };
   std::string nan = tail, rcr = tail;
   nan.replace(nan.find("0 100\n10 100"), 12, "0 nan\n10 100");
   rcr.replace(rcr.find("0 100\nENDDATATABLE\nSOLVER"), 5, "0 1\n0 2\n0 3\n0 4\n0 5");
@@ -322,14 +324,17 @@ TEST(SvOneDDecks, MalformedDecksNameTheirLine)
     { segment("ten 50 0 1 1 1 0 MAT1 NONE 0 0 0 RESISTANCE R"), "'ten' is not a finite number" },
     { head + seg + "DATATABLE Q LIST\n0 100\n", "no ENDDATATABLE" },
     { head + seg + tail + "VESSEL x\n", "unknown card 'VESSEL'" },
-    { segment("10 50 0 1 1 1 0 MAT1 BRANCH_SIDE_DIVIDING 0 0 0 RESISTANCE R"), "BRANCH_SIDE_DIVIDING" },
+    { segment("10 50 0 1 1 1 0 MAT1 BRANCH_SIDE_DIVIDING 0 0 0 RESISTANCE R"),
+      "BRANCH_SIDE_DIVIDING" },
     { segment("10 50 0 1 1 1 0 MAT2 NONE 0 0 0 RESISTANCE R"), "no MATERIAL MAT2" },
     { segment("10 50 0 1 1 1 0 MAT1 NONE 0 0 0 RESISTANCE NOPE"), "no DATATABLE NOPE" },
-    { segment("10 50 0 1 1 1 0 MAT1 NONE 0 0 0 NOBOUND NONE"), "give the outlet a boundary condition" },
+    { segment("10 50 0 1 1 1 0 MAT1 NONE 0 0 0 NOBOUND NONE"),
+      "give the outlet a boundary condition" },
     { head + seg + nan, "'nan' is not a finite number" },
     { "NODE 0 0 0 0\n" + seg + tail, "no MODEL card" },
     { head + seg + rcr, "RESISTANCE takes R and Pd" },
   };
   for (const auto& [deck, expected] : cases)
-    EXPECT_NE(error(deck).find(expected), std::string::npos) << error(deck) << " (expected: " << expected << ")";
+    EXPECT_NE(error(deck).find(expected), std::string::npos)
+      << error(deck) << " (expected: " << expected << ")";
 }

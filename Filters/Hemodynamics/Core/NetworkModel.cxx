@@ -149,7 +149,8 @@ void Network::Validate() const
       throw std::invalid_argument(
         name + ": wave speed c must be positive (c = " + std::to_string(v.Wall.C0) + " m/s)");
     if (v.Wall.Type != WallLawType::ExpLn && !(v.Wall.BetaPa > 0.0))
-      throw std::invalid_argument(name + ": the wall's stiffness (beta, or E of Olufsen's law) must be positive");
+      throw std::invalid_argument(
+        name + ": the wall's stiffness (beta, or E of Olufsen's law) must be positive");
     if (!v.NodeWalls.empty() && int(v.NodeWalls.size()) != v.Cells + 1)
       throw std::invalid_argument(
         name + ": a tapered vessel needs one wall law per node (Cells + 1)");

@@ -57,8 +57,8 @@ NetworkSolver::NetworkSolver(Network network, SolverOptions options, double init
 void NetworkSolver::SetState(std::vector<VesselState> state)
 {
   if (state.size() != this->States.size())
-    throw std::invalid_argument("SetState: " + std::to_string(state.size()) + " vessel states for " +
-      std::to_string(this->States.size()) + " vessels");
+    throw std::invalid_argument("SetState: " + std::to_string(state.size()) +
+      " vessel states for " + std::to_string(this->States.size()) + " vessels");
   for (std::size_t k = 0; k < state.size(); ++k)
   {
     const std::size_t n = this->States[k].S.size();
@@ -99,7 +99,8 @@ void NetworkSolver::PointLaws::Evaluate(int n, const double* S, const double* u,
 {
   const double *invS0 = this->InvS0.data(), *s0 = this->S0.data(), *p0 = this->P0.data(),
                *a = this->A.data(), *b = this->B.data();
-  if (this->Type == WallLawType::Beta) // p = p_ext + beta (sqrt(S~) - 1), c^2 = beta sqrt(S~) / (2 rho)
+  if (this->Type ==
+    WallLawType::Beta) // p = p_ext + beta (sqrt(S~) - 1), c^2 = beta sqrt(S~) / (2 rho)
   {
     for (int i = 0; i < n; ++i)
       pRho[i] = (p0[i] + a[i] * (std::sqrt(S[i] * invS0[i]) - 1.0)) * invRho;
@@ -107,7 +108,8 @@ void NetworkSolver::PointLaws::Evaluate(int n, const double* S, const double* u,
       for (int i = 0; i < n; ++i)
         c[i] = std::sqrt(b[i] * std::sqrt(S[i] * invS0[i]));
   }
-  else if (this->Type == WallLawType::Olufsen) // p = p_ref + E (1 - sqrt(S0 / S)), c^2 = E sqrt(S0 / S) / (2 rho)
+  else if (this->Type ==
+    WallLawType::Olufsen) // p = p_ref + E (1 - sqrt(S0 / S)), c^2 = E sqrt(S0 / S) / (2 rho)
   {
     for (int i = 0; i < n; ++i)
       pRho[i] = (p0[i] + a[i] * (1.0 - std::sqrt(s0[i] / S[i]))) * invRho;
@@ -258,13 +260,12 @@ void NetworkSolver::UpdateInterior(int k, double dt, VesselState& next)
   for (int i = 1; i < n; ++i)
   {
     const double highS = s.S[i] - dt / h * (w.HFS[i] - w.HFS[i - 1]);
-    double highU =
-      s.U[i] - dt / h * (w.HFU[i] - w.HFU[i - 1]) + 0.5 * dt * (w.HF[i] + w.HF[i - 1]);
+    double highU = s.U[i] - dt / h * (w.HFU[i] - w.HFU[i - 1]) + 0.5 * dt * (w.HF[i] + w.HF[i - 1]);
     if (alpha != 1.0) // the momentum-flux source at node i, time n + 1/2, from the half step
     {
       const double u = 0.5 * (hU[i - 1] + hU[i]), S = 0.5 * (hS[i - 1] + hS[i]);
-      highU -= dt * (alpha - 1.0) * u *
-        ((hU[i] - hU[i - 1]) / h + (w.HFS[i] - w.HFS[i - 1]) / (h * S));
+      highU -=
+        dt * (alpha - 1.0) * u * ((hU[i] - hU[i - 1]) / h + (w.HFS[i] - w.HFS[i - 1]) / (h * S));
     }
     // First order where the second-order update would create a new extremum.
     if (acceptable(s.S, i, highS) && acceptable(s.U, i, highU))

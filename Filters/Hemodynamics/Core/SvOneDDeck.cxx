@@ -187,8 +187,8 @@ Deck ReadDeck(std::istream& in, const std::string& source)
             values.push_back(r.Number(g, i));
       }
       if (!end)
-        r.Fail("DATATABLE " + t.Name + " (line " + std::to_string(t.Line) +
-          ") has no ENDDATATABLE");
+        r.Fail(
+          "DATATABLE " + t.Name + " (line " + std::to_string(t.Line) + ") has no ENDDATATABLE");
       if (values.empty() || values.size() % 2)
         r.Fail("DATATABLE " + t.Name + " (line " + std::to_string(t.Line) + ") has " +
           std::to_string(values.size()) + " numbers: it takes (time, value) pairs");
@@ -316,8 +316,8 @@ void WriteDeck(const Deck& d, std::ostream& out)
   }
   const SolverOptions& o = d.Options;
   out << "\nSOLVEROPTIONS " << Num(o.TimeStep) << ' ' << o.SaveIncrement << ' ' << o.Steps << ' '
-      << o.QuadraturePoints << ' ' << o.InletTable << ' ' << o.InletType << ' '
-      << Num(o.Tolerance) << ' ' << o.Formulation << ' ' << o.Stabilization << "\n\n";
+      << o.QuadraturePoints << ' ' << o.InletTable << ' ' << o.InletType << ' ' << Num(o.Tolerance)
+      << ' ' << o.Formulation << ' ' << o.Stabilization << "\n\n";
   for (const Material& m : d.Materials)
   {
     out << "MATERIAL " << m.Name << ' ' << m.Type << ' ' << Num(m.Density) << ' '
@@ -422,8 +422,8 @@ DeckModel ToNetwork(const Deck& d)
     const SegmentList* in = findList(d.JointInlets, joint.InletList);
     const SegmentList* out = findList(d.JointOutlets, joint.OutletList);
     if (!in || !out)
-      throw DeckError(where + ": no JOINTINLET " + joint.InletList + " or no JOINTOUTLET " +
-        joint.OutletList);
+      throw DeckError(
+        where + ": no JOINTINLET " + joint.InletList + " or no JOINTOUTLET " + joint.OutletList);
     for (const auto& [list, ends] : { std::pair{ in, &endNode }, std::pair{ out, &startNode } })
       for (int id : list->Segments)
       {
@@ -487,8 +487,7 @@ DeckModel ToNetwork(const Deck& d)
   const double span = inletTable->Times.back() - inletTable->Times.front();
   model.Steady = Constant(*inletTable);
   model.Period = model.Steady ? 0.0 : span;
-  if (inletTable->Times.size() > 1 && span > 0 && inletTable->Times.front() != 0.0 &&
-    !model.Steady)
+  if (inletTable->Times.size() > 1 && span > 0 && inletTable->Times.front() != 0.0 && !model.Steady)
     throw DeckError("DATATABLE " + inletTable->Name + ": the inlet table starts at t = " +
       Num(inletTable->Times.front()) + " s; pamtk repeats a table from t = 0");
   if (model.Steady)
@@ -552,9 +551,10 @@ DeckModel ToNetwork(const Deck& d)
       const double D0 = std::sqrt(4.0 * S0 / M_PI), D1 = std::sqrt(4.0 * S1 / M_PI);
       const double L = s.Length * Cm, La = 0.83 * L + 1.64 * D1;
       if (La < L)
-        throw DeckError(where + ": a STENOSIS longer than 9.65 diameters, where svOneDSolver "
-                                "falls back to Poiseuille's friction at low flow: not in "
-                                "pamtk's model");
+        throw DeckError(where +
+          ": a STENOSIS longer than 9.65 diameters, where svOneDSolver "
+          "falls back to Poiseuille's friction at low flow: not in "
+          "pamtk's model");
       const double Kv = 32.0 * La / D0 * (S0 / S1) * (S0 / S1);
       v.FrictionFactor = 0.0;
       v.StartResistance = Kv * blood.Viscosity * Poise / (D0 * S0);
@@ -564,22 +564,23 @@ DeckModel ToNetwork(const Deck& d)
         "(svOneDSolver: the current areas, forward flow only)");
     }
     else if (loss != "NONE")
-      throw DeckError(where + ": the minor loss " + s.Loss +
-        " is not in pamtk's model (NONE or STENOSIS)");
+      throw DeckError(
+        where + ": the minor loss " + s.Loss + " is not in pamtk's model (NONE or STENOSIS)");
 
     // The outlet's boundary condition.
     const std::string bound = Upper(s.Boundary);
     if (bound == "NOBOUND")
     {
       if (starts[v.EndNode] + ends[v.EndNode] == 1)
-        throw DeckError(where + ": its outlet is in no JOINT and its boundary is NOBOUND: give "
-                                "the outlet a boundary condition or join it");
+        throw DeckError(where +
+          ": its outlet is in no JOINT and its boundary is NOBOUND: give "
+          "the outlet a boundary condition or join it");
     }
     else
     {
       if (starts[v.EndNode] + ends[v.EndNode] != 1)
-        throw DeckError(where + ": the boundary condition " + s.Boundary +
-          " on an outlet that is in a JOINT");
+        throw DeckError(
+          where + ": the boundary condition " + s.Boundary + " on an outlet that is in a JOINT");
       const DataTable* t = d.FindTable(s.Table);
       if (!t)
         throw DeckError(where + ": no DATATABLE " + s.Table);
@@ -600,8 +601,8 @@ DeckModel ToNetwork(const Deck& d)
       else if (bound == "RCR")
       {
         if (x.size() < 3 || x.size() > 4)
-          throw DeckError(where + ": RCR takes Rp, C, Rd and Pd (3 or 4 rows); " + table +
-            " has " + std::to_string(x.size()));
+          throw DeckError(where + ": RCR takes Rp, C, Rd and Pd (3 or 4 rows); " + table + " has " +
+            std::to_string(x.size()));
         c.VenousPressure = x.size() > 3 ? x[3] * DynPerCm2 : 0.0;
         if (x[1] == 0.0) // no capacitor: the resistances in series
         {
@@ -619,15 +620,16 @@ DeckModel ToNetwork(const Deck& d)
       else if (bound == "PRESSURE")
       {
         if (!Constant(*t))
-          throw DeckError(where + ": a time-varying outlet PRESSURE (" + table +
-            ") is not in pamtk's model");
+          throw DeckError(
+            where + ": a time-varying outlet PRESSURE (" + table + ") is not in pamtk's model");
         c.Kind = NodeKind::OutletResistance;
         c.R1 = 0.0;
         c.VenousPressure = x[0] * DynPerCm2;
       }
       else if (bound == "CORONARY")
-        throw DeckError(where + ": the CORONARY outlet (the intramyocardial-pressure model of "
-                                "coronary beds) is not in pamtk's model");
+        throw DeckError(where +
+          ": the CORONARY outlet (the intramyocardial-pressure model of "
+          "coronary beds) is not in pamtk's model");
       else
         throw DeckError(where + ": the boundary condition " + s.Boundary +
           " is not in pamtk's model (NOBOUND, RESISTANCE, RCR, PRESSURE)");
@@ -678,8 +680,8 @@ double BoundaryFlow(const NetworkSolver& solver, bool inlets)
   {
     const Vessel& v = net.Vessels[k];
     const NodeKind a = net.Nodes[v.StartNode].Kind, b = net.Nodes[v.EndNode].Kind;
-    const bool inletA = a == NodeKind::InletFlow || a == NodeKind::InletPressure ||
-      a == NodeKind::InletVelocity;
+    const bool inletA =
+      a == NodeKind::InletFlow || a == NodeKind::InletPressure || a == NodeKind::InletVelocity;
     if (inlets && inletA)
       q += solver.Flow(int(k), 0);
     if (!inlets && b != NodeKind::Junction)
@@ -701,8 +703,8 @@ std::vector<VesselState> InitialState(const NetworkSolver& solver, const DeckMod
   return state;
 }
 
-DeckResult RunDeck(NetworkSolver& solver, const DeckModel& model,
-  const std::function<void(double)>& progress)
+DeckResult RunDeck(
+  NetworkSolver& solver, const DeckModel& model, const std::function<void(double)>& progress)
 {
   DeckResult result;
   if (solver.Time() == 0.0)
@@ -713,7 +715,8 @@ DeckResult RunDeck(NetworkSolver& solver, const DeckModel& model,
   // The samples a cycle holds; to run until periodic they must tile the period.
   const double perPeriod = pulsatile ? model.Period / save : 1.0;
   const long cycleSamples = std::max(1L, long(std::llround(perPeriod)));
-  if (model.UntilPeriodic && pulsatile && std::abs(perPeriod - double(cycleSamples)) > 1e-6 * perPeriod)
+  if (model.UntilPeriodic && pulsatile &&
+    std::abs(perPeriod - double(cycleSamples)) > 1e-6 * perPeriod)
     throw SimulationError("to run until periodic the deck's save interval (" + Num(save) +
       " s) must divide its period (" + Num(model.Period) + " s)");
   // The last cycle at the deck's end: the samples after end - period.
@@ -747,12 +750,13 @@ DeckResult RunDeck(NetworkSolver& solver, const DeckModel& model,
     p = q = 0.0;
     for (const auto& v : b)
     {
-      p = std::max({ p, std::abs(v[0] - model.InitialPressure), std::abs(v[2] - model.InitialPressure) });
+      p = std::max(
+        { p, std::abs(v[0] - model.InitialPressure), std::abs(v[2] - model.InitialPressure) });
       q = std::max({ q, std::abs(v[1]), std::abs(v[3]) });
     }
   };
-  const auto changed = [&](const std::vector<std::array<double, 4>>& a,
-                         const std::vector<std::array<double, 4>>& b)
+  const auto changed =
+    [&](const std::vector<std::array<double, 4>>& a, const std::vector<std::array<double, 4>>& b)
   {
     double pScale, qScale;
     scales(b, pScale, qScale);
@@ -806,11 +810,11 @@ DeckResult RunDeck(NetworkSolver& solver, const DeckModel& model,
             Num(result.PeriodicChange) + " of their range): raise the cycles or check the outlets");
       }
     }
-    const double target = s <= samples ? end * double(s) / double(samples)
-                                       : end + save * double(s - samples);
+    const double target =
+      s <= samples ? end * double(s) / double(samples) : end + save * double(s - samples);
     if (s > samples && model.Steady && target > model.MaximumSteadyTime)
-      throw SimulationError("the steady deck's flow is not steady at t = " +
-        Num(solver.Time()) + " s (the end values still change by " +
+      throw SimulationError("the steady deck's flow is not steady at t = " + Num(solver.Time()) +
+        " s (the end values still change by " +
         Num(changed(result.Ends[result.Ends.size() - 2], result.Ends.back())) +
         " between samples): check the outlets");
     double inStep = 0.0, outStep = 0.0;
@@ -825,7 +829,8 @@ DeckResult RunDeck(NetworkSolver& solver, const DeckModel& model,
     }
     EndValues(solver, ends);
     if (model.Steady)
-      steadyChecks = changed(result.Ends.back(), ends) < model.SteadyTolerance ? steadyChecks + 1 : 0;
+      steadyChecks =
+        changed(result.Ends.back(), ends) < model.SteadyTolerance ? steadyChecks + 1 : 0;
     result.Times.push_back(solver.Time());
     result.Ends.push_back(ends);
     inVolume.push_back(inStep);
@@ -881,7 +886,8 @@ CycleResult LastCycle(const DeckResult& r, const DeckModel& model)
   c.Times = r.LastCycleTimes;
   c.Snapshots = r.LastCycle;
   c.Converged = true;
-  c.Cycles = model.Steady || !(model.Period > 0) ? 1 : int(std::floor(r.Times.back() / model.Period + 1e-9));
+  c.Cycles =
+    model.Steady || !(model.Period > 0) ? 1 : int(std::floor(r.Times.back() / model.Period + 1e-9));
   c.Norm = r.PeriodicChange;
   c.InflowVolume = r.InflowVolume;
   c.OutflowVolume = r.OutflowVolume;
@@ -924,8 +930,8 @@ Deck FromNetwork(const Network& net, const DeckWriteOptions& o, std::vector<std:
       " node positions for " + std::to_string(nodes) + " nodes");
   for (int n = 0; n < nodes; ++n)
   {
-    std::array<double, 3> x = o.NodePositions.empty() ? std::array<double, 3>{ 0, 0, double(n) }
-                                                        : o.NodePositions[n];
+    std::array<double, 3> x =
+      o.NodePositions.empty() ? std::array<double, 3>{ 0, 0, double(n) } : o.NodePositions[n];
     d.Nodes.push_back({ std::to_string(n), x[0] / Cm, x[1] / Cm, x[2] / Cm });
   }
   int inlets = 0;
@@ -936,8 +942,8 @@ Deck FromNetwork(const Network& net, const DeckWriteOptions& o, std::vector<std:
       throw DeckError("node " + std::to_string(n) +
         ": an inlet velocity has no svOneDSolver card (give a flow or a pressure)");
     if (c.Kind == NodeKind::OutletReflection)
-      throw DeckError("node " + std::to_string(n) +
-        ": a reflection-coefficient outlet has no svOneDSolver card");
+      throw DeckError(
+        "node " + std::to_string(n) + ": a reflection-coefficient outlet has no svOneDSolver card");
     if (c.Kind == NodeKind::InletFlow || c.Kind == NodeKind::InletPressure)
     {
       if (++inlets > 1)
@@ -1007,8 +1013,9 @@ Deck FromNetwork(const Network& net, const DeckWriteOptions& o, std::vector<std:
           Num(w.P0) + " Pa differs from the deck's " + Num(o.ReferencePressure) + " Pa");
     }
     if (w0.Type != WallLawType::Olufsen)
-      note("vessel " + std::to_string(k) + ": its wall law is written as Olufsen's with the same "
-                                           "wave speed at the reference area");
+      note("vessel " + std::to_string(k) +
+        ": its wall law is written as Olufsen's with the same "
+        "wave speed at the reference area");
     Material mk = m;
     mk.Name = "MAT" + std::to_string(k);
     mk.Parameters = { 0.0, 0.0, 0.75 * E / DynPerCm2 };
@@ -1067,7 +1074,8 @@ Deck FromNetwork(const Network& net, const DeckWriteOptions& o, std::vector<std:
       d.JointInlets.push_back({ "IN" + id, in[n], 0 });
       d.JointOutlets.push_back({ "OUT" + id, out[n], 0 });
       if (net.Nodes[n].TotalPressure)
-        note("node " + id + ": its total-pressure junction is svOneDSolver's static-pressure JOINT");
+        note(
+          "node " + id + ": its total-pressure junction is svOneDSolver's static-pressure JOINT");
     }
   d.Options.TimeStep = o.TimeStep;
   d.Options.Steps = std::max(1L, long(std::llround(o.EndTime / o.TimeStep)));

@@ -118,14 +118,14 @@ void WriteDeckFile(const Deck& deck, const std::string& fileName);
 struct DeckModel
 {
   Network Net;
-  double InitialPressure = 0; ///< [Pa] the materials' reference pressure, where the run starts
+  double InitialPressure = 0;      ///< [Pa] the materials' reference pressure, where the run starts
   std::vector<double> InitialFlow; ///< per vessel [m^3/s] (the SEGMENT cards'), at that pressure
-  double TimeStep = 0;        ///< svOneDSolver's dt [s] (pamtk's own steps are the CFL's)
-  double EndTime = 0;         ///< dt x steps [s]
-  double SaveInterval = 0;    ///< dt x saveIncrement [s]: the output samples
-  double Period = 0;          ///< the inlet table's period [s]; 0 for a steady deck
-  bool Steady = false;        ///< every boundary value is constant in time
-  int InletSegment = 0;       ///< the segment whose start is the inlet
+  double TimeStep = 0;             ///< svOneDSolver's dt [s] (pamtk's own steps are the CFL's)
+  double EndTime = 0;              ///< dt x steps [s]
+  double SaveInterval = 0;         ///< dt x saveIncrement [s]: the output samples
+  double Period = 0;               ///< the inlet table's period [s]; 0 for a steady deck
+  bool Steady = false;             ///< every boundary value is constant in time
+  int InletSegment = 0;            ///< the segment whose start is the inlet
   /// A steady deck runs past EndTime until its end pressures and flows change by less than
   /// SteadyTolerance (relative to the largest pressure above the initial one, and to the
   /// largest flow) between two saved samples twice in a row, up to MaximumSteadyTime [s].
@@ -169,8 +169,8 @@ struct DeckWriteOptions
   /// The vessels' end points [m] (the deck's NODE cards); empty: along z.
   std::vector<std::array<double, 3>> NodePositions;
 };
-Deck FromNetwork(const Network& net, const DeckWriteOptions& options,
-  std::vector<std::string>* notes = nullptr);
+Deck FromNetwork(
+  const Network& net, const DeckWriteOptions& options, std::vector<std::string>* notes = nullptr);
 
 /// The statistics of one segment end over the last cycle (steady decks: the final state).
 struct EndStatistics
@@ -194,7 +194,7 @@ struct DeckResult
   std::vector<double> LastCycleTimes;
   std::vector<std::vector<VesselState>> LastCycle;
   std::vector<std::array<EndStatistics, 2>> Statistics; ///< per vessel: inlet, outlet
-  double InflowVolume = 0, OutflowVolume = 0; ///< over the last cycle [m^3] (every step)
+  double InflowVolume = 0, OutflowVolume = 0;           ///< over the last cycle [m^3] (every step)
   long Steps = 0;
   long long NodeUpdates = 0; ///< steps x nodes: the cell updates
   double PeriodicChange = 0; ///< run until periodic: the last cycle-to-cycle change
