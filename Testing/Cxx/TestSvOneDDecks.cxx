@@ -191,7 +191,7 @@ TEST(SvOneDDecks, PulsatileBifurcationUntilPeriodic)
 {
   // The same deck run in whole cycles until periodic: its cycle-to-cycle change, the volume in
   // and out over the last cycle (pamtk's scheme conserves volume to O(h^2) in tapered vessels:
-  // measured 7.0e-4 here), pressures in the physiological range.
+  // measured 7.7e-4 here), pressures in the physiological range.
   sv::DeckModel model = sv::ToNetwork(sv::ReadDeckFile(Cases + "/bifurcation_RCR.in"));
   model.UntilPeriodic = true;
   const DeckRun run = RunModel(model);

@@ -7,9 +7,6 @@
 
 namespace pamtk::hemo
 {
-namespace
-{
-/// Net flow into the network at its inlets and out at its outlets, now.
 void BoundaryFlows(const NetworkSolver& solver, double& in, double& out)
 {
   const Network& net = solver.Model();
@@ -31,7 +28,6 @@ void BoundaryFlows(const NetworkSolver& solver, double& in, double& out)
         out += outward;
     }
   }
-}
 }
 
 double NetworkVolume(const NetworkSolver& solver)

@@ -57,6 +57,9 @@ struct CycleResult
 /// Runs the solver from its current time, whole cycles, until converged or MaximumCycles.
 CycleResult RunCycles(NetworkSolver& solver, const CycleOptions& options);
 
+/// Net flow into the network at its inlets (in) and out at its outlets (out) now [m^3/s].
+void BoundaryFlows(const NetworkSolver& solver, double& in, double& out);
+
 /// The volume held by the vessels now (trapezoidal rule along each vessel) [m^3].
 double NetworkVolume(const NetworkSolver& solver);
 }

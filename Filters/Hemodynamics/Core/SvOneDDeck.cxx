@@ -672,23 +672,6 @@ void EndValues(const NetworkSolver& solver, std::vector<std::array<double, 4>>& 
   }
 }
 
-double BoundaryFlow(const NetworkSolver& solver, bool inlets)
-{
-  const Network& net = solver.Model();
-  double q = 0.0;
-  for (std::size_t k = 0; k < net.Vessels.size(); ++k)
-  {
-    const Vessel& v = net.Vessels[k];
-    const NodeKind a = net.Nodes[v.StartNode].Kind, b = net.Nodes[v.EndNode].Kind;
-    const bool inletA =
-      a == NodeKind::InletFlow || a == NodeKind::InletPressure || a == NodeKind::InletVelocity;
-    if (inlets && inletA)
-      q += solver.Flow(int(k), 0);
-    if (!inlets && b != NodeKind::Junction)
-      q += solver.Flow(int(k), v.Cells);
-  }
-  return q;
-}
 }
 
 std::vector<VesselState> InitialState(const NetworkSolver& solver, const DeckModel& model)
@@ -738,7 +721,8 @@ DeckResult RunDeck(
   result.Ends.push_back(ends);
   std::vector<double> inVolume{ 0.0 }, outVolume{ 0.0 }; // per sample interval
   std::deque<std::vector<VesselState>> last;
-  double in0 = BoundaryFlow(solver, true), out0 = BoundaryFlow(solver, false);
+  double in0, out0;
+  BoundaryFlows(solver, in0, out0);
   // A steady deck runs on past its end time, a save interval at a time, until its end values
   // change by less than SteadyTolerance between two samples twice in a row (svOneDSolver's
   // implicit steps damp the start-up waves its decks' rigid walls reflect; pamtk's explicit
@@ -822,7 +806,8 @@ DeckResult RunDeck(
     {
       const double dt = solver.Step(target - solver.Time());
       ++result.Steps;
-      const double in1 = BoundaryFlow(solver, true), out1 = BoundaryFlow(solver, false);
+      double in1, out1;
+      BoundaryFlows(solver, in1, out1);
       inStep += 0.5 * dt * (in0 + in1);
       outStep += 0.5 * dt * (out0 + out1);
       in0 = in1, out0 = out1;
