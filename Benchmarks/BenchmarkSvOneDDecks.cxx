@@ -31,6 +31,17 @@ int main(int argc, char** argv)
     SolverOptions options;
     if (const char* cfl = std::getenv("PAMTK_COURANT")) // the CFL number (default 0.9)
       options.Courant = std::atof(cfl);
+    // PAMTK_SCHEME=implicit: the box scheme at the deck's dt (PAMTK_DT overrides; PAMTK_THETA).
+    if (const char* scheme = std::getenv("PAMTK_SCHEME");
+        scheme && std::string(scheme) == "implicit")
+    {
+      options.Scheme = TimeScheme::Implicit;
+      options.TimeStep = model.TimeStep;
+      if (const char* dt = std::getenv("PAMTK_DT"))
+        options.TimeStep = std::atof(dt);
+      if (const char* theta = std::getenv("PAMTK_THETA"))
+        options.Theta = std::atof(theta);
+    }
     NetworkSolver solver(model.Net, options, model.InitialPressure);
     const svoned::DeckResult r = svoned::RunDeck(solver, model);
     const double wall =

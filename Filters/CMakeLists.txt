@@ -48,6 +48,7 @@ find_package(yaml-cpp REQUIRED) # openBF models
 set(pamtk_hemodynamics_core_sources
   Hemodynamics/Core/NetworkModel.cxx
   Hemodynamics/Core/NetworkSolver.cxx
+  Hemodynamics/Core/ImplicitNetworkScheme.cxx
   Hemodynamics/Core/PeriodicSimulation.cxx
   Hemodynamics/Core/OpenBFModel.cxx
   Hemodynamics/Core/GraphNetwork.cxx
@@ -99,8 +100,15 @@ vtk_module_include(pamtk::Filters
   PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/Common")
 vtk_module_set_properties(pamtk::Filters CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
 
+# The implicit network scheme: its Jacobian in an Eigen sparse matrix, factored by SuiteSparse's
+# KLU (libsuitesparse-dev). Eigen is the bioimpedance FEM's too (below).
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_path(KLU_INCLUDE_DIR klu.h PATH_SUFFIXES suitesparse REQUIRED)
+find_library(KLU_LIBRARY klu REQUIRED)
 pamtk_add_core(pamtkHemodynamicsCore SOURCES ${pamtk_hemodynamics_core_sources}
-  INCLUDE_DIRS "${CMAKE_CURRENT_SOURCE_DIR}/Hemodynamics/Core" PRIVATE_LINK yaml-cpp)
+  INCLUDE_DIRS "${CMAKE_CURRENT_SOURCE_DIR}/Hemodynamics/Core"
+  PRIVATE_LINK yaml-cpp Eigen3::Eigen "${KLU_LIBRARY}"
+  PRIVATE_INCLUDE_DIRS "${KLU_INCLUDE_DIR}")
 
 # Body meshing core: CGAL Mesh_3 on labeled images (header-only CGAL; ImageIO brings zlib),
 # TBB for the parallel mesher, ITK for CGAL's label weights (a Gaussian of each label).
@@ -142,7 +150,6 @@ endfunction()
 # the element algebra) and its Krylov solvers preconditioned by hypre's BoomerAMG (Debian's
 # libhypre-dev, built on MPI), on one process or distributed over MPI ranks (METIS 5.1,
 # libmetis-dev, splits the mesh's points among them).
-find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(MPI REQUIRED COMPONENTS C)
 find_path(HYPRE_INCLUDE_DIR HYPRE.h PATH_SUFFIXES hypre REQUIRED)
 find_library(HYPRE_LIBRARY HYPRE REQUIRED)

@@ -9,7 +9,7 @@ deps="$here/.deps"
 packages=(
   build-essential cmake ninja-build pkg-config git
   libvtk9-dev python3-vtk9 vtk9
-  libinsighttoolkit5-dev libcgal-dev libeigen3-dev libtbb-dev libyaml-cpp-dev libhypre-dev libmetis-dev liblbfgspp-dev
+  libinsighttoolkit5-dev libcgal-dev libeigen3-dev libtbb-dev libyaml-cpp-dev libhypre-dev libmetis-dev libsuitesparse-dev liblbfgspp-dev
   paraview paraview-dev
   python3-numpy python3-matplotlib python3-pytest python3-skimage python3-scipy
   libgtest-dev libgmock-dev libbenchmark-dev

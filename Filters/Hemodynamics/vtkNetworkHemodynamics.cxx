@@ -275,9 +275,7 @@ std::unique_ptr<vtkNetworkHemodynamics::Simulation> vtkNetworkHemodynamics::Simu
 
   try
   {
-    SolverOptions solverOptions;
-    solverOptions.Courant = this->Courant;
-    NetworkSolver solver(net, solverOptions, this->ReferencePressure);
+    NetworkSolver solver(net, this->MakeSolverOptions(0.0), this->ReferencePressure);
     CycleOptions cycles;
     cycles.Period = this->CardiacPeriod;
     cycles.MaximumCycles = this->MaximumCycles;
@@ -345,6 +343,22 @@ bool vtkNetworkHemodynamics::WriteGraphDeck(const Simulation& sim)
   return true;
 }
 
+SolverOptions vtkNetworkHemodynamics::MakeSolverOptions(double deckStep) const
+{
+  SolverOptions options;
+  options.Courant = this->Courant;
+  const bool deck = deckStep > 0.0;
+  if (this->TimeScheme == IMPLICIT || (this->TimeScheme == AUTOMATIC && deck))
+  {
+    options.Scheme = pamtk::hemo::TimeScheme::Implicit;
+    options.TimeStep = this->ImplicitTimeStep > 0.0 ? this->ImplicitTimeStep
+      : deck                                        ? deckStep
+                                                    : 1e-3;
+    options.Theta = this->ImplicitTheta;
+  }
+  return options;
+}
+
 std::unique_ptr<vtkNetworkHemodynamics::Simulation> vtkNetworkHemodynamics::SimulateDeck()
 {
   auto sim = std::make_unique<Simulation>();
@@ -371,9 +385,7 @@ std::unique_ptr<vtkNetworkHemodynamics::Simulation> vtkNetworkHemodynamics::Simu
   }
   try
   {
-    SolverOptions solverOptions;
-    solverOptions.Courant = this->Courant;
-    NetworkSolver solver(model.Net, solverOptions, model.InitialPressure);
+    NetworkSolver solver(model.Net, this->MakeSolverOptions(model.TimeStep), model.InitialPressure);
     sim->Deck =
       svoned::RunDeck(solver, model, [this](double f) { this->UpdateProgress(0.99 * f); });
   }
@@ -733,6 +745,9 @@ void vtkNetworkHemodynamics::PrintSelf(ostream& os, vtkIndent indent)
      << indent << "InletQuantity: " << this->InletQuantity << "\n"
      << indent << "CellSize: " << this->CellSize << "\n"
      << indent << "Courant: " << this->Courant << "\n"
+     << indent << "TimeScheme: " << this->TimeScheme << "\n"
+     << indent << "ImplicitTimeStep: " << this->ImplicitTimeStep << "\n"
+     << indent << "ImplicitTheta: " << this->ImplicitTheta << "\n"
      << indent << "CardiacPeriod: " << this->CardiacPeriod << "\n"
      << indent << "MaximumCycles: " << this->MaximumCycles << "\n"
      << indent << "ConvergenceTolerance: " << this->ConvergenceTolerance << "\n"

@@ -70,7 +70,8 @@
  * Tsai's STENOSIS. The run starts at the reference pressure with the segments' initial flows
  * and goes to the deck's dt x steps (or, with DeckUntilPeriodic, on in whole cycles until
  * periodic), the state saved every dt x saveIncrement; a steady deck (constant inlet) goes on
- * until steady. What pamtk's model lacks (CORONARY outlets, BRANCH_*
+ * until steady. By default (TimeScheme AUTOMATIC) a deck runs the implicit box scheme at the
+ * deck's own dt, as svOneDSolver does. What pamtk's model lacks (CORONARY outlets, BRANCH_*
  * minor losses, time-varying outlet values, materials of different blood) is an error naming
  * the card, its line and the keyword. Outputs: 0 the segments as polylines through their nodes (the
  * NODE cards' positions, cm -> m; one point per JOINT) at the last cycle's saved times
@@ -111,6 +112,7 @@ namespace hemo
 {
 struct GraphNetworkOptions;
 struct GraphVessel;
+struct SolverOptions;
 struct VesselState;
 }
 }
@@ -269,6 +271,29 @@ public:
   ///@}
 
   ///@{
+  /**
+   * The time scheme. AUTOMATIC (default): a deck runs IMPLICIT at its own dt, a graph
+   * EXPLICIT. EXPLICIT: the hybrid Lax-Wendroff / Rusanov scheme, its step Courant x the CFL
+   * step of the shortest cell. IMPLICIT: the box scheme (pamtk::hemo::ImplicitNetworkScheme:
+   * no stability limit, mass conserved exactly), its step ImplicitTimeStep [s] (0: the deck's dt,
+   * or 1 ms for a graph) and time weight ImplicitTheta (0.55 default; 0.5: second order,
+   * undamped); it has no reflection outlets (an error: use resistance or Windkessel outlets).
+   */
+  enum TimeSchemes
+  {
+    AUTOMATIC = 0,
+    EXPLICIT = 1,
+    IMPLICIT = 2
+  };
+  vtkSetClampMacro(TimeScheme, int, AUTOMATIC, IMPLICIT);
+  vtkGetMacro(TimeScheme, int);
+  vtkSetClampMacro(ImplicitTimeStep, double, 0.0, 1e3);
+  vtkGetMacro(ImplicitTimeStep, double);
+  vtkSetClampMacro(ImplicitTheta, double, 0.5, 1.0);
+  vtkGetMacro(ImplicitTheta, double);
+  ///@}
+
+  ///@{
   /** Cardiac period [s] (default 1; an inlet table repeats with it), cycles, convergence. */
   vtkSetClampMacro(CardiacPeriod, double, 1e-6, 1e6);
   vtkGetMacro(CardiacPeriod, double);
@@ -316,6 +341,11 @@ protected:
   int InletQuantity = FLOW;
   double CellSize = 1.0;
   double Courant = 0.9;
+  int TimeScheme = AUTOMATIC;
+  double ImplicitTimeStep = 0.0;
+  double ImplicitTheta = 0.55;
+  /// The solver options of these settings, for a deck of step deckStep (0: a graph).
+  pamtk::hemo::SolverOptions MakeSolverOptions(double deckStep) const;
   double CardiacPeriod = 1.0;
   int MaximumCycles = 30;
   double ConvergenceTolerance = 1e-3;

@@ -52,6 +52,13 @@ NetworkSolver::NetworkSolver(Network network, SolverOptions options, double init
   for (std::size_t n = 0; n < this->Net.Nodes.size(); ++n)
     if (this->Net.Nodes[n].Kind == NodeKind::OutletWindkessel)
       this->Pc[n] = initialPressure;
+  if (options.Scheme == TimeScheme::Implicit)
+  {
+    if (!(options.TimeStep > 0.0) || !std::isfinite(options.TimeStep))
+      throw std::invalid_argument("the implicit scheme needs a positive time step (SolverOptions::"
+                                  "TimeStep, e.g. the deck's dt)");
+    this->Implicit = std::make_unique<ImplicitNetworkScheme>(this->Net, this->Walls, options.Theta);
+  }
 }
 
 void NetworkSolver::SetState(std::vector<VesselState> state)
@@ -532,6 +539,16 @@ double NetworkSolver::MomentumFluxSource(int k, int i) const
 
 double NetworkSolver::Step(double maxDt)
 {
+  if (this->Implicit)
+  {
+    const double dt = std::min(maxDt, this->Options.TimeStep);
+    if (!(dt > 0.0) || !std::isfinite(dt))
+      throw SimulationError("no positive time step at t = " + std::to_string(this->T) + " s");
+    this->Implicit->Advance(this->T, dt, this->States, this->Pc, this->Options.ImplicitTolerance,
+      this->Options.NewtonIterations);
+    this->T += dt;
+    return dt;
+  }
   // Pressure, wave speed and friction at every node once: for the CFL step and the update.
   this->EvaluateNodes();
   double stable = std::numeric_limits<double>::infinity();

@@ -12,8 +12,10 @@
 #ifndef pamtk_NetworkSolver_h
 #define pamtk_NetworkSolver_h
 
+#include "ImplicitNetworkScheme.h"
 #include "NetworkModel.h"
 
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -34,8 +36,21 @@ struct VesselState
   std::vector<double> U; // velocity [m/s]
 };
 
+/// Explicit: the hybrid Lax-Wendroff / Rusanov scheme above, its step the CFL's. Implicit: the
+/// box scheme of ImplicitNetworkScheme.h, its step TimeStep (no stability limit; mass conserved
+/// exactly), for stiff networks whose shortest cells would make the CFL step tiny.
+enum class TimeScheme
+{
+  Explicit,
+  Implicit
+};
+
 struct SolverOptions
 {
+  TimeScheme Scheme = TimeScheme::Explicit;
+  double TimeStep = 0.0;           ///< the implicit scheme's step [s] (required, > 0)
+  double Theta = 0.55;             ///< the implicit scheme's time weight, in [1/2, 1]
+  double ImplicitTolerance = 1e-9; ///< the implicit Newton's relative update
   double Courant = 0.9;
   double NewtonTolerance = 1e-12; // relative residual
   int NewtonIterations = 50;
@@ -52,7 +67,8 @@ public:
   /// other than rest. Throws std::invalid_argument naming the vessel otherwise.
   void SetState(std::vector<VesselState> state);
 
-  /// One explicit step of at most maxDt (and at most the CFL step); returns the step taken.
+  /// One step of at most maxDt (and at most the CFL step, or the implicit TimeStep); returns the
+  /// step taken.
   double Step(double maxDt);
   /// Advances to time t exactly (the last step is shortened).
   void AdvanceTo(double t);
@@ -106,6 +122,7 @@ private:
   std::vector<std::vector<Connection>> NodeConnections;
   std::vector<double> Pc; // Windkessel capacitor pressures
   double JunctionImbalance = 0.0;
+  std::unique_ptr<ImplicitNetworkScheme> Implicit; // the implicit scheme, or null
   std::vector<VesselState> Next;      // the state being computed (kept to reuse its buffers)
   std::vector<EndRelation> Relations; // the end relations at one node (reused)
   struct NodeValues // per vessel and node this step: momentum flux, wave speed, friction
