@@ -29,7 +29,8 @@ add_executable(pamtkCoreTests Cxx/TestCenterlineGraphCore.cxx Cxx/TestGraphMeshe
 target_link_libraries(pamtkCoreTests PRIVATE pamtkTestingSupport GTest::gtest_main)
 gtest_discover_tests(pamtkCoreTests PROPERTIES LABELS core)
 
-add_executable(pamtkHemodynamicsCoreTests Cxx/TestNetworkHemodynamicsCore.cxx)
+add_executable(pamtkHemodynamicsCoreTests Cxx/TestNetworkHemodynamicsCore.cxx
+  Cxx/TestImplicitNetworkScheme.cxx)
 target_link_libraries(pamtkHemodynamicsCoreTests PRIVATE pamtkHemodynamicsCore GTest::gtest_main)
 gtest_discover_tests(pamtkHemodynamicsCoreTests PROPERTIES LABELS core)
 add_executable(pamtkOpenBFBenchmarkTests Cxx/TestOpenBFBenchmarks.cxx)
@@ -96,12 +97,13 @@ set(PAMTK_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH
   "The shared reference data (ICRP 110 phantoms in data/anatomy/icrp110)")
 set(PAMTK_ICRP_ARCHIVE "${PAMTK_SHARED_DIR}/data/anatomy/icrp110/ICRPdata.tar.gz")
 
-# svOneDSolver's decks, read from the shared copy (the pulsatile aorto-femoral runs are
-# benchmarks: Benchmarks/BenchmarkSvOneDDecks.cxx).
+# svOneDSolver's decks, read from the shared copy (the explicit aorto-femoral runs and their
+# speed are benchmarks: Benchmarks/BenchmarkSvOneDDecks.cxx).
 add_executable(pamtkSvOneDDeckTests Cxx/TestSvOneDDecks.cxx)
 target_link_libraries(pamtkSvOneDDeckTests PRIVATE pamtkHemodynamicsCore GTest::gtest_main)
 target_compile_definitions(pamtkSvOneDDeckTests PRIVATE
-  PAMTK_SVONED_CASES="${PAMTK_SHARED_DIR}/data/hemodynamics/svonedsolver/cases")
+  PAMTK_SVONED_CASES="${PAMTK_SHARED_DIR}/data/hemodynamics/svonedsolver/cases"
+  PAMTK_SVONED_REFERENCE="${PAMTK_SHARED_DIR}/data/hemodynamics/svonedsolver/reference")
 pamtk_discover_tests(pamtkSvOneDDeckTests core "SvOneDDecks.BifurcationPressureOutlets")
 set(PAMTK_ICRP_UNPACKED "${PAMTK_TEST_OUTPUT_DIR}/icrp110")
 set(PAMTK_ICRP_DIR "${PAMTK_ICRP_UNPACKED}/ICRPdata/ICRP110_g4dat")
@@ -138,7 +140,8 @@ target_link_libraries(pamtkFilterTests PRIVATE pamtkCommonCore)
 target_compile_definitions(pamtkFilterTests PRIVATE
   PAMTK_TEST_DATA_DIR="${PAMTK_TEST_DATA_DIR}" PAMTK_TEST_OUTPUT_DIR="${PAMTK_TEST_OUTPUT_DIR}"
   PAMTK_SOURCE_DIR="${CMAKE_SOURCE_DIR}" PAMTK_ICRP_DIR="${PAMTK_ICRP_DIR}"
-  PAMTK_SVONED_CASES="${PAMTK_SHARED_DIR}/data/hemodynamics/svonedsolver/cases")
+  PAMTK_SVONED_CASES="${PAMTK_SHARED_DIR}/data/hemodynamics/svonedsolver/cases"
+  PAMTK_SVONED_REFERENCE="${PAMTK_SHARED_DIR}/data/hemodynamics/svonedsolver/reference")
 pamtk_discover_tests(pamtkFilterTests vtk
   "ReferenceBodySource.MeshedAtTwoMillimetresEveryMaterialKeepsItsVolume:LabelImageTetrahedralMesher.LiverBoundaryWithinOneAndAHalfVoxels:SurfaceLayerExtrusion.ElectrodesOnTheReferenceBody:SurfaceLayerExtrusion.SkinOnTheReferenceBody"
   FIXTURES_REQUIRED icrp110)

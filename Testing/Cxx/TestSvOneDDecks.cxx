@@ -6,7 +6,9 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
+#include <fstream>
 #include <map>
 #include <sstream>
 
@@ -16,6 +18,7 @@ namespace sv = pamtk::hemo::svoned;
 namespace
 {
 const std::string Cases = PAMTK_SVONED_CASES;
+const std::string Reference = PAMTK_SVONED_REFERENCE;
 constexpr double Dyn = 0.1, Ml = 1e-6; // dyn/cm^2 -> Pa, mL/s -> m^3/s
 
 struct DeckRun
@@ -31,37 +34,50 @@ struct DeckRun
   }
 };
 
-DeckRun RunModel(sv::DeckModel model)
+/// The explicit scheme (the CFL step) or the implicit one at the deck's dt.
+DeckRun RunModel(sv::DeckModel model, bool implicit = false)
 {
   DeckRun run{ std::move(model), {} };
-  NetworkSolver solver(run.Model.Net, {}, run.Model.InitialPressure);
+  SolverOptions options;
+  if (implicit)
+  {
+    options.Scheme = TimeScheme::Implicit;
+    options.TimeStep = run.Model.TimeStep;
+  }
+  NetworkSolver solver(run.Model.Net, options, run.Model.InitialPressure);
   run.Result = sv::RunDeck(solver, run.Model);
   return run;
 }
 
-DeckRun RunFile(const std::string& name)
+DeckRun RunFile(const std::string& name, bool implicit = false)
 {
-  return RunModel(sv::ToNetwork(sv::ReadDeckFile(Cases + "/" + name)));
+  return RunModel(sv::ToNetwork(sv::ReadDeckFile(Cases + "/" + name)), implicit);
 }
 
-/// The deck's expected pressures [dyn/cm^2] at (segment, end) and flows [mL/s], within 0.1%.
+/// The deck's expected pressures [dyn/cm^2] at (segment, end) and flows [mL/s], within 0.1%,
+/// by both schemes.
 void ExpectValues(const std::string& deck,
   const std::vector<std::tuple<std::string, int, double>>& pressures,
   const std::vector<std::tuple<std::string, int, double>>& flows)
 {
-  const DeckRun run = RunFile(deck);
-  EXPECT_TRUE(run.Model.Steady) << deck;
-  for (const auto& [segment, end, p] : pressures)
+  for (const bool implicit : { false, true })
   {
-    const double got = run.End(segment, end).PressureMean / Dyn;
-    std::cout << deck << " " << segment << (end ? " outlet" : " inlet") << " p = " << got
-              << " dyn/cm^2 (expected " << p << ", " << (got - p) / p * 100 << " %)\n";
-    EXPECT_NEAR(got, p, 1e-3 * std::abs(p)) << deck << " " << segment << " end " << end;
-  }
-  for (const auto& [segment, end, q] : flows)
-  {
-    const double got = run.End(segment, end).FlowMean / Ml;
-    EXPECT_NEAR(got, q, 1e-3 * std::abs(q)) << deck << " " << segment << " end " << end;
+    const DeckRun run = RunFile(deck, implicit);
+    const char* scheme = implicit ? " (implicit)" : " (explicit)";
+    EXPECT_TRUE(run.Model.Steady) << deck;
+    for (const auto& [segment, end, p] : pressures)
+    {
+      const double got = run.End(segment, end).PressureMean / Dyn;
+      std::cout << deck << scheme << " " << segment << (end ? " outlet" : " inlet")
+                << " p = " << got << " dyn/cm^2 (expected " << p << ", " << (got - p) / p * 100
+                << " %)\n";
+      EXPECT_NEAR(got, p, 1e-3 * std::abs(p)) << deck << scheme << " " << segment << " " << end;
+    }
+    for (const auto& [segment, end, q] : flows)
+    {
+      const double got = run.End(segment, end).FlowMean / Ml;
+      EXPECT_NEAR(got, q, 1e-3 * std::abs(q)) << deck << scheme << " " << segment << " " << end;
+    }
   }
 }
 }
@@ -171,49 +187,140 @@ TEST(SvOneDDecks, PulsatileBifurcation)
   // inlet pressure mean / max / min 123878.02 / 168182.37 / 89237.64, mean inlet flow 7.5571,
   // outlet flow mean 3.8390). A transient, from a start that differs (svOneDSolver's implicit
   // steps of 1.087 ms), so within 2%, not 0.1%; the mean inflow is the table's.
-  const DeckRun run = RunFile("bifurcation_RCR.in");
-  EXPECT_FALSE(run.Model.Steady);
-  EXPECT_NEAR(run.Model.Period, 1.087, 1e-12);
-  const sv::EndStatistics& in = run.End("seg0", 0);
-  const sv::EndStatistics& out = run.End("seg1", 1);
-  std::cout << "bifurcation_RCR, 2nd cycle: inlet p mean / max / min " << in.PressureMean / Dyn
-            << " / " << in.PressureMax / Dyn << " / " << in.PressureMin / Dyn
-            << " dyn/cm^2, inlet Q " << in.FlowMean / Ml << ", outlet Q mean / max / min "
-            << out.FlowMean / Ml << " / " << out.FlowMax / Ml << " / " << out.FlowMin / Ml << "\n";
-  EXPECT_NEAR(in.PressureMean / Dyn, 123878.02, 0.02 * 123878.02);
-  EXPECT_NEAR(in.PressureMax / Dyn, 168182.37, 0.02 * 168182.37);
-  EXPECT_NEAR(in.PressureMin / Dyn, 89237.64, 0.02 * 89237.64);
-  EXPECT_NEAR(in.FlowMean / Ml, 7.5571, 1e-3 * 7.5571);
-  EXPECT_NEAR(out.FlowMean / Ml, 3.8390, 0.02 * 3.8390);
+  for (const bool implicit : { false, true })
+  {
+    const DeckRun run = RunFile("bifurcation_RCR.in", implicit);
+    EXPECT_FALSE(run.Model.Steady);
+    EXPECT_NEAR(run.Model.Period, 1.087, 1e-12);
+    const sv::EndStatistics& in = run.End("seg0", 0);
+    const sv::EndStatistics& out = run.End("seg1", 1);
+    std::cout << (implicit ? "implicit: " : "explicit: ")
+              << "bifurcation_RCR, 2nd cycle: inlet p mean / max / min " << in.PressureMean / Dyn
+              << " / " << in.PressureMax / Dyn << " / " << in.PressureMin / Dyn
+              << " dyn/cm^2, inlet Q " << in.FlowMean / Ml << ", outlet Q mean / max / min "
+              << out.FlowMean / Ml << " / " << out.FlowMax / Ml << " / " << out.FlowMin / Ml
+              << "\n";
+    EXPECT_NEAR(in.PressureMean / Dyn, 123878.02, 0.02 * 123878.02);
+    EXPECT_NEAR(in.PressureMax / Dyn, 168182.37, 0.02 * 168182.37);
+    EXPECT_NEAR(in.PressureMin / Dyn, 89237.64, 0.02 * 89237.64);
+    EXPECT_NEAR(in.FlowMean / Ml, 7.5571, 1e-3 * 7.5571);
+    EXPECT_NEAR(out.FlowMean / Ml, 3.8390, 0.02 * 3.8390);
+  }
 }
 
 TEST(SvOneDDecks, PulsatileBifurcationUntilPeriodic)
 {
   // The same deck run in whole cycles until periodic: its cycle-to-cycle change, the volume in
-  // and out over the last cycle (pamtk's scheme conserves volume to O(h^2) in tapered vessels:
-  // measured 7.7e-4 here), pressures in the physiological range.
+  // and out over the last cycle (the explicit scheme conserves volume to O(h^2) in tapered
+  // vessels: measured 7.7e-4 here; the implicit one exactly, to the periodicity left: 2.6e-5),
+  // pressures in the physiological range.
   sv::DeckModel model = sv::ToNetwork(sv::ReadDeckFile(Cases + "/bifurcation_RCR.in"));
   model.UntilPeriodic = true;
-  const DeckRun run = RunModel(model);
-  const double in = run.Result.InflowVolume, out = run.Result.OutflowVolume;
-  const double cycles = run.Result.Times.back() / run.Model.Period;
-  std::cout << "bifurcation_RCR until periodic: " << cycles << " cycles, change "
-            << run.Result.PeriodicChange << ", in " << in << " m^3, out " << out
-            << " m^3, (in - out) / in " << (in - out) / in << "\n";
-  EXPECT_LT(run.Result.PeriodicChange, 1e-4);
-  EXPECT_NEAR(std::round(cycles), cycles, 1e-9);
-  EXPECT_NEAR(in, 7.5571 * Ml * 1.087, 1e-3 * in); // the inlet table's volume
-  EXPECT_LT(std::abs(in - out) / in, 1e-3);
-  EXPECT_EQ(run.Result.LastCycleTimes.size(), 100u);
-  const sv::EndStatistics& inlet = run.End("seg0", 0);
-  const double mmHg = 133.322;
-  EXPECT_GT(inlet.PressureMin / mmHg, 40.0);
-  EXPECT_LT(inlet.PressureMax / mmHg, 180.0);
-  EXPECT_GT(inlet.PressureMean / mmHg, 70.0);
-  EXPECT_LT(inlet.PressureMean / mmHg, 110.0);
+  for (const bool implicit : { false, true })
+  {
+    const DeckRun run = RunModel(model, implicit);
+    const double in = run.Result.InflowVolume, out = run.Result.OutflowVolume;
+    const double cycles = run.Result.Times.back() / run.Model.Period;
+    std::cout << (implicit ? "implicit: " : "explicit: ")
+              << "bifurcation_RCR until periodic: " << cycles << " cycles, change "
+              << run.Result.PeriodicChange << ", in " << in << " m^3, out " << out
+              << " m^3, (in - out) / in " << (in - out) / in << "\n";
+    EXPECT_LT(run.Result.PeriodicChange, 1e-4);
+    EXPECT_NEAR(std::round(cycles), cycles, 1e-9);
+    EXPECT_NEAR(in, 7.5571 * Ml * 1.087, 1e-3 * in); // the inlet table's volume
+    EXPECT_LT(std::abs(in - out) / in, implicit ? 1e-4 : 1e-3);
+    EXPECT_EQ(run.Result.LastCycleTimes.size(), 100u);
+    const sv::EndStatistics& inlet = run.End("seg0", 0);
+    const double mmHg = 133.322;
+    EXPECT_GT(inlet.PressureMin / mmHg, 40.0);
+    EXPECT_LT(inlet.PressureMax / mmHg, 180.0);
+    EXPECT_GT(inlet.PressureMean / mmHg, 70.0);
+    EXPECT_LT(inlet.PressureMean / mmHg, 110.0);
+  }
   // A save interval that does not divide the period cannot tile the cycles.
   model.SaveInterval = 0.0013;
   EXPECT_THROW(RunModel(model), SimulationError);
+}
+
+namespace
+{
+/// svOneDSolver's own segments.csv of 12_AortoFem_Pulse_R: (segment, end) -> the 6 columns.
+std::map<std::pair<std::string, int>, std::array<double, 6>> ReadReference(const std::string& path)
+{
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line); // the header
+  std::map<std::pair<std::string, int>, std::array<double, 6>> rows;
+  while (std::getline(in, line))
+  {
+    std::stringstream fields(line);
+    std::string segment, end, value;
+    std::getline(fields, segment, ',');
+    std::getline(fields, end, ',');
+    std::array<double, 6> v{};
+    for (double& x : v)
+    {
+      std::getline(fields, value, ',');
+      x = std::stod(value);
+    }
+    rows[{ segment, end == "outlet" }] = v;
+  }
+  return rows;
+}
+}
+
+TEST(SvOneDDecks, AortoFemoralImplicitAgainstSvOneDSolver)
+{
+  // 12_AortoFem_Pulse_R (124 segments, 6200 elements) at its own dt (0.01 s) until periodic:
+  // inflow = outflow over the last cycle, and every segment end's mean pressure and flow as
+  // svOneDSolver computes them (../shared/data/hemodynamics/svonedsolver/reference) within
+  // 0.1% (flows: of the mean inflow). The waveforms' comparison and the speed are benchmarks
+  // (Benchmarks/svonedsolver_decks.py).
+  sv::DeckModel model = sv::ToNetwork(sv::ReadDeckFile(Cases + "/12_AortoFem_Pulse_R.in"));
+  model.UntilPeriodic = true;
+  const DeckRun run = RunModel(model, true);
+  const double in = run.Result.InflowVolume, out = run.Result.OutflowVolume;
+  std::cout << "12_AortoFem_Pulse_R implicit until periodic: " << run.Result.Times.back()
+            << " s, (in - out) / in " << (in - out) / in << "\n";
+  EXPECT_LT(std::abs(in - out) / in, 1e-3);
+  const auto reference = ReadReference(Reference + "/12_AortoFem_Pulse_R_segments.csv");
+  ASSERT_EQ(reference.size(), 248u);
+  const double inflow = reference.at({ "aorta_0", 0 })[3];
+  double worstP = 0.0, worstQ = 0.0;
+  for (std::size_t k = 0; k < run.Model.Net.Vessels.size(); ++k)
+    for (int e = 0; e < 2; ++e)
+    {
+      const std::array<double, 6>& want = reference.at({ run.Model.Net.Vessels[k].Name, e });
+      const sv::EndStatistics& got = run.Result.Statistics[k][e];
+      worstP = std::max(worstP, std::abs(got.PressureMean - want[0]) / want[0]);
+      worstQ = std::max(worstQ, std::abs(got.FlowMean - want[3]) / inflow);
+    }
+  std::cout << "  against svOneDSolver: mean pressure within " << worstP << ", mean flow within "
+            << worstQ << " of the inflow\n";
+  EXPECT_LT(worstP, 1e-3);
+  EXPECT_LT(worstQ, 1e-3);
+  const sv::EndStatistics& inlet = run.End("aorta_0", 0);
+  const double mmHg = 133.322;
+  EXPECT_GT(inlet.PressureMin / mmHg, 40.0);
+  EXPECT_LT(inlet.PressureMax / mmHg, 180.0);
+}
+
+TEST(SvOneDDecks, AortoFemoralWindkesselsImplicit)
+{
+  // 14_AortoFem_Pulse_RCR (14950 elements, 1000 in some celiac segments) at its dt (1 ms) to its
+  // end (0.64 s, less than a cycle: its run until periodic, 10 cycles, is a benchmark):
+  // pressures in the physiological range at every segment end.
+  const DeckRun run = RunFile("14_AortoFem_Pulse_RCR.in", true);
+  EXPECT_EQ(run.Result.Steps, 640);
+  const double mmHg = 133.322;
+  double lo = 1e300, hi = -1e300;
+  for (const auto& ends : run.Result.Statistics)
+    for (const sv::EndStatistics& e : ends)
+      lo = std::min(lo, e.PressureMin), hi = std::max(hi, e.PressureMax);
+  std::cout << "14_AortoFem_Pulse_RCR implicit: pressures " << lo / mmHg << " - " << hi / mmHg
+            << " mmHg\n";
+  EXPECT_GT(lo / mmHg, 30.0);
+  EXPECT_LT(hi / mmHg, 200.0);
 }
 
 TEST(SvOneDDecks, EveryShippedDeckReadsOrNamesWhatIsMissing)
