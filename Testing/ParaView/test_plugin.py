@@ -283,6 +283,14 @@ check(segments.GetNumberOfLines() == 3 and segments.GetPointData().GetArray("Pre
 check(abs(deck_stats.GetComponent(0, 3) - 7.5571e-6) < 1e-8,
       "the deck's mean inflow is %g, the table's 7.5571e-6" % deck_stats.GetComponent(0, 3))
 check(servermanager.Fetch(deck, idx=1).GetNumberOfRows() == 201, "the deck's samples table")
+# The same deck by the explicit scheme (the reader's TimeScheme): the same mean inflow, an inlet
+# pressure mean within 0.2% of the implicit one.
+implicit_p = deck_stats.GetComponent(0, 0)
+deck.TimeScheme = "Explicit"
+deck.UpdatePipeline(deck.TimestepValues[10])
+explicit_stats = servermanager.Fetch(deck, idx=0).GetFieldData().GetArray("SegmentEndStatistics")
+check(abs(explicit_stats.GetComponent(0, 0) - implicit_p) < 2e-3 * implicit_p,
+      "explicit and implicit inlet pressures %g, %g" % (explicit_stats.GetComponent(0, 0), implicit_p))
 
 impedance.UpdatePipeline()
 solved = servermanager.Fetch(impedance)

@@ -139,3 +139,50 @@ def test_a_deck_and_a_deck_output_together_are_an_error(tmp_path):
     with pytest.raises(pipeline.PipelineError) as caught:
         pipeline.update(flow)
     assert "DeckOutputFileName writes a graph's network" in str(caught.value)
+
+
+def test_the_two_time_schemes_agree(tmp_path):
+    # The pulsatile bifurcation deck by the implicit scheme (its default, at the deck's dt) and by
+    # the explicit one (the CFL step): the inlet pressure's mean within 0.2%, min and max within 1%.
+    implicit = decks.segment_statistics(decks.run(os.path.join(CASES, "bifurcation_RCR.in")).GetOutput())
+    explicit = decks.segment_statistics(
+        decks.run(os.path.join(CASES, "bifurcation_RCR.in"), scheme="explicit").GetOutput())
+    assert implicit[0][2] == pytest.approx(explicit[0][2], rel=2e-3)
+    assert implicit[0][3] == pytest.approx(explicit[0][3], rel=1e-2)
+    assert implicit[0][4] == pytest.approx(explicit[0][4], rel=1e-2)
+    # The command's flags: a halved implicit step gives the same to 1% of the pressure's range.
+    run = cli(os.path.join(CASES, "bifurcation_RCR.in"), "--output", str(tmp_path), "--time-step", "5.435e-4")
+    assert run.returncode == 0, run.stderr
+    with open(tmp_path / "segments.csv") as f:
+        inlet = next(csv.DictReader(f))
+    assert float(inlet["PressureMean"]) == pytest.approx(implicit[0][2], abs=1e-2 * (implicit[0][4] - implicit[0][3]))
+    for bad, message in ((("--scheme", "fast"), "invalid choice"), (("--time-step", "-1"), "positive step"),
+                         (("--scheme", "explicit", "--time-step", "1e-3"), "implicit scheme's")):
+        run = cli(os.path.join(CASES, "tube_r.in"), "--output", str(tmp_path), *bad)
+        assert run.returncode != 0 and message in run.stderr, run.stderr
+    with pytest.raises(ValueError):
+        decks.run(os.path.join(CASES, "tube_r.in"), scheme="fast")
+
+
+def test_a_graph_runs_implicit_to_the_same_steady_state():
+    results = {}
+    for scheme in ("EXPLICIT", "IMPLICIT"):
+        flow = pamtk.vtkNetworkHemodynamics()
+        flow.SetInputData(straight_vessel(60.0, 3.0))
+        flow.SetInletFlow(5e-6)
+        flow.SetOutletResistance(1e9)
+        flow.SetCardiacPeriod(0.5)
+        flow.SetMaximumCycles(20)
+        flow.SetConvergenceTolerance(1e-7)
+        flow.SetTimeScheme(getattr(flow, scheme))
+        pipeline.update(flow)
+        results[scheme] = flow.GetOutput().GetPointData().GetArray("Pressure").GetValue(0)
+    assert results["IMPLICIT"] == pytest.approx(results["EXPLICIT"], rel=1e-6)
+    # A reflection outlet has no implicit form: an error naming it and the fix.
+    flow = pamtk.vtkNetworkHemodynamics()
+    flow.SetInputData(straight_vessel(60.0, 3.0))
+    flow.SetOutletModel(flow.REFLECTION)
+    flow.SetTimeScheme(flow.IMPLICIT)
+    with pytest.raises(pipeline.PipelineError) as caught:
+        pipeline.update(flow)
+    assert "reflection" in str(caught.value) and "explicit scheme" in str(caught.value)

@@ -116,6 +116,13 @@ def test_svonedsolver_deck_and_a_graph_written_as_a_deck(tmp_path):
     assert text.count("SEGMENT ") == 3 and text.count("JOINT ") == 1 and "OLUFSEN" in text
     run_vmtk("pamtknetworkhemodynamics -deckfile graph.in -ofile graphdeck.vtp", tmp_path)
     assert io.read(str(tmp_path / "graphdeck.vtp")).GetNumberOfLines() == 3
+    # The time scheme's options: the deck by the explicit scheme equals the package's.
+    run_vmtk("pamtknetworkhemodynamics -deckfile %s -scheme explicit -courant 0.8 -ofile explicit.vtp" % deck,
+             tmp_path)
+    flow.SetTimeScheme(flow.EXPLICIT)
+    flow.SetCourant(0.8)
+    update(flow)
+    assert_same(io.read(str(tmp_path / "explicit.vtp")), flow.GetOutput())
     # A network and a deck together, and neither: errors.
     run_vmtk("vmtksurfacereader -ifile %s --pipe pamtkcenterlinegraph -i @.o --pipe pamtknetworkhemodynamics "
              "-deckfile %s -ofile x.vtp" % (CAROTID_CENTERLINES, deck), tmp_path, expect=1)

@@ -142,6 +142,26 @@
       <DoubleVectorProperty name="VenousPressure" command="SetVenousPressure" number_of_elements="1" default_values="0">
         <Documentation>Pressure downstream of the outlets [Pa].</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="TimeScheme" command="SetTimeScheme" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Automatic"/>
+          <Entry value="1" text="Explicit"/>
+          <Entry value="2" text="Implicit"/>
+        </EnumerationDomain>
+        <Documentation>The time scheme. Automatic: a graph explicit. Explicit: the hybrid Lax-Wendroff / Rusanov scheme at Courant x the CFL step of the shortest cell. Implicit: the box scheme (no stability limit, mass conserved exactly) at ImplicitTimeStep; it has no reflection outlets.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="Courant" panel_visibility="advanced" command="SetCourant" number_of_elements="1" default_values="0.9">
+        <DoubleRangeDomain name="range" min="0.05" max="1.0"/>
+        <Documentation>The CFL number of the explicit scheme's time steps.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="ImplicitTimeStep" panel_visibility="advanced" command="SetImplicitTimeStep" number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0" max="1000"/>
+        <Documentation>The implicit scheme's step [s]; 0: 1 ms.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="ImplicitTheta" panel_visibility="advanced" command="SetImplicitTheta" number_of_elements="1" default_values="0.55">
+        <DoubleRangeDomain name="range" min="0.5" max="1"/>
+        <Documentation>The implicit scheme's time weight: 0.5 second order and undamped, above it the shortest waves are damped (0.55 default).</Documentation>
+      </DoubleVectorProperty>
       <DoubleVectorProperty name="CellSize" panel_visibility="advanced" command="SetCellSize" number_of_elements="1" default_values="1">
         <Documentation>Computational node spacing along each vessel [input units].</Documentation>
       </DoubleVectorProperty>
@@ -190,6 +210,10 @@
         <Property name="JunctionPressure"/>
       </PropertyGroup>
       <PropertyGroup label="Time stepping">
+        <Property name="TimeScheme"/>
+        <Property name="Courant"/>
+        <Property name="ImplicitTimeStep"/>
+        <Property name="ImplicitTheta"/>
         <Property name="CellSize"/>
         <Property name="MaximumCycles"/>
         <Property name="ConvergenceTolerance"/>

@@ -20,9 +20,25 @@
         <BooleanDomain name="bool"/>
         <Documentation>Run a pulsatile deck in whole cycles until periodic (the time steps are then the last cycle's phases) instead of to the deck's end time.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="TimeScheme" command="SetTimeScheme" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Automatic"/>
+          <Entry value="1" text="Explicit"/>
+          <Entry value="2" text="Implicit"/>
+        </EnumerationDomain>
+        <Documentation>The time scheme. Automatic: a deck implicit at its own dt, a graph explicit. Explicit: the hybrid Lax-Wendroff / Rusanov scheme at Courant x the CFL step of the shortest cell. Implicit: the box scheme (no stability limit, mass conserved exactly) at ImplicitTimeStep; it has no reflection outlets.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="ImplicitTimeStep" panel_visibility="advanced" command="SetImplicitTimeStep" number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0" max="1000"/>
+        <Documentation>The implicit scheme's step [s]; 0: the deck's dt (a graph: 1 ms).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="ImplicitTheta" panel_visibility="advanced" command="SetImplicitTheta" number_of_elements="1" default_values="0.55">
+        <DoubleRangeDomain name="range" min="0.5" max="1"/>
+        <Documentation>The implicit scheme's time weight: 0.5 second order and undamped, above it the shortest waves are damped (0.55 default).</Documentation>
+      </DoubleVectorProperty>
       <DoubleVectorProperty name="Courant" panel_visibility="advanced" command="SetCourant" number_of_elements="1" default_values="0.9">
         <DoubleRangeDomain name="range" min="0.05" max="1.0"/>
-        <Documentation>The CFL number of pamtk's explicit time steps (the deck's dt is svOneDSolver's implicit one).</Documentation>
+        <Documentation>The CFL number of the explicit scheme's time steps (TimeScheme Explicit).</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="TimestepValues" information_only="1" repeatable="1">
         <TimeStepsInformationHelper/>

@@ -10,7 +10,7 @@
   pamtk body --icrp DIR [--phantom AM|AF]       the same on an ICRP 110 phantom from your copy
   pamtk bioimpedance MESH.vtu [--frequencies F ...] [--in-vivo-muscle] [--frequency-groups N]
                                                 hand-to-foot impedance of a body mesh with electrodes
-  pamtk hemodynamics DECK.in [--output DIR] [--periodic]
+  pamtk hemodynamics DECK.in [--output DIR] [--periodic] [--scheme implicit|explicit] [--time-step DT]
                                                 an svOneDSolver deck run by pamtk: segments.csv,
                                                 waveforms.csv, network.vtp
   pamtk hemodynamics GRAPH.vtp --deck-output F.in
@@ -424,12 +424,15 @@ def run_bioimpedance(mesh_path, output, frequencies=(5e3, 50e3, 500e3), current_
     return rows
 
 
-def run_hemodynamics(model, output, deck_output=None, periodic=False, quiet=False):
+def run_hemodynamics(model, output, deck_output=None, periodic=False, quiet=False, scheme=None,
+                     time_step=None):
     """`pamtk hemodynamics`: an svOneDSolver deck (.in) run by vtkNetworkHemodynamics, writing
     segments.csv (per segment and end, over the last cycle: pressure and flow mean, min, max, SI),
     waveforms.csv (every saved sample of each segment end's pressure [Pa] and flow [m^3/s]) and
     network.vtp (the last sample on the segments); or a pamtk graph / 1D mesh (.vtp) run at the
-    filter's defaults, written as a deck with `deck_output`."""
+    filter's defaults, written as a deck with `deck_output`. `scheme` "implicit" (a deck's
+    default: the box scheme at the deck's dt, or `time_step`) or "explicit" (a graph's default:
+    the CFL step)."""
     log = (lambda *a: None) if quiet else print
     os.makedirs(output, exist_ok=True)
     if model.lower().endswith(".in"):
@@ -437,8 +440,14 @@ def run_hemodynamics(model, output, deck_output=None, periodic=False, quiet=Fals
             raise ValueError("--deck-output writes a graph's network as a deck; %s is a deck already" % model)
     elif periodic:
         raise ValueError("--periodic runs a deck until periodic; a graph runs until periodic always")
+    if scheme not in (None, "implicit", "explicit"):
+        raise ValueError("--scheme %s: use implicit or explicit" % scheme)
+    if time_step is not None and not time_step > 0:
+        raise ValueError("--time-step %r: give a positive step [s]" % time_step)
+    if time_step is not None and scheme == "explicit":
+        raise ValueError("--time-step is the implicit scheme's; the explicit one takes the CFL step")
     if model.lower().endswith(".in"):
-        flow = decks.run(model, until_periodic=periodic)
+        flow = decks.run(model, until_periodic=periodic, scheme=scheme or "implicit", time_step=time_step)
         out = flow.GetOutput()
         decks.write_segments_csv(out, os.path.join(output, "segments.csv"))
         write_table_csv(flow.GetOutputDataObject(1), os.path.join(output, "waveforms.csv"))
@@ -458,6 +467,10 @@ def run_hemodynamics(model, output, deck_output=None, periodic=False, quiet=Fals
     flow.SetInputConnection(reader.GetOutputPort())
     if deck_output:
         flow.SetDeckOutputFileName(deck_output)
+    if scheme or time_step is not None:
+        flow.SetTimeScheme(decks.SCHEMES[scheme or "implicit"])
+    if time_step is not None:
+        flow.SetImplicitTimeStep(float(time_step))
     update(flow, "network hemodynamics of " + model)
     write_table_csv(flow.GetOutputDataObject(1), os.path.join(output, "probes.csv"))
     writer = vtkXMLPolyDataWriter()
@@ -566,6 +579,11 @@ def main(argv=None):
     hemo.add_argument("--deck-output", help="with a graph: also write its network as an svOneDSolver deck")
     hemo.add_argument("--periodic", action="store_true",
                       help="with a deck: run in whole cycles until periodic, not to the deck's end time")
+    hemo.add_argument("--scheme", choices=("implicit", "explicit"),
+                      help="the time scheme: implicit (a deck's default: the box scheme at the deck's dt) "
+                           "or explicit (a graph's default: the CFL step of the shortest cell)")
+    hemo.add_argument("--time-step", type=float, metavar="DT",
+                      help="the implicit scheme's step [s] (default: the deck's dt; a graph's 1 ms)")
     args = parser.parse_args(argv)
     show_progress(True)  # a bar on long steps when standard error is a terminal
     try:
@@ -600,7 +618,8 @@ def main(argv=None):
         elif args.command == "femoral":
             run_femoral(args.output)
         elif args.command == "hemodynamics":
-            run_hemodynamics(args.model, args.output, args.deck_output, args.periodic)
+            run_hemodynamics(args.model, args.output, args.deck_output, args.periodic,
+                             scheme=args.scheme, time_step=args.time_step)
         elif args.command == "bioimpedance":
             run_bioimpedance(args.mesh, args.output, tuple(args.frequencies), tuple(args.current),
                              tuple(tuple(p) for p in (args.voltage or [(2, 3)])), args.muscle_anisotropy,

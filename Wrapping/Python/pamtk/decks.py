@@ -18,13 +18,25 @@ SEGMENT_COLUMNS = ("Segment", "End", "PressureMean", "PressureMin", "PressureMax
                    "FlowMean", "FlowMin", "FlowMax")
 
 
-def run(deck_path, courant=None, until_periodic=False):
+SCHEMES = {"implicit": 2, "explicit": 1}  # vtkNetworkHemodynamics.IMPLICIT, .EXPLICIT
+
+
+def run(deck_path, courant=None, until_periodic=False, scheme="implicit", time_step=None):
     """Runs the deck (to its end time, or with `until_periodic` a pulsatile deck in whole cycles
     until periodic); returns the updated vtkNetworkHemodynamics (raises pamtk.pipeline's
-    PipelineError with VTK's message when the deck is bad or the run fails)."""
+    PipelineError with VTK's message when the deck is bad or the run fails). `scheme`: "implicit"
+    (the box scheme, at the deck's dt or `time_step` [s]) or "explicit" (the CFL step, `courant`
+    its fraction)."""
+    if scheme not in SCHEMES:
+        raise ValueError("scheme %r: use implicit or explicit" % (scheme,))
     flow = pamtkFilters.vtkNetworkHemodynamics()
     flow.SetDeckFileName(str(deck_path))
     flow.SetDeckUntilPeriodic(bool(until_periodic))
+    flow.SetTimeScheme(SCHEMES[scheme])
+    if time_step is not None:
+        if not time_step > 0:
+            raise ValueError("time_step %r: give a positive step [s]" % (time_step,))
+        flow.SetImplicitTimeStep(float(time_step))
     if courant is not None:
         flow.SetCourant(courant)
     update(flow, "svOneDSolver deck %s" % deck_path)

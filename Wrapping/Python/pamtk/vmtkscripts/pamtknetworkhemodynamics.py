@@ -69,7 +69,15 @@ class pamtkNetworkHemodynamics(_script.FilterScript):
                        {"static": _F.STATIC_PRESSURE, "total": _F.TOTAL_PRESSURE}),
         _script.Option("CellSize", "cellsize", "float", "computational node spacing along each vessel "
                        "(input units)", range="(1e-12,)"),
-        _script.Option("Courant", "courant", "float", "CFL number of the time step", range="(0.05,1.0)"),
+        _script.Choice("TimeScheme", "scheme", "time scheme: automatic (a deck implicit at its dt, a graph "
+                       "explicit), explicit (the CFL step) or implicit (the box scheme: no stability limit, "
+                       "mass conserved; no reflection outlets)",
+                       {"automatic": _F.AUTOMATIC, "explicit": _F.EXPLICIT, "implicit": _F.IMPLICIT}),
+        _script.Option("Courant", "courant", "float", "CFL number of the explicit time step", range="(0.05,1.0)"),
+        _script.Option("ImplicitTimeStep", "implicittimestep", "float", "the implicit scheme's step [s] (0: "
+                       "the deck's dt, a graph's 1 ms)", range="(0.0,1e3)"),
+        _script.Option("ImplicitTheta", "theta", "float", "the implicit scheme's time weight (0.5: second "
+                       "order, undamped)", range="(0.5,1.0)"),
         _script.Option("MaximumCycles", "maximumcycles", "int", "most cycles before giving up on "
                        "periodicity (an error)", range="(1,100000)"),
         _script.Option("ConvergenceTolerance", "tolerance", "float", "largest cycle-to-cycle pressure "
