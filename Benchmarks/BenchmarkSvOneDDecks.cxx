@@ -8,8 +8,19 @@
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
+#include <string>
 
 using namespace pamtk::hemo;
+
+namespace
+{
+std::string Num(double x)
+{
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g", x);
+  return text;
+}
+}
 
 int main(int argc, char** argv)
 {
@@ -31,9 +42,11 @@ int main(int argc, char** argv)
     SolverOptions options;
     if (const char* cfl = std::getenv("PAMTK_COURANT")) // the CFL number (default 0.9)
       options.Courant = std::atof(cfl);
-    // PAMTK_SCHEME=implicit: the box scheme at the deck's dt (PAMTK_DT overrides; PAMTK_THETA).
-    if (const char* scheme = std::getenv("PAMTK_SCHEME");
-        scheme && std::string(scheme) == "implicit")
+    // The implicit scheme at the deck's dt (PAMTK_DT overrides; PAMTK_THETA), as
+    // vtkNetworkHemodynamics runs decks; PAMTK_SCHEME=explicit: the CFL step (PAMTK_COURANT).
+    const char* scheme = std::getenv("PAMTK_SCHEME");
+    const bool implicit = !scheme || std::string(scheme) != "explicit";
+    if (implicit)
     {
       options.Scheme = TimeScheme::Implicit;
       options.TimeStep = model.TimeStep;
@@ -47,16 +60,16 @@ int main(int argc, char** argv)
     const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::printf(
-      "%s: %zu segments, %.3f s (the deck's end time), %ld steps, %.3g cell updates, wall %.3f s, "
-      "%.3g cell updates/s, %.1fx real time\n",
-      argv[1], model.Net.Vessels.size(), model.EndTime, r.Steps, double(r.NodeUpdates), wall,
-      double(r.NodeUpdates) / wall, wall / model.EndTime);
+      "%s (%s): %zu segments, %.3f s simulated (the deck's end time %.3f s), %ld steps, %.3g cell "
+      "updates, wall %.3f s, %.3g cell updates/s, %.2fx real time\n",
+      argv[1], implicit ? "implicit" : "explicit", model.Net.Vessels.size(), r.Times.back(),
+      model.EndTime, r.Steps, double(r.NodeUpdates), wall, double(r.NodeUpdates) / wall,
+      wall / r.Times.back());
     std::printf("  %s: inflow %.8g, outflow %.8g (in - out) / in = %.3g; simulated %.3f s%s\n",
       model.Steady ? "steady, final flows [m^3/s]" : "last cycle's volumes [m^3]", r.InflowVolume,
       r.OutflowVolume, (r.InflowVolume - r.OutflowVolume) / r.InflowVolume, r.Times.back(),
-      model.UntilPeriodic && !model.Steady
-        ? (", periodic to " + std::to_string(r.PeriodicChange)).c_str()
-        : "");
+      model.UntilPeriodic && !model.Steady ? (", periodic to " + Num(r.PeriodicChange)).c_str()
+                                           : "");
     if (argc > 2)
     {
       std::ofstream out(argv[2]);

@@ -5,6 +5,7 @@ three outlets against svOneDSolver's own results (../shared/data/hemodynamics/sv
 reference), over the last cycle, and the per-segment statistics of segments.csv.
 
     /usr/bin/python3 Benchmarks/svonedsolver_decks.py [--build build] [--output DIR]
+        [--scheme implicit|explicit]           (pamtk's time scheme; implicit: at the deck's dt)
         [--waveforms W.csv --segments S.csv]   (reuse a harness run instead of running it)
 
 Writes DIR/12_AortoFem_Pulse_R_vs_svOneDSolver.png and prints the figures of
@@ -42,6 +43,7 @@ def read_segments(path):
 parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
 parser.add_argument("--build", default=os.path.join(HERE, "..", "build"))
 parser.add_argument("--output", default=os.path.join(HERE))
+parser.add_argument("--scheme", choices=("implicit", "explicit"), default="implicit")
 parser.add_argument("--waveforms")
 parser.add_argument("--segments")
 args = parser.parse_args()
@@ -53,7 +55,8 @@ if not waveforms:
     segments = "/tmp/pamtk-svonedsolver/%s_segments.csv" % DECK
     start = time.time()
     out = subprocess.run([os.path.join(args.build, "bin", "pamtkBenchmarkSvOneDDecks"), deck, segments, waveforms],
-                         check=True, capture_output=True, text=True).stdout
+                         check=True, capture_output=True, text=True,
+                         env=dict(os.environ, PAMTK_SCHEME=args.scheme)).stdout
     print(out.strip())
     print("  (process wall %.1f s)" % (time.time() - start))
 
@@ -77,13 +80,13 @@ for col, (segment, end) in enumerate(PROBES):
               100 * rms, a.mean(), b.mean()))
         ax = axes[row][col]
         ax.plot(ref["Time"], ref[name] * scale, label="svOneDSolver", color="black")
-        ax.plot(pamtk["Time"], pamtk[name] * scale, label="pamtk", color="tab:red", linestyle="--")
+        ax.plot(pamtk["Time"], pamtk[name] * scale, label="pamtk (%s)" % args.scheme, color="tab:red", linestyle="--")
         ax.set_title("%s %s" % (segment, end), fontsize=9)
         ax.set_ylabel("%s [%s]" % (quantity.lower(), unit))
         if row == 1:
             ax.set_xlabel("time [s]")
 axes[0][0].legend(fontsize=8)
-fig.suptitle("%s: pamtk (explicit, CFL) against svOneDSolver (implicit, dt 0.01 s)" % DECK)
+fig.suptitle("%s: pamtk (%s) against svOneDSolver (implicit, dt 0.01 s)" % (DECK, "implicit box scheme, dt 0.01 s" if args.scheme == "implicit" else "explicit, CFL"))
 fig.tight_layout()
 png = os.path.join(args.output, DECK + "_vs_svOneDSolver.png")
 fig.savefig(png)
