@@ -227,6 +227,34 @@ TEST(ImplicitNetworkScheme, AgreesWithTheExplicitScheme)
   EXPECT_LT(worst / (hi - lo), 0.01);
 }
 
+TEST(ImplicitNetworkScheme, JunctionsBalanceTheirFlows)
+{
+  // A pulse through a bifurcation: the junction's sum of flows, relative to its largest flow.
+  Network net = PulseTube(60);
+  net.Vessels[0].EndNode = 2;
+  Vessel a = net.Vessels[0], b = net.Vessels[0];
+  a.StartNode = b.StartNode = 2;
+  a.EndNode = 1;
+  b.EndNode = 3;
+  a.Length = b.Length = 1.0;
+  a.Wall.S0 = b.Wall.S0 = 0.5e-4;
+  net.Vessels.push_back(a);
+  net.Vessels.push_back(b);
+  NodeCondition junction;
+  net.Nodes.push_back(junction);
+  net.Nodes.push_back(net.Nodes[1]);
+  NetworkSolver solver(net, Implicit(1e-3));
+  double worst = 0.0;
+  for (int s = 0; s < 1500; ++s)
+  {
+    solver.Step(1e-3);
+    worst = std::max(worst, solver.WorstJunctionImbalance());
+  }
+  std::cout << "implicit: worst junction imbalance " << worst << "\n";
+  EXPECT_GT(std::abs(solver.Flow(1, 0)), 0.0);
+  EXPECT_LT(worst, 1e-9);
+}
+
 TEST(ImplicitNetworkScheme, BadInputIsRejected)
 {
   Network net = PulseTube(10);

@@ -547,6 +547,22 @@ double NetworkSolver::Step(double maxDt)
     this->Implicit->Advance(this->T, dt, this->States, this->Pc, this->Options.ImplicitTolerance,
       this->Options.NewtonIterations);
     this->T += dt;
+    // The junctions' mass balance as the explicit step measures it (Newton leaves its tolerance).
+    this->JunctionImbalance = 0.0;
+    for (std::size_t n = 0; n < this->Net.Nodes.size(); ++n)
+    {
+      if (this->Net.Nodes[n].Kind != NodeKind::Junction)
+        continue;
+      double balance = 0.0, scale = 0.0;
+      for (const Connection& c : this->NodeConnections[n])
+      {
+        const int i = c.AtStart ? 0 : this->Net.Vessels[c.Vessel].Cells;
+        const double S = this->States[c.Vessel].S[i], Q = this->Flow(c.Vessel, i);
+        balance += (c.AtStart ? -1.0 : 1.0) * Q;
+        scale = std::max({ scale, std::abs(Q), 1e-6 * S * this->Walls[c.Vessel][i].WaveSpeed(S) });
+      }
+      this->JunctionImbalance = std::max(this->JunctionImbalance, std::abs(balance) / scale);
+    }
     return dt;
   }
   // Pressure, wave speed and friction at every node once: for the CFL step and the update.

@@ -8,7 +8,9 @@
 // along the outgoing characteristic (du +- c/S dS = f dt along dx/dt = u +- c, taken at the
 // foot of the characteristic: the grid-characteristic method) gives u = a + b S; junctions solve
 // (9.9, 9.10) with these relations by Newton, inlets and outlets their boundary condition.
-// dt = CFL min h / (|u| + c(S)), recomputed every step.
+// dt = CFL min h / (|u| + c(S)), recomputed every step. With SolverOptions::Scheme Implicit the
+// steps are ImplicitNetworkScheme's instead (the box scheme at a given dt; same model, same
+// state and interface).
 #ifndef pamtk_NetworkSolver_h
 #define pamtk_NetworkSolver_h
 
@@ -82,7 +84,8 @@ public:
   double StableTimeStep() const;
   /// Largest |sum eps S u| over the junctions after the last step, relative to the largest
   /// flow there (or to 1e-6 S c when the flows are smaller: the round-off floor of the
-  /// characteristic relations is 1e-16 S c).
+  /// characteristic relations is 1e-16 S c). The implicit scheme: the same measure of its
+  /// Newton-solved junctions.
   double WorstJunctionImbalance() const { return this->JunctionImbalance; }
   /// The wall law at a node of a vessel.
   const WallLaw& Wall(int vessel, int node) const { return this->Walls[vessel][node]; }
