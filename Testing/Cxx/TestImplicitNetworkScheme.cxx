@@ -4,6 +4,7 @@
 // scheme, bad input.
 #include "NetworkSolver.h"
 #include "PeriodicSimulation.h"
+#include "PulseTube.h"
 
 #include <gtest/gtest.h>
 
@@ -12,6 +13,7 @@
 #include <vector>
 
 using namespace pamtk::hemo;
+using pamtk::hemo::testing::PulseTube;
 
 namespace
 {
@@ -65,34 +67,6 @@ Network TaperedWindkessel()
   return net;
 }
 
-/// A long inviscid tube, c_k = 5 m/s, a small smooth pulse of inflow, a matched outlet.
-Network PulseTube(int cells)
-{
-  Network net;
-  net.FrictionLaw.Nu = 0.0;
-  Vessel v;
-  v.StartNode = 0;
-  v.EndNode = 1;
-  v.Length = 6.0;
-  v.Cells = cells;
-  v.Wall.S0 = 1e-4;
-  v.Wall.C0 = 5.0;
-  net.Vessels = { v };
-  NodeCondition in;
-  in.Kind = NodeKind::InletFlow;
-  for (int i = 0; i <= 400; ++i)
-  {
-    const double t = 0.002 * i;
-    in.Table.Times.push_back(t);
-    in.Table.Values.push_back(1e-7 * std::exp(-std::pow((t - 0.2) / 0.05, 2)));
-  }
-  in.Table.Period = 100.0;
-  NodeCondition out;
-  out.Kind = NodeKind::OutletResistance;
-  out.R1 = 1050.0 * 5.0 / 1e-4;
-  net.Nodes = { in, out };
-  return net;
-}
 }
 
 TEST(ImplicitNetworkScheme, TaperedVesselAtRestStaysAtRest)
@@ -155,24 +129,12 @@ TEST(ImplicitNetworkScheme, SteadyWindkesselIsItsResistances)
 
 TEST(ImplicitNetworkScheme, SmallPulseTravelsAtTheWaveSpeed)
 {
-  const int cells = 1200;
-  NetworkSolver solver(PulseTube(cells), Implicit(1e-3, 0.5));
-  const int i1 = cells / 6, i2 = cells / 2;
-  double best1 = 0, best2 = 0, t1 = 0, t2 = 0;
-  while (solver.Time() < 1.0)
-  {
-    solver.Step(1e-3);
-    const double p1 = solver.Pressure(0, i1), p2 = solver.Pressure(0, i2);
-    if (p1 > best1)
-      best1 = p1, t1 = solver.Time();
-    if (p2 > best2)
-      best2 = p2, t2 = solver.Time();
-  }
-  const double speed = 2.0 / (t2 - t1);
-  std::cout << "implicit: pulse speed " << speed << " m/s (c_k = 5), peak ratio " << best2 / best1
-            << "\n";
-  EXPECT_NEAR(speed, 5.0, 0.01 * 5.0);
-  EXPECT_NEAR(best2 / best1, 1.0, 0.02); // inviscid, matched: the pulse keeps its height
+  NetworkSolver solver(PulseTube(1200), Implicit(1e-3, 0.5));
+  const pamtk::hemo::testing::PulsePeaks peaks = pamtk::hemo::testing::MeasurePulse(solver);
+  std::cout << "implicit: pulse speed " << peaks.Speed << " m/s (c_k = 5), peak ratio "
+            << peaks.HeightRatio << "\n";
+  EXPECT_NEAR(peaks.Speed, 5.0, 0.01 * 5.0);
+  EXPECT_NEAR(peaks.HeightRatio, 1.0, 0.02); // inviscid, matched: the pulse keeps its height
 }
 
 TEST(ImplicitNetworkScheme, SecondOrderInTimeAtHalfTheta)

@@ -1,6 +1,7 @@
 // Known answers of the 1D network solver: svOneDSolver's steady cases, wave speed, spatial
 // convergence, conservation at junctions, bad input.
 #include "NetworkSolver.h"
+#include "PulseTube.h"
 
 #include <gtest/gtest.h>
 
@@ -151,56 +152,15 @@ TEST(NetworkHemodynamics, TotalPressureJunctionKeepsBernoulli)
   }
 }
 
-namespace
-{
-/// A long inviscid tube, c_k = 5 m/s, with a small smooth pulse of inflow.
-Network PulseTube(int cells, double length = 6.0)
-{
-  Network net;
-  net.FrictionLaw.Nu = 0.0;
-  Vessel v;
-  v.StartNode = 0;
-  v.EndNode = 1;
-  v.Length = length;
-  v.Cells = cells;
-  v.Wall.S0 = 1e-4;
-  v.Wall.C0 = 5.0;
-  net.Vessels = { v };
-  NodeCondition in;
-  in.Kind = NodeKind::InletFlow;
-  for (int i = 0; i <= 400; ++i)
-  {
-    const double t = 0.002 * i;
-    in.Table.Times.push_back(t);
-    in.Table.Values.push_back(1e-7 * std::exp(-std::pow((t - 0.2) / 0.05, 2)));
-  }
-  in.Table.Period = 100.0;
-  NodeCondition out;
-  out.Kind = NodeKind::OutletResistance;
-  out.R1 = 1050.0 * 5.0 / 1e-4; // the characteristic impedance: little reflection
-  net.Nodes = { in, out };
-  return net;
-}
-}
+using pamtk::hemo::testing::PulseTube;
 
 TEST(NetworkHemodynamics, SmallPulseTravelsAtTheWaveSpeed)
 {
-  const int cells = 1200; // h = 5 mm
-  NetworkSolver solver(PulseTube(cells));
-  const int i1 = cells / 6, i2 = cells / 2; // x = 1 m and 3 m
-  double best1 = 0, best2 = 0, t1 = 0, t2 = 0;
-  while (solver.Time() < 1.0)
-  {
-    solver.Step(1e-3);
-    const double p1 = solver.Pressure(0, i1), p2 = solver.Pressure(0, i2);
-    if (p1 > best1)
-      best1 = p1, t1 = solver.Time();
-    if (p2 > best2)
-      best2 = p2, t2 = solver.Time();
-  }
-  const double speed = 2.0 / (t2 - t1);
-  EXPECT_NEAR(speed, 5.0, 0.01 * 5.0) << "peak at 1 m at " << t1 << " s, at 3 m at " << t2 << " s";
-  std::cout << "measured: pulse speed " << speed << " m/s (c_k = 5)\n";
+  NetworkSolver solver(PulseTube(1200)); // h = 5 mm
+  const pamtk::hemo::testing::PulsePeaks peaks = pamtk::hemo::testing::MeasurePulse(solver);
+  EXPECT_NEAR(peaks.Speed, 5.0, 0.01 * 5.0)
+    << "peak at 1 m at " << peaks.FirstTime << " s, at 3 m at " << peaks.SecondTime << " s";
+  std::cout << "measured: pulse speed " << peaks.Speed << " m/s (c_k = 5)\n";
 }
 
 TEST(NetworkHemodynamics, SecondOrderInSpaceOnASmoothProblem)
