@@ -92,6 +92,8 @@ ImplicitNetworkScheme::ImplicitNetworkScheme(
   {
     this->Offset.push_back(this->Unknowns);
     this->Unknowns += 2 * (net.Vessels[k].Cells + 1);
+    this->FirstCell.push_back(this->Cells);
+    this->Cells += net.Vessels[k].Cells;
     this->NodeEnds[net.Vessels[k].StartNode].push_back({ int(k), true });
     this->NodeEnds[net.Vessels[k].EndNode].push_back({ int(k), false });
   }
@@ -109,26 +111,24 @@ ImplicitNetworkScheme::ImplicitNetworkScheme(
 
 ImplicitNetworkScheme::~ImplicitNetworkScheme() = default;
 
-// The residual F(X) of the step's equations, and (values) its Jacobian entries in a fixed order:
-// the first call records their pattern, later calls add into the matrix's values.
-void ImplicitNetworkScheme::Assemble(double t, double dt, bool values)
+// The residual F(X) of the step's equations and its Jacobian entries, in a fixed order: the first
+// call records their pattern (and builds the matrix), later calls add into the matrix's values.
+void ImplicitNetworkScheme::Assemble(double t, double dt)
 {
   const Network& net = this->Net;
   const double th = this->Theta, rho = net.Rho, alpha = net.MomentumFluxCoefficient;
   const bool record = this->Pattern.empty();
   std::size_t entry = 0;
-  double* a = values ? this->LU->A.valuePtr() : nullptr;
+  double* a = this->LU->A.valuePtr();
   const auto add = [&](int row, int col, double v)
   {
-    if (!values)
-      return;
     if (record)
       this->Pattern.emplace_back(row, col);
     else
       a[this->Slot[entry]] += v;
     ++entry;
   };
-  if (values && !record)
+  if (!record)
     std::fill(a, a + this->LU->A.nonZeros(), 0.0);
   const double* x = this->X.data();
   double* F = this->F.data();
@@ -146,7 +146,7 @@ void ImplicitNetworkScheme::Assemble(double t, double dt, bool values)
       const double Sa = x[sa], Qa = x[qa], Sb = x[sb], Qb = x[qb];
       const int rc = o + 1 + 2 * j, rm = rc + 1;
       F[rc] = (Sa + Sb - this->Old[sa] - this->Old[sb]) / (2.0 * dt) + th * (Qb - Qa) / h +
-        this->OldFlux[2 * (o / 2 + j)];
+        this->OldFlux[2 * (this->FirstCell[k] + j)];
       add(rc, sa, 1.0 / (2.0 * dt));
       add(rc, sb, 1.0 / (2.0 * dt));
       add(rc, qa, -th / h);
@@ -160,7 +160,7 @@ void ImplicitNetworkScheme::Assemble(double t, double dt, bool values)
       const double phi =
         alpha * (Qb * Qb / Sb - Qa * Qa / Sa) / h + mean * (pb - pa) - 0.5 * (fa.F + fb.F);
       F[rm] = (Qa + Qb - this->Old[qa] - this->Old[qb]) / (2.0 * dt) + th * phi +
-        this->OldFlux[2 * (o / 2 + j) + 1];
+        this->OldFlux[2 * (this->FirstCell[k] + j) + 1];
       const double dp = (pb - pa) / (2.0 * rho * h);
       add(rm, sa,
         th * (alpha * Qa * Qa / (Sa * Sa * h) + dp - mean * walls[j].Slope(Sa) - 0.5 * fa.dS));
@@ -267,7 +267,7 @@ void ImplicitNetworkScheme::Assemble(double t, double dt, bool values)
           add(r, c, -1.0);
           // C (Pc - Pc^n) / dt = theta (q - (Pc - Pv) / R2) + (1 - theta) (old)
           F[c] = bc.C * (x[c] - this->Old[c]) / dt - th * (q - (x[c] - bc.VenousPressure) / bc.R2) -
-            (1.0 - th) * this->OldFlux[this->OldFlux.size() - this->Net.Nodes.size() + n];
+            (1.0 - th) * this->OldCapacitor[n];
           add(c, c, bc.C / dt + th / bc.R2);
           add(c, s + 1, -th * sigma);
         }
@@ -278,7 +278,7 @@ void ImplicitNetworkScheme::Assemble(double t, double dt, bool values)
         break;
     }
   }
-  if (values && record)
+  if (record)
   {
     std::vector<Eigen::Triplet<double>> triplets;
     triplets.reserve(this->Pattern.size());
@@ -295,7 +295,7 @@ void ImplicitNetworkScheme::Assemble(double t, double dt, bool values)
     }
     this->Pattern.shrink_to_fit();
     // Now fill the values recorded above: assemble again into the pattern.
-    this->Assemble(t, dt, true);
+    this->Assemble(t, dt);
   }
 }
 
@@ -321,12 +321,10 @@ void ImplicitNetworkScheme::Advance(double t, double dt, std::vector<VesselState
       this->X[this->Capacitor[n]] = pc[n];
   this->Old = this->X;
 
-  // The old time's space terms, (1 - theta) x theirs: per cell, then per capacitor.
+  // The old time's space terms, (1 - theta) x theirs, per cell; the capacitors' old inflow.
   const double th = 1.0 - this->Theta;
-  std::size_t cells = 0;
-  for (const Vessel& v : net.Vessels)
-    cells += std::size_t(v.Cells) + 1; // indexed o / 2 + j: a vessel's nodes, one spare
-  this->OldFlux.assign(2 * cells + net.Nodes.size(), 0.0);
+  this->OldFlux.assign(2 * std::size_t(this->Cells), 0.0);
+  this->OldCapacitor.assign(net.Nodes.size(), 0.0);
   for (std::size_t k = 0; k < net.Vessels.size(); ++k)
   {
     const Vessel& v = net.Vessels[k];
@@ -342,8 +340,8 @@ void ImplicitNetworkScheme::Advance(double t, double dt, std::vector<VesselState
         0.5 *
           (FrictionOf(net.FrictionLaw, v.FrictionFactor, Sa, Qa, wa.S0).F +
             FrictionOf(net.FrictionLaw, v.FrictionFactor, Sb, Qb, wb.S0).F);
-      this->OldFlux[2 * (o / 2 + j)] = th * (Qb - Qa) / h;
-      this->OldFlux[2 * (o / 2 + j) + 1] = th * phi;
+      this->OldFlux[2 * (this->FirstCell[k] + j)] = th * (Qb - Qa) / h;
+      this->OldFlux[2 * (this->FirstCell[k] + j) + 1] = th * phi;
     }
   }
   for (std::size_t n = 0; n < net.Nodes.size(); ++n)
@@ -354,7 +352,7 @@ void ImplicitNetworkScheme::Advance(double t, double dt, std::vector<VesselState
     const End& e = this->NodeEnds[n][0];
     const int i = e.AtStart ? 0 : net.Vessels[e.Vessel].Cells;
     const double q = (e.AtStart ? -1.0 : 1.0) * this->Old[this->Offset[e.Vessel] + 2 * i + 1];
-    this->OldFlux[2 * cells + n] = q - (pc[n] - bc.VenousPressure) / bc.R2;
+    this->OldCapacitor[n] = q - (pc[n] - bc.VenousPressure) / bc.R2;
   }
 
   bool converged = false;
@@ -362,7 +360,7 @@ void ImplicitNetworkScheme::Advance(double t, double dt, std::vector<VesselState
   int it = 0;
   for (; it < maxIterations && !converged; ++it)
   {
-    this->Assemble(t, dt, true);
+    this->Assemble(t, dt);
     if (!this->LU->Factor())
     {
       std::ostringstream m;

@@ -55,20 +55,21 @@ private:
     int Vessel;
     bool AtStart;
   };
-  void Assemble(double t, double dt, bool values);
+  void Assemble(double t, double dt);
 
   Network Net;
   std::vector<std::vector<WallLaw>> Walls;
   double Theta;
   std::vector<std::vector<End>> NodeEnds;
   std::vector<int> Offset;    // per vessel: its first unknown (S_0, Q_0, S_1, ...)
+  std::vector<int> FirstCell; // per vessel: its first cell's index among all cells
   std::vector<int> Capacitor; // per node: the unknown of its capacitor pressure, or -1
-  int Unknowns = 0;
+  int Unknowns = 0, Cells = 0;
   std::vector<double> X, Old, F, Delta;     // new and old unknowns, residual, Newton update
-  std::vector<double> OldFlux;              // per vessel, per cell: the old space terms (2)
+  std::vector<double> OldFlux;              // per cell: the old space terms (continuity, flow)
+  std::vector<double> OldCapacitor;         // per node: a capacitor's old q - (Pc - Pv) / R2
   std::vector<std::pair<int, int>> Pattern; // (row, column) of every Jacobian entry, in order
   std::vector<int> Slot;                    // each entry's place in the matrix's values
-  std::vector<double> Values;               // the entries, in assembly order
   std::unique_ptr<Solver> LU;
   int LastIterations = 0;
 };
