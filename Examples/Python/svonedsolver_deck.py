@@ -4,6 +4,10 @@ the inlet and at each outlet (waveforms.png).
 
     PYTHONPATH=build/lib/python3/dist-packages /usr/bin/python3 Examples/Python/svonedsolver_deck.py \
         ../shared/data/hemodynamics/svonedsolver/cases/bifurcation_RCR.in [--output DIR]
+        [--scheme implicit|explicit]
+
+The implicit scheme (the default) steps at the deck's own dt, as svOneDSolver does; the explicit
+one at the CFL step of the shortest cell.
 """
 import argparse
 import os
@@ -17,10 +21,11 @@ from pamtk.render import plt
 parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
 parser.add_argument("deck", help="an svOneDSolver input deck (.in)")
 parser.add_argument("--output", default="svonedsolver-deck", help="output folder")
+parser.add_argument("--scheme", choices=("implicit", "explicit"), default="implicit", help="the time scheme")
 args = parser.parse_args()
 os.makedirs(args.output, exist_ok=True)
 
-flow = decks.run(args.deck)
+flow = decks.run(args.deck, scheme=args.scheme)
 out, samples = flow.GetOutput(), flow.GetOutputDataObject(1)
 decks.write_segments_csv(out, os.path.join(args.output, "segments.csv"))
 write_table_csv(samples, os.path.join(args.output, "waveforms.csv"))
