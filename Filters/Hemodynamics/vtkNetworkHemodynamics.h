@@ -66,12 +66,13 @@
  * Olufsen's wall p = p_ref + (4/3) Eh/r0 (1 - sqrt(S0/S)) with r0 linear along the segment, the
  * friction and momentum flux (1 + 1/(n + 1)) Q^2/S of the material's velocity profile of
  * exponent n; inlet FLOW or PRESSURE_WAVE (the table repeats
- * with its last time), outlets RESISTANCE (R, Pd), RCR (Rp, C, Rd, Pd), PRESSURE; Young and
- * Tsai's STENOSIS. The run starts at the reference pressure with the segments' initial flows
- * and goes to the deck's dt x steps (or, with DeckUntilPeriodic, on in whole cycles until
- * periodic), the state saved every dt x saveIncrement; a steady deck (constant inlet) goes on
+ * with its last time), outlets RESISTANCE (R, Pd), RCR (Rp, C, Rd, Pd), CORONARY (Ra, Ram, Ca,
+ * Cim, Rv, then the intramyocardial pressure over time; its Pv is not used, as in svOneDSolver),
+ * PRESSURE; Young and Tsai's STENOSIS. The run starts at the reference pressure with the segments'
+ * initial flows and goes to the deck's dt x steps (or, with DeckUntilPeriodic, on in whole cycles
+ * until periodic), the state saved every dt x saveIncrement; a steady deck (constant inlet) goes on
  * until steady. By default (TimeScheme AUTOMATIC) a deck runs the implicit box scheme at the
- * deck's own dt, as svOneDSolver does. What pamtk's model lacks (CORONARY outlets, BRANCH_*
+ * deck's own dt, as svOneDSolver does. What pamtk's model lacks (the BRANCH_*
  * minor losses, time-varying outlet values, materials of different blood) is an error naming
  * the card, its line and the keyword. Outputs: 0 the segments as polylines through their nodes (the
  * NODE cards' positions, cm -> m; one point per JOINT) at the last cycle's saved times

@@ -217,6 +217,122 @@ TEST(ImplicitNetworkScheme, JunctionsBalanceTheirFlows)
   EXPECT_LT(worst, 1e-9);
 }
 
+namespace
+{
+/// A short, almost rigid tube (its outflow is its inflow Q0 to 1e-6) into a coronary bed whose
+/// intramyocardial pressure is a sine of period 0.8 s.
+Network CoronaryTube(double Q0)
+{
+  Network net = TaperedWindkessel();
+  Vessel& v = net.Vessels[0];
+  v.Length = 0.02;
+  v.Cells = 10;
+  v.NodeWalls.clear();
+  v.Wall.Type = WallLawType::Olufsen;
+  v.Wall.S0 = 1e-5;
+  v.Wall.BetaPa = 1e10;
+  v.Wall.P0 = 0.0;
+  net.Nodes[0].Table.Times = { 0.0 };
+  net.Nodes[0].Table.Values = { Q0 };
+  NodeCondition& c = net.Nodes[1];
+  c.Kind = NodeKind::OutletCoronary;
+  c.R1 = 1e10, c.R2 = 1.6e10, c.R3 = 5e9, c.C = 8e-12, c.C2 = 7e-11, c.VenousPressure = 500.0;
+  c.Table = {};
+  for (int i = 0; i <= 80; ++i)
+  {
+    c.Table.Times.push_back(0.01 * i);
+    c.Table.Values.push_back(4e3 * (1.0 - std::cos(2.0 * M_PI * 0.01 * i / 0.8)));
+  }
+  return net;
+}
+
+/// The coronary circuit driven by a constant outflow Q0 from (P1, P2) at t = 0, integrated by
+/// RK4 in steps of 1e-5 s: Ca P1' = Q0 - (P1 - P2) / Ram, Cim (P2 - Pim)' = (P1 - P2) / Ram - (P2 -
+/// Pv) / Rv, with Pim' the table's (piecewise-constant) slope.
+std::pair<double, double> CoronaryCircuit(
+  const NodeCondition& c, double Q0, double p1, double p2, double end)
+{
+  const auto slope = [&](double t)
+  {
+    const double h = 1e-7;
+    return (c.Table(t + h) - c.Table(t - h)) / (2.0 * h);
+  };
+  const auto rates = [&](double t, double a, double b, double& da, double& db)
+  {
+    const double micro = (a - b) / c.R2;
+    da = (Q0 - micro) / c.C;
+    db = (micro - (b - c.VenousPressure) / c.R3) / c.C2 + slope(t);
+  };
+  const double h = 1e-5;
+  for (double t = 0.0; t < end - 0.5 * h; t += h)
+  {
+    double a1, b1, a2, b2, a3, b3, a4, b4;
+    rates(t, p1, p2, a1, b1);
+    rates(t + h / 2, p1 + h / 2 * a1, p2 + h / 2 * b1, a2, b2);
+    rates(t + h / 2, p1 + h / 2 * a2, p2 + h / 2 * b2, a3, b3);
+    rates(t + h, p1 + h * a3, p2 + h * b3, a4, b4);
+    p1 += h / 6 * (a1 + 2 * a2 + 2 * a3 + a4);
+    p2 += h / 6 * (b1 + 2 * b2 + 2 * b3 + b4);
+  }
+  return { p1, p2 };
+}
+}
+
+TEST(ImplicitNetworkScheme, CoronaryOutletSteadyIsItsResistances)
+{
+  // Constant inflow and intramyocardial pressure: p = Pv + Q (Ra + Ram + Rv), by both schemes.
+  const double Q0 = 1e-6;
+  Network net = CoronaryTube(Q0);
+  net.Nodes[1].Table.Times = { 0.0 };
+  net.Nodes[1].Table.Values = { 3e3 };
+  net.Nodes[1].C2 = 7e-12;          // time constants of about 0.2 s
+  net.Vessels[0].Wall.BetaPa = 1e7; // a compliant tube: a longer explicit step
+  for (const bool implicit : { false, true })
+  {
+    NetworkSolver solver(net, implicit ? Implicit(0.01) : SolverOptions{}, 500.0);
+    solver.AdvanceTo(5.0);
+    const NodeCondition& c = net.Nodes[1];
+    EXPECT_NEAR(solver.Pressure(0, 10), c.VenousPressure + Q0 * (c.R1 + c.R2 + c.R3), 1e-3)
+      << (implicit ? "implicit" : "explicit");
+    EXPECT_NEAR(solver.CapacitorPressure(1, 0), c.VenousPressure + Q0 * (c.R2 + c.R3), 1e-3);
+    EXPECT_NEAR(solver.CapacitorPressure(1, 1), c.VenousPressure + Q0 * c.R3, 1e-3);
+  }
+}
+
+TEST(ImplicitNetworkScheme, CoronaryOutletFollowsItsCircuit)
+{
+  // A rigid tube's outflow is its inflow: the bed's two pressures over a cycle of the
+  // intramyocardial pressure, against the circuit integrated by RK4, within 0.2% of their range
+  // (implicit at dt 0.5 ms and its default theta, explicit at the CFL step); the outlet's
+  // p - P1 = Ra q at every sample. The implicit error is first order in dt (1.4e-3 at 1 ms,
+  // 3.5e-4 at 0.25 ms, for theta 0.55 and 0.5 alike): the start from rest does not meet the
+  // outlet's condition, a jump its first step takes.
+  const double Q0 = 1e-6;
+  const Network net = CoronaryTube(Q0);
+  const NodeCondition& c = net.Nodes[1];
+  for (const bool implicit : { false, true })
+  {
+    NetworkSolver solver(net, implicit ? Implicit(5e-4) : SolverOptions{}, 500.0);
+    double worst = 0.0, lo = 1e300, hi = -1e300;
+    for (int s = 1; s <= 8; ++s)
+    {
+      const double t = 0.1 * s;
+      solver.AdvanceTo(t);
+      const auto [p1, p2] = CoronaryCircuit(c, Q0, 500.0, 500.0, t);
+      worst = std::max({ worst, std::abs(solver.CapacitorPressure(1, 0) - p1),
+        std::abs(solver.CapacitorPressure(1, 1) - p2) });
+      lo = std::min({ lo, p1, p2 }), hi = std::max({ hi, p1, p2 });
+      const double q = solver.Flow(0, 10);
+      EXPECT_NEAR(
+        solver.Pressure(0, 10) - solver.CapacitorPressure(1, 0), c.R1 * q, 1e-6 * c.R1 * Q0);
+    }
+    std::cout << (implicit ? "implicit" : "explicit")
+              << " coronary bed against its circuit: " << worst << " Pa, " << worst / (hi - lo)
+              << " of the range\n";
+    EXPECT_LT(worst / (hi - lo), 2e-3);
+  }
+}
+
 TEST(ImplicitNetworkScheme, BadInputIsRejected)
 {
   Network net = PulseTube(10);
@@ -232,6 +348,13 @@ TEST(ImplicitNetworkScheme, BadInputIsRejected)
   {
     EXPECT_NE(std::string(e.what()).find("reflection"), std::string::npos) << e.what();
   }
+  // A coronary outlet without a capacitance, or with a bad intramyocardial table.
+  Network coronary = CoronaryTube(1e-6);
+  coronary.Nodes[1].C2 = 0.0;
+  EXPECT_THROW(NetworkSolver(coronary, Implicit(1e-3)), std::invalid_argument);
+  coronary = CoronaryTube(1e-6);
+  coronary.Nodes[1].Table.Values[3] = std::nan("");
+  EXPECT_THROW(NetworkSolver(coronary, Implicit(1e-3)), std::invalid_argument);
   // Draining a vessel faster than it holds: no state, a SimulationError (not a hang).
   Network drain = PulseTube(10);
   drain.Nodes[0].Table.Times = { 0.0 };

@@ -23,6 +23,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <iterator>
 #include <string>
 #include <utility>
 
@@ -253,14 +255,28 @@ TEST(NetworkHemodynamicsFilter, SvOneDSolverDeck)
   vtkInformation* info = flow->GetOutputInformation(0);
   EXPECT_EQ(info->Length(vtkStreamingDemandDrivenPipeline::TIME_STEPS()), 1); // steady: its end
 
-  // A deck pamtk cannot run: the keyword and line named, RequestData fails.
+  // The coronary tree's CORONARY outlets run (implicit, the default for a deck): 86 segments.
   vtkNew<vtkNetworkHemodynamics> coronary;
   coronary->SetDeckFileName(
     PAMTK_SVONED_CASES "/Left_coronary_inlet_pressure_wave_outlet_coronary.in");
-  auto errors = pamtk::testing::ErrorCapture::On(coronary);
-  EXPECT_EQ(coronary->GetExecutive()->Update(), 0);
-  EXPECT_TRUE(errors->ErrorContains("CORONARY")) << errors->Errors;
-  EXPECT_TRUE(errors->ErrorContains("line 509")) << errors->Errors;
+  coronary->Update();
+  EXPECT_EQ(coronary->GetOutput()->GetNumberOfLines(), 86);
+  // A deck pamtk cannot run (a BRANCH_* minor loss): the keyword and line named, RequestData
+  // fails.
+  std::string text;
+  {
+    std::ifstream in(PAMTK_SVONED_CASES "/tube_r.in");
+    text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  text.replace(text.find("MAT1 NONE"), 9, "MAT1 BRANCH_THROUGH_DIVIDING");
+  const std::string lossy = PAMTK_TEST_OUTPUT_DIR "/branch_loss.in";
+  std::ofstream(lossy) << text;
+  vtkNew<vtkNetworkHemodynamics> branch;
+  branch->SetDeckFileName(lossy.c_str());
+  auto errors = pamtk::testing::ErrorCapture::On(branch);
+  EXPECT_EQ(branch->GetExecutive()->Update(), 0);
+  EXPECT_TRUE(errors->ErrorContains("BRANCH_THROUGH_DIVIDING")) << errors->Errors;
+  EXPECT_TRUE(errors->ErrorContains("line 6")) << errors->Errors;
   vtkNew<vtkNetworkHemodynamics> missing;
   missing->SetDeckFileName("/nonexistent/deck.in");
   auto missed = pamtk::testing::ErrorCapture::On(missing);

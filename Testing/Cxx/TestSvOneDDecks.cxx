@@ -323,11 +323,8 @@ TEST(SvOneDDecks, AortoFemoralWindkesselsImplicit)
   EXPECT_LT(hi / mmHg, 200.0);
 }
 
-TEST(SvOneDDecks, EveryShippedDeckReadsOrNamesWhatIsMissing)
+TEST(SvOneDDecks, EveryShippedDeckReads)
 {
-  const std::map<std::string, std::string> unsupported = {
-    { "Left_coronary_inlet_pressure_wave_outlet_coronary.in", "CORONARY" },
-  };
   for (const char* name : { "02_simpleArtery_Resistance.in", "04_simpleArtery_Pressure.in",
          "05_bifurcation_RCR.in", "12_AortoFem_Pulse_R.in", "14_AortoFem_Pulse_RCR.in",
          "Left_coronary_inlet_pressure_wave_outlet_coronary.in", "bifurcation_P.in",
@@ -337,24 +334,8 @@ TEST(SvOneDDecks, EveryShippedDeckReadsOrNamesWhatIsMissing)
   {
     const sv::Deck deck = sv::ReadDeckFile(Cases + "/" + name);
     EXPECT_FALSE(deck.Segments.empty()) << name;
-    const auto missing = unsupported.find(name);
-    if (missing == unsupported.end())
-    {
-      const sv::DeckModel model = sv::ToNetwork(deck);
-      EXPECT_EQ(model.Net.Vessels.size(), deck.Segments.size()) << name;
-      continue;
-    }
-    try
-    {
-      sv::ToNetwork(deck);
-      ADD_FAILURE() << name << " should name " << missing->second;
-    }
-    catch (const sv::DeckError& e)
-    {
-      std::cout << name << ": " << e.what() << "\n";
-      EXPECT_NE(std::string(e.what()).find(missing->second), std::string::npos) << e.what();
-      EXPECT_NE(std::string(e.what()).find("line"), std::string::npos) << e.what();
-    }
+    const sv::DeckModel model = sv::ToNetwork(deck);
+    EXPECT_EQ(model.Net.Vessels.size(), deck.Segments.size()) << name;
   }
   // The aorto-femoral deck's topology is its JOINT cards' (its branches start at other NODE
   // cards than the aorta's ends): 124 segments, 9 resistance outlets.
@@ -368,34 +349,92 @@ TEST(SvOneDDecks, EveryShippedDeckReadsOrNamesWhatIsMissing)
   EXPECT_NEAR(aorta.EndTime, 4.8, 1e-12);
 }
 
+TEST(SvOneDDecks, CoronaryDeckImplicitUntilPeriodic)
+{
+  // The left coronary tree (86 segments; a pressure-wave inlet, 6 CORONARY outlets: Ra, Ram,
+  // Ca, Cim, Rv and the intramyocardial pressure) at its dt (5 ms) until periodic: the volume
+  // in and out over the last cycle, pressures and the inflow in the physiological range. (The
+  // explicit scheme stops at its start, a 76 mmHg step from rest at the inlet: an error naming
+  // the vessel.)
+  sv::DeckModel model = sv::ToNetwork(
+    sv::ReadDeckFile(Cases + "/Left_coronary_inlet_pressure_wave_outlet_coronary.in"));
+  int coronaries = 0;
+  for (const NodeCondition& c : model.Net.Nodes)
+    coronaries += c.Kind == NodeKind::OutletCoronary;
+  EXPECT_EQ(coronaries, 6);
+  bool pvNote = false; // svOneDSolver reads Pv but does not use it: a note says so
+  for (const std::string& n : model.Notes)
+    pvNote =
+      pvNote || (n.find("CORONARY") != std::string::npos && n.find("Pv") != std::string::npos);
+  EXPECT_TRUE(pvNote);
+  model.UntilPeriodic = true;
+  const DeckRun run = RunModel(model, true);
+  const double in = run.Result.InflowVolume, out = run.Result.OutflowVolume;
+  const sv::EndStatistics& inlet = run.Result.Statistics[0][0];
+  const double mmHg = 133.322;
+  std::cout << "coronary deck implicit until periodic: " << run.Result.Times.back()
+            << " s, (in - out) / in " << (in - out) / in << ", inlet p " << inlet.PressureMin / mmHg
+            << " - " << inlet.PressureMax / mmHg << " mmHg, mean inflow " << inlet.FlowMean / Ml
+            << " mL/s\n";
+  EXPECT_LT(std::abs(in - out) / in, 1e-3);
+  EXPECT_GT(inlet.PressureMin / mmHg, 40.0);
+  EXPECT_LT(inlet.PressureMax / mmHg, 180.0);
+  EXPECT_GT(inlet.FlowMean / Ml, 0.5); // a left coronary artery's 0.5 - 3 mL/s
+  EXPECT_LT(inlet.FlowMean / Ml, 3.0);
+}
+
 TEST(SvOneDDecks, WrittenDeckRunsTheSame)
 {
-  // The stenosis-free bifurcation: network -> deck -> text -> deck -> network -> run.
-  const sv::DeckModel original = sv::ToNetwork(sv::ReadDeckFile(Cases + "/bifurcation_RCR.in"));
-  sv::DeckWriteOptions o;
-  o.ModelName = "roundtrip";
-  o.TimeStep = original.TimeStep;
-  o.EndTime = original.EndTime;
-  o.SaveInterval = original.SaveInterval;
-  o.ReferencePressure = original.InitialPressure;
-  std::vector<std::string> notes;
-  const sv::Deck written = sv::FromNetwork(original.Net, o, &notes);
-  std::ostringstream text;
-  sv::WriteDeck(written, text);
-  std::istringstream in(text.str());
-  const sv::DeckModel again = sv::ToNetwork(sv::ReadDeck(in, "written"));
-  ASSERT_EQ(again.Net.Vessels.size(), original.Net.Vessels.size());
-  EXPECT_EQ(again.EndTime, original.EndTime);
-  EXPECT_EQ(again.Period, original.Period);
-  const DeckRun a = RunModel(original), b = RunModel(again);
-  for (std::size_t k = 0; k < original.Net.Vessels.size(); ++k)
-    for (int e = 0; e < 2; ++e)
+  // network -> deck -> text -> deck -> network -> run: the stenosis-free bifurcation, and the
+  // same with a coronary bed at one outlet (its CORONARY table written back; implicit).
+  for (const bool coronary : { false, true })
+  {
+    const std::string name =
+      coronary ? "bifurcation_RCR.in with a coronary outlet" : "bifurcation_RCR.in";
+    const bool implicit = coronary;
+    sv::DeckModel original = sv::ToNetwork(sv::ReadDeckFile(Cases + "/bifurcation_RCR.in"));
+    if (coronary)
     {
-      EXPECT_NEAR(b.Result.Statistics[k][e].PressureMean, a.Result.Statistics[k][e].PressureMean,
-        1e-9 * a.Result.Statistics[k][e].PressureMean);
-      EXPECT_NEAR(b.Result.Statistics[k][e].FlowMax, a.Result.Statistics[k][e].FlowMax,
-        1e-9 * std::abs(a.Result.Statistics[k][e].FlowMax));
+      NodeCondition& c = original.Net.Nodes[original.Net.Vessels[1].EndNode];
+      const double R = c.R1 + c.R2;
+      c.Kind = NodeKind::OutletCoronary;
+      c.R1 = 0.3 * R, c.R2 = 0.5 * R, c.R3 = 0.2 * R, c.C2 = 2.0 * c.C;
+      c.VenousPressure = 0.0;
+      c.Table.Times = { 0.0, 0.3, 0.6, 1.087 };
+      c.Table.Values = { 2e3, 1.2e4, 3e3, 2e3 };
     }
+    sv::DeckWriteOptions o;
+    o.ModelName = "roundtrip";
+    o.TimeStep = original.TimeStep;
+    o.EndTime = original.EndTime;
+    o.SaveInterval = original.SaveInterval;
+    o.ReferencePressure = original.InitialPressure;
+    std::vector<std::string> notes;
+    const sv::Deck written = sv::FromNetwork(original.Net, o, &notes);
+    std::ostringstream text;
+    sv::WriteDeck(written, text);
+    std::istringstream in(text.str());
+    const sv::DeckModel again = sv::ToNetwork(sv::ReadDeck(in, "written"));
+    ASSERT_EQ(again.Net.Vessels.size(), original.Net.Vessels.size()) << name;
+    if (coronary)
+    {
+      EXPECT_NE(text.str().find("CORONARY"), std::string::npos);
+      EXPECT_EQ(again.Net.Nodes[again.Net.Vessels[1].EndNode].Kind, NodeKind::OutletCoronary);
+    }
+    EXPECT_EQ(again.EndTime, original.EndTime);
+    EXPECT_EQ(again.Period, original.Period);
+    const DeckRun a = RunModel(original, implicit), b = RunModel(again, implicit);
+    for (std::size_t k = 0; k < original.Net.Vessels.size(); ++k)
+      for (int e = 0; e < 2; ++e)
+      {
+        EXPECT_NEAR(b.Result.Statistics[k][e].PressureMean, a.Result.Statistics[k][e].PressureMean,
+          1e-9 * a.Result.Statistics[k][e].PressureMean)
+          << name;
+        EXPECT_NEAR(b.Result.Statistics[k][e].FlowMax, a.Result.Statistics[k][e].FlowMax,
+          1e-9 * std::abs(a.Result.Statistics[k][e].FlowMax))
+          << name;
+      }
+  }
 }
 
 TEST(SvOneDDecks, MalformedDecksNameTheirLine)
@@ -440,6 +479,8 @@ TEST(SvOneDDecks, MalformedDecksNameTheirLine)
     { head + seg + nan, "'nan' is not a finite number" },
     { "NODE 0 0 0 0\n" + seg + tail, "no MODEL card" },
     { head + seg + rcr, "RESISTANCE takes R and Pd" },
+    { segment("10 50 0 1 1 1 0 MAT1 NONE 0 0 0 CORONARY R"),
+      "CORONARY takes Ra, Ram, Ca, Cim, Rv and Pv at time -1" },
   };
   for (const auto& [deck, expected] : cases)
     EXPECT_NE(error(deck).find(expected), std::string::npos)

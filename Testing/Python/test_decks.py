@@ -56,10 +56,13 @@ def test_command_writes_segments_waveforms_and_network(tmp_path):
 
 
 def test_command_names_what_pamtk_lacks(tmp_path):
-    run = cli(os.path.join(CASES, "Left_coronary_inlet_pressure_wave_outlet_coronary.in"),
-              "--output", str(tmp_path))
+    # A branch minor loss (svOneDSolver's BRANCH_* cards) is not in pamtk's model.
+    lossy = tmp_path / "branch_loss.in"
+    text = open(os.path.join(CASES, "tube_r.in")).read()
+    lossy.write_text(text.replace("MAT1 NONE", "MAT1 BRANCH_THROUGH_DIVIDING"))
+    run = cli(str(lossy), "--output", str(tmp_path))
     assert run.returncode == 1
-    assert "CORONARY" in run.stderr and "line 509" in run.stderr, run.stderr
+    assert "BRANCH_THROUGH_DIVIDING" in run.stderr and "line 6" in run.stderr, run.stderr
     bad = tmp_path / "bad.in"
     bad.write_text("MODEL m\nNODE 0 0 0 0\nSEGMENT s 0 ten\n")
     run = cli(str(bad), "--output", str(tmp_path))
@@ -186,3 +189,15 @@ def test_a_graph_runs_implicit_to_the_same_steady_state():
     with pytest.raises(pipeline.PipelineError) as caught:
         pipeline.update(flow)
     assert "reflection" in str(caught.value) and "explicit scheme" in str(caught.value)
+
+
+def test_command_runs_the_coronary_deck(tmp_path):
+    # The left coronary tree's CORONARY outlets (Ra, Ram, Ca, Cim, Rv, intramyocardial pressure).
+    run = cli(os.path.join(CASES, "Left_coronary_inlet_pressure_wave_outlet_coronary.in"), "--output", str(tmp_path))
+    assert run.returncode == 0, run.stderr
+    assert "Pv" in run.stderr and "not used" in run.stderr  # the note on svOneDSolver's unused Pv
+    with open(tmp_path / "segments.csv") as f:
+        inlet = next(csv.DictReader(f))
+    mmhg = 133.322
+    assert 40 < float(inlet["PressureMin"]) / mmhg < float(inlet["PressureMax"]) / mmhg < 180
+    assert 0.5e-6 < float(inlet["FlowMean"]) < 3e-6

@@ -98,14 +98,18 @@ ImplicitNetworkScheme::ImplicitNetworkScheme(
     this->NodeEnds[net.Vessels[k].EndNode].push_back({ int(k), false });
   }
   this->Capacitor.assign(net.Nodes.size(), -1);
+  this->Capacitor2.assign(net.Nodes.size(), -1);
   for (std::size_t n = 0; n < net.Nodes.size(); ++n)
   {
     if (net.Nodes[n].Kind == NodeKind::OutletReflection)
       throw std::invalid_argument("node " + std::to_string(n) +
         ": a reflection-coefficient outlet has no implicit form; use the explicit scheme or a "
         "resistance or Windkessel outlet");
-    if (net.Nodes[n].Kind == NodeKind::OutletWindkessel)
+    if (net.Nodes[n].Kind == NodeKind::OutletWindkessel ||
+      net.Nodes[n].Kind == NodeKind::OutletCoronary)
       this->Capacitor[n] = this->Unknowns++;
+    if (net.Nodes[n].Kind == NodeKind::OutletCoronary)
+      this->Capacitor2[n] = this->Unknowns++;
   }
 }
 
@@ -249,8 +253,9 @@ void ImplicitNetworkScheme::Assemble(double t, double dt)
         break;
       case NodeKind::OutletResistance:
       case NodeKind::OutletWindkessel:
+      case NodeKind::OutletCoronary:
       {
-        // p - (Pv or Pc) = (R1 + K |q|) q, q = sigma Q the outflow (the vessel's own end
+        // p - (Pv, Pc or P1) = (R1 + K |q|) q, q = sigma Q the outflow (the vessel's own end
         // loss K: endPressure's eps K |Q| Q with eps = sigma).
         double dS, dQ;
         const double p = endPressure(e, 0.0, dS, dQ);
@@ -260,7 +265,7 @@ void ImplicitNetworkScheme::Assemble(double t, double dt)
         add(r, s + 1, dQ - bc.R1 * sigma);
         if (bc.Kind == NodeKind::OutletResistance)
           F[r] -= bc.VenousPressure;
-        else
+        else if (bc.Kind == NodeKind::OutletWindkessel)
         {
           const int c = this->Capacitor[n];
           F[r] -= x[c];
@@ -270,6 +275,26 @@ void ImplicitNetworkScheme::Assemble(double t, double dt)
             (1.0 - th) * this->OldCapacitor[n];
           add(c, c, bc.C / dt + th / bc.R2);
           add(c, s + 1, -th * sigma);
+        }
+        else // the coronary bed: P1 at Ca, P2 at Cim
+        {
+          const int c = this->Capacitor[n], c2 = this->Capacitor2[n];
+          F[r] -= x[c];
+          add(r, c, -1.0);
+          // Ca (P1 - P1^n) / dt = theta (q - (P1 - P2) / Ram) + (1 - theta) (old)
+          const double micro = (x[c] - x[c2]) / bc.R2;
+          F[c] = bc.C * (x[c] - this->Old[c]) / dt - th * (q - micro) -
+            (1.0 - th) * this->OldCapacitor[n];
+          add(c, c, bc.C / dt + th / bc.R2);
+          add(c, c2, -th / bc.R2);
+          add(c, s + 1, -th * sigma);
+          // Cim (P2 - P2^n - (Pim - Pim^n)) / dt = theta ((P1 - P2) / Ram - (P2 - Pv) / Rv) + ...
+          const double pim = bc.Table(tn) - bc.Table(t);
+          F[c2] = bc.C2 * (x[c2] - this->Old[c2] - pim) / dt -
+            th * (micro - (x[c2] - bc.VenousPressure) / bc.R3) -
+            (1.0 - th) * this->OldCapacitor2[n];
+          add(c2, c2, bc.C2 / dt + th / bc.R2 + th / bc.R3);
+          add(c2, c, -th / bc.R2);
         }
         break;
       }
@@ -300,7 +325,7 @@ void ImplicitNetworkScheme::Assemble(double t, double dt)
 }
 
 void ImplicitNetworkScheme::Advance(double t, double dt, std::vector<VesselState>& state,
-  std::vector<double>& pc, double tolerance, int maxIterations)
+  std::vector<double>& pc, std::vector<double>& pc2, double tolerance, int maxIterations)
 {
   const Network& net = this->Net;
   this->X.resize(this->Unknowns);
@@ -317,14 +342,19 @@ void ImplicitNetworkScheme::Advance(double t, double dt, std::vector<VesselState
       qScale = std::max({ qScale, std::abs(Q), 1e-3 * S * this->Walls[k][i].WaveSpeed(S) });
     }
   for (std::size_t n = 0; n < net.Nodes.size(); ++n)
+  {
     if (this->Capacitor[n] >= 0)
       this->X[this->Capacitor[n]] = pc[n];
+    if (this->Capacitor2[n] >= 0)
+      this->X[this->Capacitor2[n]] = pc2[n];
+  }
   this->Old = this->X;
 
   // The old time's space terms, (1 - theta) x theirs, per cell; the capacitors' old inflow.
   const double th = 1.0 - this->Theta;
   this->OldFlux.assign(2 * std::size_t(this->Cells), 0.0);
   this->OldCapacitor.assign(net.Nodes.size(), 0.0);
+  this->OldCapacitor2.assign(net.Nodes.size(), 0.0);
   for (std::size_t k = 0; k < net.Vessels.size(); ++k)
   {
     const Vessel& v = net.Vessels[k];
@@ -352,7 +382,14 @@ void ImplicitNetworkScheme::Advance(double t, double dt, std::vector<VesselState
     const End& e = this->NodeEnds[n][0];
     const int i = e.AtStart ? 0 : net.Vessels[e.Vessel].Cells;
     const double q = (e.AtStart ? -1.0 : 1.0) * this->Old[this->Offset[e.Vessel] + 2 * i + 1];
-    this->OldCapacitor[n] = q - (pc[n] - bc.VenousPressure) / bc.R2;
+    if (bc.Kind == NodeKind::OutletWindkessel)
+      this->OldCapacitor[n] = q - (pc[n] - bc.VenousPressure) / bc.R2;
+    else // coronary: the flows into Ca and into Cim
+    {
+      const double micro = (pc[n] - pc2[n]) / bc.R2;
+      this->OldCapacitor[n] = q - micro;
+      this->OldCapacitor2[n] = micro - (pc2[n] - bc.VenousPressure) / bc.R3;
+    }
   }
 
   bool converged = false;
@@ -401,12 +438,13 @@ void ImplicitNetworkScheme::Advance(double t, double dt, std::vector<VesselState
           std::abs(scale * this->Delta[s + 1]) / qScale });
       }
     for (std::size_t n = 0; n < net.Nodes.size(); ++n)
-      if (const int c = this->Capacitor[n]; c >= 0)
-      {
-        this->X[c] += scale * this->Delta[c];
-        worst =
-          std::max(worst, std::abs(scale * this->Delta[c]) / std::max(std::abs(this->X[c]), 1.0));
-      }
+      for (const int c : { this->Capacitor[n], this->Capacitor2[n] })
+        if (c >= 0)
+        {
+          this->X[c] += scale * this->Delta[c];
+          worst =
+            std::max(worst, std::abs(scale * this->Delta[c]) / std::max(std::abs(this->X[c]), 1.0));
+        }
     if (!std::isfinite(worst))
       break;
     converged = scale == 1.0 && worst <= tolerance;
@@ -427,7 +465,11 @@ void ImplicitNetworkScheme::Advance(double t, double dt, std::vector<VesselState
       state[k].U[i] = Q / S;
     }
   for (std::size_t n = 0; n < net.Nodes.size(); ++n)
+  {
     if (this->Capacitor[n] >= 0)
       pc[n] = this->X[this->Capacitor[n]];
+    if (this->Capacitor2[n] >= 0)
+      pc2[n] = this->X[this->Capacitor2[n]];
+  }
 }
 }

@@ -5,9 +5,9 @@
 // with p(S, x) each node's own wall law (so that a tapered vessel at rest stays at rest). On
 // each cell [x_i, x_i+1] both equations are averaged over the cell's two nodes in time
 // differences and weighted theta (new) and 1 - theta (old) in space differences; the nodes'
-// conditions hold at the new time: junctions (9.9, 9.10), inlets, outlets, Windkessels (their
-// capacitor weighted theta as the cells). The nonlinear system of a step is solved by Newton's
-// method on its sparse Jacobian (Eigen's SparseLU, the pattern analysed once).
+// conditions hold at the new time: junctions (9.9, 9.10), inlets, outlets, Windkessels and
+// coronary beds (their capacitors weighted theta as the cells). The nonlinear system of a step is
+// solved by Newton's method on its sparse Jacobian (Eigen's SparseLU, the pattern analysed once).
 //
 // Properties: no CFL limit (the step is the user's: accuracy, not stability); mass is conserved
 // exactly (the cells' continuity equations add up to the change of the trapezoidal volume =
@@ -38,12 +38,13 @@ public:
   ImplicitNetworkScheme(const ImplicitNetworkScheme&) = delete;
   ImplicitNetworkScheme& operator=(const ImplicitNetworkScheme&) = delete;
 
-  /// Advances the state (S, u per vessel and node) and the Windkessel capacitor pressures (per
-  /// node) from t to t + dt. Newton stops when the update is below tolerance (relative to the
+  /// Advances the state (S, u per vessel and node), the Windkessel capacitor pressures or a
+  /// coronary bed's Ca pressure (pc, per node) and a coronary bed's Cim node pressure (pc2) from
+  /// t to t + dt. Newton stops when the update is below tolerance (relative to the
   /// area, and to the flow scale for Q); throws SimulationError naming the time when it does
   /// not converge in maxIterations or a state is not positive and finite.
   void Advance(double t, double dt, std::vector<VesselState>& state, std::vector<double>& pc,
-    double tolerance, int maxIterations);
+    std::vector<double>& pc2, double tolerance, int maxIterations);
 
   /// Newton iterations of the last step.
   int Iterations() const { return this->LastIterations; }
@@ -61,13 +62,15 @@ private:
   std::vector<std::vector<WallLaw>> Walls;
   double Theta;
   std::vector<std::vector<End>> NodeEnds;
-  std::vector<int> Offset;    // per vessel: its first unknown (S_0, Q_0, S_1, ...)
-  std::vector<int> FirstCell; // per vessel: its first cell's index among all cells
-  std::vector<int> Capacitor; // per node: the unknown of its capacitor pressure, or -1
+  std::vector<int> Offset;     // per vessel: its first unknown (S_0, Q_0, S_1, ...)
+  std::vector<int> FirstCell;  // per vessel: its first cell's index among all cells
+  std::vector<int> Capacitor;  // per node: the unknown of its (first) capacitor pressure, or -1
+  std::vector<int> Capacitor2; // per node: a coronary bed's Cim node pressure, or -1
   int Unknowns = 0, Cells = 0;
   std::vector<double> X, Old, F, Delta;     // new and old unknowns, residual, Newton update
   std::vector<double> OldFlux;              // per cell: the old space terms (continuity, flow)
-  std::vector<double> OldCapacitor;         // per node: a capacitor's old q - (Pc - Pv) / R2
+  std::vector<double> OldCapacitor;         // per node: the old flow into the (first) capacitor
+  std::vector<double> OldCapacitor2;        // per node: the old flow into a coronary Cim
   std::vector<std::pair<int, int>> Pattern; // (row, column) of every Jacobian entry, in order
   std::vector<int> Slot;                    // each entry's place in the matrix's values
   std::unique_ptr<Solver> LU;

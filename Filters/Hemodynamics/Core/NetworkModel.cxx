@@ -193,6 +193,14 @@ void Network::Validate() const
       throw std::invalid_argument(name + ": outlet resistance must be >= 0");
     if (c.Kind == NodeKind::OutletWindkessel && (!(c.R1 >= 0.0) || !(c.R2 > 0.0) || !(c.C > 0.0)))
       throw std::invalid_argument(name + ": Windkessel needs R1 >= 0, R2 > 0 and C > 0");
+    if (c.Kind == NodeKind::OutletCoronary)
+    {
+      if (!(c.R1 >= 0.0) || !(c.R2 > 0.0) || !(c.R3 > 0.0) || !(c.C > 0.0) || !(c.C2 > 0.0) ||
+        !std::isfinite(c.R1 + c.R2 + c.R3 + c.C + c.C2 + c.VenousPressure))
+        throw std::invalid_argument(
+          name + ": a coronary outlet needs Ra >= 0, Ram, Rv, Ca and Cim > 0, all finite");
+      c.Table.Validate(name + " (intramyocardial pressure)");
+    }
   }
   for (std::size_t n = 0; n < this->Nodes.size(); ++n)
   {

@@ -56,16 +56,22 @@ enum class NodeKind
   InletPressure,    // p(t) [Pa]
   OutletResistance, // p - Pv = R Q
   OutletWindkessel, // three-element Windkessel: R1, then C parallel to R2 to Pv
-  OutletReflection  // a reflection coefficient Rt of the incoming to the outgoing wave
+  OutletReflection, // a reflection coefficient Rt of the incoming to the outgoing wave
+  /// A coronary bed (Kim et al. 2010, svOneDSolver's CORONARY): R1 (Ra), then C (Ca) to 0,
+  /// then R2 (Ram), then C2 (Cim) to the intramyocardial pressure Table(t), then R3 (Rv) to
+  /// VenousPressure.
+  OutletCoronary
 };
 
 struct NodeCondition
 {
   NodeKind Kind = NodeKind::Junction;
-  PeriodicTable Table; // Q(t) or p(t) of an inlet
+  PeriodicTable Table; // Q(t) or p(t) of an inlet; a coronary outlet's intramyocardial p(t)
   double R1 = 0.0;     // resistance [Pa s / m^3] (OutletResistance: R)
   double R2 = 0.0;
-  double C = 0.0; // compliance [m^3 / Pa]
+  double C = 0.0;  // compliance [m^3 / Pa]
+  double R3 = 0.0; // OutletCoronary: the venous resistance Rv [Pa s / m^3]
+  double C2 = 0.0; // OutletCoronary: the intramyocardial compliance Cim [m^3 / Pa]
   double VenousPressure = 0.0;
   /// OutletReflection: the linearised incoming characteristic is -Rt times the outgoing one
   /// about the state at VenousPressure (Rt = 0: non-reflecting, 1: closed, -1: open end).

@@ -49,9 +49,15 @@ NetworkSolver::NetworkSolver(Network network, SolverOptions options, double init
     }
   }
   this->Pc.assign(this->Net.Nodes.size(), 0.0);
+  this->Pc2.assign(this->Net.Nodes.size(), 0.0);
   for (std::size_t n = 0; n < this->Net.Nodes.size(); ++n)
-    if (this->Net.Nodes[n].Kind == NodeKind::OutletWindkessel)
+  {
+    const NodeKind kind = this->Net.Nodes[n].Kind;
+    if (kind == NodeKind::OutletWindkessel || kind == NodeKind::OutletCoronary)
       this->Pc[n] = initialPressure;
+    if (kind == NodeKind::OutletCoronary)
+      this->Pc2[n] = initialPressure;
+  }
   if (options.Scheme == TimeScheme::Implicit)
   {
     if (!(options.TimeStep > 0.0) || !std::isfinite(options.TimeStep))
@@ -384,6 +390,7 @@ void NetworkSolver::SolveBoundary(
     }
     case NodeKind::OutletResistance:
     case NodeKind::OutletWindkessel:
+    case NodeKind::OutletCoronary:
     {
       const double downstream =
         bc.Kind == NodeKind::OutletResistance ? bc.VenousPressure : this->Pc[node];
@@ -544,8 +551,8 @@ double NetworkSolver::Step(double maxDt)
     const double dt = std::min(maxDt, this->Options.TimeStep);
     if (!(dt > 0.0) || !std::isfinite(dt))
       throw SimulationError("no positive time step at t = " + std::to_string(this->T) + " s");
-    this->Implicit->Advance(this->T, dt, this->States, this->Pc, this->Options.ImplicitTolerance,
-      this->Options.NewtonIterations);
+    this->Implicit->Advance(this->T, dt, this->States, this->Pc, this->Pc2,
+      this->Options.ImplicitTolerance, this->Options.NewtonIterations);
     this->T += dt;
     // The junctions' mass balance as the explicit step measures it (Newton leaves its tolerance).
     this->JunctionImbalance = 0.0;
@@ -593,17 +600,26 @@ double NetworkSolver::Step(double maxDt)
   for (std::size_t k = 0; k < this->Net.Vessels.size(); ++k)
     this->UpdateInterior(int(k), dt, next[k]);
 
-  // Windkessels: C dPc/dt = Q - (Pc - Pv) / R2 with the outflow at time t.
+  // Windkessels: C dPc/dt = Q - (Pc - Pv) / R2 with the outflow at time t. Coronary beds:
+  // Ca dP1/dt = Q - (P1 - P2) / Ram, Cim d(P2 - Pim)/dt = (P1 - P2) / Ram - (P2 - Pv) / Rv.
   for (std::size_t n = 0; n < this->Net.Nodes.size(); ++n)
   {
     const NodeCondition& bc = this->Net.Nodes[n];
-    if (bc.Kind != NodeKind::OutletWindkessel)
+    if (bc.Kind != NodeKind::OutletWindkessel && bc.Kind != NodeKind::OutletCoronary)
       continue;
     const Connection& end = this->NodeConnections[n][0];
     const Vessel& v = this->Net.Vessels[end.Vessel];
     const int i = end.AtStart ? 0 : v.Cells;
     const double Q = (end.AtStart ? -1.0 : 1.0) * this->Flow(end.Vessel, i);
-    this->Pc[n] += dt / bc.C * (Q - (this->Pc[n] - bc.VenousPressure) / bc.R2);
+    if (bc.Kind == NodeKind::OutletWindkessel)
+    {
+      this->Pc[n] += dt / bc.C * (Q - (this->Pc[n] - bc.VenousPressure) / bc.R2);
+      continue;
+    }
+    const double p1 = this->Pc[n], p2 = this->Pc2[n], micro = (p1 - p2) / bc.R2;
+    this->Pc[n] += dt / bc.C * (Q - micro);
+    this->Pc2[n] += dt / bc.C2 * (micro - (p2 - bc.VenousPressure) / bc.R3) +
+      bc.Table(this->T + dt) - bc.Table(this->T);
   }
 
   this->JunctionImbalance = 0.0;

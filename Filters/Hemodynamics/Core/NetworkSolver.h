@@ -89,8 +89,12 @@ public:
   double WorstJunctionImbalance() const { return this->JunctionImbalance; }
   /// The wall law at a node of a vessel.
   const WallLaw& Wall(int vessel, int node) const { return this->Walls[vessel][node]; }
-  /// Windkessel capacitor pressure of a node (0 for other nodes).
-  double CapacitorPressure(int node) const { return this->Pc[node]; }
+  /// Windkessel capacitor pressure of a node, or a coronary bed's Ca (capacitor 0) and Cim
+  /// (capacitor 1) node pressures (0 for other nodes).
+  double CapacitorPressure(int node, int capacitor = 0) const
+  {
+    return capacitor == 0 ? this->Pc[node] : this->Pc2[node];
+  }
 
 private:
   /// u = U + B (S - Sf) at a vessel end, from the outgoing characteristic (Sf: the area at its
@@ -123,7 +127,8 @@ private:
   std::vector<VesselState> States;
   std::vector<std::vector<WallLaw>> Walls; // per vessel, per node
   std::vector<std::vector<Connection>> NodeConnections;
-  std::vector<double> Pc; // Windkessel capacitor pressures
+  std::vector<double> Pc;  // Windkessel capacitor pressures, a coronary bed's Ca pressure
+  std::vector<double> Pc2; // a coronary bed's Cim node pressure
   double JunctionImbalance = 0.0;
   std::unique_ptr<ImplicitNetworkScheme> Implicit; // the implicit scheme, or null
   std::vector<VesselState> Next;      // the state being computed (kept to reuse its buffers)

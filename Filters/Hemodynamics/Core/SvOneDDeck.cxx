@@ -627,12 +627,36 @@ DeckModel ToNetwork(const Deck& d)
         c.VenousPressure = x[0] * DynPerCm2;
       }
       else if (bound == "CORONARY")
-        throw DeckError(where +
-          ": the CORONARY outlet (the intramyocardial-pressure model of "
-          "coronary beds) is not in pamtk's model");
+      {
+        // Ra, Ram, Ca, Cim, Rv, Pv at time -1, then the intramyocardial pressure Pim(t), which
+        // repeats with its last time. svOneDSolver's coronary model ends its veins at 0: it
+        // reads Pv but does not use it, and pamtk does the same (a note says so).
+        std::size_t params = 0;
+        while (params < t->Times.size() && t->Times[params] < 0.0)
+          ++params;
+        if (params != 6 || t->Times.size() < 7)
+          throw DeckError(where +
+            ": CORONARY takes Ra, Ram, Ca, Cim, Rv and Pv at time -1, then "
+            "the intramyocardial pressure over time; " +
+            table + " has " + std::to_string(params) + " values at negative times and " +
+            std::to_string(t->Times.size() - params) + " over time");
+        c.Kind = NodeKind::OutletCoronary;
+        c.R1 = x[0] * Resistance;
+        c.R2 = x[1] * Resistance;
+        c.C = x[2] * Compliance;
+        c.C2 = x[3] * Compliance;
+        c.R3 = x[4] * Resistance;
+        c.VenousPressure = 0.0;
+        c.Table.Times.assign(t->Times.begin() + 6, t->Times.end());
+        for (std::size_t i = 6; i < x.size(); ++i)
+          c.Table.Values.push_back(x[i] * DynPerCm2);
+        if (x[5] != 0.0)
+          model.Notes.push_back("CORONARY " + s.Name + ": Pv = " + Num(x[5]) +
+            " dyn/cm^2 is not used, as in svOneDSolver (its coronary veins end at 0)");
+      }
       else
         throw DeckError(where + ": the boundary condition " + s.Boundary +
-          " is not in pamtk's model (NOBOUND, RESISTANCE, RCR, PRESSURE)");
+          " is not in pamtk's model (NOBOUND, RESISTANCE, RCR, CORONARY, PRESSURE)");
     }
     net.Vessels.push_back(v);
 
@@ -1024,6 +1048,29 @@ Deck FromNetwork(const Network& net, const DeckWriteOptions& o, std::vector<std:
         ": junction resistances, losses or a friction factor have no svOneDSolver card other "
         "than STENOSIS, which pamtk does not write");
     const NodeCondition& c = net.Nodes[v.EndNode];
+    if (c.Kind == NodeKind::OutletCoronary)
+    {
+      if (c.VenousPressure != 0.0)
+        throw DeckError("vessel " + std::to_string(k) + ": a coronary outlet's venous pressure " +
+          Num(c.VenousPressure) + " Pa: svOneDSolver's CORONARY ends its veins at 0");
+      const PeriodicTable& pim = c.Table;
+      if (pim.Period > 0.0 && std::abs(pim.Period - pim.Times.back()) > 1e-12 * pim.Period)
+        throw DeckError("vessel " + std::to_string(k) +
+          ": svOneDSolver repeats a coronary outlet's intramyocardial pressure with its last "
+          "time; this one's period differs");
+      DataTable t{ "OUT" + std::to_string(k), "LIST", {}, {}, 0 };
+      t.Times.assign(6, -1.0);
+      t.Values = { c.R1 / Resistance, c.R2 / Resistance, c.C / Compliance, c.C2 / Compliance,
+        c.R3 / Resistance, 0.0 };
+      for (std::size_t i = 0; i < pim.Times.size(); ++i)
+      {
+        t.Times.push_back(pim.Times[i]);
+        t.Values.push_back(pim.Values[i] / DynPerCm2);
+      }
+      s.Boundary = "CORONARY";
+      s.Table = t.Name;
+      d.Tables.push_back(t);
+    }
     if (c.Kind == NodeKind::OutletResistance || c.Kind == NodeKind::OutletWindkessel)
     {
       DataTable t{ "OUT" + std::to_string(k), "LIST", {}, {}, 0 };

@@ -149,7 +149,7 @@ struct DeckModel
 /// The deck as a network: a vessel per SEGMENT (its nodes the deck's elements + 1), a junction
 /// per JOINT, the inlet where a segment starts in no JOINT, an outlet where one ends in none.
 /// Throws DeckError naming the card, the line and the keyword for what
-/// the model cannot represent: CORONARY outlets, the BRANCH_* minor losses, an inlet type other
+/// the model cannot represent: the BRANCH_* minor losses, an inlet type other
 /// than FLOW or PRESSURE_WAVE, a time-varying outlet value, materials of different blood
 /// (density, viscosity, profile exponent) or reference pressure, a segment with no material,
 /// table or node of that name, a network with other than one inlet.
