@@ -104,7 +104,8 @@ target_link_libraries(pamtkSvOneDDeckTests PRIVATE pamtkHemodynamicsCore GTest::
 target_compile_definitions(pamtkSvOneDDeckTests PRIVATE
   PAMTK_SVONED_CASES="${PAMTK_SHARED_DIR}/data/hemodynamics/svonedsolver/cases"
   PAMTK_SVONED_REFERENCE="${PAMTK_SHARED_DIR}/data/hemodynamics/svonedsolver/reference")
-pamtk_discover_tests(pamtkSvOneDDeckTests core "SvOneDDecks.BifurcationPressureOutlets")
+pamtk_discover_tests(pamtkSvOneDDeckTests core
+  "SvOneDDecks.BifurcationPressureOutlets:SvOneDDecks.AortoFemoralWindkesselsImplicitUntilPeriodic")
 set(PAMTK_ICRP_UNPACKED "${PAMTK_TEST_OUTPUT_DIR}/icrp110")
 set(PAMTK_ICRP_DIR "${PAMTK_ICRP_UNPACKED}/ICRPdata/ICRP110_g4dat")
 set(PAMTK_ICRP_DIR "${PAMTK_ICRP_DIR}" PARENT_SCOPE) # for Examples/

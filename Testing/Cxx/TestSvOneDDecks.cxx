@@ -349,6 +349,29 @@ TEST(SvOneDDecks, EveryShippedDeckReads)
   EXPECT_NEAR(aorta.EndTime, 4.8, 1e-12);
 }
 
+TEST(SvOneDDecks, AortoFemoralWindkesselsImplicitUntilPeriodic)
+{
+  // 14_AortoFem_Pulse_RCR until periodic (10 cycles of 0.8 s at 1 ms, about 45 s: a long
+  // test): inflow = outflow over the last cycle within 0.1% (measured 1.3e-6), pressures at
+  // every segment end in the physiological range (measured 66.5 - 134.6 mmHg).
+  sv::DeckModel model = sv::ToNetwork(sv::ReadDeckFile(Cases + "/14_AortoFem_Pulse_RCR.in"));
+  model.UntilPeriodic = true;
+  const DeckRun run = RunModel(model, true);
+  const double in = run.Result.InflowVolume, out = run.Result.OutflowVolume;
+  const double mmHg = 133.322;
+  double lo = 1e300, hi = -1e300;
+  for (const auto& ends : run.Result.Statistics)
+    for (const sv::EndStatistics& e : ends)
+      lo = std::min(lo, e.PressureMin), hi = std::max(hi, e.PressureMax);
+  std::cout << "14_AortoFem_Pulse_RCR implicit until periodic: " << run.Result.Times.back()
+            << " s, change " << run.Result.PeriodicChange << ", (in - out) / in " << (in - out) / in
+            << ", pressures " << lo / mmHg << " - " << hi / mmHg << " mmHg\n";
+  EXPECT_LT(run.Result.PeriodicChange, model.PeriodicTolerance);
+  EXPECT_LT(std::abs(in - out) / in, 1e-3);
+  EXPECT_GT(lo / mmHg, 40.0);
+  EXPECT_LT(hi / mmHg, 180.0);
+}
+
 TEST(SvOneDDecks, CoronaryDeckImplicitUntilPeriodic)
 {
   // The left coronary tree (86 segments; a pressure-wave inlet, 6 CORONARY outlets: Ra, Ram,
