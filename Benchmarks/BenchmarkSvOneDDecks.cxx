@@ -65,6 +65,9 @@ int main(int argc, char** argv)
       argv[1], implicit ? "implicit" : "explicit", model.Net.Vessels.size(), r.Times.back(),
       model.EndTime, r.Steps, double(r.NodeUpdates), wall, double(r.NodeUpdates) / wall,
       wall / r.Times.back());
+    if (implicit)
+      std::printf("  implicit: dt %.3g s, theta %.3g, %.3f Newton iterations per step\n",
+        options.TimeStep, options.Theta, double(solver.ImplicitIterations()) / double(r.Steps));
     std::printf("  %s: inflow %.8g, outflow %.8g (in - out) / in = %.3g; simulated %.3f s%s\n",
       model.Steady ? "steady, final flows [m^3/s]" : "last cycle's volumes [m^3]", r.InflowVolume,
       r.OutflowVolume, (r.InflowVolume - r.OutflowVolume) / r.InflowVolume, r.Times.back(),

@@ -553,6 +553,7 @@ double NetworkSolver::Step(double maxDt)
       throw SimulationError("no positive time step at t = " + std::to_string(this->T) + " s");
     this->Implicit->Advance(this->T, dt, this->States, this->Pc, this->Pc2,
       this->Options.ImplicitTolerance, this->Options.NewtonIterations);
+    this->NewtonCount += this->Implicit->Iterations();
     this->T += dt;
     // The junctions' mass balance as the explicit step measures it (Newton leaves its tolerance).
     this->JunctionImbalance = 0.0;

@@ -87,6 +87,8 @@ public:
   /// characteristic relations is 1e-16 S c). The implicit scheme: the same measure of its
   /// Newton-solved junctions.
   double WorstJunctionImbalance() const { return this->JunctionImbalance; }
+  /// The implicit scheme's Newton iterations over every step so far (0 for the explicit one).
+  long ImplicitIterations() const { return this->NewtonCount; }
   /// The wall law at a node of a vessel.
   const WallLaw& Wall(int vessel, int node) const { return this->Walls[vessel][node]; }
   /// Windkessel capacitor pressure of a node, or a coronary bed's Ca (capacitor 0) and Cim
@@ -131,6 +133,7 @@ private:
   std::vector<double> Pc2; // a coronary bed's Cim node pressure
   double JunctionImbalance = 0.0;
   std::unique_ptr<ImplicitNetworkScheme> Implicit; // the implicit scheme, or null
+  long NewtonCount = 0;
   std::vector<VesselState> Next;      // the state being computed (kept to reuse its buffers)
   std::vector<EndRelation> Relations; // the end relations at one node (reused)
   struct NodeValues // per vessel and node this step: momentum flux, wave speed, friction
