@@ -19,9 +19,10 @@
  * 9.12) or the beta law p = p_ext + beta (sqrt(S~) - 1). Junctions: (9.9) p_k - p_node =
  * eps_k R_k S_k u_k and (9.10) sum eps_k S_k u_k = 0 with the compatibility condition of each
  * vessel's outgoing characteristic, solved by Newton; JunctionPressure TOTAL_PRESSURE matches
- * p_k + rho u_k^2 / 2 instead of p_k. Time stepping: the explicit hybrid scheme
- * of pamtk::hemo::NetworkSolver (second-order Lax-Wendroff where smooth, first-order monotone
- * where it would create a new extremum), dt from the CFL condition.
+ * p_k + rho u_k^2 / 2 instead of p_k. Time stepping (TimeScheme): for a graph by default the
+ * explicit hybrid scheme of pamtk::hemo::NetworkSolver (second-order Lax-Wendroff where smooth,
+ * first-order monotone where it would create a new extremum), dt from the CFL condition; or the
+ * implicit box scheme (pamtk::hemo::ImplicitNetworkScheme) at ImplicitTimeStep.
  *
  * Vessel parameters from the input's cell data, each optional:
  * - `Length` [input units] (else the polyline's arc length);
