@@ -349,6 +349,24 @@ void ImplicitNetworkScheme::Advance(double t, double dt, std::vector<VesselState
       this->X[this->Capacitor2[n]] = pc2[n];
   }
   this->Old = this->X;
+  // Newton starts from the linear extrapolation of the last two states when the last step had
+  // the same length and ended where this one starts (about one iteration fewer per step), else
+  // from the old state; and from the old state wherever the extrapolation is not positive.
+  const bool extrapolate = this->Previous.size() == this->X.size() &&
+    std::abs(this->PreviousStep - dt) <= 1e-12 * dt &&
+    std::abs(this->PreviousEnd - t) <= 1e-12 * dt;
+  if (extrapolate)
+  {
+    std::vector<double> guess(this->X.size());
+    bool positive = true;
+    for (std::size_t i = 0; i < guess.size(); ++i)
+      guess[i] = 2.0 * this->Old[i] - this->Previous[i];
+    for (std::size_t k = 0; k < net.Vessels.size() && positive; ++k)
+      for (int i = 0; i <= net.Vessels[k].Cells; ++i)
+        positive = positive && guess[std::size_t(this->Offset[k] + 2 * i)] > 0.0;
+    if (positive)
+      this->X.swap(guess);
+  }
 
   // The old time's space terms, (1 - theta) x theirs, per cell; the capacitors' old inflow.
   const double th = 1.0 - this->Theta;
@@ -471,5 +489,8 @@ void ImplicitNetworkScheme::Advance(double t, double dt, std::vector<VesselState
     if (this->Capacitor2[n] >= 0)
       pc2[n] = this->X[this->Capacitor2[n]];
   }
+  this->Previous.swap(this->Old);
+  this->PreviousStep = dt;
+  this->PreviousEnd = t + dt;
 }
 }

@@ -67,12 +67,14 @@ private:
   std::vector<int> Capacitor;  // per node: the unknown of its (first) capacitor pressure, or -1
   std::vector<int> Capacitor2; // per node: a coronary bed's Cim node pressure, or -1
   int Unknowns = 0, Cells = 0;
-  std::vector<double> X, Old, F, Delta;     // new and old unknowns, residual, Newton update
-  std::vector<double> OldFlux;              // per cell: the old space terms (continuity, flow)
-  std::vector<double> OldCapacitor;         // per node: the old flow into the (first) capacitor
-  std::vector<double> OldCapacitor2;        // per node: the old flow into a coronary Cim
-  std::vector<std::pair<int, int>> Pattern; // (row, column) of every Jacobian entry, in order
-  std::vector<int> Slot;                    // each entry's place in the matrix's values
+  std::vector<double> X, Old, F, Delta;         // new and old unknowns, residual, Newton update
+  std::vector<double> Previous;                 // the unknowns a step before Old (the predictor's)
+  double PreviousStep = 0.0, PreviousEnd = 0.0; // that step's length and end time
+  std::vector<double> OldFlux;                  // per cell: the old space terms (continuity, flow)
+  std::vector<double> OldCapacitor;             // per node: the old flow into the (first) capacitor
+  std::vector<double> OldCapacitor2;            // per node: the old flow into a coronary Cim
+  std::vector<std::pair<int, int>> Pattern;     // (row, column) of every Jacobian entry, in order
+  std::vector<int> Slot;                        // each entry's place in the matrix's values
   std::unique_ptr<Solver> LU;
   int LastIterations = 0;
 };
