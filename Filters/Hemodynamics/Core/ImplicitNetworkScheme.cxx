@@ -15,7 +15,7 @@ namespace pamtk::hemo
 // SuiteSparse's KLU (sparse LU for circuit-like matrices: block triangular form, AMD ordering):
 // analysed once, factored with pivoting once, then refactored on the same pivots (again with
 // pivoting when the refactored pivots are poor). Eigen's SparseLU, refactored in full each
-// Newton iteration, took 3.3x as long on 12_AortoFem_Pulse_R (Benchmarks/README.md).
+// Newton iteration, took 7.7x as long on 12_AortoFem_Pulse_R (Benchmarks/README.md).
 struct ImplicitNetworkScheme::Solver
 {
   Eigen::SparseMatrix<double> A; // compressed columns: KLU's layout

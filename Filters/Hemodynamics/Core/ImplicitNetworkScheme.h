@@ -7,7 +7,8 @@
 // differences and weighted theta (new) and 1 - theta (old) in space differences; the nodes'
 // conditions hold at the new time: junctions (9.9, 9.10), inlets, outlets, Windkessels and
 // coronary beds (their capacitors weighted theta as the cells). The nonlinear system of a step is
-// solved by Newton's method on its sparse Jacobian (Eigen's SparseLU, the pattern analysed once).
+// solved by Newton's method on its sparse Jacobian (SuiteSparse's KLU, the pattern analysed
+// once), starting from the linear extrapolation of the last two states.
 //
 // Properties: no CFL limit (the step is the user's: accuracy, not stability); mass is conserved
 // exactly (the cells' continuity equations add up to the change of the trapezoidal volume =
@@ -50,7 +51,7 @@ public:
   int Iterations() const { return this->LastIterations; }
 
 private:
-  struct Solver; // Eigen's SparseLU, kept out of this header
+  struct Solver; // the Jacobian and its KLU factors, kept out of this header
   struct End     // a vessel end at a node
   {
     int Vessel;
