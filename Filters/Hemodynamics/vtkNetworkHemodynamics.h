@@ -278,8 +278,10 @@ public:
    * EXPLICIT. EXPLICIT: the hybrid Lax-Wendroff / Rusanov scheme, its step Courant x the CFL
    * step of the shortest cell. IMPLICIT: the box scheme (pamtk::hemo::ImplicitNetworkScheme:
    * no stability limit, mass conserved exactly), its step ImplicitTimeStep [s] (0: the deck's dt,
-   * or 1 ms for a graph) and time weight ImplicitTheta (0.55 default; 0.5: second order,
-   * undamped); it has no reflection outlets (an error: use resistance or Windkessel outlets).
+   * or 1 ms for a graph; the steps also end at every saved sample, so a step longer than the
+   * sampling interval is cut to it) and time weight ImplicitTheta (0.55 default; 0.5: second
+   * order, undamped); it has no reflection outlets (an error: use resistance or Windkessel
+   * outlets).
    */
   enum TimeSchemes
   {
