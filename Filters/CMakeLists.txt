@@ -164,7 +164,7 @@ pamtk_add_core(pamtkBioimpedanceCore SOURCES Bioimpedance/Core/TissueProperties.
   Bioimpedance/Core/ProcessGroup.cxx Bioimpedance/Core/DistributedRows.cxx
   Bioimpedance/Core/MeshPartition.cxx
   INCLUDE_DIRS "${CMAKE_CURRENT_SOURCE_DIR}/Bioimpedance/Core"
-  PRIVATE_LINK Eigen3::Eigen TBB::tbb "${HYPRE_LIBRARY}" "${METIS_LIBRARY}" MPI::MPI_C
+  PRIVATE_LINK Eigen3::Eigen TBB::tbb "${HYPRE_LIBRARY}" "${METIS_LIBRARY}" MPI::MPI_C CGAL::CGAL
   PRIVATE_INCLUDE_DIRS "${HYPRE_INCLUDE_DIR}" "${METIS_INCLUDE_DIR}"
   # The C API only (Open MPI's mpi.h would pull in its deprecated C++ bindings otherwise).
   DEFINITIONS OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX)

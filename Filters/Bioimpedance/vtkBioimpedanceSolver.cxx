@@ -482,9 +482,11 @@ int vtkBioimpedanceSolver::RequestData(
     options.Contact = bio::ContactImpedances(
       int(electrodes.size()), this->ContactImpedance, this->ElectrodeContact);
     const auto progress = [this](double f) { this->UpdateProgress(f); };
-    result = this->Distributed ? bio::RunSweepInFrequencyGroups(mesh, electrodes, materials,
-                                   options, this->FrequencyGroups, progress)
-                               : bio::RunSweep(mesh, electrodes, materials, options, progress);
+    // The mesh's points and tets go to the solver (not copied).
+    result = this->Distributed
+      ? bio::RunSweepInFrequencyGroups(
+          std::move(mesh), electrodes, materials, options, this->FrequencyGroups, progress)
+      : bio::RunSweep(std::move(mesh), electrodes, materials, options, progress);
   }
   catch (const std::exception& e)
   {

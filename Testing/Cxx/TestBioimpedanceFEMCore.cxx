@@ -15,7 +15,9 @@
 #include <functional>
 #include <iostream>
 #include <map>
+#include <numeric>
 #include <optional>
+#include <random>
 
 using namespace pamtk::bioimpedance;
 
@@ -826,6 +828,82 @@ TEST(DistributedSolve, PartitionsAreEqualWithFewTetsAcross)
       EXPECT_LE(*high, 1.04 * int(m.Points.size()) / 3.0);
     EXPECT_GT(*low, 0);
     EXPECT_GT(across, 0);
+  }
+}
+
+TEST(DistributedSolve, HilbertOrderKeepsNeighboursClose)
+{
+  // A 16 x 16 x 16 grid of points numbered at random: along the Hilbert curve consecutive
+  // points are grid neighbours (16 is a power of two and the median policy halves it exactly),
+  // where the random numbering puts them about 8 spacings apart.
+  const int side = 16;
+  std::vector<std::array<double, 3>> points;
+  for (int i = 0; i < side; ++i)
+    for (int j = 0; j < side; ++j)
+      for (int k = 0; k < side; ++k)
+        points.push_back({ 0.001 * i, 0.001 * j, 0.001 * k });
+  std::vector<int> shuffled(points.size());
+  std::iota(shuffled.begin(), shuffled.end(), 0);
+  std::mt19937 random(7);
+  std::shuffle(shuffled.begin(), shuffled.end(), random);
+  std::vector<std::array<double, 3>> numbered(points.size());
+  for (std::size_t p = 0; p < points.size(); ++p)
+    numbered[std::size_t(shuffled[p])] = points[p];
+  auto meanStep = [&](const std::vector<int>& order)
+  {
+    double sum = 0.0;
+    for (std::size_t k = 1; k < order.size(); ++k)
+    {
+      const auto& a = numbered[std::size_t(order[k - 1])];
+      const auto& b = numbered[std::size_t(order[k])];
+      sum +=
+        std::sqrt(std::pow(a[0] - b[0], 2) + std::pow(a[1] - b[1], 2) + std::pow(a[2] - b[2], 2));
+    }
+    return sum / double(order.size() - 1) / 0.001;
+  };
+  std::vector<int> order(points.size());
+  std::iota(order.begin(), order.end(), 0);
+  const double before = meanStep(order);
+  SortAlongHilbertCurve(numbered, order.data(), order.data() + order.size());
+  const double after = meanStep(order);
+  std::cout << "mean step between consecutive points: " << before << " spacings by id, " << after
+            << " along the Hilbert curve" << std::endl;
+  EXPECT_GT(before, 5.0);
+  EXPECT_NEAR(after, 1.0, 1e-9);
+  std::vector<int> sorted = order;
+  std::sort(sorted.begin(), sorted.end());
+  for (std::size_t k = 0; k < sorted.size(); ++k)
+    ASSERT_EQ(sorted[k], int(k)); // a permutation of the ids
+}
+
+TEST(DistributedSolve, BlocksSplitEvenlyAndGatherOnEveryRank)
+{
+  const auto world = ProcessGroup::World();
+  for (std::size_t n : { std::size_t(0), std::size_t(2), std::size_t(10), std::size_t(100003) })
+  {
+    EXPECT_EQ(world->BlockBegin(n, 0), 0u);
+    EXPECT_EQ(world->BlockBegin(n, world->Size()), n);
+    for (int r = 0; r < world->Size(); ++r)
+    {
+      const std::size_t size = world->BlockBegin(n, r + 1) - world->BlockBegin(n, r);
+      EXPECT_LE(size, n / std::size_t(world->Size()) + 1);
+      EXPECT_GE(size, n / std::size_t(world->Size()));
+    }
+    // Each rank fills its block; after the gather every rank holds every block.
+    std::vector<std::array<double, 3>> values(n, { -1.0, -1.0, -1.0 });
+    for (std::size_t i = world->BlockBegin(n, world->Rank());
+         i < world->BlockBegin(n, world->Rank() + 1); ++i)
+      values[i] = { double(i), 2.0 * double(i), double(world->Rank()) };
+    world->GatherBlocks(values);
+    int rank = 0;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      while (i >= world->BlockBegin(n, rank + 1))
+        ++rank;
+      ASSERT_EQ(values[i][0], double(i));
+      ASSERT_EQ(values[i][1], 2.0 * double(i));
+      ASSERT_EQ(values[i][2], double(rank));
+    }
   }
 }
 

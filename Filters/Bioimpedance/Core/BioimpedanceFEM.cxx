@@ -428,8 +428,12 @@ double RoundingFloor(const Product& K, const std::vector<Complex>& u, double fNo
   return std::numeric_limits<double>::epsilon() * (K.AbsoluteProductNorm(u) + fNorm) / fNorm;
 }
 
-/// Restarted GMRES (right preconditioned, flexible form: the preconditioned vectors are kept)
-/// on the real block form of K u = f, stored as complex vectors. u holds the initial guess.
+/// Restarted GMRES, right preconditioned, on the real block form of K u = f, stored as complex
+/// vectors. u holds the initial guess. PRESB is a fixed linear operator (its V-cycles start from
+/// zero), so only the Arnoldi basis V is kept and each restart adds M^-1 (V y) to u: one
+/// preconditioning more per restart, where the flexible form keeps every M^-1 v as well (on the
+/// paper body on two ranks 185 MB per rank, whose first touch costs about 1.4 s per GB on the
+/// reference machine: Benchmarks/README.md).
 KrylovResult PresbGmres(const Product& K, const AlgebraicMultigrid& amg,
   const std::vector<Complex>& f, std::vector<Complex>& u, double tolerance, int maxIterations,
   int restart)
@@ -452,7 +456,8 @@ KrylovResult PresbGmres(const Product& K, const AlgebraicMultigrid& amg,
   result.Converged = result.Residual <= tolerance;
   double estimate = result.Residual;
   const int m = std::max(1, restart);
-  std::vector<std::vector<Complex>> V, Z;
+  std::vector<std::vector<Complex>> V;
+  std::vector<Complex> z = LargeVector<Complex>(n);
   Eigen::MatrixXd H = Eigen::MatrixXd::Zero(m + 1, m);
   std::vector<double> cs(static_cast<std::size_t>(m)), sn(static_cast<std::size_t>(m));
   while (!result.Converged && result.Iterations < maxIterations)
@@ -460,15 +465,13 @@ KrylovResult PresbGmres(const Product& K, const AlgebraicMultigrid& amg,
     V.clear();
     V.push_back(LargeVector<Complex>(n));
     ForEach(n, [&](std::size_t i) { V[0][i] = r[i] / beta; });
-    Z.clear();
     Eigen::VectorXd g = Eigen::VectorXd::Zero(m + 1);
     g[0] = beta;
     int j = 0;
     for (; j < m && result.Iterations < maxIterations; ++j)
     {
-      Z.push_back(LargeVector<Complex>(n));
-      PresbPrecondition(amg, K, V[std::size_t(j)], Z.back(), a, t, s);
-      K(Z.back(), w);
+      PresbPrecondition(amg, K, V[std::size_t(j)], z, a, t, s);
+      K(z, w);
       ++result.Iterations;
       // Classical Gram-Schmidt, a second pass only when the first cancelled most of w (the
       // criterion of Daniel, Gragg, Kaufman & Stewart 1976).
@@ -510,9 +513,12 @@ KrylovResult PresbGmres(const Product& K, const AlgebraicMultigrid& amg,
       V.push_back(LargeVector<Complex>(n));
       ForEach(n, [&](std::size_t q) { V.back()[q] = w[q] / next; });
     }
-    // u += Z y with H y = g (upper triangular j x j).
+    // u += M^-1 (V y) with H y = g (upper triangular j x j); r is free until the residual.
     const Eigen::VectorXd y = H.topLeftCorner(j, j).triangularView<Eigen::Upper>().solve(g.head(j));
-    AddCombination(u, Z, y);
+    ForEach(n, [&](std::size_t i) { r[i] = 0.0; });
+    AddCombination(r, V, y);
+    PresbPrecondition(amg, K, r, z, a, t, s);
+    ForEach(n, [&](std::size_t i) { u[i] += z[i]; });
     H.setZero();
     beta = trueResidual();
     result.Residual = beta / fNorm;
@@ -556,9 +562,28 @@ ConductorSystem::ConductorSystem(std::vector<std::array<double, 3>> points,
     group.ThrowLowestFailure(failure, false);
     group.Broadcast(part, 0);
   }
+  // The global rows: the parts one after the other, each part's points along a Hilbert curve
+  // (each rank orders its part, then every rank gets every part's order). rowPoints[row] is the
+  // row's point.
+  std::vector<int> partStart(std::size_t(ranks) + 1, 0);
   for (int p = 0; p < n; ++p)
-    if (part[std::size_t(p)] == rank)
-      this->OwnedPoints.push_back(p);
+    ++partStart[std::size_t(part[std::size_t(p)]) + 1];
+  std::partial_sum(partStart.begin(), partStart.end(), partStart.begin());
+  std::vector<int> rowPoints = LargeVector<int>(std::size_t(n));
+  {
+    std::vector<int> next(partStart.begin(), partStart.end() - 1);
+    for (int p = 0; p < n; ++p)
+      rowPoints[std::size_t(next[std::size_t(part[std::size_t(p)])]++)] = p;
+  }
+  SortAlongHilbertCurve(this->Points, rowPoints.data() + partStart[std::size_t(rank)],
+    rowPoints.data() + partStart[std::size_t(rank) + 1]);
+  for (int r = 0; r < ranks && ranks > 1; ++r)
+    group.Broadcast(rowPoints.data() + partStart[std::size_t(r)],
+      (long long)(partStart[std::size_t(r) + 1] - partStart[std::size_t(r)]) *
+        (long long)sizeof(int),
+      r);
+  this->OwnedPoints.assign(rowPoints.begin() + partStart[std::size_t(rank)],
+    rowPoints.begin() + partStart[std::size_t(rank) + 1]);
   ReserveLarge(this->LocalTets, this->Tets.size()); // untouched room costs no memory
   for (std::size_t t = 0; t < this->Tets.size(); ++t)
     for (int v : this->Tets[t])
@@ -721,22 +746,16 @@ ConductorSystem::ConductorSystem(std::vector<std::array<double, 3>> points,
     if (std::find(this->Tets[t].begin(), this->Tets[t].end(), ground) != this->Tets[t].end())
       this->GroundTets.push_back(int(t));
 
-  // The global rows: each rank's points in increasing order, the ranks one after the other; with
-  // the complete electrode model, row n + e is electrode e's potential (the last rank's), coupled
-  // to its vertices.
+  // The global rows: rowPoints (each rank's points, the ranks one after the other); with the
+  // complete electrode model, row n + e is electrode e's potential (the last rank's), coupled to
+  // its vertices.
   const bool cem = !this->Contact.empty();
-  std::vector<int> offsets(std::size_t(ranks) + 1, 0);
-  for (int p = 0; p < n; ++p)
-    ++offsets[std::size_t(part[std::size_t(p)]) + 1];
-  std::partial_sum(offsets.begin(), offsets.end(), offsets.begin());
+  std::vector<int> offsets = partStart;
   if (cem)
     offsets.back() += ne;
-  this->Permutation.resize(std::size_t(n));
-  {
-    std::vector<int> next(offsets.begin(), offsets.end() - 1);
-    for (int p = 0; p < n; ++p)
-      this->Permutation[std::size_t(p)] = next[std::size_t(part[std::size_t(p)])]++;
-  }
+  AssignLarge(this->Permutation, std::size_t(n));
+  for (int row = 0; row < n; ++row)
+    this->Permutation[std::size_t(rowPoints[std::size_t(row)])] = row;
   const int ownPoints = int(this->OwnedPoints.size());
   const bool holdsElectrodes = cem && rank == ranks - 1;
   // Local indices: the rank's rows (its points, then the electrodes' when it holds them), then
@@ -1007,11 +1026,27 @@ FieldSolution ConductorSystem::Solve(const std::vector<Complex>& conductivity,
   const int ne = this->NumberOfElectrodes();
   if (conductivity.size() != this->Tets.size())
     throw std::invalid_argument("give one conductivity per tet");
-  for (std::size_t t = 0; t < conductivity.size(); ++t)
-    if (!std::isfinite(conductivity[t].real()) || !std::isfinite(conductivity[t].imag()) ||
-      std::abs(conductivity[t]) == 0.0)
-      throw std::invalid_argument("tet " + std::to_string(t) +
-        " has a zero or non-finite conductivity: give every material its properties");
+  const ProcessGroup& group = *this->Group;
+  // The checks of whole-mesh arrays: each rank its block of the tets (BlockBegin), the first
+  // failing tet the group's.
+  const std::size_t blockBegin = group.BlockBegin(this->Tets.size(), group.Rank()),
+                    blockEnd = group.BlockBegin(this->Tets.size(), group.Rank() + 1);
+  const auto firstFailing = [&](auto&& fails)
+  {
+    std::size_t t = blockBegin;
+    while (t < blockEnd && !fails(t))
+      ++t;
+    return std::size_t(group.Min(int(t < blockEnd ? t : this->Tets.size())));
+  };
+  if (const std::size_t t = firstFailing(
+        [&](std::size_t t)
+        {
+          return !std::isfinite(conductivity[t].real()) || !std::isfinite(conductivity[t].imag()) ||
+            std::abs(conductivity[t]) == 0.0;
+        });
+      t < this->Tets.size())
+    throw std::invalid_argument("tet " + std::to_string(t) +
+      " has a zero or non-finite conductivity: give every material its properties");
   if (injection.Source == injection.Sink || injection.Source < 0 || injection.Sink < 0 ||
     injection.Source >= ne || injection.Sink >= ne)
     throw std::invalid_argument("the current must enter and leave by two different electrodes");
@@ -1022,22 +1057,23 @@ FieldSolution ConductorSystem::Solve(const std::vector<Complex>& conductivity,
     if (fibres->Direction.size() != conductivity.size() ||
       fibres->Longitudinal.size() != conductivity.size())
       throw std::invalid_argument("give one fibre direction and longitudinal conductivity per tet");
-    for (std::size_t t = 0; t < conductivity.size(); ++t)
-    {
-      const auto& d = fibres->Direction[t];
-      const double length = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
-      const Complex l = fibres->Longitudinal[t];
-      if (length != 0.0 &&
-        (std::abs(length - 1.0) > 1e-6 || !std::isfinite(l.real()) || !std::isfinite(l.imag()) ||
-          std::abs(l) == 0.0))
-        throw std::invalid_argument("tet " + std::to_string(t) +
-          " has a fibre direction that is not a unit vector or a zero or non-finite "
-          "longitudinal conductivity");
-    }
+    if (const std::size_t t = firstFailing(
+          [&](std::size_t t)
+          {
+            const auto& d = fibres->Direction[t];
+            const double length = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+            const Complex l = fibres->Longitudinal[t];
+            return length != 0.0 &&
+              (std::abs(length - 1.0) > 1e-6 || !std::isfinite(l.real()) ||
+                !std::isfinite(l.imag()) || std::abs(l) == 0.0);
+          });
+        t < this->Tets.size())
+      throw std::invalid_argument("tet " + std::to_string(t) +
+        " has a fibre direction that is not a unit vector or a zero or non-finite "
+        "longitudinal conductivity");
   }
   if (initial && initial->size() != std::size_t(n))
     throw std::invalid_argument("the initial potential needs one value per point");
-  const ProcessGroup& group = *this->Group;
   const int unknowns = this->Pattern.Size; // the rank's rows
   const int ownPoints = int(this->OwnedPoints.size());
   const bool cem = !this->Contact.empty();
@@ -1166,11 +1202,14 @@ FieldSolution ConductorSystem::Solve(const std::vector<Complex>& conductivity,
   // It is used with a multigrid built for this solve's W + T: with one kept from other
   // conductivities GMRES-PRESB's iterations grow faster than COCG's (on the body's sweep up to
   // 88 against COCG's 45), so reused multigrids go with COCG.
-  bool presb = options.Method == KrylovMethod::PresbGmres && build;
-  for (std::size_t t = 0; presb && t < conductivity.size(); ++t)
-    presb = conductivity[t].imag() >= 0.0 &&
-      (!fibres || fibres->Direction[t] == std::array<double, 3>{} ||
-        fibres->Longitudinal[t].imag() >= 0.0);
+  const bool presb = options.Method == KrylovMethod::PresbGmres && build &&
+    firstFailing(
+      [&](std::size_t t)
+      {
+        return conductivity[t].imag() < 0.0 ||
+          (fibres && fibres->Direction[t] != std::array<double, 3>{} &&
+            fibres->Longitudinal[t].imag() < 0.0);
+      }) == this->Tets.size();
   s.Method = presb ? KrylovMethod::PresbGmres : KrylovMethod::Cocg;
   const KrylovResult krylov = presb
     ? PresbGmres(
@@ -1226,17 +1265,9 @@ FieldSolution ConductorSystem::Solve(const std::vector<Complex>& conductivity,
   s.ElectrodePotential.assign(std::size_t(ne), 0.0);
   for (int e = 0; e < ne && cem; ++e)
     s.ElectrodePotential[std::size_t(e)] = all[std::size_t(n + e)];
-  if (group.Alone())
-  {
-    all.resize(std::size_t(n));
-    s.Potential = std::move(all);
-  }
-  else
-  {
-    AssignLarge(s.Potential, std::size_t(n));
-    ForEach(std::size_t(n),
-      [&](std::size_t p) { s.Potential[p] = all[std::size_t(this->Permutation[p])]; });
-  }
+  AssignLarge(s.Potential, std::size_t(n));
+  ForEach(std::size_t(n),
+    [&](std::size_t p) { s.Potential[p] = all[std::size_t(this->Permutation[p])]; });
   for (int e = 0; e < ne && !cem; ++e)
     for (const Weight& w : this->Weights[std::size_t(e)])
       s.ElectrodePotential[std::size_t(e)] += w.Share * s.Potential[std::size_t(w.Vertex)];
@@ -1267,10 +1298,16 @@ FieldSolution ConductorSystem::Solve(const std::vector<Complex>& conductivity,
     }
     return J;
   };
-  // Every rank computes the whole field from the gathered potential: spreading it over the ranks
-  // and gathering it took 0.15 GB more per rank on the paper body and no measurable time.
+  // Each rank computes its block of the tets from the gathered potential, then the blocks are
+  // gathered (on the paper body on two ranks 0.27 s for the whole field on each rank, against
+  // 0.13 s on one rank's two threads).
   AssignLarge(s.Current, options.CurrentDensity ? this->Tets.size() : 0);
-  ForEach(s.Current.size(), [&](std::size_t t) { s.Current[t] = current(t); });
+  if (!s.Current.empty())
+  {
+    ForEach(blockEnd - blockBegin,
+      [&](std::size_t i) { s.Current[blockBegin + i] = current(blockBegin + i); });
+    group.GatherBlocks(s.Current);
+  }
   Eigen::Matrix<double, 4, 3> grad;
   // The current through the ground: its row of the unconstrained K times U.
   Complex groundCurrent = 0.0;

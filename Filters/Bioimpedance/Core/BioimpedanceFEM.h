@@ -183,8 +183,8 @@ private:
   std::vector<int> GroundTets;
   std::shared_ptr<const ProcessGroup> Group;
   std::unique_ptr<DistributedRows> Layout; ///< the ranks' rows of K
-  std::vector<int> Permutation;            ///< point -> its global row (one rank: the identity)
-  std::vector<int> OwnedPoints;            ///< the points of the rank's rows, in row order
+  std::vector<int> Permutation;    ///< point -> its global row (each part along a Hilbert curve)
+  std::vector<int> OwnedPoints;    ///< the points of the rank's rows, in row order
   std::vector<int> LocalIndex;     ///< point -> local index (own rows, then ghosts; -1: neither)
   std::vector<int> ElectrodeIndex; ///< complete electrode model: electrode -> local index
   std::vector<int> LocalTets;      ///< the tets with a point of the rank's rows

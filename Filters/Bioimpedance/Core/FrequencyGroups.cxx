@@ -55,13 +55,13 @@ std::string FirstErrorOnAnyRank(const std::string& error)
     failure.Message;
 }
 
-SweepResult RunSweepInFrequencyGroups(const TetMesh& mesh, const std::vector<Electrode>& electrodes,
+SweepResult RunSweepInFrequencyGroups(TetMesh mesh, const std::vector<Electrode>& electrodes,
   const std::map<int, MaterialProperty>& materials, const SweepOptions& options, int groups,
   const std::function<void(double)>& progress)
 {
   const auto [rank, size] = WorldRankAndSize();
   if (size == 1)
-    return RunSweep(mesh, electrodes, materials, options, progress);
+    return RunSweep(std::move(mesh), electrodes, materials, options, progress);
   groups = std::max(groups, 1);
   // Every rank holds the same input, so every rank throws these alike.
   if (size % groups != 0)
@@ -91,7 +91,7 @@ SweepResult RunSweepInFrequencyGroups(const TetMesh& mesh, const std::vector<Ele
   {
     SweepOptions all = options;
     all.Group = ProcessGroup::World();
-    return RunSweep(mesh, electrodes, materials, all, progress);
+    return RunSweep(std::move(mesh), electrodes, materials, all, progress);
   }
   // Group c (ranks c x perGroup ...) solves the c-th contiguous block; the group holding
   // FieldFrequency keeps its fields, and its first rank passes them on.
@@ -110,7 +110,8 @@ SweepResult RunSweepInFrequencyGroups(const TetMesh& mesh, const std::vector<Ele
   SweepResult mine;
   const auto world = ProcessGroup::World();
   world->ThrowLowestFailure(
-    Failure::Of([&] { mine = RunSweep(mesh, electrodes, materials, local, progress); }), true);
+    Failure::Of([&] { mine = RunSweep(std::move(mesh), electrodes, materials, local, progress); }),
+    true);
 
   // The rows of every block from its group's first rank, in rank (so frequency) order.
   SweepResult result;

@@ -28,7 +28,8 @@ std::string FirstErrorOnAnyRank(const std::string& error);
 /// of ranks, for ranks holding different meshes (e.g. pvbatch's pieces), and for more groups
 /// than frequencies; when a group's sweep fails, every rank throws the error of the lowest
 /// failing rank (the same type), after leaving the collective calls together.
-SweepResult RunSweepInFrequencyGroups(const TetMesh& mesh, const std::vector<Electrode>& electrodes,
+/// The mesh's points and tets become the solver's, as in RunSweep.
+SweepResult RunSweepInFrequencyGroups(TetMesh mesh, const std::vector<Electrode>& electrodes,
   const std::map<int, MaterialProperty>& materials, const SweepOptions& options, int groups,
   const std::function<void(double)>& progress = {});
 }

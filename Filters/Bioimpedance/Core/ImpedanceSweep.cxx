@@ -251,7 +251,7 @@ void CheckSweep(const SweepOptions& o, int electrodes, std::vector<std::pair<int
 }
 }
 
-SweepResult RunSweep(const TetMesh& mesh, const std::vector<Electrode>& electrodes,
+SweepResult RunSweep(TetMesh mesh, const std::vector<Electrode>& electrodes,
   const std::map<int, MaterialProperty>& materials, const SweepOptions& options,
   const std::function<void(double)>& progress)
 {
@@ -292,7 +292,7 @@ SweepResult RunSweep(const TetMesh& mesh, const std::vector<Electrode>& electrod
   std::unique_ptr<ConductorSystem> built;
   try
   {
-    built = std::make_unique<ConductorSystem>(LargeCopy(mesh.Points), LargeCopy(mesh.Tets),
+    built = std::make_unique<ConductorSystem>(std::move(mesh.Points), std::move(mesh.Tets),
       electrodes, options.Ground, options.Contact, options.Group, options.Partition);
   }
   catch (const std::exception& e)

@@ -105,7 +105,9 @@ struct SweepResult
 /// after the set-up and after each frequency. `mesh`: points [m], positively oriented tets,
 /// Materials; `materials`: every label's (ResolveMaterials). Throws std::invalid_argument for bad
 /// input (naming it) and std::runtime_error, prefixed by the frequency, when a solve fails.
-SweepResult RunSweep(const TetMesh& mesh, const std::vector<Electrode>& electrodes,
+/// The mesh's points and tets become the solver's (a caller done with its mesh moves it in:
+/// on the paper body 72 MB per rank not copied).
+SweepResult RunSweep(TetMesh mesh, const std::vector<Electrode>& electrodes,
   const std::map<int, MaterialProperty>& materials, const SweepOptions& options,
   const std::function<void(double)>& progress = {});
 }

@@ -2,6 +2,11 @@
 
 #include <metis.h>
 
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Spatial_sort_traits_adapter_3.h>
+#include <CGAL/hilbert_sort.h>
+#include <CGAL/property_map.h>
+
 #include <algorithm>
 #include <numeric>
 #include <stdexcept>
@@ -11,6 +16,23 @@ namespace pamtk::bioimpedance
 {
 namespace
 {
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+
+/// A point id's point, for CGAL's sort adapter (a readable property map).
+struct PointOfId
+{
+  using key_type = int;
+  using value_type = Kernel::Point_3;
+  using reference = value_type;
+  using category = boost::readable_property_map_tag;
+  const std::vector<std::array<double, 3>>* Points;
+  friend value_type get(const PointOfId& map, int id)
+  {
+    const auto& p = (*map.Points)[std::size_t(id)];
+    return { p[0], p[1], p[2] };
+  }
+};
+
 /// Parts first .. first + count - 1 for the points [begin, end): halved across the longest
 /// extent of their bounding box at the point that gives each half its share of the parts
 /// (ties broken by point id, so the parts are the same on every run).
@@ -99,5 +121,11 @@ std::vector<int> PartitionPoints(const std::vector<std::array<double, 3>>& point
         std::to_string(parts) +
         " without points (the mesh is too small to split): run fewer ranks");
   return part;
+}
+
+void SortAlongHilbertCurve(const std::vector<std::array<double, 3>>& points, int* begin, int* end)
+{
+  CGAL::hilbert_sort(
+    begin, end, CGAL::Spatial_sort_traits_adapter_3<Kernel, PointOfId>(PointOfId{ &points }));
 }
 }

@@ -24,6 +24,14 @@ enum class PartitionMethod
 std::vector<int> PartitionPoints(const std::vector<std::array<double, 3>>& points,
   const std::vector<std::array<int, 4>>& tets, int parts,
   PartitionMethod method = PartitionMethod::CoordinateBisection);
+
+/// The point ids [begin, end) reordered along a Hilbert curve through their coordinates (CGAL's
+/// hilbert_sort, median policy), so that points near each other in space are near each other
+/// in the order: a rank's rows in this order keep a row's columns, and so the entries of x a
+/// product with K reads, close in memory (a mesher's numbering scatters them: on the paper body
+/// the median tet spans 164,000 of the 621,648 point ids). Deterministic: every rank gets the
+/// same order from the same points.
+void SortAlongHilbertCurve(const std::vector<std::array<double, 3>>& points, int* begin, int* end);
 }
 
 #endif

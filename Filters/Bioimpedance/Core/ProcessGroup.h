@@ -8,7 +8,9 @@
 
 #include <mpi.h>
 
+#include <algorithm>
 #include <complex>
+#include <cstddef>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -85,6 +87,23 @@ public:
     values.resize(std::size_t(n));
     this->Broadcast(values.data(), n * static_cast<long long>(sizeof(T)), root);
   }
+  /// The split of n items into consecutive blocks, one per rank in rank order: rank r's items
+  /// are [BlockBegin(n, r), BlockBegin(n, r + 1)).
+  std::size_t BlockBegin(std::size_t n, int rank) const
+  {
+    return n / std::size_t(this->Ranks) * std::size_t(rank) +
+      std::min(n % std::size_t(this->Ranks), std::size_t(rank));
+  }
+  /// Every rank's block of `values` (BlockBegin's split of values.size(), which every rank gives
+  /// alike) to every rank, in place: the work of a whole-mesh array shared by the ranks.
+  template <typename T>
+  void GatherBlocks(std::vector<T>& values) const
+  {
+    static_assert(std::is_trivially_copyable_v<T>);
+    if (this->Ranks > 1)
+      this->GatherBlocks(values.data(), values.size(), sizeof(T));
+  }
+
   /// The lowest rank whose `mine` is set and its failure, on every rank (Size() and none when no
   /// rank failed).
   std::pair<int, Failure> LowestFailure(const Failure& mine) const;
@@ -93,6 +112,7 @@ public:
   void ThrowLowestFailure(const Failure& mine, bool namingRank) const;
 
 private:
+  void GatherBlocks(void* data, std::size_t n, std::size_t bytes) const;
   template <typename T>
   T Extreme(T value, MPI_Datatype type, MPI_Op op) const
   {
