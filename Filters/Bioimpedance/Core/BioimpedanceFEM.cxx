@@ -318,24 +318,6 @@ void PresbPrecondition(const AlgebraicMultigrid& amg, const Product& K,
   ForEach(r.size(), [&](std::size_t i) { z[i] = Complex(s[i], t[i] - s[i]); });
 }
 
-/// The real inner products of the first `count` basis vectors with w, in one pass.
-Eigen::VectorXd Projections(const ProcessGroup& group, const std::vector<std::vector<Complex>>& V,
-  int count, const std::vector<Complex>& w)
-{
-  Eigen::VectorXd h = tbb::parallel_deterministic_reduce(
-    tbb::blocked_range<std::size_t>(0, w.size(), 4096),
-    Eigen::VectorXd(Eigen::VectorXd::Zero(count)),
-    [&](const tbb::blocked_range<std::size_t>& r, Eigen::VectorXd h)
-    {
-      for (int i = 0; i < count; ++i)
-        h[i] += RealDotRange(V[std::size_t(i)], w, r.begin(), r.end());
-      return h;
-    },
-    [](const Eigen::VectorXd& a, const Eigen::VectorXd& b) -> Eigen::VectorXd { return a + b; });
-  group.Sum(h.data(), count);
-  return h;
-}
-
 /// x += sum_i c_i basis_i over the first c.size() basis vectors, a chunk of x at a time (it stays
 /// in cache while each basis vector streams by; every entry takes the terms in the order i = 0,
 /// 1, ...).
@@ -428,12 +410,105 @@ double RoundingFloor(const Product& K, const std::vector<Complex>& u, double fNo
   return std::numeric_limits<double>::epsilon() * (K.AbsoluteProductNorm(u) + fNorm) / fNorm;
 }
 
+/// Both sums over the doubles [begin, end): v . a and v . b, in one read of v.
+void TwoDots(const double* v, const double* a, const double* b, std::size_t begin, std::size_t end,
+  double& va, double& vb)
+{
+  double a0 = 0.0, a1 = 0.0, b0 = 0.0, b1 = 0.0;
+  std::size_t i = begin;
+  for (; i + 2 <= end; i += 2)
+  {
+    a0 += v[i] * a[i];
+    a1 += v[i + 1] * a[i + 1];
+    b0 += v[i] * b[i];
+    b1 += v[i + 1] * b[i + 1];
+  }
+  for (; i < end; ++i)
+  {
+    a0 += v[i] * a[i];
+    b0 += v[i] * b[i];
+  }
+  va += a0 + a1;
+  vb += b0 + b1;
+}
+
+/// The one read of the basis in step j of the Gram-Schmidt with delayed reorthogonalization
+/// below: [V_0 .. V_j] . w (j + 1 values), [V_0 .. V_{j-1}] . V_j (j), V_j . V_j and w . w,
+/// summed over the ranks (one reduction).
+Eigen::VectorXd BasisProducts(const ProcessGroup& group, const std::vector<std::vector<Complex>>& V,
+  int j, const std::vector<Complex>& w)
+{
+  const int count = 2 * j + 3;
+  Eigen::VectorXd x = tbb::parallel_deterministic_reduce(
+    tbb::blocked_range<std::size_t>(0, w.size(), 4096),
+    Eigen::VectorXd(Eigen::VectorXd::Zero(count)),
+    [&](const tbb::blocked_range<std::size_t>& r, Eigen::VectorXd x)
+    {
+      const std::size_t begin = 2 * r.begin(), end = 2 * r.end();
+      const double* last = Doubles(V[std::size_t(j)]);
+      const double* in = Doubles(w);
+      for (int k = 0; k < j; ++k)
+        TwoDots(Doubles(V[std::size_t(k)]), in, last, begin, end, x[k], x[j + 1 + k]);
+      TwoDots(last, in, last, begin, end, x[j], x[2 * j + 1]);
+      x[2 * j + 2] += DotOfDoubles(in, in, begin, end);
+      return x;
+    },
+    [](const Eigen::VectorXd& a, const Eigen::VectorXd& b) -> Eigen::VectorXd { return a + b; });
+  group.Sum(x.data(), count);
+  return x;
+}
+
+/// The one update of the basis in step j: V_j <- (V_j - sum_{k<j} s_k V_k) / rho (its
+/// reorthogonalization), and when `next` is given next <- scale (w - sum_{k<j} d_k V_k -
+/// d_j V_j) with the V_j before its update; a chunk at a time, so each V_k is read once.
+void UpdateBasis(std::vector<std::vector<Complex>>& V, int j, const Eigen::VectorXd& s, double rho,
+  const std::vector<Complex>& w, const Eigen::VectorXd& d, double scale, std::vector<Complex>* next)
+{
+  ForEachChunk(w.size(),
+    [&](std::size_t first, std::size_t last)
+    {
+      const std::size_t begin = 2 * first, end = 2 * last;
+      double* vj = Doubles(V[std::size_t(j)]);
+      double* out = next ? Doubles(*next) : nullptr;
+      const double* in = Doubles(w);
+      if (out)
+        for (std::size_t q = begin; q < end; ++q)
+          out[q] = in[q] - d[j] * vj[q];
+      for (int k = 0; k < j; ++k)
+      {
+        const double* v = Doubles(V[std::size_t(k)]);
+        const double sk = s[k], dk = out ? d[k] : 0.0;
+        for (std::size_t q = begin; q < end; ++q)
+        {
+          vj[q] -= sk * v[q];
+          if (out)
+            out[q] -= dk * v[q];
+        }
+      }
+      if (j > 0)
+        for (std::size_t q = begin; q < end; ++q)
+          vj[q] /= rho;
+      if (out)
+        for (std::size_t q = begin; q < end; ++q)
+          out[q] *= scale;
+    });
+}
+
 /// Restarted GMRES, right preconditioned, on the real block form of K u = f, stored as complex
 /// vectors. u holds the initial guess. PRESB is a fixed linear operator (its V-cycles start from
 /// zero), so only the Arnoldi basis V is kept and each restart adds M^-1 (V y) to u: one
 /// preconditioning more per restart, where the flexible form keeps every M^-1 v as well (on the
 /// paper body on two ranks 185 MB per rank, whose first touch costs about 1.4 s per GB on the
 /// reference machine: Benchmarks/README.md).
+///
+/// The Arnoldi basis is orthogonalized by classical Gram-Schmidt with delayed
+/// reorthogonalization (DCGS2: Bielich, Langou, Thomas, Swirydowicz, Yamazaki & Boman, Parallel
+/// Computing 2022): each new vector is orthogonalized once and normalized by the Pythagorean
+/// norm, and the next step reorthogonalizes it in the same read of the basis that projects the
+/// next vector, correcting the Hessenberg column it entered. Each step reads the basis twice
+/// and reduces once; classical Gram-Schmidt with reorthogonalization (CGS2), which this
+/// replaced, read it four times and reduced five times (its second pass ran at every step on
+/// the paper body: the first left 0.34 of w).
 KrylovResult PresbGmres(const Product& K, const AlgebraicMultigrid& amg,
   const std::vector<Complex>& f, std::vector<Complex>& u, double tolerance, int maxIterations,
   int restart)
@@ -458,8 +533,43 @@ KrylovResult PresbGmres(const Product& K, const AlgebraicMultigrid& amg,
   const int m = std::max(1, restart);
   std::vector<std::vector<Complex>> V;
   std::vector<Complex> z = LargeVector<Complex>(n);
-  Eigen::MatrixXd H = Eigen::MatrixXd::Zero(m + 1, m);
+  // Hessenberg: A V_k = sum_i H(i, k) V_i (A = K M^-1), unrotated (the delayed corrections need
+  // it so); R its columns rotated by the Givens rotations (cs, sn), once each column is final.
+  Eigen::MatrixXd H = Eigen::MatrixXd::Zero(m + 1, m), R = H;
   std::vector<double> cs(static_cast<std::size_t>(m)), sn(static_cast<std::size_t>(m));
+  auto breakdown = [&]
+  {
+    return std::runtime_error("GMRES broke down at iteration " + std::to_string(result.Iterations) +
+      "; the conductivities may be far out of range");
+  };
+  // Column k's rotated form by the rotations of the columns before it (with `low`, H(k + 1, k),
+  // in place of the stored one), and its own rotation.
+  auto rotate = [&](int k, double low, Eigen::VectorXd& column, double& c, double& sine)
+  {
+    column = H.col(k).head(k + 2);
+    column[k + 1] = low;
+    for (int i = 0; i < k; ++i)
+    {
+      const double x = cs[std::size_t(i)] * column[i] + sn[std::size_t(i)] * column[i + 1];
+      column[i + 1] = -sn[std::size_t(i)] * column[i] + cs[std::size_t(i)] * column[i + 1];
+      column[i] = x;
+    }
+    const double d = std::hypot(column[k], column[k + 1]);
+    if (!(d > 0.0) || !std::isfinite(d))
+      throw breakdown();
+    c = column[k] / d;
+    sine = column[k + 1] / d;
+    column[k] = d;
+    column[k + 1] = 0.0;
+  };
+  auto finish = [&](int k, double low, Eigen::VectorXd& g) // column k final: its rotation on g
+  {
+    Eigen::VectorXd column;
+    rotate(k, low, column, cs[std::size_t(k)], sn[std::size_t(k)]);
+    R.col(k).head(k + 2) = column;
+    g[k + 1] = -sn[std::size_t(k)] * g[k];
+    g[k] = cs[std::size_t(k)] * g[k];
+  };
   while (!result.Converged && result.Iterations < maxIterations)
   {
     V.clear();
@@ -468,58 +578,89 @@ KrylovResult PresbGmres(const Product& K, const AlgebraicMultigrid& amg,
     Eigen::VectorXd g = Eigen::VectorXd::Zero(m + 1);
     g[0] = beta;
     int j = 0;
-    for (; j < m && result.Iterations < maxIterations; ++j)
+    for (;; ++j)
     {
+      // V_j is final for j = 0, and otherwise orthogonalized once and normalized by an
+      // estimate: this step reorthogonalizes it.
       PresbPrecondition(amg, K, V[std::size_t(j)], z, a, t, s);
-      K(z, w);
+      K(z, w); // A V_j, before V_j's reorthogonalization
       ++result.Iterations;
-      // Classical Gram-Schmidt, a second pass only when the first cancelled most of w (the
-      // criterion of Daniel, Gragg, Kaufman & Stewart 1976).
-      double before = std::sqrt(RealDot(group, w, w));
-      for (int pass = 0; pass < 2; ++pass)
+      const Eigen::VectorXd x = BasisProducts(group, V, j, w);
+      const Eigen::VectorXd p = x.head(j + 1), sj = x.segment(j + 1, j);
+      const double nu = x[2 * j + 1], omega = x[2 * j + 2];
+      double rho = 1.0;
+      Eigen::VectorXd tj = Eigen::VectorXd::Zero(j + 1), q = p;
+      if (j > 0)
       {
-        const Eigen::VectorXd h = Projections(group, V, j + 1, w);
-        H.col(j).head(j + 1) += h;
-        AddCombination(w, V, -h);
-        const double after = std::sqrt(RealDot(group, w, w));
-        H(j + 1, j) = after;
-        if (after > before / std::sqrt(2.0))
-          break;
-        before = after;
+        const double rho2 = nu - sj.squaredNorm();
+        if (!(rho2 > 0.25 * nu) || !std::isfinite(rho2))
+          throw std::runtime_error("GMRES lost the orthogonality of its basis at iteration " +
+            std::to_string(result.Iterations) + "; the conductivities may be far out of range");
+        rho = std::sqrt(rho2);
+        // V_j = (V_j - sum s_k V_k) / rho: column j - 1 in terms of it, then final.
+        H.col(j - 1).head(j) += H(j, j - 1) * sj;
+        H(j, j - 1) *= rho;
+        finish(j - 1, H(j, j - 1), g);
+        // A V_j(final) = (w - sum_{k<j} s_k A V_k) / rho = (w - sum_i tj_i V_i) / rho.
+        tj = H.topLeftCorner(j + 1, j) * sj;
+        q[j] = (p[j] - sj.dot(p.head(j))) / rho; // V_j(final) . w
       }
-      for (int i = 0; i < j; ++i) // the earlier rotations
+      const Eigen::VectorXd h = (q - tj) / rho;
+      H.col(j).head(j + 1) = h;
+      // |A V_j - sum h_i V_i|^2 by Pythagoras; the next step's rho corrects the estimate.
+      const double low2 = (omega - q.squaredNorm()) / (rho * rho);
+      // w_next = (w - sum_i c_i V_i(final)) / rho, c = tj + rho h, in terms of the V_j held.
+      const Eigen::VectorXd c = tj + rho * h;
+      Eigen::VectorXd d(j + 1);
+      for (int k = 0; k < j; ++k)
+        d[k] = c[k] - c[j] * sj[k] / rho;
+      d[j] = c[j] / rho;
+      std::vector<Complex> next;
+      double low = 0.0;
+      const bool explicitNorm = !(low2 > 1e-12 * omega / (rho * rho));
+      if (explicitNorm) // a cancellation beyond the Pythagorean norm's accuracy
       {
-        const double x = cs[std::size_t(i)] * H(i, j) + sn[std::size_t(i)] * H(i + 1, j);
-        H(i + 1, j) = -sn[std::size_t(i)] * H(i, j) + cs[std::size_t(i)] * H(i + 1, j);
-        H(i, j) = x;
+        next = LargeVector<Complex>(n);
+        UpdateBasis(V, j, sj, rho, w, d, 1.0 / rho, &next);
+        low = std::sqrt(RealDot(group, next, next));
+        if (low > 0.0)
+          ForEach(n, [&](std::size_t i) { next[i] /= low; });
       }
-      const double d = std::hypot(H(j, j), H(j + 1, j));
-      if (!(d > 0.0) || !std::isfinite(d))
-        throw std::runtime_error("GMRES broke down at iteration " +
-          std::to_string(result.Iterations) + "; the conductivities may be far out of range");
-      cs[std::size_t(j)] = H(j, j) / d;
-      sn[std::size_t(j)] = H(j + 1, j) / d;
-      const double next = H(j + 1, j);
-      H(j, j) = d;
-      H(j + 1, j) = 0.0;
-      g[j + 1] = -sn[std::size_t(j)] * g[j];
-      g[j] = cs[std::size_t(j)] * g[j];
-      estimate = std::abs(g[j + 1]) / fNorm;
-      if (estimate <= tolerance || j + 1 == m)
+      else
+        low = std::sqrt(low2);
+      // The residual estimate with column j as it stands (its delayed correction is of the
+      // order of the basis's loss of orthogonality).
       {
+        Eigen::VectorXd column;
+        double c0 = 0.0, s0 = 0.0;
+        rotate(j, low, column, c0, s0);
+        estimate = std::abs(s0 * g[j]) / fNorm;
+      }
+      const bool last =
+        estimate <= tolerance || j + 1 == m || result.Iterations >= maxIterations || low == 0.0;
+      if (!explicitNorm)
+      {
+        if (!last)
+          next = LargeVector<Complex>(n);
+        UpdateBasis(V, j, sj, rho, w, d, 1.0 / (rho * low), last ? nullptr : &next);
+      }
+      H(j + 1, j) = low;
+      if (last)
+      {
+        finish(j, low, g);
         ++j;
         break;
       }
-      V.push_back(LargeVector<Complex>(n));
-      ForEach(n, [&](std::size_t q) { V.back()[q] = w[q] / next; });
+      V.push_back(std::move(next));
     }
-    // u += M^-1 (V y) with H y = g (upper triangular j x j); r is free until the residual.
-    const Eigen::VectorXd y = H.topLeftCorner(j, j).triangularView<Eigen::Upper>().solve(g.head(j));
+    // u += M^-1 (V y) with R y = g (upper triangular j x j); r is free until the residual.
+    const Eigen::VectorXd y = R.topLeftCorner(j, j).triangularView<Eigen::Upper>().solve(g.head(j));
     ForEach(n, [&](std::size_t i) { r[i] = 0.0; });
     AddCombination(r, V, y);
     PresbPrecondition(amg, K, r, z, a, t, s);
     ForEach(n, [&](std::size_t i) { u[i] += z[i]; });
     H.setZero();
+    R.setZero();
     beta = trueResidual();
     result.Residual = beta / fNorm;
     result.Converged = estimate <= tolerance &&
