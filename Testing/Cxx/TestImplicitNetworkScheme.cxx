@@ -191,8 +191,12 @@ TEST(ImplicitNetworkScheme, AgreesWithTheExplicitScheme)
 
 TEST(ImplicitNetworkScheme, JunctionsBalanceTheirFlows)
 {
-  // A pulse through a bifurcation: the junction's sum of flows, relative to its largest flow.
-  Network net = PulseTube(60);
+  // A pulse through a symmetric bifurcation whose daughters' admittances add up to the parent's
+  // (no reflection; inviscid): the junction's sum of flows relative to its largest flow, the
+  // three ends' pressures (the junction's other condition, static pressure here), the two
+  // daughters' equal share, and each daughter's peak flow: half the inflow's 1e-7 m^3/s, as the
+  // explicit scheme's (measured: 4.998e-8 and 4.986e-8 at 600 cells, theta 1/2).
+  Network net = PulseTube(600);
   net.Vessels[0].EndNode = 2;
   Vessel a = net.Vessels[0], b = net.Vessels[0];
   a.StartNode = b.StartNode = 2;
@@ -205,16 +209,35 @@ TEST(ImplicitNetworkScheme, JunctionsBalanceTheirFlows)
   NodeCondition junction;
   net.Nodes.push_back(junction);
   net.Nodes.push_back(net.Nodes[1]);
-  NetworkSolver solver(net, Implicit(1e-3));
-  double worst = 0.0;
+  NetworkSolver solver(net, Implicit(1e-3, 0.5)); // theta 1/2: no damping of the pulse
+  NetworkSolver explicitSolver(net);
+  const int parentEnd = net.Vessels[0].Cells;
+  double worst = 0.0, pressures = 0.0, shares = 0.0, peak = 0.0, peakExplicit = 0.0;
   for (int s = 0; s < 1500; ++s)
   {
     solver.Step(1e-3);
+    while (explicitSolver.Time() < solver.Time() - 1e-12)
+      explicitSolver.Step(solver.Time() - explicitSolver.Time());
     worst = std::max(worst, solver.WorstJunctionImbalance());
+    const double p = solver.Pressure(0, parentEnd);
+    pressures = std::max({ pressures, std::abs(solver.Pressure(1, 0) - p) / std::abs(p),
+      std::abs(solver.Pressure(2, 0) - p) / std::abs(p) });
+    shares = std::max(shares,
+      std::abs(solver.Flow(1, 0) - solver.Flow(2, 0)) /
+        std::max(std::abs(solver.Flow(1, 0)), 1e-12));
+    peak = std::max(peak, solver.Flow(1, 0));
+    peakExplicit = std::max(peakExplicit, explicitSolver.Flow(1, 0));
   }
-  std::cout << "implicit: worst junction imbalance " << worst << "\n";
-  EXPECT_GT(std::abs(solver.Flow(1, 0)), 0.0);
+  std::cout << "implicit: worst junction imbalance " << worst << ", pressures apart " << pressures
+            << " of the parent's, daughters' flows apart " << shares
+            << " of theirs, daughter's peak flow " << peak << " against the explicit "
+            << peakExplicit << " m^3/s\n";
+  EXPECT_GT(peak, 0.0);
   EXPECT_LT(worst, 1e-9);
+  EXPECT_LT(pressures, 1e-9);
+  EXPECT_LT(shares, 1e-9);
+  EXPECT_NEAR(peak, 0.5e-7, 0.01 * 0.5e-7);
+  EXPECT_NEAR(peak, peakExplicit, 0.01 * peakExplicit);
 }
 
 namespace

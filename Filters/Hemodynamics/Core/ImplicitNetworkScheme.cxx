@@ -75,6 +75,27 @@ FrictionTerm FrictionOf(const Friction& fr, double factor, double S, double Q, d
   const double g = 1.0 / S + s2 / (S * S * S), dg = -1.0 / (S * S) - 3.0 * s2 / (S * S * S * S);
   return { k * Q * g, k * Q * dg, k * g };
 }
+
+/// A cell's momentum space term from its two ends' states, phi = alpha (Qb^2 / Sb - Qa^2 / Sa) / h
+/// + (Sa + Sb) / (2 rho h) (pb - pa) - (fa + fb) / 2, with the end pressures and frictions its
+/// derivatives use (the Newton rows at the new time, the old time's term once per step).
+struct CellMomentum
+{
+  double Phi, Pa, Pb;
+  FrictionTerm Fa, Fb;
+};
+CellMomentum CellMomentumOf(const Network& net, const Vessel& v, const WallLaw& wa,
+  const WallLaw& wb, double h, double Sa, double Qa, double Sb, double Qb)
+{
+  CellMomentum c;
+  c.Pa = wa.Pressure(Sa);
+  c.Pb = wb.Pressure(Sb);
+  c.Fa = FrictionOf(net.FrictionLaw, v.FrictionFactor, Sa, Qa, wa.S0);
+  c.Fb = FrictionOf(net.FrictionLaw, v.FrictionFactor, Sb, Qb, wb.S0);
+  c.Phi = net.MomentumFluxCoefficient * (Qb * Qb / Sb - Qa * Qa / Sa) / h +
+    (Sa + Sb) / (2.0 * net.Rho * h) * (c.Pb - c.Pa) - 0.5 * (c.Fa.F + c.Fb.F);
+  return c;
+}
 }
 
 ImplicitNetworkScheme::ImplicitNetworkScheme(
@@ -156,16 +177,12 @@ void ImplicitNetworkScheme::Assemble(double t, double dt)
       add(rc, qa, -th / h);
       add(rc, qb, th / h);
 
-      const double pa = walls[j].Pressure(Sa), pb = walls[j + 1].Pressure(Sb);
-      const FrictionTerm fa = FrictionOf(net.FrictionLaw, v.FrictionFactor, Sa, Qa, walls[j].S0);
-      const FrictionTerm fb =
-        FrictionOf(net.FrictionLaw, v.FrictionFactor, Sb, Qb, walls[j + 1].S0);
+      const CellMomentum cell = CellMomentumOf(net, v, walls[j], walls[j + 1], h, Sa, Qa, Sb, Qb);
+      const FrictionTerm &fa = cell.Fa, &fb = cell.Fb;
       const double mean = (Sa + Sb) / (2.0 * rho * h);
-      const double phi =
-        alpha * (Qb * Qb / Sb - Qa * Qa / Sa) / h + mean * (pb - pa) - 0.5 * (fa.F + fb.F);
-      F[rm] = (Qa + Qb - this->Old[qa] - this->Old[qb]) / (2.0 * dt) + th * phi +
+      F[rm] = (Qa + Qb - this->Old[qa] - this->Old[qb]) / (2.0 * dt) + th * cell.Phi +
         this->OldFlux[2 * (this->FirstCell[k] + j) + 1];
-      const double dp = (pb - pa) / (2.0 * rho * h);
+      const double dp = (cell.Pb - cell.Pa) / (2.0 * rho * h);
       add(rm, sa,
         th * (alpha * Qa * Qa / (Sa * Sa * h) + dp - mean * walls[j].Slope(Sa) - 0.5 * fa.dS));
       add(rm, sb,
@@ -357,7 +374,8 @@ void ImplicitNetworkScheme::Advance(double t, double dt, std::vector<VesselState
     std::abs(this->PreviousEnd - t) <= 1e-12 * dt;
   if (extrapolate)
   {
-    std::vector<double> guess(this->X.size());
+    std::vector<double>& guess = this->Guess;
+    guess.resize(this->X.size());
     bool positive = true;
     for (std::size_t i = 0; i < guess.size(); ++i)
       guess[i] = 2.0 * this->Old[i] - this->Previous[i];
@@ -377,19 +395,14 @@ void ImplicitNetworkScheme::Advance(double t, double dt, std::vector<VesselState
   {
     const Vessel& v = net.Vessels[k];
     const int o = this->Offset[k];
-    const double h = v.Length / v.Cells, rho = net.Rho, alpha = net.MomentumFluxCoefficient;
+    const double h = v.Length / v.Cells;
     for (int j = 0; j < v.Cells; ++j)
     {
       const double* x = this->Old.data() + o + 2 * j;
       const double Sa = x[0], Qa = x[1], Sb = x[2], Qb = x[3];
-      const WallLaw &wa = this->Walls[k][j], &wb = this->Walls[k][j + 1];
-      const double phi = alpha * (Qb * Qb / Sb - Qa * Qa / Sa) / h +
-        (Sa + Sb) / (2.0 * rho * h) * (wb.Pressure(Sb) - wa.Pressure(Sa)) -
-        0.5 *
-          (FrictionOf(net.FrictionLaw, v.FrictionFactor, Sa, Qa, wa.S0).F +
-            FrictionOf(net.FrictionLaw, v.FrictionFactor, Sb, Qb, wb.S0).F);
       this->OldFlux[2 * (this->FirstCell[k] + j)] = th * (Qb - Qa) / h;
-      this->OldFlux[2 * (this->FirstCell[k] + j) + 1] = th * phi;
+      this->OldFlux[2 * (this->FirstCell[k] + j) + 1] = th *
+        CellMomentumOf(net, v, this->Walls[k][j], this->Walls[k][j + 1], h, Sa, Qa, Sb, Qb).Phi;
     }
   }
   for (std::size_t n = 0; n < net.Nodes.size(); ++n)

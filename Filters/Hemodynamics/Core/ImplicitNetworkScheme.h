@@ -70,6 +70,7 @@ private:
   int Unknowns = 0, Cells = 0;
   std::vector<double> X, Old, F, Delta;         // new and old unknowns, residual, Newton update
   std::vector<double> Previous;                 // the unknowns a step before Old (the predictor's)
+  std::vector<double> Guess;                    // the predictor's extrapolation (reused)
   double PreviousStep = 0.0, PreviousEnd = 0.0; // that step's length and end time
   std::vector<double> OldFlux;                  // per cell: the old space terms (continuity, flow)
   std::vector<double> OldCapacitor;             // per node: the old flow into the (first) capacitor

@@ -482,10 +482,6 @@ void NetworkSolver::SolveJunction(
       << " s: check the vessels' parameters and the time step";
     throw SimulationError(s.str());
   }
-  // The imbalance relative to the largest flow, or to 1e-6 of the characteristic flux S c when
-  // the flows are smaller: the characteristic relation u = U + (c / S)(S - Sf) turns the
-  // round-off of S (1e-16 S) into eps S c of flow, a floor no solver of it can pass.
-  double balance = 0.0, scale = 0.0;
   for (std::size_t k = 0; k < m; ++k)
   {
     const Vessel& v = this->Net.Vessels[ends[k].Vessel];
@@ -494,12 +490,24 @@ void NetworkSolver::SolveJunction(
     next[ends[k].Vessel].U[i] = rel[k].Velocity(S[k]);
     if (!std::isfinite(S[k]) || !std::isfinite(next[ends[k].Vessel].U[i]))
       this->ThrowBadState(ends[k].Vessel, i);
-    const double Q = S[k] * next[ends[k].Vessel].U[i];
-    balance += eps[k] * Q;
-    scale = std::max(
-      { scale, std::abs(Q), 1e-6 * S[k] * this->Walls[ends[k].Vessel][i].WaveSpeed(S[k]) });
   }
-  this->JunctionImbalance = std::max(this->JunctionImbalance, std::abs(balance) / scale);
+  this->JunctionImbalance = std::max(this->JunctionImbalance, this->JunctionBalance(node, next));
+}
+
+double NetworkSolver::JunctionBalance(int node, const std::vector<VesselState>& states) const
+{
+  // The imbalance relative to the largest flow, or to 1e-6 of the characteristic flux S c when
+  // the flows are smaller: the characteristic relation u = U + (c / S)(S - Sf) turns the
+  // round-off of S (1e-16 S) into eps S c of flow, a floor no solver of it can pass.
+  double balance = 0.0, scale = 0.0;
+  for (const Connection& c : this->NodeConnections[std::size_t(node)])
+  {
+    const int i = c.AtStart ? 0 : this->Net.Vessels[c.Vessel].Cells;
+    const double S = states[c.Vessel].S[i], Q = S * states[c.Vessel].U[i];
+    balance += (c.AtStart ? -1.0 : 1.0) * Q;
+    scale = std::max({ scale, std::abs(Q), 1e-6 * S * this->Walls[c.Vessel][i].WaveSpeed(S) });
+  }
+  return std::abs(balance) / scale;
 }
 
 void NetworkSolver::EvaluateNodes()
@@ -558,19 +566,9 @@ double NetworkSolver::Step(double maxDt)
     // The junctions' mass balance as the explicit step measures it (Newton leaves its tolerance).
     this->JunctionImbalance = 0.0;
     for (std::size_t n = 0; n < this->Net.Nodes.size(); ++n)
-    {
-      if (this->Net.Nodes[n].Kind != NodeKind::Junction)
-        continue;
-      double balance = 0.0, scale = 0.0;
-      for (const Connection& c : this->NodeConnections[n])
-      {
-        const int i = c.AtStart ? 0 : this->Net.Vessels[c.Vessel].Cells;
-        const double S = this->States[c.Vessel].S[i], Q = this->Flow(c.Vessel, i);
-        balance += (c.AtStart ? -1.0 : 1.0) * Q;
-        scale = std::max({ scale, std::abs(Q), 1e-6 * S * this->Walls[c.Vessel][i].WaveSpeed(S) });
-      }
-      this->JunctionImbalance = std::max(this->JunctionImbalance, std::abs(balance) / scale);
-    }
+      if (this->Net.Nodes[n].Kind == NodeKind::Junction)
+        this->JunctionImbalance =
+          std::max(this->JunctionImbalance, this->JunctionBalance(int(n), this->States));
     return dt;
   }
   // Pressure, wave speed and friction at every node once: for the CFL step and the update.

@@ -118,6 +118,9 @@ private:
   void UpdateInterior(int vessel, double dt, VesselState& next);
   void SolveJunction(
     int node, const std::vector<EndRelation>& relations, std::vector<VesselState>& next);
+  /// |sum of the flows into a junction| in `states`, relative to the largest of them (or to 1e-6
+  /// of the characteristic flux S c when the flows are smaller).
+  double JunctionBalance(int node, const std::vector<VesselState>& states) const;
   void SolveBoundary(
     int node, const EndRelation& relation, double dt, std::vector<VesselState>& next);
   std::string Where(int vessel) const;
