@@ -576,58 +576,6 @@ TEST(BioimpedanceFEM, GmresAcceptsTheRoundingFloorOfTheResidual)
     std::abs(TransferImpedance(s, 0, 1, in) / TransferImpedance(reference, 0, 1, in) - 1.0), 1e-8);
 }
 
-TEST(BioimpedanceFEM, GmresRestartsReachTheSameSolution)
-{
-  // GMRES-PRESB restarted every 2, 5 and 12 steps (the Arnoldi basis rebuilt from the residual,
-  // each step's delayed reorthogonalization cut short at the restart) reaches the unrestarted
-  // solve's Z and potential; short restarts need more iterations (measured: 35, 28 and 27
-  // against 23; GMRES(1) stagnates here, at 0.12 after 2000). MaxIterations reached is an
-  // error naming the residual, not a wrong answer.
-  std::vector<Electrode> e;
-  const ConductorMesh m = MuscleInDrySkin(5e4, e).Mesh;
-  const Injection in;
-  ConductorSystem reference(m.Points, m.Tets, e);
-  const FieldSolution whole = reference.Solve(m.Conductivity, in);
-  const Complex z = TransferImpedance(whole, 0, 1, in);
-  double largest = 0.0;
-  for (const Complex& u : whole.Potential)
-    largest = std::max(largest, std::abs(u));
-  int previous = 1 << 30;
-  for (int restart : { 2, 5, 12 })
-  {
-    ConductorSystem system(m.Points, m.Tets, e);
-    SolverOptions options;
-    options.Restart = restart;
-    options.MaxIterations = 2000;
-    const FieldSolution s = system.Solve(m.Conductivity, in, options);
-    double difference = 0.0;
-    for (std::size_t p = 0; p < s.Potential.size(); ++p)
-      difference = std::max(difference, std::abs(s.Potential[p] - whole.Potential[p]));
-    std::cout << "measured: restart " << restart << ": " << s.Iterations << " iterations (without "
-              << whole.Iterations << "), Z " << TransferImpedance(s, 0, 1, in) << ", potential "
-              << difference / largest << " of its largest from the unrestarted one\n";
-    EXPECT_EQ(s.Method, KrylovMethod::PresbGmres);
-    EXPECT_LT(std::abs(TransferImpedance(s, 0, 1, in) / z - 1.0), 1e-8);
-    EXPECT_LT(difference, 1e-8 * largest);
-    EXPECT_GE(s.Iterations, whole.Iterations);
-    EXPECT_LE(s.Iterations, previous);
-    previous = s.Iterations;
-  }
-  ConductorSystem system(m.Points, m.Tets, e);
-  SolverOptions few;
-  few.MaxIterations = 3;
-  try
-  {
-    system.Solve(m.Conductivity, in, few);
-    ADD_FAILURE() << "3 iterations should not reach the tolerance";
-  }
-  catch (const std::runtime_error& error)
-  {
-    EXPECT_NE(std::string(error.what()).find("did not converge"), std::string::npos)
-      << error.what();
-  }
-}
-
 TEST(BioimpedanceFEM, ReciprocityOfFourElectrodes)
 {
   // Four electrodes in a line on one side of a bar (one mesh cell apart): swapping the current
@@ -754,6 +702,52 @@ void Report(const char* what, const Difference& d)
               << d.Impedance << ", potential " << d.Potential << ", current density " << d.Current
               << " of their largest\n";
 }
+}
+
+TEST(BioimpedanceFEM, GmresRestartsReachTheSameSolution)
+{
+  // GMRES-PRESB restarted every 2, 5 and 12 steps (the Arnoldi basis rebuilt from the residual,
+  // each step's delayed reorthogonalization cut short at the restart) reaches the unrestarted
+  // solve's Z and potential; short restarts need more iterations (measured: 35, 28 and 27
+  // against 23; GMRES(1) stagnates here, at 0.12 after 2000). MaxIterations reached is an
+  // error naming the residual, not a wrong answer.
+  std::vector<Electrode> e;
+  const ConductorMesh m = MuscleInDrySkin(5e4, e).Mesh;
+  const Injection in;
+  ConductorSystem reference(m.Points, m.Tets, e);
+  const FieldSolution whole = reference.Solve(m.Conductivity, in);
+  int previous = 1 << 30;
+  for (int restart : { 2, 5, 12 })
+  {
+    ConductorSystem system(m.Points, m.Tets, e);
+    SolverOptions options;
+    options.Restart = restart;
+    options.MaxIterations = 2000;
+    const FieldSolution s = system.Solve(m.Conductivity, in, options);
+    const Difference d = Compare(whole, s, 0, 1, in);
+    std::cout << "measured: restart " << restart << ": " << s.Iterations << " iterations (without "
+              << whole.Iterations << "), Z " << d.Impedance << " and potential " << d.Potential
+              << " of the unrestarted solve's\n";
+    EXPECT_EQ(s.Method, KrylovMethod::PresbGmres);
+    EXPECT_LT(d.Impedance, 1e-8);
+    EXPECT_LT(d.Potential, 1e-8);
+    EXPECT_GE(s.Iterations, whole.Iterations);
+    EXPECT_LE(s.Iterations, previous);
+    previous = s.Iterations;
+  }
+  ConductorSystem system(m.Points, m.Tets, e);
+  SolverOptions few;
+  few.MaxIterations = 3;
+  try
+  {
+    system.Solve(m.Conductivity, in, few);
+    ADD_FAILURE() << "3 iterations should not reach the tolerance";
+  }
+  catch (const std::runtime_error& error)
+  {
+    EXPECT_NE(std::string(error.what()).find("did not converge"), std::string::npos)
+      << error.what();
+  }
 }
 
 TEST(DistributedSolve, ConcentricSpheresEqualTheSerialSolveByBothMethods)

@@ -464,6 +464,8 @@ Eigen::VectorXd BasisProducts(const ProcessGroup& group, const std::vector<std::
 void UpdateBasis(std::vector<std::vector<Complex>>& V, int j, const Eigen::VectorXd& s, double rho,
   const std::vector<Complex>& w, const Eigen::VectorXd& d, double scale, std::vector<Complex>* next)
 {
+  if (j == 0 && !next) // V_0 is final
+    return;
   ForEachChunk(w.size(),
     [&](std::size_t first, std::size_t last)
     {

@@ -50,9 +50,10 @@ std::shared_ptr<const ProcessGroup> ProcessGroup::Split(int colour)
 
 void ProcessGroup::GatherBlocks(void* data, std::size_t n, std::size_t bytes) const
 {
-  // Counts in items of `bytes` bytes (a contiguous type), so a block may exceed 2 GB.
-  if (n / std::size_t(this->Ranks) + 1 > std::size_t(std::numeric_limits<int>::max()))
-    throw std::length_error("GatherBlocks: a rank's block has more than 2^31 items");
+  // Counts and displacements in items of `bytes` bytes (a contiguous type): a block may exceed
+  // 2 GB, the array not 2^31 items (pamtk's point and tet ids are ints).
+  if (n > std::size_t(std::numeric_limits<int>::max()))
+    throw std::length_error("GatherBlocks: more than 2^31 items");
   MPI_Datatype item = MPI_DATATYPE_NULL;
   MPI_Type_contiguous(int(bytes), MPI_BYTE, &item);
   MPI_Type_commit(&item);
@@ -62,16 +63,8 @@ void ProcessGroup::GatherBlocks(void* data, std::size_t n, std::size_t bytes) co
     displacements[std::size_t(r)] = int(this->BlockBegin(n, r));
     counts[std::size_t(r)] = int(this->BlockBegin(n, r + 1) - this->BlockBegin(n, r));
   }
-  if (n > std::size_t(std::numeric_limits<int>::max()))
-  {
-    // Displacements beyond an int: each rank's block broadcast from its start instead.
-    for (int r = 0; r < this->Ranks; ++r)
-      MPI_Bcast(static_cast<char*>(data) + this->BlockBegin(n, r) * bytes, counts[std::size_t(r)],
-        item, r, this->Comm);
-  }
-  else
-    MPI_Allgatherv(MPI_IN_PLACE, 0, MPI_DATATYPE_NULL, data, counts.data(), displacements.data(),
-      item, this->Comm);
+  MPI_Allgatherv(MPI_IN_PLACE, 0, MPI_DATATYPE_NULL, data, counts.data(), displacements.data(),
+    item, this->Comm);
   MPI_Type_free(&item);
 }
 
